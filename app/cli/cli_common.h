@@ -1,0 +1,60 @@
+// Shared pieces of the northfinder-cli subcommands: option sets for the site, the
+// instrument and the simulator, strict number/angle parsing at the edge (C locale, units
+// named in every message), and the printing of results.
+#pragma once
+
+#include <QCommandLineParser>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+#include "core/estimator.h"
+#include "core/find_pipeline.h"
+#include "core/simulation_config.h"
+
+namespace nf::cli {
+
+/// Thrown by the option readers; main() prints "northfinder-cli CMD: message" and exits 2.
+struct UsageError {
+    QString message;
+};
+
+/// Parse `args` (without the program and subcommand names) with the parser, handling
+/// --help; throws UsageError on unknown options or a missing value.
+/// Returns false when --help was printed (the caller exits 0).
+bool parseOrHelp(QCommandLineParser& parser, const QString& command, const QStringList& args,
+                 const QString& description);
+
+void addSiteOptions(QCommandLineParser& p);
+void addInstrumentOptions(QCommandLineParser& p);
+void addSimulationOptions(QCommandLineParser& p);   // gyro, table, truth (not site/instrument)
+void addEstimatorOptions(QCommandLineParser& p);
+
+/// Overwrite the fields whose options were given; validate the result.
+void applySiteOptions(const QCommandLineParser& p, Site& site);
+void applyInstrumentOptions(const QCommandLineParser& p, Instrument& instrument);
+/// calibrationIsTruth: --calibration gives the simulated encoder error (simulate) rather
+/// than the compensation (find --simulate).
+void applySimulationOptions(const QCommandLineParser& p, SimulationConfig& config, bool calibrationIsTruth);
+EstimatorOptions readEstimatorOptions(const QCommandLineParser& p, const Instrument& instrument,
+                                      QString* calibrationName);
+
+/// Encoder error from --encoder-harmonic K:A:B (repeatable), --encoder-a0 and/or a
+/// --calibration file (the file first, then the explicit harmonics added).
+std::optional<HarmonicSeries> readHarmonics(const QCommandLineParser& p, bool includeCalibrationFile,
+                                            QString* sourceName = nullptr);
+
+double readNumber(const QCommandLineParser& p, const QString& name);
+double readAngle(const QCommandLineParser& p, const QString& name);
+
+/// Result printing.
+QJsonObject resultJson(const PipelineRun& run, bool compensated, const std::optional<double>& truth);
+QString resultText(const PipelineRun& run, bool compensated, const QString& calibrationName,
+                   const std::optional<double>& truth);
+
+void printLine(const QString& text);          // stdout
+void printJson(const QJsonObject& object);    // stdout, indented
+
+}  // namespace nf::cli

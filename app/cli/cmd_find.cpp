@@ -1,0 +1,139 @@
+#include <QCommandLineParser>
+
+#include <cmath>
+#include <thread>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "core/epoch_builder.h"
+#include "core/find_pipeline.h"
+#include "core/reversal.h"
+#include "core/simulator.h"
+#include "core/units.h"
+
+namespace nf::cli {
+namespace {
+
+struct Prepared {
+    Site site;
+    Instrument instrument;
+    std::optional<double> truth;
+};
+
+// A .nfr header supplies the site and instrument; options override. A CSV has no header, so
+// the latitude must be given (a default would silently give a wrong azimuth).
+Prepared prepare(const QCommandLineParser& p, const QString& path) {
+    Prepared out;
+    const auto kind = recordingKindOf(path.toStdString());
+    if (!kind) throw UsageError{QStringLiteral("'%1': expected a .nfr or .csv recording").arg(path)};
+    if (*kind == RecordingKind::Binary) {
+        RecordingHeader header;
+        if (std::string e = readRecordingHeaderOnly(path.toStdString(), header); !e.empty())
+            throw UsageError{QString::fromStdString(e)};
+        out.site = header.site;
+        out.instrument = header.instrument;
+        if (header.truth) out.truth = header.truth->azimuth_rad;
+    } else if (!p.isSet("latitude")) {
+        throw UsageError{QStringLiteral("'%1' is a CSV recording, which does not carry the site: give --latitude").arg(path)};
+    }
+    applySiteOptions(p, out.site);
+    applyInstrumentOptions(p, out.instrument);
+    return out;
+}
+
+// The time column of a CSV gives the sample interval; a --sample-rate given as well must
+// agree with its shortest step (gaps only lengthen steps).
+void checkSampleRate(const QCommandLineParser& p, const PipelineRun& run, const QString& path) {
+    if (!p.isSet("sample-rate") || run.csv.rows < 2) return;
+    const double rate = readNumber(p, "sample-rate");
+    if (std::abs(run.csv.min_dt_s * rate - 1.0) > 0.01)
+        throw UsageError{QStringLiteral("--sample-rate %1 Hz disagrees with the time column of '%2' (%3 Hz)")
+                             .arg(rate).arg(path).arg(1.0 / run.csv.min_dt_s, 0, 'f', 3)};
+}
+
+}  // namespace
+
+int runFind(const QStringList& args) {
+    QCommandLineParser p;
+    p.addPositionalArgument("recording", "A .nfr or .csv recording; give two (CW and CCW) to combine them.",
+                            "FILE [FILE2]");
+    p.addOption(QCommandLineOption("simulate", "Simulate the session instead of reading a file (simulate's options apply)."));
+    addSiteOptions(p);
+    addInstrumentOptions(p);
+    addSimulationOptions(p);
+    addEstimatorOptions(p);
+    p.addOption(QCommandLineOption("json", "Print the result as one JSON object."));
+    p.addOption(QCommandLineOption("threads", "Threads for parsing CSV (default: all cores).", "N"));
+    if (!parseOrHelp(p, "find", args, "Find north from a recording or a simulated session.")) return 0;
+
+    const QStringList files = p.positionalArguments();
+    const bool simulated = p.isSet("simulate");
+    if (simulated == !files.isEmpty())
+        throw UsageError{simulated ? "give either --simulate or a recording, not both" : "give a recording FILE or --simulate"};
+    if (files.size() > 2) throw UsageError{"at most two recordings (CW and CCW)"};
+    if (!simulated) {
+        // Simulation options make no sense for a file; refuse rather than ignore them.
+        for (const char* o : {"azimuth", "duration", "arw", "seed", "reverse", "encoder-harmonic"})
+            if (p.isSet(o)) throw UsageError{QStringLiteral("--%1 applies to --simulate only").arg(o)};
+    }
+    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (p.isSet("threads")) {
+        const double t = readNumber(p, "threads");
+        if (t < 1 || t > 64 || t != std::floor(t)) throw UsageError{"--threads: must be a whole number from 1 to 64"};
+        threads = static_cast<int>(t);
+    }
+
+    QString calibrationName;
+    PipelineRun run;
+    std::optional<double> truth;
+    EstimatorOptions options;
+    if (simulated) {
+        SimulationConfig config;
+        config.azimuth_rad = units::degToRad(226.54);
+        config.site.latitude_rad = units::degToRad(30.0);
+        applySiteOptions(p, config.site);
+        applyInstrumentOptions(p, config.instrument);
+        // With --simulate, --calibration is the compensation, not the simulated error; the
+        // simulated error is given with --encoder-harmonic.
+        applySimulationOptions(p, config, /*calibrationIsTruth=*/false);
+        config.instrument.arw_rad_sqrt_s = config.gyro.arw_rad_sqrt_s;
+        options = readEstimatorOptions(p, config.instrument, &calibrationName);
+        EpochBuilder builder(config.instrument.counts_per_turn);
+        const std::vector<Epoch> epochs = builder.convert(simulate(config));
+        run = runFinder(epochs, config.site, config.instrument, options);
+        run.link = builder.stats();
+        truth = config.azimuth_rad;
+    } else {
+        std::vector<PipelineRun> runs;
+        for (const QString& file : files) {
+            const Prepared prep = prepare(p, file);
+            options = readEstimatorOptions(p, prep.instrument, &calibrationName);
+            PipelineRun r = runFinder(file.toStdString(), prep.site, prep.instrument, options, threads);
+            if (!r.error.empty()) return failure("find", QString::fromStdString(r.error));
+            checkSampleRate(p, r, file);
+            if (prep.truth) truth = prep.truth;
+            runs.push_back(std::move(r));
+        }
+        run = runs.front();
+        if (runs.size() == 2) {
+            run.result = combineRecordings(runs[0].result, runs[1].result);
+            if (runs[0].uncompensated && runs[1].uncompensated)
+                run.uncompensated = combineRecordings(*runs[0].uncompensated, *runs[1].uncompensated);
+            run.link.dropped += runs[1].link.dropped;
+            run.link.gaps += runs[1].link.gaps;
+            run.epochs += runs[1].epochs;
+            run.truncated = run.truncated || runs[1].truncated;
+        }
+    }
+    const bool compensated = !options.compensation.empty();
+    if (p.isSet("json")) {
+        printJson(resultJson(run, compensated, truth));
+    } else {
+        printLine(resultText(run, compensated, calibrationName, truth));
+    }
+    if (!run.result.valid)
+        return failure("find", QStringLiteral("no azimuth: %1").arg(QString::fromStdString(run.result.problem)));
+    return 0;
+}
+
+}  // namespace nf::cli

@@ -1,0 +1,16 @@
+// The northfinder-cli subcommands. Each takes its arguments (after the subcommand name),
+// returns the process exit code, and throws cli::UsageError for bad arguments.
+#pragma once
+
+#include <QStringList>
+
+namespace nf::cli {
+
+int runSimulate(const QStringList& args);
+int runFind(const QStringList& args);
+int runAnalyze(const QStringList& args);
+
+/// Report a runtime failure (file unreadable, no usable data) as one line; returns 1.
+int failure(const QString& command, const QString& message);
+
+}  // namespace nf::cli

@@ -1,0 +1,58 @@
+// northfinder-cli: simulate sessions, find north from recordings, analyse error budgets.
+#include <QCoreApplication>
+
+#include <cstdio>
+
+#include "cli_common.h"
+#include "commands.h"
+
+namespace {
+
+const char* kUsage =
+    "Usage: northfinder-cli COMMAND [options]\n"
+    "\n"
+    "Commands:\n"
+    "  simulate   simulate a north-finding session and write a recording (.nfr or .csv)\n"
+    "  find       find north from a recording (or two, CW and CCW), or from --simulate\n"
+    "  analyze    predicted azimuth bias of an encoder error (bias), Cramer-Rao sigma (crlb)\n"
+    "\n"
+    "Run 'northfinder-cli COMMAND --help' for the options of a command.\n"
+    "Angles accept decimal degrees or DMS (30°15'20\", 30:15:20, 30.25N).\n";
+
+}  // namespace
+
+namespace nf::cli {
+
+int failure(const QString& command, const QString& message) {
+    std::fprintf(stderr, "northfinder-cli %s: %s\n", command.toUtf8().constData(), message.toUtf8().constData());
+    return 1;
+}
+
+}  // namespace nf::cli
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName("northfinder-cli");
+    QCoreApplication::setApplicationVersion(NF_VERSION);
+    QStringList args = QCoreApplication::arguments();
+    args.removeFirst();
+    if (args.isEmpty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::fputs(kUsage, args.isEmpty() ? stderr : stdout);
+        return args.isEmpty() ? 2 : 0;
+    }
+    if (args[0] == "--version" || args[0] == "-v") {
+        std::printf("northfinder-cli %s\n", NF_VERSION);
+        return 0;
+    }
+    const QString command = args.takeFirst();
+    try {
+        if (command == "simulate") return nf::cli::runSimulate(args);
+        if (command == "find") return nf::cli::runFind(args);
+        if (command == "analyze" || command == "analyse") return nf::cli::runAnalyze(args);
+        std::fprintf(stderr, "northfinder-cli: unknown command '%s' (try --help)\n", command.toUtf8().constData());
+        return 2;
+    } catch (const nf::cli::UsageError& e) {
+        std::fprintf(stderr, "northfinder-cli %s: %s\n", command.toUtf8().constData(), e.message.toUtf8().constData());
+        return 2;
+    }
+}

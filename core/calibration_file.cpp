@@ -1,0 +1,498 @@
+// Calibration file I/O. The file carries arcsec (what a lab engineer reads off a fit report);
+// the conversion to rad happens here and nowhere else.
+//
+// Unknown keys are preserved so that a file written by a newer tool, or annotated by hand,
+// survives a load/save cycle. Calibration has no per-harmonic slot for them, so the unknown
+// keys of harmonic entries travel inside extraJson under the member "harmonics" (a name that
+// can never be an unknown top-level key), as an object keyed by the harmonic order:
+//     {"operator": "J. Doe", "harmonics": {"3": {"note": "suspect"}}}
+// They are keyed by k, not by position, because HarmonicSeries is free to reorder entries.
+#include "core/calibration_file.h"
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <system_error>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/units.h"
+
+namespace nf {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr const char* kFormatName = "northfinder-calibration";
+constexpr std::int64_t kVersion = 1;
+constexpr double kLimitArcsec = 3600.0;  // a turntable this bad is a broken turntable
+constexpr int kMaxOrder = 64;
+constexpr std::size_t kMaxFileBytes = 1u << 20;
+constexpr const char* kHarmonicExtrasKey = "harmonics";
+
+constexpr std::array<const char*, 7> kTopLevelKeys = {"format", "version", "units", "a0",
+                                                      "turntable", "date", "harmonics"};
+constexpr std::array<const char*, 3> kHarmonicKeys = {"k", "sin", "cos"};
+
+template <std::size_t N>
+bool isKnown(const std::string& key, const std::array<const char*, N>& keys) {
+    for (const char* k : keys)
+        if (key == k) return true;
+    return false;
+}
+
+std::string dumpText(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
+// What was found, short enough for a one-line message.
+std::string found(const Json& j) {
+    constexpr std::size_t kMaxShown = 40;
+    std::string text = dumpText(j);
+    if (text.size() > kMaxShown) {
+        std::size_t n = kMaxShown;
+        while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // whole UTF-8
+        text = text.substr(0, n) + "...";
+    }
+    return " (found " + text + ")";
+}
+
+std::string checkFormat(const Json& doc) {
+    auto it = doc.find("format");
+    if (it == doc.end()) return "format: missing";
+    if (!it->is_string() || it->get_ref<const std::string&>() != kFormatName)
+        return std::string("format: expected \"") + kFormatName + "\"" + found(*it);
+    return {};
+}
+
+std::string checkVersion(const Json& doc) {
+    auto it = doc.find("version");
+    if (it == doc.end()) return "version: missing";
+    if (!it->is_number_integer()) return "version: expected the integer 1" + found(*it);
+    bool one = it->is_number_unsigned() ? it->get<std::uint64_t>() == 1u : it->get<std::int64_t>() == kVersion;
+    if (!one) return "version: " + dumpText(*it) + " is not supported (this program reads version 1)";
+    return {};
+}
+
+std::string checkUnits(const Json& doc) {
+    auto it = doc.find("units");
+    if (it == doc.end()) return "units: missing";
+    if (!it->is_string() || it->get_ref<const std::string&>() != "arcsec")
+        return "units: expected \"arcsec\"" + found(*it);
+    return {};
+}
+
+std::string readCoefficient(const Json& j, const std::string& path, double& arcsec) {
+    if (!j.is_number()) return path + ": not a finite number" + found(j);
+    double v = j.get<double>();
+    if (!std::isfinite(v)) return path + ": not a finite number";
+    if (!(std::fabs(v) < kLimitArcsec)) return path + ": |value| must be below 3600 arcsec" + found(j);
+    arcsec = v;
+    return {};
+}
+
+std::string readOptionalString(const Json& doc, const char* key, std::string& out) {
+    auto it = doc.find(key);
+    if (it == doc.end()) return {};
+    if (!it->is_string()) return std::string(key) + ": expected a string" + found(*it);
+    out = it->get<std::string>();
+    return {};
+}
+
+bool isLeapYear(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+
+int daysInMonth(int y, int m) {
+    static constexpr std::array<int, 12> kDays = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    return (m == 2 && isLeapYear(y)) ? 29 : kDays[static_cast<std::size_t>(m - 1)];
+}
+
+std::string checkDate(const std::string& date) {
+    constexpr std::array<std::size_t, 2> kDashes = {4, 7};
+    bool shaped = date.size() == 10 && date[kDashes[0]] == '-' && date[kDashes[1]] == '-';
+    for (std::size_t i = 0; shaped && i < date.size(); ++i)
+        if (i != kDashes[0] && i != kDashes[1] && (date[i] < '0' || date[i] > '9')) shaped = false;
+    if (!shaped) return "date: expected YYYY-MM-DD" + found(Json(date));
+    int y = std::stoi(date.substr(0, 4)), m = std::stoi(date.substr(5, 2)), d = std::stoi(date.substr(8, 2));
+    if (m < 1 || m > 12 || d < 1 || d > daysInMonth(y, m)) return "date: " + date + " is not a calendar date";
+    return {};
+}
+
+std::string readOrder(const Json& j, const std::string& path, int& k) {
+    const std::string rangeError = path + ": must be an integer from 1 to 64";
+    if (!j.is_number_integer()) return rangeError + found(j);
+    if (j.is_number_unsigned()) {
+        auto v = j.get<std::uint64_t>();
+        if (v < 1 || v > static_cast<std::uint64_t>(kMaxOrder)) return rangeError + found(j);
+        k = static_cast<int>(v);
+        return {};
+    }
+    auto v = j.get<std::int64_t>();
+    if (v < 1 || v > kMaxOrder) return rangeError + found(j);
+    k = static_cast<int>(v);
+    return {};
+}
+
+std::string readHarmonic(const Json& entry, const std::string& path, Harmonic& h, Json& extras) {
+    if (!entry.is_object()) return path + ": expected an object with k, sin and cos" + found(entry);
+    for (const char* key : kHarmonicKeys)
+        if (!entry.contains(key)) return path + "." + key + ": missing";
+    double sinAs = 0.0, cosAs = 0.0;
+    if (auto e = readOrder(entry.at("k"), path + ".k", h.k); !e.empty()) return e;
+    if (auto e = readCoefficient(entry.at("sin"), path + ".sin", sinAs); !e.empty()) return e;
+    if (auto e = readCoefficient(entry.at("cos"), path + ".cos", cosAs); !e.empty()) return e;
+    h.sin = units::arcsecToRad(sinAs);
+    h.cos = units::arcsecToRad(cosAs);
+    extras = Json::object();
+    for (const auto& [key, value] : entry.items())
+        if (!isKnown(key, kHarmonicKeys)) extras[key] = value;
+    return {};
+}
+
+std::string readHarmonics(const Json& doc, std::vector<Harmonic>& harmonics, Json& extrasByK) {
+    auto it = doc.find("harmonics");
+    if (it == doc.end()) return "harmonics: missing";
+    if (!it->is_array()) return "harmonics: expected an array" + found(*it);
+    std::map<int, std::size_t> indexOfK;
+    for (std::size_t i = 0; i < it->size(); ++i) {
+        Harmonic h;
+        Json extras;
+        std::string path = "harmonics[" + std::to_string(i) + "]";
+        if (auto e = readHarmonic((*it)[i], path, h, extras); !e.empty()) return e;
+        auto [seen, fresh] = indexOfK.emplace(h.k, i);
+        if (!fresh)
+            return "harmonics: k = " + std::to_string(h.k) + " appears twice (harmonics[" +
+                   std::to_string(seen->second) + "] and " + path + ")";
+        if (!extras.empty()) extrasByK[std::to_string(h.k)] = std::move(extras);
+        harmonics.push_back(h);
+    }
+    return {};
+}
+
+std::string readA0(const Json& doc, double& a0Arcsec) {
+    a0Arcsec = 0.0;
+    auto it = doc.find("a0");
+    if (it == doc.end()) return {};
+    return readCoefficient(*it, "a0", a0Arcsec);
+}
+
+std::string buildSeries(double a0Arcsec, std::vector<Harmonic> harmonics, HarmonicSeries& out) {
+    try {
+        HarmonicSeries series(units::arcsecToRad(a0Arcsec), std::move(harmonics));
+        if (std::string e = series.validate(); !e.empty()) return "harmonics: " + e;
+        out = std::move(series);
+    } catch (const std::exception& ex) {
+        return std::string("harmonics: ") + ex.what();
+    }
+    return {};
+}
+
+// nlohmann's "[json.exception.parse_error.101] " tag means nothing to a user, and its
+// "last read" echo can quote a whole megabyte of an unterminated string of arbitrary bytes.
+std::string cleanParseMessage(std::string what) {
+    constexpr std::size_t kMaxShown = 160;
+    if (auto close = what.find("] "); what.rfind("[json.exception", 0) == 0 && close != std::string::npos)
+        what.erase(0, close + 2);
+    if (what.size() > kMaxShown) what = what.substr(0, kMaxShown) + "...";
+    for (char& c : what)  // the echo holds raw input bytes, possibly broken UTF-8
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) c = '?';
+    return what;
+}
+
+// Builds the document from SAX events for two reasons: an error can then name the field the
+// parser was in (nlohmann's own "number overflow" message only gives a byte offset), and the
+// nesting depth is bounded (copying or dumping a value recurses once per level, so a
+// megabyte of '[' kept as an unknown key would otherwise overflow the stack).
+class DocumentBuilder final : public nlohmann::json_sax<Json> {
+public:
+    bool null() override { return put(Json(nullptr)); }
+    bool boolean(bool v) override { return put(Json(v)); }
+    bool number_integer(number_integer_t v) override { return put(Json(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return put(Json(v)); }
+    bool number_float(number_float_t v, const string_t&) override { return put(Json(v)); }
+    bool string(string_t& v) override { return put(Json(std::move(v))); }
+    bool binary(binary_t& v) override { return put(Json::binary(std::move(v))); }
+    bool start_object(std::size_t) override { return open(Json::object()); }
+    bool key(string_t& k) override {
+        frames_.back().key = std::move(k);
+        return true;
+    }
+    bool end_object() override { return close(); }
+    bool start_array(std::size_t) override { return open(Json::array()); }
+    bool end_array() override { return close(); }
+    bool parse_error(std::size_t, const std::string&, const Json::exception& ex) override {
+        constexpr int kNumberOverflow = 406;
+        error_ = ex.id == kNumberOverflow ? path() + ": not a finite number (" + cleanParseMessage(ex.what()) + ")"
+                                          : "not valid JSON: " + cleanParseMessage(ex.what());
+        return false;
+    }
+
+    Json& root() { return root_; }
+    const std::string& error() const { return error_; }
+
+private:
+    static constexpr std::size_t kMaxDepth = 64;
+
+    struct Frame {
+        Json* container;  // stays valid: siblings are appended only after this one closes
+        std::string key;  // current member, for objects
+    };
+
+    Json* place(Json&& v) {
+        if (frames_.empty()) {
+            root_ = std::move(v);
+            return &root_;
+        }
+        Frame& top = frames_.back();
+        if (top.container->is_array()) {
+            top.container->push_back(std::move(v));
+            return &top.container->back();
+        }
+        Json& slot = (*top.container)[top.key];
+        slot = std::move(v);
+        return &slot;
+    }
+    bool put(Json&& v) {
+        place(std::move(v));
+        return true;
+    }
+    bool open(Json&& v) {
+        if (frames_.size() >= kMaxDepth) {
+            error_ = path() + ": nested deeper than " + std::to_string(kMaxDepth) + " levels";
+            return false;
+        }
+        frames_.push_back({place(std::move(v)), {}});
+        return true;
+    }
+    bool close() {
+        frames_.pop_back();
+        return true;
+    }
+
+    // The path of the value being parsed, as the field checks spell it: harmonics[2].sin.
+    std::string path() const {
+        constexpr std::size_t kMaxShown = 100;
+        std::string p = !frames_.empty() && frames_.front().container->is_array() ? "top level" : "";
+        for (std::size_t i = 0; i < frames_.size() && p.size() <= kMaxShown; ++i) {
+            const Frame& f = frames_[i];
+            if (f.container->is_array()) {
+                std::size_t n = f.container->size();
+                bool innermost = i + 1 == frames_.size();  // outer arrays hold the open child last
+                // Appended piecewise: "[" + std::to_string(...) trips a GCC 12 -Wrestrict
+                // false positive at -O3.
+                p += '[';
+                p += std::to_string(innermost || n == 0 ? n : n - 1);
+                p += ']';
+            } else {
+                if (!p.empty()) p += '.';
+                p += printable(f.key);
+            }
+        }
+        if (p.size() > kMaxShown) p = p.substr(0, kMaxShown) + "...";
+        return p.empty() ? "top level" : p;
+    }
+
+    // Keys come from the file and may hold decoded control characters or be huge.
+    static std::string printable(const std::string& key) {
+        constexpr std::size_t kMaxKey = 40;
+        std::string out;
+        for (char c : key.substr(0, kMaxKey)) out += (static_cast<unsigned char>(c) < 0x20) ? '?' : c;
+        return key.size() > kMaxKey ? out + "..." : out;
+    }
+
+    Json root_;
+    std::vector<Frame> frames_;
+    std::string error_;
+};
+
+std::string parseDocument(const std::string& text, Json& doc) {
+    DocumentBuilder builder;
+    bool ok = false;
+    try {
+        ok = Json::sax_parse(text, &builder);
+    } catch (const Json::exception& ex) {
+        return "not valid JSON: " + cleanParseMessage(ex.what());
+    }
+    if (!ok) return builder.error().empty() ? "not valid JSON" : builder.error();
+    doc = std::move(builder.root());
+    if (!doc.is_object()) return "top level: expected a JSON object" + found(doc);
+    return {};
+}
+
+// Written to 1e-9 arcsec: the arcsec -> rad -> arcsec trip otherwise turns 2.0549 into
+// 2.0549000000000004 in the file, and nothing physical lives below a nano-arcsecond.
+double toFileArcsec(double rad) {
+    double as = units::radToArcsec(rad);
+    constexpr double kQuantum = 1e9;
+    if (!(std::fabs(as) < 1e6)) return as;
+    return std::round(as * kQuantum) / kQuantum;
+}
+
+// Extras as stored in Calibration::extraJson; anything that is not an object counts as none.
+Json parseExtras(const std::string& text) {
+    Json extras;
+    if (text.empty() || !parseDocument(text, extras).empty()) return Json::object();
+    return extras;
+}
+
+Json harmonicEntry(const Harmonic& h, const Json& harmonicExtras) {
+    Json entry = Json::object();
+    entry["k"] = h.k;
+    entry["sin"] = toFileArcsec(h.sin);
+    entry["cos"] = toFileArcsec(h.cos);
+    auto it = harmonicExtras.find(std::to_string(h.k));
+    if (it != harmonicExtras.end() && it->is_object())
+        for (const auto& [key, value] : it->items())
+            if (!isKnown(key, kHarmonicKeys)) entry[key] = value;
+    return entry;
+}
+
+// One harmonic per line reads like the paper's table; everything else is indented JSON.
+std::string compactObject(const Json& obj) {
+    std::string out = "{";
+    bool first = true;
+    for (const auto& [key, value] : obj.items()) {
+        out += (first ? "" : ", ") + dumpText(Json(key)) + ": " + dumpText(value);
+        first = false;
+    }
+    return out + "}";
+}
+
+std::string indentNested(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        out += c;
+        if (c == '\n') out += "  ";  // dump() escapes newlines inside strings, so this is safe
+    }
+    return out;
+}
+
+std::string layout(const Json& doc) {
+    std::string out = "{\n";
+    bool first = true;
+    for (const auto& [key, value] : doc.items()) {
+        out += first ? "  " : ",\n  ";
+        first = false;
+        out += dumpText(Json(key)) + ": ";
+        if (key == "harmonics" && value.is_array() && !value.empty()) {
+            out += "[\n";
+            for (std::size_t i = 0; i < value.size(); ++i)
+                out += "    " + compactObject(value[i]) + (i + 1 < value.size() ? ",\n" : "\n");
+            out += "  ]";
+        } else {
+            out += indentNested(value.dump(2, ' ', false, Json::error_handler_t::replace));
+        }
+    }
+    return out + "\n}\n";
+}
+
+std::string errnoText(int err) { return std::generic_category().message(err); }
+
+}  // namespace
+
+std::string parseCalibration(const std::string& jsonText, Calibration& out) {
+    Json doc;
+    if (std::string e = parseDocument(jsonText, doc); !e.empty()) return e;
+    for (auto check : {checkFormat, checkVersion, checkUnits})
+        if (std::string e = check(doc); !e.empty()) return e;
+
+    Calibration cal;
+    if (std::string e = readOptionalString(doc, "turntable", cal.turntable); !e.empty()) return e;
+    if (std::string e = readOptionalString(doc, "date", cal.date); !e.empty()) return e;
+    if (doc.contains("date"))
+        if (std::string e = checkDate(cal.date); !e.empty()) return e;
+
+    double a0Arcsec = 0.0;
+    if (std::string e = readA0(doc, a0Arcsec); !e.empty()) return e;
+    std::vector<Harmonic> harmonics;
+    Json harmonicExtras = Json::object();
+    if (std::string e = readHarmonics(doc, harmonics, harmonicExtras); !e.empty()) return e;
+    if (std::string e = buildSeries(a0Arcsec, std::move(harmonics), cal.series); !e.empty()) return e;
+
+    Json extras = Json::object();
+    for (const auto& [key, value] : doc.items())
+        if (!isKnown(key, kTopLevelKeys)) extras[key] = value;
+    if (!harmonicExtras.empty()) extras[kHarmonicExtrasKey] = std::move(harmonicExtras);
+    cal.extraJson = dumpText(extras);
+
+    out = std::move(cal);
+    return {};
+}
+
+std::string readCalibrationFile(const std::string& path, Calibration& out) {
+    const std::string where = "calibration file \"" + path + "\"";
+    std::error_code ec;
+    auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) return "cannot read " + where + ": no such file";
+    if (std::filesystem::is_directory(status)) return "cannot read " + where + ": it is a directory";
+
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "cannot read " + where + ": " + errnoText(errno);
+    // Read one byte past the limit instead of trusting the size: a FIFO or a growing file has none.
+    std::string text(kMaxFileBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (in.bad()) return "cannot read " + where + ": read error";
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) return "cannot read " + where + ": larger than 1 MiB";
+
+    if (std::string e = parseCalibration(text, out); !e.empty()) return where + ": " + e;
+    return {};
+}
+
+std::string calibrationToJson(const Calibration& cal) {
+    Json extras = parseExtras(cal.extraJson);
+    Json harmonicExtras = Json::object();
+    if (auto it = extras.find(kHarmonicExtrasKey); it != extras.end() && it->is_object()) harmonicExtras = *it;
+
+    Json doc = Json::object();
+    doc["format"] = kFormatName;
+    doc["version"] = kVersion;
+    if (!cal.turntable.empty()) doc["turntable"] = cal.turntable;
+    if (!cal.date.empty()) doc["date"] = cal.date;
+    doc["units"] = "arcsec";
+    doc["a0"] = toFileArcsec(cal.series.a0());
+    Json harmonics = Json::array();
+    for (const Harmonic& h : cal.series.harmonics()) harmonics.push_back(harmonicEntry(h, harmonicExtras));
+    doc["harmonics"] = std::move(harmonics);
+    for (const auto& [key, value] : extras.items())
+        if (!isKnown(key, kTopLevelKeys)) doc[key] = value;
+    return layout(doc);
+}
+
+std::string writeCalibrationFile(const std::string& path, const Calibration& cal) {
+    const std::string where = "calibration file \"" + path + "\"";
+    Json extras;
+    if (!cal.extraJson.empty() && !parseDocument(cal.extraJson, extras).empty())
+        return "cannot write " + where + ": extraJson is not a JSON object";
+    // Never leave a file on disk that readCalibrationFile would refuse.
+    std::string text = calibrationToJson(cal);
+    Calibration check;
+    if (std::string e = parseCalibration(text, check); !e.empty()) return "cannot write " + where + ": " + e;
+
+    // Write beside the target and rename, so a crash never leaves a half-written calibration.
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
+        if (!file) return "cannot write " + where + ": " + errnoText(errno);
+        file.write(text.data(), static_cast<std::streamsize>(text.size()));
+        file.close();
+        if (!file) {
+            std::error_code ignored;
+            std::filesystem::remove(tmp, ignored);
+            return "cannot write " + where + ": write error";
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        return "cannot write " + where + ": " + ec.message();
+    }
+    return {};
+}
+
+}  // namespace nf

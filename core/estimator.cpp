@@ -1,0 +1,617 @@
+#include "core/estimator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "core/constants.h"
+#include "core/fast_trig.h"
+#include "core/reversal.h"
+
+namespace nf {
+namespace {
+
+constexpr int kColumns = 4;           // c, s, bias, drift
+constexpr double kDriftTimeScale = 1000.0;  // s; keeps the drift column O(1)
+constexpr std::size_t kBatch = IncrementBatch::kCapacity;
+
+inline int tri(int i, int j) {  // index into an upper-triangular 4x4 stored row-major
+    if (i > j) std::swap(i, j);
+    static constexpr int offset[4] = {0, 4, 7, 9};
+    return offset[i] + (j - i);
+}
+
+inline void addOuter(std::array<double, 10>& m, const double* u, double w) {
+    m[0] += w * u[0] * u[0]; m[1] += w * u[0] * u[1]; m[2] += w * u[0] * u[2]; m[3] += w * u[0] * u[3];
+    m[4] += w * u[1] * u[1]; m[5] += w * u[1] * u[2]; m[6] += w * u[1] * u[3];
+    m[7] += w * u[2] * u[2]; m[8] += w * u[2] * u[3];
+    m[9] += w * u[3] * u[3];
+}
+
+// Append up to `cap` entries of `from` to `to`.
+void fillUpTo(std::vector<RawIncrement>& to, const std::vector<RawIncrement>& from, std::size_t cap) {
+    for (std::size_t i = 0; i < from.size() && to.size() < cap; ++i) to.push_back(from[i]);
+}
+
+// The last `cap` entries of a ++ b.
+std::vector<RawIncrement> lastOf(const std::vector<RawIncrement>& a, const std::vector<RawIncrement>& b,
+                                 std::size_t cap) {
+    std::vector<RawIncrement> out;
+    const std::size_t fromB = std::min(cap, b.size());
+    const std::size_t fromA = std::min(cap - fromB, a.size());
+    out.insert(out.end(), a.end() - static_cast<std::ptrdiff_t>(fromA), a.end());
+    out.insert(out.end(), b.end() - static_cast<std::ptrdiff_t>(fromB), b.end());
+    return out;
+}
+
+// Remove (1 - w) of each increment's contribution, w ramping over the m increments nearest
+// the boundary; `fromEnd` counts the ramp from the last entry backwards.
+void applyTaper(NormalSums& n, const std::vector<RawIncrement>& edge, std::size_t m, bool fromEnd) {
+    const std::size_t count = std::min(m, edge.size());
+    for (std::size_t k = 0; k < count; ++k) {
+        const RawIncrement& r = fromEnd ? edge[edge.size() - 1 - k] : edge[k];
+        const double keep = (static_cast<double>(k) + 0.5) / static_cast<double>(m);
+        const double drop = 1.0 - keep;
+        const double u[4] = {r.c, r.s, 1.0, r.tau};
+        addOuter(n.hh, u, -drop * r.dt);
+        for (int i = 0; i < 4; ++i) n.hy[static_cast<std::size_t>(i)] -= drop * u[i] * r.y;
+        n.yy -= drop * r.y * r.y / r.dt;
+    }
+}
+
+// cos/sin of alpha = alpha' - f from those of alpha': f is arcsec-small, so second order in
+// f is exact to rounding, without another trig call.
+inline void correctForError(double* c, double* s, const double* f, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const double k = 1.0 - 0.5 * f[i] * f[i];
+        const double ci = c[i] * k + s[i] * f[i];
+        const double si = s[i] * k - c[i] * f[i];
+        c[i] = ci;
+        s[i] = si;
+    }
+}
+
+// Sums of one run of increments of the same direction, in registers.
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void accumulateSegment(const IncrementBatch& inc, std::size_t from, std::size_t to, SegmentSums& out) {
+    double h00 = 0, h01 = 0, h02 = 0, h03 = 0, h11 = 0, h12 = 0, h13 = 0, h22 = 0, h23 = 0, h33 = 0;
+    double g0 = 0, g1 = 0, g2 = 0, g3 = 0, yy = 0, angle = 0;
+#pragma omp simd reduction(+ : h00, h01, h02, h03, h11, h12, h13, h22, h23, h33, g0, g1, g2, g3, yy, angle)
+    for (std::size_t i = from; i < to; ++i) {
+        const double w = inc.dt[i], u0 = inc.c[i], u1 = inc.s[i], u3 = inc.tau[i], y = inc.y[i];
+        const double wu0 = w * u0, wu1 = w * u1, wu3 = w * u3;
+        h00 += wu0 * u0; h01 += wu0 * u1; h02 += wu0; h03 += wu0 * u3;
+        h11 += wu1 * u1; h12 += wu1; h13 += wu1 * u3;
+        h22 += w; h23 += wu3; h33 += wu3 * u3;
+        g0 += u0 * y; g1 += u1 * y; g2 += y; g3 += u3 * y;
+        yy += y * y / w;
+        angle += inc.absAlpha[i];
+    }
+    out = {{h00, h01, h02, h03, h11, h12, h13, h22, h23, h33}, {g0, g1, g2, g3}, yy, angle};
+}
+
+// sin and cos of a batch of angles; a plain loop over arrays so that it vectorises, cloned
+// for AVX2 machines at load time.
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void sinCosBatch(const double* x, double* s, double* c, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) sinCos(x[i], s[i], c[i]);
+}
+
+struct ActiveSet {
+    int cols[kColumns];
+    int k = 0;
+};
+
+ActiveSet activeColumns(const EstimatorOptions& o) {
+    ActiveSet a;
+    a.cols[a.k++] = 0;
+    a.cols[a.k++] = 1;
+    if (o.biasTerm) a.cols[a.k++] = 2;
+    if (o.driftTerm) a.cols[a.k++] = 3;
+    return a;
+}
+
+Eigen::MatrixXd symmetric(const std::array<double, 10>& m, const ActiveSet& a) {
+    Eigen::MatrixXd out(a.k, a.k);
+    for (int i = 0; i < a.k; ++i)
+        for (int j = 0; j < a.k; ++j) out(i, j) = m[static_cast<std::size_t>(tri(a.cols[i], a.cols[j]))];
+    return out;
+}
+
+Eigen::VectorXd vec(const std::array<double, 4>& v, const ActiveSet& a) {
+    Eigen::VectorXd out(a.k);
+    for (int i = 0; i < a.k; ++i) out(i) = v[static_cast<std::size_t>(a.cols[i])];
+    return out;
+}
+
+// Mean squared block residual and mean block duration of one block family.
+struct BlockMoments {
+    double meanSquare = 0.0, meanTime = 0.0, blocks = 0.0;
+};
+
+BlockMoments blockMoments(const NoiseSums& n, const ActiveSet& a, const Eigen::VectorXd& x) {
+    BlockMoments m;
+    if (n.blocks <= 0) return m;
+    const Eigen::MatrixXd g = symmetric(n.gg, a);
+    const Eigen::VectorXd gy = vec(n.gy, a);
+    const double sumSquares = n.yy - 2.0 * x.dot(gy) + x.dot(g * x);
+    m.meanSquare = std::max(0.0, sumSquares) / n.blocks;
+    m.meanTime = n.time / n.blocks;
+    m.blocks = n.blocks;
+    return m;
+}
+
+}  // namespace
+
+NormalSums& NormalSums::operator+=(const NormalSums& o) {
+    for (std::size_t i = 0; i < hh.size(); ++i) hh[i] += o.hh[i];
+    for (std::size_t i = 0; i < hy.size(); ++i) hy[i] += o.hy[i];
+    yy += o.yy; count += o.count; time += o.time; angle += o.angle;
+    return *this;
+}
+
+NormalSums& NormalSums::operator-=(const NormalSums& o) {
+    for (std::size_t i = 0; i < hh.size(); ++i) hh[i] -= o.hh[i];
+    for (std::size_t i = 0; i < hy.size(); ++i) hy[i] -= o.hy[i];
+    yy -= o.yy; count -= o.count; time -= o.time; angle -= o.angle;
+    return *this;
+}
+
+NoiseSums& NoiseSums::operator+=(const NoiseSums& o) {
+    for (std::size_t i = 0; i < gg.size(); ++i) gg[i] += o.gg[i];
+    for (std::size_t i = 0; i < gy.size(); ++i) gy[i] += o.gy[i];
+    yy += o.yy; time += o.time; blocks += o.blocks;
+    return *this;
+}
+
+void DirectionSums::mergeLater(const DirectionSums& later) {
+    const std::size_t cap = static_cast<std::size_t>(taperLength);
+    // Boundary buffers: an edge buffer left short by the end of this chunk continues with
+    // the first increments of the later one; a later buffer left short by the start of its
+    // chunk continues backwards into this one's last increments.
+    if (cap > 0) {
+        const std::vector<RawIncrement> myTrail = trail();
+        fillUpTo(lead, later.lead, cap);
+        if (crossed) fillUpTo(leadCross, later.lead, cap);
+        else if (later.crossed) leadCross = later.leadCross;
+        if (later.crossed) trailCross = later.trailCross.size() < cap ? lastOf(myTrail, later.trailCross, cap)
+                                                                      : later.trailCross;
+        ring = lastOf(myTrail, later.trail(), cap);
+        ringNext = ring.size() % cap;
+    }
+    if (later.crossed) {
+        if (!crossed) {
+            atFirstCrossing = total;
+            atFirstCrossing += later.atFirstCrossing;
+            crossed = true;
+        }
+        atLastCrossing = total;
+        atLastCrossing += later.atLastCrossing;
+    }
+    total += later.total;
+    shortBlocks += later.shortBlocks;
+    longBlocks += later.longBlocks;
+}
+
+std::vector<RawIncrement> DirectionSums::trail() const {
+    std::vector<RawIncrement> out;
+    out.reserve(ring.size());
+    const std::size_t cap = static_cast<std::size_t>(taperLength);
+    if (ring.size() < cap) return ring;  // not wrapped yet: already oldest first
+    for (std::size_t i = 0; i < ring.size(); ++i) out.push_back(ring[(ringNext + i) % ring.size()]);
+    return out;
+}
+
+void DirectionSums::pushIncrement(const RawIncrement& r) {
+    const std::size_t cap = static_cast<std::size_t>(taperLength);
+    if (cap == 0) return;
+    if (lead.size() < cap) lead.push_back(r);
+    if (crossed && leadCross.size() < cap) leadCross.push_back(r);
+    if (ring.size() < cap) {
+        ring.push_back(r);
+        ringNext = ring.size() == cap ? 0 : ring.size();
+    } else {
+        ring[ringNext] = r;
+        if (++ringNext == cap) ringNext = 0;  // no modulo: a division per sample is costly
+    }
+}
+
+NormalSums DirectionSums::taperedWindow(bool wholeTurns) const {
+    NormalSums w = window(wholeTurns);
+    if (taperLength <= 0) return w;
+    // Short data get a proportionally shorter ramp, leaving at least half untapered.
+    const std::size_t m = std::min(static_cast<std::size_t>(taperLength), static_cast<std::size_t>(w.count / 4));
+    if (m < 2) return w;
+    const std::vector<RawIncrement> end = wholeTurns ? trailCross : trail();
+    applyTaper(w, wholeTurns ? leadCross : lead, m, false);
+    applyTaper(w, end, m, true);
+    return w;
+}
+
+NormalSums DirectionSums::window(bool wholeTurns) const {
+    if (!wholeTurns) return total;
+    if (!crossed) return {};
+    NormalSums w = atLastCrossing;
+    w -= atFirstCrossing;
+    return w;
+}
+
+Estimator::Estimator(const Site& site, const Instrument& instrument, const EstimatorOptions& options)
+    : site_(site), instrument_(instrument), options_(options) {
+    sinTheta_ = std::sin(instrument.tilt_rad);
+    verticalEarth_ = kEarthRate * std::sin(site.latitude_rad) * sinTheta_;
+    horizontalScale_ = kEarthRate * std::cos(site.latitude_rad) * std::cos(instrument.tilt_rad);
+    longNominal_ = options.noiseBlockSamples > 0
+                       ? options.noiseBlockSamples
+                       : std::max(64, static_cast<int>(std::lround(instrument.sample_rate_hz)));
+    shortNominal_ = std::max(8, longNominal_ / 8);
+    options_.deadBandRate_rad_s = std::max(options_.deadBandRate_rad_s, 1e-6);
+    compensating_ = !options_.compensation.empty();
+    pos_.taperLength = neg_.taperLength = longNominal_;
+    shortBlock_.target = nextBlockLength(shortNominal_);
+    longBlock_.target = nextBlockLength(longNominal_);
+}
+
+void Estimator::setReferenceAngle(double rad) {
+    reference_ = rad;
+    referenceSet_ = true;
+}
+
+void Estimator::setTimeOrigin(double seconds) {
+    origin_ = seconds;
+    originSet_ = true;
+}
+
+int Estimator::nextBlockLength(int nominal) {
+    // Deterministic jitter in [nominal/2, 3*nominal/2): the telescoped quantisation term of a
+    // block depends on its length through frac(length * pulses-per-sample); varying the
+    // length averages it to the same value in both block families.
+    jitter_ = jitter_ * 1664525u + 1013904223u;
+    const double u = static_cast<double>(jitter_ >> 8) / 16777216.0;
+    return std::max(2, static_cast<int>(nominal * (0.5 + u)));
+}
+
+void Estimator::addBlock(BlockState& block, NoiseSums& sums) {
+    addOuter(sums.gg, block.h.data(), 1.0);
+    for (std::size_t i = 0; i < 4; ++i) sums.gy[i] += block.h[i] * block.y;
+    sums.yy += block.y * block.y;
+    sums.time += block.t;
+    sums.blocks += 1.0;
+    block.h = {};
+    block.y = block.t = 0.0;
+    block.n = 0;
+}
+
+void Estimator::closeBlocks() {
+    if (blockDirection_ == 0) return;
+    DirectionSums& d = blockDirection_ > 0 ? pos_ : neg_;
+    if (shortBlock_.n > 0) addBlock(shortBlock_, d.shortBlocks);
+    if (longBlock_.n > 0) addBlock(longBlock_, d.longBlocks);
+    blockDirection_ = 0;
+}
+
+void Estimator::updateTurnBounds() {
+    // Steps are below half a turn, so the bounds move by at most one turn per step.
+    while (turnAngle_ > turnAbove_) turnAbove_ += kTwoPi;
+    while (turnAngle_ <= turnAbove_ - kTwoPi) turnAbove_ -= kTwoPi;
+    while (turnAngle_ < turnBelow_) turnBelow_ -= kTwoPi;
+    while (turnAngle_ >= turnBelow_ + kTwoPi) turnBelow_ += kTwoPi;
+}
+
+
+// Stage 1 of add(): increments (regressors, pre-processed Y) of a batch of epochs whose
+// cos/sin (compensated) and f are known.
+void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s, const double* f,
+                                std::size_t n, IncrementBatch& inc) {
+    inc.n = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        ++epochs_;
+        if (!havePrev_) {
+            if (!referenceSet_) setReferenceAngle(e[i].angle_rad);
+            if (!originSet_) setTimeOrigin(e[i].time_s);
+            double rel = std::fmod(e[i].angle_rad - reference_, kTwoPi);
+            if (rel < 0) rel += kTwoPi;
+            turnAngle_ = rel;
+            turnBelow_ = 0.0;                       // largest multiple of 2pi <= rel
+            turnAbove_ = rel == 0.0 ? 0.0 : kTwoPi;  // smallest multiple of 2pi >= rel
+            havePrev_ = true;
+        } else {
+            const double dt = e[i].time_s - prevTime_;
+            double dMeasured = e[i].angle_rad - prevAngle_;
+            // Wrapped angles (a CSV in [0, 360)) jump by a turn; unwrapped ones never do.
+            // Branch rather than round every sample: rounding is a library call on
+            // baseline x86-64.
+            if (std::abs(dMeasured) > kPi) dMeasured = std::remainder(dMeasured, kTwoPi);
+            if (dt > 0.0) {
+                const std::size_t k = inc.n++;
+                const double dAlpha = dMeasured - (f[i] - prevF_);
+                const double inv = 1.0 / dAlpha;
+                inc.c[k] = (s[i] - prevSin_) * inv;
+                inc.s[k] = (c[i] - prevCos_) * inv;
+                inc.tau[k] = (0.5 * (e[i].time_s + prevTime_) - origin_) * (1.0 / kDriftTimeScale);
+                inc.y[k] = static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad - dAlpha * sinTheta_ -
+                           verticalEarth_ * dt;
+                inc.dt[k] = dt;
+                inc.absAlpha[k] = std::abs(dAlpha);
+                inc.measured[k] = dMeasured;
+            } else {
+                ++excluded_;  // time must advance; the readers already refuse such files
+            }
+        }
+        prevAngle_ = e[i].angle_rad;
+        prevTime_ = e[i].time_s;
+        prevCos_ = c[i];
+        prevSin_ = s[i];
+        prevF_ = f[i];
+    }
+}
+
+// Stage 2: classify each increment (direction or dead band; reference crossing) and add
+// runs of like increments with register accumulators.
+void Estimator::accumulate(const IncrementBatch& inc) {
+    signed char direction[kBatch];
+    bool crossing[kBatch];
+    const double deadBand = options_.deadBandRate_rad_s;
+    for (std::size_t i = 0; i < inc.n; ++i) {
+        const double above = turnAbove_, below = turnBelow_;
+        turnAngle_ += inc.measured[i];
+        updateTurnBounds();
+        const bool slow = std::abs(inc.measured[i]) < deadBand * inc.dt[i];
+        direction[i] = slow ? 0 : (inc.measured[i] > 0 ? 1 : -1);
+        // A multiple of 2pi in [before, after) going up, or in (after, before] going down.
+        crossing[i] = direction[i] > 0 ? turnAngle_ > above : (direction[i] < 0 && turnAngle_ < below);
+    }
+    std::size_t i = 0;
+    while (i < inc.n) {
+        if (direction[i] == 0) {
+            ++excluded_;
+            closeBlocks();
+            ++i;
+            continue;
+        }
+        const int dir = direction[i];
+        if (blockDirection_ != dir) {
+            closeBlocks();
+            blockDirection_ = dir;
+        }
+        DirectionSums& d = dir > 0 ? pos_ : neg_;
+        const std::size_t room = static_cast<std::size_t>(
+            std::min(shortBlock_.target - shortBlock_.n, longBlock_.target - longBlock_.n));
+        std::size_t j = i;
+        while (j < inc.n && j - i < room && direction[j] == dir) {
+            if (crossing[j++]) break;
+        }
+        SegmentSums seg;
+        accumulateSegment(inc, i, j, seg);
+        NormalSums& t = d.total;
+        for (std::size_t k = 0; k < 10; ++k) t.hh[k] += seg.hh[k];
+        for (std::size_t k = 0; k < 4; ++k) t.hy[k] += seg.hy[k];
+        t.yy += seg.yy;
+        t.count += static_cast<double>(j - i);
+        t.time += seg.hh[7];
+        t.angle += seg.angle;
+        // The block sums H_B = sum dt*u and Y_B = sum Y are columns of the normal sums
+        // (u2 = 1), so they come for free.
+        for (BlockState* b : {&shortBlock_, &longBlock_}) {
+            b->h[0] += seg.hh[2];
+            b->h[1] += seg.hh[5];
+            b->h[2] += seg.hh[7];
+            b->h[3] += seg.hh[8];
+            b->y += seg.hy[2];
+            b->t += seg.hh[7];
+            b->n += static_cast<int>(j - i);
+        }
+        for (std::size_t k = i; k < j; ++k) d.pushIncrement({inc.c[k], inc.s[k], inc.tau[k], inc.y[k], inc.dt[k]});
+        if (crossing[j - 1]) {
+            if (!d.crossed) {
+                d.atFirstCrossing = d.total;
+                d.crossed = true;
+            }
+            d.atLastCrossing = d.total;
+            d.trailCross = d.trail();
+        }
+        closeFullBlocks(d);
+        i = j;
+    }
+}
+
+void Estimator::closeFullBlocks(DirectionSums& d) {
+    for (auto [block, sums, nominal] :
+         {std::tuple{&shortBlock_, &d.shortBlocks, shortNominal_}, std::tuple{&longBlock_, &d.longBlocks, longNominal_}}) {
+        if (block->n < block->target) continue;
+        addBlock(*block, *sums);
+        block->target = nextBlockLength(nominal);
+    }
+}
+
+void Estimator::add(std::span<const Epoch> epochs) {
+    flush();
+    process(epochs);
+}
+
+void Estimator::add(const Epoch& e) {
+    // Single epochs are gathered and processed as a batch: the per-call set-up of the
+    // vectorised stages costs more than the work for one sample.
+    pending_[pendingCount_++] = e;
+    if (pendingCount_ == pending_.size()) flush();
+}
+
+void Estimator::flush() {
+    if (pendingCount_ == 0) return;
+    const std::size_t n = pendingCount_;
+    pendingCount_ = 0;
+    process(std::span<const Epoch>(pending_.data(), n));
+}
+
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void Estimator::process(std::span<const Epoch> epochs) {
+    double angle[kBatch], s[kBatch], c[kBatch], f[kBatch];
+    IncrementBatch inc;
+    for (std::size_t start = 0; start < epochs.size(); start += kBatch) {
+        const std::size_t n = std::min(kBatch, epochs.size() - start);
+        const Epoch* e = epochs.data() + start;
+        for (std::size_t i = 0; i < n; ++i) angle[i] = e[i].angle_rad;
+        sinCosBatch(angle, s, c, n);
+        if (compensating_) {
+            options_.compensation.evaluate(c, s, f, n);
+            correctForError(c, s, f, n);
+        } else {
+            std::fill(f, f + n, 0.0);
+        }
+        buildIncrements(e, c, s, f, n, inc);
+        accumulate(inc);
+    }
+}
+
+
+void Estimator::mergeLater(const Estimator& later) {
+    Estimator flushedLater = later;
+    flushedLater.flush();
+    flushedLater.closeBlocks();
+    flush();
+    closeBlocks();
+    pos_.mergeLater(flushedLater.pos_);
+    neg_.mergeLater(flushedLater.neg_);
+    epochs_ += later.epochs_;
+    excluded_ += later.excluded_;
+    // Continue from the later estimator's last epoch, so that streaming can go on.
+    havePrev_ = later.havePrev_;
+    prevAngle_ = later.prevAngle_;
+    prevTime_ = later.prevTime_;
+    prevCos_ = later.prevCos_;
+    prevSin_ = later.prevSin_;
+    prevF_ = later.prevF_;
+    turnAngle_ = later.turnAngle_;
+    turnAbove_ = later.turnAbove_;
+    turnBelow_ = later.turnBelow_;
+}
+
+DirectionFit Estimator::solve(const DirectionSums& d) const {
+    DirectionFit fit;
+    const NormalSums w = d.taperedWindow(options_.wholeTurns);
+    fit.samples = w.count;
+    fit.duration_s = w.time;
+    fit.turns = w.angle / kTwoPi;
+    const ActiveSet active = activeColumns(options_);
+    if (w.count < 4.0 * active.k) {
+        fit.problem = options_.wholeTurns && !d.crossed ? "less than one whole turn" : "too few samples";
+        return fit;
+    }
+    if (fit.turns < 0.25) {
+        fit.problem = "the table turned less than a quarter turn";
+        return fit;
+    }
+    const Eigen::MatrixXd a = symmetric(w.hh, active);
+    const Eigen::VectorXd b = vec(w.hy, active);
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(a);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-13)) {
+        fit.problem = "the angle coverage does not determine the azimuth (singular normal equations)";
+        return fit;
+    }
+    const Eigen::VectorXd x = ldlt.solve(b);
+    const Eigen::MatrixXd aInv = ldlt.solve(Eigen::MatrixXd::Identity(active.k, active.k));
+
+    const double x0 = x(0), x1 = x(1);
+    fit.x[0] = x0;
+    fit.x[1] = x1;
+    const double norm2 = x0 * x0 + x1 * x1;
+    double phi = std::atan2(x1, x0);
+    if (phi < 0) phi += kTwoPi;
+    fit.azimuth_rad = phi >= kTwoPi ? 0.0 : phi;
+    fit.earthRateRatio = std::sqrt(norm2) / horizontalScale_;
+    for (int i = 2; i < active.k; ++i) {
+        if (active.cols[i] == 2) fit.bias_rad_s = x(i) + 0.0;
+        if (active.cols[i] == 3) fit.drift_rad_s2 = x(i) / kDriftTimeScale;
+    }
+    const double weightedResidual = std::max(0.0, w.yy - x.dot(b));
+    fit.residualRms_rad = std::sqrt(weightedResidual / w.count * (w.time / w.count));
+
+    // White-noise level from the two block families (see the header comment).
+    const BlockMoments shortM = blockMoments(d.shortBlocks, active, x);
+    const BlockMoments longM = blockMoments(d.longBlocks, active, x);
+    double n2 = -1.0;
+    bool fromResiduals = false;
+    if (longM.blocks >= 8 && shortM.blocks >= 8 && longM.meanTime > 1.5 * shortM.meanTime) {
+        const double dT = longM.meanTime - shortM.meanTime;
+        n2 = (longM.meanSquare - shortM.meanSquare) / dT;
+        const double seLong = longM.meanSquare * std::sqrt(2.0 / longM.blocks);
+        const double seShort = shortM.meanSquare * std::sqrt(2.0 / shortM.blocks);
+        const double se = std::hypot(seLong, seShort) / dT;
+        fromResiduals = n2 > 2.0 * se;
+    }
+    if (fromResiduals) {
+        fit.noiseSource = DirectionFit::NoiseSource::Residuals;
+    } else if (options_.fallbackArw_rad_sqrt_s > 0) {
+        n2 = options_.fallbackArw_rad_sqrt_s * options_.fallbackArw_rad_sqrt_s;
+        fit.noiseSource = DirectionFit::NoiseSource::Instrument;
+    } else {
+        // Attribute all of the long-block variance to white noise: an upper bound.
+        const double t = longM.blocks > 0 ? longM.meanTime : w.time / w.count;
+        const double ms = longM.blocks > 0 ? longM.meanSquare : weightedResidual / w.count * (w.time / w.count);
+        n2 = ms / t;
+        fit.noiseSource = DirectionFit::NoiseSource::Bound;
+    }
+    fit.noiseArw_rad_sqrt_s = std::sqrt(std::max(0.0, n2));
+    const double c00 = n2 * aInv(0, 0), c01 = n2 * aInv(0, 1), c11 = n2 * aInv(1, 1);
+    fit.cov[0][0] = c00;
+    fit.cov[0][1] = fit.cov[1][0] = c01;
+    fit.cov[1][1] = c11;
+    const double varPhi = (x1 * x1 * c00 - 2.0 * x0 * x1 * c01 + x0 * x0 * c11) / (norm2 * norm2);
+    fit.sigma_rad = std::sqrt(std::max(0.0, varPhi));
+    if (!(norm2 > 0) || !std::isfinite(fit.sigma_rad)) {
+        fit.problem = "no Earth-rate signal in the data";
+        return fit;
+    }
+    fit.valid = true;
+    return fit;
+}
+
+FindResult Estimator::result() const {
+    Estimator flushed = *this;
+    flushed.flush();
+    flushed.closeBlocks();
+    FindResult r;
+    r.positive = flushed.solve(flushed.pos_);
+    r.negative = flushed.solve(flushed.neg_);
+    r.excludedIncrements = excluded_;
+    const DirectionFit& p = r.positive;
+    const DirectionFit& n = r.negative;
+    // A reversal session has real data in both directions; a few increments of the other
+    // sense (spin-up overshoot, a jolt) do not make one.
+    const bool both = p.valid && n.valid && std::min(p.turns, n.turns) >= 0.25 * std::max(p.turns, n.turns);
+    if (both) {
+        FindResult combined = combineDirections(p, n);
+        combined.positive = p;
+        combined.negative = n;
+        combined.excludedIncrements = excluded_;
+        return combined;
+    }
+    const DirectionFit* main = nullptr;
+    if (p.valid && (!n.valid || p.samples >= n.samples)) main = &p;
+    else if (n.valid) main = &n;
+    if (!main) {
+        const DirectionFit& bigger = p.samples >= n.samples ? p : n;
+        r.problem = bigger.problem.empty() ? "no usable data" : bigger.problem;
+        r.samples = bigger.samples;
+        return r;
+    }
+    r.valid = true;
+    r.azimuth_rad = main->azimuth_rad;
+    r.sigma_rad = main->sigma_rad;
+    r.earthRateRatio = main->earthRateRatio;
+    r.samples = main->samples;
+    r.turns = main->turns;
+    r.residualRms_rad = main->residualRms_rad;
+    r.noiseArw_rad_sqrt_s = main->noiseArw_rad_sqrt_s;
+    return r;
+}
+
+FindResult estimate(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,
+                    const EstimatorOptions& options) {
+    Estimator est(site, instrument, options);
+    est.add(epochs);
+    return est.result();
+}
+
+}  // namespace nf

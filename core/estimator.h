@@ -1,0 +1,227 @@
+// The north-finding estimator (DESIGN.md section 2): weighted least squares of the
+// pre-processed gyro increments on the encoder angle, in batch and streaming form.
+//
+// Per increment i (epochs i-1 -> i, measured angles a0, a1, optionally compensated
+// a = a' - f(a')):
+//   Y_i  = pulses_i*Q - (a1 - a0)*sin(theta) - w_ie*sin(L)*sin(theta)*dt_i
+//   Y_i  = X0*dt*c_i + X1*dt*s_i + b*dt + d*dt*tau_i + noise
+//   c_i  = (sin a1 - sin a0)/(a1 - a0) = sinc(da/2)*cos(eta),  s_i = (cos a1 - cos a0)/(a1 - a0)
+//        = -sinc(da/2)*sin(eta)
+// so (X0, X1) = W*(cos phi, sin phi), W = w_ie*cos(L)*cos(theta)*ratio: the length of X over
+// its expected value is the Earth-rate check, phi = atan2(X1, X0). Rows are weighted by
+// 1/dt (angle random walk has variance N^2*dt), so an increment spanning lost frames gets
+// its proper weight. The normal equations are plain sums: streaming accumulation is O(1)
+// per sample, chunks of a file can be accumulated in parallel and added, and the batch
+// estimate is the streaming estimate over the whole span.
+//
+// Uncertainty. At 1 kHz the residuals are dominated by pulse quantisation, which is
+// differenced noise: its sum over any block telescopes to less than one pulse, so it barely
+// affects phi, yet it inflates the raw residual variance ~1000-fold. The white-noise level
+// is therefore measured on residuals summed over blocks: E[r_B^2] = N^2*T_B + c, where c is
+// the (block-length independent) telescoped part. Two families of blocks (short and long,
+// with jittered lengths so that c averages the same in both) give N^2 as the slope, and
+// Cov(X) = N^2*(H'WH)^-1, sigma_phi by linearising atan2.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/harmonic_series.h"
+#include "core/params.h"
+#include "core/sample.h"
+
+namespace nf {
+
+struct EstimatorOptions {
+    bool biasTerm = true;     ///< unknown constant column (gyro bias, scale-factor, tilt errors)
+    bool driftTerm = false;   ///< linear bias drift column
+    bool wholeTurns = false;  ///< keep only whole turns of each direction
+    HarmonicSeries compensation;  ///< encoder error to remove (empty: none)
+    /// Increments slower than this are left out (table stopped, or turning round).
+    double deadBandRate_rad_s = 0.5 * 3.14159265358979323846 / 180.0;
+    /// Long noise block length in samples; 0 = about one second at the nominal sample rate.
+    int noiseBlockSamples = 0;
+    /// ARW to fall back on when the residuals cannot resolve the white noise (rad/sqrt(s));
+    /// 0 = use the conservative bound from the long blocks instead.
+    double fallbackArw_rad_sqrt_s = 0.0;
+};
+
+/// Additive least-squares sums of one direction of rotation. Columns: c, s, bias, drift.
+struct NormalSums {
+    std::array<double, 10> hh{};  ///< upper triangle of sum dt*u*u' (row-major 00,01,02,03,11,...)
+    std::array<double, 4> hy{};   ///< sum u*Y
+    double yy = 0.0;              ///< sum Y^2/dt
+    double count = 0.0;           ///< increments
+    double time = 0.0;            ///< sum dt
+    double angle = 0.0;           ///< sum |da|
+    NormalSums& operator+=(const NormalSums& o);
+    NormalSums& operator-=(const NormalSums& o);
+};
+
+/// Block-summed residual statistics (not windowed; used for the noise level only).
+struct NoiseSums {
+    std::array<double, 10> gg{};  ///< sum over blocks of H_B*H_B'
+    std::array<double, 4> gy{};   ///< sum H_B*Y_B
+    double yy = 0.0;              ///< sum Y_B^2
+    double time = 0.0;            ///< sum T_B
+    double blocks = 0.0;
+    NoiseSums& operator+=(const NoiseSums& o);
+};
+
+/// One increment's regressors, kept near the ends of the data for the boundary taper.
+struct RawIncrement {
+    double c = 0.0, s = 0.0, tau = 0.0;  ///< regressors u0, u1, u3 (u2 = 1)
+    double y = 0.0, dt = 0.0;
+};
+
+/// Everything accumulated for one direction (+1: encoder-increasing rotation, -1: reverse).
+///
+/// Boundary taper. A cumulative counter is read to within one pulse, and that reading error
+/// telescopes through the increments into the two ends of the data: Q*(v_0*H_0 - v_n*H_n).
+/// Unweighted, that costs up to ~2Q/(W*T) of azimuth (15-30" for 10 minutes at 1 kHz with
+/// Q = 0.466"). Weights that ramp linearly from 0 to 1 over the first and the last
+/// `taperLength` increments turn the end terms into a sum of small differences, shrinking
+/// them ~sqrt(12*taperLength)-fold. The weights are applied at solve time from the
+/// increments kept at the ends, so accumulation stays O(1) and additive.
+struct DirectionSums {
+    int taperLength = 0;         ///< 0: no taper
+    std::vector<RawIncrement> lead;        ///< first taperLength increments
+    std::vector<RawIncrement> leadCross;   ///< taperLength increments after the first crossing
+    std::vector<RawIncrement> trailCross;  ///< taperLength increments up to the last crossing
+    std::vector<RawIncrement> ring;        ///< the last taperLength increments (circular)
+    std::size_t ringNext = 0;
+    std::vector<RawIncrement> trail() const;  ///< the ring, oldest first
+    void pushIncrement(const RawIncrement& r);
+
+    NormalSums total;
+    NormalSums atFirstCrossing;  ///< prefix sums when the reference angle was first crossed
+    NormalSums atLastCrossing;
+    bool crossed = false;
+    NoiseSums shortBlocks, longBlocks;
+    void mergeLater(const DirectionSums& later);  ///< append a later chunk's sums
+    NormalSums window(bool wholeTurns) const;     ///< untapered sums of the window
+    NormalSums taperedWindow(bool wholeTurns) const;
+};
+
+/// Increments of one batch of epochs, as arrays (the estimator's working set).
+struct IncrementBatch {
+    static constexpr std::size_t kCapacity = 256;
+    double c[kCapacity], s[kCapacity], tau[kCapacity], y[kCapacity], dt[kCapacity];
+    double absAlpha[kCapacity], measured[kCapacity];
+    std::size_t n = 0;
+};
+
+/// Sums of a run of increments (hh, hy as in NormalSums).
+struct SegmentSums {
+    double hh[10];
+    double hy[4];
+    double yy;
+    double angle;
+};
+
+struct DirectionFit {
+    bool valid = false;
+    std::string problem;           ///< why not valid
+    double azimuth_rad = 0.0;      ///< phi in [0, 2pi)
+    double sigma_rad = 0.0;        ///< 1 sigma of phi
+    double earthRateRatio = 0.0;   ///< |X| / (w_ie cos L cos theta)
+    double bias_rad_s = 0.0;       ///< fitted constant (gyro bias + scale/tilt effects)
+    double drift_rad_s2 = 0.0;
+    double samples = 0.0;          ///< increments used
+    double duration_s = 0.0;
+    double turns = 0.0;
+    double residualRms_rad = 0.0;  ///< raw per-increment residual RMS (quantisation dominated)
+    double noiseArw_rad_sqrt_s = 0.0;  ///< white-noise level used for sigma
+    enum class NoiseSource { Residuals, Instrument, Bound } noiseSource = NoiseSource::Residuals;
+    double x[2] = {0, 0};                 ///< fitted Earth-rate vector (X0, X1), rad/s
+    double cov[2][2] = {{0, 0}, {0, 0}};  ///< covariance of (X0, X1), rad^2/s^2
+};
+
+struct FindResult {
+    bool valid = false;
+    std::string problem;
+    double azimuth_rad = 0.0;
+    double sigma_rad = 0.0;
+    double earthRateRatio = 0.0;
+    double samples = 0.0;
+    double turns = 0.0;
+    double residualRms_rad = 0.0;
+    double noiseArw_rad_sqrt_s = 0.0;
+    bool reversal = false;           ///< both directions used, mean taken
+    DirectionFit positive, negative; ///< per direction (invalid when absent)
+    std::uint64_t excludedIncrements = 0;  ///< in the dead band
+};
+
+/// The streaming estimator. add() costs O(1) per epoch; result() can be called at any time.
+class Estimator {
+public:
+    Estimator(const Site& site, const Instrument& instrument, const EstimatorOptions& options);
+
+    /// Reference angle whose crossings delimit whole turns; default: the first epoch's angle.
+    void setReferenceAngle(double rad);
+    /// Time origin of the drift column; default: the first epoch's time.
+    void setTimeOrigin(double seconds);
+
+    /// O(1) per epoch: single epochs are buffered (up to kPending) and processed as a batch;
+    /// result(), mergeLater() and flush() take the buffered ones into account.
+    void add(const Epoch& epoch);
+    void add(std::span<const Epoch> epochs);  ///< same result as one add() per epoch
+    void flush();  ///< process buffered epochs now (sums() then includes them)
+
+    /// Append the sums of an estimator that consumed the epochs that follow this one's
+    /// (parallel chunks of one file). Both must share reference angle and time origin.
+    void mergeLater(const Estimator& later);
+
+    FindResult result() const;
+    const DirectionSums& sums(int direction) const { return direction > 0 ? pos_ : neg_; }
+    std::uint64_t epochs() const { return epochs_ + pendingCount_; }
+    static constexpr std::size_t kPending = 64;
+    std::uint64_t excluded() const { return excluded_; }
+
+private:
+    struct BlockState {
+        std::array<double, 4> h{};
+        double y = 0.0, t = 0.0;
+        int n = 0, target = 0;
+    };
+    void process(std::span<const Epoch> epochs);
+    void buildIncrements(const Epoch* e, const double* c, const double* s, const double* f, std::size_t n,
+                         IncrementBatch& inc);
+    void accumulate(const IncrementBatch& inc);
+    void addBlock(BlockState& block, NoiseSums& sums);
+    void closeFullBlocks(DirectionSums& d);
+    void closeBlocks();
+    void updateTurnBounds();
+    int nextBlockLength(int nominal);
+    DirectionFit solve(const DirectionSums& d) const;
+
+    Site site_;
+    Instrument instrument_;
+    EstimatorOptions options_;
+    bool compensating_ = false;
+    double sinTheta_, verticalEarth_, horizontalScale_;
+    DirectionSums pos_, neg_;
+    BlockState shortBlock_, longBlock_;
+    int blockDirection_ = 0;
+    int shortNominal_ = 0, longNominal_ = 0;
+    std::uint32_t jitter_ = 12345u;
+    // Previous epoch.
+    bool havePrev_ = false;
+    double prevAngle_ = 0.0, prevTime_ = 0.0, prevCos_ = 1.0, prevSin_ = 0.0, prevF_ = 0.0;
+    double turnAngle_ = 0.0;  // unwrapped measured angle relative to the reference
+    double turnBelow_ = 0.0, turnAbove_ = 0.0;  // multiples of 2pi bracketing turnAngle_
+    bool referenceSet_ = false, originSet_ = false;
+    double reference_ = 0.0, origin_ = 0.0;
+    std::uint64_t epochs_ = 0, excluded_ = 0;
+    std::array<Epoch, kPending> pending_{};
+    std::size_t pendingCount_ = 0;
+};
+
+/// Batch form: the estimate over a whole span (equal to streaming over the same epochs).
+FindResult estimate(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,
+                    const EstimatorOptions& options);
+
+}  // namespace nf

@@ -1,0 +1,196 @@
+#include "core/find_pipeline.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "core/recording/binary_recording.h"
+
+namespace nf {
+namespace {
+
+bool endsWith(std::string s, const char* suffix) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string suf(suffix);
+    return s.size() >= suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0;
+}
+
+/// The estimators of one pass: the requested one and, with compensation, a twin without.
+class EstimatorPair : public EpochSink {
+public:
+    EstimatorPair(const Site& site, const Instrument& instrument, const EstimatorOptions& options)
+        : main_(site, instrument, options) {
+        if (!options.compensation.empty()) {
+            EstimatorOptions plain = options;
+            plain.compensation = HarmonicSeries();
+            plain_ = std::make_unique<Estimator>(site, instrument, plain);
+        }
+    }
+    void setReference(double angle, double time) {
+        main_.setReferenceAngle(angle);
+        main_.setTimeOrigin(time);
+        if (plain_) {
+            plain_->setReferenceAngle(angle);
+            plain_->setTimeOrigin(time);
+        }
+    }
+    void consume(std::span<const Epoch> epochs) override {
+        main_.add(epochs);
+        if (plain_) plain_->add(epochs);
+    }
+    void mergeLater(const EstimatorPair& later) {
+        main_.mergeLater(later.main_);
+        if (plain_) plain_->mergeLater(*later.plain_);
+    }
+    void fill(PipelineRun& run) const {
+        run.result = main_.result();
+        if (plain_) run.uncompensated = plain_->result();
+    }
+    std::uint64_t epochs() const { return main_.epochs(); }
+
+private:
+    Estimator main_;
+    std::unique_ptr<Estimator> plain_;
+};
+
+// The first data row of a CSV (after comments and the header line), so that every chunk
+// shares the same whole-turn reference angle and drift time origin.
+bool firstCsvRow(const std::string& path, Epoch& first) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    char line[4200];
+    bool headerSeen = false, found = false;
+    while (std::fgets(line, sizeof line, f)) {
+        if (line[0] == '#') continue;
+        if (!headerSeen) {
+            headerSeen = true;
+            continue;
+        }
+        const char* p = line;
+        const char* end = line + std::char_traits<char>::length(line);
+        double t = 0, a = 0;
+        auto r1 = std::from_chars(p, end, t);
+        if (r1.ec != std::errc() || r1.ptr == end || *r1.ptr != ',') break;
+        auto r2 = std::from_chars(r1.ptr + 1, end, a);
+        if (r2.ec != std::errc()) break;
+        first.time_s = t;
+        first.angle_rad = a * (3.14159265358979323846 / 180.0);
+        found = true;
+        break;
+    }
+    std::fclose(f);
+    return found;
+}
+
+PipelineRun runBinary(const std::string& path, const Site& site, const Instrument& instrument,
+                      const EstimatorOptions& options) {
+    PipelineRun run;
+    BinaryRecordingReader reader;
+    if (std::string e = reader.open(path); !e.empty()) {
+        run.error = e;
+        return run;
+    }
+    EstimatorPair estimators(site, instrument, options);
+    EpochBuilder builder(instrument.counts_per_turn);
+    std::vector<Sample> block;
+    std::vector<Epoch> epochs;
+    bool first = true;
+    while (reader.readBlock(block)) {
+        epochs.clear();
+        Epoch e;
+        for (const Sample& s : block)
+            if (builder.push(s, e)) epochs.push_back(e);
+        if (epochs.empty()) continue;
+        if (first) {
+            run.firstTime_s = epochs.front().time_s;
+            first = false;
+        }
+        run.lastTime_s = epochs.back().time_s;
+        estimators.consume(epochs);
+    }
+    if (!reader.error().empty()) {
+        run.error = reader.error();
+        return run;
+    }
+    run.truncated = reader.truncated();
+    run.link = builder.stats();
+    run.epochs = estimators.epochs();
+    estimators.fill(run);
+    return run;
+}
+
+PipelineRun runCsv(const std::string& path, const Site& site, const Instrument& instrument,
+                   const EstimatorOptions& options, int threads) {
+    PipelineRun run;
+    Epoch first;
+    const bool haveFirst = firstCsvRow(path, first);
+    std::vector<std::unique_ptr<EstimatorPair>> chunks;
+    run.csv = readCsvRecording(path, std::max(1, threads), [&](int k) -> EpochSink* {
+        const auto index = static_cast<std::size_t>(k);
+        if (chunks.size() <= index) chunks.resize(index + 1);
+        chunks[index] = std::make_unique<EstimatorPair>(site, instrument, options);
+        if (haveFirst) chunks[index]->setReference(first.angle_rad, first.time_s);
+        return chunks[index].get();
+    });
+    if (!run.csv.ok()) {
+        run.error = run.csv.error;
+        return run;
+    }
+    if (chunks.empty() || !chunks[0]) {
+        run.error = path + ": no data rows";
+        return run;
+    }
+    for (std::size_t i = 1; i < chunks.size(); ++i)
+        if (chunks[i]) chunks[0]->mergeLater(*chunks[i]);
+    run.firstTime_s = run.csv.first_time_s;
+    run.lastTime_s = run.csv.last_time_s;
+    run.epochs = run.csv.rows;
+    chunks[0]->fill(run);
+    return run;
+}
+
+}  // namespace
+
+std::optional<RecordingKind> recordingKindOf(const std::string& path) {
+    if (endsWith(path, ".nfr")) return RecordingKind::Binary;
+    if (endsWith(path, ".csv")) return RecordingKind::Csv;
+    return std::nullopt;
+}
+
+std::string readRecordingHeaderOnly(const std::string& path, RecordingHeader& header) {
+    BinaryRecordingReader reader;
+    std::string e = reader.open(path);
+    if (e.empty()) header = reader.header();
+    return e;
+}
+
+PipelineRun runFinder(const std::string& path, const Site& site, const Instrument& instrument,
+                      const EstimatorOptions& options, int threads) {
+    const auto kind = recordingKindOf(path);
+    if (!kind) {
+        PipelineRun run;
+        run.error = path + ": unknown recording type (expected a .nfr or .csv file)";
+        return run;
+    }
+    return *kind == RecordingKind::Binary ? runBinary(path, site, instrument, options)
+                                          : runCsv(path, site, instrument, options, threads);
+}
+
+PipelineRun runFinder(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,
+                      const EstimatorOptions& options) {
+    PipelineRun run;
+    EstimatorPair estimators(site, instrument, options);
+    estimators.consume(epochs);
+    run.epochs = epochs.size();
+    if (!epochs.empty()) {
+        run.firstTime_s = epochs.front().time_s;
+        run.lastTime_s = epochs.back().time_s;
+    }
+    estimators.fill(run);
+    return run;
+}
+
+}  // namespace nf

@@ -1,0 +1,46 @@
+// Runs the estimator over a recording file without holding it in memory: .nfr files block
+// by block, CSV files in parallel chunks over a memory map (their normal equations are
+// additive, so each chunk gets its own estimator and the chunks are merged in file order).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/epoch_builder.h"
+#include "core/estimator.h"
+#include "core/recording/csv_recording.h"
+#include "core/recording/recording_header.h"
+
+namespace nf {
+
+enum class RecordingKind { Binary, Csv };
+
+/// By extension (.nfr or .csv, case-insensitive); nullopt for anything else.
+std::optional<RecordingKind> recordingKindOf(const std::string& path);
+
+/// The header of a .nfr file (nothing is read for a CSV, which has none). "" or an error.
+std::string readRecordingHeaderOnly(const std::string& path, RecordingHeader& header);
+
+struct PipelineRun {
+    std::string error;             ///< "" on success
+    FindResult result;             ///< with the requested options
+    std::optional<FindResult> uncompensated;  ///< when compensation was requested
+    LinkGapStats link;             ///< sequence gaps (binary recordings)
+    CsvReadResult csv;             ///< CSV statistics (CSV recordings)
+    bool truncated = false;        ///< the binary recording ended in a partial block
+    std::uint64_t epochs = 0;
+    double firstTime_s = 0.0, lastTime_s = 0.0;
+};
+
+/// Estimate from a recording. `site`/`instrument` are what the estimator uses (the caller
+/// merges the file header with its own overrides). `threads` applies to CSV parsing.
+/// When options.compensation is not empty, the uncompensated estimate is computed in the
+/// same pass.
+PipelineRun runFinder(const std::string& path, const Site& site, const Instrument& instrument,
+                      const EstimatorOptions& options, int threads);
+
+/// The same on epochs already in memory (simulated sessions).
+PipelineRun runFinder(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,
+                      const EstimatorOptions& options);
+
+}  // namespace nf

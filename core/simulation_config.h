@@ -1,0 +1,30 @@
+// Everything that defines one simulated session: the truth a recording header carries.
+#pragma once
+
+#include <cstdint>
+
+#include "core/params.h"
+
+namespace nf {
+
+struct SimulationConfig {
+    Site site;
+    Instrument instrument;
+    GyroErrors gyro;
+    TableErrors table;
+    double azimuth_rad = 0.0;      ///< true phi (the angle of eq. 1)
+    double duration_s = 600.0;     ///< length of the recording
+    double start_angle_rad = 0.0;  ///< true table angle at t = 0
+    int direction = +1;            ///< +1: positive (encoder-increasing) rotation first; -1: negative
+    bool reverse = false;          ///< reverse the direction at duration/2 (CW then CCW)
+    bool start_at_rest = false;    ///< spin up from rest at t = 0 instead of starting at speed
+    std::uint64_t seed = 1;
+    std::uint32_t gyro_counter_start = 0;  ///< raw counter value at t = 0 (tests counter wrap)
+    std::uint32_t sequence_start = 0;
+    double temperature_c = 25.0;
+};
+
+/// Empty string when valid, otherwise one line naming the field.
+std::string validate(const SimulationConfig& config);
+
+}  // namespace nf

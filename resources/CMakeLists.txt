@@ -1,0 +1,1 @@
+# resources: icons, .qrc, the .desktop file. Filled by the GUI and packaging issues.
