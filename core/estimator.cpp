@@ -242,15 +242,13 @@ Estimator::Estimator(const Site& site, const Instrument& instrument, const Estim
     sinTheta_ = std::sin(instrument.tilt_rad);
     verticalEarth_ = kEarthRate * std::sin(site.latitude_rad) * sinTheta_;
     horizontalScale_ = kEarthRate * std::cos(site.latitude_rad) * std::cos(instrument.tilt_rad);
-    longNominal_ = options.noiseBlockSamples > 0
-                       ? options.noiseBlockSamples
-                       : std::max(64, static_cast<int>(std::lround(instrument.sample_rate_hz)));
-    shortNominal_ = std::max(8, longNominal_ / 8);
+    taper_ = options.noiseBlockSamples > 0 ? options.noiseBlockSamples
+                                           : std::max(64, static_cast<int>(std::lround(instrument.sample_rate_hz)));
+    longBlock_.length = taper_ / instrument.sample_rate_hz;
+    shortBlock_.length = longBlock_.length / 8.0;
     options_.deadBandRate_rad_s = std::max(options_.deadBandRate_rad_s, 1e-6);
     compensating_ = !options_.compensation.empty();
-    pos_.taperLength = neg_.taperLength = longNominal_;
-    shortBlock_.target = nextBlockLength(shortNominal_);
-    longBlock_.target = nextBlockLength(longNominal_);
+    pos_.taperLength = neg_.taperLength = taper_;
 }
 
 void Estimator::setReferenceAngle(double rad) {
@@ -263,13 +261,26 @@ void Estimator::setTimeOrigin(double seconds) {
     originSet_ = true;
 }
 
-int Estimator::nextBlockLength(int nominal) {
-    // Deterministic jitter in [nominal/2, 3*nominal/2): the telescoped quantisation term of a
-    // block depends on its length through frac(length * pulses-per-sample); varying the
-    // length averages it to the same value in both block families.
-    jitter_ = jitter_ * 1664525u + 1013904223u;
-    const double u = static_cast<double>(jitter_ >> 8) / 16777216.0;
-    return std::max(2, static_cast<int>(nominal * (0.5 + u)));
+double Estimator::boundary(const BlockState& b, std::int64_t k) const {
+    // Block k starts at origin + (k + jitter(k)) * length, jitter in [-1/4, 1/4): lengths
+    // vary in [length/2, 3*length/2]. The telescoped quantisation term of a block depends on
+    // its length through frac(samples * pulses-per-sample); varying the length averages it
+    // to the same value in both families. A hash of k (not a running sequence) keeps the
+    // layout the same however a file is cut into chunks.
+    std::uint64_t h = static_cast<std::uint64_t>(k) * 0x9E3779B97F4A7C15ull + (b.length < longBlock_.length ? 1 : 2);
+    h ^= h >> 31;
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 29;
+    const double jitter = static_cast<double>(h >> 11) * 0x1.0p-53 * 0.5 - 0.25;
+    return origin_ + (static_cast<double>(k) + jitter) * b.length;
+}
+
+void Estimator::moveBlockTo(BlockState& b, double t) {
+    auto k = static_cast<std::int64_t>(std::floor((t - origin_) / b.length));
+    while (boundary(b, k) > t) --k;
+    while (boundary(b, k + 1) <= t) ++k;
+    b.index = k;
+    b.end = boundary(b, k + 1);
 }
 
 void Estimator::addBlock(BlockState& block, NoiseSums& sums) {
@@ -335,6 +346,7 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                 inc.dt[k] = dt;
                 inc.absAlpha[k] = std::abs(dAlpha);
                 inc.measured[k] = dMeasured;
+                inc.time[k] = e[i].time_s;
             } else {
                 ++excluded_;  // time must advance; the readers already refuse such files
             }
@@ -357,8 +369,14 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         const double above = turnAbove_, below = turnBelow_;
         turnAngle_ += inc.measured[i];
         updateTurnBounds();
-        const bool slow = std::abs(inc.measured[i]) < deadBand * inc.dt[i];
-        direction[i] = slow ? 0 : (inc.measured[i] > 0 ? 1 : -1);
+        const double rate = inc.measured[i] / inc.dt[i];
+        // Two smoothed rates (0.05 s and 0.5 s): they part while the table accelerates.
+        if (fastRate_ == 0.0 && slowRate_ == 0.0) fastRate_ = slowRate_ = rate;
+        fastRate_ += std::min(1.0, inc.dt[i] / 0.05) * (rate - fastRate_);
+        slowRate_ += std::min(1.0, inc.dt[i] / 0.5) * (rate - slowRate_);
+        const bool slow = std::abs(rate) < deadBand;
+        const bool accelerating = options_.excludeAcceleration && std::abs(fastRate_ - slowRate_) > 0.02 * std::abs(slowRate_);
+        direction[i] = slow || accelerating ? 0 : (rate > 0 ? 1 : -1);
         // A multiple of 2pi in [before, after) going up, or in (after, before] going down.
         crossing[i] = direction[i] > 0 ? turnAngle_ > above : (direction[i] < 0 && turnAngle_ < below);
     }
@@ -376,10 +394,14 @@ void Estimator::accumulate(const IncrementBatch& inc) {
             blockDirection_ = dir;
         }
         DirectionSums& d = dir > 0 ? pos_ : neg_;
-        const std::size_t room = static_cast<std::size_t>(
-            std::min(shortBlock_.target - shortBlock_.n, longBlock_.target - longBlock_.n));
+        // Close blocks whose time is up, and open the ones this increment falls in.
+        for (BlockState* b : {&shortBlock_, &longBlock_}) {
+            if (b->n > 0 && inc.time[i] >= b->end) addBlock(*b, b == &shortBlock_ ? d.shortBlocks : d.longBlocks);
+            if (b->n == 0) moveBlockTo(*b, inc.time[i]);
+        }
+        const double blockEnd = std::min(shortBlock_.end, longBlock_.end);
         std::size_t j = i;
-        while (j < inc.n && j - i < room && direction[j] == dir) {
+        while (j < inc.n && direction[j] == dir && inc.time[j] < blockEnd) {
             if (crossing[j++]) break;
         }
         SegmentSums seg;
@@ -411,19 +433,10 @@ void Estimator::accumulate(const IncrementBatch& inc) {
             d.atLastCrossing = d.total;
             d.trailCross = d.trail();
         }
-        closeFullBlocks(d);
         i = j;
     }
 }
 
-void Estimator::closeFullBlocks(DirectionSums& d) {
-    for (auto [block, sums, nominal] :
-         {std::tuple{&shortBlock_, &d.shortBlocks, shortNominal_}, std::tuple{&longBlock_, &d.longBlocks, longNominal_}}) {
-        if (block->n < block->target) continue;
-        addBlock(*block, *sums);
-        block->target = nextBlockLength(nominal);
-    }
-}
 
 void Estimator::add(std::span<const Epoch> epochs) {
     flush();
@@ -484,6 +497,8 @@ void Estimator::mergeLater(const Estimator& later) {
     prevF_ = later.prevF_;
     turnAngle_ = later.turnAngle_;
     turnAbove_ = later.turnAbove_;
+    fastRate_ = later.fastRate_;
+    slowRate_ = later.slowRate_;
     turnBelow_ = later.turnBelow_;
 }
 
@@ -495,7 +510,7 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
     fit.turns = w.angle / kTwoPi;
     const ActiveSet active = activeColumns(options_);
     if (w.count < 4.0 * active.k) {
-        fit.problem = options_.wholeTurns && !d.crossed ? "less than one whole turn" : "too few samples";
+        fit.problem = options_.wholeTurns && d.total.angle >= kPi / 2 ? "less than one whole turn" : "too few samples";
         return fit;
     }
     if (fit.turns < 0.25) {

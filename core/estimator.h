@@ -42,8 +42,13 @@ struct EstimatorOptions {
     HarmonicSeries compensation;  ///< encoder error to remove (empty: none)
     /// Increments slower than this are left out (table stopped, or turning round).
     double deadBandRate_rad_s = 0.5 * 3.14159265358979323846 / 180.0;
-    /// Long noise block length in samples; 0 = about one second at the nominal sample rate.
+    /// Long noise block length in samples at the nominal sample rate; 0 = about one second.
+    /// (Blocks are laid out in time from the time origin, so parallel chunks of one file
+    /// share them.) Also the length of the boundary taper.
     int noiseBlockSamples = 0;
+    /// Leave out increments while the table accelerates (spin-up, reversal): there a
+    /// gyro/encoder latency or an encoder lag is not a steady bias and would not cancel.
+    bool excludeAcceleration = true;
     /// ARW to fall back on when the residuals cannot resolve the white noise (rad/sqrt(s));
     /// 0 = use the conservative bound from the long blocks instead.
     double fallbackArw_rad_sqrt_s = 0.0;
@@ -110,7 +115,7 @@ struct DirectionSums {
 struct IncrementBatch {
     static constexpr std::size_t kCapacity = 256;
     double c[kCapacity], s[kCapacity], tau[kCapacity], y[kCapacity], dt[kCapacity];
-    double absAlpha[kCapacity], measured[kCapacity];
+    double absAlpha[kCapacity], measured[kCapacity], time[kCapacity];
     std::size_t n = 0;
 };
 
@@ -185,17 +190,20 @@ private:
     struct BlockState {
         std::array<double, 4> h{};
         double y = 0.0, t = 0.0;
-        int n = 0, target = 0;
+        int n = 0;
+        double length = 0.0;   // nominal duration, s
+        std::int64_t index = 0;  // current block: [boundary(index), boundary(index + 1))
+        double end = 0.0;        // boundary(index + 1)
     };
     void process(std::span<const Epoch> epochs);
     void buildIncrements(const Epoch* e, const double* c, const double* s, const double* f, std::size_t n,
                          IncrementBatch& inc);
     void accumulate(const IncrementBatch& inc);
     void addBlock(BlockState& block, NoiseSums& sums);
-    void closeFullBlocks(DirectionSums& d);
     void closeBlocks();
     void updateTurnBounds();
-    int nextBlockLength(int nominal);
+    double boundary(const BlockState& b, std::int64_t k) const;
+    void moveBlockTo(BlockState& b, double t);
     DirectionFit solve(const DirectionSums& d) const;
 
     Site site_;
@@ -206,8 +214,8 @@ private:
     DirectionSums pos_, neg_;
     BlockState shortBlock_, longBlock_;
     int blockDirection_ = 0;
-    int shortNominal_ = 0, longNominal_ = 0;
-    std::uint32_t jitter_ = 12345u;
+    int taper_ = 0;
+    double fastRate_ = 0.0, slowRate_ = 0.0;  // smoothed table rate, for the acceleration test
     // Previous epoch.
     bool havePrev_ = false;
     double prevAngle_ = 0.0, prevTime_ = 0.0, prevCos_ = 1.0, prevSin_ = 0.0, prevF_ = 0.0;

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cinttypes>
 #include <cstring>
+#include <filesystem>
 
 #include "core/checksum.h"
 #include "core/recording/header_json.h"
@@ -317,6 +318,11 @@ std::string readBinaryRecording(const std::string& path, RecordingHeader& header
     samples.clear();
     if (truncated) *truncated = false;
     if (std::string e = reader.open(path); !e.empty()) return e;
+    // Sized from the real file (an upper bound on its samples), never from a length field:
+    // regrowing a 100 MB vector block by block would cost more than the reading itself.
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec) samples.reserve(static_cast<std::size_t>(bytes / kSampleBytes));
     std::vector<Sample> block;
     while (reader.readBlock(block)) samples.insert(samples.end(), block.begin(), block.end());
     if (!reader.error().empty()) {
