@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# The whole set-up of the north finder on Debian 12:
+#   ./northfinder.sh demo              install what is missing, build, run a simulated session
+#   ./northfinder.sh test [--sanitize] install what is missing, build, run the whole test suite
+#   ./northfinder.sh bench             build, run the benchmarks of docs/performance.md
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# Debian packages the build, the tests and the benchmarks need.
+PACKAGES=(build-essential cmake ninja-build pkg-config
+          qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-tools-dev qt6-l10n-tools libqt6sql6-sqlite
+          libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+          socat xvfb poppler-utils python3-numpy time)
+
+log() { printf '\033[1m[northfinder]\033[0m %s\n' "$*" >&2; }
+
+install_packages() {
+    local missing=()
+    for p in "${PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    log "installing: ${missing[*]}"
+    local sudo=""
+    if [ "$(id -u)" -ne 0 ]; then
+        if command -v sudo >/dev/null; then sudo="sudo"; else
+            log "not root and no sudo: install these packages yourself: ${missing[*]}"; exit 1
+        fi
+    fi
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+build() {
+    local preset=$1
+    log "configuring and building (preset $preset)"
+    cmake --preset "$preset" >/dev/null
+    cmake --build --preset "$preset"
+}
+
+cmd_demo() {
+    install_packages
+    build default
+    log "simulated 10-minute session: paper turntable (eq. 12), compensated, true azimuth 226.54 deg"
+    ./build/bin/northfinder-cli find --simulate --duration 600 --arw 0.003 \
+        --encoder-harmonic 1:-2.2607:-0.8042 --encoder-harmonic 2:0.0953:-1.6863 \
+        --encoder-harmonic 3:-0.2602:0.9975 --encoder-harmonic 4:0.0083:0.0769 \
+        --encoder-harmonic 5:0.0693:-0.0006 --encoder-a0 2.0549 \
+        --calibration tests/data/paper_eq12.json
+}
+
+cmd_test() {
+    local preset=default
+    if [ "${1:-}" = "--sanitize" ]; then preset=sanitize; fi
+    install_packages
+    build "$preset"
+    log "running the test suite ($preset)"
+    export QT_QPA_PLATFORM=offscreen
+    if [ "$preset" = sanitize ]; then
+        export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    fi
+    ctest --preset "$preset"
+}
+
+cmd_bench() {
+    install_packages
+    build default
+    log "core benchmarks"
+    ./build/bin/core_bench --benchmark_min_time=1
+    ./build/bin/csv_read_bench --benchmark_min_time=1 || true
+    log "whole-process find on a one-hour 1 kHz CSV"
+    tests/bench/find_csv_process.sh build/bin/northfinder-cli
+}
+
+case "${1:-}" in
+    demo) shift; cmd_demo "$@" ;;
+    test) shift; cmd_test "$@" ;;
+    bench) shift; cmd_bench "$@" ;;
+    *) echo "usage: $0 demo | test [--sanitize] | bench" >&2; exit 2 ;;
+esac
