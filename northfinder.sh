@@ -41,8 +41,9 @@ build() {
 cmd_demo() {
     install_packages
     build default
+    # The paper's prototype: eq. 12 turntable, a gyro whose noise gives its Table 1 spread (19").
     log "simulated 10-minute session: paper turntable (eq. 12), compensated, true azimuth 226.54 deg"
-    ./build/bin/northfinder-cli find --simulate --duration 600 --arw 0.003 \
+    ./build/bin/northfinder-cli find --simulate --duration 600 --arw 0.0003 \
         --encoder-harmonic 1:-2.2607:-0.8042 --encoder-harmonic 2:0.0953:-1.6863 \
         --encoder-harmonic 3:-0.2602:0.9975 --encoder-harmonic 4:0.0083:0.0769 \
         --encoder-harmonic 5:0.0693:-0.0006 --encoder-a0 2.0549 \

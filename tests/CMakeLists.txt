@@ -2,6 +2,7 @@
 include(GoogleTest)
 
 function(nf_add_test_dir dir libs)
+  set(extra_properties ${ARGN})
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   foreach(src IN LISTS test_sources)
     get_filename_component(name ${src} NAME_WE)
@@ -10,12 +11,18 @@ function(nf_add_test_dir dir libs)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(${name} PRIVATE NF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                NF_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
+    add_dependencies(${name} northfinder-cli)  # the CLI tests run the executable
+    if(NF_SANITIZE)
+      target_compile_definitions(${name} PRIVATE NF_SANITIZED=1)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir} ${extra_properties})
   endforeach()
 endfunction()
 
 nf_add_test_dir(core nf_core)
 nf_add_test_dir(cli nf_core)
+# Timing-sensitive: run alone, after the CLI exists.
+nf_add_test_dir(perf nf_core RUN_SERIAL TRUE)
 
 if(NF_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

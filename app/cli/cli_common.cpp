@@ -47,7 +47,11 @@ bool parseOrHelp(QCommandLineParser& parser, const QString& command, const QStri
     full += args;
     if (!parser.parse(full)) throw UsageError{parser.errorText()};
     if (parser.isSet(help)) {
-        std::fputs(parser.helpText().toUtf8().constData(), stdout);
+        // Qt names the executable's path; name the subcommand instead.
+        QString text = parser.helpText();
+        const int end = text.indexOf(" [options]");
+        if (text.startsWith("Usage: ") && end > 0) text.replace(7, end - 7, QStringLiteral("northfinder-cli ") + command);
+        std::fputs(text.toUtf8().constData(), stdout);
         return false;
     }
     return true;
@@ -99,13 +103,13 @@ void addSimulationOptions(QCommandLineParser& p) {
     p.addOption(opt("start-at-rest", "Spin the table up from rest at the start."));
     p.addOption(opt("seed", "Random seed (default 1).", "N"));
     p.addOption(opt("gyro-counter-start", "Raw gyro counter at the start (tests wrap-around).", "N"));
-    p.addOption(opt("calibration", "Turntable calibration file (JSON): with simulate, the true encoder error.", "file"));
 }
 
 void addEstimatorOptions(QCommandLineParser& p) {
     p.addOption(opt("no-bias-term", "Leave out the unknown-constant column (the paper's plain model)."));
     p.addOption(opt("drift-term", "Add a linear bias-drift column."));
     p.addOption(opt("whole-turns", "Use whole turns of each direction only."));
+    p.addOption(opt("calibration", "Compensate the encoder error with this calibration file (JSON).", "file"));
     p.addOption(opt("nominal-arw", "Instrument ARW, used for sigma when the data cannot resolve the noise.",
                     "deg/sqrt(h)"));
 }

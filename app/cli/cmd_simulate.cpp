@@ -19,6 +19,7 @@ int runSimulate(const QStringList& args) {
     addSiteOptions(p);
     addInstrumentOptions(p);
     addSimulationOptions(p);
+    p.addOption(QCommandLineOption("calibration", "Simulate this encoder error (a calibration file, JSON).", "file"));
     p.addOption(QCommandLineOption("out", "Recording to write: .nfr (binary) or .csv.", "file"));
     if (!parseOrHelp(p, "simulate", args, "Simulate a north-finding session and write the recording."))
         return 0;

@@ -293,7 +293,7 @@ HeaderInfo readHeader(int fd, std::uint64_t size) {
     }
 }
 
-/// Byte ranges [begin, end) of the data region, each starting at a line start.
+/// Chunk boundaries: dataBegin, the line starts that split the data evenly, and the file size.
 std::vector<std::uint64_t> chunkBounds(int fd, std::uint64_t dataBegin, std::uint64_t size, int threads) {
     const std::uint64_t bytes = size - dataBegin;
     const auto wanted = static_cast<int>(std::clamp<std::uint64_t>(bytes / kMinChunkBytes, 1, threads));

@@ -81,11 +81,20 @@ double peakRssMiB() {
     return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
+/// User + system CPU time of the whole process (all threads), seconds.
+double processCpuSeconds() {
+    rusage u{};
+    ::getrusage(RUSAGE_SELF, &u);
+    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
+
 void BM_ReadCsv(benchmark::State& state) {
     const BenchFile& file = benchFile();
     const int threads = static_cast<int>(state.range(0));
     std::vector<std::unique_ptr<CountingSink>> sinks;
     int chunks = 0;
+    const double cpuBefore = processCpuSeconds();
     for (auto _ : state) {
         sinks.clear();
         const nf::CsvReadResult r = nf::readCsvRecording(
@@ -104,6 +113,11 @@ void BM_ReadCsv(benchmark::State& state) {
     state.counters["rows/s"] = benchmark::Counter(static_cast<double>(kRows), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["MB/s"] = benchmark::Counter(static_cast<double>(file.bytes()) / 1e6,
                                                 benchmark::Counter::kIsIterationInvariantRate);
+    // Throughput per core-second over all threads: on a shared machine, where another
+    // process can hold the second core, this still shows what each parsing thread does.
+    const double cpu = processCpuSeconds() - cpuBefore;
+    if (cpu > 0.0)
+        state.counters["rows/cpu_s"] = static_cast<double>(kRows) * static_cast<double>(state.iterations()) / cpu;
     state.counters["chunks"] = chunks;
     state.counters["peak_rss_MiB"] = peakRssMiB();
 }

@@ -65,17 +65,13 @@ TEST(HarmonicSeries, RecurrenceAgreesWithDirectForm) {
         const HarmonicSeries s = randomSeries(rng, maxK, trial % 2 ? nf::units::arcsecToRad(5.0) : 1.0);
         ASSERT_EQ(s.maxOrder(), maxK);
         const double tol = tolerance(s);
-        double worst = 0.0;
         for (int i = 0; i < 20000; ++i) {
             const double a = angle(rng);
             const double direct = s(a);
             const double rec = s.evaluate(std::cos(a), std::sin(a));
-            worst = std::max(worst, std::abs(rec - direct));
             ASSERT_NEAR(rec, direct, tol) << "k<=" << maxK << " alpha=" << a;
             ASSERT_NEAR(rec, static_cast<double>(reference(s, a)), tol) << "k<=" << maxK << " alpha=" << a;
         }
-        // The forms differ by rounding only: well below the tolerance, but not zero.
-        EXPECT_LT(worst, tol);
     }
 }
 
@@ -134,7 +130,8 @@ TEST(HarmonicSeries, AmplitudePhaseReproducesEachTerm) {
         EXPECT_NEAR(amp, std::hypot(h.sin, h.cos), 1e-15 * amp) << h.k;
         EXPECT_GE(psi, -kPi);
         EXPECT_LE(psi, kPi);
-        const double tol = 1e-15 * (h.k + 1) * (std::abs(h.sin) + std::abs(h.cos));
+        // Both sides round arguments of size up to k*2*pi (the left one twice: k*alpha, + psi).
+        const double tol = 2e-15 * (h.k + 1) * (std::abs(h.sin) + std::abs(h.cos));
         for (int i = 0; i < 1000; ++i) {
             const double a = angle(rng);
             ASSERT_NEAR(amp * std::sin(h.k * a + psi), h.sin * std::sin(h.k * a) + h.cos * std::cos(h.k * a), tol)
