@@ -57,7 +57,8 @@ std::vector<BiasPoint> biasCurve(const HarmonicSeries& series, double latitude, 
 void simulateBiasCurve(std::vector<BiasPoint>& curve, const HarmonicSeries& series, SimulationConfig base) {
     base.table.periodic = series;
     EstimatorOptions options;
-    options.wholeTurns = true;
+    // Whole turns keep the higher harmonics out; they need two or more turns of data.
+    options.wholeTurns = base.duration_s * base.instrument.table_rate_rad_s >= 2.0 * kTwoPi;
     for (BiasPoint& p : curve) {
         base.azimuth_rad = p.azimuth_rad;
         const std::vector<Sample> samples = simulate(base);

@@ -23,10 +23,26 @@ bool EpochBuilder::push(const Sample& s, Epoch& out) {
     // counts elapse between two accepted samples.
     const std::uint32_t seqStep = s.sequence - last_.sequence;
     const std::uint32_t timeStep = s.time_us - last_.time_us;
-    if (seqStep == 0 || seqStep >= 0x80000000u || timeStep == 0 || timeStep >= 0x80000000u) {
+    if (seqStep == 0 || seqStep > kMaxGap || timeStep == 0 || timeStep >= 0x80000000u) {
         ++stats_.rejected;
-        return false;
+        const bool followsCandidate = candidateRun_ > 0 && s.sequence - candidate_.sequence == 1 &&
+                                      s.time_us - candidate_.time_us - 1u < 0x7FFFFFFFu;
+        candidateRun_ = followsCandidate ? candidateRun_ + 1 : 1;
+        candidate_ = s;
+        if (candidateRun_ < kResyncRun) return false;
+        // A consistent new stream: the board restarted. Start again on it; the time axis
+        // skips the outage (1 us), and no increment spans it.
+        candidateRun_ = 0;
+        ++stats_.restarts;
+        --stats_.rejected;
+        last_ = s;
+        timeUs_ += 1;
+        encoder_ = static_cast<std::int32_t>(s.encoder_count);
+        out = {static_cast<double>(timeUs_) * 1e-6, static_cast<double>(encoder_) * radPerCount_, 0, true};
+        ++stats_.samples;
+        return true;
     }
+    candidateRun_ = 0;
     if (seqStep > 1) {
         stats_.dropped += seqStep - 1;
         ++stats_.gaps;

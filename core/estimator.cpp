@@ -318,9 +318,16 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
     inc.n = 0;
     for (std::size_t i = 0; i < n; ++i) {
         ++epochs_;
-        if (!havePrev_) {
+        if (!havePrev_ || e[i].restart) {
             if (!referenceSet_) setReferenceAngle(e[i].angle_rad);
             if (!originSet_) setTimeOrigin(e[i].time_s);
+            if (havePrev_) {
+                // After a restart only the absolute encoder angle carries over; the pending
+                // increments are accumulated first so that no block spans the outage.
+                accumulate(inc);
+                inc.n = 0;
+                closeBlocks();
+            }
             double rel = std::fmod(e[i].angle_rad - reference_, kTwoPi);
             if (rel < 0) rel += kTwoPi;
             turnAngle_ = rel;

@@ -30,8 +30,9 @@ public:
         return result;
     }
 
-    /// Uniform in (0, 1): never 0, so log() is safe.
-    double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
+    /// Uniform in (0, 1): never 0 (log() is safe) and never 1 (52 bits plus a half keep
+    /// the sum exact).
+    double uniform() { return (static_cast<double>(next() >> 12) + 0.5) * 0x1.0p-52; }
 
     /// Standard normal deviate.
     double normal() {

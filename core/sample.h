@@ -34,6 +34,9 @@ struct Epoch {
     double time_s = 0.0;     ///< sample instant
     double angle_rad = 0.0;  ///< measured table angle alpha' (wrapped or unwrapped)
     std::int64_t pulses = 0; ///< gyro pulses counted since the previous epoch (0 on the first)
+    /// The previous epoch is not comparable with this one (the board restarted or the link
+    /// resynchronised after an implausible jump): no increment spans the two.
+    bool restart = false;
 };
 
 }  // namespace nf

@@ -28,3 +28,7 @@ if(NF_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+if(TARGET cli_test)
+  target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
+endif()

@@ -6,6 +6,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "core/analysis.h"
+#include "core/constants.h"
 #include "core/units.h"
 
 namespace nf::cli {
@@ -63,6 +64,8 @@ int analyzeBias(const QStringList& args) {
         base.direction = omega < 0 ? -1 : 1;
         if (p.isSet("duration")) base.duration_s = readNumber(p, "duration");
         if (std::string e = validate(base); !e.empty()) throw UsageError{QString::fromStdString(e)};
+        if (base.duration_s * in.table_rate_rad_s < 2.0 * kTwoPi)
+            throw UsageError{"--duration: a simulated point needs at least two turns of the table"};
         simulateBiasCurve(curve, *series, base);
     }
     const double maxBias = predictedMaxBias(*series, site.latitude_rad, in.tilt_rad, omega);
@@ -137,7 +140,8 @@ int analyzeCrlb(const QStringList& args) {
 
 int runAnalyze(const QStringList& args) {
     if (args.isEmpty() || args[0] == "--help" || args[0] == "-h") {
-        std::printf("Usage: northfinder-cli analyze bias|crlb [options]  (see --help of each)\n");
+        std::fputs("Usage: northfinder-cli analyze bias|crlb [options]  (see --help of each)\n",
+                   args.isEmpty() ? stderr : stdout);
         return args.isEmpty() ? 2 : 0;
     }
     QStringList rest = args;

@@ -18,6 +18,7 @@ struct Prepared {
     Site site;
     Instrument instrument;
     std::optional<double> truth;
+    std::string error;  // the file could not be read (a runtime failure, not a usage error)
 };
 
 // A .nfr header supplies the site and instrument; options override. A CSV has no header, so
@@ -28,11 +29,20 @@ Prepared prepare(const QCommandLineParser& p, const QString& path) {
     if (!kind) throw UsageError{QStringLiteral("'%1': expected a .nfr or .csv recording").arg(path)};
     if (*kind == RecordingKind::Binary) {
         RecordingHeader header;
-        if (std::string e = readRecordingHeaderOnly(path.toStdString(), header); !e.empty())
-            throw UsageError{QString::fromStdString(e)};
+        if (std::string e = readRecordingHeaderOnly(path.toStdString(), header); !e.empty()) {
+            out.error = e;
+            return out;
+        }
         out.site = header.site;
         out.instrument = header.instrument;
         if (header.truth) out.truth = header.truth->azimuth_rad;
+        // The sample rate is a fact of the recording, not a setting to override.
+        if (p.isSet("sample-rate")) {
+            const double rate = readNumber(p, "sample-rate");
+            if (std::abs(rate / header.instrument.sample_rate_hz - 1.0) > 0.01)
+                throw UsageError{QStringLiteral("--sample-rate %1 Hz disagrees with the header of '%2' (%3 Hz)")
+                                     .arg(rate).arg(path).arg(header.instrument.sample_rate_hz)};
+        }
     } else if (!p.isSet("latitude")) {
         throw UsageError{QStringLiteral("'%1' is a CSV recording, which does not carry the site: give --latitude").arg(path)};
     }
@@ -107,6 +117,7 @@ int runFind(const QStringList& args) {
         std::vector<PipelineRun> runs;
         for (const QString& file : files) {
             const Prepared prep = prepare(p, file);
+            if (!prep.error.empty()) return failure("find", QString::fromStdString(prep.error));
             options = readEstimatorOptions(p, prep.instrument, &calibrationName);
             PipelineRun r = runFinder(file.toStdString(), prep.site, prep.instrument, options, threads);
             if (!r.error.empty()) return failure("find", QString::fromStdString(r.error));

@@ -153,19 +153,58 @@ TEST(EpochBuilder, GapAcrossTheWrapOfEveryCounter) {
 }
 
 TEST(EpochBuilder, LargestForwardSequenceStepIsAGap) {
-    // Half the counter range is the limit between "forwards with a gap" and "backwards".
+    // Up to kMaxGap lost frames are a gap; anything further is implausible (a corrupt frame
+    // or a restarted board) and is refused rather than taken as a billion lost frames.
     EpochBuilder b(kCounts);
     Epoch e;
     ASSERT_TRUE(b.push(sample(0, 0, 0, 0), e));
-    ASSERT_TRUE(b.push(sample(0x7FFFFFFFu, 1000, 0, 0), e));
-    EXPECT_EQ(b.stats().dropped, 0x7FFFFFFEu);
+    ASSERT_TRUE(b.push(sample(EpochBuilder::kMaxGap, 1000, 0, 0), e));
+    EXPECT_EQ(b.stats().dropped, EpochBuilder::kMaxGap - 1);
     EXPECT_EQ(b.stats().gaps, 1u);
 
     EpochBuilder b2(kCounts);
     ASSERT_TRUE(b2.push(sample(0, 0, 0, 0), e));
+    EXPECT_FALSE(b2.push(sample(EpochBuilder::kMaxGap + 1, 1000, 0, 0), e));
     EXPECT_FALSE(b2.push(sample(0x80000000u, 1000, 0, 0), e));
-    EXPECT_EQ(b2.stats().rejected, 1u);
+    EXPECT_EQ(b2.stats().rejected, 2u);
     EXPECT_EQ(b2.stats().dropped, 0u);
+}
+
+TEST(EpochBuilder, OneCorruptSequenceNumberCostsOnlyItself) {
+    EpochBuilder b(kCounts);
+    Epoch e;
+    for (std::uint32_t i = 0; i < 3; ++i) ASSERT_TRUE(b.push(sample(i, i * 1000, i * 40, i * 100), e));
+    EXPECT_FALSE(b.push(sample(0x40000000u, 3000, 120, 300), e));
+    for (std::uint32_t i = 3; i < 1000; ++i) ASSERT_TRUE(b.push(sample(i, i * 1000, i * 40, i * 100), e)) << i;
+    EXPECT_EQ(b.stats().rejected, 1u);
+    EXPECT_EQ(b.stats().dropped, 0u);
+    EXPECT_EQ(b.stats().restarts, 0u);
+}
+
+TEST(EpochBuilder, ABoardRestartResynchronisesAndIsMarked) {
+    EpochBuilder b(kCounts);
+    Epoch e;
+    for (std::uint32_t i = 1000; i < 1100; ++i) ASSERT_TRUE(b.push(sample(i, i * 1000, i * 40, i * 100), e));
+    // The board restarts: sequence and clock from 0 again, encoder re-homed near the index.
+    int accepted = 0;
+    std::vector<Epoch> after;
+    for (std::uint32_t i = 0; i < 100; ++i) {
+        if (b.push(sample(i, i * 1000, 7 + i * 40, 500 + i * 100), e)) {
+            ++accepted;
+            after.push_back(e);
+        }
+    }
+    EXPECT_EQ(b.stats().restarts, 1u);
+    EXPECT_EQ(accepted, 100 - (EpochBuilder::kResyncRun - 1));
+    ASSERT_FALSE(after.empty());
+    EXPECT_TRUE(after.front().restart);
+    EXPECT_EQ(after.front().pulses, 0);
+    EXPECT_EQ(after.front().angle_rad, (500 + (EpochBuilder::kResyncRun - 1) * 100) * kRadPerCount);
+    EXPECT_GT(after.front().time_s, 1.099);  // time keeps increasing across the outage
+    for (std::size_t i = 1; i < after.size(); ++i) {
+        EXPECT_FALSE(after[i].restart);
+        EXPECT_EQ(after[i].pulses, 40);
+    }
 }
 
 // Sends a reference pair, then `bad`, then a good sample; the good sample must come out as if

@@ -244,6 +244,24 @@ TEST(Estimator, CounterWrapAroundChangesNothing) {
     EXPECT_LT(std::abs(azimuthError(re, encoder)), 4.0 * re.sigma_rad);
 }
 
+TEST(Estimator, NoIncrementSpansARestart) {
+    SimulationConfig c = paperSession(250.0, 120);
+    std::vector<Epoch> epochs = test::simulateEpochs(c);
+    const FindResult whole = estimate(epochs, c.site, c.instrument, {});
+    // Cut 2 s out of the middle and mark the epoch after the hole as a restart, with junk
+    // pulses that must not be used.
+    epochs.erase(epochs.begin() + 60000, epochs.begin() + 62000);
+    epochs[60000].restart = true;
+    epochs[60000].pulses = 123456789;
+    const FindResult cut = estimate(epochs, c.site, c.instrument, {});
+    ASSERT_TRUE(cut.valid);
+    EXPECT_EQ(cut.samples, whole.samples - 2001);
+    // The junk pulses would throw phi anywhere. What remains is pulse quantisation at the
+    // two untapered ends of the seam (the taper covers only the ends of the data), tens of
+    // arcsec at most for a 2-minute session.
+    EXPECT_LT(std::abs(arcsec(azimuthError(cut, c))), 60.0);
+}
+
 TEST(Estimator, WrappedAnglesGiveTheSameResultAsUnwrapped) {
     SimulationConfig c = paperSession(250.0, 60);
     std::vector<Epoch> epochs = test::simulateEpochs(c);

@@ -1,0 +1,434 @@
+// End-to-end tests of the built northfinder-cli: each test runs the real executable in a
+// fresh temporary directory and checks its exit code, stdout (JSON where asked) and stderr.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kEarthRate = 7.2921150e-5;  // rad/s, as in DESIGN.md section 2
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::size_t lineCount(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+bool contains(const std::string& haystack, const std::string& needle) {
+    return haystack.find(needle) != std::string::npos;
+}
+
+// The CLI promises that every error is one clear line on stderr.
+#define EXPECT_ONE_LINE(text)                                                                 \
+    do {                                                                                      \
+        EXPECT_EQ(lineCount(text), 1u) << "stderr:\n" << (text);                              \
+        EXPECT_FALSE((text).empty() || (text).back() != '\n') << "stderr:\n" << (text);       \
+    } while (0)
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string tmpl = (fs::temp_directory_path() / "nf_cli_test_XXXXXX").string();
+        ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
+        dir_ = tmpl;
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+
+    fs::path path(const std::string& name) const { return dir_ / name; }
+
+    void write(const std::string& name, const std::string& content) const {
+        std::ofstream(path(name), std::ios::binary) << content;
+    }
+
+    // Runs the CLI with `args` (already shell-quoted where needed) in the test directory.
+    Result run(const std::string& args) const {
+        const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
+        const std::string cmd = "cd '" + dir_.string() + "' && '" NF_BIN_DIR "/northfinder-cli' " + args + " >'" +
+                                out.string() + "' 2>'" + err.string() + "' </dev/null";
+        const int status = std::system(cmd.c_str());
+        Result r;
+        r.code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+        r.out = readFile(out);
+        r.err = readFile(err);
+        fs::remove(out);
+        fs::remove(err);
+        return r;
+    }
+
+    // Runs a command that must succeed and print one JSON object.
+    json runJson(const std::string& args) const {
+        const Result r = run(args + " --json");
+        EXPECT_EQ(r.code, 0) << args << "\nstderr: " << r.err;
+        try {
+            return json::parse(r.out);
+        } catch (const json::exception& e) {
+            ADD_FAILURE() << args << ": stdout is not one JSON object (" << e.what() << "):\n" << r.out;
+            return json::object();
+        }
+    }
+
+    void simulateTo(const std::string& args, const std::string& file) const {
+        const Result r = run("simulate " + args + " --out " + file);
+        ASSERT_EQ(r.code, 0) << r.err;
+        ASSERT_TRUE(fs::exists(path(file)));
+        EXPECT_EQ(r.err, "");
+    }
+
+    fs::path dir_;
+};
+
+double num(const json& j, const char* key) {
+    if (!j.contains(key) || !j[key].is_number()) {
+        ADD_FAILURE() << "missing numeric key " << key << " in " << j.dump();
+        return std::nan("");
+    }
+    return j[key].get<double>();
+}
+
+// ---- program level ---------------------------------------------------------------------
+
+TEST_F(Cli, VersionIsNameAndVersion) {
+    const Result r = run("--version");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(std::regex_match(r.out, std::regex("northfinder-cli [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << r.out;
+    EXPECT_EQ(r.err, "");
+}
+
+TEST_F(Cli, NoArgumentsPrintsUsageOnStderr) {
+    const Result r = run("");
+    EXPECT_NE(r.code, 0);
+    EXPECT_EQ(r.out, "");
+    EXPECT_TRUE(contains(r.err, "Usage")) << r.err;
+    for (const char* command : {"simulate", "find", "analyze"}) EXPECT_TRUE(contains(r.err, command)) << command;
+}
+
+TEST_F(Cli, UnknownCommandIsOneLineAndExitCode2) {
+    const Result r = run("frobnicate");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_ONE_LINE(r.err);
+    EXPECT_TRUE(contains(r.err, "frobnicate")) << r.err;
+}
+
+TEST_F(Cli, EachSubcommandHasHelp) {
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+        {"simulate", {"--azimuth", "--duration", "--latitude", "--rate", "--encoder-harmonic", "--calibration",
+                      "--reverse", "--seed", "--arw", "--out"}},
+        {"find", {"--simulate", "--calibration", "--no-bias-term", "--whole-turns", "--latitude", "--tilt",
+                  "--scale-factor", "--sample-rate", "--json"}},
+        {"analyze bias", {"--calibration", "--encoder-harmonic", "--latitude", "--tilt", "--rate", "--json"}},
+        {"analyze crlb", {"--arw", "--duration", "--latitude", "--tilt", "--json"}},
+    };
+    for (const auto& [command, options] : cases) {
+        SCOPED_TRACE(command);
+        const Result r = run(command + " --help");
+        EXPECT_EQ(r.code, 0);
+        EXPECT_EQ(r.err, "");
+        for (const std::string& o : options) EXPECT_TRUE(contains(r.out, o)) << o << " not in:\n" << r.out;
+    }
+}
+
+// ---- find on recordings ----------------------------------------------------------------
+
+TEST_F(Cli, SimulateThenFindBinaryRecording) {
+    simulateTo("--azimuth 100 --duration 60", "rec.nfr");
+    const json j = runJson("find rec.nfr");
+    for (const char* key : {"azimuth_deg", "sigma_deg", "samples", "turns", "compensated", "earth_rate_ratio",
+                            "residual_rms", "dropped_samples", "error_arcsec", "reversal"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    const double az = num(j, "azimuth_deg");
+    EXPECT_NEAR(az, 100.0, 0.01);  // noise-free: pulse quantisation only
+    EXPECT_EQ(j.value("compensated", true), false);
+    EXPECT_EQ(j.value("reversal", true), false);
+    EXPECT_NEAR(num(j, "earth_rate_ratio"), 1.0, 1e-3);
+    EXPECT_EQ(num(j, "dropped_samples"), 0.0);
+    // 60001 samples are 60000 increments.
+    EXPECT_EQ(num(j, "samples") + j.value("excluded_increments", 0.0), 60000.0);
+    EXPECT_NEAR(num(j, "turns"), 60.0 * 10.0 / 360.0, 1e-3);
+    EXPECT_GT(num(j, "sigma_deg"), 0.0);
+    // Noise-free, the residual is the differenced pulse quantisation: below one pulse (0.466").
+    EXPECT_GT(num(j, "residual_rms"), 0.0);
+    EXPECT_LT(num(j, "residual_rms"), 0.466);
+    // The truth comes from the recording's header; the error is consistent with it.
+    EXPECT_EQ(num(j, "truth_azimuth_deg"), 100.0);
+    EXPECT_NEAR(num(j, "error_arcsec"), (az - 100.0) * 3600.0, 1e-6);
+}
+
+TEST_F(Cli, HumanReadableResultShowsDegreesDmsAndMils) {
+    simulateTo("--azimuth 100 --duration 60", "rec.nfr");
+    const Result r = run("find rec.nfr");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_TRUE(contains(r.out, "100.000")) << r.out;     // degrees
+    EXPECT_TRUE(contains(r.out, "100°00'")) << r.out;     // DMS
+    EXPECT_TRUE(contains(r.out, "1777.7")) << r.out;      // 100 deg = 1777.78 mil
+    EXPECT_TRUE(contains(r.out, "mil")) << r.out;
+    EXPECT_TRUE(contains(r.out, "σ")) << r.out;
+}
+
+TEST_F(Cli, TruncatedRecordingIsReadUpToItsLastWholeBlock) {
+    simulateTo("--azimuth 100 --duration 60", "rec.nfr");
+    fs::resize_file(path("rec.nfr"), fs::file_size(path("rec.nfr")) / 3);
+    const json j = runJson("find rec.nfr");
+    EXPECT_EQ(j.value("truncated", false), true);
+    EXPECT_GT(num(j, "samples"), 0.0);
+    EXPECT_LT(num(j, "samples"), 60000.0);
+    EXPECT_NEAR(num(j, "azimuth_deg"), 100.0, 0.01);
+}
+
+TEST_F(Cli, CsvRecordingNeedsTheLatitudeAndAgreesWithBinary) {
+    simulateTo("--azimuth 100 --duration 60", "rec.nfr");
+    simulateTo("--azimuth 100 --duration 60", "rec.csv");
+    {
+        std::ifstream in(path("rec.csv"));
+        std::string header, first;
+        std::getline(in, header);
+        std::getline(in, first);
+        EXPECT_EQ(header, "time_s,angle_deg,pulses");
+        EXPECT_TRUE(first.size() >= 2 && first.substr(first.size() - 2) == ",0") << first;  // 0 pulses on row 1
+    }
+    const Result noLatitude = run("find rec.csv --json");
+    EXPECT_NE(noLatitude.code, 0);
+    EXPECT_EQ(noLatitude.out, "");
+    EXPECT_ONE_LINE(noLatitude.err);
+    EXPECT_TRUE(contains(noLatitude.err, "--latitude")) << noLatitude.err;
+
+    const json csv = runJson("find rec.csv --latitude 30");
+    const json nfr = runJson("find rec.nfr");
+    EXPECT_NEAR(num(csv, "azimuth_deg"), num(nfr, "azimuth_deg"), 1.0 / 3600.0);
+    EXPECT_NEAR(num(csv, "azimuth_deg"), 100.0, 0.01);
+    EXPECT_NEAR(num(csv, "earth_rate_ratio"), 1.0, 1e-3);
+    EXPECT_EQ(num(csv, "samples"), num(nfr, "samples"));
+    EXPECT_FALSE(csv.contains("error_arcsec"));  // a CSV carries no truth
+}
+
+TEST_F(Cli, CsvSampleRateMustAgreeWithTheTimeColumn) {
+    simulateTo("--azimuth 100 --duration 60", "rec.csv");
+    const Result bad = run("find rec.csv --latitude 30 --sample-rate 500 --json");
+    EXPECT_NE(bad.code, 0);
+    EXPECT_EQ(bad.out, "");
+    EXPECT_ONE_LINE(bad.err);
+    EXPECT_TRUE(contains(bad.err, "--sample-rate")) << bad.err;
+
+    const json ok = runJson("find rec.csv --latitude 30 --sample-rate 1000");
+    EXPECT_NEAR(num(ok, "azimuth_deg"), 100.0, 0.01);
+}
+
+// ---- encoder error: reversal, compensation, two recordings ----------------------------
+
+// Default truth of --simulate is 226.54 deg; a 2" first harmonic biases it by about
+// 0.443 deg/" * 2" * sin(226.54 deg) = -0.64 deg.
+constexpr const char* kBiased = "--duration 120 --encoder-harmonic 1:2:0";
+
+TEST_F(Cli, ReversalCancelsTheFirstHarmonic) {
+    const json one = runJson(std::string("find --simulate ") + kBiased);
+    EXPECT_GT(std::abs(num(one, "error_arcsec")), 300.0);
+    EXPECT_EQ(one.value("reversal", true), false);
+
+    const json rev = runJson(std::string("find --simulate ") + kBiased + " --reverse");
+    EXPECT_LT(std::abs(num(rev, "error_arcsec")), 20.0);
+    EXPECT_EQ(rev.value("reversal", false), true);
+    ASSERT_TRUE(rev.contains("positive_direction") && rev.contains("negative_direction"));
+    EXPECT_EQ(rev["positive_direction"].value("valid", false), true);
+    EXPECT_EQ(rev["negative_direction"].value("valid", false), true);
+    // Each direction alone is biased, in opposite senses.
+    const double truth = num(rev, "truth_azimuth_deg");
+    const double pos = rev["positive_direction"].value("azimuth_deg", 0.0) - truth;
+    const double neg = rev["negative_direction"].value("azimuth_deg", 0.0) - truth;
+    EXPECT_GT(std::abs(pos) * 3600.0, 300.0);
+    EXPECT_GT(std::abs(neg) * 3600.0, 300.0);
+    EXPECT_LT(pos * neg, 0.0);
+}
+
+TEST_F(Cli, CalibrationFileCompensatesTheEncoder) {
+    write("cal.json", R"({"format": "northfinder-calibration", "version": 1, "turntable": "test table",
+        "date": "2024-05-01", "units": "arcsec", "a0": 0, "harmonics": [{"k": 1, "sin": 2, "cos": 0}]})");
+    const json plain = runJson(std::string("find --simulate ") + kBiased);
+    const json comp = runJson(std::string("find --simulate ") + kBiased + " --calibration cal.json");
+    EXPECT_LT(std::abs(num(comp, "error_arcsec")), 10.0);
+    EXPECT_EQ(comp.value("compensated", false), true);
+    ASSERT_TRUE(comp.contains("uncompensated")) << comp.dump(2);
+    const json& un = comp["uncompensated"];
+    EXPECT_GT(std::abs(num(un, "azimuth_deg") - num(comp, "truth_azimuth_deg")) * 3600.0, 300.0);
+    // Same seeded session, so the uncompensated twin is exactly the plain run.
+    EXPECT_NEAR(num(un, "azimuth_deg"), num(plain, "azimuth_deg"), 1e-9);
+}
+
+TEST_F(Cli, TwoRecordingsInOppositeDirections) {
+    simulateTo(std::string(kBiased) + " --rate 10", "cw.nfr");
+    simulateTo(std::string(kBiased) + " --rate -10", "ccw.nfr");
+    for (const char* files : {"cw.nfr ccw.nfr", "ccw.nfr cw.nfr"}) {
+        SCOPED_TRACE(files);
+        const json j = runJson(std::string("find ") + files);
+        EXPECT_EQ(j.value("reversal", false), true);
+        EXPECT_LT(std::abs(num(j, "error_arcsec")), 20.0);
+        EXPECT_EQ(num(j, "dropped_samples"), 0.0);
+    }
+    // Each alone is biased.
+    EXPECT_GT(std::abs(num(runJson("find cw.nfr"), "error_arcsec")), 300.0);
+    EXPECT_GT(std::abs(num(runJson("find ccw.nfr"), "error_arcsec")), 300.0);
+}
+
+TEST_F(Cli, TwoRecordingsInTheSameDirectionFail) {
+    simulateTo(std::string(kBiased) + " --rate 10", "a.nfr");
+    simulateTo(std::string(kBiased) + " --rate 10 --seed 2", "b.nfr");
+    const Result r = run("find a.nfr b.nfr");
+    EXPECT_NE(r.code, 0);
+    EXPECT_ONE_LINE(r.err);
+    EXPECT_TRUE(contains(r.err, "same direction")) << r.err;
+}
+
+// ---- bad input ------------------------------------------------------------------------
+
+TEST_F(Cli, MissingRecordingNamesThePath) {
+    for (const char* args : {"find missing.nfr", "find missing.csv --latitude 30"}) {
+        SCOPED_TRACE(args);
+        const Result r = run(args);
+        EXPECT_NE(r.code, 0);
+        EXPECT_ONE_LINE(r.err);
+        EXPECT_TRUE(contains(r.err, "missing.")) << r.err;
+    }
+}
+
+TEST_F(Cli, GarbageBinaryRecordingIsOneLine) {
+    std::mt19937 rng(1);
+    std::string bytes(5000, '\0');
+    for (char& c : bytes) c = static_cast<char>(rng() & 0xFF);
+    write("random.nfr", bytes);
+    write("text.nfr", "this is not a recording\n");
+    write("empty.nfr", "");
+    for (const char* file : {"random.nfr", "text.nfr", "empty.nfr"}) {
+        SCOPED_TRACE(file);
+        const Result r = run(std::string("find ") + file + " --json");
+        EXPECT_NE(r.code, 0);
+        EXPECT_ONE_LINE(r.err);
+        EXPECT_TRUE(contains(r.err, file)) << r.err;
+    }
+}
+
+TEST_F(Cli, CsvWithNonNumericFieldIsOneLine) {
+    write("bad.csv", "time_s,angle_deg,pulses\n0.000,0.00,0\n0.001,0.01,abc\n0.002,0.02,39\n");
+    const Result r = run("find bad.csv --latitude 30 --json");
+    EXPECT_NE(r.code, 0);
+    EXPECT_ONE_LINE(r.err);
+    EXPECT_TRUE(contains(r.err, "bad.csv")) << r.err;
+    EXPECT_TRUE(contains(r.err, "pulses")) << r.err;
+}
+
+TEST_F(Cli, BadSimulateOptionsAreRefused) {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"--latitude 95", "latitude"},
+        {"--azimuth abc", "--azimuth"},
+        {"--encoder-harmonic 1:2", "--encoder-harmonic"},
+        {"--encoder-harmonic 0:1:0", "--encoder-harmonic"},
+        {"--duration 0", "duration"},
+        {"--duration 1e9", "duration"},
+        {"--tilt 90", "tilt"},
+        {"--sample-rate abc", "--sample-rate"},
+    };
+    for (const auto& [args, field] : cases) {
+        SCOPED_TRACE(args);
+        const Result r = run("simulate " + args + " --out x.nfr");
+        EXPECT_NE(r.code, 0);
+        EXPECT_ONE_LINE(r.err);
+        EXPECT_TRUE(contains(r.err, field)) << r.err;
+        EXPECT_FALSE(fs::exists(path("x.nfr")));
+    }
+}
+
+TEST_F(Cli, MalformedCalibrationFileNamesTheField) {
+    const std::string head = R"({"format": "northfinder-calibration", "version": 1, "units": "arcsec", )";
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {head + R"("harmonics": [{"k": 1, "sin": "abc", "cos": 0}]})", "harmonics[0].sin"},
+        {head + R"("harmonics": [{"k": 1, "sin": 1}]})", "harmonics[0].cos"},
+        {head + R"("harmonics": [{"k": 0, "sin": 1, "cos": 0}]})", "harmonics[0].k"},
+        {R"({"format": "northfinder-calibration", "version": 1, "units": "deg", "harmonics": []})", "units"},
+        {R"({"format": "northfinder-calibration", "version": 2, "units": "arcsec", "harmonics": []})", "version"},
+        {head + R"("harmonics": [)", "JSON"},
+    };
+    for (const auto& [text, field] : cases) {
+        SCOPED_TRACE(text);
+        write("cal.json", text);
+        const Result r = run("find --simulate --duration 10 --calibration cal.json --json");
+        EXPECT_NE(r.code, 0);
+        EXPECT_EQ(r.out, "");
+        EXPECT_ONE_LINE(r.err);
+        EXPECT_TRUE(contains(r.err, field)) << r.err;
+    }
+    const Result missing = run("find --simulate --duration 10 --calibration nowhere.json");
+    EXPECT_NE(missing.code, 0);
+    EXPECT_ONE_LINE(missing.err);
+    EXPECT_TRUE(contains(missing.err, "nowhere.json")) << missing.err;
+}
+
+// ---- analyze ----------------------------------------------------------------------------
+
+TEST_F(Cli, CramerRaoBound) {
+    const json j = runJson("analyze crlb --arw 0.003 --duration 600");
+    const double n = 0.003 * (kPi / 180.0) / 60.0;  // deg/sqrt(h) -> rad/sqrt(s)
+    const double c30 = std::cos(30.0 * kPi / 180.0);
+    const double expected = std::sqrt(2.0) * n / (kEarthRate * c30 * c30 * std::sqrt(600.0)) * (180.0 / kPi) * 3600.0;
+    EXPECT_NEAR(num(j, "sigma_arcsec"), expected, 1e-3 * expected);
+    EXPECT_NEAR(num(j, "sigma_arcsec"), 190.0, 0.5);  // DESIGN.md section 4
+    EXPECT_NEAR(num(j, "sigma_deg") * 3600.0, num(j, "sigma_arcsec"), 1e-9);
+}
+
+TEST_F(Cli, PredictedBiasOfTheFirstHarmonic) {
+    const json j = runJson("analyze bias --encoder-harmonic 1:1:0");
+    const double maxBias = num(j, "max_bias_deg");
+    EXPECT_NEAR(maxBias, 0.443, 0.01 * 0.443);  // paper Fig. 2, DESIGN.md section 3
+    ASSERT_TRUE(j.contains("curve") && j["curve"].is_array());
+    ASSERT_EQ(j["curve"].size(), 36u);
+    double peak = 0.0;
+    for (std::size_t i = 0; i < 36; ++i) {
+        const json& p = j["curve"][i];
+        EXPECT_NEAR(num(p, "azimuth_deg"), 10.0 * static_cast<double>(i), 1e-9);
+        peak = std::max(peak, std::abs(num(p, "analytic_bias_deg")));
+    }
+    // The curve is sampled every 10 deg, so it reaches its maximum (at phi - psi = 90 deg).
+    EXPECT_NEAR(peak, maxBias, 1e-3 * maxBias);
+
+    // Linear in the amplitude.
+    const json twice = runJson("analyze bias --encoder-harmonic 1:2:0");
+    EXPECT_NEAR(num(twice, "max_bias_deg"), 2.0 * maxBias, 0.01 * maxBias);
+}
+
+TEST_F(Cli, SimulatedBiasMatchesTheAnalyticCurve) {
+    const json j = runJson("analyze bias --encoder-harmonic 1:1:0 --simulate --duration 120 --points 4");
+    ASSERT_TRUE(j.contains("curve") && j["curve"].size() == 4u) << j.dump(2);
+    const double maxBias = num(j, "max_bias_deg");
+    for (const json& p : j["curve"]) {
+        SCOPED_TRACE(p.dump());
+        ASSERT_TRUE(p.contains("simulated_bias_deg") && p["simulated_bias_deg"].is_number());
+        // Within 3 % of the maximum, the issue's acceptance figure for paper Fig. 2.
+        EXPECT_NEAR(num(p, "simulated_bias_deg"), num(p, "analytic_bias_deg"), 0.03 * maxBias);
+    }
+}
+
+}  // namespace
