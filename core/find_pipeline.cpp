@@ -179,6 +179,48 @@ PipelineRun runFinder(const std::string& path, const Site& site, const Instrumen
                                           : runCsv(path, site, instrument, options, threads);
 }
 
+namespace {
+
+class ResidualSink : public EpochSink {
+public:
+    explicit ResidualSink(ResidualSeries& series) : series_(series) {}
+    void consume(std::span<const Epoch> epochs) override { series_.add(epochs); }
+
+private:
+    ResidualSeries& series_;
+};
+
+}  // namespace
+
+std::string residualsOf(const std::string& path, const Site& site, const Instrument& instrument,
+                        const EstimatorOptions& options, const PipelineRun& run, int blockIncrements,
+                        std::vector<ResidualPoint>& out) {
+    ResidualSeries series(site, instrument, options, run.result, run.firstTime_s, blockIncrements);
+    const auto kind = recordingKindOf(path);
+    if (kind == RecordingKind::Csv) {
+        ResidualSink sink(series);
+        // One chunk: the series needs the epochs in order from one consumer.
+        const CsvReadResult r = readCsvRecording(path, 1, [&](int) -> EpochSink* { return &sink; });
+        if (!r.ok()) return r.error;
+    } else {
+        BinaryRecordingReader reader;
+        if (std::string e = reader.open(path); !e.empty()) return e;
+        EpochBuilder builder(instrument.counts_per_turn);
+        std::vector<Sample> block;
+        std::vector<Epoch> epochs;
+        Epoch e;
+        while (reader.readBlock(block)) {
+            epochs.clear();
+            for (const Sample& smp : block)
+                if (builder.push(smp, e)) epochs.push_back(e);
+            series.add(epochs);
+        }
+        if (!reader.error().empty()) return reader.error();
+    }
+    out = series.points();
+    return {};
+}
+
 PipelineRun runFinder(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,
                       const EstimatorOptions& options) {
     PipelineRun run;

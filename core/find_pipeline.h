@@ -10,6 +10,7 @@
 #include "core/estimator.h"
 #include "core/recording/csv_recording.h"
 #include "core/recording/recording_header.h"
+#include "core/residuals.h"
 
 namespace nf {
 
@@ -38,6 +39,12 @@ struct PipelineRun {
 /// same pass.
 PipelineRun runFinder(const std::string& path, const Site& site, const Instrument& instrument,
                       const EstimatorOptions& options, int threads);
+
+/// Residuals of `run` (block means of `blockIncrements` increments), from a second pass over
+/// the recording. "" or an error.
+std::string residualsOf(const std::string& path, const Site& site, const Instrument& instrument,
+                        const EstimatorOptions& options, const PipelineRun& run, int blockIncrements,
+                        std::vector<ResidualPoint>& out);
 
 /// The same on epochs already in memory (simulated sessions).
 PipelineRun runFinder(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,

@@ -1,12 +1,14 @@
 #include <QCommandLineParser>
 
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "core/epoch_builder.h"
 #include "core/find_pipeline.h"
+#include "core/residuals.h"
 #include "core/reversal.h"
 #include "core/simulator.h"
 #include "core/units.h"
@@ -61,6 +63,32 @@ void checkSampleRate(const QCommandLineParser& p, const PipelineRun& run, const 
                              .arg(rate).arg(path).arg(1.0 / run.csv.min_dt_s, 0, 'f', 3)};
 }
 
+// Increments per residual point. Per-sample residuals are pulse quantisation; over a second
+// it has telescoped to below the white noise of a typical gyro.
+int residualBlock(const QCommandLineParser& p, const Instrument& instrument) {
+    double seconds = 1.0;
+    if (p.isSet("residual-block")) {
+        seconds = readNumber(p, "residual-block");
+        if (!(seconds > 0) || seconds > 3600) throw UsageError{"--residual-block: must be in (0, 3600] s"};
+    }
+    return std::max(1, static_cast<int>(std::lround(seconds * instrument.sample_rate_hz)));
+}
+
+// time_s,residual_deg_h,direction (C locale).
+int writeResiduals(const QString& path, const std::vector<ResidualPoint>& points) {
+    std::FILE* f = std::fopen(path.toLocal8Bit().constData(), "w");
+    if (!f) return failure("find", QStringLiteral("--residuals: cannot write '%1'").arg(path));
+    std::fputs("time_s,residual_deg_h,direction\n", f);
+    for (const ResidualPoint& r : points) {
+        char line[96];
+        const int n = std::snprintf(line, sizeof line, "%.6f,%.6f,%d\n", r.time_s,
+                                    units::radPerSecToDegPerHour(r.residual_rad_s), r.direction);
+        std::fwrite(line, 1, static_cast<std::size_t>(n), f);
+    }
+    if (std::fclose(f) != 0) return failure("find", QStringLiteral("--residuals: error writing '%1'").arg(path));
+    return 0;
+}
+
 }  // namespace
 
 int runFind(const QStringList& args) {
@@ -73,6 +101,8 @@ int runFind(const QStringList& args) {
     addSimulationOptions(p);
     addEstimatorOptions(p);
     p.addOption(QCommandLineOption("json", "Print the result as one JSON object."));
+    p.addOption(QCommandLineOption("residuals", "Write the fit's residuals (block means) to this CSV file.", "file"));
+    p.addOption(QCommandLineOption("residual-block", "Averaging time of --residuals (default 1).", "s"));
     p.addOption(QCommandLineOption("threads", "Threads for parsing CSV (default: all cores).", "N"));
     if (!parseOrHelp(p, "find", args, "Find north from a recording or a simulated session.")) return 0;
 
@@ -113,6 +143,12 @@ int runFind(const QStringList& args) {
         run = runFinder(epochs, config.site, config.instrument, options);
         run.link = builder.stats();
         truth = config.azimuth_rad;
+        if (p.isSet("residuals") && run.result.valid) {
+            ResidualSeries series(config.site, config.instrument, options, run.result, run.firstTime_s,
+                                  residualBlock(p, config.instrument));
+            series.add(epochs);
+            if (int rc = writeResiduals(p.value("residuals"), series.points())) return rc;
+        }
     } else {
         std::vector<PipelineRun> runs;
         for (const QString& file : files) {
@@ -123,6 +159,14 @@ int runFind(const QStringList& args) {
             if (!r.error.empty()) return failure("find", QString::fromStdString(r.error));
             checkSampleRate(p, r, file);
             if (prep.truth) truth = prep.truth;
+            if (p.isSet("residuals") && files.size() == 1 && r.result.valid) {
+                std::vector<ResidualPoint> points;
+                if (std::string e = residualsOf(file.toStdString(), prep.site, prep.instrument, options, r,
+                                                residualBlock(p, prep.instrument), points);
+                    !e.empty())
+                    return failure("find", QString::fromStdString(e));
+                if (int rc = writeResiduals(p.value("residuals"), points)) return rc;
+            }
             runs.push_back(std::move(r));
         }
         run = runs.front();
