@@ -203,16 +203,23 @@ std::vector<RawIncrement> DirectionSums::trail() const {
     return out;
 }
 
-void DirectionSums::pushIncrement(const RawIncrement& r) {
+void DirectionSums::pushIncrements(const IncrementBatch& inc, std::size_t from, std::size_t to) {
     const std::size_t cap = static_cast<std::size_t>(taperLength);
-    if (cap == 0) return;
-    if (lead.size() < cap) lead.push_back(r);
-    if (crossed && leadCross.size() < cap) leadCross.push_back(r);
-    if (ring.size() < cap) {
-        ring.push_back(r);
-        ringNext = ring.size() == cap ? 0 : ring.size();
-    } else {
-        ring[ringNext] = r;
+    if (cap == 0 || from >= to) return;
+    auto raw = [&](std::size_t k) { return RawIncrement{inc.c[k], inc.s[k], inc.tau[k], inc.y[k], inc.dt[k]}; };
+    // The edge buffers fill once and are then left alone: test their size per run, not per
+    // increment.
+    for (std::size_t k = from; k < to && lead.size() < cap; ++k) lead.push_back(raw(k));
+    if (crossed)
+        for (std::size_t k = from; k < to && leadCross.size() < cap; ++k) leadCross.push_back(raw(k));
+    // Only the last `cap` increments can stay in the ring.
+    std::size_t k = to - std::min(to - from, cap);
+    const bool filling = ring.size() < cap;
+    for (; k < to && ring.size() < cap; ++k) ring.push_back(raw(k));
+    if (ring.size() < cap) return;  // trail() reads a ring that is not yet full in order
+    if (filling) ringNext = 0;      // just filled: the oldest entry is the first
+    for (; k < to; ++k) {
+        ring[ringNext] = raw(k);
         if (++ringNext == cap) ringNext = 0;  // no modulo: a division per sample is costly
     }
 }
@@ -379,8 +386,8 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         const double rate = inc.measured[i] / inc.dt[i];
         // Two smoothed rates (0.05 s and 0.5 s): they part while the table accelerates.
         if (fastRate_ == 0.0 && slowRate_ == 0.0) fastRate_ = slowRate_ = rate;
-        fastRate_ += std::min(1.0, inc.dt[i] / 0.05) * (rate - fastRate_);
-        slowRate_ += std::min(1.0, inc.dt[i] / 0.5) * (rate - slowRate_);
+        fastRate_ += std::min(1.0, inc.dt[i] * 20.0) * (rate - fastRate_);
+        slowRate_ += std::min(1.0, inc.dt[i] * 2.0) * (rate - slowRate_);
         const bool slow = std::abs(rate) < deadBand;
         const bool accelerating = options_.excludeAcceleration && std::abs(fastRate_ - slowRate_) > 0.02 * std::abs(slowRate_);
         direction[i] = slow || accelerating ? 0 : (rate > 0 ? 1 : -1);
@@ -431,7 +438,7 @@ void Estimator::accumulate(const IncrementBatch& inc) {
             b->t += seg.hh[7];
             b->n += static_cast<int>(j - i);
         }
-        for (std::size_t k = i; k < j; ++k) d.pushIncrement({inc.c[k], inc.s[k], inc.tau[k], inc.y[k], inc.dt[k]});
+        d.pushIncrements(inc, i, j);
         if (crossing[j - 1]) {
             if (!d.crossed) {
                 d.atFirstCrossing = d.total;
@@ -450,12 +457,6 @@ void Estimator::add(std::span<const Epoch> epochs) {
     process(epochs);
 }
 
-void Estimator::add(const Epoch& e) {
-    // Single epochs are gathered and processed as a batch: the per-call set-up of the
-    // vectorised stages costs more than the work for one sample.
-    pending_[pendingCount_++] = e;
-    if (pendingCount_ == pending_.size()) flush();
-}
 
 void Estimator::flush() {
     if (pendingCount_ == 0) return;

@@ -99,7 +99,7 @@ struct DirectionSums {
     std::vector<RawIncrement> ring;        ///< the last taperLength increments (circular)
     std::size_t ringNext = 0;
     std::vector<RawIncrement> trail() const;  ///< the ring, oldest first
-    void pushIncrement(const RawIncrement& r);
+    void pushIncrements(const struct IncrementBatch& inc, std::size_t from, std::size_t to);
 
     NormalSums total;
     NormalSums atFirstCrossing;  ///< prefix sums when the reference angle was first crossed
@@ -172,7 +172,12 @@ public:
 
     /// O(1) per epoch: single epochs are buffered (up to kPending) and processed as a batch;
     /// result(), mergeLater() and flush() take the buffered ones into account.
-    void add(const Epoch& epoch);
+    void add(const Epoch& epoch) {
+        // Single epochs are gathered and processed as a batch: the set-up of the vectorised
+        // stages costs more than the work for one sample.
+        pending_[pendingCount_++] = epoch;
+        if (pendingCount_ == kPending) flush();
+    }
     void add(std::span<const Epoch> epochs);  ///< same result as one add() per epoch
     void flush();  ///< process buffered epochs now (sums() then includes them)
 
@@ -183,7 +188,7 @@ public:
     FindResult result() const;
     const DirectionSums& sums(int direction) const { return direction > 0 ? pos_ : neg_; }
     std::uint64_t epochs() const { return epochs_ + pendingCount_; }
-    static constexpr std::size_t kPending = 64;
+    static constexpr std::size_t kPending = 256;
     std::uint64_t excluded() const { return excluded_; }
 
 private:
