@@ -170,11 +170,11 @@ public:
     /// Time origin of the drift column; default: the first epoch's time.
     void setTimeOrigin(double seconds);
 
-    /// O(1) per epoch: single epochs are buffered (up to kPending) and processed as a batch;
+    /// O(1) per epoch. Single epochs are buffered (up to kPending) and processed as a batch,
+    /// since setting up the vectorised stages costs more than the work for one sample;
     /// result(), mergeLater() and flush() take the buffered ones into account.
+    static constexpr std::size_t kPending = 256;
     void add(const Epoch& epoch) {
-        // Single epochs are gathered and processed as a batch: the set-up of the vectorised
-        // stages costs more than the work for one sample.
         pending_[pendingCount_++] = epoch;
         if (pendingCount_ == kPending) flush();
     }
@@ -188,7 +188,6 @@ public:
     FindResult result() const;
     const DirectionSums& sums(int direction) const { return direction > 0 ? pos_ : neg_; }
     std::uint64_t epochs() const { return epochs_ + pendingCount_; }
-    static constexpr std::size_t kPending = 256;
     std::uint64_t excluded() const { return excluded_; }
 
 private:

@@ -86,8 +86,6 @@ Simulator::Simulator(const SimulationConfig& config) : cfg_(config), rng_(config
     gyroFraction_ = rng_.uniform();
 }
 
-double Simulator::commandedRate(double t) const { return baseRateAt(t); }
-
 double Simulator::baseRateAt(double t) const {
     if (t <= profile_.front()[0]) return profile_.front()[1];
     for (std::size_t i = 1; i < profile_.size(); ++i) {

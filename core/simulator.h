@@ -39,7 +39,6 @@ public:
     double gyroInputRate(double alpha, double omega) const;
 
 private:
-    double commandedRate(double t) const;
     double baseRateAt(double t) const;     // base (ripple-free) rate with the acceleration limit
     double rateAt(double t) const;         // with ripple
     double earthTerm(double alpha) const;  // u(alpha) . w_ie
