@@ -21,6 +21,11 @@ endfunction()
 
 nf_add_test_dir(core nf_core)
 nf_add_test_dir(cli nf_core)
+if(TARGET nf_devicesim)
+  nf_add_test_dir(devices "nf_protocol;nf_devicesim;nf_core")
+else()
+  nf_add_test_dir(devices "nf_protocol;nf_core")
+endif()
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_test_dir(perf nf_core RUN_SERIAL TRUE)
 

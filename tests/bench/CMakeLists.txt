@@ -3,5 +3,5 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE nf_core benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE nf_core $<TARGET_NAME_IF_EXISTS:nf_protocol> benchmark::benchmark benchmark::benchmark_main)
 endforeach()
