@@ -25,10 +25,12 @@ Vec3 rotate(const Vec3& v, const Vec3& k, double a) {
 
 }  // namespace
 
-Simulator::Simulator(const SimulationConfig& config) : cfg_(config), rng_(config.seed) {
+Simulator::Simulator(const SimulationConfig& config, TableMotion* motion)
+    : cfg_(config), motion_(motion), rng_(config.seed) {
     const Instrument& in = cfg_.instrument;
     h_ = 1.0 / in.sample_rate_hz;
-    total_ = static_cast<std::uint64_t>(std::floor(cfg_.duration_s * in.sample_rate_hz + 0.5)) + 1;
+    total_ = motion ? ~std::uint64_t{0}
+                    : static_cast<std::uint64_t>(std::floor(cfg_.duration_s * in.sample_rate_hz + 0.5)) + 1;
     sinTheta_ = std::sin(in.tilt_rad);
     cosTheta_ = std::cos(in.tilt_rad);
 
@@ -78,8 +80,8 @@ Simulator::Simulator(const SimulationConfig& config) : cfg_(config), rng_(config
     markovDrive_ = cfg_.gyro.bias_instability_rad_s * std::sqrt(1.0 - markovDecay_ * markovDecay_);
     if (cfg_.gyro.bias_instability_rad_s > 0) biasMarkov_ = cfg_.gyro.bias_instability_rad_s * rng_.normal();
 
-    alpha_ = cfg_.start_angle_rad;
-    rate_ = rateAt(0.0);
+    alpha_ = motion ? motion->angle() : cfg_.start_angle_rad;
+    rate_ = motion ? motion->rate() : rateAt(0.0);
     earthPrev_ = earthTerm(alpha_);
     gyroCount_ = static_cast<std::int32_t>(cfg_.gyro_counter_start);
     // A real counter is not at a pulse edge when the recording starts.
@@ -152,9 +154,18 @@ std::size_t Simulator::generate(std::span<Sample> out) {
             // Advance one interval [t0, t1]: Simpson's rule for the table angle and for the
             // Earth-rate projection on the moving gyro axis.
             const double t0 = t_, t1 = static_cast<double>(index_) * h_, tm = 0.5 * (t0 + t1);
-            const double r0 = rate_, rm = rateAt(tm), r1 = rateAt(t1);
-            const double dAlpha = (t1 - t0) / 6.0 * (r0 + 4.0 * rm + r1);
-            const double alphaMid = alpha_ + 0.25 * (t1 - t0) * (r0 + rm);
+            double alphaMid, dAlpha, r1;
+            if (motion_) {
+                const TableMotion::Step step = motion_->advance(t1 - t0);
+                alphaMid = step.alphaMid;
+                dAlpha = step.alpha1 - alpha_;
+                r1 = step.rate1;
+            } else {
+                const double r0 = rate_, rm = rateAt(tm);
+                r1 = rateAt(t1);
+                dAlpha = (t1 - t0) / 6.0 * (r0 + 4.0 * rm + r1);
+                alphaMid = alpha_ + 0.25 * (t1 - t0) * (r0 + rm);
+            }
             const double alpha1 = alpha_ + dAlpha;
             const double e1 = earthTerm(alpha1);
             const double earthAngle = (t1 - t0) / 6.0 * (earthPrev_ + 4.0 * earthTerm(alphaMid) + e1);

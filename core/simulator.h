@@ -17,10 +17,31 @@
 
 namespace nf {
 
+/// Where the table is. By default the simulator follows the rate profile of its config
+/// (constant rate, optional spin-up and reversal); a live turntable model (the simulated
+/// controller, which obeys commands) supplies the motion instead through this interface.
+class TableMotion {
+public:
+    virtual ~TableMotion() = default;
+    struct Step {
+        double alphaMid = 0.0;  ///< true table angle half way through the step, rad (unwrapped)
+        double alpha1 = 0.0;    ///< true table angle at the end of the step, rad (unwrapped)
+        double rate1 = 0.0;     ///< true table rate at the end of the step, rad/s
+    };
+    /// Advance the table by h seconds and report where it went.
+    virtual Step advance(double h) = 0;
+    /// True angle and rate now (the start of the next step).
+    virtual double angle() const = 0;
+    virtual double rate() const = 0;
+};
+
 class Simulator {
 public:
     /// The config must have passed validate(); the constructor does not re-check.
-    explicit Simulator(const SimulationConfig& config);
+    /// With `motion`, the table follows it (not owned; it must outlive the simulator) and
+    /// the config's rate profile, duration and start angle are not used: the recording
+    /// has no end (totalSamples() is the largest count).
+    explicit Simulator(const SimulationConfig& config, TableMotion* motion = nullptr);
 
     /// Number of samples of the whole recording: one at t = 0 and one per interval.
     std::uint64_t totalSamples() const { return total_; }
@@ -45,6 +66,7 @@ private:
     Sample makeSample(double alphaEncoder);
 
     SimulationConfig cfg_;
+    TableMotion* motion_ = nullptr;
     Random rng_;
     std::uint64_t total_ = 0;
     std::uint64_t index_ = 0;
