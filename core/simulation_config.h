@@ -21,6 +21,7 @@ struct SimulationConfig {
     std::uint64_t seed = 1;
     std::uint32_t gyro_counter_start = 0;  ///< raw counter value at t = 0 (tests counter wrap)
     std::uint32_t sequence_start = 0;
+    double board_time_start_s = 0.0;  ///< board clock at t = 0 (a board keeps counting across sessions)
     double temperature_c = 25.0;
 };
 

@@ -21,10 +21,10 @@ endfunction()
 
 nf_add_test_dir(core nf_core)
 nf_add_test_dir(cli nf_core)
-if(TARGET nf_devicesim)
-  nf_add_test_dir(devices "nf_protocol;nf_devicesim;nf_core")
-else()
-  nf_add_test_dir(devices "nf_protocol;nf_core")
+if(TARGET nf_devices)
+  nf_add_test_dir(devices "nf_devices;nf_devicesim;nf_protocol;nf_core;Qt6::Core")
+  # Real pseudo-terminals against `northfinder-cli emulate`, in real time: run alone.
+  nf_add_test_dir(pty "nf_devices;nf_devicesim;nf_protocol;nf_core;Qt6::Core" RUN_SERIAL TRUE)
 endif()
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_test_dir(perf nf_core RUN_SERIAL TRUE)

@@ -1,10 +1,12 @@
-# northfinder-cli: the headless command line (simulate, find, analyze) over core/.
+# northfinder-cli: the headless command line (simulate, find, analyze, emulate, monitor).
 add_executable(northfinder-cli
   main.cpp
   cli_common.cpp
   cmd_simulate.cpp
   cmd_find.cpp
   cmd_analyze.cpp
+  cmd_emulate.cpp
+  cmd_monitor.cpp
 )
-target_link_libraries(northfinder-cli PRIVATE nf_core Qt6::Core)
+target_link_libraries(northfinder-cli PRIVATE nf_devices nf_core Qt6::Core)
 target_compile_definitions(northfinder-cli PRIVATE NF_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,8 @@ namespace nf::cli {
 int runSimulate(const QStringList& args);
 int runFind(const QStringList& args);
 int runAnalyze(const QStringList& args);
+int runEmulate(const QStringList& args);
+int runMonitor(const QStringList& args);
 
 /// Report a runtime failure (file unreadable, no usable data) as one line; returns 1.
 int failure(const QString& command, const QString& message);

@@ -15,6 +15,8 @@ const char* kUsage =
     "  simulate   simulate a north-finding session and write a recording (.nfr or .csv)\n"
     "  find       find north from a recording (or two, CW and CCW), or from --simulate\n"
     "  analyze    predicted azimuth bias of an encoder error (bias), Cramer-Rao sigma (crlb)\n"
+    "  emulate    serve a simulated turntable and acquisition board on pseudo-terminals\n"
+    "  monitor    print decoded frames and link statistics of an acquisition board\n"
     "\n"
     "Run 'northfinder-cli COMMAND --help' for the options of a command.\n"
     "Angles accept decimal degrees or DMS (30°15'20\", 30:15:20, 30.25N).\n";
@@ -49,6 +51,8 @@ int main(int argc, char** argv) {
         if (command == "simulate") return nf::cli::runSimulate(args);
         if (command == "find") return nf::cli::runFind(args);
         if (command == "analyze" || command == "analyse") return nf::cli::runAnalyze(args);
+        if (command == "emulate") return nf::cli::runEmulate(args);
+        if (command == "monitor") return nf::cli::runMonitor(args);
         std::fprintf(stderr, "northfinder-cli: unknown command '%s' (try --help)\n", command.toUtf8().constData());
         return 2;
     } catch (const nf::cli::UsageError& e) {

@@ -1,0 +1,83 @@
+// northfinder-cli monitor: decoded frames and link statistics of an acquisition board, live.
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QTimer>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "devices/client/protocol_acquisition.h"
+#include "devices/link/serial_link.h"
+
+namespace nf::cli {
+namespace {
+
+std::atomic<bool> stopRequested{false};
+void onSignal(int) { stopRequested = true; }
+
+}  // namespace
+
+int runMonitor(const QStringList& args) {
+    QCommandLineParser p;
+    p.addOption(QCommandLineOption("gyro", "Serial port or device path of the acquisition board.", "port"));
+    p.addOption(QCommandLineOption("baud", "Baud rate (default 921600).", "N"));
+    p.addOption(QCommandLineOption("every", "Print every Nth sample (default 1000).", "N"));
+    p.addOption(QCommandLineOption("duration", "Stop after this long (default: until interrupted).", "s"));
+    if (!parseOrHelp(p, "monitor", args, "Print decoded frames and link statistics of an acquisition board.")) return 0;
+    if (!p.isSet("gyro")) throw UsageError{"--gyro PORT is required"};
+    const double baud = p.isSet("baud") ? readNumber(p, "baud") : 921600.0;
+    const double every = p.isSet("every") ? readNumber(p, "every") : 1000.0;
+    if (!(baud >= 50 && baud <= 20e6)) throw UsageError{"--baud: out of range"};
+    if (!(every >= 1)) throw UsageError{"--every: must be >= 1"};
+    const double duration = p.isSet("duration") ? readNumber(p, "duration") : -1.0;
+
+    devices::ProtocolAcquisition board(new devices::SerialLink(p.value("gyro"), static_cast<qint32>(baud)));
+    int exitCode = 0;
+    quint64 seen = 0;
+    QObject::connect(&board, &devices::Acquisition::errorOccurred, [&](const QString& m) {
+        std::fprintf(stderr, "northfinder-cli monitor: %s\n", m.toUtf8().constData());
+        if (!board.isConnected()) {
+            exitCode = 1;
+            QCoreApplication::quit();
+        }
+    });
+    QObject::connect(&board, &devices::Acquisition::disconnected, [&](const QString&) {
+        exitCode = 1;
+        QCoreApplication::quit();
+    });
+    QObject::connect(&board, &devices::Acquisition::connected, [&](const devices::BoardInfo& info) {
+        std::printf("board: %s, %u counts/turn, %.4f\"/pulse, %.1f Hz\n", info.identity.toUtf8().constData(),
+                    info.countsPerTurn, info.scaleFactor_rad * 206264.80624709636, info.sampleRate_hz);
+        board.startStreaming();
+    });
+    QObject::connect(&board, &devices::Acquisition::samplesReceived, [&](const QVector<Sample>& samples) {
+        for (const Sample& s : samples) {
+            if (seen++ % static_cast<quint64>(every) != 0) continue;
+            std::printf("seq %10u  t %10u us  gyro %10u  enc %10u  flags %04x  %.2f C\n", s.sequence, s.time_us,
+                        s.gyro_count, s.encoder_count, s.flags, static_cast<double>(s.temperature_c));
+        }
+    });
+    QTimer stats;
+    QObject::connect(&stats, &QTimer::timeout, [&] {
+        const devices::LinkStatistics l = board.statistics();
+        std::printf("link: %llu frames, %llu CRC errors, %llu resyncs, %llu gaps (%llu lost), %llu bytes discarded\n",
+                    static_cast<unsigned long long>(l.frames), static_cast<unsigned long long>(l.crcErrors),
+                    static_cast<unsigned long long>(l.resyncs), static_cast<unsigned long long>(l.sequenceGaps),
+                    static_cast<unsigned long long>(l.lostFrames), static_cast<unsigned long long>(l.discardedBytes));
+        std::fflush(stdout);
+        if (stopRequested) QCoreApplication::quit();
+    });
+    stats.start(1000);
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    if (duration > 0) QTimer::singleShot(static_cast<int>(duration * 1000), [] { QCoreApplication::quit(); });
+    QTimer::singleShot(0, &board, [&] { board.connectDevice(); });
+    QCoreApplication::exec();
+    if (board.isStreaming()) board.stopStreaming();
+    return exitCode;
+}
+
+}  // namespace nf::cli

@@ -1,0 +1,62 @@
+// The turntable driver for the controller protocol of docs/protocol.md §2, over any Link
+// (a serial port, or the simulated controller). One command in flight at a time; a reply
+// timeout is retried once, then reported; an unknown reply is reported, not ignored.
+#pragma once
+
+#include <QQueue>
+#include <QTimer>
+
+#include "devices/link/link.h"
+#include "devices/turntable.h"
+
+namespace nf::devices {
+
+class ProtocolTurntable : public Turntable {
+    Q_OBJECT
+public:
+    /// Takes ownership of the link.
+    explicit ProtocolTurntable(Link* link, QObject* parent = nullptr);
+
+    void connectDevice() override;
+    void disconnectDevice() override;
+    bool isConnected() const override { return connected_; }
+    QString identity() const override { return identity_; }
+    void setRate(double rad_s) override;
+    void setAcceleration(double rad_s2) override;
+    void stop() override;
+    void home() override;
+    void moveTo(double rad) override;
+    void queryStatus() override;
+    TurntableStatus status() const override { return status_; }
+
+    /// Reply timeout (default 500 ms, docs/protocol.md).
+    void setReplyTimeout(int ms) { replyTimeoutMs_ = ms; }
+    Link* link() const { return link_; }
+
+private:
+    enum class Expect { Ok, Identity, Status };
+    struct Command {
+        QByteArray text;
+        Expect expect;
+        int attempts = 0;
+    };
+    void enqueue(const QByteArray& text, Expect expect);
+    void sendNext();
+    void onReadyRead();
+    void onTimeout();
+    void onLinkLost(const QString& reason);
+    void handleLine(const QByteArray& line);
+
+    Link* link_;
+    QTimer replyTimer_;
+    QQueue<Command> queue_;
+    bool inFlight_ = false;
+    bool connected_ = false;
+    bool connecting_ = false;
+    QByteArray lineBuffer_;
+    QString identity_;
+    TurntableStatus status_;
+    int replyTimeoutMs_ = 500;
+};
+
+}  // namespace nf::devices

@@ -1,0 +1,39 @@
+#include "devices/device_factory.h"
+
+#include "devices/client/protocol_acquisition.h"
+#include "devices/client/protocol_turntable.h"
+#include "devices/link/serial_link.h"
+#include "devices/simulated/simulated_instrument.h"
+
+namespace nf::devices {
+
+Devices::Devices() = default;
+Devices::~Devices() {
+    // The drivers hold the simulated links; drop them before the instrument behind them.
+    turntable.reset();
+    acquisition.reset();
+    simulated.reset();
+}
+Devices::Devices(Devices&&) noexcept = default;
+Devices& Devices::operator=(Devices&&) noexcept = default;
+
+QString createDevices(const DeviceSettings& s, Devices& out) {
+    out = Devices();
+    if (s.backend == DeviceSettings::Backend::Serial) {
+        if (s.turntablePort.isEmpty()) return QStringLiteral("no turntable port chosen");
+        if (s.gyroPort.isEmpty()) return QStringLiteral("no acquisition board port chosen");
+        if (s.turntablePort == s.gyroPort) return QStringLiteral("the turntable and the board cannot share %1").arg(s.gyroPort);
+        if (s.turntableBaud <= 0 || s.gyroBaud <= 0) return QStringLiteral("baud rates must be positive");
+        out.turntable = std::make_unique<ProtocolTurntable>(new SerialLink(s.turntablePort, s.turntableBaud));
+        out.acquisition = std::make_unique<ProtocolAcquisition>(new SerialLink(s.gyroPort, s.gyroBaud));
+        return {};
+    }
+    if (std::string e = validate(s.simulation); !e.empty()) return QString::fromStdString(e);
+    if (!(s.timeScale > 0 && s.timeScale <= 1000)) return QStringLiteral("time scale must be in (0, 1000]");
+    out.simulated = std::make_unique<SimulatedInstrument>(s.simulation, s.timeScale);
+    out.turntable = std::make_unique<ProtocolTurntable>(out.simulated->takeTurntableLink());
+    out.acquisition = std::make_unique<ProtocolAcquisition>(out.simulated->takeBoardLink());
+    return {};
+}
+
+}  // namespace nf::devices

@@ -1,0 +1,44 @@
+// Builds the instrument the settings describe: the serial pair (port names and baud rates)
+// or the simulated pair (core simulator parameters, time scale), behind the same Turntable and
+// Acquisition interfaces, so the rest of the application never knows which it has.
+#pragma once
+
+#include <QString>
+
+#include <memory>
+
+#include "core/simulation_config.h"
+#include "devices/acquisition.h"
+#include "devices/turntable.h"
+
+namespace nf::devices {
+
+class SimulatedInstrument;
+
+struct DeviceSettings {
+    enum class Backend { Serial, Simulated };
+    Backend backend = Backend::Simulated;
+    QString turntablePort;
+    qint32 turntableBaud = 115200;
+    QString gyroPort;
+    qint32 gyroBaud = 921600;
+    SimulationConfig simulation;   ///< the simulated instrument (truth, errors)
+    double timeScale = 1.0;        ///< simulated seconds per wall second
+};
+
+struct Devices {
+    std::unique_ptr<Turntable> turntable;
+    std::unique_ptr<Acquisition> acquisition;
+    /// The simulated instrument behind both (fault knobs, truth); null for serial devices.
+    std::unique_ptr<SimulatedInstrument> simulated;
+    ~Devices();
+    Devices();
+    Devices(Devices&&) noexcept;
+    Devices& operator=(Devices&&) noexcept;
+};
+
+/// "" and the devices, or an error naming the setting that is wrong (no device is opened yet:
+/// call connectDevice() on each).
+QString createDevices(const DeviceSettings& settings, Devices& out);
+
+}  // namespace nf::devices

@@ -1,0 +1,30 @@
+// A Link over a serial port (QSerialPort). Accepts enumerated port names ("ttyUSB0") and typed
+// device paths, including pseudo-terminals ("/dev/pts/5", or a symlink to one), which port
+// enumeration does not list.
+#pragma once
+
+#include <QSerialPort>
+
+#include "devices/link/link.h"
+
+namespace nf::devices {
+
+class SerialLink : public Link {
+    Q_OBJECT
+public:
+    SerialLink(const QString& port, qint32 baud, QObject* parent = nullptr);
+    bool open(QString* error) override;
+    void close() override;
+    bool isOpen() const override;
+    void write(const QByteArray& bytes) override;
+    QByteArray readAll() override;
+    QString description() const override;
+
+private:
+    void onError(QSerialPort::SerialPortError error);
+    QSerialPort port_;
+    QString name_;
+    qint32 baud_;
+};
+
+}  // namespace nf::devices

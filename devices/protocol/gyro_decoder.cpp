@@ -1,0 +1,172 @@
+#include "devices/protocol/gyro_decoder.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace nf::protocol {
+namespace {
+
+// Version, type and length of every sample frame as one little-endian word: one compare
+// recognises the common case, and its CRC can start from the constant register below.
+constexpr std::uint8_t kSampleHeader[4] = {kProtocolVersion, static_cast<std::uint8_t>(FrameType::Sample),
+                                           static_cast<std::uint8_t>(kSamplePayloadBytes), 0};
+constexpr std::uint32_t kSampleHeaderWord = loadLe32(kSampleHeader);
+
+constexpr std::uint16_t crcBitwise(std::uint16_t crc, const std::uint8_t* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        crc = static_cast<std::uint16_t>(crc ^ (p[i] << 8));
+        for (int bit = 0; bit < 8; ++bit)
+            crc = static_cast<std::uint16_t>((crc & 0x8000u) ? (crc << 1) ^ 0x1021u : crc << 1);
+    }
+    return crc;
+}
+
+constexpr std::uint16_t kSampleHeaderCrc = crcBitwise(0xFFFFu, kSampleHeader, sizeof kSampleHeader);
+
+}  // namespace
+
+void GyroFrameDecoder::feed(const std::uint8_t* data, std::size_t n, std::vector<Sample>& out) {
+    stats_.bytes += n;
+    // A frame begun in an earlier feed: complete it in the buffer, then go back to decoding
+    // in place as soon as the undecided bytes all lie in the new data.
+    while (buffered_ > 0 && n > 0) {
+        const std::size_t old = buffered_;
+        const std::size_t take = std::min(n, bytesToDecideFront());
+        std::memcpy(buffer_.data() + buffered_, data, take);
+        buffered_ += take;
+        const std::size_t used = decode(buffer_.data(), buffered_, out);
+        if (used >= old) {
+            buffered_ = 0;
+            data += used - old;
+            n -= used - old;
+        } else {
+            std::memmove(buffer_.data(), buffer_.data() + used, buffered_ - used);
+            buffered_ -= used;
+            data += take;
+            n -= take;
+        }
+    }
+    if (n == 0) return;
+    const std::size_t used = decode(data, n, out);
+    buffered_ = n - used;
+    std::memcpy(buffer_.data(), data + used, buffered_);
+}
+
+void GyroFrameDecoder::reset() {
+    buffered_ = 0;
+    stats_ = {};
+    lastSequence_ = 0;
+    haveSequence_ = false;
+    locked_ = true;
+}
+
+// The buffer starts with an undecided candidate (decode() consumed everything before it):
+// a sync byte, or a sync word with less than its whole frame behind it.
+std::size_t GyroFrameDecoder::bytesToDecideFront() const {
+    if (buffered_ < kHeaderBytes) return kHeaderBytes - buffered_;
+    return loadLe16(buffer_.data() + 4) + kFrameOverheadBytes - buffered_;
+}
+
+// Decodes p[0, n) as far as it can be decided and returns how many bytes were consumed;
+// the rest is the beginning of a candidate frame that needs more bytes.
+std::size_t GyroFrameDecoder::decode(const std::uint8_t* p, std::size_t n, std::vector<Sample>& out) {
+    std::size_t i = 0;
+    while (i < n) {
+        const std::uint8_t* f = p + i;
+        const std::size_t avail = n - i;
+        if (f[0] != kSync0 || (avail >= 2 && f[1] != kSync1)) {
+            i += skipGarbage(f, avail);
+            continue;
+        }
+        if (avail < kHeaderBytes) break;
+        if (loadLe32(f + 2) == kSampleHeaderWord) {
+            if (avail < kSampleFrameBytes) break;
+            if (frameCrcUpdate(kSampleHeaderCrc, f + kHeaderBytes, kSamplePayloadBytes) ==
+                loadLe16(f + kHeaderBytes + kSamplePayloadBytes)) {
+                acceptSample(f + kHeaderBytes, out);
+                i += kSampleFrameBytes;
+            } else {
+                i += rejectCandidate(stats_.crcErrors);
+            }
+            continue;
+        }
+        if (f[2] != kProtocolVersion) {
+            i += rejectCandidate(stats_.badVersion);
+            continue;
+        }
+        const std::size_t length = loadLe16(f + 4);
+        if (!isPlausibleLength(f[3], length)) {
+            i += rejectCandidate(stats_.badLength);
+            continue;
+        }
+        if (avail < length + kFrameOverheadBytes) break;
+        if (frameCrc(f, length) != loadLe16(f + kHeaderBytes + length)) {
+            i += rejectCandidate(stats_.crcErrors);
+            continue;
+        }
+        acceptControl(f, length, out);
+        i += length + kFrameOverheadBytes;
+    }
+    return i;
+}
+
+// Only the failed sync byte is dropped: the candidate's claimed extent may hold a real frame.
+std::size_t GyroFrameDecoder::rejectCandidate(std::uint64_t& reason) {
+    ++reason;
+    loseLock();
+    ++stats_.discardedBytes;
+    return 1;
+}
+
+// Drops bytes up to the next possible sync byte; p[0] is not the start of a frame.
+std::size_t GyroFrameDecoder::skipGarbage(const std::uint8_t* p, std::size_t n) {
+    loseLock();
+    const void* next = n > 1 ? std::memchr(p + 1, kSync0, n - 1) : nullptr;
+    const std::size_t skipped = next ? static_cast<std::size_t>(static_cast<const std::uint8_t*>(next) - p) : n;
+    stats_.discardedBytes += skipped;
+    return skipped;
+}
+
+void GyroFrameDecoder::loseLock() {
+    if (locked_) ++stats_.resyncs;
+    locked_ = false;
+}
+
+void GyroFrameDecoder::acceptSample(const std::uint8_t* payload, std::vector<Sample>& out) {
+    const Sample s = decodeSamplePayload(payload);
+    if (haveSequence_ && s.sequence != lastSequence_ + 1) noteSequenceJump(s.sequence);
+    lastSequence_ = s.sequence;
+    haveSequence_ = true;
+    locked_ = true;
+    ++stats_.frames;
+    ++stats_.sampleFrames;
+    stats_.frameBytes += kSampleFrameBytes;
+    out.push_back(s);
+}
+
+void GyroFrameDecoder::noteSequenceJump(std::uint32_t sequence) {
+    const std::uint32_t missing = sequence - lastSequence_ - 1u;  // modulo 2^32
+    if (missing < 0x80000000u) {
+        ++stats_.sequenceGaps;
+        stats_.lostFrames += missing;
+    } else {
+        ++stats_.sequenceRegressions;
+    }
+}
+
+void GyroFrameDecoder::acceptControl(const std::uint8_t* frame, std::size_t length, const std::vector<Sample>& out) {
+    const auto type = static_cast<FrameType>(frame[3]);
+    switch (type) {
+        case FrameType::Identity: ++stats_.identityFrames; break;
+        case FrameType::Config: ++stats_.configFrames; break;
+        case FrameType::Ack: ++stats_.ackFrames; break;
+        case FrameType::Error: ++stats_.errorFrames; break;
+        default: ++stats_.unknownTypeFrames; break;
+    }
+    locked_ = true;
+    ++stats_.frames;
+    stats_.frameBytes += length + kFrameOverheadBytes;
+    if (onControl_) onControl_(ControlFrame{type, std::span(frame + kHeaderBytes, length), out.size()});
+}
+
+}  // namespace nf::protocol

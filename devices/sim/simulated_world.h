@@ -1,0 +1,50 @@
+// One simulated instrument: the turntable controller model and the acquisition board, sharing
+// one table (the board's gyro and encoder see the motion the controller commands) and one
+// clock. The in-process simulated backend and the pty emulator both drive a world.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/simulator.h"
+#include "devices/sim/board_engine.h"
+#include "devices/sim/turntable_model.h"
+
+namespace nf::devicesim {
+
+/// The turntable model as the simulator's TableMotion.
+class ModelMotion : public TableMotion {
+public:
+    explicit ModelMotion(TurntableModel& model) : model_(model) {}
+    Step advance(double h) override;
+    double angle() const override { return model_.unwrappedAngle(); }
+    double rate() const override { return model_.trueRate(); }
+
+private:
+    TurntableModel& model_;
+};
+
+class SimulatedWorld {
+public:
+    /// config: site, instrument and gyro/encoder errors of the simulated instrument; its
+    /// azimuth is the truth. The table starts at rest at config.start_angle_rad.
+    explicit SimulatedWorld(const SimulationConfig& config);
+
+    TurntableModel& turntable() { return turntable_; }
+    BoardEngine& board() { return *board_; }
+    const SimulationConfig& config() const { return config_; }
+
+    /// Advance the whole instrument by dt of simulated time; board frames are appended.
+    void advance(double dt, std::vector<std::uint8_t>& boardOut);
+    double time() const { return time_; }
+
+private:
+    SimulationConfig config_;
+    TurntableModel turntable_;
+    ModelMotion motion_;
+    std::unique_ptr<BoardEngine> board_;
+    double time_ = 0.0;
+};
+
+}  // namespace nf::devicesim

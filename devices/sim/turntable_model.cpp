@@ -1,0 +1,568 @@
+#include "devices/sim/turntable_model.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include "core/units.h"
+
+namespace nf::devicesim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Relative slack on limit comparisons, so that a limit given in degrees and converted the
+// same way as the command is never refused by rounding.
+constexpr double kLimitSlack = 1e-12;
+// A target closer than this (rad, ~2e-4 arcsec) counts as reached; also the tolerance of the
+// "can we still stop before it" test, so that rounding never sends HOME round a full turn.
+constexpr double kAngleTolerance = 1e-9;
+
+constexpr double kMinAccel = TurntableModel::kMinAccelerationDeg * kDegToRad;
+constexpr double kMaxAccel = TurntableModel::kMaxAccelerationDeg * kDegToRad;
+
+double signOf(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+// Error texts echo what the host sent; the echo must not break the one-line ASCII reply.
+std::string sanitize(std::string_view text) {
+    constexpr std::size_t kMaxEcho = 32;
+    std::string out;
+    const std::size_t n = std::min(text.size(), kMaxEcho);
+    out.reserve(n + 3);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        out.push_back(c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?');
+    }
+    if (text.size() > kMaxEcho) out += "...";
+    return out;
+}
+
+// to_chars, not printf: the emulator runs inside a QCoreApplication, which sets the user's
+// locale, and a decimal comma would break the wire format.
+std::string fixed3(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
+    if (r.ec != std::errc()) return "nan";
+    std::string s(buf, r.ptr);
+    if (s == "-0.000") s = "0.000";
+    return s;
+}
+
+std::string shortNumber(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+    if (r.ec != std::errc()) return "?";
+    return std::string(buf, r.ptr);
+}
+
+std::string hexUpper(std::uint32_t v) {
+    char buf[16];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, 16);
+    std::string s(buf, r.ptr);
+    for (char& c : s)
+        if (c >= 'a' && c <= 'f') c = static_cast<char>(c - 'a' + 'A');
+    return s;
+}
+
+bool isBlank(char c) { return c == ' ' || c == '\t'; }
+
+std::string_view trim(std::string_view s) {
+    auto edge = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+    while (!s.empty() && edge(s.front())) s.remove_prefix(1);
+    while (!s.empty() && edge(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+std::string_view nextToken(std::string_view& rest) {
+    while (!rest.empty() && isBlank(rest.front())) rest.remove_prefix(1);
+    std::size_t n = 0;
+    while (n < rest.size() && !isBlank(rest[n])) ++n;
+    const std::string_view token = rest.substr(0, n);
+    rest.remove_prefix(n);
+    return token;
+}
+
+// Decimal number, optional sign and exponent, finite, the whole token.
+bool parseNumber(std::string_view token, double& value) {
+    std::string_view digits = token;
+    if (!digits.empty() && digits.front() == '+') {
+        digits.remove_prefix(1);
+        if (!digits.empty() && digits.front() == '-') return false;
+    }
+    if (digits.empty()) return false;
+    // from_chars would accept "inf" and "nan" spelled out; they are not decimal numbers.
+    const char lead = digits.front() == '-' && digits.size() > 1 ? digits[1] : digits.front();
+    if (!((lead >= '0' && lead <= '9') || lead == '.')) return false;
+    double v = 0.0;
+    const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v,
+                                   std::chars_format::general);
+    if (r.ec != std::errc() || r.ptr != digits.data() + digits.size()) return false;
+    if (!std::isfinite(v)) return false;
+    value = v;
+    return true;
+}
+
+std::string_view faultText(TurntableFault f) {
+    switch (f) {
+        case TurntableFault::Drive: return "drive fault";
+        case TurntableFault::OverSpeed: return "over-speed";
+        case TurntableFault::Encoder: return "encoder fault";
+    }
+    return "fault";
+}
+
+}  // namespace
+
+std::string_view turntableStateName(TurntableState state) {
+    switch (state) {
+        case TurntableState::Idle: return "IDLE";
+        case TurntableState::Accel: return "ACCEL";
+        case TurntableState::Run: return "RUN";
+        case TurntableState::Decel: return "DECEL";
+        case TurntableState::Homing: return "HOMING";
+        case TurntableState::Moving: return "MOVING";
+        case TurntableState::Fault: return "FAULT";
+    }
+    return "FAULT";
+}
+
+// ---- StepProfile -----------------------------------------------------------------------
+
+double StepProfile::rateAt(double tau) const {
+    double t = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const MotionSegment& s = segments[i];
+        if (tau <= t + s.duration || i + 1 == count) {
+            const double e = std::clamp(tau - t, 0.0, s.duration);
+            return s.rate0 + s.accel * e;
+        }
+        t += s.duration;
+    }
+    return rateStart;
+}
+
+double StepProfile::angleAt(double tau) const {
+    double t = 0.0;
+    double angle = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const MotionSegment& s = segments[i];
+        const bool last = tau <= t + s.duration || i + 1 == count;
+        const double e = last ? std::clamp(tau - t, 0.0, s.duration) : s.duration;
+        angle += s.rate0 * e + 0.5 * s.accel * e * e;
+        if (last) break;
+        t += s.duration;
+    }
+    return angle;
+}
+
+// ---- construction ----------------------------------------------------------------------
+
+TurntableModel::TurntableModel() : TurntableModel(Config{}) {}
+
+TurntableModel::TurntableModel(Config config) : cfg_(std::move(config)) {
+    auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+    if (!positive(cfg_.max_rate) || !positive(cfg_.move_rate) || !positive(cfg_.coast_decel))
+        throw std::invalid_argument("TurntableModel: rates and decelerations must be finite and > 0");
+    if (!(cfg_.acceleration >= kMinAccel && cfg_.acceleration <= kMaxAccel))
+        throw std::invalid_argument("TurntableModel: acceleration outside the ACC range");
+    if (!std::isfinite(cfg_.start_angle))
+        throw std::invalid_argument("TurntableModel: start angle must be finite");
+    if (cfg_.max_rate > kMaxRateLimit)
+        throw std::invalid_argument("TurntableModel: rate limit above kMaxRateLimit");
+    // The identity goes on the wire verbatim: it must keep the reply a single ASCII line.
+    if (cfg_.identity.empty() || std::any_of(cfg_.identity.begin(), cfg_.identity.end(), [](char c) {
+            return static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F;
+        }))
+        throw std::invalid_argument("TurntableModel: identity must be non-empty printable ASCII");
+    maxRate_ = cfg_.max_rate;
+    accel_ = cfg_.acceleration;
+    const double a0 = units::wrapTwoPi(cfg_.start_angle);
+    startPlan(a0, 0.0);
+    endPlanAt(a0, 0.0);
+}
+
+// ---- plans -----------------------------------------------------------------------------
+
+void TurntableModel::startPlan(double angle, double rate) {
+    planSize_ = 0;
+    cursor_ = Cursor{};
+    // The start of the next phase is kept in the first slot until a phase is appended.
+    plan_[0] = Phase{0.0, 0.0, rate, angle};
+}
+
+void TurntableModel::addPhase(double duration, double accel) {
+    if (!(duration > 0.0) || planSize_ + 1 >= kMaxPhases) return;
+    Phase& p = plan_[planSize_];
+    p.duration = duration;
+    p.accel = accel;
+    const double rate1 = p.rate0 + accel * duration;
+    const double angle1 = p.angle0 + p.rate0 * duration + 0.5 * accel * duration * duration;
+    ++planSize_;
+    plan_[planSize_] = Phase{0.0, 0.0, rate1, angle1};
+}
+
+void TurntableModel::endPlanAt(double angle, double rate) {
+    // Snapping the tail to the exact target removes the rounding of the closed forms, so a
+    // finished HOME is on the index and a finished ramp is at the commanded rate exactly.
+    plan_[planSize_] = Phase{kInf, 0.0, rate, angle};
+    ++planSize_;
+}
+
+void TurntableModel::planRamp(double target_rate, double accel_limit) {
+    const double w = trueRate();
+    startPlan(unwrappedAngle(), w);
+    const double dw = target_rate - w;
+    addPhase(std::abs(dw) / accel_limit, signOf(dw) * accel_limit);
+    endPlanAt(plan_[planSize_].angle0, target_rate);
+}
+
+void TurntableModel::planMove(double target_angle_rad, Mode mode) {
+    mode_ = mode;
+    moveTarget_ = target_angle_rad;
+    commanded_ = 0.0;
+    const double theta = unwrappedAngle();
+    const double w = trueRate();
+    const double a = accel_;
+    const double s = std::abs(w);
+
+    double dir = signOf(w);
+    double distance = 0.0;
+    if (dir == 0.0) {
+        const double d = units::wrapPi(target_angle_rad - theta);
+        dir = d >= 0.0 ? 1.0 : -1.0;
+        distance = std::abs(d);
+        if (distance < kAngleTolerance) {
+            startPlan(theta, 0.0);
+            endPlanAt(theta + d, 0.0);
+            return;
+        }
+    } else {
+        // Keep turning the way we go: the first occurrence of the target beyond the braking
+        // distance, so the table never has to overshoot and come back.
+        const double braking = s * s / (2.0 * a);
+        distance = dir > 0.0 ? units::wrapTwoPi(target_angle_rad - theta)
+                             : units::wrapTwoPi(theta - target_angle_rad);
+        if (distance < braking - kAngleTolerance)
+            distance += kTwoPi * std::ceil((braking - kAngleTolerance - distance) / kTwoPi);
+    }
+
+    const double cruise = std::max(std::min(std::max(cfg_.move_rate, s), maxRate_), s);
+    double peak = std::max(std::sqrt((2.0 * a * distance + s * s) / 2.0), s);
+    double cruiseTime = 0.0;
+    if (peak > cruise) {
+        peak = cruise;
+        const double rampDistance = (2.0 * cruise * cruise - s * s) / (2.0 * a);
+        cruiseTime = std::max(distance - rampDistance, 0.0) / cruise;
+    }
+    startPlan(theta, w);
+    addPhase((peak - s) / a, dir * a);
+    addPhase(cruiseTime, 0.0);
+    addPhase(peak / a, -dir * a);
+    endPlanAt(theta + dir * distance, 0.0);
+}
+
+double TurntableModel::planPeakSpeed() const {
+    // Rate is linear inside a phase, so its extremes are at phase boundaries.
+    double peak = std::abs(trueRate());
+    for (std::size_t i = cursor_.index + 1; i < planSize_; ++i)
+        peak = std::max(peak, std::abs(plan_[i].rate0));
+    return peak;
+}
+
+// ---- time ------------------------------------------------------------------------------
+
+template <class Visit>
+TurntableModel::Cursor TurntableModel::walk(double dt, Visit&& visit) const {
+    Cursor c = cursor_;
+    double remaining = dt;
+    while (remaining > 0.0) {
+        const Phase& p = plan_[c.index];
+        const double left = p.duration - c.elapsed;  // infinite for the tail: the loop ends there
+        if (remaining < left) {
+            visit(p, c.elapsed, remaining);
+            const double y = remaining - c.compensation;
+            const double t = c.elapsed + y;
+            c.compensation = (t - c.elapsed) - y;
+            c.elapsed = t;
+            break;
+        }
+        if (left > 0.0) visit(p, c.elapsed, left);
+        remaining -= std::max(left, 0.0);
+        ++c.index;
+        c.elapsed = 0.0;
+        c.compensation = 0.0;
+    }
+    return c;
+}
+
+void TurntableModel::advance(double dt_s) {
+    if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return;
+    cursor_ = walk(dt_s, [](const Phase&, double, double) {});
+    const double y = dt_s - timeCompensation_;
+    const double t = time_ + y;
+    timeCompensation_ = (t - time_) - y;
+    time_ = t;
+}
+
+StepProfile TurntableModel::stepProfile(double dt_s) const {
+    StepProfile out;
+    out.angleStart = unwrappedAngle();
+    out.rateStart = trueRate();
+    out.rateEnd = out.rateStart;
+    if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return out;
+    out.dt = dt_s;
+    walk(dt_s, [&out](const Phase& p, double from, double len) {
+        if (out.count == StepProfile::kMaxSegments) return;  // a plan never has more phases
+        const MotionSegment seg{len, p.rate0 + p.accel * from, p.accel};
+        out.segments[out.count++] = seg;
+        out.angleIncrement += seg.rate0 * len + 0.5 * seg.accel * len * len;
+        out.rateEnd = seg.rate0 + seg.accel * len;
+    });
+    out.constantAcceleration = out.count <= 1;
+    return out;
+}
+
+// ---- state -----------------------------------------------------------------------------
+
+double TurntableModel::unwrappedAngle() const {
+    const Phase& p = plan_[cursor_.index];
+    const double e = cursor_.elapsed;
+    return p.angle0 + p.rate0 * e + 0.5 * p.accel * e * e;
+}
+
+double TurntableModel::trueAngle() const { return units::wrapTwoPi(unwrappedAngle()); }
+
+double TurntableModel::trueRate() const {
+    const Phase& p = plan_[cursor_.index];
+    const double w = p.rate0 + p.accel * cursor_.elapsed;
+    if (cursor_.index + 1 >= planSize_) return w;
+    // Rounding of elapsed near the end of a phase must not carry the rate past the phase's
+    // exact end rate: a braking table would otherwise show a tiny reversed rate.
+    const double w1 = plan_[cursor_.index + 1].rate0;
+    return std::clamp(w, std::min(p.rate0, w1), std::max(p.rate0, w1));
+}
+
+TurntableState TurntableModel::state() const {
+    if (faults_ != 0) return TurntableState::Fault;
+    const Phase& p = plan_[cursor_.index];
+    const bool finished = cursor_.index + 1 == planSize_;
+    switch (mode_) {
+        case Mode::Home: return finished ? TurntableState::Idle : TurntableState::Homing;
+        case Mode::Move: return finished ? TurntableState::Idle : TurntableState::Moving;
+        case Mode::Coast: return TurntableState::Idle;  // only reachable with faults cleared
+        case Mode::Rate: break;
+    }
+    if (finished) return trueRate() == 0.0 ? TurntableState::Idle : TurntableState::Run;
+    // Decided from the exact ends of the ramp, not the sign of the current rate, so that
+    // rounding at the very end of a braking ramp cannot flip DECEL into ACCEL.
+    const double target = plan_[cursor_.index + 1].rate0;
+    if (target == 0.0) return TurntableState::Decel;
+    if (p.rate0 * target >= 0.0)
+        return std::abs(target) > std::abs(p.rate0) ? TurntableState::Accel : TurntableState::Decel;
+    return std::abs(p.accel) * cursor_.elapsed < std::abs(p.rate0) ? TurntableState::Decel
+                                                                   : TurntableState::Accel;
+}
+
+// ---- commands --------------------------------------------------------------------------
+
+TurntableResult TurntableModel::fail(TurntableError code, std::string text) {
+    lastCode_ = code;
+    lastText_ = text;
+    return TurntableResult{code, std::move(text)};
+}
+
+TurntableResult TurntableModel::motionAllowed() const {
+    if (refuse_) return {TurntableError::NotAllowed, "not allowed in this state: remote control refused"};
+    for (TurntableFault f : {TurntableFault::Drive, TurntableFault::OverSpeed, TurntableFault::Encoder})
+        if (faults_ & turntableFaultBit(f))
+            return {static_cast<TurntableError>(static_cast<int>(f)), std::string(faultText(f))};
+    return {};
+}
+
+TurntableResult TurntableModel::setRate(double rad_per_s) {
+    if (!std::isfinite(rad_per_s))
+        return fail(TurntableError::BadArgument, "bad argument: rate not finite");
+    if (std::abs(rad_per_s) > maxRate_ * (1.0 + kLimitSlack))
+        return fail(TurntableError::BadArgument,
+                    "bad argument: rate " + shortNumber(rad_per_s * kRadToDeg) +
+                        " exceeds the limit " + fixed3(maxRate_ * kRadToDeg));
+    if (auto r = motionAllowed(); !r.ok()) return fail(r.code, std::move(r.text));
+    mode_ = Mode::Rate;
+    commanded_ = rad_per_s;
+    planRamp(rad_per_s, accel_);
+    return {};
+}
+
+TurntableResult TurntableModel::setAcceleration(double rad_per_s2) {
+    if (!(rad_per_s2 >= kMinAccel * (1.0 - kLimitSlack) && rad_per_s2 <= kMaxAccel * (1.0 + kLimitSlack)))
+        return fail(TurntableError::BadArgument,
+                    "bad argument: acceleration " + shortNumber(rad_per_s2 * kRadToDeg) +
+                        " outside [" + shortNumber(kMinAccelerationDeg) + ", " +
+                        shortNumber(kMaxAccelerationDeg) + "]");
+    accel_ = rad_per_s2;
+    // A ramp or move under way continues under the new limit; coasting is friction, not drive.
+    switch (mode_) {
+        case Mode::Rate: planRamp(commanded_, accel_); break;
+        case Mode::Home:
+        case Mode::Move:
+            if (cursor_.index + 1 != planSize_) planMove(moveTarget_, mode_);
+            break;
+        case Mode::Coast: break;
+    }
+    return {};
+}
+
+TurntableResult TurntableModel::stop() {
+    if (refuse_) return fail(TurntableError::NotAllowed, "not allowed in this state: remote control refused");
+    if (faults_ != 0) {
+        if (!atRest())
+            return fail(TurntableError::NotAllowed, "not allowed in this state: coasting down");
+        faults_ = 0;
+        mode_ = Mode::Rate;
+        commanded_ = 0.0;
+        const double theta = unwrappedAngle();
+        startPlan(theta, 0.0);
+        endPlanAt(theta, 0.0);
+        return {};
+    }
+    mode_ = Mode::Rate;
+    commanded_ = 0.0;
+    planRamp(0.0, accel_);
+    return {};
+}
+
+TurntableResult TurntableModel::home() {
+    if (auto r = motionAllowed(); !r.ok()) return fail(r.code, std::move(r.text));
+    planMove(0.0, Mode::Home);
+    return {};
+}
+
+TurntableResult TurntableModel::moveTo(double rad) {
+    if (!(rad >= 0.0 && rad < kTwoPi))
+        return fail(TurntableError::BadArgument,
+                    "bad argument: position " + shortNumber(rad * kRadToDeg) + " outside [0, 360)");
+    if (auto r = motionAllowed(); !r.ok()) return fail(r.code, std::move(r.text));
+    planMove(rad, Mode::Move);
+    return {};
+}
+
+TurntableResult TurntableModel::takeLastError() {
+    TurntableResult r{lastCode_, lastCode_ == TurntableError::None ? std::string("none") : lastText_};
+    lastCode_ = TurntableError::None;
+    lastText_.clear();
+    return r;
+}
+
+// ---- knobs -----------------------------------------------------------------------------
+
+void TurntableModel::tripFault(TurntableFault fault) {
+    faults_ |= turntableFaultBit(fault);
+    lastCode_ = static_cast<TurntableError>(static_cast<int>(fault));
+    lastText_ = std::string(faultText(fault));
+    mode_ = Mode::Coast;
+    commanded_ = 0.0;
+    planRamp(0.0, cfg_.coast_decel);
+}
+
+void TurntableModel::injectFault(TurntableFault fault) {
+    if (mode_ == Mode::Coast) {
+        // Already coasting: re-planning would only restart the same deceleration.
+        faults_ |= turntableFaultBit(fault);
+        lastCode_ = static_cast<TurntableError>(static_cast<int>(fault));
+        lastText_ = std::string(faultText(fault));
+        return;
+    }
+    tripFault(fault);
+}
+
+void TurntableModel::setMaxRate(double rad_per_s) {
+    if (!(rad_per_s > 0.0 && rad_per_s <= kMaxRateLimit))
+        throw std::invalid_argument("TurntableModel::setMaxRate: rate must be in (0, kMaxRateLimit]");
+    maxRate_ = rad_per_s;
+    if (planPeakSpeed() > rad_per_s * (1.0 + kLimitSlack)) injectFault(TurntableFault::OverSpeed);
+}
+
+// ---- protocol edge ---------------------------------------------------------------------
+
+std::string TurntableModel::formatStat() const {
+    double deg = trueAngle() * kRadToDeg;
+    if (deg >= 360.0) deg -= 360.0;
+    std::string angle = fixed3(deg);
+    // Just below 360 rounds up to "360.000", outside the documented [0, 360).
+    if (angle == "360.000") angle = "0.000";
+    std::string out = "STAT ";
+    out += turntableStateName(state());
+    out += ' ';
+    out += fixed3(trueRate() * kRadToDeg);
+    out += ' ';
+    out += angle;
+    out += ' ';
+    out += hexUpper(faults_);
+    return out;
+}
+
+std::string TurntableModel::handleLine(std::string_view line) {
+    auto reply = [](const TurntableResult& r) {
+        return r.ok() ? std::string("OK") : "ERR " + std::to_string(static_cast<int>(r.code)) + " " + r.text;
+    };
+    auto error = [&](TurntableError code, std::string text) { return reply(fail(code, std::move(text))); };
+
+    if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.size() > kMaxLineLength)
+        return error(TurntableError::BadArgument,
+                     "bad argument: line longer than " + std::to_string(kMaxLineLength) + " bytes");
+
+    std::string_view rest = trim(line);
+    const std::string_view command = nextToken(rest);
+    if (command.empty()) return error(TurntableError::UnknownCommand, "unknown command: empty line");
+    const std::string_view argument = nextToken(rest);
+    const std::string_view extra = nextToken(rest);
+
+    enum class Arg { None, Number };
+    struct Entry {
+        std::string_view name;
+        Arg arg;
+    };
+    static constexpr Entry kCommands[] = {
+        {"ID?", Arg::None},    {"RATE", Arg::Number}, {"ACC", Arg::Number}, {"STOP", Arg::None},
+        {"HOME", Arg::None},   {"POS", Arg::Number},  {"STAT?", Arg::None}, {"ERR?", Arg::None},
+    };
+    const Entry* entry = nullptr;
+    for (const Entry& e : kCommands)
+        if (e.name == command) entry = &e;
+    if (entry == nullptr) return error(TurntableError::UnknownCommand, "unknown command: " + sanitize(command));
+
+    double value = 0.0;
+    if (entry->arg == Arg::Number) {
+        if (argument.empty()) return error(TurntableError::BadArgument, "bad argument: missing value");
+        if (!parseNumber(argument, value))
+            return error(TurntableError::BadArgument, "bad argument: " + sanitize(argument));
+        if (!extra.empty()) return error(TurntableError::BadArgument, "bad argument: unexpected " + sanitize(extra));
+    } else if (!argument.empty()) {
+        return error(TurntableError::BadArgument, "bad argument: unexpected " + sanitize(argument));
+    }
+
+    const std::string_view name = entry->name;
+    if (name == "ID?") return "ID " + cfg_.identity;
+    if (name == "STAT?") return formatStat();
+    if (name == "ERR?") {
+        const TurntableResult last = takeLastError();
+        return "ERR " + std::to_string(static_cast<int>(last.code)) + " " + last.text;
+    }
+    if (name == "RATE") return reply(setRate(value * kDegToRad));
+    if (name == "ACC") return reply(setAcceleration(value * kDegToRad));
+    if (name == "STOP") return reply(stop());
+    if (name == "HOME") return reply(home());
+    // POS: range checked in degrees, where the contract states it; the conversion of a value
+    // just below 360 may round to 2*pi, which is the same angle as 0.
+    if (!(value >= 0.0 && value < 360.0))
+        return error(TurntableError::BadArgument, "bad argument: position " + sanitize(argument) + " outside [0, 360)");
+    return reply(moveTo(units::wrapTwoPi(value * kDegToRad)));
+}
+
+}  // namespace nf::devicesim

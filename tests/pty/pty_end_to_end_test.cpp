@@ -1,0 +1,157 @@
+// The whole serial path over real pseudo-terminals: `northfinder-cli emulate` serves both
+// instruments, the real serial drivers talk to them, the estimator runs on what arrives.
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <cmath>
+
+#include "core/epoch_builder.h"
+#include "core/estimator.h"
+#include "devices/client/protocol_acquisition.h"
+#include "devices/client/protocol_turntable.h"
+#include "devices/link/serial_link.h"
+#include "qt_wait.h"
+#include "session.h"
+
+namespace nf::devices {
+namespace {
+
+using test::waitFor;
+
+class Emulator {
+public:
+    explicit Emulator(const QStringList& extra) {
+        test::qtApp();
+        turntable_ = dir_.filePath("turntable");
+        gyro_ = dir_.filePath("gyro");
+        QStringList args{"emulate", "--turntable-link", turntable_, "--gyro-link", gyro_, "--azimuth", "123",
+                         "--arw", "0.003", "--exit-after", "60"};
+        args += extra;
+        process_.setProcessChannelMode(QProcess::SeparateChannels);
+        process_.start(QString(NF_BIN_DIR) + "/northfinder-cli", args);
+        ready_ = process_.waitForStarted(5000) && waitFor([this] { return output().contains("gyro: "); }, 5000);
+    }
+    ~Emulator() {
+        process_.terminate();
+        if (!process_.waitForFinished(3000)) process_.kill();
+    }
+    QString output() {
+        out_ += QString::fromUtf8(process_.readAllStandardOutput());
+        return out_;
+    }
+    bool ready() const { return ready_; }
+    QString turntable() const { return turntable_; }
+    QString gyro() const { return gyro_; }
+
+private:
+    QTemporaryDir dir_;
+    QProcess process_;
+    QString turntable_, gyro_, out_;
+    bool ready_ = false;
+};
+
+struct Client {
+    ProtocolTurntable turntable;
+    ProtocolAcquisition board;
+    QVector<Sample> samples;
+    QStringList errors;
+    bool turntableUp = false, boardUp = false, boardGone = false;
+    Client(const QString& tt, const QString& gy, qint32 gyroBaud = 921600)
+        : turntable(new SerialLink(tt, 115200)), board(new SerialLink(gy, gyroBaud)) {
+        QObject::connect(&board, &Acquisition::samplesReceived, [this](const QVector<Sample>& v) { samples += v; });
+        QObject::connect(&board, &Acquisition::errorOccurred, [this](const QString& m) { errors << m; });
+        QObject::connect(&turntable, &Turntable::errorOccurred, [this](const QString& m) { errors << m; });
+        QObject::connect(&turntable, &Turntable::connected, [this](const QString&) { turntableUp = true; });
+        QObject::connect(&board, &Acquisition::connected, [this](const BoardInfo&) { boardUp = true; });
+        QObject::connect(&board, &Acquisition::disconnected, [this](const QString&) { boardGone = true; });
+    }
+    bool connectBoth() {
+        turntable.connectDevice();
+        board.connectDevice();
+        return waitFor([this] { return turntableUp && boardUp; }, 3000);
+    }
+};
+
+TEST(PtyEndToEnd, ShortSessionGivesTheSimulatedAzimuthWithin3Sigma) {
+    Emulator emu({"--time-scale", "10"});
+    ASSERT_TRUE(emu.ready()) << emu.output().toStdString();
+    Client c(emu.turntable(), emu.gyro());
+    ASSERT_TRUE(c.connectBoth()) << c.errors.join("; ").toStdString();
+    c.turntable.setAcceleration(20.0 * kDegToRad);
+    c.turntable.setRate(10.0 * kDegToRad);
+    // Settle: 1 s of simulated time is 0.1 s here.
+    waitFor([] { return false; }, 300);
+    c.board.startStreaming();
+    ASSERT_TRUE(waitFor([&] { return c.samples.size() >= 60000; }, 15000)) << c.samples.size();
+    c.board.stopStreaming();
+    waitFor([&] { return !c.board.isStreaming(); }, 1000);
+    EXPECT_EQ(c.board.statistics().lostFrames, 0u);
+    EXPECT_EQ(c.board.statistics().crcErrors, 0u);
+
+    const SimulationConfig truth = test::paperSession(123.0, 60);
+    EpochBuilder builder(truth.instrument.counts_per_turn);
+    const std::vector<Epoch> epochs = builder.convert(std::vector<Sample>(c.samples.begin(), c.samples.end()));
+    const FindResult r = estimate(epochs, truth.site, truth.instrument, {});
+    ASSERT_TRUE(r.valid) << r.problem;
+    EXPECT_LT(std::abs(test::azimuthError(r, truth)), 3.0 * r.sigma_rad)
+        << "error " << test::arcsec(test::azimuthError(r, truth)) << "\" sigma " << test::arcsec(r.sigma_rad);
+}
+
+TEST(PtyEndToEnd, UnplugIsReportedWithin1sKeepsTheSamplesAndReconnectWorks) {
+    Emulator emu({"--unplug-after", "1.5", "--replug-after", "1.0"});
+    ASSERT_TRUE(emu.ready());
+    Client c(emu.turntable(), emu.gyro());
+    ASSERT_TRUE(c.connectBoth());
+    c.board.startStreaming();
+    ASSERT_TRUE(waitFor([&] { return emu.output().contains("unplugged"); }, 5000));
+    QElapsedTimer sinceUnplug;
+    sinceUnplug.start();
+    ASSERT_TRUE(waitFor([&] { return c.boardGone; }, 1000)) << c.errors.join("; ").toStdString();
+    EXPECT_LT(sinceUnplug.elapsed(), 1000);
+    EXPECT_TRUE(c.errors.join(" ").contains("device disconnected")) << c.errors.join("; ").toStdString();
+    const qsizetype kept = c.samples.size();
+    EXPECT_GT(kept, 500);  // what arrived before the unplug is still there
+
+    // Plugged back in: the same driver object connects again, no restart needed.
+    ASSERT_TRUE(waitFor([&] { return emu.output().contains("replugged"); }, 3000));
+    c.boardUp = false;
+    c.board.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return c.boardUp; }, 3000)) << c.errors.join("; ").toStdString();
+    c.board.startStreaming();
+    ASSERT_TRUE(waitFor([&] { return c.samples.size() > kept + 200; }, 3000));
+}
+
+TEST(PtyEndToEnd, StalledTurntableGivesATimeoutNotAHang) {
+    Emulator emu({"--stall-turntable-after", "0.5"});
+    ASSERT_TRUE(emu.ready());
+    Client c(emu.turntable(), emu.gyro());
+    ASSERT_TRUE(c.connectBoth());
+    waitFor([] { return false; }, 700);
+    QElapsedTimer t;
+    t.start();
+    c.turntable.queryStatus();
+    ASSERT_TRUE(waitFor([&] { return c.errors.join(" ").contains("not answering"); }, 3000)) << c.errors.join("; ").toStdString();
+    EXPECT_LT(t.elapsed(), 2000);  // 500 ms timeout, one retry
+}
+
+TEST(PtyEndToEnd, TwentyKilohertzStreamArrivesWithoutGaps) {
+    Emulator emu({"--sample-rate", "20000"});
+    ASSERT_TRUE(emu.ready());
+    Client c(emu.turntable(), emu.gyro(), 4000000);
+    ASSERT_TRUE(c.connectBoth());
+    EXPECT_NEAR(c.board.info().sampleRate_hz, 20000.0, 1e-9);
+    c.board.startStreaming();
+    ASSERT_TRUE(waitFor([&] { return c.samples.size() >= 60000; }, 10000)) << c.samples.size();
+    const LinkStatistics s = c.board.statistics();
+    EXPECT_EQ(s.lostFrames, 0u);
+    EXPECT_EQ(s.sequenceGaps, 0u);
+    EXPECT_EQ(s.crcErrors, 0u);
+    for (qsizetype i = 1; i < c.samples.size(); ++i)
+        ASSERT_EQ(c.samples[i].sequence - c.samples[i - 1].sequence, 1u) << i;
+}
+
+}  // namespace
+}  // namespace nf::devices
