@@ -72,6 +72,7 @@ int runEmulate(const QStringList& args) {
     p.addOption(QCommandLineOption("stall-board-after", "The board stops sending after this long.", "s"));
     p.addOption(QCommandLineOption("stall-turntable-after", "The turntable stops answering after this long.", "s"));
     p.addOption(QCommandLineOption("turntable-fault-after", "A drive fault after this long.", "s"));
+    p.addOption(QCommandLineOption("turntable-refuse", "The controller refuses motion commands (local mode)."));
     p.addOption(QCommandLineOption("exit-after", "Stop after this long (default: until interrupted).", "s"));
     addSiteOptions(p);
     addInstrumentOptions(p);
@@ -99,6 +100,7 @@ int runEmulate(const QStringList& args) {
     for (double f : {faults.dropFraction, faults.corruptFraction, faults.garbageFraction})
         if (!(f >= 0 && f <= 1)) throw UsageError{"--drop, --corrupt, --garbage: fractions in [0, 1]"};
     world.turntable().setReplyDelay(optionalNumber(p, "reply-delay", 0.0) * 1e-3);
+    world.turntable().setRefuseCommands(p.isSet("turntable-refuse"));
 
     devices::PtyEndpoint turntablePty, boardPty;
     const QString boardLink = p.value("gyro-link");

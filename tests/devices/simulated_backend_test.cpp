@@ -51,15 +51,15 @@ TEST(SimulatedBackend, ConnectsAndReportsIdentityAndConfiguration) {
     EXPECT_NEAR(info.scaleFactor_rad * kRadToArcsec, 0.466, 1e-9);
 }
 
-TEST(SimulatedBackend, AcceleratedSessionGivesTheSimulatedAzimuth) {
+TEST(SimulatedBackend, TenMinuteSessionInSecondsGivesTheSimulatedAzimuth) {
     SimulationConfig c = test::paperSession(123.0, 1);
     c.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
-    Rig rig(50.0, c);  // 50x: 90 simulated seconds in under 2 s
+    Rig rig(300.0, c);  // 300x: ten simulated minutes in about two seconds
     rig.d.turntable->setAcceleration(20.0 * kDegToRad);
     rig.d.turntable->setRate(10.0 * kDegToRad);
     ASSERT_TRUE(waitFor([&] { return rig.d.simulated->world().turntable().trueRate() >= 10.0 * kDegToRad - 1e-9; }, 2000));
     rig.d.acquisition->startStreaming();
-    ASSERT_TRUE(waitFor([&] { return rig.samples.size() >= 90000; }, 10000)) << rig.samples.size();
+    ASSERT_TRUE(waitFor([&] { return rig.samples.size() >= 600000; }, 20000)) << rig.samples.size();
     rig.d.acquisition->stopStreaming();
     ASSERT_TRUE(waitFor([&] { return !rig.d.acquisition->isStreaming(); }, 2000));
     EXPECT_TRUE(rig.errors.isEmpty()) << rig.errors.join("; ").toStdString();
@@ -72,7 +72,8 @@ TEST(SimulatedBackend, AcceleratedSessionGivesTheSimulatedAzimuth) {
     const FindResult r = estimate(epochs, c.site, c.instrument, {});
     ASSERT_TRUE(r.valid) << r.problem;
     EXPECT_LT(std::abs(test::azimuthError(r, c)), 3.0 * r.sigma_rad);
-    EXPECT_NEAR(r.earthRateRatio, 1.0, 0.2);
+    EXPECT_NEAR(r.sigma_rad * kRadToArcsec, 190.0, 0.15 * 190.0);  // Cramer-Rao for 10 minutes
+    EXPECT_NEAR(r.earthRateRatio, 1.0, 0.1);
 }
 
 TEST(SimulatedBackend, FaultKnobsAreSeenByTheDecoder) {
