@@ -1,8 +1,5 @@
 #include "devices/client/protocol_turntable.h"
 
-#include <QStringList>
-
-#include <charconv>
 #include <cmath>
 
 #include "core/constants.h"
@@ -10,28 +7,21 @@
 namespace nf::devices {
 namespace {
 
-constexpr int kMaxLine = 256;
+using protocol::TurntableCommandKind;
+using protocol::TurntableReplyKind;
 
-QByteArray number(double v, int decimals) { return QByteArray::number(v, 'f', decimals); }
-
-bool parseDouble(const QByteArray& text, double& out) {
-    const char* b = text.constData();
-    const char* e = b + text.size();
-    const auto r = std::from_chars(b, e, out);
-    return r.ec == std::errc() && r.ptr == e && std::isfinite(out);
-}
-
-TurntableStatus::State parseState(const QByteArray& s, bool& ok) {
+TurntableStatus::State fromWire(protocol::TurntableState s) {
     using S = TurntableStatus::State;
-    ok = true;
-    if (s == "IDLE") return S::Idle;
-    if (s == "ACCEL") return S::Accelerating;
-    if (s == "RUN") return S::Running;
-    if (s == "DECEL") return S::Decelerating;
-    if (s == "HOMING") return S::Homing;
-    if (s == "MOVING") return S::Moving;
-    if (s == "FAULT") return S::Fault;
-    ok = false;
+    using W = protocol::TurntableState;
+    switch (s) {
+    case W::Idle: return S::Idle;
+    case W::Accel: return S::Accelerating;
+    case W::Run: return S::Running;
+    case W::Decel: return S::Decelerating;
+    case W::Homing: return S::Homing;
+    case W::Moving: return S::Moving;
+    case W::Fault: return S::Fault;
+    }
     return S::Unknown;
 }
 
@@ -67,7 +57,7 @@ void ProtocolTurntable::connectDevice() {
         return;
     }
     connecting_ = true;
-    enqueue("ID?", Expect::Identity);
+    enqueue(TurntableCommandKind::Identify);
 }
 
 void ProtocolTurntable::disconnectDevice() {
@@ -81,24 +71,28 @@ void ProtocolTurntable::disconnectDevice() {
     }
 }
 
-void ProtocolTurntable::setRate(double rad_s) { enqueue("RATE " + number(rad_s * kRadToDeg, 4), Expect::Ok); }
-void ProtocolTurntable::setAcceleration(double rad_s2) { enqueue("ACC " + number(rad_s2 * kRadToDeg, 4), Expect::Ok); }
-void ProtocolTurntable::stop() { enqueue("STOP", Expect::Ok); }
-void ProtocolTurntable::home() { enqueue("HOME", Expect::Ok); }
+void ProtocolTurntable::setRate(double rad_s) { enqueue(TurntableCommandKind::SetRate, rad_s * kRadToDeg); }
+void ProtocolTurntable::setAcceleration(double rad_s2) {
+    enqueue(TurntableCommandKind::SetAcceleration, rad_s2 * kRadToDeg);
+}
+void ProtocolTurntable::stop() { enqueue(TurntableCommandKind::Stop); }
+void ProtocolTurntable::home() { enqueue(TurntableCommandKind::Home); }
 void ProtocolTurntable::moveTo(double rad) {
     double deg = std::fmod(rad * kRadToDeg, 360.0);
     if (deg < 0) deg += 360.0;
     if (deg >= 360.0) deg = 0.0;
-    enqueue("POS " + number(deg, 4), Expect::Ok);
+    enqueue(TurntableCommandKind::MoveTo, deg);
 }
-void ProtocolTurntable::queryStatus() { enqueue("STAT?", Expect::Status); }
+void ProtocolTurntable::queryStatus() { enqueue(TurntableCommandKind::QueryStatus); }
 
-void ProtocolTurntable::enqueue(const QByteArray& text, Expect expect) {
+void ProtocolTurntable::enqueue(protocol::TurntableCommandKind kind, double value) {
+    const protocol::TurntableCommand command{kind, value};
+    const QByteArray text = QByteArray::fromStdString(protocol::formatTurntableCommand(command));
     if (!link_->isOpen()) {
         emit errorOccurred(QStringLiteral("turntable: not connected (%1)").arg(QString::fromLatin1(text)));
         return;
     }
-    queue_.enqueue({text, expect, 0});
+    queue_.enqueue({command, text, 0});
     if (!inFlight_) sendNext();
 }
 
@@ -123,9 +117,9 @@ void ProtocolTurntable::onReadyRead() {
         if (line.endsWith('\r')) line.chop(1);
         handleLine(line.trimmed());
     }
-    if (lineBuffer_.size() > kMaxLine) {
+    if (lineBuffer_.size() > static_cast<int>(protocol::kMaxLineBytes)) {
         lineBuffer_.clear();
-        emit errorOccurred(QStringLiteral("turntable: reply longer than %1 bytes discarded").arg(kMaxLine));
+        emit errorOccurred(QStringLiteral("turntable: reply longer than %1 bytes discarded").arg(static_cast<int>(protocol::kMaxLineBytes)));
     }
 }
 
@@ -138,37 +132,38 @@ void ProtocolTurntable::handleLine(const QByteArray& line) {
     replyTimer_.stop();
     const Command c = queue_.dequeue();
     const QString command = QString::fromLatin1(c.text);
-    if (line.startsWith("ERR ")) {
-        // "ERR <code> <text>": the device refused the command.
-        emit errorOccurred(QStringLiteral("turntable refused '%1': %2").arg(command, QString::fromLatin1(line.mid(4))));
-        if (connecting_) connecting_ = false;
-    } else if (c.expect == Expect::Ok && line == "OK") {
+    const protocol::TurntableReply reply = protocol::parseTurntableReply(line.toStdString(), c.command.kind);
+    switch (reply.kind) {
+    case TurntableReplyKind::Ok:
+    case TurntableReplyKind::LastError:
         emit commandCompleted(command);
-    } else if (c.expect == Expect::Identity && line.startsWith("ID ")) {
-        identity_ = QString::fromLatin1(line.mid(3)).trimmed();
+        break;
+    case TurntableReplyKind::Identity:
+        identity_ = QString::fromStdString(reply.identity);
         if (connecting_) {
             connecting_ = false;
             connected_ = true;
             emit connected(identity_);
         }
         emit commandCompleted(command);
-    } else if (c.expect == Expect::Status && line.startsWith("STAT ")) {
-        const QList<QByteArray> f = line.mid(5).simplified().split(' ');
-        bool stateOk = false;
-        double rate = 0, angle = 0;
-        bool faultsOk = false;
-        const TurntableStatus::State state = f.size() == 4 ? parseState(f[0], stateOk) : TurntableStatus::State::Unknown;
-        const quint32 faults = f.size() == 4 ? f[3].toUInt(&faultsOk, 16) : 0;
-        if (f.size() == 4 && stateOk && parseDouble(f[1], rate) && parseDouble(f[2], angle) && faultsOk) {
-            status_ = {state, rate * kDegToRad, angle * kDegToRad, faults};
-            emit statusChanged(status_);
-            emit commandCompleted(command);
-        } else {
-            emit errorOccurred(QStringLiteral("turntable: malformed status reply '%1'").arg(QString::fromLatin1(line.left(80))));
-        }
-    } else {
-        emit errorOccurred(QStringLiteral("turntable: unknown reply '%1' to '%2'")
-                               .arg(QString::fromLatin1(line.left(80)), command));
+        break;
+    case TurntableReplyKind::Status:
+        status_ = {fromWire(reply.status.state), reply.status.rateDegPerS * kDegToRad,
+                   reply.status.angleDeg * kDegToRad, reply.status.faults};
+        emit statusChanged(status_);
+        emit commandCompleted(command);
+        break;
+    case TurntableReplyKind::Error:
+        connecting_ = false;
+        emit errorOccurred(QStringLiteral("turntable refused '%1': error %2 %3")
+                               .arg(command)
+                               .arg(reply.errorCode)
+                               .arg(QString::fromStdString(reply.errorText)));
+        break;
+    case TurntableReplyKind::Unknown:
+        emit errorOccurred(QStringLiteral("turntable: unknown reply to '%1': %2")
+                               .arg(command, QString::fromStdString(reply.problem)));
+        break;
     }
     sendNext();
 }

@@ -7,6 +7,7 @@
 #include <QTimer>
 
 #include "devices/link/link.h"
+#include "devices/protocol/turntable_line.h"
 #include "devices/turntable.h"
 
 namespace nf::devices {
@@ -34,13 +35,12 @@ public:
     Link* link() const { return link_; }
 
 private:
-    enum class Expect { Ok, Identity, Status };
     struct Command {
+        protocol::TurntableCommand command;
         QByteArray text;
-        Expect expect;
         int attempts = 0;
     };
-    void enqueue(const QByteArray& text, Expect expect);
+    void enqueue(protocol::TurntableCommandKind kind, double value = 0.0);
     void sendNext();
     void onReadyRead();
     void onTimeout();

@@ -10,15 +10,8 @@ BoardEngine::BoardEngine(const SimulationConfig& config, TableMotion* motion, st
     : config_(config), motion_(motion), identity_(std::move(identity)), faultRng_(config.seed ^ 0xB0A2Dull) {}
 
 void BoardEngine::receive(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out) {
-    for (std::uint8_t b : bytes) {
-        if (b == '\n') {
-            if (!lineBuffer_.empty() && lineBuffer_.back() == '\r') lineBuffer_.pop_back();
-            handleCommand(lineBuffer_, out);
-            lineBuffer_.clear();
-        } else if (lineBuffer_.size() <= protocol::kMaxCommandLineBytes) {
-            lineBuffer_.push_back(static_cast<char>(b));
-        }
-    }
+    lines_.feed(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                [&](std::string_view line) { handleCommand(std::string(line), out); });
 }
 
 void BoardEngine::handleCommand(const std::string& line, std::vector<std::uint8_t>& out) {

@@ -12,6 +12,7 @@
 #include "core/random.h"
 #include "core/simulator.h"
 #include "devices/protocol/gyro_frame.h"
+#include "devices/protocol/turntable_line.h"
 
 namespace nf::devicesim {
 
@@ -49,7 +50,7 @@ private:
     std::unique_ptr<Simulator> simulator_;
     Random faultRng_;
     BoardFaults faults_;
-    std::string lineBuffer_;
+    protocol::LineSplitter lines_;
     bool streaming_ = false;
     double time_ = 0.0;            // board clock, s
     double streamStart_ = 0.0;     // board clock at START

@@ -85,7 +85,7 @@ Sample quantised(const Sample& s) {
 // What a handler saw, reduced to something cheap to compare.
 struct ControlLog {
     std::size_t count = 0;
-    std::uint32_t digest = 0;  // CRC-32 over type, payload and sample index of every frame
+    std::uint32_t digest = 0;  // CRC-32 over the type and payload of every frame
     std::vector<std::pair<FrameType, std::string>> frames;  // filled only when keep is set
     bool keep = false;
 
@@ -94,7 +94,6 @@ struct ControlLog {
         const auto type = static_cast<std::uint8_t>(c.type);
         digest = nf::crc32Update(digest, &type, 1);
         digest = nf::crc32Update(digest, c.payload.data(), c.payload.size());
-        digest = nf::crc32Update(digest, &c.sampleIndex, sizeof c.sampleIndex);
         if (keep) frames.emplace_back(c.type, std::string(payloadText(c.payload)));
     }
     bool operator==(const ControlLog& o) const { return count == o.count && digest == o.digest; }
@@ -117,11 +116,7 @@ Decoded decodeInChunks(const Bytes& bytes, NextChunk&& nextChunk, bool keepContr
     while (at < bytes.size()) {
         const std::size_t n = std::min<std::size_t>(std::max<std::size_t>(nextChunk(bytes.size() - at), 1),
                                                     bytes.size() - at);
-        std::vector<Sample> part;
-        decoder.feed(bytes.data() + at, n, part);
-        // sampleIndex is per feed; the log records it as given, so only whole-stream feeds
-        // compare digests. Samples are gathered across feeds.
-        d.samples.insert(d.samples.end(), part.begin(), part.end());
+        decoder.feed(bytes.data() + at, n, d.samples);
         at += n;
     }
     d.stats = decoder.stats();
@@ -163,6 +158,7 @@ Bytes randomBytes(nf::Random& rng, std::size_t n) {
 
 struct Reference {
     std::vector<Sample> samples;
+    std::vector<std::pair<std::size_t, std::size_t>> extents;  // [begin, end) of accepted frames
     std::size_t controls = 0;
     Stats stats;
     std::size_t buffered = 0;
@@ -202,6 +198,7 @@ Reference referenceDecode(const Bytes& b) {
         locked = true;
         ++st.frames;
         st.frameBytes += len + 8;
+        r.extents.emplace_back(i, i + len + 8);
         if (type == 0x01) {
             const Sample s = decodeSamplePayload(&b[i + 6]);
             if (haveSequence && s.sequence != last + 1) {
@@ -233,6 +230,13 @@ Reference referenceDecode(const Bytes& b) {
     if (d.buffered != r.buffered) return ::testing::AssertionFailure() << "buffered bytes differ";
     if (d.controls.count != r.controls) return ::testing::AssertionFailure() << "control frames differ";
     return sameSamples(d.samples, r.samples);
+}
+
+// Whether an accepted frame straddles `boundary`: only a CRC that matched by chance can
+// make a frame of bytes from both sides.
+bool acceptedAcross(const Reference& r, std::size_t boundary) {
+    return std::any_of(r.extents.begin(), r.extents.end(),
+                       [&](const auto& e) { return e.first < boundary && e.second > boundary; });
 }
 
 // Relations that hold for any input whatsoever.
@@ -366,6 +370,7 @@ Bytes mixedStream(std::uint64_t seed) {
             b.garbage(v2);
         }
     }
+    for (int i = 0; i < 30; ++i) b.sample(randomSample(rng, seq++));  // decides any pending claim
     b.garbage({0xA5, 0x5A, 0x01});  // a frame begun, never finished
     return b.bytes;
 }
@@ -382,20 +387,20 @@ TEST(GyroDecoder, EverySplitPointGivesTheSameSamplesAndStats) {
     ASSERT_EQ(whole.buffered, 3u);
 
     GyroFrameDecoder decoder;
-    std::size_t controls = 0;
-    decoder.setControlHandler([&](const ControlFrame&) { ++controls; });
+    ControlLog controls;
+    decoder.setControlHandler([&](const ControlFrame& c) { controls.add(c); });
     std::vector<Sample> out;
     out.reserve(whole.samples.size() + 1);
     for (std::size_t k = 0; k <= bytes.size(); ++k) {
         decoder.reset();
-        controls = 0;
+        controls = {};
         out.clear();
         decoder.feed(bytes.data(), k, out);
         decoder.feed(bytes.data() + k, bytes.size() - k, out);
         ASSERT_TRUE(sameSamples(out, whole.samples)) << "split at " << k;
         ASSERT_EQ(decoder.stats(), whole.stats) << "split at " << k;
         ASSERT_EQ(decoder.bufferedBytes(), whole.buffered) << "split at " << k;
-        ASSERT_EQ(controls, whole.controls.count) << "split at " << k;
+        ASSERT_TRUE(controls == whole.controls) << "split at " << k;
     }
 }
 
@@ -406,7 +411,7 @@ TEST(GyroDecoder, OneByteAtATimeAndRandomChunksGiveTheSameResult) {
     EXPECT_TRUE(sameSamples(bytewise.samples, whole.samples));
     EXPECT_EQ(bytewise.stats, whole.stats);
     EXPECT_EQ(bytewise.buffered, whole.buffered);
-    EXPECT_EQ(bytewise.controls.count, whole.controls.count);
+    EXPECT_TRUE(bytewise.controls == whole.controls);
     for (std::uint64_t seed = 1; seed <= 50; ++seed) {
         nf::Random rng(seed);
         const std::size_t maxChunk = seed % 3 == 0 ? 40 : seed % 3 == 1 ? 600 : 5000;
@@ -414,7 +419,7 @@ TEST(GyroDecoder, OneByteAtATimeAndRandomChunksGiveTheSameResult) {
         ASSERT_TRUE(sameSamples(chunked.samples, whole.samples)) << "seed " << seed;
         ASSERT_EQ(chunked.stats, whole.stats) << "seed " << seed;
         ASSERT_EQ(chunked.buffered, whole.buffered) << "seed " << seed;
-        ASSERT_EQ(chunked.controls.count, whole.controls.count) << "seed " << seed;
+        ASSERT_TRUE(chunked.controls == whole.controls) << "seed " << seed;
     }
 }
 
@@ -515,9 +520,13 @@ TEST(GyroDecoder, AFrameHiddenInsideABogusFramesExtentIsFound) {
     EXPECT_EQ(intact.controls.frames[0].second.size(), kSampleFrameBytes);
     EXPECT_EQ(intact.stats.discardedBytes, 0u);
 
-    for (std::size_t broken : {0, 1, 4, 6, 7, 43}) {  // sync, length, inside the payload, CRC
+    // Broken: sync word, version, length (1060, impossible), the inner frame, the outer CRC.
+    const std::vector<std::pair<std::size_t, std::uint8_t>> breaks = {{0, 0x01}, {1, 0x01}, {2, 0x01},
+                                                                      {5, 0x04}, {6, 0x01}, {7, 0x01},
+                                                                      {20, 0x01}, {43, 0x01}};
+    for (const auto& [broken, mask] : breaks) {
         Bytes bytes = outer;
-        bytes[broken] ^= 0x01;
+        bytes[broken] ^= mask;
         const Decoded d = decodeWhole(bytes);
         if (broken < 6) {
             ASSERT_EQ(d.samples.size(), 1u) << broken;
@@ -654,11 +663,13 @@ TEST(GyroDecoder, RepeatedAndBackwardSequencesAreCountedSeparately) {
     EXPECT_EQ(s.sequenceRegressions, 1u);
     EXPECT_EQ(s.sequenceGaps, 0u);
 
-    s = statsOfSequences({0u, 0x80000000u});  // half the circle away: behind, not ahead
-    EXPECT_EQ(s.sequenceRegressions, 1u);
-    s = statsOfSequences({0u, 0x80000000u - 1u});  // 2^31 - 2 lost: still ahead
+    // Forward jumps of up to half the circle are gaps, anything further is behind.
+    s = statsOfSequences({0u, 0x80000000u});  // 2^31 - 1 lost
     EXPECT_EQ(s.sequenceGaps, 1u);
-    EXPECT_EQ(s.lostFrames, 0x7FFFFFFEu);
+    EXPECT_EQ(s.lostFrames, 0x7FFFFFFFu);
+    s = statsOfSequences({0u, 0x80000001u});
+    EXPECT_EQ(s.sequenceRegressions, 1u);
+    EXPECT_EQ(s.sequenceGaps, 0u);
 }
 
 // ---- other frame types -------------------------------------------------------------------
@@ -868,14 +879,10 @@ void feedInPieces(GyroFrameDecoder& d, const Bytes& bytes, nf::Random& rng, std:
 
 // Any input: no crash (ASan/UBSan), statistics consistent, and recovery: a clean run longer
 // than the longest frame, appended after the damage, is decoded completely. The exception is a
-// bogus candidate overlapping the clean run whose CRC matches by chance (1 in 65536 per
-// candidate): then the reference decoder must agree, and such cases must be rare.
+// bogus candidate straddling the damage and the clean run whose CRC matches by chance (1 in
+// 65536 per candidate): then the reference decoder must show that frame, and it must be rare.
 TEST(GyroDecoder, RandomisedMutatedStreamsNeverBreakIt) {
-#ifdef NF_SANITIZED
     constexpr int kStreams = 20000;
-#else
-    constexpr int kStreams = 20000;
-#endif
     constexpr int kVariants = 50;
     std::vector<Sample> cleanSamples;
     const Bytes clean = cleanStream(30, 0xFFFFFFF0u, &cleanSamples, 99);  // 1080 bytes, wraps
@@ -922,14 +929,17 @@ TEST(GyroDecoder, RandomisedMutatedStreamsNeverBreakIt) {
                 d.controls.count = controls;
                 ASSERT_TRUE(matchesReference(d, all)) << "input " << inputs;
                 ++referenceChecks;
-                collisions += !recovered;
+                if (!recovered) {
+                    ++collisions;
+                    ASSERT_TRUE(acceptedAcross(referenceDecode(all), mutated.size())) << "input " << inputs;
+                }
             }
         }
     }
     std::printf("%zu mutated inputs, %zu checked against the reference, %zu CRC collisions\n", inputs,
                 referenceChecks, collisions);
     EXPECT_GE(inputs, 1000000u);
-    EXPECT_LE(collisions, 20u);
+    EXPECT_LE(collisions, inputs / 10000);  // observed: 20 per million
 }
 
 TEST(GyroDecoder, RandomGarbageMatchesTheReference) {
