@@ -1,0 +1,199 @@
+// The protocol drivers against a scripted link: what they send, and how they take odd,
+// late, missing and unknown replies.
+#include <gtest/gtest.h>
+
+#include <QTimer>
+
+#include <functional>
+
+#include "core/constants.h"
+#include "devices/client/protocol_acquisition.h"
+#include "devices/client/protocol_turntable.h"
+#include "devices/protocol/gyro_frame.h"
+#include "qt_wait.h"
+
+namespace nf::devices {
+namespace {
+
+using test::waitFor;
+
+// A link whose device is a function from each written chunk to the reply bytes.
+class ScriptedLink : public Link {
+public:
+    std::function<QByteArray(const QByteArray&)> device;
+    QList<QByteArray> written;
+    bool open(QString*) override { return open_ = true; }
+    void close() override { open_ = false; }
+    bool isOpen() const override { return open_; }
+    void write(const QByteArray& bytes) override {
+        written << bytes;
+        const QByteArray reply = device ? device(bytes) : QByteArray();
+        if (!reply.isEmpty()) QTimer::singleShot(0, this, [this, reply] { push(reply); });
+    }
+    QByteArray readAll() override {
+        QByteArray out;
+        out.swap(rx_);
+        return out;
+    }
+    QString description() const override { return "scripted"; }
+    void push(const QByteArray& bytes) {
+        rx_ += bytes;
+        emit readyRead();
+    }
+    void vanish() {
+        open_ = false;
+        emit disconnected("device disconnected (test)");
+    }
+
+private:
+    QByteArray rx_;
+    bool open_ = false;
+};
+
+struct TurntableRig {
+    ScriptedLink* link = new ScriptedLink;
+    ProtocolTurntable turntable{link};
+    QStringList errors, completed;
+    TurntableRig() {
+        test::qtApp();
+        turntable.setReplyTimeout(100);
+        QObject::connect(&turntable, &Turntable::errorOccurred, [this](const QString& m) { errors << m; });
+        QObject::connect(&turntable, &Turntable::commandCompleted, [this](const QString& c) { completed << c; });
+    }
+};
+
+TEST(ProtocolTurntable, SendsCommandsInOrderAndParsesStatus) {
+    TurntableRig r;
+    r.link->device = [](const QByteArray& b) -> QByteArray {
+        if (b == "ID?\n") return "ID TT-9 sn 7\r\n";
+        if (b.startsWith("STAT?")) return "STAT RUN -10.000 123.456 0\r\n";
+        return "OK\r\n";
+    };
+    r.turntable.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return r.turntable.isConnected(); }, 1000));
+    EXPECT_EQ(r.turntable.identity(), "TT-9 sn 7");
+    r.turntable.setAcceleration(20.0 * kDegToRad);
+    r.turntable.setRate(-10.0 * kDegToRad);
+    r.turntable.queryStatus();
+    ASSERT_TRUE(waitFor([&] { return r.completed.size() == 4; }, 1000)) << r.errors.join("; ").toStdString();
+    EXPECT_TRUE(r.link->written[1].startsWith("ACC 20"));
+    EXPECT_TRUE(r.link->written[2].startsWith("RATE -10"));
+    EXPECT_EQ(r.turntable.status().state, TurntableStatus::State::Running);
+    EXPECT_NEAR(r.turntable.status().rate_rad_s, -10.0 * kDegToRad, 1e-12);
+    EXPECT_NEAR(r.turntable.status().angle_rad, 123.456 * kDegToRad, 1e-12);
+    EXPECT_TRUE(r.errors.isEmpty());
+}
+
+TEST(ProtocolTurntable, UnknownReplyIsReportedNotIgnored) {
+    TurntableRig r;
+    r.link->device = [](const QByteArray& b) -> QByteArray { return b == "ID?\n" ? "ID x\r\n" : "WHAT?\r\n"; };
+    r.turntable.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return r.turntable.isConnected(); }, 1000));
+    r.turntable.stop();
+    ASSERT_TRUE(waitFor([&] { return !r.errors.isEmpty(); }, 1000));
+    EXPECT_TRUE(r.errors.first().contains("unknown reply")) << r.errors.first().toStdString();
+    EXPECT_TRUE(r.errors.first().contains("WHAT")) << r.errors.first().toStdString();
+}
+
+TEST(ProtocolTurntable, TimeoutIsRetriedOnceThenReported) {
+    TurntableRig r;
+    r.link->device = [](const QByteArray& b) -> QByteArray { return b == "ID?\n" ? "ID x\r\n" : QByteArray(); };
+    r.turntable.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return r.turntable.isConnected(); }, 1000));
+    r.turntable.home();
+    ASSERT_TRUE(waitFor([&] { return !r.errors.isEmpty(); }, 1000));
+    EXPECT_TRUE(r.errors.first().contains("not answering"));
+    EXPECT_EQ(r.link->written.count("HOME\n"), 2);  // sent, then retried once
+    // The driver is not stuck: the next command goes out.
+    r.link->device = [](const QByteArray&) -> QByteArray { return "OK\r\n"; };
+    r.turntable.stop();
+    ASSERT_TRUE(waitFor([&] { return r.completed.contains("STOP"); }, 1000));
+}
+
+TEST(ProtocolTurntable, RefusalAndUnsolicitedAndLostLink) {
+    TurntableRig r;
+    r.link->device = [](const QByteArray& b) -> QByteArray {
+        return b == "ID?\n" ? "ID x\r\n" : "ERR 3 not allowed in this state: coasting down\r\n";
+    };
+    r.turntable.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return r.turntable.isConnected(); }, 1000));
+    r.turntable.stop();
+    ASSERT_TRUE(waitFor([&] { return !r.errors.isEmpty(); }, 1000));
+    EXPECT_TRUE(r.errors.last().contains("refused 'STOP': error 3")) << r.errors.last().toStdString();
+    r.link->push("OK\r\n");  // nobody asked
+    ASSERT_TRUE(waitFor([&] { return r.errors.size() == 2; }, 1000));
+    EXPECT_TRUE(r.errors.last().contains("unsolicited"));
+    bool gone = false;
+    QObject::connect(&r.turntable, &Turntable::disconnected, [&](const QString&) { gone = true; });
+    r.link->vanish();
+    EXPECT_TRUE(gone);
+    EXPECT_FALSE(r.turntable.isConnected());
+}
+
+TEST(ProtocolAcquisition, ConnectsStreamsAndDecodesWhateverTheChunking) {
+    test::qtApp();
+    auto* link = new ScriptedLink;
+    ProtocolAcquisition board(link);
+    QStringList errors;
+    QVector<Sample> samples;
+    QObject::connect(&board, &Acquisition::errorOccurred, [&](const QString& m) { errors << m; });
+    QObject::connect(&board, &Acquisition::samplesReceived, [&](const QVector<Sample>& v) { samples += v; });
+    link->device = [](const QByteArray& b) -> QByteArray {
+        std::vector<std::uint8_t> out;
+        if (b == "ID?\n") protocol::appendIdentityFrame(out, "ACQ-7");
+        if (b == "CONFIG?\n") protocol::appendConfigFrame(out, {1u << 20, 0.5, 2000.0});
+        if (b == "START\n" || b == "STOP\n") protocol::appendAckFrame(out, b.trimmed().toStdString());
+        return QByteArray(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size()));
+    };
+    board.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return board.isConnected(); }, 1000)) << errors.join("; ").toStdString();
+    EXPECT_EQ(board.info().identity, "ACQ-7");
+    EXPECT_EQ(board.info().countsPerTurn, 1u << 20);
+    EXPECT_NEAR(board.info().sampleRate_hz, 2000.0, 0);
+    board.startStreaming();
+    ASSERT_TRUE(waitFor([&] { return board.isStreaming(); }, 1000));
+    std::vector<std::uint8_t> stream;
+    for (std::uint32_t i = 0; i < 500; ++i) {
+        Sample s;
+        s.sequence = 0xFFFFFF00u + i;  // the sequence counter wraps on the way
+        s.time_us = i * 500;
+        s.gyro_count = i * 7;
+        s.encoder_count = i * 100;
+        protocol::appendSampleFrame(stream, s);
+    }
+    // Odd chunk sizes, as a USB adapter delivers them.
+    for (std::size_t at = 0; at < stream.size();) {
+        const std::size_t n = std::min<std::size_t>(stream.size() - at, 1 + (at * 7919) % 97);
+        link->push(QByteArray(reinterpret_cast<const char*>(stream.data() + at), static_cast<qsizetype>(n)));
+        at += n;
+    }
+    ASSERT_TRUE(waitFor([&] { return samples.size() == 500; }, 1000));
+    for (int i = 0; i < 500; ++i) ASSERT_EQ(samples[i].gyro_count, static_cast<std::uint32_t>(i) * 7);
+    EXPECT_EQ(board.statistics().frames, 500u);
+    EXPECT_EQ(board.statistics().lostFrames, 0u);
+    EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
+    board.stopStreaming();
+    ASSERT_TRUE(waitFor([&] { return !board.isStreaming(); }, 1000));
+}
+
+TEST(ProtocolAcquisition, BoardErrorAndSilenceAreReported) {
+    test::qtApp();
+    auto* link = new ScriptedLink;
+    ProtocolAcquisition board(link);
+    board.setReplyTimeout(100);
+    QStringList errors;
+    QObject::connect(&board, &Acquisition::errorOccurred, [&](const QString& m) { errors << m; });
+    link->device = [](const QByteArray& b) -> QByteArray {
+        std::vector<std::uint8_t> out;
+        if (b == "ID?\n") protocol::appendErrorFrame(out, 4, "laser current low");
+        return QByteArray(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size()));
+    };
+    board.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return errors.size() >= 2; }, 1000));
+    EXPECT_TRUE(errors[0].contains("refused 'ID?': error 4 laser current low")) << errors[0].toStdString();
+    EXPECT_TRUE(errors[1].contains("not answering")) << errors[1].toStdString();  // CONFIG? got nothing
+    EXPECT_FALSE(board.isConnected());
+}
+
+}  // namespace
+}  // namespace nf::devices
