@@ -26,6 +26,9 @@ if(TARGET nf_devices)
   # Real pseudo-terminals against `northfinder-cli emulate`, in real time: run alone.
   nf_add_test_dir(pty "nf_devices;nf_devicesim;nf_protocol;nf_core;Qt6::Core" RUN_SERIAL TRUE)
 endif()
+if(TARGET nf_session)
+  nf_add_test_dir(session "nf_session;nf_devices;nf_devicesim;nf_protocol;nf_core;Qt6::Core")
+endif()
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_test_dir(perf nf_core RUN_SERIAL TRUE)
 

@@ -74,6 +74,7 @@ std::span<const std::uint8_t> bytesOf(std::string_view text) {
     return {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()};
 }
 
+// Encoders write in place: grow by the most the frame can take, then trim to what it took.
 template <class Encode>
 void appendWith(std::vector<std::uint8_t>& out, std::size_t maxBytes, Encode&& encode) {
     const std::size_t start = out.size();

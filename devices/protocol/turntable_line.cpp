@@ -131,6 +131,18 @@ TurntableReply unknownReply(std::string why, std::string_view line) {
     return r;
 }
 
+void appendEscaped(std::string& out, char c) {
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    if (isPrintable(c)) {
+        out += c;
+        return;
+    }
+    const auto u = static_cast<unsigned char>(c);
+    out += "\\x";
+    out += kHex[u >> 4];
+    out += kHex[u & 0xFu];
+}
+
 // The first byte that a reply line must not contain, if any.
 std::optional<unsigned char> firstNonPrintable(std::string_view line) {
     for (const char c : line)
@@ -218,23 +230,15 @@ std::optional<double> parseFiniteNumber(std::string_view token) {
 
 std::string printableText(std::string_view bytes, std::size_t limit) {
     constexpr std::string_view kEllipsis = "...";
-    static constexpr char kHex[] = "0123456789ABCDEF";
     std::string out;
-    for (std::size_t i = 0; i < bytes.size(); ++i) {
-        const auto c = static_cast<unsigned char>(bytes[i]);
-        const std::size_t width = isPrintable(bytes[i]) ? 1 : 4;
-        const bool last = i + 1 == bytes.size();
-        // Room for the ellipsis must remain unless this is the last byte.
-        if (out.size() + width + (last ? 0 : kEllipsis.size()) > limit) {
-            if (out.size() + kEllipsis.size() <= limit) out += kEllipsis;
-            break;
-        }
-        if (width == 1) {
-            out += bytes[i];
-        } else {
-            out += "\\x";
-            out += kHex[c >> 4];
-            out += kHex[c & 0xFu];
+    std::size_t cut = 0;  // the longest output so far that still leaves room for the ellipsis
+    for (const char c : bytes) {
+        if (out.size() + kEllipsis.size() <= limit) cut = out.size();
+        appendEscaped(out, c);
+        if (out.size() > limit) {
+            out.resize(cut);
+            if (cut + kEllipsis.size() <= limit) out += kEllipsis;
+            return out;
         }
     }
     return out;

@@ -1,0 +1,318 @@
+#include "app/session/session_controller.h"
+
+#include <QElapsedTimer>
+
+#include <cmath>
+
+#include "core/constants.h"
+
+namespace nf::session {
+namespace {
+
+constexpr double kRateWindow_s = 0.2;    // board time over which the encoder rate is measured
+constexpr double kLiveEvery_s = 1.0;     // live estimate cadence, board time
+constexpr int kStatusPollMs = 200;
+constexpr int kSpinDownTimeoutMs = 30000;
+
+}  // namespace
+
+QString stateName(SessionState s) {
+    switch (s) {
+    case SessionState::Idle: return QStringLiteral("Idle");
+    case SessionState::Preparing: return QStringLiteral("Preparing");
+    case SessionState::SpinningUp: return QStringLiteral("SpinningUp");
+    case SessionState::Settling: return QStringLiteral("Settling");
+    case SessionState::Acquiring: return QStringLiteral("Acquiring");
+    case SessionState::Reversing: return QStringLiteral("Reversing");
+    case SessionState::SpinningDown: return QStringLiteral("SpinningDown");
+    case SessionState::Computing: return QStringLiteral("Computing");
+    case SessionState::Done: return QStringLiteral("Done");
+    case SessionState::Failed: return QStringLiteral("Failed");
+    case SessionState::Aborted: return QStringLiteral("Aborted");
+    }
+    return QStringLiteral("Idle");
+}
+
+bool isFinal(SessionState s) {
+    return s == SessionState::Done || s == SessionState::Failed || s == SessionState::Aborted;
+}
+
+QString validate(const SessionPlan& p) {
+    if (std::string e = nf::validate(p.site); !e.empty()) return QString::fromStdString(e);
+    if (!(p.duration_s >= 1.0 && p.duration_s <= 86400.0)) return QStringLiteral("duration: must be 1 s to 24 h");
+    if (!(p.tableRate_rad_s > 0.01 * kDegToRad && p.tableRate_rad_s <= 60.0 * kDegToRad))
+        return QStringLiteral("table rate: must be in (0.01, 60] deg/s");
+    if (!(p.acceleration_rad_s2 > 0)) return QStringLiteral("acceleration: must be positive");
+    if (p.direction != 1 && p.direction != -1) return QStringLiteral("direction: +1 or -1");
+    if (p.compensate && p.calibration.empty()) return QStringLiteral("compensation: no calibration is loaded");
+    if (!(p.settleTolerance > 0 && p.settleTolerance < 0.5)) return QStringLiteral("settle tolerance: (0, 0.5)");
+    if (!(p.settleTime_s >= 0)) return QStringLiteral("settle time: must be >= 0");
+    if (!(p.targetSigma_rad >= 0)) return QStringLiteral("target sigma: must be >= 0");
+    return {};
+}
+
+SessionController::SessionController(devices::Turntable* turntable, devices::Acquisition* acquisition,
+                                     const Instrument& instrument, QObject* parent)
+    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument) {
+    statusPoll_.setInterval(kStatusPollMs);
+    connect(&statusPoll_, &QTimer::timeout, this, [this] { turntable_->queryStatus(); });
+    watchdog_.setSingleShot(true);
+    connect(&watchdog_, &QTimer::timeout, this, &SessionController::onWatchdog);
+}
+
+SessionController::~SessionController() {
+    for (const auto& c : connections_) disconnect(c);
+}
+
+QString SessionController::start(const SessionPlan& plan) {
+    if (state_ != SessionState::Idle && !isFinal(state_)) return QStringLiteral("a session is already running");
+    if (QString e = validate(plan); !e.isEmpty()) return e;
+    if (!turntable_->isConnected()) return QStringLiteral("the turntable is not connected");
+    if (!acquisition_->isConnected()) return QStringLiteral("the acquisition board is not connected");
+
+    plan_ = plan;
+    outcome_ = SessionOutcome();
+    recorded_.clear();
+    haveClock_ = haveEncoder_ = haveWindow_ = false;
+    clock_s_ = 0.0;
+    segment_ = 0;
+    acquiredBefore_ = 0.0;
+    rateDev2_ = 0.0;
+    rateDevN_ = 0;
+
+    // The board knows its own configuration better than the profile.
+    const devices::BoardInfo board = acquisition_->info();
+    if (board.countsPerTurn > 0) instrument_.counts_per_turn = board.countsPerTurn;
+    if (board.scaleFactor_rad > 0) instrument_.scale_factor_rad = board.scaleFactor_rad;
+    if (board.sampleRate_hz > 0) instrument_.sample_rate_hz = board.sampleRate_hz;
+    instrument_.table_rate_rad_s = plan.tableRate_rad_s;
+    outcome_.instrument = instrument_;
+
+    EstimatorOptions options;
+    options.wholeTurns = plan.wholeTurns;
+    options.fallbackArw_rad_sqrt_s = instrument_.arw_rad_sqrt_s;
+    if (plan.compensate) options.compensation = plan.calibration;
+    estimator_ = std::make_unique<Estimator>(plan.site, instrument_, options);
+    plain_.reset();
+    if (plan.compensate) {
+        options.compensation = HarmonicSeries();
+        plain_ = std::make_unique<Estimator>(plan.site, instrument_, options);
+    }
+
+    for (const auto& c : connections_) disconnect(c);
+    connections_.clear();
+    connections_ << connect(acquisition_, &devices::Acquisition::samplesReceived, this, &SessionController::onSamples);
+    connections_ << connect(acquisition_, &devices::Acquisition::errorOccurred, this, &SessionController::onDeviceError);
+    connections_ << connect(acquisition_, &devices::Acquisition::disconnected, this, &SessionController::onDeviceError);
+    connections_ << connect(turntable_, &devices::Turntable::errorOccurred, this, &SessionController::onDeviceError);
+    connections_ << connect(turntable_, &devices::Turntable::disconnected, this, &SessionController::onDeviceError);
+    connections_ << connect(turntable_, &devices::Turntable::statusChanged, this, &SessionController::onTurntableStatus);
+
+    setState(SessionState::Preparing);
+    turntable_->setAcceleration(plan.acceleration_rad_s2);
+    acquisition_->startStreaming();
+    setState(SessionState::SpinningUp);
+    const double rate = plan.direction * plan.tableRate_rad_s;
+    turntable_->setRate(rate);
+    beginSettling(rate);
+    statusPoll_.start();  // a controller fault is only seen in its status
+    return {};
+}
+
+void SessionController::setState(SessionState s, const QString& detail) {
+    if (s == state_ && detail.isEmpty()) return;
+    state_ = s;
+    emit stateChanged(s, detail);
+}
+
+void SessionController::beginSettling(double targetRate) {
+    targetRate_ = targetRate;
+    steadySince_ = -1.0;
+    haveWindow_ = false;
+}
+
+double SessionController::boardTime(const Sample& s) {
+    if (!haveClock_) {
+        haveClock_ = true;
+        lastTimeUs_ = s.time_us;
+        return clock_s_;
+    }
+    clock_s_ += static_cast<double>(static_cast<quint32>(s.time_us - lastTimeUs_)) * 1e-6;
+    lastTimeUs_ = s.time_us;
+    return clock_s_;
+}
+
+void SessionController::onSamples(const QVector<Sample>& samples) {
+    if (isFinal(state_) || state_ == SessionState::Idle || state_ == SessionState::Computing) return;
+    const double radPerCount = kTwoPi / static_cast<double>(instrument_.counts_per_turn);
+    QVector<Sample> recordedNow;
+    for (const Sample& s : samples) {
+        const double t = boardTime(s);
+        if (!haveEncoder_) {
+            haveEncoder_ = true;
+            encoderCount_ = static_cast<qint32>(s.encoder_count);
+        } else {
+            encoderCount_ += static_cast<qint32>(s.encoder_count - lastEncoder_);
+        }
+        lastEncoder_ = s.encoder_count;
+
+        // The encoder rate over short windows of board time: the settling test, and the
+        // rate stability while acquiring.
+        if (!haveWindow_) {
+            haveWindow_ = true;
+            windowStart_ = t;
+            windowStartCount_ = encoderCount_;
+        } else if (t - windowStart_ >= kRateWindow_s) {
+            const double rate = static_cast<double>(encoderCount_ - windowStartCount_) * radPerCount / (t - windowStart_);
+            const double deviation = std::abs(rate - targetRate_) / std::abs(targetRate_);
+            windowStart_ = t;
+            windowStartCount_ = encoderCount_;
+            if (state_ == SessionState::SpinningUp || state_ == SessionState::Settling || state_ == SessionState::Reversing) {
+                if (state_ == SessionState::SpinningUp && rate * targetRate_ > 0 && deviation < 0.1)
+                    setState(SessionState::Settling);
+                if (deviation <= plan_.settleTolerance) {
+                    if (steadySince_ < 0) steadySince_ = t;
+                    if (t - steadySince_ >= plan_.settleTime_s) {
+                        segmentStart_ = t;
+                        nextLive_ = t + kLiveEvery_s;
+                        epochs_ = std::make_unique<EpochBuilder>(instrument_.counts_per_turn);
+                        setState(SessionState::Acquiring, segment_ == 0 ? QString() : QStringLiteral("second direction"));
+                    }
+                } else {
+                    steadySince_ = -1.0;
+                }
+            } else if (state_ == SessionState::Acquiring) {
+                rateDev2_ += deviation * deviation;
+                ++rateDevN_;
+            }
+        }
+        if (state_ != SessionState::Acquiring) continue;
+
+        // Acquiring: record, estimate, and watch the clock.
+        recorded_.push_back(s);
+        recordedNow.push_back(s);
+        Epoch e;
+        const bool segmentStart = epochs_->stats().samples == 0;
+        if (epochs_->push(s, e)) {
+            // A new direction is a new stream: no increment spans the reversal.
+            e.restart = segmentStart && segment_ > 0;
+            estimator_->add(e);
+            if (plain_) plain_->add(e);
+        }
+        const double acquired = acquiredBefore_ + (t - segmentStart_);
+        const double segmentLength = plan_.reversal ? plan_.duration_s / 2 : plan_.duration_s;
+        if (t >= nextLive_) {
+            nextLive_ = t + kLiveEvery_s;
+            const FindResult live = estimator_->result();
+            emit progress(acquired, std::max(0.0, plan_.duration_s - acquired));
+            if (live.valid) {
+                emit liveEstimate(live);
+                if (plan_.targetSigma_rad > 0 && live.turns >= 1.0 && live.sigma_rad <= plan_.targetSigma_rad &&
+                    (!plan_.reversal || segment_ == 1)) {
+                    outcome_.acquired_s = acquired;
+                    finishAcquisition();
+                    break;
+                }
+            }
+        }
+        if (t - segmentStart_ >= segmentLength) {
+            outcome_.acquired_s = acquired;
+            if (plan_.reversal && segment_ == 0) {
+                segment_ = 1;
+                acquiredBefore_ = acquired;
+                setState(SessionState::Reversing);
+                const double rate = -plan_.direction * plan_.tableRate_rad_s;
+                turntable_->setRate(rate);
+                beginSettling(rate);
+            } else {
+                finishAcquisition();
+                break;
+            }
+        }
+    }
+    if (!recordedNow.isEmpty()) emit samplesRecorded(recordedNow);
+}
+
+void SessionController::finishAcquisition() {
+    outcome_.samples = recorded_.size();
+    spinDown(SessionState::Done, {});
+}
+
+void SessionController::spinDown(SessionState finalState, const QString& reason) {
+    finalState_ = finalState;
+    outcome_.reason = reason;
+    setState(SessionState::SpinningDown, reason);
+    acquisition_->stopStreaming();
+    turntable_->stop();
+    watchdog_.start(kSpinDownTimeoutMs);
+}
+
+void SessionController::onTurntableStatus(const devices::TurntableStatus& status) {
+    if (status.state == devices::TurntableStatus::State::Fault && state_ != SessionState::SpinningDown &&
+        !isFinal(state_) && state_ != SessionState::Idle) {
+        fail(QStringLiteral("turntable fault (status bits %1)").arg(status.faults, 0, 16));
+        return;
+    }
+    if (state_ != SessionState::SpinningDown) return;
+    if (status.state == devices::TurntableStatus::State::Idle || status.rate_rad_s == 0.0) {
+        statusPoll_.stop();
+        watchdog_.stop();
+        compute();
+    }
+}
+
+void SessionController::onWatchdog() {
+    if (state_ != SessionState::SpinningDown) return;
+    statusPoll_.stop();
+    // The table did not report rest in time; the data are complete all the same.
+    if (outcome_.reason.isEmpty()) outcome_.reason = QStringLiteral("the turntable did not report rest within 30 s");
+    compute();
+}
+
+void SessionController::compute() {
+    setState(SessionState::Computing);
+    outcome_.samples = recorded_.size();
+    if (epochs_) outcome_.link = epochs_->stats();
+    if (rateDevN_ > 0) outcome_.rateStability = std::sqrt(rateDev2_ / static_cast<double>(rateDevN_));
+    if (estimator_) outcome_.result = estimator_->result();
+    if (plain_) outcome_.uncompensated = plain_->result();
+    SessionState final = finalState_;
+    if (final == SessionState::Done && !outcome_.result.valid) {
+        final = SessionState::Failed;
+        outcome_.reason = QStringLiteral("no azimuth: %1").arg(QString::fromStdString(outcome_.result.problem));
+    }
+    outcome_.state = final;
+    statusPoll_.stop();
+    for (const auto& c : connections_) disconnect(c);
+    connections_.clear();
+    setState(final, outcome_.reason);
+    emit finished(outcome_);
+}
+
+void SessionController::abort() {
+    if (state_ == SessionState::Idle || isFinal(state_) || state_ == SessionState::Computing) return;
+    if (state_ == SessionState::SpinningDown) {
+        finalState_ = SessionState::Aborted;
+        outcome_.reason = QStringLiteral("aborted by the operator");
+        return;
+    }
+    spinDown(SessionState::Aborted, QStringLiteral("aborted by the operator"));
+}
+
+void SessionController::onDeviceError(const QString& message) {
+    if (state_ == SessionState::Idle || isFinal(state_) || state_ == SessionState::Computing) return;
+    fail(message);
+}
+
+void SessionController::fail(const QString& reason) {
+    // Try to leave the table at rest; the devices may be gone, so do not wait for it.
+    statusPoll_.stop();
+    watchdog_.stop();
+    if (turntable_->isConnected()) turntable_->stop();
+    if (acquisition_->isConnected() && acquisition_->isStreaming()) acquisition_->stopStreaming();
+    finalState_ = SessionState::Failed;
+    outcome_.reason = reason;
+    compute();
+}
+
+}  // namespace nf::session

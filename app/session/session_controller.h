@@ -1,0 +1,112 @@
+// The session controller: runs one north-finding session on the devices as an explicit state
+// machine (Idle, Preparing, SpinningUp, Settling, Acquiring, Reversing, SpinningDown,
+// Computing, Done, Failed, Aborted). Durations and the settling test use the board's own time
+// (its sequence counter and clock), so a session runs the same in real time and in
+// accelerated simulation. Abort and device faults stop the table and keep what was acquired.
+#pragma once
+
+#include <QObject>
+#include <QTimer>
+#include <QVector>
+
+#include <memory>
+#include <optional>
+
+#include "app/session/session_plan.h"
+#include "core/epoch_builder.h"
+#include "core/estimator.h"
+#include "devices/acquisition.h"
+#include "devices/turntable.h"
+
+namespace nf::session {
+
+enum class SessionState { Idle, Preparing, SpinningUp, Settling, Acquiring, Reversing, SpinningDown, Computing, Done, Failed, Aborted };
+QString stateName(SessionState state);
+bool isFinal(SessionState state);
+
+struct SessionOutcome {
+    SessionState state = SessionState::Idle;
+    QString reason;                        ///< why it failed or was aborted
+    FindResult result;                     ///< with the plan's options (compensated if asked)
+    std::optional<FindResult> uncompensated;  ///< when compensation was on
+    Instrument instrument;                 ///< as used (board configuration merged in)
+    quint64 samples = 0;                   ///< samples recorded
+    LinkGapStats link;
+    double acquired_s = 0.0;
+    double rateStability = 0.0;            ///< rms relative rate deviation while acquiring
+};
+
+class SessionController : public QObject {
+    Q_OBJECT
+public:
+    /// The devices must outlive the controller; they should be connected before start().
+    SessionController(devices::Turntable* turntable, devices::Acquisition* acquisition, const Instrument& instrument,
+                      QObject* parent = nullptr);
+    ~SessionController() override;
+
+    /// Start a session; "" or why it cannot start (a bad plan, devices not connected, busy).
+    QString start(const SessionPlan& plan);
+    /// Stop the table and end the session as Aborted, keeping what was acquired.
+    void abort();
+
+    SessionState state() const { return state_; }
+    const SessionOutcome& outcome() const { return outcome_; }
+    /// Every sample recorded so far (acquisition data, in board order), for archiving.
+    const std::vector<Sample>& recorded() const { return recorded_; }
+
+signals:
+    void stateChanged(nf::session::SessionState state, const QString& detail);
+    /// Board time acquired and still to go, s.
+    void progress(double acquired_s, double remaining_s);
+    void liveEstimate(const nf::FindResult& result);
+    /// Samples as they are recorded (the archive writes them as they arrive).
+    void samplesRecorded(const QVector<nf::Sample>& samples);
+    void finished(const nf::session::SessionOutcome& outcome);
+
+private:
+    void setState(SessionState s, const QString& detail = {});
+    void onSamples(const QVector<Sample>& samples);
+    void onDeviceError(const QString& message);
+    void onTurntableStatus(const devices::TurntableStatus& status);
+    void onWatchdog();
+    void beginSettling(double targetRate);
+    void fail(const QString& reason);
+    void finishAcquisition();
+    void spinDown(SessionState finalState, const QString& reason);
+    void compute();
+    double boardTime(const Sample& s);
+
+    devices::Turntable* turntable_;
+    devices::Acquisition* acquisition_;
+    Instrument instrument_;
+    SessionPlan plan_;
+    SessionState state_ = SessionState::Idle;
+    SessionState finalState_ = SessionState::Done;
+    SessionOutcome outcome_;
+    std::unique_ptr<Estimator> estimator_, plain_;
+    std::unique_ptr<EpochBuilder> epochs_;
+    std::vector<Sample> recorded_;
+    QTimer watchdog_, statusPoll_;
+    QList<QMetaObject::Connection> connections_;
+    // Board clock.
+    bool haveClock_ = false;
+    quint32 lastTimeUs_ = 0;
+    double clock_s_ = 0.0;
+    // Settling: encoder rate over short windows of board time.
+    double targetRate_ = 0.0, windowStart_ = 0.0, steadySince_ = -1.0;
+    qint64 windowStartCount_ = 0;
+    bool haveWindow_ = false;
+    qint64 encoderCount_ = 0;
+    bool haveEncoder_ = false;
+    quint32 lastEncoder_ = 0;
+    // Acquisition.
+    double segmentStart_ = 0.0, acquiredBefore_ = 0.0, nextLive_ = 0.0;
+    int segment_ = 0;
+    double rateDev2_ = 0.0;
+    quint64 rateDevN_ = 0;
+    double wallAtSpinDown_ = 0.0;
+};
+
+}  // namespace nf::session
+
+Q_DECLARE_METATYPE(nf::session::SessionOutcome)

@@ -1,0 +1,33 @@
+// What the operator asked for: one north-finding session.
+#pragma once
+
+#include <QString>
+
+#include "core/harmonic_series.h"
+#include "core/params.h"
+
+namespace nf::session {
+
+struct SessionPlan {
+    Site site;
+    QString station;            ///< station / mark id
+    QString operatorName;
+    QString notes;
+    double duration_s = 600.0;  ///< acquisition time (both directions together for a reversal)
+    double targetSigma_rad = 0.0;  ///< > 0: stop early once the live sigma reaches it
+    double tableRate_rad_s = 10.0 * 3.14159265358979323846 / 180.0;
+    double acceleration_rad_s2 = 20.0 * 3.14159265358979323846 / 180.0;
+    int direction = +1;         ///< first direction: +1 encoder-increasing, -1 the other way
+    bool reversal = false;      ///< CW then CCW, combined
+    bool wholeTurns = false;
+    bool compensate = false;    ///< with `calibration`
+    HarmonicSeries calibration; ///< the loaded turntable calibration (may be empty)
+    QString calibrationName;
+    double settleTolerance = 0.005;  ///< |measured - commanded| / commanded that counts as steady
+    double settleTime_s = 2.0;       ///< how long the rate must stay steady
+};
+
+/// "" or what is wrong with the plan, naming the field.
+QString validate(const SessionPlan& plan);
+
+}  // namespace nf::session

@@ -1,0 +1,188 @@
+// The session controller on the simulated instrument, in accelerated time: a whole session,
+// a reversal, compensation, and abort and device faults in every state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/session/session_controller.h"
+#include "devices/device_factory.h"
+#include "devices/simulated/simulated_instrument.h"
+#include "qt_wait.h"
+#include "session.h"
+
+namespace nf::session {
+namespace {
+
+using devices::Devices;
+using test::waitFor;
+
+struct Rig {
+    Devices d;
+    std::unique_ptr<SessionController> controller;
+    QList<SessionState> states;
+    bool finished = false;
+
+    Rig(const SimulationConfig& truth, double timeScale) {
+        test::qtApp();
+        devices::DeviceSettings s;
+        s.simulation = truth;
+        s.timeScale = timeScale;
+        EXPECT_EQ(devices::createDevices(s, d), QString());
+        bool tt = false, board = false;
+        QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString&) { tt = true; });
+        QObject::connect(d.acquisition.get(), &devices::Acquisition::connected, [&](const devices::BoardInfo&) { board = true; });
+        d.turntable->connectDevice();
+        d.acquisition->connectDevice();
+        EXPECT_TRUE(waitFor([&] { return tt && board; }, 3000));
+        Instrument profile = truth.instrument;
+        profile.arw_rad_sqrt_s = truth.gyro.arw_rad_sqrt_s;
+        controller = std::make_unique<SessionController>(d.turntable.get(), d.acquisition.get(), profile);
+        QObject::connect(controller.get(), &SessionController::stateChanged,
+                         [this](SessionState st, const QString&) { states << st; });
+        QObject::connect(controller.get(), &SessionController::finished, [this](const SessionOutcome&) { finished = true; });
+    }
+    double tableRate() { return d.simulated->world().turntable().trueRate(); }
+};
+
+SessionPlan planFor(const SimulationConfig& truth, double duration) {
+    SessionPlan p;
+    p.site = truth.site;
+    p.duration_s = duration;
+    return p;
+}
+
+TEST(SessionController, FullSimulatedSessionReachesDoneWithTheRightAzimuth) {
+    SimulationConfig truth = test::paperSession(123.0, 1);
+    truth.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
+    Rig rig(truth, 300.0);
+    int live = 0;
+    QObject::connect(rig.controller.get(), &SessionController::liveEstimate, [&](const FindResult&) { ++live; });
+    ASSERT_EQ(rig.controller->start(planFor(truth, 600)), QString());
+    ASSERT_TRUE(waitFor([&] { return rig.finished; }, 30000));
+    const SessionOutcome& o = rig.controller->outcome();
+    ASSERT_EQ(o.state, SessionState::Done) << o.reason.toStdString();
+    ASSERT_TRUE(o.result.valid);
+    EXPECT_LT(std::abs(test::azimuthError(o.result, truth)), 3.0 * o.result.sigma_rad);
+    EXPECT_NEAR(o.acquired_s, 600.0, 0.5);
+    EXPECT_GT(live, 100);
+    // The states in order.
+    const QList<SessionState> expected{SessionState::Preparing, SessionState::SpinningUp, SessionState::Settling,
+                                       SessionState::Acquiring, SessionState::SpinningDown, SessionState::Computing,
+                                       SessionState::Done};
+    EXPECT_EQ(rig.states, expected);
+    EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 3000));  // left at rest
+}
+
+TEST(SessionController, ReversalCancelsTheEncoderFirstHarmonicWithoutCalibration) {
+    SimulationConfig truth = test::paperSession(226.54, 1);
+    truth.table.periodic = test::paperEq12();
+    Rig rig(truth, 300.0);
+    SessionPlan plan = planFor(truth, 360);
+    plan.reversal = true;
+    ASSERT_EQ(rig.controller->start(plan), QString());
+    ASSERT_TRUE(waitFor([&] { return rig.finished; }, 30000));
+    const SessionOutcome& o = rig.controller->outcome();
+    ASSERT_EQ(o.state, SessionState::Done) << o.reason.toStdString();
+    EXPECT_TRUE(o.result.reversal);
+    EXPECT_TRUE(rig.states.contains(SessionState::Reversing));
+    EXPECT_LT(std::abs(test::arcsec(test::azimuthError(o.result, truth))), 20.0);
+}
+
+TEST(SessionController, CompensationGivesBothResults) {
+    SimulationConfig truth = test::paperSession(226.54, 1);
+    truth.table.periodic = test::paperEq12();
+    Rig rig(truth, 300.0);
+    SessionPlan plan = planFor(truth, 180);
+    plan.compensate = true;
+    plan.calibration = test::paperEq12();
+    ASSERT_EQ(rig.controller->start(plan), QString());
+    ASSERT_TRUE(waitFor([&] { return rig.finished; }, 30000));
+    const SessionOutcome& o = rig.controller->outcome();
+    ASSERT_EQ(o.state, SessionState::Done) << o.reason.toStdString();
+    ASSERT_TRUE(o.uncompensated.has_value());
+    EXPECT_LT(std::abs(test::arcsec(test::azimuthError(o.result, truth))), 10.0);
+    EXPECT_GT(std::abs(test::azimuthError(*o.uncompensated, truth)) * kRadToDeg, 0.4);
+}
+
+class AbortIn : public ::testing::TestWithParam<SessionState> {};
+
+TEST_P(AbortIn, StopsTheTableAndKeepsTheData) {
+    const SessionState when = GetParam();
+    SimulationConfig truth = test::paperSession(50.0, 1);
+    Rig rig(truth, 20.0);
+    SessionPlan plan = planFor(truth, 60);
+    plan.reversal = true;
+    ASSERT_EQ(rig.controller->start(plan), QString());
+    ASSERT_TRUE(waitFor([&] { return rig.controller->state() == when; }, 20000)) << stateName(when).toStdString();
+    if (when == SessionState::Acquiring) waitFor([] { return false; }, 200);
+    const std::size_t before = rig.controller->recorded().size();
+    rig.controller->abort();
+    ASSERT_TRUE(waitFor([&] { return rig.finished; }, 10000));
+    EXPECT_EQ(rig.controller->outcome().state, SessionState::Aborted);
+    EXPECT_GE(rig.controller->recorded().size(), before);
+    if (when == SessionState::Acquiring || when == SessionState::Reversing) {
+        EXPECT_GT(rig.controller->recorded().size(), 0u);
+    }
+    EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 5000));
+    EXPECT_FALSE(rig.d.acquisition->isStreaming());
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryState, AbortIn,
+                         ::testing::Values(SessionState::SpinningUp, SessionState::Settling, SessionState::Acquiring,
+                                           SessionState::Reversing),
+                         [](const auto& info) { return stateName(info.param).toStdString(); });
+
+class FaultIn : public ::testing::TestWithParam<std::tuple<SessionState, int>> {};
+
+TEST_P(FaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
+    const auto [when, fault] = GetParam();
+    SimulationConfig truth = test::paperSession(50.0, 1);
+    Rig rig(truth, 20.0);
+    SessionPlan plan = planFor(truth, 60);
+    plan.reversal = true;
+    ASSERT_EQ(rig.controller->start(plan), QString());
+    ASSERT_TRUE(waitFor([&] { return rig.controller->state() == when; }, 20000));
+    if (when == SessionState::Acquiring) waitFor([] { return false; }, 200);
+    const std::size_t before = rig.controller->recorded().size();
+    QString expected;
+    switch (fault) {
+    case 0: rig.d.simulated->unplugBoard(); expected = "disconnected"; break;
+    case 1: rig.d.simulated->world().turntable().injectFault(devicesim::TurntableFault::Drive); expected = "fault"; break;
+    case 2: rig.d.simulated->boardFaults().stalled = true; expected = "stalled"; break;
+    default: rig.d.simulated->unplugTurntable(); expected = "disconnected"; break;
+    }
+    ASSERT_TRUE(waitFor([&] { return rig.finished; }, 10000));
+    const SessionOutcome& o = rig.controller->outcome();
+    EXPECT_EQ(o.state, SessionState::Failed);
+    EXPECT_TRUE(o.reason.contains(expected)) << o.reason.toStdString();
+    EXPECT_GE(rig.controller->recorded().size(), before);
+    // The table is left at rest: stopped by the controller, or coasting down after a drive
+    // fault. (An unplugged controller cannot be told; the simulated one keeps turning.)
+    if (fault != 3) EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 5000));
+}
+
+std::string faultName(const ::testing::TestParamInfo<std::tuple<SessionState, int>>& info) {
+    static const char* names[] = {"BoardUnplugged", "DriveFault", "BoardStalled", "TurntableUnplugged"};
+    return stateName(std::get<0>(info.param)).toStdString() + names[std::get<1>(info.param)];
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryState, FaultIn,
+                         ::testing::Combine(::testing::Values(SessionState::SpinningUp, SessionState::Settling,
+                                                              SessionState::Acquiring, SessionState::Reversing),
+                                            ::testing::Values(0, 1, 2, 3)),
+                         faultName);
+
+TEST(SessionController, RefusesToStartWithoutDevicesOrWithABadPlan) {
+    SimulationConfig truth = test::paperSession(50.0, 1);
+    Rig rig(truth, 20.0);
+    SessionPlan bad = planFor(truth, 0.5);
+    EXPECT_TRUE(rig.controller->start(bad).contains("duration"));
+    SessionPlan comp = planFor(truth, 60);
+    comp.compensate = true;
+    EXPECT_TRUE(rig.controller->start(comp).contains("calibration"));
+    rig.d.acquisition->disconnectDevice();
+    EXPECT_TRUE(rig.controller->start(planFor(truth, 60)).contains("not connected"));
+}
+
+}  // namespace
+}  // namespace nf::session
