@@ -158,7 +158,9 @@ TEST_P(FaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     EXPECT_GE(rig.controller->recorded().size(), before);
     // The table is left at rest: stopped by the controller, or coasting down after a drive
     // fault. (An unplugged controller cannot be told; the simulated one keeps turning.)
-    if (fault != 3) EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 5000));
+    if (fault != 3) {
+        EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 5000));
+    }
 }
 
 std::string faultName(const ::testing::TestParamInfo<std::tuple<SessionState, int>>& info) {
