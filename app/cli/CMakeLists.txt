@@ -4,9 +4,10 @@ add_executable(northfinder-cli
   cli_common.cpp
   cmd_simulate.cpp
   cmd_find.cpp
+  cmd_find_live.cpp
   cmd_analyze.cpp
   cmd_emulate.cpp
   cmd_monitor.cpp
 )
-target_link_libraries(northfinder-cli PRIVATE nf_devices nf_core Qt6::Core)
+target_link_libraries(northfinder-cli PRIVATE nf_session nf_devices nf_core Qt6::Core)
 target_compile_definitions(northfinder-cli PRIVATE NF_VERSION="${PROJECT_VERSION}")

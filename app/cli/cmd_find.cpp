@@ -100,6 +100,7 @@ int runFind(const QStringList& args) {
     addInstrumentOptions(p);
     addSimulationOptions(p);
     addEstimatorOptions(p);
+    addLiveOptions(p);
     p.addOption(QCommandLineOption("json", "Print the result as one JSON object."));
     p.addOption(QCommandLineOption("residuals", "Write the fit's residuals (block means) to this CSV file.", "file"));
     p.addOption(QCommandLineOption("residual-block", "Averaging time of --residuals (default 1).", "s"));
@@ -107,6 +108,10 @@ int runFind(const QStringList& args) {
     if (!parseOrHelp(p, "find", args, "Find north from a recording or a simulated session.")) return 0;
 
     const QStringList files = p.positionalArguments();
+    if (isLive(p)) {
+        if (!files.isEmpty() || p.isSet("simulate")) throw UsageError{"a live session takes no recording and no --simulate"};
+        return runLiveFind(p);
+    }
     const bool simulated = p.isSet("simulate");
     if (simulated == !files.isEmpty())
         throw UsageError{simulated ? "give either --simulate or a recording, not both" : "give a recording FILE or --simulate"};

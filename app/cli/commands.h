@@ -2,12 +2,17 @@
 // returns the process exit code, and throws cli::UsageError for bad arguments.
 #pragma once
 
+#include <QCommandLineParser>
 #include <QStringList>
 
 namespace nf::cli {
 
 int runSimulate(const QStringList& args);
 int runFind(const QStringList& args);
+/// The live form of find (cmd_find_live.cpp).
+void addLiveOptions(QCommandLineParser& p);
+bool isLive(const QCommandLineParser& p);
+int runLiveFind(const QCommandLineParser& p);
 int runAnalyze(const QStringList& args);
 int runEmulate(const QStringList& args);
 int runMonitor(const QStringList& args);

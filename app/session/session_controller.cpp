@@ -93,10 +93,11 @@ QString SessionController::start(const SessionPlan& plan) {
     options.fallbackArw_rad_sqrt_s = instrument_.arw_rad_sqrt_s;
     if (plan.compensate) options.compensation = plan.calibration;
     estimator_ = std::make_unique<Estimator>(plan.site, instrument_, options);
-    plain_.reset();
-    if (plan.compensate) {
-        options.compensation = HarmonicSeries();
-        plain_ = std::make_unique<Estimator>(plan.site, instrument_, options);
+    outcome_.compensated = plan.compensate;
+    alternate_.reset();
+    if (!plan.calibration.empty()) {
+        options.compensation = plan.compensate ? HarmonicSeries() : plan.calibration;
+        alternate_ = std::make_unique<Estimator>(plan.site, instrument_, options);
     }
 
     for (const auto& c : connections_) disconnect(c);
@@ -197,7 +198,7 @@ void SessionController::onSamples(const QVector<Sample>& samples) {
             // A new direction is a new stream: no increment spans the reversal.
             e.restart = segmentStart && segment_ > 0;
             estimator_->add(e);
-            if (plain_) plain_->add(e);
+            if (alternate_) alternate_->add(e);
         }
         const double acquired = acquiredBefore_ + (t - segmentStart_);
         const double segmentLength = plan_.reversal ? plan_.duration_s / 2 : plan_.duration_s;
@@ -275,7 +276,7 @@ void SessionController::compute() {
     if (epochs_) outcome_.link = epochs_->stats();
     if (rateDevN_ > 0) outcome_.rateStability = std::sqrt(rateDev2_ / static_cast<double>(rateDevN_));
     if (estimator_) outcome_.result = estimator_->result();
-    if (plain_) outcome_.uncompensated = plain_->result();
+    if (alternate_) outcome_.alternate = alternate_->result();
     SessionState final = finalState_;
     if (final == SessionState::Done && !outcome_.result.valid) {
         final = SessionState::Failed;

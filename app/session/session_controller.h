@@ -27,8 +27,11 @@ bool isFinal(SessionState state);
 struct SessionOutcome {
     SessionState state = SessionState::Idle;
     QString reason;                        ///< why it failed or was aborted
-    FindResult result;                     ///< with the plan's options (compensated if asked)
-    std::optional<FindResult> uncompensated;  ///< when compensation was on
+    FindResult result;                     ///< the chosen one: compensated if the plan asks for it
+    bool compensated = false;              ///< `result` is compensated
+    /// With a calibration loaded, the other one (uncompensated when `result` is compensated,
+    /// and vice versa), as the paper's Table 1 shows both.
+    std::optional<FindResult> alternate;
     Instrument instrument;                 ///< as used (board configuration merged in)
     quint64 samples = 0;                   ///< samples recorded
     LinkGapStats link;
@@ -83,7 +86,7 @@ private:
     SessionState state_ = SessionState::Idle;
     SessionState finalState_ = SessionState::Done;
     SessionOutcome outcome_;
-    std::unique_ptr<Estimator> estimator_, plain_;
+    std::unique_ptr<Estimator> estimator_, alternate_;
     std::unique_ptr<EpochBuilder> epochs_;
     std::vector<Sample> recorded_;
     QTimer watchdog_, statusPoll_;

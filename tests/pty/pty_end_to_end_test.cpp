@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -135,6 +137,25 @@ TEST(PtyEndToEnd, StalledTurntableGivesATimeoutNotAHang) {
     c.turntable.queryStatus();
     ASSERT_TRUE(waitFor([&] { return c.errors.join(" ").contains("not answering"); }, 3000)) << c.errors.join("; ").toStdString();
     EXPECT_LT(t.elapsed(), 2000);  // 500 ms timeout, one retry
+}
+
+TEST(PtyEndToEnd, LiveFindThroughTheSessionControllerAgainstTheEmulator) {
+    Emulator emu({"--time-scale", "10"});
+    ASSERT_TRUE(emu.ready());
+    QProcess find;
+    find.start(QString(NF_BIN_DIR) + "/northfinder-cli",
+               {"find", "--turntable", emu.turntable(), "--gyro", emu.gyro(), "--latitude", "30", "--duration", "60",
+                "--json"});
+    ASSERT_TRUE(find.waitForStarted(5000));
+    ASSERT_TRUE(waitFor([&] { return find.state() == QProcess::NotRunning; }, 30000));
+    const QByteArray err = find.readAllStandardError();
+    ASSERT_EQ(find.exitCode(), 0) << err.toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(find.readAllStandardOutput()).object();
+    EXPECT_EQ(j["state"].toString(), "Done");
+    EXPECT_TRUE(err.contains("[Acquiring]")) << err.toStdString();  // progress goes to stderr
+    const double errorDeg = std::remainder(j["azimuth_deg"].toDouble() - 123.0, 360.0);
+    EXPECT_LT(std::abs(errorDeg), 3.0 * j["sigma_deg"].toDouble()) << errorDeg;
+    EXPECT_NEAR(j["acquired_s"].toDouble(), 60.0, 0.5);
 }
 
 TEST(PtyEndToEnd, TwentyKilohertzStreamArrivesWithoutGaps) {

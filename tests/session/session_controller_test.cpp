@@ -99,9 +99,10 @@ TEST(SessionController, CompensationGivesBothResults) {
     ASSERT_TRUE(waitFor([&] { return rig.finished; }, 30000));
     const SessionOutcome& o = rig.controller->outcome();
     ASSERT_EQ(o.state, SessionState::Done) << o.reason.toStdString();
-    ASSERT_TRUE(o.uncompensated.has_value());
+    ASSERT_TRUE(o.alternate.has_value());
+    EXPECT_TRUE(o.compensated);
     EXPECT_LT(std::abs(test::arcsec(test::azimuthError(o.result, truth))), 10.0);
-    EXPECT_GT(std::abs(test::azimuthError(*o.uncompensated, truth)) * kRadToDeg, 0.4);
+    EXPECT_GT(std::abs(test::azimuthError(*o.alternate, truth)) * kRadToDeg, 0.4);
 }
 
 class AbortIn : public ::testing::TestWithParam<SessionState> {};

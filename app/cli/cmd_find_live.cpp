@@ -1,0 +1,169 @@
+// northfinder-cli find --turntable PORT --gyro PORT: a live session through the session
+// controller against real ports (hardware, or `northfinder-cli emulate`).
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QTimer>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "app/session/session_controller.h"
+#include "cli_common.h"
+#include "commands.h"
+#include "core/calibration_file.h"
+#include "core/units.h"
+#include "devices/device_factory.h"
+
+namespace nf::cli {
+namespace {
+
+std::atomic<bool> abortRequested{false};
+void onSignal(int) { abortRequested = true; }
+
+qint32 baud(const QCommandLineParser& p, const char* name, qint32 fallback) {
+    if (!p.isSet(name)) return fallback;
+    const double b = readNumber(p, name);
+    if (!(b >= 50 && b <= 20e6)) throw UsageError{QStringLiteral("--%1: out of range").arg(name)};
+    return static_cast<qint32>(b);
+}
+
+}  // namespace
+
+void addLiveOptions(QCommandLineParser& p) {
+    p.addOption(QCommandLineOption("turntable", "Live session: the turntable controller's serial port.", "port"));
+    p.addOption(QCommandLineOption("gyro", "Live session: the acquisition board's serial port.", "port"));
+    p.addOption(QCommandLineOption("turntable-baud", "Turntable baud rate (default 115200).", "N"));
+    p.addOption(QCommandLineOption("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
+    p.addOption(QCommandLineOption("target-sigma", "Live session: stop once sigma reaches this.", "arcsec"));
+    p.addOption(QCommandLineOption("station", "Station / mark id.", "id"));
+    p.addOption(QCommandLineOption("operator", "Operator name.", "name"));
+    p.addOption(QCommandLineOption("notes", "Notes.", "text"));
+}
+
+bool isLive(const QCommandLineParser& p) { return p.isSet("turntable") || p.isSet("gyro"); }
+
+int runLiveFind(const QCommandLineParser& p) {
+    if (!p.isSet("turntable") || !p.isSet("gyro")) throw UsageError{"a live session needs both --turntable and --gyro"};
+    if (!p.isSet("latitude")) throw UsageError{"a live session needs the site's --latitude"};
+    devices::DeviceSettings settings;
+    settings.backend = devices::DeviceSettings::Backend::Serial;
+    settings.turntablePort = p.value("turntable");
+    settings.gyroPort = p.value("gyro");
+    settings.turntableBaud = baud(p, "turntable-baud", 115200);
+    settings.gyroBaud = baud(p, "gyro-baud", 921600);
+
+    session::SessionPlan plan;
+    applySiteOptions(p, plan.site);
+    Instrument instrument;
+    applyInstrumentOptions(p, instrument);
+    if (p.isSet("nominal-arw")) instrument.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(readNumber(p, "nominal-arw"));
+    plan.duration_s = p.isSet("duration") ? readNumber(p, "duration") : 600.0;
+    if (p.isSet("rate")) {
+        const double r = readNumber(p, "rate");
+        plan.direction = r < 0 ? -1 : 1;
+        plan.tableRate_rad_s = units::degPerSecToRadPerSec(std::abs(r));
+    }
+    if (p.isSet("acceleration")) plan.acceleration_rad_s2 = units::degToRad(readNumber(p, "acceleration"));
+    if (p.isSet("target-sigma")) plan.targetSigma_rad = units::arcsecToRad(readNumber(p, "target-sigma"));
+    plan.reversal = p.isSet("reverse");
+    plan.wholeTurns = p.isSet("whole-turns");
+    plan.station = p.value("station");
+    plan.operatorName = p.value("operator");
+    plan.notes = p.value("notes");
+    QString calibrationName;
+    if (p.isSet("calibration")) {
+        Calibration cal;
+        if (std::string e = readCalibrationFile(p.value("calibration").toStdString(), cal); !e.empty())
+            throw UsageError{QStringLiteral("--calibration: %1").arg(QString::fromStdString(e))};
+        plan.calibration = cal.series;
+        plan.calibrationName = calibrationName = p.value("calibration");
+        plan.compensate = true;
+    }
+    if (QString e = session::validate(plan); !e.isEmpty()) throw UsageError{e};
+
+    devices::Devices d;
+    if (QString e = devices::createDevices(settings, d); !e.isEmpty()) throw UsageError{e};
+    session::SessionController controller(d.turntable.get(), d.acquisition.get(), instrument);
+    int exitCode = 1;
+    bool turntableUp = false, boardUp = false, started = false;
+    QString connectError;
+    auto tryStart = [&] {
+        if (started || !turntableUp || !boardUp) return;
+        started = true;
+        if (QString e = controller.start(plan); !e.isEmpty()) {
+            std::fprintf(stderr, "northfinder-cli find: %s\n", e.toUtf8().constData());
+            QCoreApplication::quit();
+        }
+    };
+    QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString& id) {
+        std::fprintf(stderr, "turntable: %s\n", id.toUtf8().constData());
+        turntableUp = true;
+        tryStart();
+    });
+    QObject::connect(d.acquisition.get(), &devices::Acquisition::connected, [&](const devices::BoardInfo& info) {
+        std::fprintf(stderr, "board: %s\n", info.identity.toUtf8().constData());
+        boardUp = true;
+        tryStart();
+    });
+    // Before the session runs, a device error is fatal here; during it, the controller owns it.
+    auto onConnectError = [&](const QString& m) {
+        if (started) return;
+        std::fprintf(stderr, "northfinder-cli find: %s\n", m.toUtf8().constData());
+        QCoreApplication::quit();
+    };
+    QObject::connect(d.turntable.get(), &devices::Turntable::errorOccurred, onConnectError);
+    QObject::connect(d.acquisition.get(), &devices::Acquisition::errorOccurred, onConnectError);
+    QObject::connect(&controller, &session::SessionController::stateChanged,
+                     [](session::SessionState s, const QString& detail) {
+                         std::fprintf(stderr, "[%s]%s%s\n", session::stateName(s).toUtf8().constData(),
+                                      detail.isEmpty() ? "" : " ", detail.toUtf8().constData());
+                     });
+    FindResult live;
+    QObject::connect(&controller, &session::SessionController::liveEstimate, [&](const FindResult& r) { live = r; });
+    QObject::connect(&controller, &session::SessionController::progress, [&](double done, double left) {
+        std::fprintf(stderr, "  %7.1f s acquired, %7.1f s to go", done, left);
+        if (live.valid)
+            std::fprintf(stderr, "   %s ± %s", units::formatAngle(live.azimuth_rad, units::AngleUnit::Degrees, 4).c_str(),
+                         units::formatAngle(live.sigma_rad, units::AngleUnit::Arcsec, 1).c_str());
+        std::fputc('\n', stderr);
+    });
+    QObject::connect(&controller, &session::SessionController::finished, [&](const session::SessionOutcome& o) {
+        PipelineRun run;
+        run.result = o.result;
+        if (o.compensated) run.uncompensated = o.alternate;
+        run.link = o.link;
+        run.epochs = o.samples;
+        if (p.isSet("json")) {
+            QJsonObject j = resultJson(run, o.compensated, std::nullopt);
+            j["state"] = session::stateName(o.state);
+            if (!o.reason.isEmpty()) j["reason"] = o.reason;
+            j["acquired_s"] = o.acquired_s;
+            j["rate_stability"] = o.rateStability;
+            printJson(j);
+        } else {
+            printLine(resultText(run, o.compensated, calibrationName, std::nullopt));
+        }
+        if (o.state != session::SessionState::Done)
+            std::fprintf(stderr, "northfinder-cli find: session %s: %s\n", session::stateName(o.state).toUtf8().constData(),
+                         o.reason.toUtf8().constData());
+        exitCode = o.state == session::SessionState::Done ? 0 : 1;
+        QTimer::singleShot(0, [] { QCoreApplication::quit(); });
+    });
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    QTimer watch;
+    QObject::connect(&watch, &QTimer::timeout, [&] {
+        if (!abortRequested) return;
+        abortRequested = false;
+        if (started) controller.abort();
+        else QCoreApplication::quit();
+    });
+    watch.start(50);
+    d.turntable->connectDevice();
+    d.acquisition->connectDevice();
+    QCoreApplication::exec();
+    return exitCode;
+}
+
+}  // namespace nf::cli
