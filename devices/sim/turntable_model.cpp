@@ -117,18 +117,6 @@ std::string_view faultText(TurntableFault f) {
 
 }  // namespace
 
-std::string_view turntableStateName(TurntableState state) {
-    switch (state) {
-        case TurntableState::Idle: return "IDLE";
-        case TurntableState::Accel: return "ACCEL";
-        case TurntableState::Run: return "RUN";
-        case TurntableState::Decel: return "DECEL";
-        case TurntableState::Homing: return "HOMING";
-        case TurntableState::Moving: return "MOVING";
-        case TurntableState::Fault: return "FAULT";
-    }
-    return "FAULT";
-}
 
 // ---- StepProfile -----------------------------------------------------------------------
 

@@ -43,24 +43,14 @@
 #include <string_view>
 
 #include "core/constants.h"
+#include "devices/protocol/turntable_line.h"
 
 namespace nf::devicesim {
 
-enum class TurntableState { Idle, Accel, Run, Decel, Homing, Moving, Fault };
-
-/// Protocol name of a state ("IDLE", "ACCEL", ...).
-std::string_view turntableStateName(TurntableState state);
-
-/// Error codes of docs/protocol.md §2 (0 = no error).
-enum class TurntableError : int {
-    None = 0,
-    UnknownCommand = 1,
-    BadArgument = 2,
-    NotAllowed = 3,
-    DriveFault = 4,
-    OverSpeed = 5,
-    EncoderFault = 6,
-};
+// The wire's states and error codes (docs/protocol.md §2), shared with the protocol library.
+using protocol::TurntableError;
+using protocol::TurntableState;
+using protocol::turntableStateName;
 
 /// Faults that latch and put the controller in FAULT. The values are the protocol error codes.
 enum class TurntableFault : int { Drive = 4, OverSpeed = 5, Encoder = 6 };
