@@ -1,5 +1,6 @@
-# app: entry points (northfinder-cli now; the GUI, session controller, archive and reports later).
-if(TARGET nf_devices)
-  add_subdirectory(session)
-endif()
+# app: the application layer without widgets (session controller, archive, reports) and the
+# entry points (northfinder-cli; the GUI later).
+add_subdirectory(session)
+add_subdirectory(archive)
+add_subdirectory(report)
 add_subdirectory(cli)

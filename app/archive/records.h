@@ -49,7 +49,7 @@ struct SessionRecord {
     QDateTime finishedUtc;          ///< invalid while Running and for Interrupted sessions
     SessionState state = SessionState::Running;
     QString failureReason;          ///< Failed / Aborted / Interrupted: why
-    qint64 sampleCount = 0;         ///< raw samples stored (read only)
+    qint64 sampleCount = 0;         ///< raw samples recorded so far (read only)
 
     // Set up by the operator and the devices.
     QString siteName;

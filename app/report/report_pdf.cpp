@@ -1,0 +1,208 @@
+// The PDF report: QTextDocument (HTML) printed by QPdfWriter, plots drawn with QPainter.
+#include <QBuffer>
+#include <QDateTime>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QImage>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPdfWriter>
+#include <QTextDocument>
+#include <QUrl>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/report/report.h"
+#include "core/constants.h"
+#include "core/units.h"
+
+namespace nf::report {
+namespace {
+
+using units::AngleUnit;
+
+QString esc(const QString& s) { return s.toHtmlEscaped(); }
+QString angle(double rad, AngleUnit u, int d) { return QString::fromStdString(units::formatAngle(rad, u, d)); }
+
+QString row(const QString& k, const QString& v) {
+    return QStringLiteral("<tr><td class='k'>%1</td><td>%2</td></tr>").arg(esc(k), v);
+}
+
+// A line plot with an optional band; x in s, y in the unit given.
+QImage plot(const QString& title, const QString& yUnit, const std::vector<double>& x, const std::vector<double>& y,
+            const std::vector<double>& band) {
+    QImage img(1400, 500, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QRectF area(110, 50, 1260, 390);
+    p.setPen(QPen(Qt::black, 2));
+    p.drawRect(area);
+    QFont f = p.font();
+    f.setPixelSize(26);
+    p.setFont(f);
+    p.drawText(QRectF(0, 5, img.width(), 40), Qt::AlignCenter, title);
+    if (x.size() < 2) return img;
+    double y0 = 1e300, y1 = -1e300;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+        const double b = band.empty() ? 0.0 : band[i];
+        y0 = std::min(y0, y[i] - b);
+        y1 = std::max(y1, y[i] + b);
+    }
+    if (!(y1 > y0)) y1 = y0 + 1;
+    const double pad = 0.05 * (y1 - y0);
+    y0 -= pad;
+    y1 += pad;
+    const double x0 = x.front(), x1 = x.back() > x0 ? x.back() : x0 + 1;
+    auto px = [&](double v) { return area.left() + (v - x0) / (x1 - x0) * area.width(); };
+    auto py = [&](double v) { return area.bottom() - (v - y0) / (y1 - y0) * area.height(); };
+    if (!band.empty()) {
+        QPainterPath path;
+        path.moveTo(px(x[0]), py(y[0] + band[0]));
+        for (std::size_t i = 1; i < x.size(); ++i) path.lineTo(px(x[i]), py(y[i] + band[i]));
+        for (std::size_t i = x.size(); i-- > 0;) path.lineTo(px(x[i]), py(y[i] - band[i]));
+        path.closeSubpath();
+        p.fillPath(path, QColor(120, 160, 230, 90));
+    }
+    p.setPen(QPen(QColor(20, 60, 160), 3));
+    QPainterPath line;
+    line.moveTo(px(x[0]), py(y[0]));
+    for (std::size_t i = 1; i < x.size(); ++i) line.lineTo(px(x[i]), py(y[i]));
+    p.drawPath(line);
+    p.setPen(Qt::black);
+    f.setPixelSize(22);
+    p.setFont(f);
+    p.drawText(QRectF(0, area.top() - 12, area.left() - 8, 24), Qt::AlignRight, QString::number(y1, 'g', 4));
+    p.drawText(QRectF(0, area.bottom() - 12, area.left() - 8, 24), Qt::AlignRight, QString::number(y0, 'g', 4));
+    p.drawText(QRectF(0, area.center().y() - 12, area.left() - 8, 24), Qt::AlignRight, yUnit);
+    p.drawText(QRectF(area.left(), area.bottom() + 6, 300, 30), Qt::AlignLeft, QString::number(x0, 'f', 0) + " s");
+    p.drawText(QRectF(area.right() - 300, area.bottom() + 6, 300, 30), Qt::AlignRight, QString::number(x1, 'f', 0) + " s");
+    return img;
+}
+
+QString imageTag(QTextDocument& doc, const QImage& img, const QString& name) {
+    doc.addResource(QTextDocument::ImageResource, QUrl(name), img);
+    return QStringLiteral("<p><img src='%1' width='640'></p>").arg(name);
+}
+
+QString resultRows(const archive::ResultRecord& r) {
+    QString h;
+    h += row(QObject::tr("Azimuth"), QStringLiteral("<b>%1 ± %2</b>").arg(angle(r.azimuth_rad, AngleUnit::Degrees, 5),
+                                                                     angle(r.sigma_rad, AngleUnit::Arcsec, 1)));
+    h += row(QString(), QStringLiteral("%1 &nbsp; %2 mil &nbsp; %3 gon")
+                            .arg(angle(r.azimuth_rad, AngleUnit::Dms, 1))
+                            .arg(units::radToMil(r.azimuth_rad), 0, 'f', 2)
+                            .arg(units::radToGon(r.azimuth_rad), 0, 'f', 4));
+    h += row(QObject::tr("Compensated"), r.compensated ? QObject::tr("yes") : QObject::tr("no"));
+    if (r.uncompensatedAzimuth_rad)
+        h += row(QObject::tr("Uncompensated"), QStringLiteral("%1 ± %2")
+                                                   .arg(angle(*r.uncompensatedAzimuth_rad, AngleUnit::Degrees, 5),
+                                                        angle(r.uncompensatedSigma_rad.value_or(0), AngleUnit::Arcsec, 1)));
+    h += row(QObject::tr("Earth-rate ratio"), QString::number(r.earthRateRatio, 'f', 4));
+    h += row(QObject::tr("Residual RMS"), QStringLiteral("%1″ per sample").arg(units::radToArcsec(r.residualRms_rad), 0, 'f', 3));
+    h += row(QObject::tr("Samples / turns"), QStringLiteral("%1 / %2").arg(r.samples).arg(r.turns, 0, 'f', 2));
+    h += row(QObject::tr("Dropped samples"), QString::number(r.droppedSamples));
+    h += row(QObject::tr("Rate stability"), QStringLiteral("%1 %").arg(100.0 * r.rateStability, 0, 'f', 3));
+    h += row(QObject::tr("Level tilt"), angle(r.tilt_rad, AngleUnit::Arcsec, 1));
+    return h;
+}
+
+QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
+    const archive::SessionRecord& s = rs.session;
+    QString h = QStringLiteral("<h2>%1 %2 — %3</h2><table>").arg(QObject::tr("Session"), QString::number(s.id), esc(s.siteName));
+    h += row(QObject::tr("Date (UTC)"), esc(s.createdUtc.toString("yyyy-MM-dd HH:mm:ss")));
+    h += row(QObject::tr("State"), esc(archive::stateName(s.state)) + (s.failureReason.isEmpty() ? QString() : " — " + esc(s.failureReason)));
+    h += row(QObject::tr("Station"), esc(s.stationId));
+    h += row(QObject::tr("Operator"), esc(s.operatorName));
+    h += row(QObject::tr("Latitude"), QString::fromStdString(units::formatLatitude(s.latitude_rad, 1)));
+    h += row(QObject::tr("Instrument"), QStringLiteral("θ = %1, Q = %2″/pulse, %3 Hz, %4 counts/turn")
+                                           .arg(angle(s.instrument.tilt_rad, AngleUnit::Degrees, 3))
+                                           .arg(units::radToArcsec(s.instrument.scale_factor_rad), 0, 'f', 4)
+                                           .arg(s.instrument.sample_rate_hz, 0, 'f', 0)
+                                           .arg(s.instrument.counts_per_turn));
+    h += row(QObject::tr("Devices"), esc(s.turntableIdentity) + " / " + esc(s.boardIdentity));
+    h += row(QObject::tr("Calibration"), s.calibration.sha256.isEmpty()
+                                            ? QObject::tr("none")
+                                            : esc(s.calibration.name) + " (SHA-256 " + s.calibration.sha256.left(12) + "…)");
+    h += row(QObject::tr("Plan"), QStringLiteral("%1 s at %2 °/s%3%4%5")
+                                     .arg(s.plan.duration_s, 0, 'f', 0)
+                                     .arg(units::radToDeg(s.plan.tableRate_rad_s) * s.plan.direction, 0, 'f', 2)
+                                     .arg(s.plan.reversal ? QObject::tr(", reversal") : QString())
+                                     .arg(s.plan.wholeTurns ? QObject::tr(", whole turns") : QString())
+                                     .arg(s.plan.compensation ? QObject::tr(", compensated") : QString()));
+    if (!s.notes.isEmpty()) h += row(QObject::tr("Notes"), esc(s.notes));
+    if (!rs.results.isEmpty()) h += resultRows(rs.results.last());
+    h += "</table>";
+    if (rs.convergence.size() >= 2) {
+        const double final = rs.convergence.back()[1];
+        std::vector<double> t, y, b;
+        for (const auto& c : rs.convergence) {
+            t.push_back(c[0]);
+            y.push_back(units::radToArcsec(units::wrapPi(c[1] - final)));
+            b.push_back(units::radToArcsec(c[2]));
+        }
+        h += imageTag(doc, plot(QObject::tr("Azimuth convergence (minus final, ±1σ)"), "″", t, y, b),
+                      QStringLiteral("conv%1.png").arg(index));
+    }
+    if (rs.residuals.size() >= 2) {
+        std::vector<double> t, y;
+        for (const auto& r : rs.residuals) {
+            t.push_back(r[0]);
+            y.push_back(units::radPerSecToDegPerHour(r[1]));
+        }
+        h += imageTag(doc, plot(QObject::tr("Residual rate"), "°/h", t, y, {}), QStringLiteral("res%1.png").arg(index));
+    }
+    return h;
+}
+
+}  // namespace
+
+QString writePdf(const QString& path, const QList<ReportSession>& sessions) {
+    if (sessions.isEmpty()) return QStringLiteral("no session to report");
+    QTextDocument doc;
+    // A font with CJK glyphs, so that Chinese names and the zh_CN report print.
+    const QStringList families = QFontDatabase::families();
+    for (const char* f : {"Noto Sans CJK SC", "Noto Sans SC", "WenQuanYi Micro Hei", "Droid Sans Fallback"}) {
+        if (families.contains(QString::fromLatin1(f))) {
+            doc.setDefaultFont(QFont(QString::fromLatin1(f), 10));
+            break;
+        }
+    }
+    doc.setDefaultStyleSheet("td.k { color: #444; padding-right: 12px; } h1 { font-size: 18pt; } h2 { font-size: 13pt; }");
+    QString html = QStringLiteral("<h1>%1</h1><p>%2 %3</p>")
+                       .arg(QObject::tr("North-finding report"), QObject::tr("Generated"),
+                            QDateTime::currentDateTimeUtc().toString("yyyy-MM-dd HH:mm 'UTC'"));
+    if (sessions.size() > 1) {
+        const Repeatability r = repeatability(sessions);
+        html += QStringLiteral("<h2>%1</h2><table border='1' cellpadding='3' cellspacing='0'><tr><th>%2</th><th>%3</th><th>%4</th><th>%5</th></tr>")
+                    .arg(QObject::tr("Repeatability"), QObject::tr("Session"), QObject::tr("Date"), QObject::tr("Azimuth"),
+                         QObject::tr("1σ"));
+        for (const ReportSession& s : sessions) {
+            if (s.results.isEmpty()) continue;
+            html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td></tr>")
+                        .arg(s.session.id)
+                        .arg(s.session.createdUtc.toString("yyyy-MM-dd HH:mm"))
+                        .arg(angle(s.results.last().azimuth_rad, AngleUnit::Degrees, 5))
+                        .arg(angle(s.results.last().sigma_rad, AngleUnit::Arcsec, 1));
+        }
+        html += QStringLiteral("</table><p>%1: %2 &nbsp; %3: %4 &nbsp; %5: %6 &nbsp; (n = %7)</p>")
+                    .arg(QObject::tr("Mean"), angle(r.mean_rad, AngleUnit::Degrees, 5), QObject::tr("Std"),
+                         angle(r.std_rad, AngleUnit::Arcsec, 1), QObject::tr("Spread"), angle(r.spread_rad, AngleUnit::Arcsec, 1))
+                    .arg(r.sessions);
+    }
+    for (int i = 0; i < sessions.size(); ++i) html += sessionSection(doc, sessions[i], i);
+    doc.setHtml(html);
+
+    QPdfWriter writer(path);
+    writer.setPageSize(QPageSize(QPageSize::A4));
+    writer.setResolution(150);
+    writer.setTitle(QObject::tr("North-finding report"));
+    writer.setCreator(QStringLiteral("northfinder"));
+    doc.print(&writer);  // paginates
+    const QFileInfo written(path);
+    if (!written.exists() || written.size() == 0) return QStringLiteral("cannot write %1").arg(path);
+    return {};
+}
+
+}  // namespace nf::report

@@ -1,0 +1,123 @@
+// Reports: the exports parse back, CSV quoting follows RFC 4180 with C-locale numbers, and the
+// PDF opens (pdftotext) and carries the azimuth text.
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QGuiApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <clocale>
+#include <cmath>
+
+#include "app/report/report.h"
+#include "core/constants.h"
+#include "core/units.h"
+
+namespace nf::report {
+namespace {
+
+QGuiApplication& guiApp() {
+    static int argc = 1;
+    static char name[] = "nf-report-test";
+    static char* argv[] = {name, nullptr};
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    static QGuiApplication app(argc, argv);
+    return app;
+}
+
+ReportSession sample(qint64 id, double azimuthDeg, const QString& site = "Hill \"7\", north") {
+    ReportSession r;
+    r.session.id = id;
+    r.session.uuid = "u" + QString::number(id);
+    r.session.createdUtc = QDateTime(QDate(2026, 12, 13), QTime(10, 0), Qt::UTC);
+    r.session.state = archive::SessionState::Done;
+    r.session.siteName = site;
+    r.session.latitude_rad = 30.5 * kDegToRad;
+    r.session.operatorName = "张三";
+    r.session.plan.duration_s = 600;
+    r.session.plan.tableRate_rad_s = 10 * kDegToRad;
+    archive::ResultRecord res;
+    res.id = id * 10;
+    res.azimuth_rad = azimuthDeg * kDegToRad;
+    res.sigma_rad = 19.0 * kArcsecToRad;
+    res.earthRateRatio = 1.0002;
+    res.compensated = true;
+    res.uncompensatedAzimuth_rad = (azimuthDeg + 0.5) * kDegToRad;
+    res.uncompensatedSigma_rad = 19.0 * kArcsecToRad;
+    r.results << res;
+    for (int i = 1; i <= 60; ++i) {
+        r.convergence.push_back({i * 10.0, res.azimuth_rad + 0.01 / i, 0.02 / std::sqrt(i)});
+        r.residuals.push_back({i * 10.0, 1e-7 * std::sin(i)});
+    }
+    return r;
+}
+
+TEST(Report, JsonOfOneSessionParsesBack) {
+    const QJsonObject o = QJsonDocument::fromJson(sessionJson(sample(3, 226.537))).object();
+    EXPECT_EQ(o["format"].toString(), "northfinder-session");
+    EXPECT_EQ(o["id"].toInt(), 3);
+    EXPECT_EQ(o["operator"].toString(), "张三");
+    const QJsonObject r = o["results"].toArray()[0].toObject();
+    EXPECT_NEAR(r["azimuth_deg"].toDouble(), 226.537, 1e-9);
+    EXPECT_NEAR(r["sigma_arcsec"].toDouble(), 19.0, 1e-9);
+    EXPECT_NEAR(r["uncompensated_azimuth_deg"].toDouble(), 227.037, 1e-9);
+}
+
+TEST(Report, SessionsCsvQuotesAndUsesCLocaleNumbers) {
+    std::setlocale(LC_ALL, "de_DE.UTF-8");  // where installed, a comma decimal locale must not leak in
+    const QByteArray csv = sessionsCsv({sample(1, 226.5), sample(2, 226.25, "plain")});
+    const QList<QByteArray> lines = csv.split('\n');
+    ASSERT_GE(lines.size(), 3);
+    EXPECT_TRUE(lines[0].startsWith("id,created_utc,site,"));
+    EXPECT_TRUE(lines[1].contains(",\"Hill \"\"7\"\", north\",")) << lines[1].toStdString();
+    EXPECT_TRUE(lines[1].contains(",226.5,")) << lines[1].toStdString();
+    EXPECT_TRUE(lines[2].contains(",plain,"));
+    EXPECT_TRUE(lines[1].endsWith('\r'));  // CRLF line ends
+    std::setlocale(LC_ALL, "C");
+}
+
+TEST(Report, SamplesCsvHasOneRowPerSample) {
+    std::vector<Sample> s(3);
+    s[1].sequence = 7;
+    s[2].gyro_count = 0xFFFFFFFFu;
+    const QList<QByteArray> lines = samplesCsv(s).trimmed().split('\n');
+    ASSERT_EQ(lines.size(), 4);
+    EXPECT_TRUE(lines[2].startsWith("7,"));
+    EXPECT_TRUE(lines[3].contains(",4294967295,"));
+}
+
+TEST(Report, RepeatabilityIsCircular) {
+    const Repeatability r = repeatability({sample(1, 359.999), sample(2, 0.001), sample(3, 0.003)});
+    EXPECT_EQ(r.sessions, 3);
+    EXPECT_NEAR(units::radToDeg(units::wrapPi(r.mean_rad)), 0.001, 1e-6);
+    EXPECT_NEAR(units::radToDeg(r.spread_rad), 0.004, 1e-9);
+    EXPECT_NEAR(units::radToDeg(r.std_rad), 0.002, 1e-9);
+}
+
+TEST(Report, PdfOpensAndContainsTheAzimuth) {
+    guiApp();
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath("report.pdf");
+    ASSERT_EQ(writePdf(pdf, {sample(1, 226.537), sample(2, 226.5412)}), QString());
+    QProcess info;
+    info.start("pdfinfo", {pdf});
+    ASSERT_TRUE(info.waitForFinished(10000));
+    EXPECT_EQ(info.exitCode(), 0) << info.readAllStandardError().toStdString();
+    QProcess text;
+    text.start("pdftotext", {pdf, "-"});
+    ASSERT_TRUE(text.waitForFinished(10000));
+    const QString body = QString::fromUtf8(text.readAllStandardOutput());
+    EXPECT_TRUE(body.contains("226.53700")) << body.left(2000).toStdString();
+    EXPECT_TRUE(body.contains("Repeatability"));
+    EXPECT_TRUE(body.contains("Hill"));
+    // NF_REPORT_PREVIEW=path keeps a copy to look at.
+    if (const QByteArray keep = qgetenv("NF_REPORT_PREVIEW"); !keep.isEmpty()) QFile::copy(pdf, QString::fromLocal8Bit(keep));
+    EXPECT_EQ(writePdf(pdf, {}), QStringLiteral("no session to report"));
+}
+
+}  // namespace
+}  // namespace nf::report
