@@ -46,3 +46,7 @@ endif()
 if(TARGET nf_archive)
   nf_add_test_dir(archive "nf_archive;nf_core;Qt6::Core;Qt6::Sql")
 endif()
+
+if(TARGET archive_cli_test)
+  target_link_libraries(archive_cli_test PRIVATE Qt6::Core)
+endif()

@@ -15,6 +15,7 @@
 #include <QSqlQuery>
 #include <QStandardPaths>
 #include <QSysInfo>
+#include <QUrl>
 #include <QUuid>
 #include <QVariant>
 
@@ -186,6 +187,10 @@ QDateTime fromDbTime(const QVariant& v) {
 }
 QDateTime nowUtc() { return QDateTime::currentDateTimeUtc(); }
 
+// Qt binds a null QString as SQL NULL, which the NOT NULL text columns refuse; a
+// default-constructed QString in a record means "empty".
+QString text(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
+
 QString jsonText(const QJsonObject& o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)); }
 
 // Missing keys take the default: a row written by an older program simply lacks them.
@@ -306,9 +311,13 @@ bool ownerAlive(const QString& host, qint64 pid, const QString& token) {
 #if defined(Q_OS_LINUX)
     char state = '?';
     QString start;
-    if (!processStat(pid, state, start)) return false;
-    if (state == 'Z' || state == 'X') return false;  // dead, not yet reaped
-    return token.isEmpty() || token == bootId() + QLatin1Char('/') + start;
+    if (processStat(pid, state, start)) {
+        if (state == 'Z' || state == 'X') return false;  // dead, not yet reaped
+        return token.isEmpty() || token == bootId() + QLatin1Char('/') + start;
+    }
+    // /proc may hide other users' processes (hidepid): then only the pid can be asked, and
+    // a session must not be taken from a writer that may still be alive.
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 #elif defined(Q_OS_UNIX)
     Q_UNUSED(token);
     return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
@@ -485,8 +494,20 @@ QString withConnection(const QString& name, const QString& path, const QString& 
 
 QString connectOptions(bool readOnly) {
     QString o = QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs);
-    if (readOnly) o += QStringLiteral(";QSQLITE_OPEN_READONLY");
+    if (readOnly) o += QStringLiteral(";QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI");
     return o;
+}
+
+/// How the checks open `path` without leaving a trace. Even a read-only connection to a WAL
+/// database creates the -wal and -shm files beside it (and leaves them), so a file without a
+/// -wal is opened "immutable": no side files, no locks, the main file only, which then holds
+/// all of the database. A file with a -wal is in use or was left by a crash; its committed
+/// transactions live in the -wal, so it is read through it like any reader would.
+QString inspectionName(const QString& path) {
+    QString uri = QUrl::fromLocalFile(QFileInfo(path).absoluteFilePath()).toString(QUrl::FullyEncoded);
+    uri += QStringLiteral("?mode=ro");
+    if (!QFileInfo::exists(path + QStringLiteral("-wal"))) uri += QStringLiteral("&immutable=1");
+    return uri;
 }
 
 }  // namespace
@@ -662,7 +683,7 @@ QString Archive::createNew(const QString& path) {
 QString Archive::inspect(const QString& path, const OpenOptions& options) {
     if (QString e = checkFileHeader(path); !e.isEmpty()) return e;
     const int known = migrations_.back().version;
-    return withConnection(connection_ + QStringLiteral("-inspect"), path, connectOptions(true),
+    return withConnection(connection_ + QStringLiteral("-inspect"), inspectionName(path), connectOptions(true),
                           [&](QSqlDatabase& db) -> QString {
         QVariant v;
         QSqlError err;
@@ -698,10 +719,13 @@ QString Archive::inspect(const QString& path, const OpenOptions& options) {
                                                                          : QStringLiteral("PRAGMA quick_check(5)");
         if (!q.exec(check)) return readFailure(path, q.lastError());
         QStringList problems;
-        while (q.next()) problems << q.value(0).toString();
+        while (q.next())
+            for (const QString& line : q.value(0).toString().split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+                if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
+        if (problems.isEmpty()) problems << QStringLiteral("ok");  // cannot happen: SQLite names each problem
         if (q.lastError().isValid()) return readFailure(path, q.lastError());
         if (problems != QStringList{QStringLiteral("ok")})
-            return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1").arg(problems.join(QLatin1String("; "))));
+            return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1").arg(problems.mid(0, 3).join(QLatin1String("; "))));
         return {};
     });
 }
@@ -798,19 +822,19 @@ qint64 Archive::createSession(const SessionRecord& s) {
         "VALUES (?, ?, 'Running', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
     q.addBindValue(s.uuid.isEmpty() ? QUuid::createUuid().toString(QUuid::WithoutBraces) : s.uuid);
     q.addBindValue(toDbTime(s.createdUtc.isValid() ? s.createdUtc : nowUtc()));
-    q.addBindValue(s.source);
-    q.addBindValue(s.siteName);
+    q.addBindValue(text(s.source));
+    q.addBindValue(text(s.siteName));
     q.addBindValue(s.latitude_rad);
-    q.addBindValue(s.stationId);
-    q.addBindValue(s.operatorName);
-    q.addBindValue(s.notes);
+    q.addBindValue(text(s.stationId));
+    q.addBindValue(text(s.operatorName));
+    q.addBindValue(text(s.notes));
     q.addBindValue(planToJson(s.plan));
     q.addBindValue(instrumentToJson(s.instrument));
-    q.addBindValue(s.calibration.name);
-    q.addBindValue(sha);
-    q.addBindValue(s.calibration.json);
-    q.addBindValue(s.turntableIdentity);
-    q.addBindValue(s.boardIdentity);
+    q.addBindValue(text(s.calibration.name));
+    q.addBindValue(text(sha));
+    q.addBindValue(text(s.calibration.json));
+    q.addBindValue(text(s.turntableIdentity));
+    q.addBindValue(text(s.boardIdentity));
     q.addBindValue(owner.host);
     q.addBindValue(owner.pid);
     q.addBindValue(owner.token);
@@ -848,7 +872,7 @@ QString Archive::finishSession(qint64 id, SessionState state, const QString& rea
         "UPDATE sessions SET state = ?, failure_reason = ?, finished_utc = ?, owner_host = NULL, owner_pid = NULL, "
         "owner_token = NULL WHERE id = ? AND state = 'Running'"));
     q.addBindValue(stateName(state));
-    q.addBindValue(reason);
+    q.addBindValue(text(reason));
     q.addBindValue(state == SessionState::Interrupted ? QVariant(QMetaType::fromType<QString>()) : QVariant(toDbTime(nowUtc())));
     q.addBindValue(id);
     if (!q.exec()) return fail(QStringLiteral("session %1: cannot finish: %2").arg(id).arg(sqlMessage(q.lastError())));

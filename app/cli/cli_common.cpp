@@ -1,5 +1,8 @@
 #include "cli_common.h"
 
+#include <QCryptographicHash>
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -55,6 +58,18 @@ bool parseOrHelp(QCommandLineParser& parser, const QString& command, const QStri
         return false;
     }
     return true;
+}
+
+CalibrationFileIdentity calibrationIdentity(const QCommandLineParser& p) {
+    CalibrationFileIdentity id;
+    if (!p.isSet("calibration")) return id;
+    QFile f(p.value("calibration"));
+    if (!f.open(QIODevice::ReadOnly)) return id;
+    const QByteArray bytes = f.readAll();
+    id.name = QFileInfo(f.fileName()).fileName();
+    id.sha256 = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+    id.json = QString::fromUtf8(bytes);
+    return id;
 }
 
 double readNumber(const QCommandLineParser& p, const QString& name) {

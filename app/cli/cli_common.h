@@ -46,6 +46,12 @@ EstimatorOptions readEstimatorOptions(const QCommandLineParser& p, const Instrum
 std::optional<HarmonicSeries> readHarmonics(const QCommandLineParser& p, bool includeCalibrationFile,
                                             QString* sourceName = nullptr);
 
+/// The calibration file named by --calibration: its name, SHA-256 and text, for the archive.
+struct CalibrationFileIdentity {
+    QString name, sha256, json;
+};
+CalibrationFileIdentity calibrationIdentity(const QCommandLineParser& p);
+
 double readNumber(const QCommandLineParser& p, const QString& name);
 double readAngle(const QCommandLineParser& p, const QString& name);
 

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "core/epoch_builder.h"
 #include "core/find_pipeline.h"
+#include "archive_store.h"
 #include "core/residuals.h"
 #include "core/reversal.h"
 #include "core/simulator.h"
@@ -65,6 +66,32 @@ void checkSampleRate(const QCommandLineParser& p, const PipelineRun& run, const 
 
 // Increments per residual point. Per-sample residuals are pulse quantisation; over a second
 // it has telescoped to below the white noise of a typical gyro.
+}  // namespace
+
+archive::SessionRecord sessionRecordFor(const QCommandLineParser& p, const Site& site, const Instrument& instrument,
+                                        double duration, bool reversal, int direction, const EstimatorOptions& options) {
+    archive::SessionRecord s;
+    s.siteName = QString::fromStdString(site.name);
+    s.latitude_rad = site.latitude_rad;
+    // Never null strings: an unset option is an empty field, not SQL NULL.
+    s.siteName = s.siteName.isNull() ? QStringLiteral("") : s.siteName;
+    s.stationId = p.value("station") + QStringLiteral("");
+    s.operatorName = p.value("operator") + QStringLiteral("");
+    s.notes = p.value("notes") + QStringLiteral("");
+    s.plan.duration_s = duration;
+    s.plan.tableRate_rad_s = instrument.table_rate_rad_s;
+    s.plan.direction = direction;
+    s.plan.reversal = reversal;
+    s.plan.wholeTurns = options.wholeTurns;
+    s.plan.compensation = !options.compensation.empty();
+    s.instrument = instrument;
+    const CalibrationFileIdentity cal = calibrationIdentity(p);
+    s.calibration = {cal.name, cal.sha256, cal.json};
+    return s;
+}
+
+namespace {
+
 int residualBlock(const QCommandLineParser& p, const Instrument& instrument) {
     double seconds = 1.0;
     if (p.isSet("residual-block")) {
@@ -101,6 +128,7 @@ int runFind(const QStringList& args) {
     addSimulationOptions(p);
     addEstimatorOptions(p);
     addLiveOptions(p);
+    p.addOption(QCommandLineOption("archive", "Store the session (simulated or live) in this archive.", "db"));
     p.addOption(QCommandLineOption("json", "Print the result as one JSON object."));
     p.addOption(QCommandLineOption("residuals", "Write the fit's residuals (block means) to this CSV file.", "file"));
     p.addOption(QCommandLineOption("residual-block", "Averaging time of --residuals (default 1).", "s"));
@@ -144,10 +172,27 @@ int runFind(const QStringList& args) {
         config.instrument.arw_rad_sqrt_s = config.gyro.arw_rad_sqrt_s;
         options = readEstimatorOptions(p, config.instrument, &calibrationName);
         EpochBuilder builder(config.instrument.counts_per_turn);
-        const std::vector<Epoch> epochs = builder.convert(simulate(config));
+        const std::vector<Sample> samples = simulate(config);
+        const std::vector<Epoch> epochs = builder.convert(samples);
         run = runFinder(epochs, config.site, config.instrument, options);
         run.link = builder.stats();
         truth = config.azimuth_rad;
+        if (p.isSet("archive")) {
+            archive::Archive a;
+            openArchive(a, p.value("archive"));
+            StoredRun stored;
+            stored.session = sessionRecordFor(p, config.site, config.instrument, config.duration_s, config.reverse,
+                                              config.direction, options);
+            stored.session.source = QStringLiteral("simulator");
+            stored.state = run.result.valid ? archive::SessionState::Done : archive::SessionState::Failed;
+            stored.reason = run.result.valid ? QString() : QString::fromStdString(run.result.problem);
+            stored.result = run.result;
+            stored.compensated = !options.compensation.empty();
+            stored.uncompensated = run.uncompensated;
+            qint64 id = 0;
+            if (QString e = storeRun(a, stored, samples, &id); !e.isEmpty()) return failure("find", e);
+            std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(id), a.path().toUtf8().constData());
+        }
         if (p.isSet("residuals") && run.result.valid) {
             ResidualSeries series(config.site, config.instrument, options, run.result, run.firstTime_s,
                                   residualBlock(p, config.instrument));

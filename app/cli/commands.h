@@ -16,6 +16,7 @@ int runLiveFind(const QCommandLineParser& p);
 int runAnalyze(const QStringList& args);
 int runEmulate(const QStringList& args);
 int runMonitor(const QStringList& args);
+int runArchive(const QStringList& args);
 
 /// Report a runtime failure (file unreadable, no usable data) as one line; returns 1.
 int failure(const QString& command, const QString& message);

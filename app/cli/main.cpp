@@ -1,5 +1,9 @@
 // northfinder-cli: simulate sessions, find north from recordings, analyse error budgets.
 #include <QCoreApplication>
+#include <QGuiApplication>
+
+#include <cstring>
+#include <memory>
 
 #include <cstdio>
 
@@ -17,6 +21,7 @@ const char* kUsage =
     "  analyze    predicted azimuth bias of an encoder error (bias), Cramer-Rao sigma (crlb)\n"
     "  emulate    serve a simulated turntable and acquisition board on pseudo-terminals\n"
     "  monitor    print decoded frames and link statistics of an acquisition board\n"
+    "  archive    list, show, reprocess and export archived sessions\n"
     "\n"
     "Run 'northfinder-cli COMMAND --help' for the options of a command.\n"
     "Angles accept decimal degrees or DMS (30°15'20\", 30:15:20, 30.25N).\n";
@@ -33,7 +38,13 @@ int failure(const QString& command, const QString& message) {
 }  // namespace nf::cli
 
 int main(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
+    // A PDF report needs fonts and a paint engine, i.e. a QGuiApplication; headless is fine.
+    bool needsGui = false;
+    for (int i = 1; i < argc; ++i) needsGui = needsGui || std::strcmp(argv[i], "--pdf") == 0;
+    if (needsGui && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::unique_ptr<QCoreApplication> appHolder(needsGui ? new QGuiApplication(argc, argv)
+                                                         : new QCoreApplication(argc, argv));
     QCoreApplication::setApplicationName("northfinder-cli");
     QCoreApplication::setApplicationVersion(NF_VERSION);
     QStringList args = QCoreApplication::arguments();
@@ -53,6 +64,7 @@ int main(int argc, char** argv) {
         if (command == "analyze" || command == "analyse") return nf::cli::runAnalyze(args);
         if (command == "emulate") return nf::cli::runEmulate(args);
         if (command == "monitor") return nf::cli::runMonitor(args);
+        if (command == "archive") return nf::cli::runArchive(args);
         std::fprintf(stderr, "northfinder-cli: unknown command '%s' (try --help)\n", command.toUtf8().constData());
         return 2;
     } catch (const nf::cli::UsageError& e) {

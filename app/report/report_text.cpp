@@ -21,6 +21,13 @@ QByteArray num(double v) {
     return QByteArray(buf, static_cast<qsizetype>(r.ptr - buf));
 }
 
+// Fixed decimals, C locale: degrees to 1e-9 (3.6 uas), arcsec to 1e-3.
+QByteArray fixed(double v, int decimals) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+    return QByteArray(buf, static_cast<qsizetype>(r.ptr - buf));
+}
+
 // RFC 4180: quote when the field holds a comma, quote, CR or LF; double the quotes.
 QByteArray csvField(const QString& text) {
     QByteArray f = text.toUtf8();
@@ -132,14 +139,14 @@ QByteArray sessionsCsv(const QList<ReportSession>& sessions) {
         const archive::SessionRecord& s = rs.session;
         out += QByteArray::number(s.id) + ',' + csvField(s.createdUtc.toString(Qt::ISODateWithMs)) + ',' +
                csvField(s.siteName) + ',' + csvField(s.stationId) + ',' + csvField(s.operatorName) + ',' +
-               csvField(archive::stateName(s.state)) + ',' + num(units::radToDeg(s.latitude_rad)) + ',';
+               csvField(archive::stateName(s.state)) + ',' + fixed(units::radToDeg(s.latitude_rad), 9) + ',';
         if (rs.results.isEmpty()) {
             out += ",,,,,\r\n";
             continue;
         }
         const archive::ResultRecord& r = rs.results.last();
-        out += QByteArray(r.compensated ? "true" : "false") + ',' + num(units::radToDeg(r.azimuth_rad)) + ',' +
-               num(units::radToArcsec(r.sigma_rad)) + ',' + num(r.earthRateRatio) + ',' + QByteArray::number(r.samples) +
+        out += QByteArray(r.compensated ? "true" : "false") + ',' + fixed(units::radToDeg(r.azimuth_rad), 9) + ',' +
+               fixed(units::radToArcsec(r.sigma_rad), 3) + ',' + fixed(r.earthRateRatio, 6) + ',' + QByteArray::number(r.samples) +
                ',' + QByteArray::number(r.droppedSamples) + "\r\n";
     }
     return out;

@@ -74,7 +74,7 @@ TEST(Report, SessionsCsvQuotesAndUsesCLocaleNumbers) {
     ASSERT_GE(lines.size(), 3);
     EXPECT_TRUE(lines[0].startsWith("id,created_utc,site,"));
     EXPECT_TRUE(lines[1].contains(",\"Hill \"\"7\"\", north\",")) << lines[1].toStdString();
-    EXPECT_TRUE(lines[1].contains(",226.5,")) << lines[1].toStdString();
+    EXPECT_TRUE(lines[1].contains(",226.500000000,")) << lines[1].toStdString();
     EXPECT_TRUE(lines[2].contains(",plain,"));
     EXPECT_TRUE(lines[1].endsWith('\r'));  // CRLF line ends
     std::setlocale(LC_ALL, "C");

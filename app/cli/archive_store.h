@@ -1,0 +1,42 @@
+// Storing a finished find (simulated or live) in the archive, and turning archive records
+// back into what the reports need.
+#pragma once
+
+#include <QCommandLineParser>
+#include <QString>
+
+#include <optional>
+#include <span>
+
+#include "app/archive/archive.h"
+#include "app/report/report.h"
+#include "core/estimator.h"
+
+namespace nf::cli {
+
+struct StoredRun {
+    archive::SessionRecord session;   ///< operator fields, plan, instrument, calibration
+    archive::SessionState state = archive::SessionState::Done;
+    QString reason;
+    FindResult result;
+    bool compensated = false;
+    std::optional<FindResult> uncompensated;
+    qint64 droppedSamples = 0;
+    double rateStability = 0.0;
+};
+
+/// The archive at --archive DB (or the default location), opened, with interrupted
+/// sessions recovered. Throws UsageError when it is refused.
+void openArchive(archive::Archive& a, const QString& path);
+
+/// Store session, samples and result; "" or an error. Sets *id.
+QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id);
+
+archive::ResultRecord toResult(const FindResult& r, bool compensated, const std::optional<FindResult>& uncompensated,
+                               qint64 dropped, double rateStability, const QString& label, const QString& optionsJson);
+
+/// The session record of a find from its options (site, plan, instrument, calibration).
+archive::SessionRecord sessionRecordFor(const QCommandLineParser& p, const Site& site, const Instrument& instrument,
+                                        double duration, bool reversal, int direction, const EstimatorOptions& options);
+
+}  // namespace nf::cli
