@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "app/session/session_controller.h"
+#include "archive_store.h"
 #include "cli_common.h"
 #include "commands.h"
 #include "core/calibration_file.h"
@@ -82,6 +83,15 @@ int runLiveFind(const QCommandLineParser& p) {
     }
     if (QString e = session::validate(plan); !e.isEmpty()) throw UsageError{e};
 
+    // The archive, when asked for, gets the samples as they arrive: a session killed half way
+    // is found as Interrupted by the next start, with its data.
+    std::unique_ptr<archive::Archive> store;
+    if (p.isSet("archive")) {
+        store = std::make_unique<archive::Archive>();
+        openArchive(*store, p.value("archive"));
+    }
+    qint64 storedId = 0;
+
     devices::Devices d;
     if (QString e = devices::createDevices(settings, d); !e.isEmpty()) throw UsageError{e};
     session::SessionController controller(d.turntable.get(), d.acquisition.get(), instrument);
@@ -94,6 +104,18 @@ int runLiveFind(const QCommandLineParser& p) {
         if (QString e = controller.start(plan); !e.isEmpty()) {
             std::fprintf(stderr, "northfinder-cli find: %s\n", e.toUtf8().constData());
             QCoreApplication::quit();
+            return;
+        }
+        if (store) {
+            EstimatorOptions o;
+            o.wholeTurns = plan.wholeTurns;
+            if (plan.compensate) o.compensation = plan.calibration;
+            archive::SessionRecord rec = sessionRecordFor(p, plan.site, controller.outcome().instrument, plan.duration_s,
+                                                          plan.reversal, plan.direction, o);
+            rec.turntableIdentity = d.turntable->identity();
+            rec.boardIdentity = d.acquisition->info().identity;
+            storedId = store->createSession(rec);
+            if (storedId <= 0) std::fprintf(stderr, "northfinder-cli find: archive: %s\n", store->lastError().toUtf8().constData());
         }
     };
     QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString& id) {
@@ -128,7 +150,23 @@ int runLiveFind(const QCommandLineParser& p) {
                          units::formatAngle(live.sigma_rad, units::AngleUnit::Arcsec, 1).c_str());
         std::fputc('\n', stderr);
     });
+    QObject::connect(&controller, &session::SessionController::samplesRecorded, [&](const QVector<Sample>& v) {
+        if (store && storedId > 0) store->appendSamples(storedId, std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size())));
+    });
     QObject::connect(&controller, &session::SessionController::finished, [&](const session::SessionOutcome& o) {
+        if (store && storedId > 0) {
+            store->flush();
+            if (o.result.valid)
+                store->addResult(storedId, toResult(o.result, o.compensated, o.compensated ? o.alternate : std::nullopt,
+                                                    static_cast<qint64>(o.link.dropped), o.rateStability,
+                                                    QStringLiteral("live"), QStringLiteral("{}")));
+            const archive::SessionState st = o.state == session::SessionState::Done     ? archive::SessionState::Done
+                                             : o.state == session::SessionState::Aborted ? archive::SessionState::Aborted
+                                                                                         : archive::SessionState::Failed;
+            store->finishSession(storedId, st, o.reason);
+            std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(storedId),
+                         store->path().toUtf8().constData());
+        }
         PipelineRun run;
         run.result = o.result;
         if (o.compensated) run.uncompensated = o.alternate;

@@ -4,6 +4,7 @@
 
 #include <QDir>
 #include <QJsonDocument>
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -143,9 +144,11 @@ TEST(PtyEndToEnd, LiveFindThroughTheSessionControllerAgainstTheEmulator) {
     Emulator emu({"--time-scale", "10"});
     ASSERT_TRUE(emu.ready());
     QProcess find;
+    QTemporaryDir store;
+    const QString db = store.filePath("a.sqlite");
     find.start(QString(NF_BIN_DIR) + "/northfinder-cli",
                {"find", "--turntable", emu.turntable(), "--gyro", emu.gyro(), "--latitude", "30", "--duration", "60",
-                "--json"});
+                "--json", "--archive", db});
     ASSERT_TRUE(find.waitForStarted(5000));
     ASSERT_TRUE(waitFor([&] { return find.state() == QProcess::NotRunning; }, 30000));
     const QByteArray err = find.readAllStandardError();
@@ -156,6 +159,15 @@ TEST(PtyEndToEnd, LiveFindThroughTheSessionControllerAgainstTheEmulator) {
     const double errorDeg = std::remainder(j["azimuth_deg"].toDouble() - 123.0, 360.0);
     EXPECT_LT(std::abs(errorDeg), 3.0 * j["sigma_deg"].toDouble()) << errorDeg;
     EXPECT_NEAR(j["acquired_s"].toDouble(), 60.0, 0.5);
+    // Stored, with its raw samples, as a Done session.
+    EXPECT_TRUE(err.contains("stored as session 1")) << err.toStdString();
+    QProcess show;
+    show.start(QString(NF_BIN_DIR) + "/northfinder-cli", {"archive", "show", "1", "--archive", db});
+    ASSERT_TRUE(show.waitForFinished(10000));
+    const QJsonObject s = QJsonDocument::fromJson(show.readAllStandardOutput()).object();
+    EXPECT_EQ(s["state"].toString(), "Done");
+    EXPECT_GE(s["samples"].toInt(), 60000);
+    EXPECT_EQ(s["results"].toArray().size(), 1);
 }
 
 TEST(PtyEndToEnd, TwentyKilohertzStreamArrivesWithoutGaps) {
