@@ -53,11 +53,10 @@ std::atomic<quint64> gConnectionCounter{0};
 // On a little-endian host struct Sample is the record byte for byte, so a chunk is one
 // memcpy; the asserts make sure a change to Sample cannot silently change the stored layout.
 static_assert(sizeof(Sample) == kSampleBytes);
-static_assert(offsetof(Sample, sequence) == 0 && offsetof(Sample, time_us) == 4 &&
-              offsetof(Sample, gyro_count) == 8 && offsetof(Sample, encoder_count) == 12 &&
-              offsetof(Sample, flags) == 16 && offsetof(Sample, reserved) == 18 &&
-              offsetof(Sample, temperature_c) == 20 && offsetof(Sample, tilt_x_rad) == 24 &&
-              offsetof(Sample, tilt_y_rad) == 28);
+static_assert(offsetof(Sample, sequence) == 0 && offsetof(Sample, time_us) == 4 && offsetof(Sample, gyro_count) == 8 &&
+              offsetof(Sample, encoder_count) == 12 && offsetof(Sample, flags) == 16 &&
+              offsetof(Sample, reserved) == 18 && offsetof(Sample, temperature_c) == 20 &&
+              offsetof(Sample, tilt_x_rad) == 24 && offsetof(Sample, tilt_y_rad) == 28);
 
 void store32(unsigned char* p, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
@@ -438,7 +437,8 @@ QString checkFileHeader(const QString& path) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) return QStringLiteral("cannot read %1: %2").arg(path, f.errorString());
     const QByteArray h = f.read(100);
-    static constexpr char kMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f', 'o', 'r', 'm', 'a', 't', ' ', '3', '\0'};
+    static constexpr char kMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f',
+                                        'o', 'r', 'm', 'a', 't', ' ', '3', '\0'};
     if (h.size() < 16 || std::memcmp(h.constData(), kMagic, 16) != 0) return notSqlite(path);
     if (h.size() < 100) return corrupt(path, QStringLiteral("the file ends inside the SQLite header"));
     const auto u8 = [&](int i) { return static_cast<unsigned>(static_cast<unsigned char>(h[i])); };
@@ -449,18 +449,18 @@ QString checkFileHeader(const QString& path) {
     if (page < 512 || !std::has_single_bit(page))
         return corrupt(path, QStringLiteral("damaged SQLite header (page size field %1)").arg(raw));
     if (u8(18) < 1 || u8(18) > 2 || u8(19) < 1 || u8(19) > 2)
-        return corrupt(path, QStringLiteral("damaged SQLite header (file format versions %1/%2)").arg(u8(18)).arg(u8(19)));
+        return corrupt(path,
+                       QStringLiteral("damaged SQLite header (file format versions %1/%2)").arg(u8(18)).arg(u8(19)));
     if (u8(21) != 64 || u8(22) != 32 || u8(23) != 32)
-        return corrupt(path, QStringLiteral("damaged SQLite header (payload fractions %1/%2/%3)")
-                                 .arg(u8(21)).arg(u8(22)).arg(u8(23)));
-    if (be32(44) > 4)
-        return corrupt(path, QStringLiteral("damaged SQLite header (schema format %1)").arg(be32(44)));
-    if (be32(56) > 3)
-        return corrupt(path, QStringLiteral("damaged SQLite header (text encoding %1)").arg(be32(56)));
+        return corrupt(
+            path,
+            QStringLiteral("damaged SQLite header (payload fractions %1/%2/%3)").arg(u8(21)).arg(u8(22)).arg(u8(23)));
+    if (be32(44) > 4) return corrupt(path, QStringLiteral("damaged SQLite header (schema format %1)").arg(be32(44)));
+    if (be32(56) > 3) return corrupt(path, QStringLiteral("damaged SQLite header (text encoding %1)").arg(be32(56)));
     if (size % page != 0)
-        return corrupt(path, QStringLiteral("the file size %1 is not a multiple of the page size %2 (truncated?)")
-                                 .arg(size)
-                                 .arg(page));
+        return corrupt(
+            path,
+            QStringLiteral("the file size %1 is not a multiple of the page size %2 (truncated?)").arg(size).arg(page));
     return {};
 }
 
@@ -602,7 +602,8 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
         QVariant mode;
         if (error.isEmpty()) error = scalar(db, QStringLiteral("PRAGMA journal_mode = WAL"), mode);
         if (error.isEmpty() && mode.toString().compare(QLatin1String("wal"), Qt::CaseInsensitive) != 0)
-            error = QStringLiteral("cannot switch %1 to WAL journal mode (it stays in %2 mode)").arg(path, mode.toString());
+            error =
+                QStringLiteral("cannot switch %1 to WAL journal mode (it stays in %2 mode)").arg(path, mode.toString());
         // In WAL mode NORMAL makes every commit survive a crash of the process; only a power
         // loss can undo the last commits (never corrupt the file). FULL would add an fsync
         // per chunk, twice a second, for that case alone.
@@ -641,32 +642,32 @@ QString Archive::createNew(const QString& path) {
     const auto removeTemp = [&] {
         for (const char* suffix : {"", "-wal", "-shm", "-journal"}) QFile::remove(temp + QLatin1String(suffix));
     };
-    QString error = withConnection(connection_ + QStringLiteral("-create"), temp, connectOptions(false),
-                                   [&](QSqlDatabase& db) -> QString {
-        QVariant mode;
-        if (QString e = scalar(db, QStringLiteral("PRAGMA journal_mode = WAL"), mode); !e.isEmpty()) return e;
-        {
-            WriteTransaction tx(db);
-            if (!tx.ok()) return tx.error();
-            for (const QString& sql : kBootstrap)
-                if (QString e = exec(db, sql); !e.isEmpty()) return e;
-            QSqlQuery q(db);
-            q.prepare(QStringLiteral("INSERT INTO nf_meta (key, value) VALUES (?, ?)"));
-            const std::pair<QString, QString> rows[] = {
-                {QStringLiteral("application"), kApplicationName},
-                {QStringLiteral("created_utc"), toDbTime(nowUtc())},
-                {QStringLiteral("created_by"), QCoreApplication::applicationName()},
-            };
-            for (const auto& [key, value] : rows) {
-                q.addBindValue(key);
-                q.addBindValue(value);
-                if (!q.exec()) return sqlMessage(q.lastError());
+    QString error = withConnection(
+        connection_ + QStringLiteral("-create"), temp, connectOptions(false), [&](QSqlDatabase& db) -> QString {
+            QVariant mode;
+            if (QString e = scalar(db, QStringLiteral("PRAGMA journal_mode = WAL"), mode); !e.isEmpty()) return e;
+            {
+                WriteTransaction tx(db);
+                if (!tx.ok()) return tx.error();
+                for (const QString& sql : kBootstrap)
+                    if (QString e = exec(db, sql); !e.isEmpty()) return e;
+                QSqlQuery q(db);
+                q.prepare(QStringLiteral("INSERT INTO nf_meta (key, value) VALUES (?, ?)"));
+                const std::pair<QString, QString> rows[] = {
+                    {QStringLiteral("application"), kApplicationName},
+                    {QStringLiteral("created_utc"), toDbTime(nowUtc())},
+                    {QStringLiteral("created_by"), QCoreApplication::applicationName()},
+                };
+                for (const auto& [key, value] : rows) {
+                    q.addBindValue(key);
+                    q.addBindValue(value);
+                    if (!q.exec()) return sqlMessage(q.lastError());
+                }
+                q.finish();
+                if (QString e = tx.commit(); !e.isEmpty()) return e;
             }
-            q.finish();
-            if (QString e = tx.commit(); !e.isEmpty()) return e;
-        }
-        return migrate(db, path);
-    });
+            return migrate(db, path);
+        });
     if (!error.isEmpty()) {
         removeTemp();
         return QStringLiteral("cannot create the archive %1: %2").arg(path, error);
@@ -683,51 +684,56 @@ QString Archive::createNew(const QString& path) {
 QString Archive::inspect(const QString& path, const OpenOptions& options) {
     if (QString e = checkFileHeader(path); !e.isEmpty()) return e;
     const int known = migrations_.back().version;
-    return withConnection(connection_ + QStringLiteral("-inspect"), inspectionName(path), connectOptions(true),
-                          [&](QSqlDatabase& db) -> QString {
-        QVariant v;
-        QSqlError err;
-        if (!scalar(db, QStringLiteral("PRAGMA application_id"), v, &err).isEmpty()) return readFailure(path, err);
-        const qint64 appId = v.toLongLong();
-        if (appId != kApplicationId)
-            return foreign(path, QStringLiteral("its SQLite application id is %1, an archive's is %2")
-                                     .arg(hex32(static_cast<std::uint32_t>(appId)), hex32(kApplicationId)));
-        if (!scalar(db, QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'nf_meta'"),
-                    v, &err)
-                 .isEmpty())
-            return readFailure(path, err);
-        if (v.toInt() != 1) return foreign(path, QStringLiteral("it has no northfinder meta table"));
-        if (!scalar(db, QStringLiteral("SELECT value FROM nf_meta WHERE key = 'application'"), v, &err).isEmpty()) {
-            if (err.isValid()) return readFailure(path, err);
-            return foreign(path, QStringLiteral("its meta table names no application"));
-        }
-        if (v.toString() != kApplicationName)
-            return foreign(path, QStringLiteral("its meta table names the application \"%1\"").arg(v.toString()));
-        if (!scalar(db, QStringLiteral("PRAGMA user_version"), v, &err).isEmpty()) return readFailure(path, err);
-        const int version = v.toInt();
-        if (version > known)
-            return QStringLiteral("archive %1 has schema version %2, but this program knows versions up to %3: it "
-                                  "was written by a newer northfinder and is not opened (nothing was changed)")
-                .arg(path)
-                .arg(version)
-                .arg(known);
-        if (version < 1) return corrupt(path, QStringLiteral("no schema (version %1)").arg(version));
+    return withConnection(
+        connection_ + QStringLiteral("-inspect"), inspectionName(path), connectOptions(true),
+        [&](QSqlDatabase& db) -> QString {
+            QVariant v;
+            QSqlError err;
+            if (!scalar(db, QStringLiteral("PRAGMA application_id"), v, &err).isEmpty()) return readFailure(path, err);
+            const qint64 appId = v.toLongLong();
+            if (appId != kApplicationId)
+                return foreign(path, QStringLiteral("its SQLite application id is %1, an archive's is %2")
+                                         .arg(hex32(static_cast<std::uint32_t>(appId)), hex32(kApplicationId)));
+            if (!scalar(db,
+                        QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'nf_meta'"),
+                        v, &err)
+                     .isEmpty())
+                return readFailure(path, err);
+            if (v.toInt() != 1) return foreign(path, QStringLiteral("it has no northfinder meta table"));
+            if (!scalar(db, QStringLiteral("SELECT value FROM nf_meta WHERE key = 'application'"), v, &err).isEmpty()) {
+                if (err.isValid()) return readFailure(path, err);
+                return foreign(path, QStringLiteral("its meta table names no application"));
+            }
+            if (v.toString() != kApplicationName)
+                return foreign(path, QStringLiteral("its meta table names the application \"%1\"").arg(v.toString()));
+            if (!scalar(db, QStringLiteral("PRAGMA user_version"), v, &err).isEmpty()) return readFailure(path, err);
+            const int version = v.toInt();
+            if (version > known)
+                return QStringLiteral(
+                           "archive %1 has schema version %2, but this program knows versions up to %3: it "
+                           "was written by a newer northfinder and is not opened (nothing was changed)")
+                    .arg(path)
+                    .arg(version)
+                    .arg(known);
+            if (version < 1) return corrupt(path, QStringLiteral("no schema (version %1)").arg(version));
 
-        QSqlQuery q(db);
-        q.setForwardOnly(true);
-        const QString check = options.check == OpenOptions::Check::Full ? QStringLiteral("PRAGMA integrity_check(5)")
-                                                                         : QStringLiteral("PRAGMA quick_check(5)");
-        if (!q.exec(check)) return readFailure(path, q.lastError());
-        QStringList problems;
-        while (q.next())
-            for (const QString& line : q.value(0).toString().split(QLatin1Char('\n'), Qt::SkipEmptyParts))
-                if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
-        if (problems.isEmpty()) problems << QStringLiteral("ok");  // cannot happen: SQLite names each problem
-        if (q.lastError().isValid()) return readFailure(path, q.lastError());
-        if (problems != QStringList{QStringLiteral("ok")})
-            return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1").arg(problems.mid(0, 3).join(QLatin1String("; "))));
-        return {};
-    });
+            QSqlQuery q(db);
+            q.setForwardOnly(true);
+            const QString check = options.check == OpenOptions::Check::Full
+                                      ? QStringLiteral("PRAGMA integrity_check(5)")
+                                      : QStringLiteral("PRAGMA quick_check(5)");
+            if (!q.exec(check)) return readFailure(path, q.lastError());
+            QStringList problems;
+            while (q.next())
+                for (const QString& line : q.value(0).toString().split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+                    if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
+            if (problems.isEmpty()) problems << QStringLiteral("ok");  // cannot happen: SQLite names each problem
+            if (q.lastError().isValid()) return readFailure(path, q.lastError());
+            if (problems != QStringList{QStringLiteral("ok")})
+                return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1")
+                                         .arg(problems.mid(0, 3).join(QLatin1String("; "))));
+            return {};
+        });
 }
 
 QString Archive::migrate(QSqlDatabase& db, const QString& path) {
@@ -759,8 +765,9 @@ QString Archive::migrate(QSqlDatabase& db, const QString& path) {
         if (e.isEmpty()) e = exec(db, QStringLiteral("PRAGMA user_version = %1").arg(step.version));
         if (e.isEmpty()) e = tx.commit();
         if (!e.isEmpty())
-            return QStringLiteral("archive %1: the migration from schema version %2 to %3 (%4) failed, the archive "
-                                  "stays at version %2: %5")
+            return QStringLiteral(
+                       "archive %1: the migration from schema version %2 to %3 (%4) failed, the archive "
+                       "stays at version %2: %5")
                 .arg(path)
                 .arg(version)
                 .arg(step.version)
@@ -795,22 +802,37 @@ void Archive::close() {
 // ---- sessions --------------------------------------------------------------------------------------
 
 qint64 Archive::createSession(const SessionRecord& s) {
-    if (!open_) { fail(QStringLiteral("no archive is open")); return -1; }
+    if (!open_) {
+        fail(QStringLiteral("no archive is open"));
+        return -1;
+    }
     const Site site{s.siteName.toStdString(), s.latitude_rad};
-    if (std::string e = validate(site); !e.empty()) { fail(QStringLiteral("session: site: %1").arg(QString::fromStdString(e))); return -1; }
-    if (std::string e = validate(s.instrument); !e.empty())
-        { fail(QStringLiteral("session: instrument: %1").arg(QString::fromStdString(e))); return -1; }
+    if (std::string e = validate(site); !e.empty()) {
+        fail(QStringLiteral("session: site: %1").arg(QString::fromStdString(e)));
+        return -1;
+    }
+    if (std::string e = validate(s.instrument); !e.empty()) {
+        fail(QStringLiteral("session: instrument: %1").arg(QString::fromStdString(e)));
+        return -1;
+    }
     const SessionPlan& p = s.plan;
-    if (!std::isfinite(p.duration_s) || p.duration_s < 0 || !std::isfinite(p.sigmaTarget_rad) || p.sigmaTarget_rad < 0 ||
-        !std::isfinite(p.tableRate_rad_s) || p.tableRate_rad_s < 0)
-        { fail(QStringLiteral("session: plan: duration, sigma target and table rate must be finite and >= 0")); return -1; }
-    if (p.direction != 1 && p.direction != -1)
-        { fail(QStringLiteral("session: plan: direction must be +1 or -1, not %1").arg(p.direction)); return -1; }
+    if (!std::isfinite(p.duration_s) || p.duration_s < 0 || !std::isfinite(p.sigmaTarget_rad) ||
+        p.sigmaTarget_rad < 0 || !std::isfinite(p.tableRate_rad_s) || p.tableRate_rad_s < 0) {
+        fail(QStringLiteral("session: plan: duration, sigma target and table rate must be finite and >= 0"));
+        return -1;
+    }
+    if (p.direction != 1 && p.direction != -1) {
+        fail(QStringLiteral("session: plan: direction must be +1 or -1, not %1").arg(p.direction));
+        return -1;
+    }
     QString sha = s.calibration.sha256.toLower();
     if (sha.isEmpty() && !s.calibration.json.isEmpty()) sha = sha256Hex(s.calibration.json.toUtf8());
     static const QRegularExpression kHex64(QStringLiteral("^[0-9a-f]{64}$"));
-    if (!sha.isEmpty() && !kHex64.match(sha).hasMatch())
-        { fail(QStringLiteral("session: calibration SHA-256 must be 64 hex digits, not \"%1\"").arg(s.calibration.sha256)); return -1; }
+    if (!sha.isEmpty() && !kHex64.match(sha).hasMatch()) {
+        fail(
+            QStringLiteral("session: calibration SHA-256 must be 64 hex digits, not \"%1\"").arg(s.calibration.sha256));
+        return -1;
+    }
 
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
     const Owner owner = currentOwner();
@@ -838,7 +860,10 @@ qint64 Archive::createSession(const SessionRecord& s) {
     q.addBindValue(owner.host);
     q.addBindValue(owner.pid);
     q.addBindValue(owner.token);
-    if (!q.exec()) { fail(QStringLiteral("cannot create the session: %1").arg(sqlMessage(q.lastError()))); return -1; }
+    if (!q.exec()) {
+        fail(QStringLiteral("cannot create the session: %1").arg(sqlMessage(q.lastError())));
+        return -1;
+    }
     const qint64 id = q.lastInsertId().toLongLong();
     recordings_[id] = Recording{};
     succeed();
@@ -873,14 +898,17 @@ QString Archive::finishSession(qint64 id, SessionState state, const QString& rea
         "owner_token = NULL WHERE id = ? AND state = 'Running'"));
     q.addBindValue(stateName(state));
     q.addBindValue(text(reason));
-    q.addBindValue(state == SessionState::Interrupted ? QVariant(QMetaType::fromType<QString>()) : QVariant(toDbTime(nowUtc())));
+    q.addBindValue(state == SessionState::Interrupted ? QVariant(QMetaType::fromType<QString>())
+                                                      : QVariant(toDbTime(nowUtc())));
     q.addBindValue(id);
     if (!q.exec()) return fail(QStringLiteral("session %1: cannot finish: %2").arg(id).arg(sqlMessage(q.lastError())));
     if (q.numRowsAffected() != 1) {
         QString e;
         if (!sessionExists(id, e)) return fail(e);
         const auto current = session(id);
-        return fail(QStringLiteral("session %1 is already %2").arg(id).arg(current ? stateName(current->state) : QStringLiteral("finished")));
+        return fail(QStringLiteral("session %1 is already %2")
+                        .arg(id)
+                        .arg(current ? stateName(current->state) : QStringLiteral("finished")));
     }
     recordings_.erase(id);
     return succeed();
@@ -896,7 +924,10 @@ std::optional<qint64> Archive::storedSampleCount(qint64 id) {
 }
 
 std::optional<SessionRecord> Archive::session(qint64 id) {
-    if (!open_) { fail(QStringLiteral("no archive is open")); return std::nullopt; }
+    if (!open_) {
+        fail(QStringLiteral("no archive is open"));
+        return std::nullopt;
+    }
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
     QSqlQuery q(db);
     q.setForwardOnly(true);
@@ -907,8 +938,14 @@ std::optional<SessionRecord> Archive::session(qint64 id) {
         "(SELECT COALESCE(SUM(sample_count), 0) FROM chunks WHERE session_id = sessions.id) "
         "FROM sessions WHERE id = ?"));
     q.addBindValue(id);
-    if (!q.exec()) { fail(QStringLiteral("session %1: %2").arg(id).arg(sqlMessage(q.lastError()))); return std::nullopt; }
-    if (!q.next()) { fail(QStringLiteral("no session %1 in the archive").arg(id)); return std::nullopt; }
+    if (!q.exec()) {
+        fail(QStringLiteral("session %1: %2").arg(id).arg(sqlMessage(q.lastError())));
+        return std::nullopt;
+    }
+    if (!q.next()) {
+        fail(QStringLiteral("no session %1 in the archive").arg(id));
+        return std::nullopt;
+    }
     SessionRecord s;
     int c = 0;
     s.id = q.value(c++).toLongLong();
@@ -939,7 +976,10 @@ std::optional<SessionRecord> Archive::session(qint64 id) {
 
 QList<SessionSummary> Archive::listSessions() {
     QList<SessionSummary> list;
-    if (!open_) { fail(QStringLiteral("no archive is open")); return list; }
+    if (!open_) {
+        fail(QStringLiteral("no archive is open"));
+        return list;
+    }
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
     QSqlQuery q(db);
     q.setForwardOnly(true);
@@ -949,8 +989,10 @@ QList<SessionSummary> Archive::listSessions() {
             "(SELECT COUNT(*) FROM results WHERE session_id = s.id), "
             "r.azimuth_rad, r.sigma_rad, r.compensated "
             "FROM sessions s LEFT JOIN results r ON r.id = (SELECT MAX(id) FROM results WHERE session_id = s.id) "
-            "ORDER BY s.created_utc DESC, s.id DESC")))
-        { fail(QStringLiteral("cannot list the sessions: %1").arg(sqlMessage(q.lastError()))); return list; }
+            "ORDER BY s.created_utc DESC, s.id DESC"))) {
+        fail(QStringLiteral("cannot list the sessions: %1").arg(sqlMessage(q.lastError())));
+        return list;
+    }
     while (q.next()) {
         SessionSummary s;
         s.id = q.value(0).toLongLong();
@@ -968,7 +1010,10 @@ QList<SessionSummary> Archive::listSessions() {
             s.sampleCount += static_cast<qint64>(it->second.pending.size());
         list.push_back(s);
     }
-    if (q.lastError().isValid()) { fail(QStringLiteral("cannot list the sessions: %1").arg(sqlMessage(q.lastError()))); return QList<SessionSummary>{}; }
+    if (q.lastError().isValid()) {
+        fail(QStringLiteral("cannot list the sessions: %1").arg(sqlMessage(q.lastError())));
+        return QList<SessionSummary>{};
+    }
     succeed();
     return list;
 }
@@ -983,7 +1028,8 @@ QString Archive::deleteSession(qint64 id) {
         QSqlQuery q(db);
         q.prepare(QStringLiteral("SELECT state, owner_host, owner_pid, owner_token FROM sessions WHERE id = ?"));
         q.addBindValue(id);
-        if (!q.exec()) return fail(QStringLiteral("cannot delete session %1: %2").arg(id).arg(sqlMessage(q.lastError())));
+        if (!q.exec())
+            return fail(QStringLiteral("cannot delete session %1: %2").arg(id).arg(sqlMessage(q.lastError())));
         if (!q.next()) return fail(QStringLiteral("no session %1 in the archive").arg(id));
         if (q.value(0).toString() == QLatin1String("Running") &&
             ownerAlive(q.value(1).toString(), q.value(2).toLongLong(), q.value(3).toString()))
@@ -994,18 +1040,26 @@ QString Archive::deleteSession(qint64 id) {
     QSqlQuery del(db);
     del.prepare(QStringLiteral("DELETE FROM sessions WHERE id = ?"));
     del.addBindValue(id);
-    if (!del.exec()) return fail(QStringLiteral("cannot delete session %1: %2").arg(id).arg(sqlMessage(del.lastError())));
+    if (!del.exec())
+        return fail(QStringLiteral("cannot delete session %1: %2").arg(id).arg(sqlMessage(del.lastError())));
     del.finish();
-    if (QString e = tx.commit(); !e.isEmpty()) return fail(QStringLiteral("cannot delete session %1: %2").arg(id).arg(e));
+    if (QString e = tx.commit(); !e.isEmpty())
+        return fail(QStringLiteral("cannot delete session %1: %2").arg(id).arg(e));
     return succeed();
 }
 
 QList<qint64> Archive::recoverInterrupted() {
     QList<qint64> recovered;
-    if (!open_) { fail(QStringLiteral("no archive is open")); return recovered; }
+    if (!open_) {
+        fail(QStringLiteral("no archive is open"));
+        return recovered;
+    }
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
     WriteTransaction tx(db);
-    if (!tx.ok()) { fail(QStringLiteral("cannot recover sessions: %1").arg(tx.error())); return recovered; }
+    if (!tx.ok()) {
+        fail(QStringLiteral("cannot recover sessions: %1").arg(tx.error()));
+        return recovered;
+    }
     struct Orphan {
         qint64 id;
         QString host;
@@ -1015,8 +1069,11 @@ QList<qint64> Archive::recoverInterrupted() {
     {
         QSqlQuery q(db);
         q.setForwardOnly(true);
-        if (!q.exec(QStringLiteral("SELECT id, owner_host, owner_pid, owner_token FROM sessions WHERE state = 'Running' ORDER BY id")))
-            { fail(QStringLiteral("cannot recover sessions: %1").arg(sqlMessage(q.lastError()))); return recovered; }
+        if (!q.exec(QStringLiteral(
+                "SELECT id, owner_host, owner_pid, owner_token FROM sessions WHERE state = 'Running' ORDER BY id"))) {
+            fail(QStringLiteral("cannot recover sessions: %1").arg(sqlMessage(q.lastError())));
+            return recovered;
+        }
         while (q.next()) {
             const qint64 id = q.value(0).toLongLong();
             if (recordings_.count(id)) continue;
@@ -1036,10 +1093,16 @@ QList<qint64> Archive::recoverInterrupted() {
                            .arg(o.host.isEmpty() ? QStringLiteral("an unknown host") : o.host, toDbTime(nowUtc()))
                            .arg(kept));
         q.addBindValue(o.id);
-        if (!q.exec()) { fail(QStringLiteral("cannot recover session %1: %2").arg(o.id).arg(sqlMessage(q.lastError()))); return QList<qint64>{}; }
+        if (!q.exec()) {
+            fail(QStringLiteral("cannot recover session %1: %2").arg(o.id).arg(sqlMessage(q.lastError())));
+            return QList<qint64>{};
+        }
         recovered.push_back(o.id);
     }
-    if (QString e = tx.commit(); !e.isEmpty()) { fail(QStringLiteral("cannot recover sessions: %1").arg(e)); return QList<qint64>{}; }
+    if (QString e = tx.commit(); !e.isEmpty()) {
+        fail(QStringLiteral("cannot recover sessions: %1").arg(e));
+        return QList<qint64>{};
+    }
     succeed();
     return recovered;
 }
@@ -1047,25 +1110,43 @@ QList<qint64> Archive::recoverInterrupted() {
 // ---- results ----------------------------------------------------------------------------------------
 
 qint64 Archive::addResult(qint64 id, const ResultRecord& r) {
-    if (!open_) { fail(QStringLiteral("no archive is open")); return -1; }
+    if (!open_) {
+        fail(QStringLiteral("no archive is open"));
+        return -1;
+    }
     const std::pair<const char*, double> numbers[] = {
-        {"azimuth", r.azimuth_rad},         {"sigma", r.sigma_rad},       {"Earth-rate ratio", r.earthRateRatio},
-        {"residual RMS", r.residualRms_rad}, {"turns", r.turns},           {"rate stability", r.rateStability},
+        {"azimuth", r.azimuth_rad},
+        {"sigma", r.sigma_rad},
+        {"Earth-rate ratio", r.earthRateRatio},
+        {"residual RMS", r.residualRms_rad},
+        {"turns", r.turns},
+        {"rate stability", r.rateStability},
         {"tilt", r.tilt_rad},
         {"uncompensated azimuth", r.uncompensatedAzimuth_rad.value_or(0.0)},
         {"uncompensated sigma", r.uncompensatedSigma_rad.value_or(0.0)},
     };
     // SQLite stores NaN as NULL: a non-finite figure could not be read back as it was given.
     for (const auto& [name, value] : numbers)
-        if (!std::isfinite(value)) { fail(QStringLiteral("result: %1 is not a finite number").arg(QLatin1String(name))); return -1; }
-    if (r.label.isEmpty()) { fail(QStringLiteral("result: the label is empty")); return -1; }
+        if (!std::isfinite(value)) {
+            fail(QStringLiteral("result: %1 is not a finite number").arg(QLatin1String(name)));
+            return -1;
+        }
+    if (r.label.isEmpty()) {
+        fail(QStringLiteral("result: the label is empty"));
+        return -1;
+    }
     const QString options = r.optionsJson.trimmed().isEmpty() ? QStringLiteral("{}") : r.optionsJson;
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(options.toUtf8(), &pe);
-    if (pe.error != QJsonParseError::NoError || !doc.isObject())
-        { fail(QStringLiteral("result: the options are not a JSON object (%1)").arg(pe.errorString())); return -1; }
+    if (pe.error != QJsonParseError::NoError || !doc.isObject()) {
+        fail(QStringLiteral("result: the options are not a JSON object (%1)").arg(pe.errorString()));
+        return -1;
+    }
     QString e;
-    if (!sessionExists(id, e)) { fail(e); return -1; }
+    if (!sessionExists(id, e)) {
+        fail(e);
+        return -1;
+    }
 
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
     QSqlQuery q(db);
@@ -1089,16 +1170,25 @@ qint64 Archive::addResult(qint64 id, const ResultRecord& r) {
     q.addBindValue(r.tilt_rad);
     q.addBindValue(optionalReal(r.uncompensatedAzimuth_rad));
     q.addBindValue(optionalReal(r.uncompensatedSigma_rad));
-    if (!q.exec()) { fail(QStringLiteral("session %1: cannot store the result: %2").arg(id).arg(sqlMessage(q.lastError()))); return -1; }
+    if (!q.exec()) {
+        fail(QStringLiteral("session %1: cannot store the result: %2").arg(id).arg(sqlMessage(q.lastError())));
+        return -1;
+    }
     succeed();
     return q.lastInsertId().toLongLong();
 }
 
 QList<ResultRecord> Archive::results(qint64 id) {
     QList<ResultRecord> list;
-    if (!open_) { fail(QStringLiteral("no archive is open")); return list; }
+    if (!open_) {
+        fail(QStringLiteral("no archive is open"));
+        return list;
+    }
     QString e;
-    if (!sessionExists(id, e)) { fail(e); return list; }
+    if (!sessionExists(id, e)) {
+        fail(e);
+        return list;
+    }
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
     QSqlQuery q(db);
     q.setForwardOnly(true);
@@ -1107,7 +1197,10 @@ QList<ResultRecord> Archive::results(qint64 id) {
         "earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, rate_stability, tilt_rad, "
         "uncompensated_azimuth_rad, uncompensated_sigma_rad FROM results WHERE session_id = ? ORDER BY id"));
     q.addBindValue(id);
-    if (!q.exec()) { fail(QStringLiteral("session %1: %2").arg(id).arg(sqlMessage(q.lastError()))); return list; }
+    if (!q.exec()) {
+        fail(QStringLiteral("session %1: %2").arg(id).arg(sqlMessage(q.lastError())));
+        return list;
+    }
     while (q.next()) {
         ResultRecord r;
         int c = 0;
@@ -1233,7 +1326,8 @@ QString Archive::forEachChunk(qint64 id, const std::function<QString(std::span<c
         "SELECT chunk_index, first_sample, sample_count, crc32, payload FROM chunks WHERE session_id = ? "
         "ORDER BY chunk_index"));
     q.addBindValue(id);
-    if (!q.exec()) return QStringLiteral("session %1: cannot read the samples: %2").arg(id).arg(sqlMessage(q.lastError()));
+    if (!q.exec())
+        return QStringLiteral("session %1: cannot read the samples: %2").arg(id).arg(sqlMessage(q.lastError()));
     std::vector<Sample> block;
     qint64 expectIndex = 0, expectFirst = 0;
     while (q.next()) {
@@ -1243,7 +1337,11 @@ QString Archive::forEachChunk(qint64 id, const std::function<QString(std::span<c
         const auto stored = static_cast<std::uint32_t>(q.value(3).toLongLong());
         const QByteArray payload = q.value(4).toByteArray();
         const auto where = [&] {
-            return QStringLiteral("session %1: chunk %2 (samples %3..%4)").arg(id).arg(index).arg(first).arg(first + count - 1);
+            return QStringLiteral("session %1: chunk %2 (samples %3..%4)")
+                .arg(id)
+                .arg(index)
+                .arg(first)
+                .arg(first + count - 1);
         };
         if (index != expectIndex) return QStringLiteral("session %1: chunk %2 is missing").arg(id).arg(expectIndex);
         if (first != expectFirst)
@@ -1253,7 +1351,8 @@ QString Archive::forEachChunk(qint64 id, const std::function<QString(std::span<c
         const auto* raw = reinterpret_cast<const unsigned char*>(payload.constData());
         const std::uint32_t computed = crc32(raw, static_cast<std::size_t>(payload.size()));
         if (computed != stored)
-            return where() + QStringLiteral(": payload checksum mismatch (stored %1, computed %2)").arg(hex32(stored), hex32(computed));
+            return where() + QStringLiteral(": payload checksum mismatch (stored %1, computed %2)")
+                                 .arg(hex32(stored), hex32(computed));
         block.resize(static_cast<std::size_t>(count));
         decodeSamples(raw, block.size(), block.data());
         if (QString e = sink(block); !e.isEmpty()) return e;
@@ -1318,17 +1417,17 @@ QString Archive::exportRecording(qint64 id, const QString& path) {
         BinaryRecordingWriter writer;
         if (std::string e = writer.open(temp, header); !e.empty()) error = QString::fromStdString(e);
         if (error.isEmpty())
-            error = forEachChunk(id, [&](std::span<const Sample> samples) {
-                return QString::fromStdString(writer.append(samples));
-            });
+            error = forEachChunk(
+                id, [&](std::span<const Sample> samples) { return QString::fromStdString(writer.append(samples)); });
         if (error.isEmpty())
             if (std::string e = writer.close(); !e.empty()) error = QString::fromStdString(e);
     }
     std::error_code ec;
     if (error.isEmpty()) {
         std::filesystem::rename(temp, target, ec);
-        if (ec) error = QStringLiteral("cannot rename %1 to %2: %3").arg(QString::fromStdString(temp), path,
-                                                                          QString::fromStdString(ec.message()));
+        if (ec)
+            error = QStringLiteral("cannot rename %1 to %2: %3")
+                        .arg(QString::fromStdString(temp), path, QString::fromStdString(ec.message()));
     }
     if (!error.isEmpty()) {
         std::filesystem::remove(temp, ec);

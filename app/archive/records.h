@@ -21,21 +21,21 @@ std::optional<SessionState> stateFromName(const QString& name);
 
 /// The session plan as the operator set it up.
 struct SessionPlan {
-    double duration_s = 0.0;        ///< planned acquisition time (per direction for a reversal)
-    double sigmaTarget_rad = 0.0;   ///< stop early once sigma <= this; 0: run the full duration
-    double tableRate_rad_s = 0.0;   ///< |Omega|
-    int direction = +1;             ///< +1 encoder-increasing, -1 reverse (first run of a reversal)
-    bool reversal = false;          ///< run both directions and combine
+    double duration_s = 0.0;       ///< planned acquisition time (per direction for a reversal)
+    double sigmaTarget_rad = 0.0;  ///< stop early once sigma <= this; 0: run the full duration
+    double tableRate_rad_s = 0.0;  ///< |Omega|
+    int direction = +1;            ///< +1 encoder-increasing, -1 reverse (first run of a reversal)
+    bool reversal = false;         ///< run both directions and combine
     bool wholeTurns = false;
-    bool compensation = false;      ///< encoder compensation with the loaded calibration
+    bool compensation = false;  ///< encoder compensation with the loaded calibration
     bool operator==(const SessionPlan&) const = default;
 };
 
 /// Which calibration was loaded: enough to tell later whether a file is the same one.
 struct CalibrationIdentity {
-    QString name;     ///< turntable name or file name
-    QString sha256;   ///< SHA-256 of the file's bytes, 64 lowercase hex digits; empty: none loaded
-    QString json;     ///< the calibration file's text, kept so that a reprocess can reuse it
+    QString name;    ///< turntable name or file name
+    QString sha256;  ///< SHA-256 of the file's bytes, 64 lowercase hex digits; empty: none loaded
+    QString json;    ///< the calibration file's text, kept so that a reprocess can reuse it
     bool operator==(const CalibrationIdentity&) const = default;
 };
 
@@ -44,17 +44,17 @@ struct CalibrationIdentity {
 struct SessionRecord {
     // Assigned or maintained by the archive.
     qint64 id = 0;
-    QString uuid;                   ///< without braces
-    QDateTime createdUtc;           ///< millisecond precision
-    QDateTime finishedUtc;          ///< invalid while Running and for Interrupted sessions
+    QString uuid;           ///< without braces
+    QDateTime createdUtc;   ///< millisecond precision
+    QDateTime finishedUtc;  ///< invalid while Running and for Interrupted sessions
     SessionState state = SessionState::Running;
-    QString failureReason;          ///< Failed / Aborted / Interrupted: why
-    qint64 sampleCount = 0;         ///< raw samples recorded so far (read only)
+    QString failureReason;   ///< Failed / Aborted / Interrupted: why
+    qint64 sampleCount = 0;  ///< raw samples recorded so far (read only)
 
     // Set up by the operator and the devices.
     QString siteName;
     double latitude_rad = 0.0;
-    QString stationId;              ///< station or survey mark id, optional
+    QString stationId;  ///< station or survey mark id, optional
     QString operatorName;
     QString notes;
     SessionPlan plan;
@@ -67,21 +67,21 @@ struct SessionRecord {
 
 /// One estimate of a session. Never overwritten: a reprocess adds another.
 struct ResultRecord {
-    qint64 id = 0;                  ///< assigned by addResult()
-    qint64 sessionId = 0;           ///< assigned by addResult()
-    QDateTime createdUtc;           ///< assigned by addResult() unless given
-    QString label = QStringLiteral("live");  ///< "live", "reprocess", ...
+    qint64 id = 0;                               ///< assigned by addResult()
+    qint64 sessionId = 0;                        ///< assigned by addResult()
+    QDateTime createdUtc;                        ///< assigned by addResult() unless given
+    QString label = QStringLiteral("live");      ///< "live", "reprocess", ...
     QString optionsJson = QStringLiteral("{}");  ///< the options that produced it (a JSON object)
     bool compensated = false;
     double azimuth_rad = 0.0;
     double sigma_rad = 0.0;
     double earthRateRatio = 0.0;
     double residualRms_rad = 0.0;
-    qint64 samples = 0;             ///< increments used
+    qint64 samples = 0;  ///< increments used
     double turns = 0.0;
-    qint64 droppedSamples = 0;      ///< frames lost on the link (sequence gaps)
-    double rateStability = 0.0;     ///< relative table-rate variation, std/mean
-    double tilt_rad = 0.0;          ///< level tilt magnitude during acquisition
+    qint64 droppedSamples = 0;   ///< frames lost on the link (sequence gaps)
+    double rateStability = 0.0;  ///< relative table-rate variation, std/mean
+    double tilt_rad = 0.0;       ///< level tilt magnitude during acquisition
     /// When compensated: the uncompensated estimate of the same data, reported beside it.
     std::optional<double> uncompensatedAzimuth_rad;
     std::optional<double> uncompensatedSigma_rad;
@@ -99,7 +99,7 @@ struct SessionSummary {
     qint64 resultCount = 0;
     std::optional<double> azimuth_rad;  ///< of the latest result, if any
     std::optional<double> sigma_rad;
-    bool compensated = false;           ///< of the latest result
+    bool compensated = false;  ///< of the latest result
 };
 
 }  // namespace nf::archive

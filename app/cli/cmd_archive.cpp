@@ -3,6 +3,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <cmath>
 #include <cstdio>
 
 #include "archive_store.h"
@@ -11,6 +12,7 @@
 #include "core/calibration_file.h"
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
+#include "core/residuals.h"
 #include "core/units.h"
 
 namespace nf::cli {
@@ -99,9 +101,52 @@ int reprocess(archive::Archive& a, qint64 id, const QCommandLineParser& p) {
     return 0;
 }
 
+// The convergence of the azimuth and the residuals, recomputed from the raw data with the
+// options of the session's latest result, for the report's plots.
+void addPlots(archive::Archive& a, report::ReportSession& rs) {
+    if (rs.results.isEmpty()) return;
+    std::vector<Sample> samples;
+    if (!a.readSamples(rs.session.id, samples).isEmpty() || samples.size() < 2) return;
+    Site site;
+    site.latitude_rad = rs.session.latitude_rad;
+    const QJsonObject opts = QJsonDocument::fromJson(rs.results.last().optionsJson.toUtf8()).object();
+    if (opts.contains("latitude_deg")) site.latitude_rad = units::degToRad(opts["latitude_deg"].toDouble());
+    EstimatorOptions o;
+    o.wholeTurns = opts["whole_turns"].toBool(false);
+    o.biasTerm = opts["bias_term"].toBool(true);
+    o.fallbackArw_rad_sqrt_s = rs.session.instrument.arw_rad_sqrt_s;
+    if (rs.results.last().compensated && !rs.session.calibration.json.isEmpty()) {
+        Calibration cal;
+        if (parseCalibration(rs.session.calibration.json.toStdString(), cal).empty()) o.compensation = cal.series;
+    }
+    EpochBuilder builder(rs.session.instrument.counts_per_turn);
+    const std::vector<Epoch> epochs = builder.convert(samples);
+    Estimator est(site, rs.session.instrument, o);
+    const double t0 = epochs.front().time_s;
+    const double step = std::max(1.0, (epochs.back().time_s - t0) / 200.0);  // about 200 points
+    double next = t0 + step;
+    std::size_t from = 0;
+    for (std::size_t i = 0; i < epochs.size(); ++i) {
+        if (epochs[i].time_s < next && i + 1 < epochs.size()) continue;
+        est.add(std::span<const Epoch>(epochs.data() + from, i + 1 - from));
+        from = i + 1;
+        next += step;
+        const FindResult r = est.result();
+        if (r.valid) rs.convergence.push_back({epochs[i].time_s - t0, r.azimuth_rad, r.sigma_rad});
+    }
+    const FindResult final = est.result();
+    if (!final.valid) return;
+    ResidualSeries series(site, rs.session.instrument, o, final, t0,
+                          std::max(1, static_cast<int>(std::lround(rs.session.instrument.sample_rate_hz))));
+    series.add(epochs);
+    for (const ResidualPoint& pt : series.points()) rs.residuals.push_back({pt.time_s - t0, pt.residual_rad_s});
+}
+
 int exportSession(archive::Archive& a, const QList<qint64>& ids, const QCommandLineParser& p) {
     QList<report::ReportSession> sessions;
     for (qint64 id : ids) sessions << load(a, id);
+    if (p.isSet("pdf"))
+        for (report::ReportSession& rs : sessions) addPlots(a, rs);
     int written = 0;
     auto check = [&](const QString& e) {
         if (!e.isEmpty()) throw UsageError{e};

@@ -73,8 +73,8 @@ QImage plot(const QString& title, const QString& yUnit, const std::vector<double
     p.setPen(Qt::black);
     f.setPixelSize(22);
     p.setFont(f);
-    p.drawText(QRectF(0, area.top() - 12, area.left() - 8, 24), Qt::AlignRight, QString::number(y1, 'g', 4));
-    p.drawText(QRectF(0, area.bottom() - 12, area.left() - 8, 24), Qt::AlignRight, QString::number(y0, 'g', 4));
+    p.drawText(QRectF(0, area.top() - 12, area.left() - 8, 24), Qt::AlignRight, QString::number(y1, 'f', 1));
+    p.drawText(QRectF(0, area.bottom() - 12, area.left() - 8, 24), Qt::AlignRight, QString::number(y0, 'f', 1));
     p.drawText(QRectF(0, area.center().y() - 12, area.left() - 8, 24), Qt::AlignRight, yUnit);
     p.drawText(QRectF(area.left(), area.bottom() + 6, 300, 30), Qt::AlignLeft, QString::number(x0, 'f', 0) + " s");
     p.drawText(QRectF(area.right() - 300, area.bottom() + 6, 300, 30), Qt::AlignRight, QString::number(x1, 'f', 0) + " s");
@@ -136,8 +136,11 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
     h += "</table>";
     if (rs.convergence.size() >= 2) {
         const double final = rs.convergence.back()[1];
+        const double finalSigma = rs.convergence.back()[2];
         std::vector<double> t, y, b;
         for (const auto& c : rs.convergence) {
+            // The first seconds, before a turn is complete, would squash the rest of the plot.
+            if (c[2] > 10.0 * finalSigma) continue;
             t.push_back(c[0]);
             y.push_back(units::radToArcsec(units::wrapPi(c[1] - final)));
             b.push_back(units::radToArcsec(c[2]));

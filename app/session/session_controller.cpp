@@ -313,6 +313,7 @@ void SessionController::fail(const QString& reason) {
     if (acquisition_->isConnected() && acquisition_->isStreaming()) acquisition_->stopStreaming();
     finalState_ = SessionState::Failed;
     outcome_.reason = reason;
+    emit errorOccurred(reason);
     compute();
 }
 

@@ -65,6 +65,8 @@ signals:
     /// Samples as they are recorded (the archive writes them as they arrive).
     void samplesRecorded(const QVector<nf::Sample>& samples);
     void finished(const nf::session::SessionOutcome& outcome);
+    /// A device fault or refusal that ends the session (it then finishes as Failed).
+    void errorOccurred(const QString& message);
 
 private:
     void setState(SessionState s, const QString& detail = {});

@@ -1,10 +1,10 @@
 // A one-hour 1 kHz session (3.6 M samples, 115 MB of raw data) kept whole: how long the
 // archive takes to append it the way a live session does (small batches), to read it back,
 // to export it, and to reopen (and check) the archive, and how large the file is.
+#include <gtest/gtest.h>
+
 #include <QFileInfo>
 #include <QTemporaryDir>
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>

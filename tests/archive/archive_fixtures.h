@@ -2,6 +2,8 @@
 // every bit pattern, byte-level snapshots of files, and raw SQL access behind the archive's back.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
@@ -10,8 +12,6 @@
 #include <QSqlQuery>
 #include <QString>
 #include <QVariant>
-
-#include <gtest/gtest.h>
 
 #include <atomic>
 #include <bit>

@@ -36,10 +36,10 @@ namespace {
 using namespace nf::archive::test;
 using namespace std::chrono_literals;
 
-constexpr std::size_t kBatch = 100;                // samples per append
-constexpr auto kBatchPeriod = 100ms;               // 1 kHz in real time
+constexpr std::size_t kBatch = 100;   // samples per append
+constexpr auto kBatchPeriod = 100ms;  // 1 kHz in real time
 constexpr std::uint64_t kSeed = 20261213;
-constexpr std::size_t kMaxLostSamples = 1000;      // one second at 1 kHz
+constexpr std::size_t kMaxLostSamples = 1000;  // one second at 1 kHz
 
 /// Sample i of the child's recording: the parent regenerates the same ones to compare.
 std::vector<Sample> recordingPrefix(std::size_t n) { return randomSamples(n, kSeed); }
@@ -132,8 +132,10 @@ TEST(ArchiveKill, KilledDuringAcquisitionLosesAtMostOneSecondAndIsRecoveredAsInt
         ASSERT_TRUE(run.sawStart) << "the child did not start";
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(run.killAfter_s);
         while (std::chrono::steady_clock::now() < deadline)
-            readProgress(fds[0], run,
-                         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()) + 1ms);
+            readProgress(
+                fds[0], run,
+                std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()) +
+                    1ms);
         ASSERT_EQ(::kill(pid, SIGKILL), 0);
         ASSERT_EQ(::waitpid(pid, &run.status, 0), pid);
         // Reports written before the kill are still in the pipe.
@@ -149,8 +151,8 @@ TEST(ArchiveKill, KilledDuringAcquisitionLosesAtMostOneSecondAndIsRecoveredAsInt
     for (const ChildRun& run : runs) {
         SCOPED_TRACE(run.path);
         Archive a;
-        ASSERT_EQ(a.open(QString::fromStdString(run.path), OpenOptions{.createIfMissing = false,
-                                                                       .check = OpenOptions::Check::Full}),
+        ASSERT_EQ(a.open(QString::fromStdString(run.path),
+                         OpenOptions{.createIfMissing = false, .check = OpenOptions::Check::Full}),
                   "");
         const QList<SessionSummary> before = a.listSessions();
         ASSERT_EQ(before.size(), 1);

@@ -2,10 +2,10 @@
 // text, empty, foreign SQLite databases, corrupt archives, archives from a newer program.
 // And the migration mechanism: ordered steps, one transaction each, a failed step leaves the
 // archive at the previous version.
+#include <gtest/gtest.h>
+
 #include <QDir>
 #include <QTemporaryDir>
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
@@ -110,7 +110,8 @@ TEST_F(ArchiveRefusalTest, ForeignSqliteDatabase) {
         ASSERT_TRUE(rawExec(db, QStringLiteral("CREATE TABLE contacts (name TEXT, phone TEXT)")));
         ASSERT_TRUE(rawExec(db, QStringLiteral("INSERT INTO contacts VALUES ('Ada', '123')")));
     });
-    expectRefused(path_, QStringLiteral("not an archive: ") + path_ + QStringLiteral(" belongs to another application"));
+    expectRefused(path_,
+                  QStringLiteral("not an archive: ") + path_ + QStringLiteral(" belongs to another application"));
 }
 
 TEST_F(ArchiveRefusalTest, ForeignSqliteDatabaseInWalMode) {
@@ -223,7 +224,8 @@ void makeV1ByHand(const QString& path) {
     withRawDb(path, [](QSqlDatabase& db) {
         ASSERT_EQ(rawScalar(db, QStringLiteral("PRAGMA journal_mode = WAL")).toString(), "wal");
         ASSERT_TRUE(rawExec(db, QStringLiteral("PRAGMA application_id = %1").arg(Archive::kApplicationId)));
-        ASSERT_TRUE(rawExec(db, QStringLiteral("CREATE TABLE nf_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL)")));
+        ASSERT_TRUE(
+            rawExec(db, QStringLiteral("CREATE TABLE nf_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL)")));
         ASSERT_TRUE(rawExec(db, QStringLiteral("INSERT INTO nf_meta VALUES ('application', 'northfinder-archive')")));
         ASSERT_EQ(Archive::schemaMigrations()[0].apply(db), "");
         ASSERT_TRUE(rawExec(db, QStringLiteral("PRAGMA user_version = 1")));
@@ -256,7 +258,8 @@ TEST_F(ArchiveRefusalTest, MigrationFromVersionOneKeepsTheData) {
     }
     withRawDb(path_, [&](QSqlDatabase& db) {
         EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 3);
-        EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT weather FROM sessions WHERE id = %1").arg(id)).toString(), "windy");
+        EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT weather FROM sessions WHERE id = %1").arg(id)).toString(),
+                  "windy");
         EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT COUNT(*) FROM test_extra")).toInt(), 0);
     });
     // This program knows only version 1: the migrated archive is now too new for it.
@@ -267,11 +270,10 @@ TEST_F(ArchiveRefusalTest, MigrationFromVersionOneKeepsTheData) {
 TEST_F(ArchiveRefusalTest, AFailedMigrationStepIsRolledBack) {
     makeArchive(path_, 100);
     std::vector<Migration> history = Archive::schemaMigrations();
-    history.push_back(sqlMigration(2, QStringLiteral("good step"),
-                                   {QStringLiteral("CREATE TABLE step2 (x)")}));
-    history.push_back(sqlMigration(3, QStringLiteral("bad step"),
-                                   {QStringLiteral("CREATE TABLE step3 (x)"),
-                                    QStringLiteral("ALTER TABLE no_such_table ADD COLUMN y")}));
+    history.push_back(sqlMigration(2, QStringLiteral("good step"), {QStringLiteral("CREATE TABLE step2 (x)")}));
+    history.push_back(sqlMigration(
+        3, QStringLiteral("bad step"),
+        {QStringLiteral("CREATE TABLE step3 (x)"), QStringLiteral("ALTER TABLE no_such_table ADD COLUMN y")}));
     Archive a(history);
     const QString e = a.open(path_);
     EXPECT_TRUE(e.contains(QStringLiteral("migration from schema version 2 to 3 (bad step) failed"))) << str(e);
@@ -320,7 +322,10 @@ TEST_F(ArchiveRefusalTest, ANewArchiveRunsEveryStep) {
     a.close();
     withRawDb(path_, [](QSqlDatabase& db) {
         EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 3);
-        EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT COUNT(*) FROM pragma_table_info('sessions') WHERE name = 'weather'")).toInt(), 1);
+        EXPECT_EQ(
+            rawScalar(db, QStringLiteral("SELECT COUNT(*) FROM pragma_table_info('sessions') WHERE name = 'weather'"))
+                .toInt(),
+            1);
     });
 }
 

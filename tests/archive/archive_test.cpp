@@ -1,11 +1,11 @@
 // The archive's contract: sessions round-trip with every field and their raw samples bit for
 // bit, results are only ever added, listing order and content, deletion, recovery of
 // orphaned sessions, chunk checksums, export to .nfr, and the errors of the API.
+#include <gtest/gtest.h>
+
 #include <QDir>
 #include <QStandardPaths>
 #include <QTemporaryDir>
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
@@ -157,8 +157,9 @@ TEST_F(ArchiveTest, CalibrationHashIsComputedFromTheContentWhenNotGiven) {
     s.calibration.sha256.clear();
     const qint64 id = a.createSession(s);
     ASSERT_GT(id, 0);
-    EXPECT_EQ(a.session(id)->calibration.sha256,
-              QString::fromLatin1(QCryptographicHash::hash(s.calibration.json.toUtf8(), QCryptographicHash::Sha256).toHex()));
+    EXPECT_EQ(
+        a.session(id)->calibration.sha256,
+        QString::fromLatin1(QCryptographicHash::hash(s.calibration.json.toUtf8(), QCryptographicHash::Sha256).toHex()));
     EXPECT_EQ(Archive::sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
@@ -484,7 +485,8 @@ TEST_F(ArchiveTest, RecoveryLeavesLiveSessionsAloneAndMarksOrphans) {
 
     // Make `orphan` look as if its process had died (a pid that no process has now).
     withRawDb(path_, [&](QSqlDatabase& db) {
-        ASSERT_TRUE(rawExec(db, QStringLiteral("UPDATE sessions SET owner_pid = 2147483000 WHERE id = %1").arg(orphan)));
+        ASSERT_TRUE(
+            rawExec(db, QStringLiteral("UPDATE sessions SET owner_pid = 2147483000 WHERE id = %1").arg(orphan)));
     });
     EXPECT_EQ(other.recoverInterrupted(), QList<qint64>{orphan});
     EXPECT_TRUE(other.recoverInterrupted().isEmpty());  // once only
