@@ -114,6 +114,8 @@ TEST(Report, PdfOpensAndContainsTheAzimuth) {
     EXPECT_TRUE(body.contains("226.53700")) << body.left(2000).toStdString();
     EXPECT_TRUE(body.contains("Repeatability"));
     EXPECT_TRUE(body.contains("Hill"));
+    // Chinese names print (the set-up installs fonts-noto-cjk) and can be extracted again.
+    EXPECT_TRUE(body.contains(QStringLiteral("张三"))) << body.left(1500).toStdString();
     // NF_REPORT_PREVIEW=path keeps a copy to look at.
     if (const QByteArray keep = qgetenv("NF_REPORT_PREVIEW"); !keep.isEmpty()) QFile::copy(pdf, QString::fromLocal8Bit(keep));
     EXPECT_EQ(writePdf(pdf, {}), QStringLiteral("no session to report"));
