@@ -15,6 +15,9 @@ namespace {
 constexpr int kColumns = 4;           // c, s, bias, drift
 constexpr double kDriftTimeScale = 1000.0;  // s; keeps the drift column O(1)
 constexpr std::size_t kBatch = IncrementBatch::kCapacity;
+// How far before the detected onset of a ramp increments are taken back: the smoothed rates
+// part some tens of ms after the table starts to accelerate.
+constexpr double kAccelerationGuard_s = 0.08;
 
 inline int tri(int i, int j) {  // index into an upper-triangular 4x4 stored row-major
     if (i > j) std::swap(i, j);
@@ -175,10 +178,13 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
         fillUpTo(lead, later.lead, cap);
         if (crossed) fillUpTo(leadCross, later.lead, cap);
         else if (later.crossed) leadCross = later.leadCross;
-        if (later.crossed) trailCross = later.trailCross.size() < cap ? lastOf(myTrail, later.trailCross, cap)
-                                                                      : later.trailCross;
-        ring = lastOf(myTrail, later.trail(), cap);
-        ringNext = ring.size() % cap;
+        if (later.crossed)
+            trailCross = later.trailCross.size() < static_cast<std::size_t>(ringCapacity)
+                             ? lastOf(myTrail, later.trailCross, static_cast<std::size_t>(ringCapacity))
+                             : later.trailCross;
+        const std::size_t ringCap = static_cast<std::size_t>(ringCapacity);
+        ring = lastOf(myTrail, later.trail(), ringCap);
+        ringNext = ring.size() % ringCap;
     }
     if (later.crossed) {
         if (!crossed) {
@@ -194,10 +200,37 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
     longBlocks += later.longBlocks;
 }
 
+std::size_t DirectionSums::retract(std::size_t n) {
+    // The newest increments are the end of the ring; their contributions come off the total
+    // (and off an edge buffer still being filled, which then holds the same increments). The
+    // ring is laid out again in order and short, as while it first fills, so that the
+    // trailing taper never sees an increment that was taken back.
+    const std::size_t cap = static_cast<std::size_t>(taperLength);
+    std::vector<RawIncrement> kept = trail();
+    std::size_t done = 0;
+    while (done < n && !kept.empty() && total.count > 0) {
+        const RawIncrement r = kept.back();
+        kept.pop_back();
+        const double u[4] = {r.c, r.s, 1.0, r.tau};
+        addOuter(total.hh, u, -r.dt);
+        for (int i = 0; i < 4; ++i) total.hy[static_cast<std::size_t>(i)] -= u[i] * r.y;
+        total.yy -= r.y * r.y / r.dt;
+        total.count -= 1.0;
+        total.time -= r.dt;
+        // total.angle keeps them: |d alpha| is not stored, and the guard is < 0.005 turn.
+        if (!lead.empty() && lead.size() < cap && static_cast<double>(lead.size()) > total.count) lead.pop_back();
+        if (crossed && !leadCross.empty() && leadCross.size() < cap) leadCross.pop_back();
+        ++done;
+    }
+    ring = std::move(kept);
+    ringNext = ring.size() % std::max<std::size_t>(static_cast<std::size_t>(ringCapacity), 1);
+    return done;
+}
+
 std::vector<RawIncrement> DirectionSums::trail() const {
     std::vector<RawIncrement> out;
     out.reserve(ring.size());
-    const std::size_t cap = static_cast<std::size_t>(taperLength);
+    const std::size_t cap = static_cast<std::size_t>(ringCapacity);
     if (ring.size() < cap) return ring;  // not wrapped yet: already oldest first
     for (std::size_t i = 0; i < ring.size(); ++i) out.push_back(ring[(ringNext + i) % ring.size()]);
     return out;
@@ -212,15 +245,16 @@ void DirectionSums::pushIncrements(const IncrementBatch& inc, std::size_t from, 
     for (std::size_t k = from; k < to && lead.size() < cap; ++k) lead.push_back(raw(k));
     if (crossed)
         for (std::size_t k = from; k < to && leadCross.size() < cap; ++k) leadCross.push_back(raw(k));
-    // Only the last `cap` increments can stay in the ring.
-    std::size_t k = to - std::min(to - from, cap);
-    const bool filling = ring.size() < cap;
-    for (; k < to && ring.size() < cap; ++k) ring.push_back(raw(k));
-    if (ring.size() < cap) return;  // trail() reads a ring that is not yet full in order
-    if (filling) ringNext = 0;      // just filled: the oldest entry is the first
+    // Only the last `ringCap` increments can stay in the ring.
+    const std::size_t ringCap = static_cast<std::size_t>(ringCapacity);
+    std::size_t k = to - std::min(to - from, ringCap);
+    const bool filling = ring.size() < ringCap;
+    for (; k < to && ring.size() < ringCap; ++k) ring.push_back(raw(k));
+    if (ring.size() < ringCap) return;  // trail() reads a ring that is not yet full in order
+    if (filling) ringNext = 0;          // just filled: the oldest entry is the first
     for (; k < to; ++k) {
         ring[ringNext] = raw(k);
-        if (++ringNext == cap) ringNext = 0;  // no modulo: a division per sample is costly
+        if (++ringNext == ringCap) ringNext = 0;  // no modulo: a division per sample is costly
     }
 }
 
@@ -255,7 +289,15 @@ Estimator::Estimator(const Site& site, const Instrument& instrument, const Estim
     shortBlock_.length = longBlock_.length / 8.0;
     options_.deadBandRate_rad_s = std::max(options_.deadBandRate_rad_s, 1e-6);
     compensating_ = !options_.compensation.empty();
-    pos_.taperLength = neg_.taperLength = taper_;
+    // The boundary taper: long enough to average the end terms of the pulse quantisation
+    // down ~sqrt(12*n)-fold, short against a turn so that the window stays flat for the
+    // encoder's harmonics (a ramp of length tau leaks them by ~tau/T; 0.1 s keeps that at a
+    // few arcsec on a 3-minute reversal of the paper's eq. 12 turntable, where 1 s cost 40").
+    pos_.taperLength = neg_.taperLength = std::max(16, taper_ / 10);
+    // The ring also holds what an acceleration onset may take back, so that a full taper's
+    // worth remains after a retraction.
+    pos_.ringCapacity = neg_.ringCapacity =
+        pos_.taperLength + static_cast<int>(std::ceil(kAccelerationGuard_s * instrument.sample_rate_hz)) + 1;
 }
 
 void Estimator::setReferenceAngle(double rad) {
@@ -330,10 +372,14 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
             if (!originSet_) setTimeOrigin(e[i].time_s);
             if (havePrev_) {
                 // After a restart only the absolute encoder angle carries over; the pending
-                // increments are accumulated first so that no block spans the outage.
+                // increments are accumulated first so that no block spans the outage, and the
+                // acceleration test starts afresh (the table may now turn the other way).
                 accumulate(inc);
                 inc.n = 0;
                 closeBlocks();
+                fastRate_ = slowRate_ = 0.0;
+                accelerating_ = false;
+                lastDirection_ = 0;
             }
             double rel = std::fmod(e[i].angle_rad - reference_, kTwoPi);
             if (rel < 0) rel += kTwoPi;
@@ -391,6 +437,20 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         const bool slow = std::abs(rate) < deadBand;
         const bool accelerating = options_.excludeAcceleration && std::abs(fastRate_ - slowRate_) > 0.02 * std::abs(slowRate_);
         direction[i] = slow || accelerating ? 0 : (rate > 0 ? 1 : -1);
+        if (accelerating && !accelerating_ && lastDirection_ != 0) {
+            // The smoothed rates part only some tens of ms into a ramp: take back the
+            // increments of that lead-in too, those of this batch and those already added.
+            const std::size_t guard = std::max<std::size_t>(1, static_cast<std::size_t>(kAccelerationGuard_s / inc.dt[i]));
+            std::size_t back = 0;
+            for (std::size_t j = i; j > 0 && back < guard; --j, ++back) {
+                if (direction[j - 1] != 0) ++excluded_;
+                direction[j - 1] = 0;
+                crossing[j - 1] = false;
+            }
+            if (back < guard) excluded_ += (lastDirection_ > 0 ? pos_ : neg_).retract(guard - back);
+        }
+        accelerating_ = accelerating;
+        if (direction[i] != 0) lastDirection_ = direction[i];
         // A multiple of 2pi in [before, after) going up, or in (after, before] going down.
         crossing[i] = direction[i] > 0 ? turnAngle_ > above : (direction[i] < 0 && turnAngle_ < below);
     }

@@ -44,7 +44,7 @@ struct EstimatorOptions {
     double deadBandRate_rad_s = 0.5 * 3.14159265358979323846 / 180.0;
     /// Long noise block length in samples at the nominal sample rate; 0 = about one second.
     /// (Blocks are laid out in time from the time origin, so parallel chunks of one file
-    /// share them.) Also the length of the boundary taper.
+    /// share them.) A tenth of it is the length of the boundary taper.
     int noiseBlockSamples = 0;
     /// Leave out increments while the table accelerates (spin-up, reversal): there a
     /// gyro/encoder latency or an encoder lag is not a steady bias and would not cancel.
@@ -93,13 +93,17 @@ struct RawIncrement {
 /// increments kept at the ends, so accumulation stays O(1) and additive.
 struct DirectionSums {
     int taperLength = 0;         ///< 0: no taper
+    int ringCapacity = 0;        ///< taperLength plus the acceleration guard
     std::vector<RawIncrement> lead;        ///< first taperLength increments
     std::vector<RawIncrement> leadCross;   ///< taperLength increments after the first crossing
     std::vector<RawIncrement> trailCross;  ///< taperLength increments up to the last crossing
-    std::vector<RawIncrement> ring;        ///< the last taperLength increments (circular)
+    std::vector<RawIncrement> ring;        ///< the last ringCapacity increments (circular)
     std::size_t ringNext = 0;
     std::vector<RawIncrement> trail() const;  ///< the ring, oldest first
     void pushIncrements(const struct IncrementBatch& inc, std::size_t from, std::size_t to);
+    /// Take the newest n increments back out of the total (at most the ring's length);
+    /// returns how many were taken.
+    std::size_t retract(std::size_t n);
 
     NormalSums total;
     NormalSums atFirstCrossing;  ///< prefix sums when the reference angle was first crossed
@@ -220,6 +224,8 @@ private:
     int blockDirection_ = 0;
     int taper_ = 0;
     double fastRate_ = 0.0, slowRate_ = 0.0;  // smoothed table rate, for the acceleration test
+    bool accelerating_ = false;
+    int lastDirection_ = 0;
     // Previous epoch.
     bool havePrev_ = false;
     double prevAngle_ = 0.0, prevTime_ = 0.0, prevCos_ = 1.0, prevSin_ = 0.0, prevF_ = 0.0;

@@ -723,16 +723,19 @@ QString Archive::inspect(const QString& path, const OpenOptions& options) {
                                       ? QStringLiteral("PRAGMA integrity_check(5)")
                                       : QStringLiteral("PRAGMA quick_check(5)");
             if (!q.exec(check)) return readFailure(path, q.lastError());
-            QStringList problems;
-            while (q.next())
-                for (const QString& line : q.value(0).toString().split(QLatin1Char('\n'), Qt::SkipEmptyParts))
-                    if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
-            if (problems.isEmpty()) problems << QStringLiteral("ok");  // cannot happen: SQLite names each problem
+            QStringList rows;
+            while (q.next()) rows << q.value(0).toString();
             if (q.lastError().isValid()) return readFailure(path, q.lastError());
-            if (problems != QStringList{QStringLiteral("ok")})
-                return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1")
-                                         .arg(problems.mid(0, 3).join(QLatin1String("; "))));
-            return {};
+            if (rows == QStringList{QStringLiteral("ok")}) return {};
+            // The first problem comes prefixed with a "*** in database main ***" line, which
+            // says nothing to the reader.
+            QStringList problems;
+            for (const QString& row : rows)
+                for (const QString& line : row.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+                    if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
+            if (problems.isEmpty()) problems = rows.isEmpty() ? QStringList{QStringLiteral("no answer")} : rows;
+            return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1")
+                                     .arg(problems.mid(0, 3).join(QLatin1String("; "))));
         });
 }
 

@@ -262,6 +262,24 @@ TEST(Estimator, NoIncrementSpansARestart) {
     EXPECT_LT(std::abs(arcsec(azimuthError(cut, c))), 60.0);
 }
 
+TEST(Estimator, ARestartIntoTheOtherDirectionLosesNoData) {
+    // Two streams, CW then CCW, joined by a restart (as the session controller does after a
+    // turn-round): the acceleration test must start afresh, not exclude the new direction's
+    // first seconds.
+    SimulationConfig cw = paperSession(40.0, 60), ccw = cw;
+    ccw.direction = -1;
+    ccw.start_angle_rad = 1.0;
+    std::vector<Epoch> epochs = test::simulateEpochs(cw);
+    std::vector<Epoch> second = test::simulateEpochs(ccw);
+    for (Epoch& e : second) e.time_s += 100.0;
+    second.front().restart = true;
+    epochs.insert(epochs.end(), second.begin(), second.end());
+    const FindResult r = estimate(epochs, cw.site, cw.instrument, {});
+    ASSERT_TRUE(r.valid && r.reversal);
+    EXPECT_EQ(r.excludedIncrements, 0u);
+    EXPECT_NEAR(r.negative.turns, r.positive.turns, 1e-3);
+}
+
 TEST(Estimator, WrappedAnglesGiveTheSameResultAsUnwrapped) {
     SimulationConfig c = paperSession(250.0, 60);
     std::vector<Epoch> epochs = test::simulateEpochs(c);

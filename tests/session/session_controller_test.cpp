@@ -85,7 +85,11 @@ TEST(SessionController, ReversalCancelsTheEncoderFirstHarmonicWithoutCalibration
     ASSERT_EQ(o.state, SessionState::Done) << o.reason.toStdString();
     EXPECT_TRUE(o.result.reversal);
     EXPECT_TRUE(rig.states.contains(SessionState::Reversing));
-    EXPECT_LT(std::abs(test::arcsec(test::azimuthError(o.result, truth))), 20.0);
+    EXPECT_LT(std::abs(test::arcsec(test::azimuthError(o.result, truth))), 20.0)
+        << "positive " << o.result.positive.azimuth_rad * kRadToDeg << " (" << o.result.positive.turns << " turns, "
+        << o.result.positive.samples << ") negative " << o.result.negative.azimuth_rad * kRadToDeg << " ("
+        << o.result.negative.turns << " turns, " << o.result.negative.samples << "), excluded "
+        << o.result.excludedIncrements;
 }
 
 TEST(SessionController, CompensationGivesBothResults) {
