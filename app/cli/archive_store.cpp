@@ -1,5 +1,7 @@
 #include "archive_store.h"
 
+#include <cmath>
+
 #include "cli_common.h"
 
 namespace nf::cli {
@@ -31,6 +33,16 @@ archive::ResultRecord toResult(const FindResult& r, bool compensated, const std:
     return out;
 }
 
+double meanTilt(std::span<const Sample> samples) {
+    if (samples.empty()) return 0.0;
+    double x = 0.0, y = 0.0;
+    for (const Sample& s : samples) {
+        x += static_cast<double>(s.tilt_x_rad);
+        y += static_cast<double>(s.tilt_y_rad);
+    }
+    return std::hypot(x, y) / static_cast<double>(samples.size());
+}
+
 QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id) {
     const qint64 sid = a.createSession(run.session);
     if (sid <= 0) return a.lastError();
@@ -39,10 +51,12 @@ QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Samp
         if (QString e = a.appendSamples(sid, samples.subspan(at, n)); !e.isEmpty()) return e;
     }
     if (QString e = a.flush(); !e.isEmpty()) return e;
-    if (run.result.valid &&
-        a.addResult(sid, toResult(run.result, run.compensated, run.uncompensated, run.droppedSamples, run.rateStability,
-                                  QStringLiteral("live"), QStringLiteral("{}"))) <= 0)
-        return a.lastError();
+    if (run.result.valid) {
+        archive::ResultRecord r = toResult(run.result, run.compensated, run.uncompensated, run.droppedSamples,
+                                           run.rateStability, QStringLiteral("live"), QStringLiteral("{}"));
+        r.tilt_rad = meanTilt(samples);
+        if (a.addResult(sid, r) <= 0) return a.lastError();
+    }
     if (QString e = a.finishSession(sid, run.state, run.reason); !e.isEmpty()) return e;
     if (id) *id = sid;
     return {};

@@ -32,6 +32,9 @@ void openArchive(archive::Archive& a, const QString& path);
 /// Store session, samples and result; "" or an error. Sets *id.
 QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id);
 
+/// Mean level tilt the board reported over the samples (magnitude), rad: a QA figure.
+double meanTilt(std::span<const Sample> samples);
+
 archive::ResultRecord toResult(const FindResult& r, bool compensated, const std::optional<FindResult>& uncompensated,
                                qint64 dropped, double rateStability, const QString& label, const QString& optionsJson);
 

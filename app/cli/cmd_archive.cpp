@@ -89,10 +89,11 @@ int reprocess(archive::Archive& a, qint64 id, const QCommandLineParser& p) {
     const PipelineRun run = runFinder(epochs, site, rs.session.instrument, o);
     if (!run.result.valid) return failure("archive", QStringLiteral("no azimuth: %1").arg(QString::fromStdString(run.result.problem)));
     const bool compensated = !o.compensation.empty();
-    const qint64 rid = a.addResult(id, toResult(run.result, compensated, run.uncompensated,
-                                                static_cast<qint64>(builder.stats().dropped), 0.0,
-                                                QStringLiteral("reprocess"),
-                                                QString::fromUtf8(QJsonDocument(opts).toJson(QJsonDocument::Compact))));
+    archive::ResultRecord record = toResult(run.result, compensated, run.uncompensated,
+                                            static_cast<qint64>(builder.stats().dropped), 0.0, QStringLiteral("reprocess"),
+                                            QString::fromUtf8(QJsonDocument(opts).toJson(QJsonDocument::Compact)));
+    record.tilt_rad = meanTilt(samples);
+    const qint64 rid = a.addResult(id, record);
     if (rid <= 0) return failure("archive", a.lastError());
     std::printf("session %lld, result %lld: %s ± %s%s\n", static_cast<long long>(id), static_cast<long long>(rid),
                 units::formatAngle(run.result.azimuth_rad, AngleUnit::Degrees, 6).c_str(),

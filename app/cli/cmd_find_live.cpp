@@ -156,10 +156,13 @@ int runLiveFind(const QCommandLineParser& p) {
     QObject::connect(&controller, &session::SessionController::finished, [&](const session::SessionOutcome& o) {
         if (store && storedId > 0) {
             store->flush();
-            if (o.result.valid)
-                store->addResult(storedId, toResult(o.result, o.compensated, o.compensated ? o.alternate : std::nullopt,
-                                                    static_cast<qint64>(o.link.dropped), o.rateStability,
-                                                    QStringLiteral("live"), QStringLiteral("{}")));
+            if (o.result.valid) {
+                archive::ResultRecord r = toResult(o.result, o.compensated, o.compensated ? o.alternate : std::nullopt,
+                                                   static_cast<qint64>(o.link.dropped), o.rateStability,
+                                                   QStringLiteral("live"), QStringLiteral("{}"));
+                r.tilt_rad = meanTilt(controller.recorded());
+                store->addResult(storedId, r);
+            }
             const archive::SessionState st = o.state == session::SessionState::Done     ? archive::SessionState::Done
                                              : o.state == session::SessionState::Aborted ? archive::SessionState::Aborted
                                                                                          : archive::SessionState::Failed;
