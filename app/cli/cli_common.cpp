@@ -229,6 +229,18 @@ void applySimulationOptions(const QCommandLineParser& p, SimulationConfig& c, bo
     check(validate(c));
 }
 
+SimulationConfig readSimulationConfig(const QCommandLineParser& p, bool calibrationIsTruth) {
+    SimulationConfig config;
+    config.azimuth_rad = units::degToRad(226.54);
+    config.site.latitude_rad = units::degToRad(30.0);
+    applySiteOptions(p, config.site);
+    applyInstrumentOptions(p, config.instrument);
+    applySimulationOptions(p, config, calibrationIsTruth);
+    // The simulated instrument's profile knows its own gyro.
+    config.instrument.arw_rad_sqrt_s = config.gyro.arw_rad_sqrt_s;
+    return config;
+}
+
 EstimatorOptions readEstimatorOptions(const QCommandLineParser& p, const Instrument& instrument,
                                       QString* calibrationName) {
     EstimatorOptions o;

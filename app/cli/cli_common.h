@@ -38,6 +38,10 @@ void applyInstrumentOptions(const QCommandLineParser& p, Instrument& instrument)
 /// calibrationIsTruth: --calibration gives the simulated encoder error (simulate) rather
 /// than the compensation (find --simulate).
 void applySimulationOptions(const QCommandLineParser& p, SimulationConfig& config, bool calibrationIsTruth);
+/// The simulated session the options describe: defaults are the paper's (azimuth 226.54 deg,
+/// latitude 30 deg), then site, instrument and simulation options; validated.
+SimulationConfig readSimulationConfig(const QCommandLineParser& p, bool calibrationIsTruth);
+
 EstimatorOptions readEstimatorOptions(const QCommandLineParser& p, const Instrument& instrument,
                                       QString* calibrationName);
 

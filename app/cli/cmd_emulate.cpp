@@ -83,12 +83,7 @@ int runEmulate(const QStringList& args) {
     for (const char* o : {"duration", "reverse", "start-at-rest"})
         if (p.isSet(o)) throw UsageError{QStringLiteral("--%1 does not apply: the table does what the controller is told").arg(o)};
 
-    SimulationConfig config;
-    config.azimuth_rad = units::degToRad(226.54);
-    config.site.latitude_rad = units::degToRad(30.0);
-    applySiteOptions(p, config.site);
-    applyInstrumentOptions(p, config.instrument);
-    applySimulationOptions(p, config, /*calibrationIsTruth=*/false);
+    const SimulationConfig config = readSimulationConfig(p, /*calibrationIsTruth=*/false);
     const double timeScale = optionalNumber(p, "time-scale", 1.0);
     if (!(timeScale > 0 && timeScale <= 1000)) throw UsageError{"--time-scale: must be in (0, 1000]"};
 

@@ -161,15 +161,9 @@ int runFind(const QStringList& args) {
     std::optional<double> truth;
     EstimatorOptions options;
     if (simulated) {
-        SimulationConfig config;
-        config.azimuth_rad = units::degToRad(226.54);
-        config.site.latitude_rad = units::degToRad(30.0);
-        applySiteOptions(p, config.site);
-        applyInstrumentOptions(p, config.instrument);
         // With --simulate, --calibration is the compensation, not the simulated error; the
         // simulated error is given with --encoder-harmonic.
-        applySimulationOptions(p, config, /*calibrationIsTruth=*/false);
-        config.instrument.arw_rad_sqrt_s = config.gyro.arw_rad_sqrt_s;
+        const SimulationConfig config = readSimulationConfig(p, /*calibrationIsTruth=*/false);
         options = readEstimatorOptions(p, config.instrument, &calibrationName);
         EpochBuilder builder(config.instrument.counts_per_turn);
         const std::vector<Sample> samples = simulate(config);

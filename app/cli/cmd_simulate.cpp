@@ -30,13 +30,7 @@ int runSimulate(const QStringList& args) {
     const auto kind = recordingKindOf(out.toStdString());
     if (!kind) throw UsageError{QStringLiteral("--out: '%1' must end in .nfr or .csv").arg(out)};
 
-    SimulationConfig config;
-    config.azimuth_rad = units::degToRad(226.54);
-    config.site.latitude_rad = units::degToRad(30.0);
-    applySiteOptions(p, config.site);
-    applyInstrumentOptions(p, config.instrument);
-    applySimulationOptions(p, config, /*calibrationIsTruth=*/true);
-    config.instrument.arw_rad_sqrt_s = config.gyro.arw_rad_sqrt_s;
+    const SimulationConfig config = readSimulationConfig(p, /*calibrationIsTruth=*/true);
 
     RecordingHeader header;
     header.created_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
