@@ -6,10 +6,10 @@ namespace nf::devices {
 
 using protocol::FrameType;
 
-ProtocolAcquisition::ProtocolAcquisition(Link* link, QObject* parent) : Acquisition(parent), link_(link) {
+ProtocolAcquisition::ProtocolAcquisition(Link* link, QObject* parent)
+    : Acquisition(parent), link_(link), commands_(link, &replyTimer_) {
     link_->setParent(this);
     decoder_.setControlHandler([this](const protocol::ControlFrame& f) { onControl(f); });
-    replyTimer_.setSingleShot(true);
     connect(&replyTimer_, &QTimer::timeout, this, &ProtocolAcquisition::onTimeout);
     stallTimer_.setSingleShot(true);
     stallTimer_.setInterval(500);
@@ -33,10 +33,8 @@ void ProtocolAcquisition::connectDevice() {
 }
 
 void ProtocolAcquisition::disconnectDevice() {
-    replyTimer_.stop();
+    commands_.clear();
     stallTimer_.stop();
-    queue_.clear();
-    inFlight_ = false;
     if (streaming_) {
         link_->write("STOP\n");
         streaming_ = false;
@@ -70,26 +68,12 @@ void ProtocolAcquisition::enqueue(const QByteArray& text, Expect expect) {
         emit errorOccurred(QStringLiteral("acquisition board: not connected (%1)").arg(QString::fromLatin1(text)));
         return;
     }
-    queue_.enqueue({text, expect, 0});
-    if (!inFlight_) sendNext();
-}
-
-void ProtocolAcquisition::sendNext() {
-    if (queue_.isEmpty()) {
-        inFlight_ = false;
-        return;
-    }
-    inFlight_ = true;
-    Command& c = queue_.head();
-    ++c.attempts;
-    link_->write(c.text + "\n");
-    replyTimer_.start(replyTimeoutMs_);
+    commands_.enqueue({text, expect, 0});
 }
 
 void ProtocolAcquisition::complete(Expect got) {
-    if (!inFlight_ || queue_.isEmpty() || queue_.head().expect != got) return;  // late duplicate
-    replyTimer_.stop();
-    const Command c = queue_.dequeue();
+    if (!commands_.inFlight() || commands_.current().expect != got) return;  // late duplicate
+    const Command c = commands_.complete();
     if (c.text == "START" && !streaming_) {
         streaming_ = true;
         stalled_ = false;
@@ -105,7 +89,7 @@ void ProtocolAcquisition::complete(Expect got) {
         connected_ = true;
         emit connected(info_);
     }
-    sendNext();
+    commands_.sendNext();
 }
 
 void ProtocolAcquisition::onReadyRead() {
@@ -145,15 +129,14 @@ void ProtocolAcquisition::onControl(const protocol::ControlFrame& f) {
         break;
     case FrameType::Error: {
         const auto e = protocol::decodeErrorPayload(f.payload);
-        const QString command = queue_.isEmpty() ? QString() : QString::fromLatin1(queue_.head().text);
+        const QString command = commands_.inFlight() ? QString::fromLatin1(commands_.current().text) : QString();
         emit errorOccurred(QStringLiteral("acquisition board refused '%1': error %2 %3")
                                .arg(command)
                                .arg(e ? e->code : 0)
                                .arg(e ? QString::fromUtf8(e->text.data(), static_cast<qsizetype>(e->text.size())) : QString()));
-        if (inFlight_ && !queue_.isEmpty()) {
-            replyTimer_.stop();
-            queue_.dequeue();
-            sendNext();
+        if (commands_.inFlight()) {
+            commands_.complete();
+            commands_.sendNext();
         }
         break;
     }
@@ -165,19 +148,13 @@ void ProtocolAcquisition::onControl(const protocol::ControlFrame& f) {
 }
 
 void ProtocolAcquisition::onTimeout() {
-    if (queue_.isEmpty()) return;
-    Command& c = queue_.head();
-    if (c.attempts < 2) {  // one retry
-        sendNext();
-        return;
-    }
-    const QString command = QString::fromLatin1(c.text);
-    queue_.clear();
-    inFlight_ = false;
+    Command failed;
+    if (commands_.retry(&failed)) return;  // resent once
+    const QString command = QString::fromLatin1(failed.text);
     connecting_ = false;
     emit errorOccurred(QStringLiteral("acquisition board not answering: no reply to '%1' within %2 ms (tried twice)")
                            .arg(command)
-                           .arg(replyTimeoutMs_));
+                           .arg(commands_.timeout()));
 }
 
 void ProtocolAcquisition::onStall() {
@@ -187,10 +164,8 @@ void ProtocolAcquisition::onStall() {
 }
 
 void ProtocolAcquisition::onLinkLost(const QString& reason) {
-    replyTimer_.stop();
+    commands_.clear();
     stallTimer_.stop();
-    queue_.clear();
-    inFlight_ = false;
     connecting_ = false;
     if (streaming_) {
         streaming_ = false;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "devices/acquisition.h"
+#include "devices/client/command_queue.h"
 #include "devices/link/link.h"
 #include "devices/protocol/gyro_decoder.h"
 
@@ -30,7 +31,7 @@ public:
     LinkStatistics statistics() const override;
 
     /// Reply timeout (default 500 ms) and the silence that counts as a stall (default 500 ms).
-    void setReplyTimeout(int ms) { replyTimeoutMs_ = ms; }
+    void setReplyTimeout(int ms) { commands_.setTimeout(ms); }
     void setStallTimeout(int ms) { stallTimer_.setInterval(ms); }
     Link* link() const { return link_; }
 
@@ -42,7 +43,6 @@ private:
         int attempts = 0;
     };
     void enqueue(const QByteArray& text, Expect expect);
-    void sendNext();
     void complete(Expect got);
     void onReadyRead();
     void onControl(const protocol::ControlFrame& frame);
@@ -54,11 +54,10 @@ private:
     protocol::GyroFrameDecoder decoder_;
     std::vector<Sample> samples_;
     QTimer replyTimer_, stallTimer_;
-    QQueue<Command> queue_;
-    bool inFlight_ = false, connected_ = false, connecting_ = false, streaming_ = false, stalled_ = false;
+    CommandQueue<Command> commands_;
+    bool connected_ = false, connecting_ = false, streaming_ = false, stalled_ = false;
     bool haveIdentity_ = false, haveConfig_ = false;
     BoardInfo info_;
-    int replyTimeoutMs_ = 500;
 };
 
 }  // namespace nf::devices

@@ -42,9 +42,9 @@ QString stateName(TurntableStatus::State state) {
     return QStringLiteral("unknown");
 }
 
-ProtocolTurntable::ProtocolTurntable(Link* link, QObject* parent) : Turntable(parent), link_(link) {
+ProtocolTurntable::ProtocolTurntable(Link* link, QObject* parent)
+    : Turntable(parent), link_(link), commands_(link, &replyTimer_) {
     link_->setParent(this);
-    replyTimer_.setSingleShot(true);
     connect(&replyTimer_, &QTimer::timeout, this, &ProtocolTurntable::onTimeout);
     connect(link_, &Link::readyRead, this, &ProtocolTurntable::onReadyRead);
     connect(link_, &Link::disconnected, this, &ProtocolTurntable::onLinkLost);
@@ -61,9 +61,7 @@ void ProtocolTurntable::connectDevice() {
 }
 
 void ProtocolTurntable::disconnectDevice() {
-    replyTimer_.stop();
-    queue_.clear();
-    inFlight_ = false;
+    commands_.clear();
     link_->close();
     if (connected_) {
         connected_ = false;
@@ -92,20 +90,7 @@ void ProtocolTurntable::enqueue(protocol::TurntableCommandKind kind, double valu
         emit errorOccurred(QStringLiteral("turntable: not connected (%1)").arg(QString::fromLatin1(text)));
         return;
     }
-    queue_.enqueue({command, text, 0});
-    if (!inFlight_) sendNext();
-}
-
-void ProtocolTurntable::sendNext() {
-    if (queue_.isEmpty()) {
-        inFlight_ = false;
-        return;
-    }
-    inFlight_ = true;
-    Command& c = queue_.head();
-    ++c.attempts;
-    link_->write(c.text + "\n");
-    replyTimer_.start(replyTimeoutMs_);
+    commands_.enqueue({command, text, 0});
 }
 
 void ProtocolTurntable::onReadyRead() {
@@ -125,12 +110,11 @@ void ProtocolTurntable::onReadyRead() {
 
 void ProtocolTurntable::handleLine(const QByteArray& line) {
     if (line.isEmpty()) return;
-    if (!inFlight_ || queue_.isEmpty()) {
+    if (!commands_.inFlight()) {
         emit errorOccurred(QStringLiteral("turntable: unsolicited reply '%1'").arg(QString::fromLatin1(line.left(80))));
         return;
     }
-    replyTimer_.stop();
-    const Command c = queue_.dequeue();
+    const Command c = commands_.complete();
     const QString command = QString::fromLatin1(c.text);
     const protocol::TurntableReply reply = protocol::parseTurntableReply(line.toStdString(), c.command.kind);
     switch (reply.kind) {
@@ -165,31 +149,23 @@ void ProtocolTurntable::handleLine(const QByteArray& line) {
                                .arg(command, QString::fromStdString(reply.problem)));
         break;
     }
-    sendNext();
+    commands_.sendNext();
 }
 
 void ProtocolTurntable::onTimeout() {
-    if (queue_.isEmpty()) return;
-    Command& c = queue_.head();
-    if (c.attempts < 2) {  // one retry
-        sendNext();
-        return;
-    }
-    const QString command = QString::fromLatin1(c.text);
-    queue_.clear();
-    inFlight_ = false;
+    Command failed;
+    if (commands_.retry(&failed)) return;  // resent once
+    const QString command = QString::fromLatin1(failed.text);
     const bool wasConnecting = connecting_;
     connecting_ = false;
     emit errorOccurred(QStringLiteral("turntable not answering: no reply to '%1' within %2 ms (tried twice)%3")
                            .arg(command)
-                           .arg(replyTimeoutMs_)
+                           .arg(commands_.timeout())
                            .arg(wasConnecting ? QStringLiteral("; is it switched on and on this port?") : QString()));
 }
 
 void ProtocolTurntable::onLinkLost(const QString& reason) {
-    replyTimer_.stop();
-    queue_.clear();
-    inFlight_ = false;
+    commands_.clear();
     connecting_ = false;
     const bool was = connected_;
     connected_ = false;

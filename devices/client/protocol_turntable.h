@@ -6,6 +6,7 @@
 #include <QQueue>
 #include <QTimer>
 
+#include "devices/client/command_queue.h"
 #include "devices/link/link.h"
 #include "devices/protocol/turntable_line.h"
 #include "devices/turntable.h"
@@ -31,7 +32,7 @@ public:
     TurntableStatus status() const override { return status_; }
 
     /// Reply timeout (default 500 ms, docs/protocol.md).
-    void setReplyTimeout(int ms) { replyTimeoutMs_ = ms; }
+    void setReplyTimeout(int ms) { commands_.setTimeout(ms); }
     Link* link() const { return link_; }
 
 private:
@@ -41,7 +42,6 @@ private:
         int attempts = 0;
     };
     void enqueue(protocol::TurntableCommandKind kind, double value = 0.0);
-    void sendNext();
     void onReadyRead();
     void onTimeout();
     void onLinkLost(const QString& reason);
@@ -49,14 +49,12 @@ private:
 
     Link* link_;
     QTimer replyTimer_;
-    QQueue<Command> queue_;
-    bool inFlight_ = false;
+    CommandQueue<Command> commands_;
     bool connected_ = false;
     bool connecting_ = false;
     QByteArray lineBuffer_;
     QString identity_;
     TurntableStatus status_;
-    int replyTimeoutMs_ = 500;
 };
 
 }  // namespace nf::devices
