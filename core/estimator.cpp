@@ -279,7 +279,7 @@ NormalSums DirectionSums::window(bool wholeTurns) const {
 }
 
 Estimator::Estimator(const Site& site, const Instrument& instrument, const EstimatorOptions& options)
-    : site_(site), instrument_(instrument), options_(options) {
+    : instrument_(instrument), options_(options) {
     sinTheta_ = std::sin(instrument.tilt_rad);
     verticalEarth_ = kEarthRate * std::sin(site.latitude_rad) * sinTheta_;
     horizontalScale_ = kEarthRate * std::cos(site.latitude_rad) * std::cos(instrument.tilt_rad);
@@ -328,7 +328,6 @@ void Estimator::moveBlockTo(BlockState& b, double t) {
     auto k = static_cast<std::int64_t>(std::floor((t - origin_) / b.length));
     while (boundary(b, k) > t) --k;
     while (boundary(b, k + 1) <= t) ++k;
-    b.index = k;
     b.end = boundary(b, k + 1);
 }
 
@@ -604,7 +603,7 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
     fit.azimuth_rad = phi >= kTwoPi ? 0.0 : phi;
     fit.earthRateRatio = std::sqrt(norm2) / horizontalScale_;
     for (int i = 2; i < active.k; ++i) {
-        if (active.cols[i] == 2) fit.bias_rad_s = x(i) + 0.0;
+        if (active.cols[i] == 2) fit.bias_rad_s = x(i);
         if (active.cols[i] == 3) fit.drift_rad_s2 = x(i) / kDriftTimeScale;
     }
     const double weightedResidual = std::max(0.0, w.yy - x.dot(b));

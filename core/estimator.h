@@ -200,8 +200,7 @@ private:
         double y = 0.0, t = 0.0;
         int n = 0;
         double length = 0.0;   // nominal duration, s
-        std::int64_t index = 0;  // current block: [boundary(index), boundary(index + 1))
-        double end = 0.0;        // boundary(index + 1)
+        double end = 0.0;        // end of the current block: boundary(k + 1)
     };
     void process(std::span<const Epoch> epochs);
     void buildIncrements(const Epoch* e, const double* c, const double* s, const double* f, std::size_t n,
@@ -214,7 +213,6 @@ private:
     void moveBlockTo(BlockState& b, double t);
     DirectionFit solve(const DirectionSums& d) const;
 
-    Site site_;
     Instrument instrument_;
     EstimatorOptions options_;
     bool compensating_ = false;
