@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
 # The whole set-up of the north finder on Debian 12:
-#   ./northfinder.sh demo              install what is missing, build, run a simulated session
-#   ./northfinder.sh test [--sanitize] install what is missing, build, run the whole test suite
+#   ./northfinder.sh demo              install what is missing, build the two programs, run a simulated session
+#   ./northfinder.sh test [--sanitize] install what is missing, build everything, run the whole test suite
+#   ./northfinder.sh packages          print the Debian packages this script installs (one line)
 #   ./northfinder.sh bench             build, run the benchmarks of docs/performance.md
 #   ./northfinder.sh screenshots       build, render the GUI's screenshots into docs/screenshots/
 #   ./northfinder.sh gui               build, open the operator GUI
 set -euo pipefail
 cd "$(dirname "$0")"
 
-# Debian packages the build, the tests and the benchmarks need.
+# Debian packages the build, the tests and the benchmarks need. They are installed with
+# --no-install-recommends, so every package CMake finds must be listed here or be a hard
+# dependency of one listed: qt6-charts-dev needs Qt6OpenGL, which qt6-base-dev only recommends,
+# hence libqt6opengl6-dev. The ctest "package_closure" proves the list complete.
 PACKAGES=(build-essential cmake ninja-build pkg-config
-          qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev qt6-tools-dev qt6-l10n-tools libqt6sql6-sqlite
+          qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev qt6-tools-dev qt6-l10n-tools libqt6sql6-sqlite
           qt6-translations-l10n desktop-file-utils
           libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           socat xvfb poppler-utils python3-numpy time fonts-noto-cjk)
@@ -34,16 +38,21 @@ install_packages() {
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
-build() {
-    local preset=$1
-    log "configuring and building (preset $preset)"
+build() {  # build PRESET [TARGET...]: configure, then build the targets (all when none given)
+    local preset=$1; shift
+    log "configuring and building (preset $preset${1:+, targets $*})"
     cmake --preset "$preset" >/dev/null
-    cmake --build --preset "$preset"
+    if [ $# -gt 0 ]; then
+        cmake --build --preset "$preset" --target "$@"
+    else
+        cmake --build --preset "$preset"
+    fi
 }
 
 cmd_demo() {
     install_packages
-    build default
+    # Only the two programs: the first result comes before the test suite is compiled.
+    build default northfinder northfinder-cli
     # The paper's prototype: eq. 12 turntable, a gyro whose noise gives its Table 1 spread (19").
     log "simulated 10-minute session: paper turntable (eq. 12), compensated, true azimuth 226.54 deg"
     ./build/bin/northfinder-cli find --simulate --duration 600 --arw 0.0003 \
@@ -70,7 +79,7 @@ cmd_screenshots() {
 
 cmd_gui() {
     install_packages
-    build default
+    build default northfinder
     ./build/bin/northfinder "$@"
 }
 
@@ -104,5 +113,6 @@ case "${1:-}" in
     bench) shift; cmd_bench "$@" ;;
     screenshots) shift; cmd_screenshots "$@" ;;
     gui) shift; cmd_gui "$@" ;;
-    *) echo "usage: $0 demo | test [--sanitize] | bench | screenshots | gui" >&2; exit 2 ;;
+    packages) echo "${PACKAGES[*]}" ;;
+    *) echo "usage: $0 demo | test [--sanitize] | bench | screenshots | gui | packages" >&2; exit 2 ;;
 esac

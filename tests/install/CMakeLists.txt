@@ -13,3 +13,9 @@ add_executable(app_icon_test app_icon_test.cpp)
 target_link_libraries(app_icon_test PRIVATE nf_resources Qt6::Gui GTest::gtest)
 gtest_discover_tests(app_icon_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS install ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# The package list of northfinder.sh is complete: every CMake package this build found comes
+# from a listed Debian package or a hard dependency of one (recommends are not installed).
+add_test(NAME package_closure
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_closure_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(package_closure PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 120)
