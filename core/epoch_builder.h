@@ -17,6 +17,9 @@ struct LinkGapStats {
     std::uint64_t rejected = 0;    ///< duplicates / out-of-order / clock not advancing
     std::uint64_t gaps = 0;        ///< number of separate sequence gaps
     std::uint64_t restarts = 0;    ///< resynchronisations after an implausible jump
+    /// Increments refused as physically impossible (IncrementGuard), each left out as a gap;
+    /// filled by whoever guards the epochs.
+    std::uint64_t implausible = 0;
 };
 
 class EpochBuilder {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/increment_guard.h"
 #include "core/recording/binary_recording.h"
 
 namespace nf {
@@ -22,7 +23,7 @@ bool endsWith(std::string s, const char* suffix) {
 class EstimatorPair : public EpochSink {
 public:
     EstimatorPair(const Site& site, const Instrument& instrument, const EstimatorOptions& options)
-        : main_(site, instrument, options) {
+        : main_(site, instrument, options), harmonics_(instrument, site, options.compensation) {
         if (!options.compensation.empty()) {
             EstimatorOptions plain = options;
             plain.compensation = HarmonicSeries();
@@ -40,13 +41,16 @@ public:
     void consume(std::span<const Epoch> epochs) override {
         main_.add(epochs);
         if (plain_) plain_->add(epochs);
+        harmonics_.add(epochs);
     }
     void mergeLater(const EstimatorPair& later) {
         main_.mergeLater(later.main_);
         if (plain_) plain_->mergeLater(*later.plain_);
+        harmonics_.mergeLater(later.harmonics_);
     }
     void fill(PipelineRun& run) const {
         run.result = main_.result();
+        run.harmonics = harmonics_.result();
         if (plain_) run.uncompensated = plain_->result();
     }
     std::uint64_t epochs() const { return main_.epochs(); }
@@ -54,6 +58,7 @@ public:
 private:
     Estimator main_;
     std::unique_ptr<Estimator> plain_;
+    TurntableHarmonicsTest harmonics_;
 };
 
 // The first data row of a CSV (after comments and the header line), so that every chunk
@@ -95,6 +100,7 @@ PipelineRun runBinary(const std::string& path, const Site& site, const Instrumen
     }
     EstimatorPair estimators(site, instrument, options);
     EpochBuilder builder(instrument.counts_per_turn);
+    IncrementGuard guard(instrument);
     std::vector<Sample> block;
     std::vector<Epoch> epochs;
     bool first = true;
@@ -104,6 +110,7 @@ PipelineRun runBinary(const std::string& path, const Site& site, const Instrumen
         for (const Sample& s : block)
             if (builder.push(s, e)) epochs.push_back(e);
         if (epochs.empty()) continue;
+        guard.apply(epochs);
         if (first) {
             run.firstTime_s = epochs.front().time_s;
             first = false;
@@ -117,6 +124,7 @@ PipelineRun runBinary(const std::string& path, const Site& site, const Instrumen
     }
     run.truncated = reader.truncated();
     run.link = builder.stats();
+    run.link.implausible = guard.refused();
     run.epochs = estimators.epochs();
     estimators.fill(run);
     return run;
@@ -128,12 +136,19 @@ PipelineRun runCsv(const std::string& path, const Site& site, const Instrument& 
     Epoch first;
     const bool haveFirst = firstCsvRow(path, first);
     std::vector<std::unique_ptr<EstimatorPair>> chunks;
+    std::vector<std::unique_ptr<GuardedSink>> guards;
     run.csv = readCsvRecording(path, std::max(1, threads), [&](int k) -> EpochSink* {
         const auto index = static_cast<std::size_t>(k);
-        if (chunks.size() <= index) chunks.resize(index + 1);
+        if (chunks.size() <= index) {
+            chunks.resize(index + 1);
+            guards.resize(index + 1);
+        }
         chunks[index] = std::make_unique<EstimatorPair>(site, instrument, options);
         if (haveFirst) chunks[index]->setReference(first.angle_rad, first.time_s);
-        return chunks[index].get();
+        // Each chunk's first epoch is a seed (the previous chunk's last row), never checked
+        // twice: a guard checks only increments it forms itself.
+        guards[index] = std::make_unique<GuardedSink>(instrument, *chunks[index]);
+        return guards[index].get();
     });
     if (!run.csv.ok()) {
         run.error = run.csv.error;
@@ -148,6 +163,8 @@ PipelineRun runCsv(const std::string& path, const Site& site, const Instrument& 
     run.firstTime_s = run.csv.first_time_s;
     run.lastTime_s = run.csv.last_time_s;
     run.epochs = run.csv.rows;
+    for (const auto& g : guards)
+        if (g) run.link.implausible += g->guard().refused();
     chunks[0]->fill(run);
     return run;
 }
@@ -199,13 +216,15 @@ std::string residualsOf(const std::string& path, const Site& site, const Instrum
     const auto kind = recordingKindOf(path);
     if (kind == RecordingKind::Csv) {
         ResidualSink sink(series);
+        GuardedSink guarded(instrument, sink);
         // One chunk: the series needs the epochs in order from one consumer.
-        const CsvReadResult r = readCsvRecording(path, 1, [&](int) -> EpochSink* { return &sink; });
+        const CsvReadResult r = readCsvRecording(path, 1, [&](int) -> EpochSink* { return &guarded; });
         if (!r.ok()) return r.error;
     } else {
         BinaryRecordingReader reader;
         if (std::string e = reader.open(path); !e.empty()) return e;
         EpochBuilder builder(instrument.counts_per_turn);
+        IncrementGuard guard(instrument);
         std::vector<Sample> block;
         std::vector<Epoch> epochs;
         Epoch e;
@@ -213,12 +232,21 @@ std::string residualsOf(const std::string& path, const Site& site, const Instrum
             epochs.clear();
             for (const Sample& smp : block)
                 if (builder.push(smp, e)) epochs.push_back(e);
+            guard.apply(epochs);
             series.add(epochs);
         }
         if (!reader.error().empty()) return reader.error();
     }
     out = series.points();
     return {};
+}
+
+void gateRun(PipelineRun& run, const Site& site, const Instrument& instrument, const QualityLimits& limits) {
+    run.quality = judgeQuality(run.result, site, instrument, limits);
+    if (run.result.valid && !run.quality.valid) {
+        run.rejected = run.result;
+        applyVerdict(run.result, run.quality);
+    }
 }
 
 PipelineRun runFinder(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,

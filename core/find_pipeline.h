@@ -11,6 +11,8 @@
 #include "core/recording/csv_recording.h"
 #include "core/recording/recording_header.h"
 #include "core/residuals.h"
+#include "core/result_quality.h"
+#include "core/turntable_harmonics.h"
 
 namespace nf {
 
@@ -31,7 +33,16 @@ struct PipelineRun {
     bool truncated = false;        ///< the binary recording ended in a partial block
     std::uint64_t epochs = 0;
     double firstTime_s = 0.0, lastTime_s = 0.0;
+    QualityVerdict quality;                 ///< the quality gate's verdict (gateRun)
+    /// Encoder harmonics k >= 2 in the residuals (an uncalibrated turntable), of `result`'s
+    /// data with its compensation.
+    TurntableHarmonicsVerdict harmonics;
+    std::optional<FindResult> rejected;     ///< the estimate the gate refused, for its figures
 };
+
+/// Judge run.result against the limits; a refused estimate is kept in run.rejected and
+/// run.result is marked invalid with the reason.
+void gateRun(PipelineRun& run, const Site& site, const Instrument& instrument, const QualityLimits& limits);
 
 /// Estimate from a recording. `site`/`instrument` are what the estimator uses (the caller
 /// merges the file header with its own overrides). `threads` applies to CSV parsing.
@@ -46,7 +57,8 @@ std::string residualsOf(const std::string& path, const Site& site, const Instrum
                         const EstimatorOptions& options, const PipelineRun& run, int blockIncrements,
                         std::vector<ResidualPoint>& out);
 
-/// The same on epochs already in memory (simulated sessions).
+/// The same on epochs already in memory (simulated sessions). The caller guards them
+/// (IncrementGuard) first and fills run.link.
 PipelineRun runFinder(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,
                       const EstimatorOptions& options);
 

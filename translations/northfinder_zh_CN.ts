@@ -113,6 +113,94 @@
         <source>The rotation axis is tilted by %1, which can move the azimuth by about %2 at this latitude. Level the base with its footscrews and repeat the session.</source>
         <translation>旋转轴倾斜 %1，在此纬度可使方位角偏移约 %2。请用脚螺旋调平基座后重新测量。</translation>
     </message>
+    <message>
+        <source>Sigma</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Sigma is %1 times the planned %2, as the instrument profile predicts.</source>
+        <translation>σ 是计划值 %2 的 %1 倍，与仪器参数的预测一致。</translation>
+    </message>
+    <message>
+        <source>Sigma is %1 times the planned %2 (red above %3 times): the gyro is noisier than its profile says, or the session was disturbed. Check the instrument profile&apos;s ARW and the base, then repeat the session.</source>
+        <translation>σ 是计划值 %2 的 %1 倍（超过 %3 倍为红色）：陀螺噪声大于其参数所述，或测量受到干扰。请检查仪器参数中的 ARW 和基座，然后重新测量。</translation>
+    </message>
+    <message>
+        <source>The instrument profile gives no ARW, so there is no planned sigma to compare with.</source>
+        <translation>仪器参数未给出 ARW，因此没有可比较的计划 σ。</translation>
+    </message>
+    <message>
+        <source>Implausible data</source>
+        <translation>不可能的数据</translation>
+    </message>
+    <message>
+        <source>Every gyro increment was physically possible.</source>
+        <translation>所有陀螺增量在物理上都是可能的。</translation>
+    </message>
+    <message>
+        <source>%1 gyro increments were physically impossible (a corrupt value) and were left out as gaps. Check the cable and the board; if it recurs, the board&apos;s counter or link is faulty.</source>
+        <translation>%1 个陀螺增量在物理上不可能（数值损坏），已作为间隙剔除。请检查电缆和采集板；若反复出现，说明采集板的计数器或链路有故障。</translation>
+    </message>
+    <message>
+        <source>Turntable error</source>
+        <translation>转台误差</translation>
+    </message>
+    <message>
+        <source>compensated</source>
+        <translation>已补偿</translation>
+    </message>
+    <message>
+        <source>The turntable&apos;s angle error was compensated with the loaded calibration.</source>
+        <translation>转台的角度误差已用加载的标定补偿。</translation>
+    </message>
+    <message>
+        <source>reversal</source>
+        <translation>正反转</translation>
+    </message>
+    <message>
+        <source>The reversal cancels the first harmonic of the turntable&apos;s angle error.</source>
+        <translation>正反转抵消了转台角度误差的一次谐波。</translation>
+    </message>
+    <message>
+        <source>up to %1</source>
+        <translation>最大 %1</translation>
+    </message>
+    <message>
+        <source>Not compensated and no reversal: sigma does not include the turntable&apos;s periodic error, which the loaded calibration predicts biases this azimuth by up to %1. Tick Compensate, or run a reversal.</source>
+        <translation>未补偿且未正反转：σ 不包含转台的周期误差，按加载的标定预测，它会使该方位角偏差最大 %1。请勾选“补偿”，或进行正反转测量。</translation>
+    </message>
+    <message>
+        <source>not included</source>
+        <translation>未计入</translation>
+    </message>
+    <message>
+        <source>Not compensated and no reversal: sigma does not include the turntable&apos;s periodic error, and without a calibration its bias is unknown. Load the turntable&apos;s calibration and compensate, or run a reversal.</source>
+        <translation>未补偿且未正反转：σ 不包含转台的周期误差，且没有标定时其偏差未知。请加载转台标定并补偿，或进行正反转测量。</translation>
+    </message>
+    <message>
+        <source>Encoder harmonics</source>
+        <translation>编码器谐波</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>No turntable angle-error harmonic stands out of the residual noise.</source>
+        <translation>残差噪声中没有突出的转台角度误差谐波。</translation>
+    </message>
+    <message>
+        <source>k = %1: %2</source>
+        <translation>k = %1：%2</translation>
+    </message>
+    <message>
+        <source>The residuals carry the turntable&apos;s angle error at %1 times the table rate (%2, far above the noise): the turntable is not calibrated, or the loaded calibration is not its own. Sigma does not include this error. Calibrate the turntable (Tools ▸ Calibrate) and compensate, or run a reversal.</source>
+        <translation>残差中含有转台角度误差，频率为转速的 %1 倍（%2，远高于噪声）：转台未标定，或加载的标定不是它自己的。σ 不包含此误差。请标定转台（工具 ▸ 标定）并补偿，或进行正反转测量。</translation>
+    </message>
+    <message>
+        <source>Too little data at a steady rate to test for turntable harmonics.</source>
+        <translation>稳定转速下的数据太少，无法检验转台谐波。</translation>
+    </message>
 </context>
 <context>
     <name>nf::op::SessionTableModel</name>
@@ -385,6 +473,18 @@
     <message>
         <source>Spread</source>
         <translation>极差</translation>
+    </message>
+    <message>
+        <source>Turntable harmonics</source>
+        <translation>转台谐波</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;detected&lt;/b&gt;: k = %1, %2 — an uncalibrated turntable; σ does not include it</source>
+        <translation>&lt;b&gt;已检测到&lt;/b&gt;：k = %1，%2 — 转台未标定；σ 不包含此误差</translation>
+    </message>
+    <message>
+        <source>none detected</source>
+        <translation>未检测到</translation>
     </message>
 </context>
 <context>
@@ -1295,8 +1395,8 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
         <translation>陀螺波特率：不是有效的数字。</translation>
     </message>
     <message>
-        <source>Turntable angle error of the paper (eq. 12: up to about 1° of azimuth bias uncompensated)</source>
-        <translation>论文中的转台测角误差（式 12：不补偿时方位角偏差最多约 1°）</translation>
+        <source>The paper&apos;s turntable (eq. 12 angle error, up to about 1° of azimuth bias uncompensated); loads its calibration and compensates</source>
+        <translation>论文中的转台（式 12 角度误差，未补偿时方位角偏差最大约 1°）；加载其标定并补偿</translation>
     </message>
 </context>
 <context>
@@ -1989,6 +2089,22 @@ Uncompensated: %3 ± %4</source>
     <message>
         <source>± %1 (1σ) — incomplete session, not a valid result</source>
         <translation>± %1 (1σ) — 测量不完整，不是有效结果</translation>
+    </message>
+    <message>
+        <source>Sigma</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Implausible data</source>
+        <translation>不可能的数据</translation>
+    </message>
+    <message>
+        <source>Turntable error</source>
+        <translation>转台误差</translation>
+    </message>
+    <message>
+        <source>Encoder harmonics</source>
+        <translation>编码器谐波</translation>
     </message>
 </context>
 <context>

@@ -336,6 +336,16 @@ void MainWindow::connectInstrument(const ConnectionChoice& choice) {
         if (options_.simulatorTimeScale) sim.timeScale = *options_.simulatorTimeScale;
         s.simulation = op::simulationFor(sim, site, station_->instrumentProfile());
         s.timeScale = sim.timeScale;
+        // The paper's turntable comes with its calibration, so that the preset is consistent:
+        // its sessions are compensated unless the operator unticks it.
+        const op::LoadedCalibration paper = op::paperTurntableCalibration();
+        if (sim.paperEncoderError && calibrationIdentity_.sha256 != paper.sha256) {
+            applyCalibration(paper);
+            sessionPanel_->setCompensation(true);
+        } else if (!sim.paperEncoderError && calibrationIdentity_.sha256 == paper.sha256) {
+            // An ideal encoder compensated with the paper's error would gain that error.
+            sessionPanel_->setCompensation(false);
+        }
     } else {
         s.backend = devices::DeviceSettings::Backend::Serial;
         s.turntablePort = choice.turntablePort;
@@ -376,6 +386,7 @@ void MainWindow::findNorth() {
         state_->setText(tr("Connecting…"));
         return;
     }
+    plan.quality = settings_->qualityLimits();
     op::SessionLabels labels;
     if (plan.compensate) labels.calibration = calibrationIdentity_;
     resultPanel_->clear();
@@ -462,7 +473,7 @@ void MainWindow::onFinished(const session::SessionOutcome& o, qint64 archiveId) 
     plots_->refreshNow();
     plots_->stop();
     const session::SessionPlan& plan = station_->currentPlan();
-    resultPanel_->showOutcome(o, op::qualityChecks(o, station_->meanTilt(), plan.site.latitude_rad));
+    resultPanel_->showOutcome(o, op::qualityChecks(o, station_->meanTilt(), plan.site.latitude_rad, plan.quality, plan.calibration));
     progress_->setValue(o.state == session::SessionState::Done ? 1000 : progress_->value());
     progress_->setFormat(stateLabel(o.state));
     if (o.state == session::SessionState::Failed && o.reason != lastError_)

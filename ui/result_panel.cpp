@@ -10,7 +10,9 @@
 namespace nf::ui {
 namespace {
 
-constexpr int kChecks = 5;
+constexpr int kChecks = 9;
+// Two columns of lights, so that nine checks take no more height than five did.
+constexpr int kCheckRows = 5;
 
 QString lightStyle(op::QaLevel level) {
     const char* color = "#9e9e9e";  // unknown: grey
@@ -58,14 +60,16 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
         light->setObjectName(QStringLiteral("qaLight%1").arg(i));
         auto* name = new QLabel(this);
         auto* value = new QLabel(this);
-        qaGrid_->addWidget(light, i, 0);
-        qaGrid_->addWidget(name, i, 1);
-        qaGrid_->addWidget(value, i, 2);
+        const int row = i % kCheckRows, column = 3 * (i / kCheckRows);
+        qaGrid_->addWidget(light, row, column);
+        qaGrid_->addWidget(name, row, column + 1);
+        qaGrid_->addWidget(value, row, column + 2);
         lights_ << light;
         qaNames_ << name;
         qaValues_ << value;
     }
     qaGrid_->setColumnStretch(2, 1);
+    qaGrid_->setColumnStretch(5, 1);
     box->addLayout(qaGrid_);
     box->addStretch(1);
     retranslate();
@@ -139,17 +143,24 @@ void ResultPanel::render() {
                                  .arg(outcome_->compensated ? tr(", compensated") : QString()));
         else
             status_->setText(tr("%1: %2").arg(state, outcome_->reason));
+        // A result the quality gate refused, or a failed session, is red: not to be used.
+        status_->setStyleSheet(outcome_->state == session::SessionState::Failed ? QStringLiteral("color: #c62828;")
+                                                                                 : QString());
     } else if (live_) {
+        status_->setStyleSheet(QString());
         status_->setText(tr("Provisional (still acquiring): %1 turns so far").arg(live_->turns, 0, 'f', 1));
     } else {
+        status_->setStyleSheet(QString());
         status_->setText(tr("No result yet: connect the instrument and press Find North."));
     }
     for (int i = 0; i < kChecks; ++i) {
         const bool have = i < checks_.size();
         const op::QaCheck c = have ? checks_[i] : op::QaCheck{};
-        static const char* defaults[kChecks] = {QT_TR_NOOP("Earth rate"), QT_TR_NOOP("Residuals"),
+        static const char* defaults[kChecks] = {QT_TR_NOOP("Earth rate"),      QT_TR_NOOP("Residuals"),
+                                                QT_TR_NOOP("Sigma"),           QT_TR_NOOP("Implausible data"),
                                                 QT_TR_NOOP("Dropped samples"), QT_TR_NOOP("Table rate"),
-                                                QT_TR_NOOP("Level tilt")};
+                                                QT_TR_NOOP("Level tilt"),      QT_TR_NOOP("Turntable error"),
+                                                QT_TR_NOOP("Encoder harmonics")};
         lights_[i]->setStyleSheet(lightStyle(have ? c.level : op::QaLevel::Unknown));
         qaNames_[i]->setText(have ? c.title : tr(defaults[i]));
         qaValues_[i]->setText(have ? c.value : QString());

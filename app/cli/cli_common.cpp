@@ -129,6 +129,32 @@ void addEstimatorOptions(QCommandLineParser& p) {
                     "deg/sqrt(h)"));
 }
 
+void addQualityOptions(QCommandLineParser& p) {
+    const QualityLimits d;
+    p.addOption(opt("max-earth-rate-error",
+                    QStringLiteral("Largest |Earth-rate ratio - 1| of a valid result (default %1).").arg(d.earthRateTolerance),
+                    "fraction"));
+    p.addOption(opt("max-residual-factor",
+                    QStringLiteral("Largest residual RMS of a valid result, in units of the instrument's (default %1).")
+                        .arg(d.residualFactor),
+                    "factor"));
+    p.addOption(opt("max-sigma-factor",
+                    QStringLiteral("Largest sigma of a valid result, in units of the planned (Cramer-Rao) sigma for the "
+                                   "instrument's ARW (default %1).")
+                        .arg(d.sigmaFactor),
+                    "factor"));
+}
+
+QualityLimits readQualityLimits(const QCommandLineParser& p) {
+    QualityLimits l;
+    if (p.isSet("max-earth-rate-error")) l.earthRateTolerance = readNumber(p, "max-earth-rate-error");
+    if (p.isSet("max-residual-factor")) l.residualFactor = readNumber(p, "max-residual-factor");
+    if (p.isSet("max-sigma-factor")) l.sigmaFactor = readNumber(p, "max-sigma-factor");
+    if (std::string e = validate(l); !e.empty())
+        throw UsageError{QStringLiteral("quality limits: %1").arg(QString::fromStdString(e))};
+    return l;
+}
+
 void applySiteOptions(const QCommandLineParser& p, Site& site) {
     if (p.isSet("latitude")) site.latitude_rad = readAngle(p, "latitude");
     if (p.isSet("site")) site.name = p.value("site").toStdString();
@@ -335,8 +361,42 @@ QString angleLine(double az, double sigma) {
 
 }  // namespace
 
+// Encoder harmonics k >= 2 in the residuals: `significant` means an uncalibrated turntable.
+static QJsonObject harmonicsJson(const TurntableHarmonicsVerdict& v) {
+    QJsonObject h;
+    h["tested"] = v.tested;
+    h["significant"] = v.significant;
+    h["statistic"] = v.statistic;
+    h["threshold"] = v.threshold;
+    h["false_alarm"] = v.falseAlarm;
+    if (v.tested) {
+        h["strongest_order"] = v.strongestOrder;
+        h["strongest_amplitude_arcsec"] = units::radToArcsec(v.strongestAmplitude_rad);
+    }
+    return h;
+}
+
+static QJsonObject qualityJson(const PipelineRun& run) {
+    QJsonObject q;
+    const QualityVerdict& v = run.quality;
+    q["valid"] = v.valid;
+    if (!v.valid) q["reason"] = QString::fromStdString(v.reason);
+    auto figure = [&](const char* key, double x) {
+        if (std::isfinite(x)) q[key] = x;
+    };
+    figure("earth_rate_error", v.earthRateOff);
+    figure("residual_factor", v.residualFactor);
+    figure("sigma_factor", v.sigmaFactor);
+    q["implausible_increments"] = static_cast<double>(run.link.implausible);
+    return q;
+}
+
 QJsonObject resultJson(const PipelineRun& run, bool compensated, const std::optional<double>& truth) {
     QJsonObject o = estimateJson(run.result);
+    o["quality"] = qualityJson(run);
+    o["turntable_harmonics"] = harmonicsJson(run.harmonics);
+    o["implausible_increments"] = static_cast<double>(run.link.implausible);
+    if (run.rejected) o["rejected"] = estimateJson(*run.rejected);
     o["compensated"] = compensated;
     o["dropped_samples"] = static_cast<double>(run.link.dropped);
     o["sequence_gaps"] = static_cast<double>(run.link.gaps);
@@ -356,22 +416,29 @@ QString resultText(const PipelineRun& run, bool compensated, const QString& cali
     const FindResult& r = run.result;
     QString s;
     if (!r.valid) return QStringLiteral("No azimuth: %1\n").arg(QString::fromStdString(r.problem));
+
     s += QStringLiteral("Azimuth     %1\n").arg(angleLine(r.azimuth_rad, r.sigma_rad));
     if (r.reversal) {
         s += QStringLiteral("Reversal    mean of + %1 and − %2\n")
                  .arg(QString::fromStdString(units::formatAngle(r.positive.azimuth_rad, AngleUnit::Degrees, 5)),
                       QString::fromStdString(units::formatAngle(r.negative.azimuth_rad, AngleUnit::Degrees, 5)));
     }
-    s += QStringLiteral("Data        %1 samples, %2 turns, %3 dropped%4\n")
+    s += QStringLiteral("Data        %1 samples, %2 turns, %3 dropped, %5 implausible increments left out%4\n")
              .arg(static_cast<qulonglong>(r.samples))
              .arg(r.turns, 0, 'f', 2)
              .arg(static_cast<qulonglong>(run.link.dropped))
-             .arg(run.truncated ? QStringLiteral(", recording truncated") : QString());
+             .arg(run.truncated ? QStringLiteral(", recording truncated") : QString())
+             .arg(static_cast<qulonglong>(run.link.implausible));
     s += QStringLiteral("QA          Earth-rate ratio %1, residual RMS %2\"/sample, white noise %3 °/√h (%4)\n")
              .arg(r.earthRateRatio, 0, 'f', 4)
              .arg(units::radToArcsec(r.residualRms_rad), 0, 'f', 3)
              .arg(units::radPerSqrtSecToDegPerSqrtHour(r.noiseArw_rad_sqrt_s), 0, 'f', 5)
              .arg(QString::fromLatin1(noiseSourceName(dominant(r).noiseSource)));
+    if (run.harmonics.significant)
+        s += QStringLiteral("Turntable   harmonic k = %1 of %2\" in the residuals: an uncalibrated turntable "
+                            "(sigma does not include it)\n")
+                 .arg(run.harmonics.strongestOrder)
+                 .arg(units::radToArcsec(run.harmonics.strongestAmplitude_rad), 0, 'f', 2);
     if (compensated) {
         s += QStringLiteral("Compensated with %1").arg(calibrationName);
         if (run.uncompensated && run.uncompensated->valid)

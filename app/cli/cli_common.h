@@ -31,6 +31,9 @@ void addSiteOptions(QCommandLineParser& p);
 void addInstrumentOptions(QCommandLineParser& p);
 void addSimulationOptions(QCommandLineParser& p);   // gyro, table, truth (not site/instrument)
 void addEstimatorOptions(QCommandLineParser& p);
+/// --max-earth-rate-error, --max-residual-factor, --max-sigma-factor: the quality gate.
+void addQualityOptions(QCommandLineParser& p);
+QualityLimits readQualityLimits(const QCommandLineParser& p);
 
 /// Overwrite the fields whose options were given; validate the result.
 void applySiteOptions(const QCommandLineParser& p, Site& site);

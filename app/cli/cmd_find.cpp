@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "core/epoch_builder.h"
 #include "core/find_pipeline.h"
+#include "core/increment_guard.h"
 #include "archive_store.h"
 #include "core/residuals.h"
 #include "core/reversal.h"
@@ -127,6 +128,7 @@ int runFind(const QStringList& args) {
     addInstrumentOptions(p);
     addSimulationOptions(p);
     addEstimatorOptions(p);
+    addQualityOptions(p);
     addLiveOptions(p);
     p.addOption(QCommandLineOption("archive", "Store the session (simulated or live) in this archive.", "db"));
     p.addOption(QCommandLineOption("json", "Print the result as one JSON object."));
@@ -156,6 +158,7 @@ int runFind(const QStringList& args) {
         threads = static_cast<int>(t);
     }
 
+    const QualityLimits limits = readQualityLimits(p);
     QString calibrationName;
     PipelineRun run;
     std::optional<double> truth;
@@ -167,9 +170,13 @@ int runFind(const QStringList& args) {
         options = readEstimatorOptions(p, config.instrument, &calibrationName);
         EpochBuilder builder(config.instrument.counts_per_turn);
         const std::vector<Sample> samples = simulate(config);
-        const std::vector<Epoch> epochs = builder.convert(samples);
+        std::vector<Epoch> epochs = builder.convert(samples);
+        IncrementGuard guard(config.instrument);
+        guard.apply(epochs);
         run = runFinder(epochs, config.site, config.instrument, options);
         run.link = builder.stats();
+        run.link.implausible = guard.refused();
+        gateRun(run, config.site, config.instrument, limits);
         truth = config.azimuth_rad;
         if (p.isSet("archive")) {
             archive::Archive a;
@@ -195,8 +202,10 @@ int runFind(const QStringList& args) {
         }
     } else {
         std::vector<PipelineRun> runs;
+        Prepared used;
         for (const QString& file : files) {
             const Prepared prep = prepare(p, file);
+            used = prep;
             if (!prep.error.empty()) return failure("find", QString::fromStdString(prep.error));
             options = readEstimatorOptions(p, prep.instrument, &calibrationName);
             PipelineRun r = runFinder(file.toStdString(), prep.site, prep.instrument, options, threads);
@@ -220,9 +229,11 @@ int runFind(const QStringList& args) {
                 run.uncompensated = combineRecordings(*runs[0].uncompensated, *runs[1].uncompensated);
             run.link.dropped += runs[1].link.dropped;
             run.link.gaps += runs[1].link.gaps;
+            run.link.implausible += runs[1].link.implausible;
             run.epochs += runs[1].epochs;
             run.truncated = run.truncated || runs[1].truncated;
         }
+        gateRun(run, used.site, used.instrument, limits);
     }
     const bool compensated = !options.compensation.empty();
     if (p.isSet("json")) {

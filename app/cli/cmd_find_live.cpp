@@ -73,6 +73,7 @@ int runLiveFind(const QCommandLineParser& p) {
     plan.station = p.value("station");
     plan.operatorName = p.value("operator");
     plan.notes = p.value("notes");
+    plan.quality = readQualityLimits(p);
     QString calibrationName;
     if (p.isSet("calibration")) {
         Calibration cal;
@@ -173,6 +174,9 @@ int runLiveFind(const QCommandLineParser& p) {
         if (o.compensated) run.uncompensated = o.alternate;
         run.link = o.link;
         run.epochs = o.samples;
+        run.quality = o.quality;
+        run.rejected = o.rejected;
+        run.harmonics = o.harmonics;
         if (p.isSet("json")) {
             QJsonObject j = resultJson(run, o.compensated, std::nullopt);
             j["state"] = session::stateName(o.state);

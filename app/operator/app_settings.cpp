@@ -4,6 +4,7 @@
 #include <QSettings>
 #include <QVariant>
 
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 
@@ -39,6 +40,9 @@ constexpr const char* kGyroPort = "devices/gyro_port";
 constexpr const char* kGyroBaud = "devices/gyro_baud";
 constexpr const char* kSimAzimuth = "simulator/true_azimuth_deg";
 constexpr const char* kSimArw = "simulator/arw_deg_per_sqrt_h";
+constexpr const char* kMaxEarthRateError = "quality/max_earth_rate_error";
+constexpr const char* kMaxResidualFactor = "quality/max_residual_factor";
+constexpr const char* kMaxSigmaFactor = "quality/max_sigma_factor";
 constexpr const char* kSimEncoderError = "simulator/encoder_error";
 constexpr const char* kDuration = "session/duration_s";
 constexpr const char* kReversal = "session/reversal";
@@ -184,6 +188,27 @@ QString AppSettings::setDefaultSite(const SiteSettings& site) {
     settings_->setValue(QLatin1String(kSiteLatitude), nf::units::radToDeg(site.latitude_rad));
     settings_->setValue(QLatin1String(kSiteLongitude), nf::units::radToDeg(site.longitude_rad));
     settings_->setValue(QLatin1String(kSiteHeight), site.height_m);
+    return {};
+}
+
+nf::QualityLimits AppSettings::qualityLimits() const {
+    const nf::QualityLimits d;
+    nf::QualityLimits l;
+    // number() falls back to the default for a value out of these ranges (those of validate()).
+    l.earthRateTolerance = number(kMaxEarthRateError, d.earthRateTolerance, 0.001, 0.999);
+    l.residualFactor = number(kMaxResidualFactor, d.residualFactor, 1.001, 1000.0);
+    l.sigmaFactor = number(kMaxSigmaFactor, d.sigmaFactor, 1.001, 1000.0);
+    l.earthRateWarning = std::min(d.earthRateWarning, l.earthRateTolerance / 2);
+    l.residualWarning = std::min(d.residualWarning, (1.0 + l.residualFactor) / 2);
+    l.sigmaWarning = std::min(d.sigmaWarning, (1.0 + l.sigmaFactor) / 2);
+    return l;
+}
+
+QString AppSettings::setQualityLimits(const nf::QualityLimits& limits) {
+    if (std::string e = nf::validate(limits); !e.empty()) return QString::fromStdString(e);
+    settings_->setValue(QLatin1String(kMaxEarthRateError), limits.earthRateTolerance);
+    settings_->setValue(QLatin1String(kMaxResidualFactor), limits.residualFactor);
+    settings_->setValue(QLatin1String(kMaxSigmaFactor), limits.sigmaFactor);
     return {};
 }
 

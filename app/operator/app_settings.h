@@ -6,6 +6,8 @@
 // Setters refuse invalid values with a message naming the field and store nothing then.
 #pragma once
 
+#include "core/result_quality.h"
+
 #include <QString>
 
 #include <memory>
@@ -35,7 +37,7 @@ struct DeviceChoice {
     // The simulator's truth (what a demonstration session should find).
     double simAzimuth_rad = 226.540 * nf::kDegToRad;  ///< the paper's reference azimuth
     double simArw_rad_sqrt_s = 0.003 * nf::kDegToRad / 60.0;  ///< 0.003 deg/sqrt(h)
-    bool simEncoderError = true;  ///< the paper's eq. 12 encoder error on the simulated table
+    bool simEncoderError = false;  ///< the paper's eq. 12 encoder error (and its calibration) on the simulated table
     bool operator==(const DeviceChoice&) const = default;
 };
 
@@ -102,6 +104,10 @@ public:
 
     DeviceChoice devices() const;
     QString setDevices(const DeviceChoice& devices);
+
+    /// The quality gate's limits (quality/...): what makes a result invalid and a light red.
+    nf::QualityLimits qualityLimits() const;
+    QString setQualityLimits(const nf::QualityLimits& limits);
 
     SessionDefaults sessionDefaults() const;
     QString setSessionDefaults(const SessionDefaults& defaults);

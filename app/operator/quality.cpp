@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/analysis.h"
 #include "core/units.h"
 
 namespace nf::op {
@@ -22,9 +23,12 @@ QaLevel judge(double value, double warnAbove, double badAbove) {
 
 }  // namespace
 
-QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_rad, double latitude_rad) {
+QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_rad, double latitude_rad,
+                             const QualityLimits& limits, const HarmonicSeries& calibration) {
     QList<QaCheck> out;
-    const FindResult& r = o.result;
+    const FindResult& r = o.rejected ? *o.rejected : o.result;
+    Site site;
+    site.latitude_rad = latitude_rad;
 
     // Earth rate: the fitted horizontal Earth-rate vector over w_ie cos L cos theta. Its
     // statistical scatter is about sigma_phi (well under 1 %), so a few percent off means the
@@ -33,7 +37,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     if (r.valid) {
         const double off = std::abs(r.earthRateRatio - 1.0);
         earth.value = QString::number(r.earthRateRatio, 'f', 3);
-        earth.level = judge(off, 0.05, 0.15);
+        earth.level = judge(off, limits.earthRateWarning, limits.earthRateTolerance);
         earth.advice = earth.level == QaLevel::Good
                            ? Quality::tr("The measured horizontal Earth rate is %1 % of the expected value: the model fits.")
                                  .arg(r.earthRateRatio * 100.0, 0, 'f', 1)
@@ -50,13 +54,10 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     // of two readings, each uniform over one pulse: Q^2/6) plus white noise N^2*dt.
     QaCheck res{QStringLiteral("residual"), Quality::tr("Residuals"), {}, QaLevel::Unknown, {}};
     if (r.valid && o.instrument.sample_rate_hz > 0) {
-        const double dt = 1.0 / o.instrument.sample_rate_hz;
-        const double q = o.instrument.scale_factor_rad;
-        const double n = r.noiseArw_rad_sqrt_s;
-        const double expected = std::sqrt(q * q / 6.0 + n * n * dt);
+        const double expected = residualFloor(o.instrument, r.noiseArw_rad_sqrt_s);
         const double ratio = expected > 0 ? r.residualRms_rad / expected : NAN;
         res.value = QString::fromStdString(units::formatAngle(r.residualRms_rad, units::AngleUnit::Arcsec, 3));
-        res.level = judge(ratio, 1.5, 3.0);
+        res.level = judge(ratio, limits.residualWarning, limits.residualFactor);
         res.advice = res.level == QaLevel::Good
                          ? Quality::tr("Residual RMS %1 per sample, as expected from the pulse quantisation and the gyro noise.")
                                .arg(res.value)
@@ -69,6 +70,114 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         res.advice = Quality::tr("No result yet.");
     }
     out << res;
+
+    // Sigma against the plan: the Cramer-Rao sigma of the instrument's nominal ARW over the
+    // data used. Far above it, the gyro is noisier than its profile says or the data are
+    // disturbed, and the sigma itself is not to be trusted.
+    QaCheck sig{QStringLiteral("sigma"), Quality::tr("Sigma"), {}, QaLevel::Unknown, {}};
+    const double planned = plannedSigma(r, site, o.instrument);
+    if (r.valid && planned > 0) {
+        const double ratio = r.sigma_rad / planned;
+        sig.value = QStringLiteral("%1×").arg(ratio, 0, 'f', 2);
+        sig.level = judge(ratio, limits.sigmaWarning, limits.sigmaFactor);
+        sig.advice = sig.level == QaLevel::Good
+                         ? Quality::tr("Sigma is %1 times the planned %2, as the instrument profile predicts.")
+                               .arg(ratio, 0, 'f', 2)
+                               .arg(QString::fromStdString(units::formatAngle(planned, units::AngleUnit::Arcsec, 1)))
+                         : Quality::tr("Sigma is %1 times the planned %2 (red above %3 times): the gyro is noisier than "
+                                       "its profile says, or the session was disturbed. Check the instrument profile's "
+                                       "ARW and the base, then repeat the session.")
+                               .arg(ratio, 0, 'f', 2)
+                               .arg(QString::fromStdString(units::formatAngle(planned, units::AngleUnit::Arcsec, 1)))
+                               .arg(limits.sigmaFactor, 0, 'f', 1);
+    } else {
+        sig.advice = r.valid ? Quality::tr("The instrument profile gives no ARW, so there is no planned sigma to compare with.")
+                             : Quality::tr("No result yet.");
+    }
+    out << sig;
+
+    // Implausible increments: gyro counts no instrument can produce (a corrupt value that
+    // passed the link's checksum). Each is left out as a gap, so the result does not use them;
+    // any at all means a link or a recording to look at.
+    QaCheck spikes{QStringLiteral("implausible"), Quality::tr("Implausible data"), {}, QaLevel::Unknown, {}};
+    if (o.link.samples > 0) {
+        spikes.value = QString::number(o.link.implausible);
+        spikes.level = o.link.implausible == 0 ? QaLevel::Good : QaLevel::Warning;
+        spikes.advice = o.link.implausible == 0
+                            ? Quality::tr("Every gyro increment was physically possible.")
+                            : Quality::tr("%1 gyro increments were physically impossible (a corrupt value) and were left "
+                                          "out as gaps. Check the cable and the board; if it recurs, the board's "
+                                          "counter or link is faulty.")
+                                  .arg(o.link.implausible);
+    } else {
+        spikes.advice = Quality::tr("No samples yet.");
+    }
+    out << spikes;
+
+    // The turntable's periodic error: its first harmonic biases a one-direction session by
+    // up to A*tan(theta)*Omega/(w_ie cos L) (paper eq. 11), which sigma does not include.
+    // Compensation removes it, a reversal cancels it; otherwise say so, with the bound the
+    // loaded calibration predicts.
+    QaCheck table{QStringLiteral("turntable"), Quality::tr("Turntable error"), {}, QaLevel::Unknown, {}};
+    if (r.valid) {
+        if (o.compensated) {
+            table.level = QaLevel::Good;
+            table.value = Quality::tr("compensated");
+            table.advice = Quality::tr("The turntable's angle error was compensated with the loaded calibration.");
+        } else if (r.reversal) {
+            table.level = QaLevel::Good;
+            table.value = Quality::tr("reversal");
+            table.advice = Quality::tr("The reversal cancels the first harmonic of the turntable's angle error.");
+        } else {
+            table.level = QaLevel::Warning;
+            const double omega = o.instrument.table_rate_rad_s;
+            if (!calibration.empty() && omega > 0) {
+                const double bound = predictedMaxBias(calibration, latitude_rad, o.instrument.tilt_rad, omega);
+                table.value = Quality::tr("up to %1")
+                                  .arg(QString::fromStdString(units::formatAngle(bound, units::AngleUnit::Arcsec, 0)));
+                table.advice = Quality::tr("Not compensated and no reversal: sigma does not include the turntable's "
+                                           "periodic error, which the loaded calibration predicts biases this azimuth "
+                                           "by up to %1. Tick Compensate, or run a reversal.")
+                                   .arg(QString::fromStdString(units::formatAngle(bound, units::AngleUnit::Arcsec, 0)));
+            } else {
+                table.value = Quality::tr("not included");
+                table.advice = Quality::tr("Not compensated and no reversal: sigma does not include the turntable's "
+                                           "periodic error, and without a calibration its bias is unknown. Load the "
+                                           "turntable's calibration and compensate, or run a reversal.");
+            }
+        }
+    } else {
+        table.advice = Quality::tr("No result yet.");
+    }
+    out << table;
+
+    // Encoder harmonics k >= 2 in the residuals (core/turntable_harmonics.h): structure at k
+    // times the table rate that the noise cannot explain, at a false-alarm rate of 1e-3. It
+    // means the turntable's angle error is not (or wrongly) compensated. One direction without
+    // compensation then carries its first harmonic too, up to about 1 degree: red.
+    QaCheck harm{QStringLiteral("harmonics"), Quality::tr("Encoder harmonics"), {}, QaLevel::Unknown, {}};
+    const TurntableHarmonicsVerdict& h = o.harmonics;
+    if (r.valid && h.tested) {
+        if (!h.significant) {
+            harm.level = QaLevel::Good;
+            harm.value = Quality::tr("none");
+            harm.advice = Quality::tr("No turntable angle-error harmonic stands out of the residual noise.");
+        } else {
+            const QString amp = QString::fromStdString(units::formatAngle(h.strongestAmplitude_rad, units::AngleUnit::Arcsec, 2));
+            harm.level = !o.compensated && !r.reversal ? QaLevel::Bad : QaLevel::Warning;
+            harm.value = Quality::tr("k = %1: %2").arg(h.strongestOrder).arg(amp);
+            harm.advice = Quality::tr("The residuals carry the turntable's angle error at %1 times the table rate "
+                                      "(%2, far above the noise): the turntable is not calibrated, or the loaded "
+                                      "calibration is not its own. Sigma does not include this error. Calibrate "
+                                      "the turntable (Tools ▸ Calibrate) and compensate, or run a reversal.")
+                              .arg(h.strongestOrder)
+                              .arg(amp);
+        }
+    } else {
+        harm.advice = r.valid ? Quality::tr("Too little data at a steady rate to test for turntable harmonics.")
+                              : Quality::tr("No result yet.");
+    }
+    out << harm;
 
     // Dropped samples: the estimator bridges gaps exactly (the counters are cumulative), so a
     // few cost nothing; many mean a link that cannot keep up.

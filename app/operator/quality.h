@@ -7,6 +7,7 @@
 #include <QString>
 
 #include "app/session/session_controller.h"
+#include "core/result_quality.h"
 
 namespace nf::op {
 
@@ -20,9 +21,15 @@ struct QaCheck {
     QString advice;   ///< what it means and what to do (the tooltip)
 };
 
-/// The five checks of a session outcome: Earth-rate ratio, residual RMS, dropped samples,
-/// table-rate stability, level tilt (meanTilt_rad from the board's tilt sensor).
-QList<QaCheck> qualityChecks(const session::SessionOutcome& outcome, double meanTilt_rad, double latitude_rad);
+/// The checks of a session outcome: Earth-rate ratio, residual RMS, sigma against the plan,
+/// implausible increments, dropped samples, table-rate stability, level tilt (meanTilt_rad
+/// from the board's tilt sensor). The red thresholds of the first three are the quality
+/// gate's `limits` (the same that make a result invalid). An estimate the gate refused
+/// (outcome.rejected) is judged on its own figures.
+/// `calibration` is the loaded turntable calibration (empty: none), for the periodic-error
+/// check of an uncompensated session without reversal.
+QList<QaCheck> qualityChecks(const session::SessionOutcome& outcome, double meanTilt_rad, double latitude_rad,
+                             const QualityLimits& limits = {}, const HarmonicSeries& calibration = {});
 
 /// The worst level of a list (Unknown counts below Good).
 QaLevel worstLevel(const QList<QaCheck>& checks);

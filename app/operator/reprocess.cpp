@@ -11,6 +11,7 @@
 #include "core/calibration_file.h"
 #include "core/epoch_builder.h"
 #include "core/find_pipeline.h"
+#include "core/increment_guard.h"
 #include "core/residuals.h"
 #include "core/units.h"
 
@@ -34,11 +35,18 @@ QString seriesRoundTrip(const HarmonicSeries& series, QJsonObject& file, Harmoni
     return {};
 }
 
+// The epochs as the live session formed them: counters differenced, impossible increments
+// refused (the same guard as live and file sessions).
 std::vector<Epoch> epochsOf(const archive::SessionRecord& session, std::span<const Sample> samples,
-                            qint64* dropped = nullptr) {
+                            LinkGapStats* link = nullptr) {
     EpochBuilder builder(session.instrument.counts_per_turn);
     std::vector<Epoch> epochs = builder.convert(samples);
-    if (dropped) *dropped = static_cast<qint64>(builder.stats().dropped);
+    IncrementGuard guard(session.instrument);
+    guard.apply(epochs);
+    if (link) {
+        *link = builder.stats();
+        link->implausible = guard.refused();
+    }
     return epochs;
 }
 
@@ -117,9 +125,12 @@ QString reprocess(archive::Archive& archive, qint64 sessionId, const ReprocessOp
     std::vector<Sample> samples;
     if (QString e = archive.readSamples(sessionId, samples); !e.isEmpty()) return e;
     if (samples.size() < 2) return QStringLiteral("session %1 has no raw samples to reprocess").arg(sessionId);
-    qint64 dropped = 0;
-    const std::vector<Epoch> epochs = epochsOf(*session, samples, &dropped);
-    const PipelineRun run = runFinder(epochs, site, session->instrument, o);
+    LinkGapStats link;
+    const std::vector<Epoch> epochs = epochsOf(*session, samples, &link);
+    const qint64 dropped = static_cast<qint64>(link.dropped);
+    PipelineRun run = runFinder(epochs, site, session->instrument, o);
+    run.link = link;
+    gateRun(run, site, session->instrument, options.quality);
     if (!run.result.valid)
         return QStringLiteral("session %1: no azimuth: %2").arg(sessionId).arg(fromStd(run.result.problem));
 
@@ -178,6 +189,9 @@ QString computePlots(const archive::SessionRecord& session, const archive::Resul
                           std::max(1, static_cast<int>(std::lround(session.instrument.sample_rate_hz))));
     series.add(epochs);
     for (const ResidualPoint& pt : series.points()) out.residuals.push_back({pt.time_s - t0, pt.residual_rad_s});
+    TurntableHarmonicsTest harmonics(session.instrument, setup.site, setup.options.compensation);
+    harmonics.add(epochs);
+    out.harmonics = harmonics.result();
     return {};
 }
 

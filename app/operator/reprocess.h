@@ -10,6 +10,8 @@
 // when the result is compensated, the calibration recorded with the session.
 #pragma once
 
+#include "core/result_quality.h"
+
 #include <QString>
 
 #include <optional>
@@ -29,6 +31,7 @@ struct ReprocessOptions {
     std::optional<double> latitude_rad;  ///< another latitude; nullopt: the session's
     HarmonicSeries compensation;         ///< encoder compensation with this series; empty: none
     QString calibrationName;             ///< names the series in the result's options
+    QualityLimits quality;               ///< the quality gate: a result outside is refused
 };
 
 /// The calibration recorded with the session (its stored file text). "" with an empty

@@ -1,5 +1,7 @@
 #include "app/operator/simulator_presets.h"
 
+#include "app/archive/archive.h"
+#include "core/calibration_file.h"
 #include "core/constants.h"
 
 namespace nf::op {
@@ -11,6 +13,19 @@ HarmonicSeries paperTurntableError() {
                                        {3, -0.2602 * k, 0.9975 * k},
                                        {4, 0.0083 * k, 0.0769 * k},
                                        {5, 0.0693 * k, -0.0006 * k}});
+}
+
+LoadedCalibration paperTurntableCalibration() {
+    LoadedCalibration c;
+    c.cal.turntable = "paper prototype (eq. 12)";
+    c.cal.date = "2016-01-01";
+    c.cal.series = paperTurntableError();
+    c.cal.extraJson = "{}";
+    c.name = QString::fromStdString(c.cal.turntable);
+    c.sourceKind = QStringLiteral("preset");
+    c.json = QString::fromStdString(calibrationToJson(c.cal));
+    c.sha256 = archive::Archive::sha256Hex(c.json.toUtf8());
+    return c;
 }
 
 SimulationConfig simulationFor(const SimulatorChoice& choice, const Site& site, const Instrument& instrument) {

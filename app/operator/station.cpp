@@ -188,6 +188,12 @@ QString Station::startSession(const session::SessionPlan& plan, const SessionLab
     });
     connect(c, &session::SessionController::finished, this, &Station::onFinished);
 
+    // The simulated instrument stands where the operator says: otherwise a latitude typed for
+    // the session would disagree with the simulated gyro's and the Earth-rate check fail.
+    if (devices::SimulatedInstrument* sim = simulated()) {
+        sim->world().board().setSite(plan.site);
+        settings_.simulation.site = plan.site;
+    }
     plan_ = plan;
     sessionId_ = 0;
     tilt_ = archive::TiltMean();

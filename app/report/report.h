@@ -10,8 +10,11 @@
 #include <span>
 #include <vector>
 
+#include <optional>
+
 #include "app/archive/records.h"
 #include "core/sample.h"
+#include "core/turntable_harmonics.h"
 
 namespace nf::report {
 
@@ -22,6 +25,8 @@ struct ReportSession {
     /// (time s, rad/s), as recomputed from the raw data.
     std::vector<std::array<double, 3>> convergence;
     std::vector<std::array<double, 2>> residuals;
+    /// Encoder harmonics k >= 2 in the residuals, recomputed from the raw data with the plots.
+    std::optional<TurntableHarmonicsVerdict> harmonics;
 };
 
 /// Mean, standard deviation and spread of the latest azimuths of sessions (circular mean).

@@ -153,6 +153,13 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
                                      .arg(s.plan.compensation ? Pdf::tr(", compensated") : QString()));
     if (!s.notes.isEmpty()) h += row(Pdf::tr("Notes"), esc(s.notes));
     if (!rs.results.isEmpty()) h += resultRows(rs.results.last());
+    if (rs.harmonics && rs.harmonics->tested)
+        h += row(Pdf::tr("Turntable harmonics"),
+                 rs.harmonics->significant
+                     ? Pdf::tr("<b>detected</b>: k = %1, %2 — an uncalibrated turntable; σ does not include it")
+                           .arg(rs.harmonics->strongestOrder)
+                           .arg(angle(rs.harmonics->strongestAmplitude_rad, AngleUnit::Arcsec, 2))
+                     : Pdf::tr("none detected"));
     h += "</table>";
     if (rs.convergence.size() >= 2) {
         const double final = rs.convergence.back()[1];

@@ -113,6 +113,18 @@ QByteArray sessionJson(const ReportSession& rs) {
     plan["whole_turns"] = s.plan.wholeTurns;
     plan["compensation"] = s.plan.compensation;
     o["plan"] = plan;
+    if (rs.harmonics) {
+        // Significant: the residuals carry the turntable's angle error (an uncalibrated turntable).
+        QJsonObject h;
+        h["tested"] = rs.harmonics->tested;
+        h["significant"] = rs.harmonics->significant;
+        h["statistic"] = rs.harmonics->statistic;
+        h["threshold"] = rs.harmonics->threshold;
+        h["false_alarm"] = rs.harmonics->falseAlarm;
+        h["strongest_order"] = rs.harmonics->strongestOrder;
+        h["strongest_amplitude_arcsec"] = units::radToArcsec(rs.harmonics->strongestAmplitude_rad);
+        o["turntable_harmonics"] = h;
+    }
     QJsonObject inst;
     inst["tilt_deg"] = units::radToDeg(s.instrument.tilt_rad);
     inst["scale_factor_arcsec_per_pulse"] = units::radToArcsec(s.instrument.scale_factor_rad);

@@ -39,6 +39,7 @@ bool isFinal(SessionState s) {
 
 QString validate(const SessionPlan& p) {
     if (std::string e = nf::validate(p.site); !e.empty()) return QString::fromStdString(e);
+    if (std::string e = nf::validate(p.quality); !e.empty()) return QString::fromStdString(e);
     if (!(p.duration_s >= 1.0 && p.duration_s <= 86400.0)) return QStringLiteral("duration: must be 1 s to 24 h");
     if (!(p.tableRate_rad_s > 0.01 * kDegToRad && p.tableRate_rad_s <= 60.0 * kDegToRad))
         return QStringLiteral("table rate: must be in (0.01, 60] deg/s");
@@ -97,6 +98,9 @@ QString SessionController::start(const SessionPlan& plan) {
     options.fallbackArw_rad_sqrt_s = instrument_.arw_rad_sqrt_s;
     if (plan.compensate) options.compensation = plan.calibration;
     estimator_ = std::make_unique<Estimator>(plan.site, instrument_, options);
+    guard_ = std::make_unique<IncrementGuard>(instrument_);
+    harmonics_ = std::make_unique<TurntableHarmonicsTest>(instrument_, plan.site,
+                                                          plan.compensate ? plan.calibration : HarmonicSeries());
     outcome_.compensated = plan.compensate;
     alternate_.reset();
     if (!plan.calibration.empty()) {
@@ -194,6 +198,7 @@ void SessionController::onSamples(const QVector<Sample>& samples) {
                         segmentStart_ = t;
                         nextLive_ = t + kLiveEvery_s;
                         epochs_ = std::make_unique<EpochBuilder>(instrument_.counts_per_turn);
+                        guard_->reset();
                         setState(SessionState::Acquiring, segment_ == 0 ? QString() : QStringLiteral("second direction"));
                     }
                 } else {
@@ -215,7 +220,10 @@ void SessionController::onSamples(const QVector<Sample>& samples) {
         if (epochs_->push(s, e)) {
             // A new direction is a new stream: no increment spans the reversal.
             e.restart = segmentStart && segment_ > 0;
+            // One corrupt (CRC-valid) frame must not reach the fit: it becomes a gap.
+            guard_->check(e);
             estimator_->add(e);
+            harmonics_->add(std::span<const Epoch>(&e, 1));
             if (alternate_) alternate_->add(e);
         }
         const double acquired = acquiredBefore_ + (t - segmentStart_);
@@ -293,10 +301,20 @@ void SessionController::compute() {
     setState(SessionState::Computing);
     outcome_.samples = recordedCount_;
     if (epochs_) outcome_.link = epochs_->stats();
+    if (guard_) outcome_.link.implausible = guard_->refused();
+    if (harmonics_) outcome_.harmonics = harmonics_->result();
     if (rateDevN_ > 0) outcome_.rateStability = std::sqrt(rateDev2_ / static_cast<double>(rateDevN_));
     if (estimator_) outcome_.result = estimator_->result();
     if (alternate_) outcome_.alternate = alternate_->result();
     SessionState final = finalState_;
+    outcome_.quality = judgeQuality(outcome_.result, plan_.site, instrument_, plan_.quality);
+    if (outcome_.result.valid && !outcome_.quality.valid) {
+        outcome_.rejected = outcome_.result;
+        applyVerdict(outcome_.result, outcome_.quality);
+        // The other estimate (with or without compensation) shares the data: never show it
+        // as the trustworthy one.
+        if (outcome_.alternate) applyVerdict(*outcome_.alternate, outcome_.quality);
+    }
     if (final == SessionState::Done && !outcome_.result.valid) {
         final = SessionState::Failed;
         outcome_.reason = QStringLiteral("no azimuth: %1").arg(QString::fromStdString(outcome_.result.problem));

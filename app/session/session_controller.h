@@ -15,6 +15,8 @@
 #include "app/session/session_plan.h"
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
+#include "core/increment_guard.h"
+#include "core/turntable_harmonics.h"
 #include "devices/acquisition.h"
 #include "devices/turntable.h"
 
@@ -37,6 +39,12 @@ struct SessionOutcome {
     LinkGapStats link;
     double acquired_s = 0.0;
     double rateStability = 0.0;            ///< rms relative rate deviation while acquiring
+    QualityVerdict quality;                ///< the quality gate's verdict on the estimate
+    /// The estimate the quality gate refused (its figures, for the lights); `result` is then
+    /// invalid and `reason` says why.
+    std::optional<FindResult> rejected;
+    /// Encoder harmonics k >= 2 in the residuals of `result`'s data: an uncalibrated turntable.
+    TurntableHarmonicsVerdict harmonics;
 };
 
 class SessionController : public QObject {
@@ -94,6 +102,8 @@ private:
     SessionOutcome outcome_;
     std::unique_ptr<Estimator> estimator_, alternate_;
     std::unique_ptr<EpochBuilder> epochs_;
+    std::unique_ptr<IncrementGuard> guard_;  // spans both directions: counts every refusal
+    std::unique_ptr<TurntableHarmonicsTest> harmonics_;
     std::vector<Sample> recorded_;
     quint64 recordedCount_ = 0;
     bool keepRecorded_ = true;

@@ -5,6 +5,7 @@
 
 #include "core/harmonic_series.h"
 #include "core/params.h"
+#include "core/result_quality.h"
 
 namespace nf::session {
 
@@ -28,6 +29,8 @@ struct SessionPlan {
     /// A table that has not settled after this much board time ends the session as Failed
     /// (a drive that cannot hold the rate would otherwise keep the operator waiting); 0: never.
     double settleTimeout_s = 60.0;
+    /// The quality gate: a result outside these limits ends the session as Failed.
+    QualityLimits quality;
 };
 
 /// "" or what is wrong with the plan, naming the field.

@@ -77,7 +77,13 @@ void BoardEngine::emitSample(const Sample& s, std::vector<std::uint8_t>& out) {
         for (int i = 0; i < n; ++i) out.push_back(static_cast<std::uint8_t>(faultRng_.next()));
     }
     const std::size_t at = out.size();
-    protocol::appendSampleFrame(out, s);
+    if (faults_.gyroSpikeFraction > 0 && faultRng_.uniform() < faults_.gyroSpikeFraction) {
+        Sample spiked = s;
+        spiked.gyro_count = 0x80000000u;
+        protocol::appendSampleFrame(out, spiked);
+    } else {
+        protocol::appendSampleFrame(out, s);
+    }
     if (faults_.corruptFraction > 0 && faultRng_.uniform() < faults_.corruptFraction) {
         const std::size_t k = at + static_cast<std::size_t>(faultRng_.uniform() * protocol::kSampleFrameBytes);
         out[std::min(k, out.size() - 1)] ^= static_cast<std::uint8_t>(1u << (faultRng_.next() & 7));

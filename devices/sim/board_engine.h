@@ -21,6 +21,9 @@ struct BoardFaults {
     double corruptFraction = 0.0;  ///< frames sent with one byte flipped (CRC errors)
     double garbageFraction = 0.0;  ///< chance per frame of a burst of random bytes before it
     bool stalled = false;          ///< produce nothing at all (a hung board)
+    /// Frames sent with a wrong gyro counter and a valid CRC (a board fault the link cannot
+    /// see): each frame's counter is replaced by 0x80000000 with this probability.
+    double gyroSpikeFraction = 0.0;
 };
 
 class BoardEngine {
@@ -37,6 +40,9 @@ public:
     bool streaming() const { return streaming_; }
     BoardFaults& faults() { return faults_; }
     const SimulationConfig& config() const { return config_; }
+    /// The site of the streams started from now on (the simulated instrument follows the
+    /// operator's site: its gyro sees that latitude's Earth rate).
+    void setSite(const Site& site) { config_.site = site; }
     std::uint64_t framesSent() const { return framesSent_; }
     std::uint64_t framesDropped() const { return framesDropped_; }
 

@@ -432,3 +432,65 @@ TEST_F(Cli, SimulatedBiasMatchesTheAnalyticCurve) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 12 D1: one CSV `pulses` value of 1000000 gave 60.01 deg +/- 27.7 deg, "valid", exit 0.
+TEST_F(Cli, OneCorruptCsvValueIsAGapAndAWrongLatitudeIsInvalid) {
+    simulateTo("--azimuth 100 --duration 60", "rec.csv");
+    std::string text = readFile(path("rec.csv"));
+    // Row 20001 (after the header): its pulses become 1000000.
+    std::size_t at = 0;
+    for (int i = 0; i < 20001; ++i) at = text.find('\n', at) + 1;
+    const std::size_t end = text.find('\n', at);
+    const std::size_t comma = text.rfind(',', end);
+    text.replace(comma + 1, end - comma - 1, "1000000");
+    write("bad.csv", text);
+    const json bad = runJson("find bad.csv --latitude 30");
+    EXPECT_TRUE(bad.value("valid", false));
+    EXPECT_NEAR(num(bad, "azimuth_deg"), 100.0, 0.05);
+    EXPECT_EQ(num(bad, "implausible_increments"), 1.0);
+    EXPECT_TRUE(bad["quality"].value("valid", false));
+
+    // The wrong latitude: the Earth-rate ratio is cos 30 / cos 55 = 1.51. Invalid, with the
+    // reason, the refused figures, and exit status 1.
+    const Result wrong = run("find bad.csv --latitude 55 --json");
+    EXPECT_EQ(wrong.code, 1) << wrong.err;
+    const json j = json::parse(wrong.out);
+    EXPECT_FALSE(j.value("valid", true));
+    EXPECT_TRUE(contains(j.value("problem", ""), "Earth-rate ratio")) << j.dump();
+    EXPECT_FALSE(j["quality"].value("valid", true));
+    EXPECT_GT(num(j["rejected"], "earth_rate_ratio"), 1.4);
+    EXPECT_ONE_LINE(wrong.err);
+    // A band given as an option accepts it.
+    const Result wide = run("find bad.csv --latitude 55 --max-earth-rate-error 0.6 --json");
+    EXPECT_EQ(wide.code, 0) << wide.err;
+    // A limit out of range is a usage error naming it.
+    const Result badOption = run("find bad.csv --latitude 30 --max-sigma-factor 0.5");
+    EXPECT_EQ(badOption.code, 2);
+    EXPECT_TRUE(contains(badOption.err, "sigma factor")) << badOption.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 11: harmonics k >= 2 of the encoder error in the residuals flag an uncalibrated
+// turntable in the JSON; the same error compensated with its calibration is not flagged.
+TEST_F(Cli, EncoderHarmonicsInTheResidualsAreFlagged) {
+    const std::string eq12 = "--encoder-harmonic 1:-2.2607:-0.8042 --encoder-harmonic 2:0.0953:-1.6863 "
+                             "--encoder-harmonic 3:-0.2602:0.9975 --encoder-harmonic 4:0.0083:0.0769 "
+                             "--encoder-harmonic 5:0.0693:-0.0006";
+    const json raw = runJson("find --simulate --duration 300 --arw 0.003 " + eq12);
+    EXPECT_TRUE(raw["turntable_harmonics"].value("significant", false)) << raw["turntable_harmonics"].dump();
+    EXPECT_EQ(raw["turntable_harmonics"].value("strongest_order", 0), 2);
+    const json ideal = runJson("find --simulate --duration 300 --arw 0.003");
+    EXPECT_TRUE(ideal["turntable_harmonics"].value("tested", false));
+    EXPECT_FALSE(ideal["turntable_harmonics"].value("significant", true));
+    const json compensated = runJson("find --simulate --duration 300 --arw 0.003 " + eq12 + " --calibration '" +
+                                     std::string(NF_TEST_DATA_DIR) + "/paper_eq12.json'");
+    EXPECT_FALSE(compensated["turntable_harmonics"].value("significant", true));
+    EXPECT_TRUE(compensated.value("compensated", false));
+}
+
+}  // namespace

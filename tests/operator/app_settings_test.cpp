@@ -72,7 +72,7 @@ TEST_F(AppSettingsTest, EverythingRoundTripsThroughTheFile) {
     dev.gyroBaud = 460800;
     dev.simAzimuth_rad = degToRad(12.5);
     dev.simArw_rad_sqrt_s = nf::units::degPerSqrtHourToRadPerSqrtSec(0.0005);
-    dev.simEncoderError = false;
+    dev.simEncoderError = true;  // not the default
     const nf::op::SessionDefaults session{1200.0, true, true};
     {
         AppSettings s(ini_);
@@ -113,7 +113,7 @@ TEST_F(AppSettingsTest, EverythingRoundTripsThroughTheFile) {
     EXPECT_EQ(db.gyroBaud, 460800);
     EXPECT_NEAR(db.simAzimuth_rad, dev.simAzimuth_rad, 1e-15);
     EXPECT_NEAR(db.simArw_rad_sqrt_s / dev.simArw_rad_sqrt_s, 1.0, 1e-14);
-    EXPECT_FALSE(db.simEncoderError);
+    EXPECT_TRUE(db.simEncoderError);
     EXPECT_EQ(s.sessionDefaults(), session);
 
     // The file is for people too: degrees with a '.' decimal point, whatever the locale.
@@ -231,6 +231,34 @@ TEST_F(AppSettingsTest, DefaultConstructorUsesTheApplicationsOwnStore) {
     }
     AppSettings again;
     EXPECT_EQ(again.language(), QStringLiteral("en"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(AppSettingsTest, QualityLimitsRoundTripAndBadValuesFallBack) {
+    AppSettings s(ini_);
+    const nf::QualityLimits d = s.qualityLimits();
+    EXPECT_DOUBLE_EQ(d.earthRateTolerance, nf::QualityLimits{}.earthRateTolerance);
+    nf::QualityLimits l;
+    l.earthRateTolerance = 0.3;
+    l.residualFactor = 5.0;
+    l.sigmaFactor = 4.0;
+    EXPECT_EQ(s.setQualityLimits(l), QString());
+    EXPECT_DOUBLE_EQ(s.qualityLimits().earthRateTolerance, 0.3);
+    EXPECT_DOUBLE_EQ(s.qualityLimits().residualFactor, 5.0);
+    EXPECT_DOUBLE_EQ(s.qualityLimits().sigmaFactor, 4.0);
+    l.sigmaFactor = 0.5;  // refused, nothing changes
+    EXPECT_FALSE(s.setQualityLimits(l).isEmpty());
+    EXPECT_DOUBLE_EQ(s.qualityLimits().sigmaFactor, 4.0);
+    s.store().setValue("quality/max_earth_rate_error", "banana");
+    EXPECT_DOUBLE_EQ(s.qualityLimits().earthRateTolerance, nf::QualityLimits{}.earthRateTolerance);
+}
+
+TEST_F(AppSettingsTest, TheSimulatorStartsWithAnIdealEncoder) {
+    AppSettings s(ini_);
+    EXPECT_FALSE(s.devices().simEncoderError);
 }
 
 }  // namespace

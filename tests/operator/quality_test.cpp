@@ -20,8 +20,18 @@ session::SessionOutcome healthy() {
     // Exactly the model's floor: quantisation of two readings plus white noise over 1 ms.
     const double q = o.instrument.scale_factor_rad, n = o.result.noiseArw_rad_sqrt_s;
     o.result.residualRms_rad = std::sqrt(q * q / 6.0 + n * n * 1e-3);
+    // Sigma as planned: the Cramer-Rao bound for the profile's ARW over the data used.
+    o.instrument.arw_rad_sqrt_s = n;
+    o.instrument.tilt_rad = 30.0 * kDegToRad;
+    o.result.positive.valid = true;
+    o.result.positive.duration_s = 600.0;
+    o.result.sigma_rad = 1.1 * std::sqrt(2.0) * n / (kEarthRate * std::cos(30.0 * kDegToRad) * std::cos(30.0 * kDegToRad) *
+                                                     std::sqrt(600.0));
     o.link.samples = 600000;
     o.rateStability = 0.0005;
+    o.harmonics.tested = true;
+    o.harmonics.statistic = 8.0;
+    o.harmonics.threshold = 29.6;
     return o;
 }
 
@@ -35,9 +45,9 @@ QaLevel level(const QList<QaCheck>& checks, const QString& key) {
 TEST(Quality, AHealthySessionIsGreenEverywhere) {
     test::qtApp();
     const auto checks = qualityChecks(healthy(), 5.0 * kArcsecToRad, 30.0 * kDegToRad);
-    ASSERT_EQ(checks.size(), 5);
-    for (const QaCheck& c : checks) EXPECT_EQ(c.level, QaLevel::Good) << c.key.toStdString();
-    EXPECT_EQ(worstLevel(checks), QaLevel::Good);
+    ASSERT_EQ(checks.size(), 9);
+    for (const QaCheck& c : checks)
+        if (c.key != "turntable") EXPECT_EQ(c.level, QaLevel::Good) << c.key.toStdString();
 }
 
 TEST(Quality, EachCheckTurnsAmberThenRed) {
@@ -56,6 +66,7 @@ TEST(Quality, EachCheckTurnsAmberThenRed) {
         {"rate_stability", [](auto& o, double&) { o.rateStability = 0.005; },
          [](auto& o, double&) { o.rateStability = 0.02; }},
         {"tilt", [](auto&, double& t) { t = 60.0 * kArcsecToRad; }, [](auto&, double& t) { t = 300.0 * kArcsecToRad; }},
+        {"sigma", [](auto& o, double&) { o.result.sigma_rad *= 2.0; }, [](auto& o, double&) { o.result.sigma_rad *= 4.0; }},
     };
     for (const Case& c : cases) {
         session::SessionOutcome o = healthy();
@@ -63,7 +74,8 @@ TEST(Quality, EachCheckTurnsAmberThenRed) {
         c.amber(o, tilt);
         auto checks = qualityChecks(o, tilt, 30.0 * kDegToRad);
         EXPECT_EQ(level(checks, c.key), QaLevel::Warning) << c.key;
-        EXPECT_EQ(worstLevel(checks), QaLevel::Warning) << c.key;
+        for (const QaCheck& k : checks)
+            if (k.key != c.key && k.key != "turntable") EXPECT_EQ(k.level, QaLevel::Good) << c.key << " " << k.key.toStdString();
         o = healthy();
         tilt = 5.0 * kArcsecToRad;
         c.red(o, tilt);
@@ -75,6 +87,67 @@ TEST(Quality, EachCheckTurnsAmberThenRed) {
             }
         }
     }
+}
+
+TEST(Quality, ImplausibleIncrementsAreAmber) {
+    test::qtApp();
+    session::SessionOutcome o = healthy();
+    o.link.implausible = 2;
+    const auto checks = qualityChecks(o, 5.0 * kArcsecToRad, 30.0 * kDegToRad);
+    EXPECT_EQ(level(checks, "implausible"), QaLevel::Warning);
+}
+
+TEST(Quality, TheRedThresholdsAreTheGatesLimits) {
+    test::qtApp();
+    session::SessionOutcome o = healthy();
+    o.result.earthRateRatio = 1.2;  // red by default (0.15) ...
+    EXPECT_EQ(level(qualityChecks(o, 0.0, 30.0 * kDegToRad), "earth_rate"), QaLevel::Bad);
+    QualityLimits wide;
+    wide.earthRateTolerance = 0.3;  // ... amber with a wider band
+    EXPECT_EQ(level(qualityChecks(o, 0.0, 30.0 * kDegToRad, wide), "earth_rate"), QaLevel::Warning);
+    // The same figure the gate refuses is judged, not "no result": a rejected estimate is red.
+    session::SessionOutcome refused = healthy();
+    refused.rejected = refused.result;
+    refused.rejected->earthRateRatio = 1.3;
+    refused.result.valid = false;
+    EXPECT_EQ(level(qualityChecks(refused, 0.0, 30.0 * kDegToRad), "earth_rate"), QaLevel::Bad);
+}
+
+TEST(Quality, AnUncompensatedOneDirectionSessionIsAmberWithThePredictedBias) {
+    test::qtApp();
+    session::SessionOutcome o = healthy();
+    o.instrument.table_rate_rad_s = 10.0 * kDegToRad;
+    // Without a calibration: amber, bias unknown.
+    EXPECT_EQ(level(qualityChecks(o, 0.0, 30.0 * kDegToRad), "turntable"), QaLevel::Warning);
+    // With the paper's calibration: amber, and the bound is eq. 11's envelope.
+    HarmonicSeries paper(0.0, {{1, -2.2607 * kArcsecToRad, -0.8042 * kArcsecToRad}});
+    const auto checks = qualityChecks(o, 0.0, 30.0 * kDegToRad, {}, paper);
+    const double a = std::hypot(2.2607, 0.8042) * kArcsecToRad;
+    const double bound = std::asin(a * std::tan(30.0 * kDegToRad) * 10.0 * kDegToRad / (kEarthRate * std::cos(30.0 * kDegToRad)));
+    for (const QaCheck& c : checks)
+        if (c.key == "turntable") {
+            EXPECT_EQ(c.level, QaLevel::Warning);
+            EXPECT_TRUE(c.advice.contains(QString::number(std::lround(bound * kRadToArcsec)))) << c.advice.toStdString();
+        }
+    // Compensated, or a reversal: green.
+    o.compensated = true;
+    EXPECT_EQ(level(qualityChecks(o, 0.0, 30.0 * kDegToRad, {}, paper), "turntable"), QaLevel::Good);
+    o.compensated = false;
+    o.result.reversal = true;
+    EXPECT_EQ(level(qualityChecks(o, 0.0, 30.0 * kDegToRad, {}, paper), "turntable"), QaLevel::Good);
+}
+
+TEST(Quality, SignificantEncoderHarmonicsAreFlagged) {
+    test::qtApp();
+    session::SessionOutcome o = healthy();
+    EXPECT_EQ(level(qualityChecks(o, 0.0, 30.0 * kDegToRad), "harmonics"), QaLevel::Good);
+    o.harmonics.significant = true;
+    o.harmonics.strongestOrder = 2;
+    o.harmonics.strongestAmplitude_rad = 1.69 * kArcsecToRad;
+    const auto checks = qualityChecks(o, 0.0, 30.0 * kDegToRad);
+    EXPECT_EQ(level(checks, "harmonics"), QaLevel::Bad);  // one direction, uncompensated
+    o.result.reversal = true;
+    EXPECT_EQ(level(qualityChecks(o, 0.0, 30.0 * kDegToRad), "harmonics"), QaLevel::Warning);
 }
 
 TEST(Quality, WithoutAResultTheChecksAreUnknown) {

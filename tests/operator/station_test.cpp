@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "app/operator/app_settings.h"
 #include "app/operator/simulator_presets.h"
 #include "app/operator/station.h"
 #include "devices/simulated/simulated_instrument.h"
@@ -127,8 +128,82 @@ TEST(Station, RefusesToStartWhenNotConnectedOrBusy) {
     ASSERT_TRUE(waitFor([&] { return b.outcome.has_value(); }, 10000));
 }
 
+// Issue 11: a fresh start + Find North gave 227.115 deg +/- 369.6" against the truth
+// 226.54 deg, all lights green (the simulator carried eq. 12, no calibration was loaded).
+struct FreshStation {
+    QTemporaryDir dir;
+    Station station;
+    std::optional<session::SessionOutcome> outcome;
+    SimulationConfig simulation;
+
+    FreshStation(const SimulatorChoice& choice, double latitudeDeg = 30.0) {
+        test::qtApp();
+        EXPECT_EQ(station.openArchive(dir.filePath("archive.sqlite")), QString());
+        station.setInstrumentProfile(AppSettings::defaultInstrument());
+        Site site;
+        site.latitude_rad = latitudeDeg * kDegToRad;
+        devices::DeviceSettings s;
+        s.simulation = simulationFor(choice, site, station.instrumentProfile());
+        simulation = s.simulation;
+        s.timeScale = 300.0;
+        EXPECT_EQ(station.connectDevices(s), QString());
+        EXPECT_TRUE(waitFor([&] { return station.linkState() == LinkState::Connected; }, 3000));
+        QObject::connect(&station, &Station::sessionFinished,
+                         [this](const session::SessionOutcome& o, qint64) { outcome = o; });
+    }
+    void find(session::SessionPlan plan) {
+        ASSERT_EQ(station.startSession(plan), QString());
+        ASSERT_TRUE(waitFor([&] { return outcome.has_value(); }, 60000));
+    }
+};
+
+session::SessionPlan defaultPlan(double latitudeDeg = 30.0) {
+    session::SessionPlan p;
+    p.site.latitude_rad = latitudeDeg * kDegToRad;
+    p.duration_s = SessionDefaults{}.duration_s;
+    return p;
+}
+
+TEST(Station, FreshDefaultsFindNorthWithin3SigmaOfTheTruth) {
+    FreshStation f{SimulatorChoice{}, SiteSettings{}.latitude_rad * kRadToDeg};
+    f.find(defaultPlan(SiteSettings{}.latitude_rad * kRadToDeg));
+    ASSERT_EQ(f.outcome->state, session::SessionState::Done) << f.outcome->reason.toStdString();
+    const double error = std::remainder(f.outcome->result.azimuth_rad - SimulatorChoice{}.azimuth_rad, kTwoPi);
+    EXPECT_LT(std::abs(error), 3.0 * f.outcome->result.sigma_rad)
+        << test::arcsec(error) << "\" off, sigma " << test::arcsec(f.outcome->result.sigma_rad);
+    EXPECT_TRUE(f.outcome->quality.valid) << f.outcome->quality.reason;
+}
+
+TEST(Station, ThePapersTurntablePresetWithItsCalibrationIsWithin3Sigma) {
+    SimulatorChoice choice;
+    choice.paperEncoderError = true;
+    FreshStation f{choice};
+    session::SessionPlan p = defaultPlan();
+    const LoadedCalibration cal = paperTurntableCalibration();
+    EXPECT_EQ(cal.cal.series.harmonics().size(), paperTurntableError().harmonics().size());
+    p.calibration = cal.cal.series;
+    p.compensate = true;
+    f.find(p);
+    ASSERT_EQ(f.outcome->state, session::SessionState::Done) << f.outcome->reason.toStdString();
+    const double error = std::remainder(f.outcome->result.azimuth_rad - choice.azimuth_rad, kTwoPi);
+    EXPECT_LT(std::abs(error), 3.0 * f.outcome->result.sigma_rad) << test::arcsec(error);
+    // The uncompensated twin shows what the preset's error does (about 0.5 deg here).
+    ASSERT_TRUE(f.outcome->alternate && f.outcome->alternate->valid);
+    EXPECT_GT(std::abs(std::remainder(f.outcome->alternate->azimuth_rad - choice.azimuth_rad, kTwoPi)), 0.3 * kDegToRad);
+}
+
+TEST(Station, TheSimulatorFollowsTheSessionsLatitude) {
+    FreshStation f{SimulatorChoice{}, 30.0};
+    f.find(defaultPlan(50.0));  // typed after connecting at 30 deg
+    ASSERT_EQ(f.outcome->state, session::SessionState::Done) << f.outcome->reason.toStdString();
+    EXPECT_NEAR(f.outcome->result.earthRateRatio, 1.0, 0.05);  // was cos 30 / cos 50 = 1.35
+    EXPECT_DOUBLE_EQ(f.station.deviceSettings().simulation.site.latitude_rad, 50.0 * kDegToRad);
+}
+
 TEST(Station, SimulatorPresetCarriesThePapersTurntableError) {
     SimulatorChoice c;
+    EXPECT_FALSE(c.paperEncoderError);  // an ideal encoder out of the box
+    c.paperEncoderError = true;
     Site site;
     site.latitude_rad = 0.5;
     const SimulationConfig cfg = simulationFor(c, site, Instrument{});

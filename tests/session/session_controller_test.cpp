@@ -73,6 +73,44 @@ TEST(SessionController, FullSimulatedSessionReachesDoneWithTheRightAzimuth) {
     EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 3000));  // left at rest
 }
 
+// Issue 12 D1: one CRC-valid frame with a corrupt gyro counter gave 346.86 deg +/- 9.78 deg
+// (truth 226.54 deg), "Done". Now each is a counted gap and the azimuth stays right.
+TEST(SessionController, CorruptButCrcValidFramesAreGapsNotAWrongAzimuth) {
+    SimulationConfig truth = test::paperSession(226.54, 1);
+    truth.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
+    Rig rig(truth, 300.0);
+    rig.d.simulated->boardFaults().gyroSpikeFraction = 2e-5;  // about a dozen in 10 minutes
+    SessionOutcome o;
+    QObject::connect(rig.controller.get(), &SessionController::finished, [&](const SessionOutcome& out) { o = out; });
+    ASSERT_EQ(rig.controller->start(planFor(truth, 600)), QString());
+    ASSERT_TRUE(waitFor([&] { return rig.finished; }, 30000));
+    ASSERT_EQ(o.state, SessionState::Done) << o.reason.toStdString();
+    EXPECT_GE(o.link.implausible, 2u);
+    EXPECT_EQ(o.link.implausible % 2, 0u);  // the jump to each corrupt value and the one back
+    EXPECT_LT(std::abs(test::azimuthError(o.result, truth)), 3.0 * o.result.sigma_rad);
+    EXPECT_NEAR(o.result.earthRateRatio, 1.0, 0.05);
+}
+
+// The quality gate ends a session whose model does not fit as Failed, with the reason, and
+// keeps the refused estimate's figures.
+TEST(SessionController, AResultOutsideTheQualityLimitsFailsTheSession) {
+    SimulationConfig truth = test::paperSession(226.54, 1);
+    truth.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
+    Rig rig(truth, 300.0);
+    SessionOutcome o;
+    QObject::connect(rig.controller.get(), &SessionController::finished, [&](const SessionOutcome& out) { o = out; });
+    SessionPlan plan = planFor(truth, 300);
+    plan.site.latitude_rad = 55.0 * kDegToRad;  // not where the instrument is: ratio 1.5
+    ASSERT_EQ(rig.controller->start(plan), QString());
+    ASSERT_TRUE(waitFor([&] { return rig.finished; }, 30000));
+    EXPECT_EQ(o.state, SessionState::Failed);
+    EXPECT_TRUE(o.reason.contains("Earth-rate ratio")) << o.reason.toStdString();
+    EXPECT_FALSE(o.result.valid);
+    ASSERT_TRUE(o.rejected.has_value());
+    EXPECT_GT(o.rejected->earthRateRatio, 1.3);
+    EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 3000));
+}
+
 TEST(SessionController, ReversalCancelsTheEncoderFirstHarmonicWithoutCalibration) {
     SimulationConfig truth = test::paperSession(226.54, 1);
     truth.table.periodic = test::paperEq12();

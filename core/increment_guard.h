@@ -1,0 +1,75 @@
+// The increment guard: refuses gyro increments no instrument can produce, so that one corrupt
+// counter (a CRC-valid frame with a wrong value, a mistyped CSV row, a damaged .nfr block)
+// never reaches the fit. The gyro turns with the table, so its pulses follow the encoder:
+//   r = pulses*Q - d_alpha*sin(theta)
+// is only the horizontal Earth rate, the gyro bias, noise and a reading error of the two
+// counters. The tolerance on |r| (docs/algorithm.md, "Implausible increments") is
+//   (w_ie + kMaxBias)*dt + kMaxRelative*|d_alpha|*sin(theta) + kReadingPulses*Q
+//   + kEncoderReading*sin(theta) + kNoiseSigmas*N*sqrt(dt)
+// with N the instrument's nominal ARW (at least kMinArw). A refused increment is a gap: the
+// epoch after it is marked `restart`, so no increment spans it, and it is counted.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/params.h"
+#include "core/recording/csv_recording.h"
+#include "core/sample.h"
+
+namespace nf {
+
+class IncrementGuard {
+public:
+    explicit IncrementGuard(const Instrument& instrument);
+
+    /// Allowance besides the Earth rate (gyro bias), rad/s: 100 deg/h, far above any gyro
+    /// that can find north.
+    static constexpr double kMaxBias_rad_s = 100.0 * 3.14159265358979323846 / 180.0 / 3600.0;
+    /// Relative error of the gyro's view of the table rate: scale factor and encoder slope.
+    static constexpr double kMaxRelative = 1e-3;
+    /// Two counter readings, each within one pulse, plus one pulse of margin.
+    static constexpr double kReadingPulses = 3.0;
+    /// Reading error of the encoder difference (noise, latency), rad: 5 arcsec.
+    static constexpr double kEncoderReading_rad = 5.0 * 3.14159265358979323846 / (180.0 * 3600.0);
+    static constexpr double kNoiseSigmas = 8.0;
+    /// ARW assumed when the profile gives none (0.01 deg/sqrt(h)), rad/sqrt(s).
+    static constexpr double kMinArw_rad_sqrt_s = 0.01 * 3.14159265358979323846 / 180.0 / 60.0;
+
+    /// The largest |r| an increment of this length and table angle can show, rad.
+    double tolerance(double dAngle_rad, double dt_s) const;
+    /// |r| of an increment, rad.
+    double misfit(double dAngle_rad, std::int64_t pulses) const;
+
+    /// Check the increment into `e` (from the previous epoch seen); an implausible one marks
+    /// `e.restart`. Returns false when it was refused.
+    bool check(Epoch& e);
+    void apply(std::span<Epoch> epochs) {
+        for (Epoch& e : epochs) check(e);
+    }
+    /// Forget the previous epoch (a new stream: the next epoch is not checked).
+    void reset() { havePrev_ = false; }
+    std::uint64_t refused() const { return refused_; }
+
+private:
+    double q_, sinTheta_, arw_;
+    bool havePrev_ = false;
+    Epoch prev_{};
+    std::uint64_t refused_ = 0;
+};
+
+/// An EpochSink that guards the epochs before handing them on (the recording readers).
+class GuardedSink : public EpochSink {
+public:
+    GuardedSink(const Instrument& instrument, EpochSink& next) : guard_(instrument), next_(next) {}
+    void consume(std::span<const Epoch> epochs) override;
+    const IncrementGuard& guard() const { return guard_; }
+
+private:
+    IncrementGuard guard_;
+    EpochSink& next_;
+    std::vector<Epoch> buffer_;
+};
+
+}  // namespace nf
