@@ -47,61 +47,66 @@ TurntableHarmonicsTest::TurntableHarmonicsTest(const Instrument& instrument, con
 
 void TurntableHarmonicsTest::closeBlock() {
     if (count_ >= blockIncrements_ / 2 && direction_ != 0) {
+        const double m0 = startMeasured_, m1 = startMeasured_ + span_;
+        const double a0 = compensation_.empty() ? m0 : m0 - compensation_(m0);
+        const double a1 = compensation_.empty() ? m1 : m1 - compensation_(m1);
+        const double da = a1 - a0;
+        const double y = pulses_ * instrument_.scale_factor_rad - da * sinTheta_ - verticalEarth_ * t_;
         Vector x = Vector::Zero();
         const int base = direction_ > 0 ? 0 : 3;
         x(base) = t_;
-        x(base + 1) = tc_;
-        x(base + 2) = ts_;
+        x(base + 1) = t_ * (std::sin(a1) - std::sin(a0)) / da;
+        x(base + 2) = t_ * (std::cos(a1) - std::cos(a0)) / da;
         for (int k = 2; k <= kMaxOrder; ++k) {
             const int col = 6 + 2 * (k - 2);
-            x(col) = std::sin(k * prevAngle_) - std::sin(k * startAngle_);
-            x(col + 1) = std::cos(k * prevAngle_) - std::cos(k * startAngle_);
+            x(col) = std::sin(k * a1) - std::sin(k * a0);
+            x(col + 1) = std::cos(k * a1) - std::cos(k * a0);
         }
         xx_.selfadjointView<Eigen::Upper>().rankUpdate(x);
-        xy_ += x * y_;
-        yy_ += y_ * y_;
+        xy_ += x * y;
+        yy_ += y * y;
         blocks_ += 1.0;
     }
     count_ = 0;
     direction_ = 0;
-    y_ = t_ = tc_ = ts_ = 0.0;
-    startAngle_ = prevAngle_;
+    pulses_ = t_ = 0.0;
+    startMeasured_ = prevMeasured_;
+    span_ = 0.0;
 }
 
 void TurntableHarmonicsTest::add(std::span<const Epoch> epochs) {
     for (const Epoch& e : epochs) {
-        const double measured = e.angle_rad;
-        const double f = compensation_.empty() ? 0.0 : compensation_(measured);
-        const double a = measured - f;
-        const double c = std::cos(a), s = std::sin(a);
         if (!havePrev_ || e.restart) {
             if (havePrev_) closeBlock();
             havePrev_ = true;
-            prevAngle_ = a;
-            closeBlock();  // an empty block: starts the next one here
+            prevMeasured_ = e.angle_rad;
+            closeBlock();  // an empty block: the next one starts here
         } else {
-            double dAlpha = a - prevAngle_;
+            double dAlpha = e.angle_rad - prevMeasured_;
             if (std::abs(dAlpha) > kPi) dAlpha = std::remainder(dAlpha, kTwoPi);
             const double dt = e.time_s - prevTime_;
             const int direction = dAlpha > 0 ? 1 : -1;
             if (dt <= 0 || std::abs(dAlpha) < deadBand_ * dt || (direction_ != 0 && direction != direction_)) {
+                // Not at speed, or turning round: the block ends before this increment.
                 closeBlock();
-                prevAngle_ = a;
-                startAngle_ = a;
+                prevMeasured_ = e.angle_rad;
+                startMeasured_ = e.angle_rad;
             } else {
                 direction_ = direction;
-                y_ += static_cast<double>(e.pulses) * instrument_.scale_factor_rad - dAlpha * sinTheta_ - verticalEarth_ * dt;
+                pulses_ += static_cast<double>(e.pulses);
                 t_ += dt;
-                tc_ += dt * (s - prevSin_) / dAlpha;
-                ts_ += dt * (c - prevCos_) / dAlpha;
-                prevAngle_ = a;
-                if (++count_ >= blockIncrements_) closeBlock();
+                span_ += dAlpha;
+                prevMeasured_ = e.angle_rad;
+                if (++count_ >= blockIncrements_) {
+                    // The block ends at the unwrapped angle; the next starts there.
+                    const double end = startMeasured_ + span_;
+                    closeBlock();
+                    startMeasured_ = end;
+                }
             }
         }
-        prevAngle_ = a;
+        prevMeasured_ = e.angle_rad;
         prevTime_ = e.time_s;
-        prevCos_ = c;
-        prevSin_ = s;
     }
 }
 

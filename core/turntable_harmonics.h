@@ -5,6 +5,7 @@
 // they are structure at k times the table rate. This test fits, per block (about 1 s),
 //   rho_b = sum Y_i = [bias, X0, X1 per direction] (the estimator's columns)
 //         + sum_{k=2..K} S_k*(sin k*a_end - sin k*a_start) + C_k*(cos k*a_end - cos k*a_start)
+// (X0, X1 columns from the block's end angles: exact at a steady rate, as within a block)
 // by least squares and asks whether the harmonic coefficients differ from zero: the Wald
 // statistic b_h' V_hh^-1 b_h / s^2 against the chi-square quantile of 2(K-1) degrees of
 // freedom at the stated false-alarm rate, s^2 from the fit's own residuals. (The quantisation
@@ -61,11 +62,13 @@ private:
     Matrix xx_ = Matrix::Zero();
     Vector xy_ = Vector::Zero();
     double yy_ = 0.0, blocks_ = 0.0;
-    // The block being summed.
+    // The block being summed. Everything telescopes over a block at a steady rate, so only its
+    // end angles need trig (and the compensation): per epoch it costs a few additions.
     bool havePrev_ = false;
-    double prevAngle_ = 0.0, prevTime_ = 0.0, prevCos_ = 1.0, prevSin_ = 0.0;
+    double prevMeasured_ = 0.0, prevTime_ = 0.0;
     int direction_ = 0, count_ = 0;
-    double startAngle_ = 0.0, y_ = 0.0, t_ = 0.0, tc_ = 0.0, ts_ = 0.0;
+    double startMeasured_ = 0.0, span_ = 0.0;  // unwrapped measured angle at the start, and since
+    double pulses_ = 0.0, t_ = 0.0;
 };
 
 /// The chi-square quantile with `dof` degrees of freedom exceeded with probability p
