@@ -14,7 +14,7 @@ ResidualSeries::ResidualSeries(const Site& site, const Instrument& instrument, c
       blockIncrements_(blockIncrements < 1 ? 1 : blockIncrements) {}
 
 void ResidualSeries::closeBlock(std::vector<ResidualPoint>& into) const {
-    if (count_ == 0 || sumDt_ <= 0) return;
+    if (count_ == 0 || sumDt_ <= 0 || 2 * count_ < blockIncrements_) return;
     into.push_back({sumTime_ / count_, sumResidual_ / sumDt_, direction_});
 }
 

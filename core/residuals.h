@@ -23,7 +23,10 @@ public:
     ResidualSeries(const Site& site, const Instrument& instrument, const EstimatorOptions& options,
                    const FindResult& result, double timeOrigin, int blockIncrements);
     void add(std::span<const Epoch> epochs);
-    /// The points so far (a partial last block is included).
+    /// The points so far. A block is shown only once it holds at least half of its
+    /// increments (the trailing one of the live edge, the last one of a run before a
+    /// reversal): its mean carries the pulse quantisation Q/T of its own length T, so a
+    /// one-increment block at 1 kHz would read hundreds of deg/h and squash every plot.
     std::vector<ResidualPoint> points() const;
 
 private:

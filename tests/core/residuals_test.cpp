@@ -44,3 +44,34 @@ TEST(ResidualSeries, OneSecondMeansShowWhiteNoisePlusTelescopedQuantisation) {
 
 }  // namespace
 }  // namespace nf
+
+namespace nf {
+namespace {
+
+// The live edge and the end of a run: a block cut short carries the quantisation of its own
+// length, Q*(v0 - v1)/T_partial (up to Q/dt = 466 deg/h for one 1 kHz increment), while a
+// block of at least half the block length is bounded by Q/(T_block/2). No point may exceed it.
+TEST(ResidualSeries, NoPartialBlockSpikeAtTheEdgeOfTheData) {
+    const double q = test::paperSession().instrument.scale_factor_rad;
+    for (const double duration : {30.003, 30.0015, 30.0007, 12.25}) {
+        SimulationConfig c = test::paperSession(80.0, duration);
+        c.gyro.arw_rad_sqrt_s = 0.0;  // what is left is the quantisation alone
+        const std::vector<Epoch> epochs = test::simulateEpochs(c);
+        const FindResult r = estimate(epochs, c.site, c.instrument, {});
+        ASSERT_TRUE(r.valid);
+        // Fed in pieces, as the live plots feed it, and read after each piece.
+        ResidualSeries series(c.site, c.instrument, {}, r, epochs.front().time_s, 1000);
+        const std::span<const Epoch> all(epochs);
+        for (std::size_t from = 0; from < all.size(); from += 777) {
+            series.add(all.subspan(from, std::min<std::size_t>(777, all.size() - from)));
+            for (const ResidualPoint& p : series.points())
+                ASSERT_LT(std::abs(p.residual_rad_s), 2.0 * q / 1.0 * 1.05 + 1e-9)
+                    << "duration " << duration << " s, point at " << p.time_s << " s";
+        }
+        // Whole blocks are all kept.
+        EXPECT_GE(series.points().size(), static_cast<std::size_t>(std::floor(duration)));
+    }
+}
+
+}  // namespace
+}  // namespace nf
