@@ -80,26 +80,57 @@ QString Station::connectDevices(const devices::DeviceSettings& settings) {
     connect(t, &devices::Turntable::disconnected, this, &Station::onDeviceLost);
     connect(a, &devices::Acquisition::disconnected, this, &Station::onDeviceLost);
     // While a session runs, its controller reports device errors (and ends the session).
-    auto idleError = [this](const QString& m) {
+    // While connecting, a device that cannot be opened or does not answer ends the attempt
+    // with one message naming every device that failed. Per device the last word counts: a
+    // port that fails to open first reports itself "device disconnected" (the serial error
+    // signal), then "cannot open": it never was connected, so only the second is news.
+    auto idleError = [this](int device, const QString& m) {
         if (isRunning()) return;
-        // A device that cannot be opened or does not answer ends the connection attempt.
         if (linkState_ == LinkState::Connecting) {
-            statsTimer_.stop();
-            setLinkState(LinkState::Disconnected, m);
+            connectErrors_[device] = m;
+            if (!openingDevices_) failConnection();
+            return;
         }
         emit deviceError(m);
     };
-    connect(t, &devices::Turntable::errorOccurred, this, idleError);
-    connect(a, &devices::Acquisition::errorOccurred, this, idleError);
+    connect(t, &devices::Turntable::errorOccurred, this, [idleError](const QString& m) { idleError(0, m); });
+    connect(a, &devices::Acquisition::errorOccurred, this, [idleError](const QString& m) { idleError(1, m); });
     connect(a, &devices::Acquisition::samplesReceived, this, [this](const QVector<Sample>& v) {
         if (!sessionRunning()) return;
         live_.addSamples(std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size())));
         emit samplesArrived();
     });
+    connectErrors_.clear();
+    ++attempt_;
     setLinkState(LinkState::Connecting);
+    // Both ports are opened before any failure is reported, so that one message names both.
+    openingDevices_ = true;
     t->connectDevice();
     a->connectDevice();
+    openingDevices_ = false;
+    if (!connectErrors_.isEmpty()) failConnection();
     return {};
+}
+
+void Station::failConnection() {
+    const QStringList errors = connectErrors_.values();  // turntable first
+    const QString message =
+        errors.size() == 1 ? errors.front() : tr("cannot connect: %1").arg(errors.join(QStringLiteral("; ")));
+    connectErrors_.clear();
+    // Nothing of this attempt may speak later (a retry timer, a late "disconnected"); the
+    // devices themselves go once control is back in the event loop (this may run inside
+    // one of their signals), unless a new attempt has replaced them by then.
+    statsTimer_.stop();
+    if (devices_.turntable) {
+        devices_.turntable->disconnect(this);
+        devices_.acquisition->disconnect(this);
+    }
+    const quint64 attempt = ++attempt_;
+    QTimer::singleShot(0, this, [this, attempt] {
+        if (attempt == attempt_ && linkState_ == LinkState::Disconnected) teardownDevices();
+    });
+    setLinkState(LinkState::Disconnected, message);
+    emit deviceError(message);
 }
 
 void Station::onDeviceConnected() {
@@ -110,6 +141,8 @@ void Station::onDeviceConnected() {
 }
 
 void Station::onDeviceLost(const QString& reason) {
+    // While connecting, the error signal that comes with it ends the attempt.
+    if (linkState_ == LinkState::Connecting) return;
     const bool wasUp = linkState_ != LinkState::Disconnected;
     turntableUp_ = turntableUp_ && devices_.turntable && devices_.turntable->isConnected();
     boardUp_ = boardUp_ && devices_.acquisition && devices_.acquisition->isConnected();

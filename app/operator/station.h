@@ -8,6 +8,7 @@
 // length runs in bounded memory.
 #pragma once
 
+#include <QMap>
 #include <QObject>
 #include <QTimer>
 
@@ -106,6 +107,7 @@ private:
     void setLinkState(LinkState state, const QString& detail = {});
     void onDeviceConnected();
     void onDeviceLost(const QString& reason);
+    void failConnection();
     void onFinished(const session::SessionOutcome& outcome);
     void teardownDevices();
     bool sessionRunning() const;
@@ -117,6 +119,9 @@ private:
     LinkState linkState_ = LinkState::Disconnected;
     bool turntableUp_ = false, boardUp_ = false;
     bool busy_ = false;
+    bool openingDevices_ = false;  // inside connectDevices(): errors are collected
+    QMap<int, QString> connectErrors_;  // of the attempt under way: 0 turntable, 1 board
+    quint64 attempt_ = 0;          // connection attempts made (a late teardown checks it)
     std::unique_ptr<session::SessionController> controller_;
     session::SessionPlan plan_;
     qint64 sessionId_ = 0;

@@ -141,3 +141,40 @@ TEST(Station, SimulatorPresetCarriesThePapersTurntableError) {
 
 }  // namespace
 }  // namespace nf::op
+
+namespace nf::op {
+namespace {
+
+// Two serial ports that do not exist: one message naming both, no "disconnected" for ports
+// that never opened, and a station that connects to the simulator afterwards.
+TEST(Station, AbsentPortsGiveOneMessageNamingBothAndTheStationRecovers) {
+    test::qtApp();
+    Station station;
+    QStringList errors;
+    QList<LinkState> states;
+    QObject::connect(&station, &Station::deviceError, [&](const QString& m) { errors << m; });
+    QObject::connect(&station, &Station::linkStateChanged, [&](LinkState s, const QString&) { states << s; });
+    devices::DeviceSettings s;
+    s.backend = devices::DeviceSettings::Backend::Serial;
+    s.turntablePort = QStringLiteral("/dev/ttyNF-absent-9");
+    s.gyroPort = QStringLiteral("/dev/ttyNF-absent-8");
+    EXPECT_EQ(station.connectDevices(s), QString());
+    test::waitFor([] { return false; }, 300);  // anything late would arrive now
+    ASSERT_EQ(errors.size(), 1) << errors.join(QStringLiteral(" | ")).toStdString();
+    EXPECT_TRUE(errors.front().contains(QStringLiteral("/dev/ttyNF-absent-9"))) << errors.front().toStdString();
+    EXPECT_TRUE(errors.front().contains(QStringLiteral("/dev/ttyNF-absent-8"))) << errors.front().toStdString();
+    EXPECT_FALSE(errors.front().contains(QStringLiteral("disconnected"))) << errors.front().toStdString();
+    EXPECT_EQ(station.linkState(), LinkState::Disconnected);
+    ASSERT_FALSE(states.isEmpty());
+    EXPECT_EQ(states.back(), LinkState::Disconnected);
+
+    devices::DeviceSettings sim;
+    sim.simulation = test::paperSession(10.0, 1);
+    sim.timeScale = 50.0;
+    EXPECT_EQ(station.connectDevices(sim), QString());
+    EXPECT_TRUE(test::waitFor([&] { return station.linkState() == LinkState::Connected; }, 3000));
+    EXPECT_EQ(errors.size(), 1);
+}
+
+}  // namespace
+}  // namespace nf::op
