@@ -5,6 +5,8 @@
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPdfWriter>
@@ -128,9 +130,31 @@ QString resultRows(const archive::ResultRecord& r) {
     return h;
 }
 
+// The calibration a result was computed with: a reprocess names its own in its options
+// ("calibration", "calibration_file"); a live result used the session's.
+QString calibrationText(const archive::SessionRecord& s, const QList<archive::ResultRecord>& results) {
+    const auto fromSession = [&s] {
+        return esc(s.calibration.name) + QStringLiteral(" (SHA-256 ") + s.calibration.sha256.left(12) + QStringLiteral("…)");
+    };
+    if (!results.isEmpty() && results.last().compensated) {
+        const QJsonObject opts = QJsonDocument::fromJson(results.last().optionsJson.toUtf8()).object();
+        const QString name = opts.value(QLatin1String("calibration")).toString();
+        if (!name.isEmpty() && name != s.calibration.name)
+            return Pdf::tr("%1 (used by the reprocessed result)").arg(esc(name));
+        if (!s.calibration.sha256.isEmpty()) return fromSession();
+        if (opts.value(QLatin1String("calibration_file")).isObject()) return Pdf::tr("stored with the result");
+    }
+    // The session was planned with a calibration (an aborted one has no result to show it).
+    if (!s.calibration.sha256.isEmpty()) return fromSession();
+    return s.plan.compensation ? Pdf::tr("requested, but none was recorded") : Pdf::tr("none");
+}
+
 QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
     const archive::SessionRecord& s = rs.session;
-    QString h = QStringLiteral("<h2>%1 %2 — %3</h2><table>").arg(Pdf::tr("Session"), QString::number(s.id), esc(s.siteName));
+    // An empty site name leaves no dangling dash.
+    QString h = s.siteName.trimmed().isEmpty()
+                    ? QStringLiteral("<h2>%1 %2</h2><table>").arg(Pdf::tr("Session"), QString::number(s.id))
+                    : QStringLiteral("<h2>%1 %2 — %3</h2><table>").arg(Pdf::tr("Session"), QString::number(s.id), esc(s.siteName));
     h += row(Pdf::tr("Date (UTC)"), esc(s.createdUtc.toString("yyyy-MM-dd HH:mm:ss")));
     h += row(Pdf::tr("State"), esc(stateText(s.state)) + (s.failureReason.isEmpty() ? QString() : " — " + esc(s.failureReason)));
     h += row(Pdf::tr("Station"), esc(s.stationId));
@@ -142,9 +166,7 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
                                            .arg(s.instrument.sample_rate_hz, 0, 'f', 0)
                                            .arg(s.instrument.counts_per_turn));
     h += row(Pdf::tr("Devices"), esc(s.turntableIdentity) + " / " + esc(s.boardIdentity));
-    h += row(Pdf::tr("Calibration"), s.calibration.sha256.isEmpty()
-                                            ? Pdf::tr("none")
-                                            : esc(s.calibration.name) + " (SHA-256 " + s.calibration.sha256.left(12) + "…)");
+    h += row(Pdf::tr("Calibration"), calibrationText(s, rs.results));
     h += row(Pdf::tr("Plan"), Pdf::tr("%1 s at %2 °/s%3%4%5")
                                      .arg(s.plan.duration_s, 0, 'f', 0)
                                      .arg(units::radToDeg(s.plan.tableRate_rad_s) * s.plan.direction, 0, 'f', 2)
@@ -184,13 +206,18 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
 QString writePdf(const QString& path, const QList<ReportSession>& sessions) {
     if (sessions.isEmpty()) return QStringLiteral("no session to report");
     QTextDocument doc;
-    // A font with CJK glyphs, so that Chinese names and the zh_CN report print.
-    const QStringList families = QFontDatabase::families();
-    for (const char* f : {"Noto Sans CJK SC", "Noto Sans SC", "WenQuanYi Micro Hei", "Droid Sans Fallback"}) {
-        if (families.contains(QString::fromLatin1(f))) {
-            doc.setDefaultFont(QFont(QString::fromLatin1(f), 10));
-            break;
-        }
+    // A Latin font first, then one with CJK glyphs for Chinese names and the zh_CN report.
+    // Latin text set in the CJK font alone lost its digits in the PDF's text layer (pdftotext
+    // read "30°30'00.0"N" as "° ' . "N"): the page showed them, a search or a copy did not.
+    const QStringList installed = QFontDatabase::families();
+    QStringList families;
+    for (const char* f : {"DejaVu Sans", "Liberation Sans", "Noto Sans", "Noto Sans CJK SC", "Noto Sans SC",
+                          "WenQuanYi Micro Hei", "Droid Sans Fallback"})
+        if (installed.contains(QString::fromLatin1(f))) families << QString::fromLatin1(f);
+    if (!families.isEmpty()) {
+        QFont font(families.front(), 10);
+        font.setFamilies(families);
+        doc.setDefaultFont(font);
     }
     doc.setDefaultStyleSheet("td.k { color: #444; padding-right: 12px; } h1 { font-size: 18pt; } h2 { font-size: 13pt; }");
     QString html = QStringLiteral("<h1>%1</h1><p>%2 %3</p>")

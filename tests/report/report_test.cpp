@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <clocale>
@@ -119,6 +120,56 @@ TEST(Report, PdfOpensAndContainsTheAzimuth) {
     // NF_REPORT_PREVIEW=path keeps a copy to look at.
     if (const QByteArray keep = qgetenv("NF_REPORT_PREVIEW"); !keep.isEmpty()) QFile::copy(pdf, QString::fromLocal8Bit(keep));
     EXPECT_EQ(writePdf(pdf, {}), QStringLiteral("no session to report"));
+}
+
+QString pdfText(const QString& pdf) {
+    QProcess text;
+    text.start("pdftotext", {pdf, "-"});
+    EXPECT_TRUE(text.waitForFinished(10000));
+    return QString::fromUtf8(text.readAllStandardOutput());
+}
+
+// The text layer holds what the page shows: a copy-paste or a search of the PDF finds the
+// latitude, the DMS / mil / gon line and the instrument line with their digits.
+TEST(Report, PdfTextLayerHoldsTheLatitudeTheUnitsLineAndTheInstrument) {
+    guiApp();
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath("report.pdf");
+    ReportSession s = sample(1, 226.537);
+    s.session.instrument.tilt_rad = 30.0 * kDegToRad;
+    s.session.instrument.scale_factor_rad = 0.466 * kArcsecToRad;
+    s.session.instrument.sample_rate_hz = 1000;
+    s.session.instrument.counts_per_turn = 1 << 16;
+    ASSERT_EQ(writePdf(pdf, {s}), QString());
+    const QString body = pdfText(pdf);
+    const QString latitude = QString::fromStdString(units::formatLatitude(s.session.latitude_rad, 1));
+    const QString dms = QString::fromStdString(units::formatAngle(s.results.last().azimuth_rad, units::AngleUnit::Dms, 1));
+    for (const QString& expected : {latitude, dms, QStringLiteral("4027.32 mil"), QStringLiteral("251.7078 gon"),
+                                    QStringLiteral("0.4660"), QStringLiteral("1000 Hz"), QStringLiteral("65536")})
+        EXPECT_TRUE(body.contains(expected)) << "missing \"" << expected.toStdString() << "\" in:\n" << body.toStdString();
+}
+
+// An empty site name prints no dangling dash; a compensated reprocess shows its calibration.
+TEST(Report, PdfNamesTheCalibrationOfAReprocessAndLeavesNoDashForAnEmptySite) {
+    guiApp();
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath("report.pdf");
+    ReportSession s = sample(1, 226.537, QString());
+    s.results.last().label = "reprocess";
+    s.results.last().optionsJson = R"({"calibration": "table-2026.json", "calibration_file": {"harmonics": []}})";
+    ReportSession aborted = sample(2, 226.537, QStringLiteral("Hill"));
+    aborted.session.state = archive::SessionState::Aborted;
+    aborted.session.plan.compensation = true;
+    aborted.session.calibration.name = "lab.json";
+    aborted.session.calibration.sha256 = QString(64, QLatin1Char('a'));
+    aborted.results.clear();
+    ASSERT_EQ(writePdf(pdf, {s, aborted}), QString());
+    const QString body = pdfText(pdf);
+    EXPECT_TRUE(body.contains("table-2026.json")) << body.toStdString();
+    EXPECT_FALSE(body.contains(QStringLiteral("Session 1 —"))) << body.toStdString();
+    EXPECT_TRUE(body.contains(QStringLiteral("Session 2 — Hill"))) << body.toStdString();
+    EXPECT_TRUE(body.contains("lab.json")) << body.toStdString();
+    EXPECT_FALSE(body.contains(QRegularExpression(QStringLiteral("Calibration\\s+none")))) << body.toStdString();
 }
 
 }  // namespace
