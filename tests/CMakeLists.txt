@@ -39,6 +39,9 @@ if(TARGET nf_ui)
   nf_add_test_dir(ui "nf_ui;nf_operator;nf_devicesim;nf_protocol;Qt6::Widgets;Qt6::Charts;Qt6::Test")
   # What the GUI costs in CPU and memory during a live session (real time): run alone.
   nf_add_test_dir(gui_perf "nf_ui;nf_operator;nf_devicesim;nf_protocol;Qt6::Widgets;Qt6::Charts" RUN_SERIAL TRUE)
+  # The real window under an Xvfb the test starts (xcb platform): whole-process CPU and what
+  # the screen shows (real time, CPU measured): run alone.
+  nf_add_test_dir(gui_xcb "nf_ui;nf_operator;nf_devicesim;nf_protocol;Qt6::Widgets;Qt6::Charts" RUN_SERIAL TRUE)
 endif()
 # The layering of DESIGN.md section 5, on every source's includes.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR})

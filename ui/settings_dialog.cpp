@@ -1,5 +1,6 @@
 #include "ui/settings_dialog.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -69,6 +70,9 @@ SettingsDialog::SettingsDialog(nf::op::AppSettings& settings, QWidget* parent) :
     languageLabel_->setBuddy(language_);
     generalForm->addRow(unitLabel_, unit_);
     generalForm->addRow(languageLabel_, language_);
+    openGl_ = new QCheckBox(general);
+    openGl_->setObjectName(QStringLiteral("openGlPlots"));
+    generalForm->addRow(QString(), openGl_);
     tabs_->addTab(general, QString());
 
     // Site
@@ -180,6 +184,7 @@ void SettingsDialog::load() {
     using namespace nf::units;
     unit_->setCurrentIndex(std::max(0, unit_->findData(static_cast<int>(settings_.angleUnit()))));
     language_->setCurrentIndex(std::max(0, language_->findData(settings_.language())));
+    openGl_->setChecked(settings_.openGlPlots());
     const nf::op::SiteSettings s = settings_.defaultSite();
     siteName_->setText(s.name);
     latitude_->setText(numberText(radToDeg(s.latitude_rad)));
@@ -355,6 +360,8 @@ void SettingsDialog::accept() {
             return;
         }
     }
+    const bool oldOpenGl = settings_.openGlPlots();
+    settings_.setOpenGlPlots(openGl_->isChecked());
     settings_.sync();
 
     const nf::Instrument newIn = settings_.instrument();
@@ -366,6 +373,7 @@ void SettingsDialog::accept() {
                           newIn.arw_rad_sqrt_s != oldIn.arw_rad_sqrt_s || newIn.counts_per_turn != oldIn.counts_per_turn ||
                           newIn.sample_rate_hz != oldIn.sample_rate_hz || newIn.table_rate_rad_s != oldIn.table_rate_rad_s;
     changes_.archivePath = settings_.archivePath() != oldArchive;
+    changes_.openGlPlots = settings_.openGlPlots() != oldOpenGl;
     if (changes_.language) emit languageChanged(settings_.language());
     if (changes_.angleUnit) emit angleUnitChanged(settings_.angleUnit());
     if (changes_.site) emit siteChanged();
@@ -387,6 +395,9 @@ void SettingsDialog::retranslate() {
     for (int i = 0; i < language_->count(); ++i)
         language_->setItemText(i, nf::op::languageDisplayName(language_->itemData(i).toString()));
     language_->setToolTip(tr("Applied as soon as you press OK"));
+    openGl_->setText(tr("Draw the plots with &OpenGL (after a restart)"));
+    openGl_->setToolTip(tr("Only with a hardware OpenGL driver: a software one (virtual machines, remote "
+                           "desktops) costs far more CPU than the default drawing"));
     siteNameLabel_->setText(tr("Site &name:"));
     latitudeLabel_->setText(tr("&Latitude:"));
     longitudeLabel_->setText(tr("L&ongitude:"));

@@ -17,6 +17,7 @@ class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
+class QCheckBox;
 class QTabWidget;
 
 namespace nf::ui {
@@ -30,7 +31,8 @@ public:
         bool site = false;
         bool instrument = false;
         bool archivePath = false;
-        bool any() const { return language || angleUnit || site || instrument || archivePath; }
+        bool openGlPlots = false;  ///< takes effect at the next start
+        bool any() const { return language || angleUnit || site || instrument || archivePath || openGlPlots; }
     };
 
     explicit SettingsDialog(nf::op::AppSettings& settings, QWidget* parent = nullptr);
@@ -77,6 +79,7 @@ private:
     QLabel *unitLabel_ = nullptr, *languageLabel_ = nullptr, *siteNote_ = nullptr;
     QComboBox* unit_ = nullptr;
     QComboBox* language_ = nullptr;
+    QCheckBox* openGl_ = nullptr;
     QLabel *siteNameLabel_ = nullptr, *latitudeLabel_ = nullptr, *longitudeLabel_ = nullptr, *heightLabel_ = nullptr;
     QLineEdit* siteName_ = nullptr;
     QLineEdit* latitude_ = nullptr;

@@ -13,6 +13,7 @@
 #include "resources/app_icon.h"
 #include "screenshots.h"
 #include "ui/main_window.h"
+#include "ui/plot/charts_time_plot.h"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -53,11 +54,12 @@ int main(int argc, char** argv) {
         options.simulatorTimeScale = x;
     }
     QString language = p.value(QStringLiteral("language"));
-    if (language.isEmpty()) {
+    {
         const auto settings = options.settingsPath.isEmpty()
                                   ? std::make_unique<nf::op::AppSettings>()
                                   : std::make_unique<nf::op::AppSettings>(options.settingsPath);
-        language = settings->language();
+        if (language.isEmpty()) language = settings->language();
+        nf::ui::ChartsTimePlot::setOpenGlRequested(settings->openGlPlots());
     }
     QString error;
     if (!nf::op::applyLanguage(language, &error))

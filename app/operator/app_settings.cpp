@@ -18,6 +18,7 @@ using Backend = nf::devices::DeviceSettings::Backend;
 // Keys, in the units a person reads in the file.
 constexpr const char* kAngleUnit = "general/angle_unit";
 constexpr const char* kLanguage = "general/language";
+constexpr const char* kOpenGlPlots = "display/opengl_plots";
 constexpr const char* kSiteName = "site/name";
 constexpr const char* kSiteLatitude = "site/latitude_deg";
 constexpr const char* kSiteLongitude = "site/longitude_deg";
@@ -40,6 +41,7 @@ constexpr const char* kGyroBaud = "devices/gyro_baud";
 constexpr const char* kSimAzimuth = "simulator/true_azimuth_deg";
 constexpr const char* kSimArw = "simulator/arw_deg_per_sqrt_h";
 constexpr const char* kSimEncoderError = "simulator/encoder_error";
+constexpr const char* kSimTimeScale = "simulator/time_scale";
 constexpr const char* kDuration = "session/duration_s";
 constexpr const char* kReversal = "session/reversal";
 constexpr const char* kCompensation = "session/compensation";
@@ -119,6 +121,8 @@ QString validate(const DeviceChoice& d) {
                                     : QStringLiteral("simulator true azimuth: not a finite number");
     const double arw = nf::units::radPerSqrtSecToDegPerSqrtHour(d.simArw_rad_sqrt_s);
     if (!within(arw, 0.0, 10.0)) return outOfRange(QStringLiteral("simulator ARW"), arw, 0, 10, QStringLiteral("deg/sqrt(h)"));
+    if (!within(d.simTimeScale, 0.1, 1000.0))
+        return outOfRange(QStringLiteral("simulator speed"), d.simTimeScale, 0.1, 1000, QStringLiteral("x real time"));
     return {};
 }
 
@@ -167,6 +171,10 @@ QString AppSettings::setLanguage(const QString& language) {
     settings_->setValue(QLatin1String(kLanguage), language);
     return {};
 }
+
+bool AppSettings::openGlPlots() const { return flag(*settings_, kOpenGlPlots, false); }
+
+void AppSettings::setOpenGlPlots(bool on) { settings_->setValue(QLatin1String(kOpenGlPlots), on); }
 
 SiteSettings AppSettings::defaultSite() const {
     const SiteSettings d;
@@ -258,6 +266,7 @@ DeviceChoice AppSettings::devices() const {
     c.simAzimuth_rad = az < 360.0 ? degToRad(az) : d.simAzimuth_rad;
     c.simArw_rad_sqrt_s = degPerSqrtHourToRadPerSqrtSec(number(kSimArw, radPerSqrtSecToDegPerSqrtHour(d.simArw_rad_sqrt_s), 0.0, 10.0));
     c.simEncoderError = flag(*settings_, kSimEncoderError, d.simEncoderError);
+    c.simTimeScale = number(kSimTimeScale, d.simTimeScale, 0.1, 1000.0);
     return c;
 }
 
@@ -273,6 +282,7 @@ QString AppSettings::setDevices(const DeviceChoice& c) {
     settings_->setValue(QLatin1String(kSimAzimuth), radToDeg(c.simAzimuth_rad));
     settings_->setValue(QLatin1String(kSimArw), radPerSqrtSecToDegPerSqrtHour(c.simArw_rad_sqrt_s));
     settings_->setValue(QLatin1String(kSimEncoderError), c.simEncoderError);
+    settings_->setValue(QLatin1String(kSimTimeScale), c.simTimeScale);
     return {};
 }
 

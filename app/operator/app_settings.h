@@ -36,6 +36,7 @@ struct DeviceChoice {
     double simAzimuth_rad = 226.540 * nf::kDegToRad;  ///< the paper's reference azimuth
     double simArw_rad_sqrt_s = 0.003 * nf::kDegToRad / 60.0;  ///< 0.003 deg/sqrt(h)
     bool simEncoderError = true;  ///< the paper's eq. 12 encoder error on the simulated table
+    double simTimeScale = 1.0;    ///< simulated seconds per wall second, [0.1, 1000]
     bool operator==(const DeviceChoice&) const = default;
 };
 
@@ -78,6 +79,12 @@ public:
     /// "system", "en" or "zh_CN".
     QString language() const;
     QString setLanguage(const QString& language);
+
+    /// Whether the live plots draw their lines with OpenGL. Off by default: under a software
+    /// OpenGL (llvmpipe: VMs, remote desktops, many laptops) it cost a core per plot thread
+    /// and left stale tick labels on screen; raster plots cost a few percent of one core.
+    bool openGlPlots() const;
+    void setOpenGlPlots(bool on);
 
     SiteSettings defaultSite() const;
     QString setDefaultSite(const SiteSettings& site);

@@ -73,6 +73,7 @@ TEST_F(AppSettingsTest, EverythingRoundTripsThroughTheFile) {
     dev.simAzimuth_rad = degToRad(12.5);
     dev.simArw_rad_sqrt_s = nf::units::degPerSqrtHourToRadPerSqrtSec(0.0005);
     dev.simEncoderError = false;
+    dev.simTimeScale = 60.0;  // the simulator speed is remembered
     const nf::op::SessionDefaults session{1200.0, true, true};
     {
         AppSettings s(ini_);

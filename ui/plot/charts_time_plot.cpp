@@ -69,8 +69,16 @@ void ChartsTimePlot::Extent::of(const QList<QPointF>& points) {
     }
 }
 
+namespace {
+bool openGlWanted = false;  // raster unless the operator asks (see the header)
+}  // namespace
+
+void ChartsTimePlot::setOpenGlRequested(bool requested) { openGlWanted = requested; }
+bool ChartsTimePlot::openGlRequested() { return openGlWanted; }
+
 bool ChartsTimePlot::openGlAvailable() {
-    static const bool available = [] {
+    if (!openGlWanted) return false;
+    static const bool platformHasOpenGl = [] {
         const QString platform = QGuiApplication::platformName();
         if (platform.isEmpty() || platform == QLatin1String("offscreen") || platform == QLatin1String("minimal") ||
             platform == QLatin1String("vnc"))
@@ -79,7 +87,7 @@ bool ChartsTimePlot::openGlAvailable() {
         QOpenGLContext context;
         return context.create();
     }();
-    return available;
+    return platformHasOpenGl;
 }
 
 ChartsTimePlot::ChartsTimePlot(QWidget* parent) : TimePlot(parent), openGl_(openGlAvailable()) {
@@ -166,6 +174,22 @@ int ChartsTimePlot::addBand(const QString& name, const QColor& color) {
     bands_.append(band);
     updateLegend();
     return static_cast<int>(bands_.size()) - 1;
+}
+
+void ChartsTimePlot::setSeriesName(int series, const QString& name) {
+    if (series < 0 || series >= lines_.size()) {
+        qWarning("TimePlot::setSeriesName: no series %d (this plot has %d)", series, static_cast<int>(lines_.size()));
+        return;
+    }
+    lines_[series].series->setName(name);
+}
+
+void ChartsTimePlot::setBandName(int band, const QString& name) {
+    if (band < 0 || band >= bands_.size()) {
+        qWarning("TimePlot::setBandName: no band %d (this plot has %d)", band, static_cast<int>(bands_.size()));
+        return;
+    }
+    bands_[band].area->setName(name);
 }
 
 void ChartsTimePlot::updateLegend() { chart_->legend()->setVisible(lines_.size() + bands_.size() > 1); }

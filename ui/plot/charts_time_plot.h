@@ -1,7 +1,8 @@
 // The Qt Charts implementation of TimePlot, tuned for live data: one replace() per series per
 // refresh, no animations, no antialiasing, axes touched only when their range really changes
 // (a y autoscale with hysteresis; x ticks at fixed multiples so scrolling does not re-layout),
-// OpenGL line series where the platform has OpenGL (never offscreen/minimal).
+// raster by default; OpenGL line series only on request (setOpenGlRequested) and where the
+// platform has OpenGL (never offscreen/minimal).
 #pragma once
 
 #include <QList>
@@ -30,6 +31,8 @@ public:
     void setAxisTitles(const QString& x, const QString& y) override;
     int addSeries(const QString& name, const QColor& color) override;
     int addBand(const QString& name, const QColor& color) override;
+    void setSeriesName(int series, const QString& name) override;
+    void setBandName(int band, const QString& name) override;
     void setPoints(int series, const QList<QPointF>& points) override;
     void setBand(int band, const QList<QPointF>& lower, const QList<QPointF>& upper) override;
     void setXRange(double min, double max) override;
@@ -52,9 +55,13 @@ public:
     double yMax() const;
     bool usesOpenGL() const { return openGl_; }
     QChart* chart() const { return chart_; }
-    /// Whether line series here may use OpenGL: a real windowing platform (not offscreen,
-    /// minimal or vnc) on which an OpenGL context can be created; NF_NO_OPENGL=1 says no.
+    /// Whether line series here use OpenGL: only when requested (the operator's setting), on
+    /// a real windowing platform (not offscreen, minimal or vnc) on which an OpenGL context can
+    /// be created; NF_NO_OPENGL=1 says no whatever the setting. Plots made before a change
+    /// keep what they were made with.
     static bool openGlAvailable();
+    static void setOpenGlRequested(bool requested);
+    static bool openGlRequested();
 
 private:
     struct Extent {  // y extent of what a series holds

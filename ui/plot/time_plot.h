@@ -27,6 +27,9 @@ public:
     virtual int addSeries(const QString& name, const QColor& color) = 0;
     /// A shaded band between two point lists of equal x (e.g. estimate +- sigma); returns its id.
     virtual int addBand(const QString& name, const QColor& color) = 0;
+    /// Rename a series / a band (the legend follows): a live language switch.
+    virtual void setSeriesName(int series, const QString& name) = 0;
+    virtual void setBandName(int band, const QString& name) = 0;
     /// Replace all points of a series (one replace() of the underlying chart series).
     virtual void setPoints(int series, const QList<QPointF>& points) = 0;
     virtual void setBand(int band, const QList<QPointF>& lower, const QList<QPointF>& upper) = 0;
@@ -50,8 +53,8 @@ signals:
     void zoomChanged();
 };
 
-/// The plot implementation of this build (Qt Charts; OpenGL series only where the platform
-/// supports it).
+/// The plot implementation of this build (Qt Charts; raster, OpenGL series only on request
+/// and where the platform supports it).
 TimePlot* createTimePlot(QWidget* parent = nullptr);
 
 }  // namespace nf::ui
