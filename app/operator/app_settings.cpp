@@ -16,8 +16,29 @@ using nf::units::AngleUnit;
 using Backend = nf::devices::DeviceSettings::Backend;
 
 // Keys, in the units a person reads in the file.
-constexpr const char* kAngleUnit = "general/angle_unit";
-constexpr const char* kLanguage = "general/language";
+// Not "general/...": QSettings' INI format reserves the section [General] for keys without a
+// group and writes a group "general" as [%General], which it reads back as "General/". A
+// store then held both spellings, wrote two [%General] sections, and a restart read the
+// stale one (a unit chosen with Ctrl+4 came back as degrees).
+constexpr const char* kAngleUnit = "display/angle_unit";
+constexpr const char* kLanguage = "display/language";
+// Where earlier versions kept them (read when the new key is missing, removed on write).
+constexpr const char* kLegacyGroups[] = {"general/", "General/"};
+
+QVariant withLegacy(const QSettings& s, const char* key) {
+    const QString k = QLatin1String(key);
+    if (s.contains(k)) return s.value(k);
+    const QString leaf = k.section(QLatin1Char('/'), 1);
+    for (const char* g : kLegacyGroups)
+        if (s.contains(QLatin1String(g) + leaf)) return s.value(QLatin1String(g) + leaf);
+    return {};
+}
+
+void setWithoutLegacy(QSettings& s, const char* key, const QVariant& value) {
+    const QString leaf = QString::fromLatin1(key).section(QLatin1Char('/'), 1);
+    for (const char* g : kLegacyGroups) s.remove(QLatin1String(g) + leaf);
+    s.setValue(QLatin1String(key), value);
+}
 constexpr const char* kOpenGlPlots = "display/opengl_plots";
 constexpr const char* kSiteName = "site/name";
 constexpr const char* kSiteLatitude = "site/latitude_deg";
@@ -148,27 +169,28 @@ double AppSettings::number(const char* key, double fallback, double lo, double h
 }
 
 AngleUnit AppSettings::angleUnit() const {
-    const std::string text = settings_->value(QLatin1String(kAngleUnit)).toString().toStdString();
+    const std::string text = withLegacy(*settings_, kAngleUnit).toString().toStdString();
     const auto u = nf::units::parseAngleUnit(text);
     return u && displayUnit(*u) ? *u : AngleUnit::Degrees;
 }
 
 QString AppSettings::setAngleUnit(AngleUnit unit) {
     if (!displayUnit(unit)) return QStringLiteral("angle unit: only deg, dms, mil and gon are display units");
-    settings_->setValue(QLatin1String(kAngleUnit), QString::fromLatin1(nf::units::angleUnitName(unit).data(),
-                                                                      static_cast<qsizetype>(nf::units::angleUnitName(unit).size())));
+    setWithoutLegacy(*settings_, kAngleUnit,
+                     QString::fromLatin1(nf::units::angleUnitName(unit).data(),
+                                         static_cast<qsizetype>(nf::units::angleUnitName(unit).size())));
     return {};
 }
 
 QString AppSettings::language() const {
-    const QString l = settings_->value(QLatin1String(kLanguage)).toString();
+    const QString l = withLegacy(*settings_, kLanguage).toString();
     return knownLanguage(l) ? l : QStringLiteral("system");
 }
 
 QString AppSettings::setLanguage(const QString& language) {
     if (!knownLanguage(language))
         return QStringLiteral("language: expected \"system\", \"en\" or \"zh_CN\" (found \"%1\")").arg(language);
-    settings_->setValue(QLatin1String(kLanguage), language);
+    setWithoutLegacy(*settings_, kLanguage, language);
     return {};
 }
 

@@ -234,4 +234,29 @@ TEST_F(AppSettingsTest, DefaultConstructorUsesTheApplicationsOwnStore) {
     EXPECT_EQ(again.language(), QStringLiteral("en"));
 }
 
+// A file of an earlier version kept the unit under [%General] (QSettings' spelling of a group
+// "general"): it is still read, and writing moves it to [display] without a second section.
+TEST_F(AppSettingsTest, UnitOfAnEarlierVersionIsReadAndMovedOutOfGeneral) {
+    {
+        QFile f(ini_);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("[%General]\nangle_unit=gon\nlanguage=zh_CN\n");
+    }
+    {
+        AppSettings s(ini_);
+        EXPECT_EQ(s.angleUnit(), AngleUnit::Gon);
+        EXPECT_EQ(s.language(), QStringLiteral("zh_CN"));
+        EXPECT_EQ(s.setAngleUnit(AngleUnit::Mil), QString());
+        EXPECT_EQ(s.setLanguage(QStringLiteral("en")), QString());
+        s.sync();
+    }
+    QFile f(ini_);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(f.readAll());
+    EXPECT_FALSE(text.contains(QStringLiteral("General"))) << text.toStdString();
+    AppSettings s(ini_);
+    EXPECT_EQ(s.angleUnit(), AngleUnit::Mil);
+    EXPECT_EQ(s.language(), QStringLiteral("en"));
+}
+
 }  // namespace
