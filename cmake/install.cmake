@@ -4,3 +4,6 @@ install(TARGETS northfinder-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET northfinder)
   install(TARGETS northfinder RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+# The user manual and its screenshots, for Help ▸ Manual.
+install(FILES docs/manual.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/northfinder)
+install(DIRECTORY docs/screenshots DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/northfinder)

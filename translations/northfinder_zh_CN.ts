@@ -207,6 +207,10 @@
         <source>the session is not archived: %1</source>
         <translation>测量未存档：%1</translation>
     </message>
+    <message>
+        <source>cannot connect: %1</source>
+        <translation>无法连接：%1</translation>
+    </message>
 </context>
 <context>
     <name>nf::report::Pdf</name>
@@ -385,6 +389,18 @@
     <message>
         <source>Spread</source>
         <translation>极差</translation>
+    </message>
+    <message>
+        <source>%1 (used by the reprocessed result)</source>
+        <translation>%1（重新处理的结果所用）</translation>
+    </message>
+    <message>
+        <source>stored with the result</source>
+        <translation>随结果保存</translation>
+    </message>
+    <message>
+        <source>requested, but none was recorded</source>
+        <translation>已要求补偿，但未记录标定</translation>
     </message>
 </context>
 <context>
@@ -734,6 +750,10 @@
     <message>
         <source>&lt;p&gt;No archive is open.&lt;/p&gt;</source>
         <translation>&lt;p&gt;未打开存档。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>session %1 (%2)</source>
+        <translation>测量 %1（%2）</translation>
     </message>
 </context>
 <context>
@@ -1444,6 +1464,33 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     </message>
 </context>
 <context>
+    <name>nf::ui::Help</name>
+    <message>
+        <source>Manual</source>
+        <translation>使用手册</translation>
+    </message>
+    <message>
+        <source>The manual was not found. It was looked for at:
+%1</source>
+        <translation>未找到使用手册。查找过的位置：
+%1</translation>
+    </message>
+    <message>
+        <source>No program to show the manual is set up on this desktop. Open it yourself:
+%1</source>
+        <translation>此桌面没有可显示手册的程序。请自行打开：
+%1</translation>
+    </message>
+    <message>
+        <source>In the live plots the mouse wheel zooms the time axis.</source>
+        <translation>在实时曲线中，鼠标滚轮缩放时间轴。</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+</context>
+<context>
     <name>nf::ui::LivePlotsPanel</name>
     <message>
         <source>time (s)</source>
@@ -1516,6 +1563,14 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     <message>
         <source>Follow the data again (the mouse wheel zooms the time axis)</source>
         <translation>重新跟随数据（鼠标滚轮缩放时间轴）</translation>
+    </message>
+    <message>
+        <source>mil</source>
+        <translation>mil</translation>
+    </message>
+    <message>
+        <source>gon</source>
+        <translation>gon</translation>
     </message>
 </context>
 <context>
@@ -1866,6 +1921,14 @@ Its data are kept in the archive.</source>
         <source>Gyro and turntable error figures beyond the profile&apos;s ARW are not known and count as zero.</source>
         <translation>除仪器参数中的角随机游走外，陀螺和转台误差指标未知，按零计。</translation>
     </message>
+    <message>
+        <source>&amp;Manual</source>
+        <translation>使用手册(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Keyboard &amp;shortcuts</source>
+        <translation>键盘快捷键(&amp;S)</translation>
+    </message>
 </context>
 <context>
     <name>nf::ui::ReprocessDialog</name>
@@ -1989,6 +2052,10 @@ Uncompensated: %3 ± %4</source>
     <message>
         <source>± %1 (1σ) — incomplete session, not a valid result</source>
         <translation>± %1 (1σ) — 测量不完整，不是有效结果</translation>
+    </message>
+    <message>
+        <source>No result yet: press Find North.</source>
+        <translation>尚无结果：请按“寻北”。</translation>
     </message>
 </context>
 <context>
@@ -2259,6 +2326,14 @@ Uncompensated: %3 ± %4</source>
     <message>
         <source>e.g. 114.3, 114°18&apos;E or -0.5</source>
         <translation>例如 114.3、114°18&apos;E 或 -0.5</translation>
+    </message>
+    <message>
+        <source>Draw the plots with &amp;OpenGL (after a restart)</source>
+        <translation>用 OpenGL 绘制曲线(&amp;O)（重启后生效）</translation>
+    </message>
+    <message>
+        <source>Only with a hardware OpenGL driver: a software one (virtual machines, remote desktops) costs far more CPU than the default drawing</source>
+        <translation>仅适用于硬件 OpenGL 驱动：软件驱动（虚拟机、远程桌面）比默认绘制方式占用多得多的 CPU</translation>
     </message>
 </context>
 <context>

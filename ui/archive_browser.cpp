@@ -121,6 +121,16 @@ void ArchiveBrowser::retranslate() {
     filter_->setToolTip(tr("Show only the sessions whose station, site, notes or state contain this text"));
     exportButton_->setText(tr("Export"));
     exportButton_->setToolTip(tr("Export the selected sessions: PDF report, CSV, JSON or raw data"));
+    if (!convergencePlot_) return;  // not built yet
+    convergencePlot_->setTitle(tr("Azimuth convergence (minus the final value, ±1σ)"));
+    convergencePlot_->setBandName(convergenceBand_, tr("±1σ"));
+    convergencePlot_->setSeriesName(convergenceSeries_, tr("azimuth"));
+    residualPlot_->setTitle(tr("Residual rate (1 s means)"));
+    residualPlot_->setAxisTitles(tr("time (s)"), tr("residual (°/h)"));
+    residualPlot_->setSeriesName(residualSeries_, tr("residual"));
+    // The details and the axis titles are texts built from the session: build them again.
+    setAngleUnit(unit_);
+    if (shownId_ <= 0) details_->setHtml(tr("<p>Select a session to see its details.</p>"));
 }
 
 void ArchiveBrowser::changeEvent(QEvent* event) {
@@ -484,10 +494,10 @@ QString ArchiveBrowser::sessionLabel(qint64 id) const {
     const int r = model_->rowOf(id);
     if (r < 0) return tr("session %1").arg(id);
     const archive::SessionSummary& s = model_->summary(r);
-    return tr("session %1 (%2, %3)")
-        .arg(id)
-        .arg(s.siteName.isEmpty() ? s.stationId : s.siteName)
-        .arg(localTime(s.createdUtc));
+    const QString where = s.siteName.isEmpty() ? s.stationId : s.siteName;
+    // Neither a site nor a station: no empty field before the date.
+    if (where.isEmpty()) return tr("session %1 (%2)").arg(id).arg(localTime(s.createdUtc));
+    return tr("session %1 (%2, %3)").arg(id).arg(where).arg(localTime(s.createdUtc));
 }
 
 void ArchiveBrowser::askReprocess() {

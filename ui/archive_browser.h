@@ -56,6 +56,8 @@ public:
     void selectSessions(const QList<qint64>& ids);
     /// The session whose details are shown (-1: none).
     qint64 shownSessionId() const { return shownId_; }
+    /// "session 3 (Hill 7, <local time>)": how dialogs name a session.
+    QString sessionLabel(qint64 id) const;
 
     /// The repeatability of the selected sessions' latest results; error: why none.
     report::Repeatability selectionRepeatability(QString* error = nullptr) const;
@@ -106,7 +108,6 @@ private:
     void clearPlots();
     void askReprocess();
     void showError(const QString& title, const QString& text);
-    QString sessionLabel(qint64 id) const;
 
     archive::Archive* archive_;
     op::SessionTableModel* model_;

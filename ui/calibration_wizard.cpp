@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "app/operator/planning.h"
 #include "app/operator/station.h"
 #include "core/calibration_file.h"
 #include "core/constants.h"
@@ -110,7 +111,7 @@ QWizardPage* CalibrationWizard::buildParameters() {
     biasLimit_->setObjectName(QStringLiteral("biasLimit"));
     biasLimit_->setRange(0.1, 3600.0);
     biasLimit_->setDecimals(1);
-    biasLimit_->setValue(10.0);
+    biasLimit_->setValue(defaultBiasLimitArcsec());
     biasLimit_->setSuffix(tr(" ″"));
     biasLimit_->setToolTip(tr("Warn when the first harmonic's standard error would leave more azimuth bias than this "
                               "(1σ) on a north-finding session"));
@@ -252,6 +253,20 @@ QWizardPage* CalibrationWizard::buildSave() {
 void CalibrationWizard::setTurns(int turns) { turns_->setValue(turns); }
 void CalibrationWizard::setTableRate(double rad_s) { rate_->setValue(units::radToDeg(rad_s)); }
 void CalibrationWizard::setOrder(int order) { order_->setValue(order); }
+double CalibrationWizard::defaultBiasLimitArcsec() const {
+    // Half the expected sigma of the session the calibration serves: the bias it leaves then
+    // adds 12 % to that sigma in quadrature, and the run lasts twice that session per
+    // direction (20 min for 10-min sessions with the default 0.003 deg/sqrt(h) gyro). A fixed
+    // 10" asked that gyro for 30 hours per direction.
+    const double sigma = op::expectedSigma(station_.instrumentProfile(), context_.site.latitude_rad,
+                                           context_.sessionDuration_s);
+    constexpr double kFallbackArcsec = 10.0;  // a profile without a noise figure
+    return std::isfinite(sigma) && sigma > 0 ? std::clamp(0.5 * units::radToArcsec(sigma), 0.1, 3600.0)
+                                             : kFallbackArcsec;
+}
+
+double CalibrationWizard::biasLimit() const { return units::arcsecToRad(biasLimit_->value()); }
+
 void CalibrationWizard::setBiasLimit(double rad) { biasLimit_->setValue(units::radToArcsec(rad)); }
 
 void CalibrationWizard::updateRecommendation() {
@@ -394,6 +409,9 @@ void CalibrationWizard::showResult() {
                           .arg(arcsec(fit.residualRms_rad), 0, 'f', 4)
                           .arg(units::radPerSqrtSecToDegPerSqrtHour(fit.arw_rad_sqrt_s), 0, 'g', 3));
     warning_->setText(resultWarningText());
+    // A calibration worse than asked for is not offered as the new current one by default:
+    // clicking through would replace a good calibration with it.
+    loadAfterSave_->setChecked(!r.biasAboveLimit);
     if (r.comparison) {
         comparison_->setText(tr("Against the loaded calibration %1: rms difference %2″, largest %3″; the predicted "
                                 "azimuth bias changes by up to %4″.")

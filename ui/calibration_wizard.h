@@ -34,6 +34,9 @@ struct CalibrationWizardContext {
     Site site;                                 ///< the session panel's site and latitude
     std::optional<HarmonicSeries> loaded;      ///< the calibration loaded now (for the comparison)
     QString loadedName;
+    /// The north-finding session the calibration serves (the session panel's duration): the
+    /// default bias limit is half that session's expected sigma.
+    double sessionDuration_s = 600.0;
 };
 
 class CalibrationWizard : public QWizard {
@@ -50,6 +53,7 @@ public:
     void setOrder(int order);
     /// The bias (1 sigma) above which the result warns, rad.
     void setBiasLimit(double rad);
+    double biasLimit() const;  ///< rad
     /// The recommended duration per direction for the profile's gyro noise and the bias
     /// limit at the chosen rate (s; 0 when the profile has no ARW figure).
     double recommendedDuration() const { return recommended_s_; }
@@ -85,6 +89,7 @@ protected:
     bool validateCurrentPage() override;
 
 private:
+    double defaultBiasLimitArcsec() const;
     QWizardPage* buildParameters();
     QWizardPage* buildRunning();
     QWizardPage* buildResult();

@@ -107,21 +107,49 @@ LivePlotsPanel::LivePlotsPanel(QWidget* parent) : QWidget(parent) {
 
 LivePlotsPanel::~LivePlotsPanel() = default;
 
-// Titles and buttons, again on a language change (live switching). The series' legend names
-// stay as created: TimePlot has no call to rename a series.
+// Titles, legends and buttons, again on a language change (live switching).
 void LivePlotsPanel::retranslate() {
     const std::pair<QString, QString> titles[kPlotCount] = {
         {tr("Gyro rate"), tr("°/s")},  {tr("Table angle"), tr("°")}, {tr("Table rate"), tr("°/s")},
-        {tr("Residual"), tr("°/h")}, {tr("Azimuth convergence"), tr("°")},
+        {tr("Residual"), tr("°/h")}, {tr("Azimuth convergence"), convergenceUnitText()},
     };
+    const QString names[kPlotCount] = {tr("gyro"), tr("encoder"), tr("encoder"), tr("residual"), tr("azimuth")};
     for (int i = 0; i < kPlotCount; ++i) {
         plots_[i]->setTitle(titles[i].first);
         plots_[i]->setAxisTitles(tr("time (s)"), titles[i].second);
+        plots_[i]->setSeriesName(0, names[i]);
     }
+    plot(Plot::Convergence)->setBandName(0, tr("±1σ"));
     pauseButton_->setText(tr("Pause"));
     pauseButton_->setToolTip(tr("Freeze the plots (the session goes on)"));
     resetZoomButton_->setText(tr("Reset zoom"));
     resetZoomButton_->setToolTip(tr("Follow the data again (the mouse wheel zooms the time axis)"));
+}
+
+// The convergence plot shows the azimuth in the operator's unit (DMS as decimal degrees: an
+// axis cannot tick in minutes and seconds usefully).
+double LivePlotsPanel::convergenceScale() const {
+    switch (unit_) {
+    case units::AngleUnit::Mil: return units::radToMil(1.0);
+    case units::AngleUnit::Gon: return units::radToGon(1.0);
+    default: return kRadToDeg;
+    }
+}
+
+QString LivePlotsPanel::convergenceUnitText() const {
+    switch (unit_) {
+    case units::AngleUnit::Mil: return tr("mil");
+    case units::AngleUnit::Gon: return tr("gon");
+    default: return tr("°");
+    }
+}
+
+void LivePlotsPanel::setAngleUnit(units::AngleUnit unit) {
+    if (unit == unit_) return;
+    unit_ = unit;
+    convYMin_ = convYMax_ = 0.0;  // re-centred in the new unit
+    plot(Plot::Convergence)->setAxisTitles(tr("time (s)"), convergenceUnitText());
+    refreshNow();
 }
 
 void LivePlotsPanel::changeEvent(QEvent* event) {
@@ -227,12 +255,13 @@ void LivePlotsPanel::showConvergence(const op::ConvergenceView& view) {
     const std::vector<std::size_t> keep =
         decimateMinMaxIndices(view.t.data(), view.azimuth.data(), view.size(), p->visibleXMin(), p->visibleXMax(),
                               p->plotWidth() / kPixelsPerColumn);
+    const double f = convergenceScale();
     QList<QPointF> line, lower, upper;
     line.reserve(static_cast<qsizetype>(keep.size()));
     lower.reserve(line.capacity());
     upper.reserve(line.capacity());
     for (std::size_t i : keep) {
-        const double t = view.t[i], az = view.azimuth[i] * kRadToDeg, s = view.sigma[i] * kRadToDeg;
+        const double t = view.t[i], az = view.azimuth[i] * f, s = view.sigma[i] * f;
         line.append({t, az});
         lower.append({t, az - s});
         upper.append({t, az + s});
@@ -242,8 +271,8 @@ void LivePlotsPanel::showConvergence(const op::ConvergenceView& view) {
     // Centred on the latest estimate, a few sigma high: the early, far-off estimates run in
     // from the edge as the band closes in. Moved only when the estimate leaves the middle
     // half or sigma changes by a quarter, so the axis is not re-laid out each second.
-    const double latest = view.azimuth.back() * kRadToDeg;
-    const double half = std::max(4.0 * view.sigma.back() * kRadToDeg, kMinConvergenceHalf_deg);
+    const double latest = view.azimuth.back() * f;
+    const double half = std::max(4.0 * view.sigma.back() * f, kMinConvergenceHalf_deg / kRadToDeg * f);
     const double shownHalf = 0.5 * (convYMax_ - convYMin_);
     const double shownMid = 0.5 * (convYMax_ + convYMin_);
     if (!(shownHalf > 0.0) || std::abs(latest - shownMid) > 0.5 * shownHalf || std::abs(half / shownHalf - 1.0) > 0.25) {

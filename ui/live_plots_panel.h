@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "app/operator/live_signals.h"
+#include "core/units.h"
 #include "ui/plot/time_plot.h"
 
 class QToolButton;
@@ -41,6 +42,9 @@ public:
     /// Shown time span of the scrolling plots, s (at most what the source keeps). A
     /// non-positive or non-finite value is refused (a warning; nothing changes).
     void setWindow(double seconds);
+    /// The azimuth unit of the convergence plot (deg, DMS shown as deg, mil, gon).
+    void setAngleUnit(nf::units::AngleUnit unit);
+    nf::units::AngleUnit angleUnit() const { return unit_; }
     double window() const { return window_; }
     /// Redraw now from the source (or from the frozen copy while paused).
     void refreshNow();
@@ -59,6 +63,8 @@ private:
     void showFrame(const nf::op::LiveFrame& frame);
     void showSeries(Plot which, const nf::op::SeriesView& view, double xMin, double xMax, double scale);
     void showConvergence(const nf::op::ConvergenceView& view);
+    double convergenceScale() const;
+    QString convergenceUnitText() const;
 
     std::array<TimePlot*, kPlotCount> plots_{};
     QToolButton* pauseButton_ = nullptr;
@@ -71,6 +77,7 @@ private:
     double window_ = 60.0;
     double convYMin_ = 0.0, convYMax_ = 0.0;  // the convergence plot's y range, deg
     int refreshCount_ = 0;
+    nf::units::AngleUnit unit_ = nf::units::AngleUnit::Degrees;
 };
 
 }  // namespace nf::ui

@@ -35,6 +35,7 @@
 #include "ui/live_plots_panel.h"
 #include "ui/result_panel.h"
 #include "ui/session_panel.h"
+#include "ui/help_actions.h"
 #include "ui/settings_dialog.h"
 #include "ui/unit_labels.h"
 
@@ -215,6 +216,11 @@ void MainWindow::buildActions() {
     budgetAction_ = toolsMenu_->addAction(QString(), this, &MainWindow::openErrorBudget);
 
     helpMenu_ = menuBar()->addMenu(QString());
+    manualAction_ = helpMenu_->addAction(QString(), this, [this] { openManual(this); });
+    manualAction_->setShortcut(QKeySequence::HelpContents);
+    if (manualAction_->shortcut().isEmpty()) manualAction_->setShortcut(QKeySequence(Qt::Key_F1));
+    shortcutsAction_ = helpMenu_->addAction(QString(), this, [this] { showShortcuts(this); });
+    helpMenu_->addSeparator();
     aboutAction_ = helpMenu_->addAction(QString(), this, [this] {
         QMessageBox::about(this, tr("About North Finder"),
                            tr("<b>North Finder</b> %1<br>Operator software of a rate-biased ring-laser-gyro north "
@@ -267,9 +273,18 @@ void MainWindow::retranslate() {
     budgetAction_->setText(tr("&Error budget…"));
     budgetAction_->setToolTip(tr("Predicted contribution of each error source for the current set-up"));
     helpMenu_->setTitle(tr("&Help"));
+    manualAction_->setText(tr("&Manual"));
+    shortcutsAction_->setText(tr("Keyboard &shortcuts"));
     aboutAction_->setText(tr("&About"));
     updateButtons();
     onLinkState(linkState_, {});
+    if (linkState_ == op::LinkState::Connected) onStatistics(station_->statistics());
+    // Texts made from the last session in the language of that time: made again.
+    if (const std::optional<session::SessionOutcome>& o = station_->lastOutcome(); o && !station_->isRunning()) {
+        resultPanel_->showOutcome(*o, op::qualityChecks(*o, station_->meanTilt(), station_->currentPlan().site.latitude_rad));
+        progress_->setFormat(stateLabel(o->state));
+        onSessionState(sessionState_, stateDetail_);
+    }
 }
 
 void MainWindow::changeEvent(QEvent* event) {
@@ -370,10 +385,12 @@ void MainWindow::findNorth() {
     }
     if (station_->linkState() != op::LinkState::Connected) {
         // Connect first; the session starts once both devices answer.
+        // The text first: a port that cannot be opened fails inside connectInstrument(), and
+        // its "Not connected" must not be overwritten by a "Connecting…" that never ends.
         pendingStart_ = true;
+        state_->setText(tr("Connecting…"));
         updateButtons();
         if (station_->linkState() == op::LinkState::Disconnected) connectInstrument(connection_);
-        state_->setText(tr("Connecting…"));
         return;
     }
     op::SessionLabels labels;
@@ -421,6 +438,7 @@ void MainWindow::onLinkState(op::LinkState state, const QString& detail) {
     }
     linkLabel_->setText(QStringLiteral("<span style='color:%1'>●</span> %2").arg(QLatin1String(color), text));
     linkLabel_->setToolTip(detail.isEmpty() ? text : detail);
+    resultPanel_->setConnected(state == op::LinkState::Connected);
     if (state == op::LinkState::Connected && pendingStart_) {
         pendingStart_ = false;
         findNorth();
@@ -441,6 +459,7 @@ void MainWindow::onStatistics(const devices::LinkStatistics& s) {
 
 void MainWindow::onSessionState(session::SessionState s, const QString& detail) {
     sessionState_ = s;
+    stateDetail_ = detail;
     state_->setText(detail.isEmpty() ? stateLabel(s) : tr("%1: %2").arg(stateLabel(s), detail));
     if (s != session::SessionState::Acquiring && !session::isFinal(s) && s != session::SessionState::Idle)
         progress_->setFormat(stateLabel(s) + QStringLiteral(" %p %"));
@@ -475,6 +494,7 @@ void MainWindow::setAngleUnit(units::AngleUnit unit) {
     unit_ = unit;
     for (QAction* a : unitGroup_->actions()) a->setChecked(a->data().toInt() == static_cast<int>(unit));
     resultPanel_->setAngleUnit(unit);
+    plots_->setAngleUnit(unit);
     browser_->setAngleUnit(unit);
     settings_->setAngleUnit(unit);
 }
@@ -519,6 +539,7 @@ void MainWindow::openCalibrationWizard() {
     CalibrationWizardContext context;
     context.site.name = sessionPanel_->siteName().toStdString();
     context.site.latitude_rad = std::isfinite(lat) ? lat : settings_->defaultSite().latitude_rad;
+    context.sessionDuration_s = sessionPanel_->duration();
     if (const std::optional<Calibration> c = op::calibrationOf(calibrationIdentity_)) {
         context.loaded = c->series;
         context.loadedName = calibrationIdentity_.name;
@@ -620,6 +641,7 @@ void MainWindow::loadSettings() {
     connection_.simulation.azimuth_rad = d.simAzimuth_rad;
     connection_.simulation.arw_rad_sqrt_s = d.simArw_rad_sqrt_s;
     connection_.simulation.paperEncoderError = d.simEncoderError;
+    connection_.simulation.timeScale = d.simTimeScale;
     setAngleUnit(settings_->angleUnit());
     // The calibration of the last session, if it still loads (otherwise it is just not loaded).
     if (calibrationIdentity_.sha256.isEmpty() && !settings_->lastCalibrationPath().isEmpty()) {
@@ -641,6 +663,7 @@ void MainWindow::saveSettings() {
     d.simAzimuth_rad = connection_.simulation.azimuth_rad;
     d.simArw_rad_sqrt_s = connection_.simulation.arw_rad_sqrt_s;
     d.simEncoderError = connection_.simulation.paperEncoderError;
+    d.simTimeScale = connection_.simulation.timeScale;
     settings_->setDevices(d);
     op::SessionDefaults defaults;
     defaults.duration_s = sessionPanel_->duration();

@@ -129,13 +129,15 @@ private:
     QLabel* linkLabel_ = nullptr;
     QLabel* counters_ = nullptr;
     session::SessionState sessionState_ = session::SessionState::Idle;
+    QString stateDetail_;  // of the last session state (shown again after a language switch)
     op::LinkState linkState_ = op::LinkState::Disconnected;
     // Actions.
     QMenu *fileMenu_ = nullptr, *sessionMenu_ = nullptr, *viewMenu_ = nullptr, *unitMenu_ = nullptr,
           *helpMenu_ = nullptr, *exportMenu_ = nullptr;
     QAction *connectAction_ = nullptr, *disconnectAction_ = nullptr, *calibrationAction_ = nullptr,
             *settingsAction_ = nullptr, *quitAction_ = nullptr, *findAction_ = nullptr, *abortAction_ = nullptr,
-            *archiveAction_ = nullptr, *aboutAction_ = nullptr, *pauseAction_ = nullptr;
+            *archiveAction_ = nullptr, *aboutAction_ = nullptr, *pauseAction_ = nullptr,
+            *manualAction_ = nullptr, *shortcutsAction_ = nullptr;
     QMenu* toolsMenu_ = nullptr;
     QAction *calibrateAction_ = nullptr, *budgetAction_ = nullptr;
     QList<QAction*> exportActions_;

@@ -87,6 +87,14 @@ void ResultPanel::setAngleUnit(units::AngleUnit unit) {
     render();
 }
 
+void ResultPanel::setConnected(bool connected) {
+    if (connected == connected_) return;
+    connected_ = connected;
+    render();
+}
+
+QString ResultPanel::statusText() const { return status_->text(); }
+
 void ResultPanel::clear() {
     live_.reset();
     outcome_.reset();
@@ -142,7 +150,8 @@ void ResultPanel::render() {
     } else if (live_) {
         status_->setText(tr("Provisional (still acquiring): %1 turns so far").arg(live_->turns, 0, 'f', 1));
     } else {
-        status_->setText(tr("No result yet: connect the instrument and press Find North."));
+        status_->setText(connected_ ? tr("No result yet: press Find North.")
+                                    : tr("No result yet: connect the instrument and press Find North."));
     }
     for (int i = 0; i < kChecks; ++i) {
         const bool have = i < checks_.size();

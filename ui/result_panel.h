@@ -25,6 +25,9 @@ public:
     void setAngleUnit(units::AngleUnit unit);
     units::AngleUnit angleUnit() const { return unit_; }
     void clear();
+    /// Whether an instrument (or the simulator) is connected: the hint before a first result.
+    void setConnected(bool connected);
+    QString statusText() const;
     /// A live estimate while acquiring (shown as provisional).
     void showLive(const FindResult& result);
     /// The final outcome with its QA checks.
@@ -44,6 +47,7 @@ private:
     void retranslate();
 
     units::AngleUnit unit_ = units::AngleUnit::Degrees;
+    bool connected_ = false;
     std::optional<FindResult> live_;
     std::optional<session::SessionOutcome> outcome_;
     QList<op::QaCheck> checks_;

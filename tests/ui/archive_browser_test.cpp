@@ -386,6 +386,20 @@ TEST_F(Browser, WithoutAnOpenArchiveItIsEmptyAndQuiet) {
     EXPECT_EQ(none.selectionRepeatability().sessions, 0);
 }
 
+// A session without site and station is named without an empty field: "session 4 (date)",
+// not "session 4 (, date)".
+TEST_F(Browser, SessionLabelHasNoEmptyFieldWithoutSiteAndStation) {
+    const SimulatedSession bare{QString(), QString(), QString(), 50.0, 20.0, 4, false, false,
+                                QDateTime(QDate(2026, 3, 2), QTime(8, 0), Qt::UTC)};
+    const qint64 id = storeSimulated(t.archive, bare);
+    ASSERT_GT(id, 0);
+    browser->refresh();
+    const QString label = browser->sessionLabel(id);
+    EXPECT_FALSE(label.contains(QStringLiteral("(,"))) << label.toStdString();
+    EXPECT_TRUE(label.startsWith(QStringLiteral("session %1 (2026-").arg(id))) << label.toStdString();
+    EXPECT_TRUE(browser->sessionLabel(ids[0]).contains(QStringLiteral("(Hill 7, "))) << browser->sessionLabel(ids[0]).toStdString();
+}
+
 TEST_F(Browser, RenderToPng) {
     browser->setCalibration(paperEq12(), QStringLiteral("eq12.json"));
     browser->selectSessions({ids[2]});

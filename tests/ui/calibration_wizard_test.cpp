@@ -33,13 +33,13 @@ struct Bench {
     op::Station station;
     Site site;
 
-    explicit Bench(double timeScale) {
+    explicit Bench(double timeScale, double arwDegPerSqrtHour = 0.00003) {
         test::guiApp();
         EXPECT_EQ(station.openArchive(dir.filePath("archive.sqlite")), QString());
         site.name = "pillar";
         site.latitude_rad = units::degToRad(30.0);
         Instrument profile;  // the paper's: theta = 30 deg, 10 deg/s
-        profile.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(0.00003);
+        profile.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(arwDegPerSqrtHour);
         station.setInstrumentProfile(profile);
         op::SimulatorChoice choice;
         choice.arw_rad_sqrt_s = profile.arw_rad_sqrt_s;  // quiet gyro: the fit's sigmas stay tiny
@@ -71,6 +71,7 @@ TEST(CalibrationWizard, CompletesAndWritesAFileThatLoadsBackWithEq12) {
     w.show();
     w.setTurns(6);  // enough for the k = 1 sigma bound below (sigma falls as 1/sqrt(turns))
     w.setOrder(8);
+    w.setBiasLimit(units::arcsecToRad(10.0));
     EXPECT_GT(w.recommendedDuration(), 0.0);
     EXPECT_TRUE(w.recommendationText().contains("Recommended")) << w.recommendationText().toStdString();
 
@@ -106,6 +107,9 @@ TEST(CalibrationWizard, CompletesAndWritesAFileThatLoadsBackWithEq12) {
     EXPECT_TRUE(w.savedPath().isEmpty());
     const QString path = b.dir.filePath("cal.json");
     ASSERT_EQ(w.saveTo(path), QString());
+    // Offered for loading only within the limit; the operator may still tick it.
+    EXPECT_EQ(w.loadAfterSaveBox()->isChecked(), !r.biasAboveLimit);
+    w.loadAfterSaveBox()->setChecked(true);
     QString loadRequest;
     QObject::connect(&w, &CalibrationWizard::loadCalibrationRequested, [&](const QString& p) { loadRequest = p; });
     w.button(QWizard::FinishButton)->click();
@@ -140,6 +144,48 @@ TEST(CalibrationWizard, CompletesAndWritesAFileThatLoadsBackWithEq12) {
         EXPECT_TRUE(rec->notes.contains("calibration"));
     }
     EXPECT_TRUE(waitFor([&] { return b.tableRate() == 0.0; }, 3000));
+}
+
+// With the defaults (the 0.003 deg/sqrt(h) gyro of a new installation, 10-min sessions) the
+// recommendation is a run a person can wait for: the bias limit is half the session's
+// expected sigma, so the run lasts twice the session per direction (not 30 hours).
+TEST(CalibrationWizard, DefaultRecommendationIsTwiceTheSessionPerDirection) {
+    Bench b(400.0, 0.003);
+    CalibrationWizardContext ctx = b.context();
+    ctx.sessionDuration_s = 600.0;
+    CalibrationWizard w(b.station, ctx);
+    // Cramer-Rao for 600 s at L = theta = 30 deg, N = 0.003 deg/sqrt(h): 190" (section 4 of
+    // docs/algorithm.md); half of it is the limit.
+    const double crlb = std::sqrt(2.0) * units::degPerSqrtHourToRadPerSqrtSec(0.003) /
+                        (kEarthRate * std::cos(units::degToRad(30.0)) * std::cos(units::degToRad(30.0)) * std::sqrt(600.0));
+    EXPECT_NEAR(w.biasLimit(), 0.5 * crlb, units::arcsecToRad(0.06));  // the spin box keeps 0.1"
+    // Half the CRLB needs 4 x 600 s in all: 1200 s per direction, rounded up to whole turns.
+    EXPECT_GE(w.recommendedDuration(), 1200.0 - 1e-6);
+    EXPECT_LT(w.recommendedDuration(), 1200.0 + 36.0 + 1e-6);
+}
+
+// A fit above the bias limit is not offered as the current calibration by default.
+TEST(CalibrationWizard, ResultAboveTheLimitIsNotPreselectedForLoading) {
+    Bench b(400.0, 0.003);
+    CalibrationWizard w(b.station, b.context());
+    w.show();
+    w.setTurns(3);
+    w.setOrder(4);
+    w.setBiasLimit(units::arcsecToRad(1.0));  // far below what 3 turns of a 0.003 deg/sqrt(h) gyro give
+    w.next();
+    ASSERT_EQ(w.currentId(), CalibrationWizard::RunningPage) << w.statusText().toStdString();
+    ASSERT_TRUE(waitFor([&] { return w.runFinished(); }, 60000));
+    ASSERT_TRUE(w.result().valid) << w.statusText().toStdString();
+    ASSERT_TRUE(w.result().biasAboveLimit);
+    w.next();
+    EXPECT_TRUE(w.resultWarningText().contains("above the limit"));
+    EXPECT_FALSE(w.loadAfterSaveBox()->isChecked());
+    w.next();
+    ASSERT_EQ(w.saveTo(b.dir.filePath("worse.json")), QString());
+    QString loadRequest;
+    QObject::connect(&w, &CalibrationWizard::loadCalibrationRequested, [&](const QString& p) { loadRequest = p; });
+    w.button(QWizard::FinishButton)->click();
+    EXPECT_TRUE(loadRequest.isEmpty());
 }
 
 TEST(CalibrationWizard, AbortMidRunStopsTheTableAndKeepsTheData) {

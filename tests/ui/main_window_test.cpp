@@ -4,6 +4,8 @@
 // switching (the result text converts back to the same azimuth in every unit).
 #include <gtest/gtest.h>
 
+#include <QAction>
+#include <QFile>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -15,7 +17,11 @@
 #include "app/operator/app_settings.h"
 #include "devices/simulated/simulated_instrument.h"
 #include "gui_app.h"
+#include "ui/connection_dialog.h"
+#include "ui/help_actions.h"
+#include "ui/live_plots_panel.h"
 #include "ui/main_window.h"
+#include "ui/plot/charts_time_plot.h"
 #include "ui/result_panel.h"
 #include "ui/session_panel.h"
 
@@ -170,6 +176,115 @@ TEST(MainWindow, SwitchingUnitsShowsTheSameAzimuthInEveryUnit) {
     }
     EXPECT_NE(texts[0], texts[1]);
     EXPECT_EQ(texts[0], texts[4]);  // back to degrees: the same text as before
+}
+
+// Two serial ports that do not exist: one message naming both; Find North afterwards does not
+// hang on "Connecting…"; the simulator then connects and a session starts.
+TEST(MainWindow, AbsentPortsShowOneMessageAndTheWindowRecovers) {
+    Gui g(300.0);
+    int shown = 0;
+    QString text;
+    QObject::connect(g.window.get(), &MainWindow::errorShown, [&](const QString& t) {
+        ++shown;
+        text = t;
+    });
+    ConnectionChoice serial;
+    serial.simulator = false;
+    serial.turntablePort = QStringLiteral("/dev/ttyNF-absent-9");
+    serial.gyroPort = QStringLiteral("/dev/ttyNF-absent-8");
+    g.window->connectInstrument(serial);
+    waitFor([] { return false; }, 300);
+    EXPECT_EQ(shown, 1) << text.toStdString();
+    EXPECT_TRUE(text.contains("/dev/ttyNF-absent-9") && text.contains("/dev/ttyNF-absent-8")) << text.toStdString();
+    EXPECT_FALSE(text.contains("disconnected")) << text.toStdString();
+    EXPECT_TRUE(g.window->resultPanel()->statusText().contains("connect the instrument"));
+    g.window->findNorth();  // reconnects to the same absent ports
+    waitFor([] { return false; }, 300);
+    EXPECT_EQ(shown, 2);
+    EXPECT_FALSE(g.window->stateText().contains(QStringLiteral("Connecting"))) << g.window->stateText().toStdString();
+    EXPECT_EQ(g.window->station().linkState(), op::LinkState::Disconnected);
+
+    ConnectionChoice sim;
+    g.window->connectInstrument(sim);
+    ASSERT_TRUE(waitFor([&] { return g.window->station().linkState() == op::LinkState::Connected; }, 5000));
+    // Connected: the hint no longer asks to connect.
+    EXPECT_FALSE(g.window->resultPanel()->statusText().contains("connect the instrument"))
+        << g.window->resultPanel()->statusText().toStdString();
+    g.clickFind();
+    EXPECT_TRUE(waitFor([&] { return g.window->station().isRunning(); }, 5000)) << g.window->stateText().toStdString();
+    g.window->abortSession();
+    ASSERT_TRUE(waitFor([&] { return g.outcome.has_value(); }, 30000));
+}
+
+// The unit chosen with its shortcut (Ctrl+4: gon) and the simulator speed come back after a
+// restart, and the settings file keeps one section per group.
+TEST(MainWindow, UnitAndSimulatorSpeedSurviveARestart) {
+    QString ini;
+    QTemporaryDir keep;
+    {
+        Gui g(300.0);
+        ini = keep.filePath("settings.ini");
+        QFile::copy(g.dir.filePath("settings.ini"), ini);
+    }
+    {
+        MainWindowOptions o;
+        o.settingsPath = ini;
+        o.archivePath = keep.filePath("archive.sqlite");
+        MainWindow w(o);
+        w.show();
+        ConnectionChoice sim;
+        sim.simulation.timeScale = 60.0;
+        w.connectInstrument(sim);
+        for (QAction* a : w.findChildren<QAction*>())
+            if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_4)) a->trigger();
+        EXPECT_EQ(w.angleUnit(), units::AngleUnit::Gon);
+        w.close();
+    }
+    QFile f(ini);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QString file = QString::fromUtf8(f.readAll());
+    EXPECT_LE(file.count(QStringLiteral("[%General]")), 1) << file.toStdString();
+    MainWindowOptions o;
+    o.settingsPath = ini;
+    o.archivePath = keep.filePath("archive.sqlite");
+    o.autoConnectSimulator = false;
+    MainWindow w(o);
+    EXPECT_EQ(w.angleUnit(), units::AngleUnit::Gon) << file.toStdString();
+    EXPECT_EQ(w.resultPanel()->angleUnit(), units::AngleUnit::Gon);
+    EXPECT_EQ(op::AppSettings(ini).devices().simTimeScale, 60.0);
+}
+
+// The live convergence plot follows the chosen unit (it stayed in degrees while the result
+// showed gon).
+TEST(MainWindow, ConvergencePlotFollowsTheUnit) {
+    Gui g(300.0);
+    g.clickFind();
+    ASSERT_TRUE(waitFor([&] { return g.outcome.has_value(); }, 60000));
+    ASSERT_TRUE(g.outcome->result.valid);
+    auto* plot = qobject_cast<ChartsTimePlot*>(g.window->plots()->plot(LivePlotsPanel::Plot::Convergence));
+    ASSERT_NE(plot, nullptr);
+    const double az = units::wrapTwoPi(g.outcome->result.azimuth_rad);
+    for (const auto& [unit, perRad] : {std::pair{units::AngleUnit::Gon, 200.0 / kPi}, std::pair{units::AngleUnit::Mil, 3200.0 / kPi},
+                                       std::pair{units::AngleUnit::Degrees, 180.0 / kPi}}) {
+        g.window->setAngleUnit(unit);
+        const QList<QPointF> points = plot->points(0);
+        ASSERT_FALSE(points.isEmpty());
+        // The latest estimate is the final one (to its own sigma); the axis brackets it.
+        EXPECT_NEAR(points.last().y(), az * perRad, 4.0 * g.outcome->result.sigma_rad * perRad);
+        EXPECT_LT(plot->yMin(), points.last().y());
+        EXPECT_GT(plot->yMax(), points.last().y());
+    }
+}
+
+// Help: the manual is found (next to the program or in the source tree) and the shortcut
+// list is read from the window's actions.
+TEST(MainWindow, HelpFindsTheManualAndListsTheShortcuts) {
+    Gui g(300.0);
+    EXPECT_FALSE(manualPath().isEmpty()) << manualCandidates().join(", ").toStdString();
+    const QStringList lines = shortcutLines(g.window.get());
+    const QString all = lines.join('\n');
+    for (const char* expected : {"F5\tFind North", "Ctrl+4\t", "Ctrl+K\tConnect", "\tManual"})
+        EXPECT_TRUE(all.contains(QString::fromUtf8(expected))) << expected << " not in\n" << all.toStdString();
 }
 
 }  // namespace

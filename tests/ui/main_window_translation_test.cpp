@@ -19,10 +19,19 @@
 #include <QTabBar>
 #include <QTemporaryDir>
 #include <QTextDocument>
+#include <QtCharts/QAbstractAxis>
+#include <QtCharts/QAbstractSeries>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 
 #include "app/operator/translation_loader.h"
 #include "gui_app.h"
+#include "app/operator/station.h"
+#include "ui/archive_browser.h"
 #include "ui/main_window.h"
+#include "ui/session_panel.h"
 
 namespace nf::ui {
 namespace {
@@ -71,6 +80,15 @@ QList<Text> visibleTexts(const QMainWindow& w) {
         for (int i = 0; i < c->count(); ++i) out << Text{describe(c) + " item", c->itemText(i)};
     }
     for (const QAction* a : w.menuBar()->actions()) addAction(out, a);
+    // The plots: titles, axis titles and legends (chart items, not widgets).
+    for (const QChartView* v : w.findChildren<QChartView*>()) {
+        const QChart* c = v->chart();
+        const QString where = "chart '" + c->title() + "'";
+        out << Text{where + " title", c->title()};
+        for (const QAbstractAxis* a : c->axes()) out << Text{where + " axis", a->titleText()};
+        for (const QAbstractSeries* s : c->series()) out << Text{where + " series", s->name()};
+        for (const QLegendMarker* m : c->legend()->markers()) out << Text{where + " legend", m->label()};
+    }
     QList<Text> nonEmpty;
     for (Text& t : out) {
         t.text = plain(t.text);
@@ -101,6 +119,52 @@ QStringList untranslatedWords(const QString& text) {
         if (!allowed().contains(w)) bad << w;
     }
     return bad;
+}
+
+bool hasChinese(const QString& s) { return s.contains(QRegularExpression(QStringLiteral("[\\x{4e00}-\\x{9fff}]"))); }
+
+// After a finished session (its state, result, quality checks, plots and archive details on
+// screen), a live switch both ways leaves no text of the other language anywhere.
+TEST(MainWindowTranslation, LiveSwitchAfterASessionLeavesNoOldLanguageTextBothWays) {
+    test::guiApp();
+    QTemporaryDir dir;
+    MainWindowOptions o;
+    o.settingsPath = dir.filePath("settings.ini");
+    o.archivePath = dir.filePath("archive.sqlite");
+    o.simulatorTimeScale = 200.0;
+    MainWindow window(o);
+    window.resize(1400, 900);
+    window.show();
+    ASSERT_TRUE(test::waitFor([&] { return window.station().linkState() == op::LinkState::Connected; }, 5000));
+    window.sessionPanel()->setDuration(120.0);
+    window.findButton()->click();
+    ASSERT_TRUE(test::waitFor([&] { return window.station().lastOutcome().has_value() && !window.station().isRunning(); },
+                              60000));
+    window.archiveBrowser()->parentWidget()->show();
+    window.archiveBrowser()->refresh();
+    window.archiveBrowser()->selectSessions({window.station().sessionId()});
+    QCoreApplication::processEvents();
+    ASSERT_TRUE(test::waitFor([&] { return window.archiveBrowser()->shownSessionId() == window.station().sessionId(); },
+                              10000));
+
+    QString error;
+    ASSERT_TRUE(op::applyLanguage("zh_CN", &error)) << error.toStdString();
+    QCoreApplication::processEvents();
+    QStringList problems;
+    for (const Text& t : visibleTexts(window)) {
+        const QStringList bad = untranslatedWords(t.text);
+        if (!bad.isEmpty()) problems << t.where + ": \"" + t.text + "\" (" + bad.join(", ") + ")";
+    }
+    EXPECT_TRUE(problems.isEmpty()) << problems.size() << " texts still English after the switch:\n"
+                                    << problems.join('\n').toStdString();
+
+    ASSERT_TRUE(op::applyLanguage("en", &error)) << error.toStdString();
+    QCoreApplication::processEvents();
+    problems.clear();
+    for (const Text& t : visibleTexts(window))
+        if (hasChinese(t.text)) problems << t.where + ": \"" + t.text + "\"";
+    EXPECT_TRUE(problems.isEmpty()) << problems.size() << " texts still Chinese after switching back:\n"
+                                    << problems.join('\n').toStdString();
 }
 
 TEST(MainWindowTranslation, EveryVisibleTextIsChineseThenEnglishAgain) {
