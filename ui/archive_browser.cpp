@@ -203,12 +203,16 @@ void ArchiveBrowser::buildLayout() {
     residualSeries_ = residualPlot_->addSeries(tr("residual"), QColor(160, 40, 40));
     // Below about 200 px Qt Charts elides the axis labels of a plot with a legend.
     convergencePlot_->setMinimumHeight(200);
-    residualPlot_->setMinimumHeight(180);
+    residualPlot_->setMinimumHeight(200);
 
+    // The two plots side by side under the details: stacked, their minimum heights made the
+    // docked archive ask for 904 px of window, more than a 1280x720 screen has.
+    auto* plotsRow = new QSplitter(Qt::Horizontal, this);
+    plotsRow->addWidget(convergencePlot_);
+    plotsRow->addWidget(residualPlot_);
     auto* right = new QSplitter(Qt::Vertical, this);
     right->addWidget(details_);
-    right->addWidget(convergencePlot_);
-    right->addWidget(residualPlot_);
+    right->addWidget(plotsRow);
     auto* rightBox = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(rightBox);
     rightLayout->setContentsMargins(0, 0, 0, 0);
@@ -222,7 +226,6 @@ void ArchiveBrowser::buildLayout() {
     split->setStretchFactor(1, 1);
     right->setStretchFactor(0, 2);
     right->setStretchFactor(1, 3);
-    right->setStretchFactor(2, 3);
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -127,6 +128,8 @@ void MainWindow::buildLayout() {
     leftBox->addWidget(resultBox, 1);
 
     auto* scroll = new QScrollArea(this);
+    leftScroll_ = scroll;
+    resultBox_ = resultBox;
     scroll->setWidget(left);
     scroll->setWidgetResizable(true);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -405,8 +408,16 @@ void MainWindow::findNorth() {
         return;
     }
     plots_->start();
+    // On a small screen (1280x720) the set-up is locked now and the result matters: bring the
+    // Find button, the state and the whole result box into view.
+    showResultBox();
     saveSettings();
     updateButtons();
+}
+
+void MainWindow::showResultBox() {
+    leftScroll_->ensureWidgetVisible(resultBox_, 0, 0);
+    leftScroll_->ensureWidgetVisible(findButton_, 0, 4);
 }
 
 void MainWindow::abortSession() {
@@ -482,6 +493,7 @@ void MainWindow::onFinished(const session::SessionOutcome& o, qint64 archiveId) 
     plots_->stop();
     const session::SessionPlan& plan = station_->currentPlan();
     resultPanel_->showOutcome(o, op::qualityChecks(o, station_->meanTilt(), plan.site.latitude_rad));
+    QTimer::singleShot(0, this, &MainWindow::showResultBox);  // once the panel has its new size
     progress_->setValue(o.state == session::SessionState::Done ? 1000 : progress_->value());
     progress_->setFormat(stateLabel(o.state));
     if (o.state == session::SessionState::Failed && o.reason != lastError_)

@@ -16,6 +16,8 @@
 #include "ui/settings_dialog.h"
 
 class QActionGroup;
+class QGroupBox;
+class QScrollArea;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -91,6 +93,7 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    void showResultBox();
     void buildActions();
     void buildLayout();
     void retranslate();
@@ -129,7 +132,9 @@ private:
     QLabel* linkLabel_ = nullptr;
     QLabel* counters_ = nullptr;
     session::SessionState sessionState_ = session::SessionState::Idle;
-    QString stateDetail_;  // of the last session state (shown again after a language switch)
+    QString stateDetail_;
+    QScrollArea* leftScroll_ = nullptr;
+    QGroupBox* resultBox_ = nullptr;  // of the last session state (shown again after a language switch)
     op::LinkState linkState_ = op::LinkState::Disconnected;
     // Actions.
     QMenu *fileMenu_ = nullptr, *sessionMenu_ = nullptr, *viewMenu_ = nullptr, *unitMenu_ = nullptr,

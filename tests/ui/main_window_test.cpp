@@ -6,7 +6,9 @@
 
 #include <QAction>
 #include <QFile>
+#include <QLabel>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -17,6 +19,7 @@
 #include "app/operator/app_settings.h"
 #include "devices/simulated/simulated_instrument.h"
 #include "gui_app.h"
+#include "ui/archive_browser.h"
 #include "ui/connection_dialog.h"
 #include "ui/help_actions.h"
 #include "ui/live_plots_panel.h"
@@ -285,6 +288,62 @@ TEST(MainWindow, HelpFindsTheManualAndListsTheShortcuts) {
     const QString all = lines.join('\n');
     for (const char* expected : {"F5\tFind North", "Ctrl+4\t", "Ctrl+K\tConnect", "\tManual"})
         EXPECT_TRUE(all.contains(QString::fromUtf8(expected))) << expected << " not in\n" << all.toStdString();
+}
+
+// A 1280x720 laptop screen: after a session the result, its sigma and every quality light are
+// on screen without scrolling, with the archive docked the window still fits, and the state
+// text after Abort is not cut off. NF_SCREENSHOT_DIR=dir keeps the pictures.
+TEST(MainWindow, FitsA1280x720ScreenWithResultSigmaAndEveryLightVisible) {
+    Gui g(300.0);
+    MainWindow& w = *g.window;
+    w.resize(1280, 720);
+    QCoreApplication::processEvents();
+    g.clickFind();
+    ASSERT_TRUE(waitFor([&] { return g.outcome.has_value(); }, 60000));
+    QCoreApplication::processEvents();
+    const auto visibleInWindow = [&w](const QWidget* child) {
+        // The part of the child the window shows: clipped by every scroll area on the way.
+        const QRect inWindow(child->mapTo(&w, QPoint(0, 0)), child->size());
+        return child->isVisible() && !child->visibleRegion().isEmpty() &&
+               child->visibleRegion().boundingRect().size() == child->size() && QRect(QPoint(0, 0), w.size()).contains(inWindow);
+    };
+    const QStringList names = {"azimuth", "sigma"};
+    for (const QString& n : names) {
+        const QLabel* l = w.resultPanel()->findChild<QLabel*>(n);
+        ASSERT_NE(l, nullptr) << n.toStdString();
+        EXPECT_TRUE(visibleInWindow(l)) << n.toStdString() << " is not fully on screen at 1280x720";
+    }
+    const QList<QLabel*> lights = w.resultPanel()->findChildren<QLabel*>(QRegularExpression(QStringLiteral("^qaLight")));
+    ASSERT_GE(lights.size(), 5);
+    for (const QLabel* l : lights) EXPECT_TRUE(visibleInWindow(l)) << l->objectName().toStdString() << " needs scrolling";
+    const QString dir = qEnvironmentVariable("NF_SCREENSHOT_DIR");
+    if (!dir.isEmpty()) w.grab().save(dir + "/main-window-1280x720.png");
+
+    // The archive docked: the window's minimum height still fits the screen.
+    w.archiveBrowser()->parentWidget()->show();
+    QCoreApplication::processEvents();
+    EXPECT_LE(w.minimumSizeHint().height(), 720);
+    EXPECT_LE(w.minimumSize().height(), 720);
+    w.resize(1280, 720);
+    QCoreApplication::processEvents();
+    EXPECT_LE(w.height(), 720);
+    if (!dir.isEmpty()) w.grab().save(dir + "/main-window-1280x720-archive.png");
+    w.archiveBrowser()->parentWidget()->hide();
+
+    // After Abort the whole state text is readable (word-wrapped, not cut).
+    g.outcome.reset();
+    g.clickFind();
+    ASSERT_TRUE(waitFor([&] { return w.station().sessionState() == session::SessionState::Acquiring; }, 30000));
+    w.abortSession();
+    ASSERT_TRUE(waitFor([&] { return g.outcome.has_value(); }, 30000));
+    QCoreApplication::processEvents();
+    const QLabel* state = w.findChild<QLabel*>(QStringLiteral("sessionState"));
+    ASSERT_NE(state, nullptr);
+    EXPECT_TRUE(visibleInWindow(state));
+    EXPECT_GE(state->height(), state->heightForWidth(state->width())) << state->text().toStdString();
+    const QLabel* sigma = w.resultPanel()->findChild<QLabel*>(QStringLiteral("sigma"));
+    EXPECT_GE(sigma->height(), sigma->heightForWidth(sigma->width())) << sigma->text().toStdString();
+    EXPECT_TRUE(visibleInWindow(sigma));
 }
 
 }  // namespace
