@@ -102,6 +102,15 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile, 
         return 1;
     }
     ok &= save(&window, directory, QStringLiteral("main-done.png"));
+    // A 1280x720 laptop screen: the result box is brought into view after a session.
+    {
+        const QSize size = window.size();
+        window.resize(1280, 720);
+        settle(400);
+        ok &= save(&window, directory, QStringLiteral("main-1280x720.png"));
+        window.resize(size);
+        settle(200);
+    }
 
     // Two more sessions (one with reversal) so that the archive has something to browse.
     window.sessionPanel()->setReversal(true);
