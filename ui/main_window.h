@@ -68,6 +68,9 @@ public:
 
     void setAngleUnit(units::AngleUnit unit);
     units::AngleUnit angleUnit() const { return unit_; }
+    /// Scroll the left column so that Find North, the state and the whole result box show
+    /// (a small screen: done when a session starts and ends).
+    void showResultBox();
     /// Connect with this choice (the connection dialog's OK does this).
     void connectInstrument(const ConnectionChoice& choice);
     /// Take a calibration the calibration dialog accepted (or one loaded at start).
@@ -93,7 +96,6 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
-    void showResultBox();
     void buildActions();
     void buildLayout();
     void retranslate();

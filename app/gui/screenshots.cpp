@@ -106,7 +106,9 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile, 
     {
         const QSize size = window.size();
         window.resize(1280, 720);
-        settle(400);
+        settle(200);
+        window.showResultBox();
+        settle(200);
         ok &= save(&window, directory, QStringLiteral("main-1280x720.png"));
         window.resize(size);
         settle(200);
