@@ -202,6 +202,9 @@ TEST(GuiOnXcb, PlotsOnScreenMatchAFreshRenderAfterALiveSession) {
     settle(500);
     QScreen* screen = w->screen();
     ASSERT_NE(screen, nullptr);
+    // NF_XCB_TEST_KEEP=dir keeps what the X server shows of the whole window, to look at.
+    if (!qEnvironmentVariableIsEmpty("NF_XCB_TEST_KEEP"))
+        screen->grabWindow(w->winId()).save(qEnvironmentVariable("NF_XCB_TEST_KEEP") + "/window-on-xcb.png");
     for (ChartsTimePlot* p : livePlots(*w)) {
         const QPoint at = p->mapTo(w.get(), QPoint(0, 0));
         const QImage onScreen =
