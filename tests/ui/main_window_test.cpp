@@ -17,6 +17,7 @@
 #include <cmath>
 
 #include "app/operator/app_settings.h"
+#include "app/operator/calibration_loader.h"
 #include "devices/simulated/simulated_instrument.h"
 #include "gui_app.h"
 #include "ui/archive_browser.h"
@@ -344,6 +345,29 @@ TEST(MainWindow, FitsA1280x720ScreenWithResultSigmaAndEveryLightVisible) {
     const QLabel* sigma = w.resultPanel()->findChild<QLabel*>(QStringLiteral("sigma"));
     EXPECT_GE(sigma->height(), sigma->heightForWidth(sigma->width())) << sigma->text().toStdString();
     EXPECT_TRUE(visibleInWindow(sigma));
+}
+
+// An aborted compensated session keeps, in its archive record, the calibration it was
+// compensated with (its report said "Calibration: none" while the window showed a compensated
+// value).
+TEST(MainWindow, AbortedCompensatedSessionRecordsItsCalibration) {
+    Gui g(50.0);
+    op::LoadedCalibration cal;
+    ASSERT_EQ(op::loadCalibration(QStringLiteral(NF_TEST_DATA_DIR "/paper_eq12.json"), op::kDefaultCsvOrder, cal), QString());
+    g.window->applyCalibration(cal);
+    g.window->sessionPanel()->setCompensation(true);
+    g.clickFind();
+    ASSERT_TRUE(waitFor([&] { return g.window->station().sessionState() == session::SessionState::Acquiring; }, 30000));
+    ASSERT_TRUE(waitFor([&] { return g.window->resultPanel()->azimuthText() != QStringLiteral("—"); }, 30000));
+    g.window->abortSession();
+    ASSERT_TRUE(waitFor([&] { return g.outcome.has_value(); }, 30000));
+    EXPECT_EQ(g.outcome->state, session::SessionState::Aborted);
+    ASSERT_GT(g.archivedId, 0);
+    const auto rec = g.window->station().archive()->session(g.archivedId);
+    ASSERT_TRUE(rec.has_value());
+    EXPECT_TRUE(rec->plan.compensation);
+    EXPECT_FALSE(rec->calibration.sha256.isEmpty());
+    EXPECT_EQ(rec->calibration.name, cal.identity().name);
 }
 
 }  // namespace
