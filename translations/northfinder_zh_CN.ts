@@ -402,6 +402,26 @@
         <source>requested, but none was recorded</source>
         <translation>已要求补偿，但未记录标定</translation>
     </message>
+    <message>
+        <source>Quality checks</source>
+        <translation>质量检查</translation>
+    </message>
+    <message>
+        <source>✓ pass</source>
+        <translation>✓ 合格</translation>
+    </message>
+    <message>
+        <source>⚠ warning</source>
+        <translation>⚠ 警告</translation>
+    </message>
+    <message>
+        <source>✗ fail</source>
+        <translation>✗ 不合格</translation>
+    </message>
+    <message>
+        <source>not judged</source>
+        <translation>未判定</translation>
+    </message>
 </context>
 <context>
     <name>nf::ui::ArchiveBrowser</name>

@@ -1,5 +1,7 @@
 #include "app/operator/reprocess.h"
 
+#include "app/operator/quality_of_record.h"
+
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -189,6 +191,7 @@ QString loadReportSession(archive::Archive& archive, qint64 sessionId, bool with
     rs.session = *session;
     rs.results = archive.results(sessionId);
     if (!archive.lastError().isEmpty()) return archive.lastError();
+    if (!rs.results.isEmpty()) rs.quality = qaMarks(qualityChecks(rs.session, rs.results.last()));
     QString problem;
     if (withPlots) {
         if (rs.results.isEmpty()) {

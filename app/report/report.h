@@ -15,6 +15,15 @@
 
 namespace nf::report {
 
+/// One quality check as the report prints it: the figure and its pass / warning / fail mark
+/// (judged by the application's quality checks, which the report does not know).
+struct QaMark {
+    enum class Level { Unknown, Pass, Warning, Fail };
+    QString title;
+    QString value;
+    Level level = Level::Unknown;
+};
+
 struct ReportSession {
     archive::SessionRecord session;
     QList<archive::ResultRecord> results;  ///< oldest first; the newest is "the" result
@@ -22,6 +31,8 @@ struct ReportSession {
     /// (time s, rad/s), as recomputed from the raw data.
     std::vector<std::array<double, 3>> convergence;
     std::vector<std::array<double, 2>> residuals;
+    /// The quality checks of the newest result (empty: none printed).
+    QList<QaMark> quality;
 };
 
 /// Mean, standard deviation and spread of the latest azimuths of sessions (circular mean).

@@ -130,6 +130,26 @@ QString resultRows(const archive::ResultRecord& r) {
     return h;
 }
 
+// Each check with its mark in words (and colour), so that a red figure is not printed plainly
+// and the text layer says it too.
+QString qualityRows(const QList<QaMark>& marks) {
+    if (marks.isEmpty()) return {};
+    QString h = row(Pdf::tr("Quality checks"), QString());
+    for (const QaMark& m : marks) {
+        QString mark;
+        const char* colour = "#444444";
+        switch (m.level) {
+        case QaMark::Level::Pass: mark = Pdf::tr("✓ pass"); colour = "#2e7d32"; break;
+        case QaMark::Level::Warning: mark = Pdf::tr("⚠ warning"); colour = "#b26a00"; break;
+        case QaMark::Level::Fail: mark = Pdf::tr("✗ fail"); colour = "#b00020"; break;
+        case QaMark::Level::Unknown: mark = Pdf::tr("not judged"); break;
+        }
+        h += row(m.title, QStringLiteral("%1 &nbsp; <span style='color:%2'><b>%3</b></span>")
+                              .arg(esc(m.value), QLatin1String(colour), esc(mark)));
+    }
+    return h;
+}
+
 // The calibration a result was computed with: a reprocess names its own in its options
 // ("calibration", "calibration_file"); a live result used the session's.
 QString calibrationText(const archive::SessionRecord& s, const QList<archive::ResultRecord>& results) {
@@ -175,6 +195,7 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
                                      .arg(s.plan.compensation ? Pdf::tr(", compensated") : QString()));
     if (!s.notes.isEmpty()) h += row(Pdf::tr("Notes"), esc(s.notes));
     if (!rs.results.isEmpty()) h += resultRows(rs.results.last());
+    h += qualityRows(rs.quality);
     h += "</table>";
     if (rs.convergence.size() >= 2) {
         const double final = rs.convergence.back()[1];

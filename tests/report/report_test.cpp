@@ -172,5 +172,21 @@ TEST(Report, PdfNamesTheCalibrationOfAReprocessAndLeavesNoDashForAnEmptySite) {
     EXPECT_FALSE(body.contains(QRegularExpression(QStringLiteral("Calibration\\s+none")))) << body.toStdString();
 }
 
+// The quality figures carry their pass / fail mark in the PDF (a red Earth-rate ratio was
+// printed plainly).
+TEST(Report, PdfMarksTheQualityChecks) {
+    guiApp();
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath("report.pdf");
+    ReportSession s = sample(1, 226.537);
+    s.quality = {{"Earth rate", "1.280", QaMark::Level::Fail}, {"Residuals", "0.224\"", QaMark::Level::Pass},
+                 {"Level tilt", "30.0\"", QaMark::Level::Warning}};
+    ASSERT_EQ(writePdf(pdf, {s}), QString());
+    const QString body = pdfText(pdf);
+    EXPECT_TRUE(body.contains(QRegularExpression(QStringLiteral("1\\.280\\s+✗ fail")))) << body.toStdString();
+    EXPECT_TRUE(body.contains(QRegularExpression(QStringLiteral("0\\.224\"\\s+✓ pass")))) << body.toStdString();
+    EXPECT_TRUE(body.contains(QStringLiteral("⚠ warning"))) << body.toStdString();
+}
+
 }  // namespace
 }  // namespace nf::report
