@@ -121,6 +121,16 @@ void ArchiveBrowser::retranslate() {
     filter_->setToolTip(tr("Show only the sessions whose station, site, notes or state contain this text"));
     exportButton_->setText(tr("Export"));
     exportButton_->setToolTip(tr("Export the selected sessions: PDF report, CSV, JSON or raw data"));
+    if (!convergencePlot_) return;  // not built yet
+    convergencePlot_->setTitle(tr("Azimuth convergence (minus the final value, ±1σ)"));
+    convergencePlot_->setBandName(convergenceBand_, tr("±1σ"));
+    convergencePlot_->setSeriesName(convergenceSeries_, tr("azimuth"));
+    residualPlot_->setTitle(tr("Residual rate (1 s means)"));
+    residualPlot_->setAxisTitles(tr("time (s)"), tr("residual (°/h)"));
+    residualPlot_->setSeriesName(residualSeries_, tr("residual"));
+    // The details and the axis titles are texts built from the session: build them again.
+    setAngleUnit(unit_);
+    if (shownId_ <= 0) details_->setHtml(tr("<p>Select a session to see its details.</p>"));
 }
 
 void ArchiveBrowser::changeEvent(QEvent* event) {
@@ -193,12 +203,16 @@ void ArchiveBrowser::buildLayout() {
     residualSeries_ = residualPlot_->addSeries(tr("residual"), QColor(160, 40, 40));
     // Below about 200 px Qt Charts elides the axis labels of a plot with a legend.
     convergencePlot_->setMinimumHeight(200);
-    residualPlot_->setMinimumHeight(180);
+    residualPlot_->setMinimumHeight(200);
 
+    // The two plots side by side under the details: stacked, their minimum heights made the
+    // docked archive ask for 904 px of window, more than a 1280x720 screen has.
+    auto* plotsRow = new QSplitter(Qt::Horizontal, this);
+    plotsRow->addWidget(convergencePlot_);
+    plotsRow->addWidget(residualPlot_);
     auto* right = new QSplitter(Qt::Vertical, this);
     right->addWidget(details_);
-    right->addWidget(convergencePlot_);
-    right->addWidget(residualPlot_);
+    right->addWidget(plotsRow);
     auto* rightBox = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(rightBox);
     rightLayout->setContentsMargins(0, 0, 0, 0);
@@ -212,7 +226,6 @@ void ArchiveBrowser::buildLayout() {
     split->setStretchFactor(1, 1);
     right->setStretchFactor(0, 2);
     right->setStretchFactor(1, 3);
-    right->setStretchFactor(2, 3);
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
@@ -484,10 +497,10 @@ QString ArchiveBrowser::sessionLabel(qint64 id) const {
     const int r = model_->rowOf(id);
     if (r < 0) return tr("session %1").arg(id);
     const archive::SessionSummary& s = model_->summary(r);
-    return tr("session %1 (%2, %3)")
-        .arg(id)
-        .arg(s.siteName.isEmpty() ? s.stationId : s.siteName)
-        .arg(localTime(s.createdUtc));
+    const QString where = s.siteName.isEmpty() ? s.stationId : s.siteName;
+    // Neither a site nor a station: no empty field before the date.
+    if (where.isEmpty()) return tr("session %1 (%2)").arg(id).arg(localTime(s.createdUtc));
+    return tr("session %1 (%2, %3)").arg(id).arg(where).arg(localTime(s.createdUtc));
 }
 
 void ArchiveBrowser::askReprocess() {

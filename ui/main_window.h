@@ -16,6 +16,8 @@
 #include "ui/settings_dialog.h"
 
 class QActionGroup;
+class QGroupBox;
+class QScrollArea;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -66,6 +68,9 @@ public:
 
     void setAngleUnit(units::AngleUnit unit);
     units::AngleUnit angleUnit() const { return unit_; }
+    /// Scroll the left column so that Find North, the state and the whole result box show
+    /// (a small screen: done when a session starts and ends).
+    void showResultBox();
     /// Connect with this choice (the connection dialog's OK does this).
     void connectInstrument(const ConnectionChoice& choice);
     /// Take a calibration the calibration dialog accepted (or one loaded at start).
@@ -129,13 +134,17 @@ private:
     QLabel* linkLabel_ = nullptr;
     QLabel* counters_ = nullptr;
     session::SessionState sessionState_ = session::SessionState::Idle;
+    QString stateDetail_;
+    QScrollArea* leftScroll_ = nullptr;
+    QGroupBox* resultBox_ = nullptr;  // of the last session state (shown again after a language switch)
     op::LinkState linkState_ = op::LinkState::Disconnected;
     // Actions.
     QMenu *fileMenu_ = nullptr, *sessionMenu_ = nullptr, *viewMenu_ = nullptr, *unitMenu_ = nullptr,
           *helpMenu_ = nullptr, *exportMenu_ = nullptr;
     QAction *connectAction_ = nullptr, *disconnectAction_ = nullptr, *calibrationAction_ = nullptr,
             *settingsAction_ = nullptr, *quitAction_ = nullptr, *findAction_ = nullptr, *abortAction_ = nullptr,
-            *archiveAction_ = nullptr, *aboutAction_ = nullptr, *pauseAction_ = nullptr;
+            *archiveAction_ = nullptr, *aboutAction_ = nullptr, *pauseAction_ = nullptr,
+            *manualAction_ = nullptr, *shortcutsAction_ = nullptr;
     QMenu* toolsMenu_ = nullptr;
     QAction *calibrateAction_ = nullptr, *budgetAction_ = nullptr;
     QList<QAction*> exportActions_;

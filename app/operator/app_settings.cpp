@@ -17,8 +17,30 @@ using nf::units::AngleUnit;
 using Backend = nf::devices::DeviceSettings::Backend;
 
 // Keys, in the units a person reads in the file.
-constexpr const char* kAngleUnit = "general/angle_unit";
-constexpr const char* kLanguage = "general/language";
+// Not "general/...": QSettings' INI format reserves the section [General] for keys without a
+// group and writes a group "general" as [%General], which it reads back as "General/". A
+// store then held both spellings, wrote two [%General] sections, and a restart read the
+// stale one (a unit chosen with Ctrl+4 came back as degrees).
+constexpr const char* kAngleUnit = "display/angle_unit";
+constexpr const char* kLanguage = "display/language";
+// Where earlier versions kept them (read when the new key is missing, removed on write).
+constexpr const char* kLegacyGroups[] = {"general/", "General/"};
+
+QVariant withLegacy(const QSettings& s, const char* key) {
+    const QString k = QLatin1String(key);
+    if (s.contains(k)) return s.value(k);
+    const QString leaf = k.section(QLatin1Char('/'), 1);
+    for (const char* g : kLegacyGroups)
+        if (s.contains(QLatin1String(g) + leaf)) return s.value(QLatin1String(g) + leaf);
+    return {};
+}
+
+void setWithoutLegacy(QSettings& s, const char* key, const QVariant& value) {
+    const QString leaf = QString::fromLatin1(key).section(QLatin1Char('/'), 1);
+    for (const char* g : kLegacyGroups) s.remove(QLatin1String(g) + leaf);
+    s.setValue(QLatin1String(key), value);
+}
+constexpr const char* kOpenGlPlots = "display/opengl_plots";
 constexpr const char* kSiteName = "site/name";
 constexpr const char* kSiteLatitude = "site/latitude_deg";
 constexpr const char* kSiteLongitude = "site/longitude_deg";
@@ -44,6 +66,7 @@ constexpr const char* kMaxEarthRateError = "quality/max_earth_rate_error";
 constexpr const char* kMaxResidualFactor = "quality/max_residual_factor";
 constexpr const char* kMaxSigmaFactor = "quality/max_sigma_factor";
 constexpr const char* kSimEncoderError = "simulator/encoder_error";
+constexpr const char* kSimTimeScale = "simulator/time_scale";
 constexpr const char* kDuration = "session/duration_s";
 constexpr const char* kReversal = "session/reversal";
 constexpr const char* kCompensation = "session/compensation";
@@ -123,6 +146,8 @@ QString validate(const DeviceChoice& d) {
                                     : QStringLiteral("simulator true azimuth: not a finite number");
     const double arw = nf::units::radPerSqrtSecToDegPerSqrtHour(d.simArw_rad_sqrt_s);
     if (!within(arw, 0.0, 10.0)) return outOfRange(QStringLiteral("simulator ARW"), arw, 0, 10, QStringLiteral("deg/sqrt(h)"));
+    if (!within(d.simTimeScale, 0.1, 1000.0))
+        return outOfRange(QStringLiteral("simulator speed"), d.simTimeScale, 0.1, 1000, QStringLiteral("x real time"));
     return {};
 }
 
@@ -148,29 +173,34 @@ double AppSettings::number(const char* key, double fallback, double lo, double h
 }
 
 AngleUnit AppSettings::angleUnit() const {
-    const std::string text = settings_->value(QLatin1String(kAngleUnit)).toString().toStdString();
+    const std::string text = withLegacy(*settings_, kAngleUnit).toString().toStdString();
     const auto u = nf::units::parseAngleUnit(text);
     return u && displayUnit(*u) ? *u : AngleUnit::Degrees;
 }
 
 QString AppSettings::setAngleUnit(AngleUnit unit) {
     if (!displayUnit(unit)) return QStringLiteral("angle unit: only deg, dms, mil and gon are display units");
-    settings_->setValue(QLatin1String(kAngleUnit), QString::fromLatin1(nf::units::angleUnitName(unit).data(),
-                                                                      static_cast<qsizetype>(nf::units::angleUnitName(unit).size())));
+    setWithoutLegacy(*settings_, kAngleUnit,
+                     QString::fromLatin1(nf::units::angleUnitName(unit).data(),
+                                         static_cast<qsizetype>(nf::units::angleUnitName(unit).size())));
     return {};
 }
 
 QString AppSettings::language() const {
-    const QString l = settings_->value(QLatin1String(kLanguage)).toString();
+    const QString l = withLegacy(*settings_, kLanguage).toString();
     return knownLanguage(l) ? l : QStringLiteral("system");
 }
 
 QString AppSettings::setLanguage(const QString& language) {
     if (!knownLanguage(language))
         return QStringLiteral("language: expected \"system\", \"en\" or \"zh_CN\" (found \"%1\")").arg(language);
-    settings_->setValue(QLatin1String(kLanguage), language);
+    setWithoutLegacy(*settings_, kLanguage, language);
     return {};
 }
+
+bool AppSettings::openGlPlots() const { return flag(*settings_, kOpenGlPlots, false); }
+
+void AppSettings::setOpenGlPlots(bool on) { settings_->setValue(QLatin1String(kOpenGlPlots), on); }
 
 SiteSettings AppSettings::defaultSite() const {
     const SiteSettings d;
@@ -283,6 +313,7 @@ DeviceChoice AppSettings::devices() const {
     c.simAzimuth_rad = az < 360.0 ? degToRad(az) : d.simAzimuth_rad;
     c.simArw_rad_sqrt_s = degPerSqrtHourToRadPerSqrtSec(number(kSimArw, radPerSqrtSecToDegPerSqrtHour(d.simArw_rad_sqrt_s), 0.0, 10.0));
     c.simEncoderError = flag(*settings_, kSimEncoderError, d.simEncoderError);
+    c.simTimeScale = number(kSimTimeScale, d.simTimeScale, 0.1, 1000.0);
     return c;
 }
 
@@ -298,6 +329,7 @@ QString AppSettings::setDevices(const DeviceChoice& c) {
     settings_->setValue(QLatin1String(kSimAzimuth), radToDeg(c.simAzimuth_rad));
     settings_->setValue(QLatin1String(kSimArw), radPerSqrtSecToDegPerSqrtHour(c.simArw_rad_sqrt_s));
     settings_->setValue(QLatin1String(kSimEncoderError), c.simEncoderError);
+    settings_->setValue(QLatin1String(kSimTimeScale), c.simTimeScale);
     return {};
 }
 

@@ -18,6 +18,15 @@
 
 namespace nf::report {
 
+/// One quality check as the report prints it: the figure and its pass / warning / fail mark
+/// (judged by the application's quality checks, which the report does not know).
+struct QaMark {
+    enum class Level { Unknown, Pass, Warning, Fail };
+    QString title;
+    QString value;
+    Level level = Level::Unknown;
+};
+
 struct ReportSession {
     archive::SessionRecord session;
     QList<archive::ResultRecord> results;  ///< oldest first; the newest is "the" result
@@ -27,6 +36,8 @@ struct ReportSession {
     std::vector<std::array<double, 2>> residuals;
     /// Encoder harmonics k >= 2 in the residuals, recomputed from the raw data with the plots.
     std::optional<TurntableHarmonicsVerdict> harmonics;
+    /// The quality checks of the newest result (empty: none printed).
+    QList<QaMark> quality;
 };
 
 /// Mean, standard deviation and spread of the latest azimuths of sessions (circular mean).
