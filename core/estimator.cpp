@@ -130,7 +130,7 @@ Eigen::VectorXd vec(const std::array<double, 4>& v, const ActiveSet& a) {
 
 // Mean squared block residual and mean block duration of one block family.
 struct BlockMoments {
-    double meanSquare = 0.0, meanTime = 0.0, blocks = 0.0;
+    double meanSquare = 0.0, meanTime = 0.0, meanWhite = 0.0, blocks = 0.0;
 };
 
 BlockMoments blockMoments(const NoiseSums& n, const ActiveSet& a, const Eigen::VectorXd& x) {
@@ -141,6 +141,7 @@ BlockMoments blockMoments(const NoiseSums& n, const ActiveSet& a, const Eigen::V
     const double sumSquares = n.yy - 2.0 * x.dot(gy) + x.dot(g * x);
     m.meanSquare = std::max(0.0, sumSquares) / n.blocks;
     m.meanTime = n.time / n.blocks;
+    m.meanWhite = n.white / n.blocks;
     m.blocks = n.blocks;
     return m;
 }
@@ -164,7 +165,7 @@ NormalSums& NormalSums::operator-=(const NormalSums& o) {
 NoiseSums& NoiseSums::operator+=(const NoiseSums& o) {
     for (std::size_t i = 0; i < gg.size(); ++i) gg[i] += o.gg[i];
     for (std::size_t i = 0; i < gy.size(); ++i) gy[i] += o.gy[i];
-    yy += o.yy; time += o.time; blocks += o.blocks;
+    yy += o.yy; time += o.time; white += o.white; blocks += o.blocks;
     return *this;
 }
 
@@ -196,8 +197,10 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
         atLastCrossing += later.atLastCrossing;
     }
     total += later.total;
-    shortBlocks += later.shortBlocks;
-    longBlocks += later.longBlocks;
+    pairs += later.pairs;
+    quads += later.quads;
+    angleSecondDiffSq += later.angleSecondDiffSq;
+    angleSecondDiffs += later.angleSecondDiffs;
 }
 
 std::size_t DirectionSums::retract(std::size_t n) {
@@ -258,12 +261,14 @@ void DirectionSums::pushIncrements(const IncrementBatch& inc, std::size_t from, 
     }
 }
 
-NormalSums DirectionSums::taperedWindow(bool wholeTurns) const {
+NormalSums DirectionSums::taperedWindow(bool wholeTurns, std::size_t taper, std::size_t* used) const {
     NormalSums w = window(wholeTurns);
+    if (used) *used = 0;
     if (taperLength <= 0) return w;
     // Short data get a proportionally shorter ramp, leaving at least half untapered.
-    const std::size_t m = std::min(static_cast<std::size_t>(taperLength), static_cast<std::size_t>(w.count / 4));
+    const std::size_t m = std::min({taper, static_cast<std::size_t>(taperLength), static_cast<std::size_t>(w.count / 4)});
     if (m < 2) return w;
+    if (used) *used = m;
     const std::vector<RawIncrement> end = wholeTurns ? trailCross : trail();
     applyTaper(w, wholeTurns ? leadCross : lead, m, false);
     applyTaper(w, end, m, true);
@@ -285,15 +290,15 @@ Estimator::Estimator(const Site& site, const Instrument& instrument, const Estim
     horizontalScale_ = kEarthRate * std::cos(site.latitude_rad) * std::cos(instrument.tilt_rad);
     taper_ = options.noiseBlockSamples > 0 ? options.noiseBlockSamples
                                            : std::max(64, static_cast<int>(std::lround(instrument.sample_rate_hz)));
-    longBlock_.length = taper_ / instrument.sample_rate_hz;
-    shortBlock_.length = longBlock_.length / 8.0;
+    block_.length = taper_ / instrument.sample_rate_hz;
     options_.deadBandRate_rad_s = std::max(options_.deadBandRate_rad_s, 1e-6);
     compensating_ = !options_.compensation.empty();
     // The boundary taper: long enough to average the end terms of the pulse quantisation
     // down ~sqrt(12*n)-fold, short against a turn so that the window stays flat for the
     // encoder's harmonics (a ramp of length tau leaks them by ~tau/T; 0.1 s keeps that at a
     // few arcsec on a 3-minute reversal of the paper's eq. 12 turntable, where 1 s cost 40").
-    pos_.taperLength = neg_.taperLength = std::max(16, taper_ / 10);
+    minTaper_ = std::max(16, taper_ / 10);
+    pos_.taperLength = neg_.taperLength = kLongestTaperFactor * minTaper_;
     // The ring also holds what an acceleration onset may take back, so that a full taper's
     // worth remains after a retraction.
     pos_.ringCapacity = neg_.ringCapacity =
@@ -316,7 +321,8 @@ double Estimator::boundary(const BlockState& b, std::int64_t k) const {
     // its length through frac(samples * pulses-per-sample); varying the length averages it
     // to the same value in both families. A hash of k (not a running sequence) keeps the
     // layout the same however a file is cut into chunks.
-    std::uint64_t h = static_cast<std::uint64_t>(k) * 0x9E3779B97F4A7C15ull + (b.length < longBlock_.length ? 1 : 2);
+    (void)b;
+    std::uint64_t h = static_cast<std::uint64_t>(k) * 0x9E3779B97F4A7C15ull + 2;
     h ^= h >> 31;
     h *= 0xBF58476D1CE4E5B9ull;
     h ^= h >> 29;
@@ -331,22 +337,108 @@ void Estimator::moveBlockTo(BlockState& b, double t) {
     b.end = boundary(b, k + 1);
 }
 
-void Estimator::addBlock(BlockState& block, NoiseSums& sums) {
-    addOuter(sums.gg, block.h.data(), 1.0);
-    for (std::size_t i = 0; i < 4; ++i) sums.gy[i] += block.h[i] * block.y;
-    sums.yy += block.y * block.y;
-    sums.time += block.t;
-    sums.blocks += 1.0;
-    block.h = {};
-    block.y = block.t = 0.0;
-    block.n = 0;
+namespace {
+
+// One weighted window sum d = sum(coef_k * form_k) into (sign +1) or out of (-1) the noise
+// statistics.
+void addWindow(NoiseSums& sums, const double* coefS, const double* coefR, const BlockForm* const* forms, int count,
+               double time, double white, double sign) {
+    double z = 0.0;
+    double g[4] = {0, 0, 0, 0};
+    for (int k = 0; k < count; ++k) {
+        z += coefS[k] * forms[k]->sy + coefR[k] * forms[k]->ry;
+        for (std::size_t i = 0; i < 4; ++i) g[i] += coefS[k] * forms[k]->sh[i] + coefR[k] * forms[k]->rh[i];
+    }
+    addOuter(sums.gg, g, sign);
+    for (std::size_t i = 0; i < 4; ++i) sums.gy[i] += sign * g[i] * z;
+    sums.yy += sign * z * z;
+    sums.time += sign * time;
+    sums.white += sign * white;
+    sums.blocks += sign;
+}
+
+// Triangle over two blocks: g rises 0 -> 1 through the first (R) and falls back through the
+// second (S - R). sum(g^2*dt) = (T1 + T2)/3; sum(dg^2) = 1/n1 + 1/n2.
+void addPair(NoiseSums& sums, const BlockForm& a, const BlockForm& b, double sign) {
+    const BlockForm* forms[2] = {&a, &b};
+    const double cs[2] = {0.0, 1.0}, cr[2] = {1.0, -1.0};
+    addWindow(sums, cs, cr, forms, 2, (a.time + b.time) / 3.0, 1.0 / a.count + 1.0 / b.count, sign);
+}
+
+// Triangle over four: g = p/2, (1 + p)/2, 1 - p/2, (1 - p)/2. sum(g^2*dt) = (T1 + 7*T2 +
+// 7*T3 + T4)/12; sum(dg^2) = (1/n1 + ... + 1/n4)/4.
+void addQuad(NoiseSums& sums, const BlockForm* const* forms, double sign) {
+    const double cs[4] = {0.0, 0.5, 1.0, 0.5}, cr[4] = {0.5, 0.5, -0.5, -0.5};
+    const double time = (forms[0]->time + 7.0 * forms[1]->time + 7.0 * forms[2]->time + forms[3]->time) / 12.0;
+    const double white =
+        0.25 * (1.0 / forms[0]->count + 1.0 / forms[1]->count + 1.0 / forms[2]->count + 1.0 / forms[3]->count);
+    addWindow(sums, cs, cr, forms, 4, time, white, sign);
+}
+
+}  // namespace
+
+BlockForm Estimator::formOf(const BlockState& block) const {
+    // The block as affine forms of X: plain sum S and the sum R weighted by p = (t - start)/T.
+    BlockForm f;
+    const double span = block.t, offset = block.start - origin_;
+    f.sy = block.y;
+    f.sh = block.h;
+    f.ry = (kDriftTimeScale * block.yt - offset * block.y) / span;
+    for (std::size_t i = 0; i < 4; ++i) f.rh[i] = (kDriftTimeScale * block.ht[i] - offset * block.h[i]) / span;
+    f.time = span;
+    f.count = static_cast<double>(block.n);
+    return f;
+}
+
+void Estimator::addForm(const BlockForm& f, DirectionSums& sums, bool pairs) {
+    if (pairs && recentCount_ >= 1) addPair(sums.pairs, recent_[static_cast<std::size_t>(recentCount_ - 1)], f, 1.0);
+    if (recentCount_ >= 3) {
+        const BlockForm* forms[4] = {&recent_[0], &recent_[1], &recent_[2], &f};
+        addQuad(sums.quads, forms, 1.0);
+    }
+    if (recentCount_ == 3) {
+        recent_[0] = recent_[1];
+        recent_[1] = recent_[2];
+        recent_[2] = f;
+    } else {
+        recent_[static_cast<std::size_t>(recentCount_++)] = f;
+    }
+}
+
+void Estimator::addBlock(BlockState& block, DirectionSums& sums) {
+    const bool usable = block.n >= 2 && block.t > 0;
+    const BlockForm f = usable ? formOf(block) : BlockForm{};
+    // The first blocks of an unbroken start, kept so that a merge can join this estimator's
+    // first block with the earlier chunk's last one (see mergeLater()).
+    if (headOpen_) {
+        if (!haveFirstBlock_) {
+            firstBlock_ = block;
+            firstBlockDirection_ = blockDirection_;
+            haveFirstBlock_ = true;
+        } else if (headCount_ < 3) {
+            head_[static_cast<std::size_t>(headCount_++)] = f;
+        }
+        if (!usable || headCount_ == 3) headOpen_ = false;
+    }
+    const double end = block.end, length = block.length;
+    block = BlockState{};
+    block.end = end;
+    block.length = length;
+    if (!usable) {
+        recentCount_ = 0;
+        return;
+    }
+    addForm(f, sums, true);
 }
 
 void Estimator::closeBlocks() {
     if (blockDirection_ == 0) return;
     DirectionSums& d = blockDirection_ > 0 ? pos_ : neg_;
-    if (shortBlock_.n > 0) addBlock(shortBlock_, d.shortBlocks);
-    if (longBlock_.n > 0) addBlock(longBlock_, d.longBlocks);
+    // A block cut short by a break still counts with its neighbour before it; none spans
+    // the break.
+    if (block_.n > 0) addBlock(block_, d);
+    recentCount_ = 0;
+    headOpen_ = false;
     blockDirection_ = 0;
 }
 
@@ -375,8 +467,11 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                 // acceleration test starts afresh (the table may now turn the other way).
                 accumulate(inc);
                 inc.n = 0;
+                if (blockDirection_ == 0 && !haveFirstBlock_) headOpen_ = false;
                 closeBlocks();
                 fastRate_ = slowRate_ = 0.0;
+                rateSamples_ = 0;
+                lastKeptDt_ = 0.0;
                 accelerating_ = false;
                 lastDirection_ = 0;
             }
@@ -396,9 +491,14 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
             if (dt > 0.0) {
                 const std::size_t k = inc.n++;
                 const double dAlpha = dMeasured - (f[i] - prevF_);
-                const double inv = 1.0 / dAlpha;
-                inc.c[k] = (s[i] - prevSin_) * inv;
-                inc.s[k] = (c[i] - prevCos_) * inv;
+                if (dAlpha != 0.0) {
+                    const double inv = 1.0 / dAlpha;
+                    inc.c[k] = (s[i] - prevSin_) * inv;
+                    inc.s[k] = (c[i] - prevCos_) * inv;
+                } else {  // no step read: the limits d(sin)/da and d(cos)/da
+                    inc.c[k] = c[i];
+                    inc.s[k] = -s[i];
+                }
                 inc.tau[k] = (0.5 * (e[i].time_s + prevTime_) - origin_) * (1.0 / kDriftTimeScale);
                 inc.y[k] = static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad - dAlpha * sinTheta_ -
                            verticalEarth_ * dt;
@@ -429,13 +529,39 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         turnAngle_ += inc.measured[i];
         updateTurnBounds();
         const double rate = inc.measured[i] / inc.dt[i];
-        // Two smoothed rates (0.05 s and 0.5 s): they part while the table accelerates.
-        if (fastRate_ == 0.0 && slowRate_ == 0.0) fastRate_ = slowRate_ = rate;
-        fastRate_ += std::min(1.0, inc.dt[i] * 20.0) * (rate - fastRate_);
-        slowRate_ += std::min(1.0, inc.dt[i] * 2.0) * (rate - slowRate_);
-        const bool slow = std::abs(rate) < deadBand;
-        const bool accelerating = options_.excludeAcceleration && std::abs(fastRate_ - slowRate_) > 0.02 * std::abs(slowRate_);
-        direction[i] = slow || accelerating ? 0 : (rate > 0 ? 1 : -1);
+        // Two smoothed rates (0.05 s and 0.5 s): they part while the table accelerates. Until
+        // their own weights take over they are the plain mean of the rates so far, so that
+        // neither starts from one reading's noise (that would look like a ramp).
+        double fastWeight = std::min(1.0, inc.dt[i] * 20.0), slowWeight = std::min(1.0, inc.dt[i] * 2.0);
+        if (rateSamples_ < kRateWarmup) {
+            const double k = 1.0 / static_cast<double>(++rateSamples_);
+            fastWeight = std::max(fastWeight, k);
+            slowWeight = std::max(slowWeight, k);
+        }
+        fastRate_ += fastWeight * (rate - fastRate_);
+        slowRate_ += slowWeight * (rate - slowRate_);
+        // The dead band and the direction follow the smoothed rate: one reading's noise (5" on a
+        // 36" step) must not cut the data, and a coarse encoder may read no step at all.
+        const bool slow = std::abs(fastRate_) < deadBand;
+        // The smoothed rates differ by noise too: white readings of sigma_e give the
+        // difference a spread of about (20 - 2)/s * sigma_e (sigma_e^2 = 1/6 of the second
+        // difference's variance). The threshold stays well clear of it (8 of that spread), so
+        // a steady table with a noisy or coarse encoder is never taken for an accelerating one.
+        const double noiseFloor = 8.0 * 18.0 * std::sqrt(secondDiffVar_ * (1.0 / 6.0));
+        const bool accelerating = options_.excludeAcceleration &&
+                                  std::abs(fastRate_ - slowRate_) > std::max(0.02 * std::abs(slowRate_), noiseFloor);
+        direction[i] = slow || accelerating ? 0 : (fastRate_ > 0 ? 1 : -1);
+        if (direction[i] != 0 && lastKeptDt_ > 0.0 && std::abs(inc.dt[i] - lastKeptDt_) < 1e-6 * lastKeptDt_) {
+            const double d2 = inc.measured[i] - lastKeptMeasured_;
+            DirectionSums& kept = direction[i] > 0 ? pos_ : neg_;
+            kept.angleSecondDiffSq += d2 * d2;
+            kept.angleSecondDiffs += 1.0;
+            double weight = std::min(1.0, inc.dt[i] * 2.0);
+            if (secondDiffSamples_ < kRateWarmup) weight = std::max(weight, 1.0 / static_cast<double>(++secondDiffSamples_));
+            secondDiffVar_ += weight * (d2 * d2 - secondDiffVar_);
+        }
+        lastKeptMeasured_ = inc.measured[i];
+        lastKeptDt_ = direction[i] != 0 ? inc.dt[i] : 0.0;
         if (accelerating && !accelerating_ && lastDirection_ != 0) {
             // The smoothed rates part only some tens of ms into a ramp: take back the
             // increments of that lead-in too, those of this batch and those already added.
@@ -457,6 +583,7 @@ void Estimator::accumulate(const IncrementBatch& inc) {
     while (i < inc.n) {
         if (direction[i] == 0) {
             ++excluded_;
+            if (blockDirection_ == 0 && !haveFirstBlock_) headOpen_ = false;  // not a clean start
             closeBlocks();
             ++i;
             continue;
@@ -468,11 +595,13 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         }
         DirectionSums& d = dir > 0 ? pos_ : neg_;
         // Close blocks whose time is up, and open the ones this increment falls in.
-        for (BlockState* b : {&shortBlock_, &longBlock_}) {
-            if (b->n > 0 && inc.time[i] >= b->end) addBlock(*b, b == &shortBlock_ ? d.shortBlocks : d.longBlocks);
-            if (b->n == 0) moveBlockTo(*b, inc.time[i]);
+        // Close the block whose time is up, and open the one this increment falls in.
+        if (block_.n > 0 && inc.time[i] >= block_.end) addBlock(block_, d);
+        if (block_.n == 0) {
+            moveBlockTo(block_, inc.time[i]);
+            block_.start = inc.time[i] - inc.dt[i];
         }
-        const double blockEnd = std::min(shortBlock_.end, longBlock_.end);
+        const double blockEnd = block_.end;
         std::size_t j = i;
         while (j < inc.n && direction[j] == dir && inc.time[j] < blockEnd) {
             if (crossing[j++]) break;
@@ -488,15 +617,19 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         t.angle += seg.angle;
         // The block sums H_B = sum dt*u and Y_B = sum Y are columns of the normal sums
         // (u2 = 1), so they come for free.
-        for (BlockState* b : {&shortBlock_, &longBlock_}) {
-            b->h[0] += seg.hh[2];
-            b->h[1] += seg.hh[5];
-            b->h[2] += seg.hh[7];
-            b->h[3] += seg.hh[8];
-            b->y += seg.hy[2];
-            b->t += seg.hh[7];
-            b->n += static_cast<int>(j - i);
-        }
+        // and so are the time-weighted ones (u3 = tau): the drift column's sums.
+        block_.h[0] += seg.hh[2];
+        block_.h[1] += seg.hh[5];
+        block_.h[2] += seg.hh[7];
+        block_.h[3] += seg.hh[8];
+        block_.ht[0] += seg.hh[3];
+        block_.ht[1] += seg.hh[6];
+        block_.ht[2] += seg.hh[8];
+        block_.ht[3] += seg.hh[9];
+        block_.y += seg.hy[2];
+        block_.yt += seg.hy[3];
+        block_.t += seg.hh[7];
+        block_.n += static_cast<int>(j - i);
         d.pushIncrements(inc, i, j);
         if (crossing[j - 1]) {
             if (!d.crossed) {
@@ -545,14 +678,54 @@ void Estimator::process(std::span<const Epoch> epochs) {
 }
 
 
+void Estimator::joinSeam(Estimator& later) {
+    // A chunk seam cuts one noise block in two: this estimator's open last block and the
+    // later one's first. Join them, so that the triangles across the seam are counted as in
+    // one pass: take the later's windows over its partial first block back out, and form the
+    // windows over the joined block with the blocks on either side.
+    if (blockDirection_ == 0 || block_.n == 0 || !later.haveFirstBlock_ ||
+        later.firstBlockDirection_ != blockDirection_ || later.firstBlock_.end != block_.end)
+        return;
+    DirectionSums& mine = blockDirection_ > 0 ? pos_ : neg_;
+    DirectionSums& theirs = blockDirection_ > 0 ? later.pos_ : later.neg_;
+    const BlockState& first = later.firstBlock_;
+    if (first.n >= 2 && first.t > 0) {
+        const BlockForm f0 = later.formOf(first);
+        if (later.headCount_ >= 1) addPair(theirs.pairs, f0, later.head_[0], -1.0);
+        if (later.headCount_ >= 3) {
+            const BlockForm* forms[4] = {&f0, &later.head_[0], &later.head_[1], &later.head_[2]};
+            addQuad(theirs.quads, forms, -1.0);
+        }
+    }
+    for (std::size_t i = 0; i < 4; ++i) {
+        block_.h[i] += first.h[i];
+        block_.ht[i] += first.ht[i];
+    }
+    block_.y += first.y;
+    block_.yt += first.yt;
+    block_.t += first.t;
+    block_.n += first.n;
+    const bool headOpen = headOpen_;
+    headOpen_ = false;  // the joined block is not this estimator's first
+    addBlock(block_, mine);
+    headOpen_ = headOpen;
+    // Windows ending on the later's next blocks that reach back across the seam.
+    for (int j = 0; j < later.headCount_ && recentCount_ > 0; ++j) addForm(later.head_[static_cast<std::size_t>(j)], mine, j == 0);
+}
+
 void Estimator::mergeLater(const Estimator& later) {
     Estimator flushedLater = later;
     flushedLater.flush();
-    flushedLater.closeBlocks();
     flush();
+    joinSeam(flushedLater);
     closeBlocks();
     pos_.mergeLater(flushedLater.pos_);
     neg_.mergeLater(flushedLater.neg_);
+    // Go on with the later's open block (closed by result() or the next merge's seam).
+    block_ = flushedLater.block_;
+    blockDirection_ = flushedLater.blockDirection_;
+    recent_ = flushedLater.recent_;
+    recentCount_ = flushedLater.recentCount_;
     epochs_ += later.epochs_;
     excluded_ += later.excluded_;
     // Continue from the later estimator's last epoch, so that streaming can go on.
@@ -566,12 +739,30 @@ void Estimator::mergeLater(const Estimator& later) {
     turnAbove_ = later.turnAbove_;
     fastRate_ = later.fastRate_;
     slowRate_ = later.slowRate_;
+    lastKeptMeasured_ = later.lastKeptMeasured_;
+    lastKeptDt_ = later.lastKeptDt_;
+    secondDiffVar_ = later.secondDiffVar_;
+    rateSamples_ = later.rateSamples_;
+    secondDiffSamples_ = later.secondDiffSamples_;
     turnBelow_ = later.turnBelow_;
+}
+
+std::size_t Estimator::taperFor(double encoderNoise_rad) const {
+    // The ramp was sized for the pulse quantisation (Q^2/12 per reading); a reading noise on
+    // the angle adds (sin(theta)*sigma_e)^2 to the ends' error. Lengthening the ramp in
+    // proportion keeps their cost the same, up to twice the noise block: a longer ramp leaks
+    // more of the encoder's higher harmonics (~ramp/T), but below the noise it saves.
+    const double q2 = instrument_.scale_factor_rad * instrument_.scale_factor_rad / 12.0;
+    const double e2 = encoderNoise_rad * sinTheta_ * encoderNoise_rad * sinTheta_;
+    const double m = static_cast<double>(minTaper_) * (1.0 + e2 / q2);
+    return static_cast<std::size_t>(std::clamp(m, static_cast<double>(minTaper_), static_cast<double>(pos_.taperLength)));
 }
 
 DirectionFit Estimator::solve(const DirectionSums& d) const {
     DirectionFit fit;
-    const NormalSums w = d.taperedWindow(options_.wholeTurns);
+    if (d.angleSecondDiffs > 0) fit.encoderNoise_rad = std::sqrt(d.angleSecondDiffSq / (6.0 * d.angleSecondDiffs));
+    std::size_t taperUsed = 0;
+    const NormalSums w = d.taperedWindow(options_.wholeTurns, taperFor(fit.encoderNoise_rad), &taperUsed);
     fit.samples = w.count;
     fit.duration_s = w.time;
     fit.turns = w.angle / kTwoPi;
@@ -609,18 +800,23 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
     const double weightedResidual = std::max(0.0, w.yy - x.dot(b));
     fit.residualRms_rad = std::sqrt(weightedResidual / w.count * (w.time / w.count));
 
-    // White-noise level from the two block families (see the header comment).
-    const BlockMoments shortM = blockMoments(d.shortBlocks, active, x);
-    const BlockMoments longM = blockMoments(d.longBlocks, active, x);
+    // White-noise level from the two triangle widths (see the header comment): their mean
+    // squares are m = N^2*t + S*v, t = sum(g^2*dt), v = sum(dg^2), solved for N^2 and S.
+    const BlockMoments pairM = blockMoments(d.pairs, active, x);
+    const BlockMoments quadM = blockMoments(d.quads, active, x);
     double n2 = -1.0;
     bool fromResiduals = false;
-    if (longM.blocks >= 8 && shortM.blocks >= 8 && longM.meanTime > 1.5 * shortM.meanTime) {
-        const double dT = longM.meanTime - shortM.meanTime;
-        n2 = (longM.meanSquare - shortM.meanSquare) / dT;
-        const double seLong = longM.meanSquare * std::sqrt(2.0 / longM.blocks);
-        const double seShort = shortM.meanSquare * std::sqrt(2.0 / shortM.blocks);
-        const double se = std::hypot(seLong, seShort) / dT;
-        fromResiduals = n2 > 2.0 * se;
+    if (pairM.blocks >= 8 && quadM.blocks >= 4) {
+        const double det = quadM.meanTime * pairM.meanWhite - pairM.meanTime * quadM.meanWhite;
+        if (det > 0) {
+            n2 = (quadM.meanSquare * pairM.meanWhite - pairM.meanSquare * quadM.meanWhite) / det;
+            // Standard errors of the mean squares: chi-square, inflated for the overlap of
+            // neighbouring windows (~1.1 for the pairs, ~2 for the fours).
+            const double sePair = pairM.meanSquare * std::sqrt(2.25 / pairM.blocks);
+            const double seQuad = quadM.meanSquare * std::sqrt(4.0 / quadM.blocks);
+            const double se = std::hypot(pairM.meanWhite * seQuad, quadM.meanWhite * sePair) / det;
+            fromResiduals = n2 > 2.0 * se;
+        }
     }
     if (fromResiduals) {
         fit.noiseSource = DirectionFit::NoiseSource::Residuals;
@@ -628,14 +824,34 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
         n2 = options_.fallbackArw_rad_sqrt_s * options_.fallbackArw_rad_sqrt_s;
         fit.noiseSource = DirectionFit::NoiseSource::Instrument;
     } else {
-        // Attribute all of the long-block variance to white noise: an upper bound.
-        const double t = longM.blocks > 0 ? longM.meanTime : w.time / w.count;
-        const double ms = longM.blocks > 0 ? longM.meanSquare : weightedResidual / w.count * (w.time / w.count);
-        n2 = ms / t;
+        // Attribute all of the widest windows' variance to white rate noise: an upper bound.
+        const BlockMoments& m = quadM.blocks > 0 ? quadM : pairM;
+        n2 = m.blocks > 0 && m.meanTime > 0 ? m.meanSquare / m.meanTime : weightedResidual / w.count;
         fit.noiseSource = DirectionFit::NoiseSource::Bound;
     }
-    fit.noiseArw_rad_sqrt_s = std::sqrt(std::max(0.0, n2));
-    const double c00 = n2 * aInv(0, 0), c01 = n2 * aInv(0, 1), c11 = n2 * aInv(1, 1);
+    n2 = std::max(0.0, n2);
+    fit.noiseArw_rad_sqrt_s = std::sqrt(n2);
+    // The reading errors' level S: what of the pairs' mean square the rate noise leaves.
+    const double readLevel =
+        pairM.blocks > 0 && pairM.meanWhite > 0 ? std::max(0.0, (pairM.meanSquare - n2 * pairM.meanTime) / pairM.meanWhite) : 0.0;
+    // Their share of Cov(X): S*A^-1*B*A^-1 with B = sum of (w*u)_i - (w*u)_i+1 squared: at each
+    // end u*u'/m (a ramp of m; 1 untapered), inside ~ d alpha^2/2 per increment on c and s.
+    Eigen::MatrixXd ends = Eigen::MatrixXd::Zero(active.k, active.k);
+    const double inner = w.count > 0 ? 0.5 * w.angle * w.angle / w.count : 0.0;
+    ends(0, 0) += inner;
+    ends(1, 1) += inner;
+    const double endWeight = taperUsed >= 2 ? 1.0 / static_cast<double>(taperUsed) : 1.0;
+    const std::vector<RawIncrement> trailing = options_.wholeTurns ? d.trailCross : d.trail();
+    const std::vector<RawIncrement>& leading = options_.wholeTurns ? d.leadCross : d.lead;
+    for (const RawIncrement* r : {leading.empty() ? nullptr : &leading.front(), trailing.empty() ? nullptr : &trailing.back()}) {
+        if (!r) continue;
+        const double u[4] = {r->c, r->s, 1.0, r->tau};
+        for (int i = 0; i < active.k; ++i)
+            for (int j = 0; j < active.k; ++j) ends(i, j) += endWeight * u[active.cols[i]] * u[active.cols[j]];
+    }
+    const Eigen::MatrixXd readCov = readLevel * (aInv * ends * aInv);
+    const double c00 = n2 * aInv(0, 0) + readCov(0, 0), c01 = n2 * aInv(0, 1) + readCov(0, 1),
+                 c11 = n2 * aInv(1, 1) + readCov(1, 1);
     fit.cov[0][0] = c00;
     fit.cov[0][1] = fit.cov[1][0] = c01;
     fit.cov[1][1] = c11;
@@ -667,6 +883,7 @@ FindResult Estimator::result() const {
         combined.positive = p;
         combined.negative = n;
         combined.excludedIncrements = excluded_;
+        combined.encoderNoise_rad = std::hypot(p.encoderNoise_rad, n.encoderNoise_rad) / std::sqrt(2.0);
         return combined;
     }
     const DirectionFit* main = nullptr;
@@ -686,6 +903,7 @@ FindResult Estimator::result() const {
     r.turns = main->turns;
     r.residualRms_rad = main->residualRms_rad;
     r.noiseArw_rad_sqrt_s = main->noiseArw_rad_sqrt_s;
+    r.encoderNoise_rad = main->encoderNoise_rad;
     return r;
 }
 

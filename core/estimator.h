@@ -14,13 +14,15 @@
 // per sample, chunks of a file can be accumulated in parallel and added, and the batch
 // estimate is the streaming estimate over the whole span.
 //
-// Uncertainty. At 1 kHz the residuals are dominated by pulse quantisation, which is
-// differenced noise: its sum over any block telescopes to less than one pulse, so it barely
-// affects phi, yet it inflates the raw residual variance ~1000-fold. The white-noise level
-// is therefore measured on residuals summed over blocks: E[r_B^2] = N^2*T_B + c, where c is
-// the (block-length independent) telescoped part. Two families of blocks (short and long,
-// with jittered lengths so that c averages the same in both) give N^2 as the slope, and
-// Cov(X) = N^2*(H'WH)^-1, sigma_phi by linearising atan2.
+// Uncertainty. At 1 kHz the residuals are dominated by reading errors of the two cumulative
+// angles (pulse quantisation, encoder noise and resolution): differenced noise whose sum over
+// any span telescopes to its two ends, so it barely affects phi, yet it inflates the raw
+// residual variance ~1000-fold. The white-noise level is therefore measured on triangular
+// (Bartlett) weightings of the residuals over two adjacent blocks of ~1 s, and over four:
+// of a reading error of level S only S*sum(dg^2) ~ S*2/n survives, against N^2*sum(g^2*dt)
+// of the white rate noise. The two widths give N^2 and S (see solve()); Cov(X) =
+// N^2*(H'WH)^-1 plus the reading errors' share S*(H'WH)^-1*B*(H'WH)^-1 (B: the tapered ends
+// and the regressors' change between samples), sigma_phi by linearising atan2.
 #pragma once
 
 #include <array>
@@ -42,9 +44,10 @@ struct EstimatorOptions {
     HarmonicSeries compensation;  ///< encoder error to remove (empty: none)
     /// Increments slower than this are left out (table stopped, or turning round).
     double deadBandRate_rad_s = 0.5 * 3.14159265358979323846 / 180.0;
-    /// Long noise block length in samples at the nominal sample rate; 0 = about one second.
+    /// Noise block length in samples at the nominal sample rate; 0 = about one second.
     /// (Blocks are laid out in time from the time origin, so parallel chunks of one file
-    /// share them.) A tenth of it is the length of the boundary taper.
+    /// share them.) A tenth of it is the shortest boundary taper; the taper grows with the
+    /// measured reading noise up to twice the block length.
     int noiseBlockSamples = 0;
     /// Leave out increments while the table accelerates (spin-up, reversal): there a
     /// gyro/encoder latency or an encoder lag is not a steady bias and would not cancel.
@@ -66,13 +69,15 @@ struct NormalSums {
     NormalSums& operator-=(const NormalSums& o);
 };
 
-/// Block-summed residual statistics (not windowed; used for the noise level only).
+/// Statistics of weighted residual sums d = z - G'X, one per window of adjacent blocks (not
+/// tapered; used for the noise level only).
 struct NoiseSums {
-    std::array<double, 10> gg{};  ///< sum over blocks of H_B*H_B'
-    std::array<double, 4> gy{};   ///< sum H_B*Y_B
-    double yy = 0.0;              ///< sum Y_B^2
-    double time = 0.0;            ///< sum T_B
-    double blocks = 0.0;
+    std::array<double, 10> gg{};  ///< sum over windows of G*G'
+    std::array<double, 4> gy{};   ///< sum G*z
+    double yy = 0.0;              ///< sum z^2
+    double time = 0.0;            ///< sum of sum(g^2*dt): what white rate noise N^2 contributes
+    double white = 0.0;           ///< sum of sum((g_i - g_i+1)^2): what a white reading error contributes
+    double blocks = 0.0;          ///< windows
     NoiseSums& operator+=(const NoiseSums& o);
 };
 
@@ -92,7 +97,7 @@ struct RawIncrement {
 /// them ~sqrt(12*taperLength)-fold. The weights are applied at solve time from the
 /// increments kept at the ends, so accumulation stays O(1) and additive.
 struct DirectionSums {
-    int taperLength = 0;         ///< 0: no taper
+    int taperLength = 0;         ///< longest taper (edge buffer length); 0: no taper
     int ringCapacity = 0;        ///< taperLength plus the acceleration guard
     std::vector<RawIncrement> lead;        ///< first taperLength increments
     std::vector<RawIncrement> leadCross;   ///< taperLength increments after the first crossing
@@ -109,10 +114,15 @@ struct DirectionSums {
     NormalSums atFirstCrossing;  ///< prefix sums when the reference angle was first crossed
     NormalSums atLastCrossing;
     bool crossed = false;
-    NoiseSums shortBlocks, longBlocks;
+    NoiseSums pairs, quads;  ///< triangles over two and over four adjacent blocks
+    /// Second differences of the measured angle (sum of squares, count): the reading noise of
+    /// the encoder. The table moves smoothly, so its own second difference over one sample
+    /// is far below an arcsecond; what is left is sigma_e^2*(1 + 4 + 1) of white readings.
+    double angleSecondDiffSq = 0.0, angleSecondDiffs = 0.0;
     void mergeLater(const DirectionSums& later);  ///< append a later chunk's sums
     NormalSums window(bool wholeTurns) const;     ///< untapered sums of the window
-    NormalSums taperedWindow(bool wholeTurns) const;
+    /// The window with ramps of `taper` increments at its ends (at most taperLength).
+    NormalSums taperedWindow(bool wholeTurns, std::size_t taper, std::size_t* used = nullptr) const;
 };
 
 /// Increments of one batch of epochs, as arrays (the estimator's working set).
@@ -144,6 +154,7 @@ struct DirectionFit {
     double turns = 0.0;
     double residualRms_rad = 0.0;  ///< raw per-increment residual RMS (quantisation dominated)
     double noiseArw_rad_sqrt_s = 0.0;  ///< white-noise level used for sigma
+    double encoderNoise_rad = 0.0;     ///< measured white reading noise of the table angle, 1 sigma
     enum class NoiseSource { Residuals, Instrument, Bound } noiseSource = NoiseSource::Residuals;
     double x[2] = {0, 0};                 ///< fitted Earth-rate vector (X0, X1), rad/s
     double cov[2][2] = {{0, 0}, {0, 0}};  ///< covariance of (X0, X1), rad^2/s^2
@@ -159,9 +170,18 @@ struct FindResult {
     double turns = 0.0;
     double residualRms_rad = 0.0;
     double noiseArw_rad_sqrt_s = 0.0;
+    double encoderNoise_rad = 0.0;   ///< measured white reading noise of the table angle, 1 sigma
     bool reversal = false;           ///< both directions used, mean taken
     DirectionFit positive, negative; ///< per direction (invalid when absent)
     std::uint64_t excludedIncrements = 0;  ///< in the dead band
+};
+
+/// Statistics of one finished noise block, as affine functions of X (residual = y - h'X):
+/// its plain sum and its sum weighted by the position p in [0, 1] through the block.
+struct BlockForm {
+    double sy = 0.0, ry = 0.0;
+    std::array<double, 4> sh{}, rh{};
+    double time = 0.0, count = 0.0;
 };
 
 /// The streaming estimator. add() costs O(1) per epoch; result() can be called at any time.
@@ -196,8 +216,9 @@ public:
 
 private:
     struct BlockState {
-        std::array<double, 4> h{};
-        double y = 0.0, t = 0.0;
+        std::array<double, 4> h{}, ht{};  // sum dt*u, sum dt*u*tau
+        double y = 0.0, yt = 0.0, t = 0.0;  // sum Y, sum Y*tau, sum dt
+        double start = 0.0;   // start of its first increment
         int n = 0;
         double length = 0.0;   // nominal duration, s
         double end = 0.0;        // end of the current block: boundary(k + 1)
@@ -206,24 +227,45 @@ private:
     void buildIncrements(const Epoch* e, const double* c, const double* s, const double* f, std::size_t n,
                          IncrementBatch& inc);
     void accumulate(const IncrementBatch& inc);
-    void addBlock(BlockState& block, NoiseSums& sums);
+    void addBlock(BlockState& block, DirectionSums& sums);
+    BlockForm formOf(const BlockState& block) const;
+    void addForm(const BlockForm& f, DirectionSums& sums, bool pairs);
+    void joinSeam(Estimator& later);
     void closeBlocks();
     void updateTurnBounds();
     double boundary(const BlockState& b, std::int64_t k) const;
     void moveBlockTo(BlockState& b, double t);
     DirectionFit solve(const DirectionSums& d) const;
+    std::size_t taperFor(double encoderNoise_rad) const;
 
     Instrument instrument_;
     EstimatorOptions options_;
     bool compensating_ = false;
     double sinTheta_, verticalEarth_, horizontalScale_;
     DirectionSums pos_, neg_;
-    BlockState shortBlock_, longBlock_;
+    BlockState block_;
+    std::array<BlockForm, 3> recent_{};  // the blocks just before, oldest first, unbroken
+    int recentCount_ = 0;
+    // The start of this estimator's data, for joining it to an earlier chunk: its first noise
+    // block (raw, as closed) and up to three complete blocks after it, while unbroken.
+    bool headOpen_ = true, haveFirstBlock_ = false;
+    BlockState firstBlock_;
+    int firstBlockDirection_ = 0;
+    std::array<BlockForm, 3> head_{};
+    int headCount_ = 0;
     int blockDirection_ = 0;
     int taper_ = 0;
+    int minTaper_ = 0;  // the boundary taper without reading noise beyond pulse quantisation
+    static constexpr int kLongestTaperFactor = 20;
     double fastRate_ = 0.0, slowRate_ = 0.0;  // smoothed table rate, for the acceleration test
     bool accelerating_ = false;
     int lastDirection_ = 0;
+    // The last kept increment (for the angle's second difference) and a running mean of the
+    // squared second differences (the acceleration test's noise floor).
+    double lastKeptMeasured_ = 0.0, lastKeptDt_ = 0.0;
+    double secondDiffVar_ = 0.0;
+    static constexpr int kRateWarmup = 1000;  // samples after which the smoothing weights rule
+    int rateSamples_ = 0, secondDiffSamples_ = 0;
     // Previous epoch.
     bool havePrev_ = false;
     double prevAngle_ = 0.0, prevTime_ = 0.0, prevCos_ = 1.0, prevSin_ = 0.0, prevF_ = 0.0;

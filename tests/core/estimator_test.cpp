@@ -173,9 +173,9 @@ TEST(Estimator, StreamingEqualsBatchAndChunkedMerge) {
             EXPECT_EQ(other->samples, batch.samples);
         }
         EXPECT_NEAR(s.sigma_rad, batch.sigma_rad, 1e-9 * batch.sigma_rad);
-        // A noise block that straddles a chunk seam is counted as two partial blocks, so the
-        // noise level (not the azimuth) may move slightly.
-        EXPECT_NEAR(merged.sigma_rad, batch.sigma_rad, 0.02 * batch.sigma_rad);
+        // The noise block a chunk seam cuts in two is joined again, so the noise level too is
+        // the one-pass figure.
+        EXPECT_NEAR(merged.sigma_rad, batch.sigma_rad, 1e-6 * batch.sigma_rad);
     }
 }
 
