@@ -113,6 +113,18 @@
         <source>The rotation axis is tilted by %1, which can move the azimuth by about %2 at this latitude. Level the base with its footscrews and repeat the session.</source>
         <translation>旋转轴倾斜 %1，在此纬度可使方位角偏移约 %2。请用脚螺旋调平基座后重新测量。</translation>
     </message>
+    <message>
+        <source>Encoder noise</source>
+        <translation>编码器噪声</translation>
+    </message>
+    <message>
+        <source>The table angle reads with %1 of noise per sample; the result allows for it.</source>
+        <translation>转台角度每次读数含 %1 的噪声；结果已计入其影响。</translation>
+    </message>
+    <message>
+        <source>The table angle reads with %1 of noise per sample: a coarse or noisy encoder, or electrical noise on its signal. The result and its sigma allow for it, but a longer session or a better encoder reading would shrink it.</source>
+        <translation>转台角度每次读数含 %1 的噪声：编码器分辨率低或噪声大，或其信号受电气干扰。结果及其 σ 已计入其影响，但延长测量时间或改善编码器读数可以减小它。</translation>
+    </message>
 </context>
 <context>
     <name>nf::op::SessionTableModel</name>

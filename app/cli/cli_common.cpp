@@ -316,6 +316,7 @@ QJsonObject estimateJson(const FindResult& r) {
     o["residual_rms_unit"] = QStringLiteral("arcsec per sample interval");
     o["noise_arw_deg_sqrt_h"] = units::radPerSqrtSecToDegPerSqrtHour(r.noiseArw_rad_sqrt_s);
     o["noise_source"] = noiseSourceName(dominant(r).noiseSource);
+    o["encoder_noise_arcsec"] = units::radToArcsec(r.encoderNoise_rad);
     o["reversal"] = r.reversal;
     o["positive_direction"] = directionJson(r.positive);
     o["negative_direction"] = directionJson(r.negative);
@@ -367,11 +368,13 @@ QString resultText(const PipelineRun& run, bool compensated, const QString& cali
              .arg(r.turns, 0, 'f', 2)
              .arg(static_cast<qulonglong>(run.link.dropped))
              .arg(run.truncated ? QStringLiteral(", recording truncated") : QString());
-    s += QStringLiteral("QA          Earth-rate ratio %1, residual RMS %2\"/sample, white noise %3 °/√h (%4)\n")
+    s += QStringLiteral("QA          Earth-rate ratio %1, residual RMS %2\"/sample, white noise %3 °/√h (%4), "
+                        "encoder noise %5\"\n")
              .arg(r.earthRateRatio, 0, 'f', 4)
              .arg(units::radToArcsec(r.residualRms_rad), 0, 'f', 3)
              .arg(units::radPerSqrtSecToDegPerSqrtHour(r.noiseArw_rad_sqrt_s), 0, 'f', 5)
-             .arg(QString::fromLatin1(noiseSourceName(dominant(r).noiseSource)));
+             .arg(QString::fromLatin1(noiseSourceName(dominant(r).noiseSource)))
+             .arg(units::radToArcsec(r.encoderNoise_rad), 0, 'f', 2);
     if (compensated) {
         s += QStringLiteral("Compensated with %1").arg(calibrationName);
         if (run.uncompensated && run.uncompensated->valid)

@@ -47,13 +47,16 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     out << earth;
 
     // Residual RMS per increment against the model's floor: pulse quantisation (the difference
-    // of two readings, each uniform over one pulse: Q^2/6) plus white noise N^2*dt.
+    // of two readings, each uniform over one pulse: Q^2/6), the encoder's reading noise (the
+    // difference of two readings seen through sin(theta): 2*(sin(theta)*sigma_e)^2) plus white
+    // noise N^2*dt.
     QaCheck res{QStringLiteral("residual"), Quality::tr("Residuals"), {}, QaLevel::Unknown, {}};
     if (r.valid && o.instrument.sample_rate_hz > 0) {
         const double dt = 1.0 / o.instrument.sample_rate_hz;
         const double q = o.instrument.scale_factor_rad;
         const double n = r.noiseArw_rad_sqrt_s;
-        const double expected = std::sqrt(q * q / 6.0 + n * n * dt);
+        const double e = std::sin(o.instrument.tilt_rad) * r.encoderNoise_rad;
+        const double expected = std::sqrt(q * q / 6.0 + 2.0 * e * e + n * n * dt);
         const double ratio = expected > 0 ? r.residualRms_rad / expected : NAN;
         res.value = QString::fromStdString(units::formatAngle(r.residualRms_rad, units::AngleUnit::Arcsec, 3));
         res.level = judge(ratio, 1.5, 3.0);
@@ -69,6 +72,26 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         res.advice = Quality::tr("No result yet.");
     }
     out << res;
+
+    // Encoder reading noise, measured from the angle record (the estimator's second
+    // differences). The estimator and its sigma account for it; up to 5" per reading (a 2^16
+    // encoder's resolution) it costs little against the gyro, beyond that it may dominate.
+    QaCheck enc{QStringLiteral("encoder_noise"), Quality::tr("Encoder noise"), {}, QaLevel::Unknown, {}};
+    if (r.valid) {
+        const double arcsec = units::radToArcsec(r.encoderNoise_rad);
+        enc.value = QString::fromStdString(units::formatAngle(r.encoderNoise_rad, units::AngleUnit::Arcsec, 2));
+        enc.level = judge(arcsec, 5.0, 20.0);
+        enc.advice = enc.level == QaLevel::Good
+                         ? Quality::tr("The table angle reads with %1 of noise per sample; the result allows for it.")
+                               .arg(enc.value)
+                         : Quality::tr("The table angle reads with %1 of noise per sample: a coarse or noisy encoder, "
+                              "or electrical noise on its signal. The result and its sigma allow for it, but a "
+                              "longer session or a better encoder reading would shrink it.")
+                               .arg(enc.value);
+    } else {
+        enc.advice = Quality::tr("No result yet.");
+    }
+    out << enc;
 
     // Dropped samples: the estimator bridges gaps exactly (the counters are cumulative), so a
     // few cost nothing; many mean a link that cannot keep up.

@@ -266,6 +266,16 @@ TEST_F(Cli, ReversalCancelsTheFirstHarmonic) {
     EXPECT_LT(pos * neg, 0.0);
 }
 
+TEST_F(Cli, FindReportsTheMeasuredEncoderNoise) {
+    // The simulated encoder reads with 2" of white noise; the estimator measures it from the
+    // angle record alone (the second differences of a smoothly turning table).
+    const json j = runJson("find --simulate --duration 60 --encoder-noise 2");
+    ASSERT_TRUE(j.contains("encoder_noise_arcsec")) << j.dump();
+    EXPECT_NEAR(num(j, "encoder_noise_arcsec"), 2.0, 0.05);
+    const json ideal = runJson("find --simulate --duration 60");
+    EXPECT_LT(num(ideal, "encoder_noise_arcsec"), 0.05);  // 2^24 counts: 0.02" of quantisation
+}
+
 TEST_F(Cli, CalibrationFileCompensatesTheEncoder) {
     write("cal.json", R"({"format": "northfinder-calibration", "version": 1, "turntable": "test table",
         "date": "2024-05-01", "units": "arcsec", "a0": 0, "harmonics": [{"k": 1, "sin": 2, "cos": 0}]})");

@@ -35,7 +35,7 @@ QaLevel level(const QList<QaCheck>& checks, const QString& key) {
 TEST(Quality, AHealthySessionIsGreenEverywhere) {
     test::qtApp();
     const auto checks = qualityChecks(healthy(), 5.0 * kArcsecToRad, 30.0 * kDegToRad);
-    ASSERT_EQ(checks.size(), 5);
+    ASSERT_EQ(checks.size(), 6);
     for (const QaCheck& c : checks) EXPECT_EQ(c.level, QaLevel::Good) << c.key.toStdString();
     EXPECT_EQ(worstLevel(checks), QaLevel::Good);
 }
@@ -51,6 +51,8 @@ TEST(Quality, EachCheckTurnsAmberThenRed) {
          [](auto& o, double&) { o.result.earthRateRatio = 0.8; }},
         {"residual", [](auto& o, double&) { o.result.residualRms_rad *= 2.0; },
          [](auto& o, double&) { o.result.residualRms_rad *= 4.0; }},
+        {"encoder_noise", [](auto& o, double&) { o.result.encoderNoise_rad = 8.0 * kArcsecToRad; },
+         [](auto& o, double&) { o.result.encoderNoise_rad = 30.0 * kArcsecToRad; }},
         {"dropped", [](auto& o, double&) { o.link.dropped = 10; o.link.gaps = 2; },
          [](auto& o, double&) { o.link.dropped = 10000; o.link.gaps = 9; }},
         {"rate_stability", [](auto& o, double&) { o.rateStability = 0.005; },
@@ -81,6 +83,25 @@ TEST(Quality, WithoutAResultTheChecksAreUnknown) {
     test::qtApp();
     const auto checks = qualityChecks(session::SessionOutcome{}, NAN, 0.5);
     for (const QaCheck& c : checks) EXPECT_EQ(c.level, QaLevel::Unknown) << c.key.toStdString();
+}
+
+}  // namespace
+}  // namespace nf::op
+
+namespace nf::op {
+namespace {
+
+TEST(Quality, ANoisyEncoderIsNotTakenForADisturbedBase) {
+    test::qtApp();
+    // 2" of white reading noise adds 2*(sin(theta)*2")^2 to each increment's residual.
+    session::SessionOutcome o = healthy();
+    o.result.encoderNoise_rad = 2.0 * kArcsecToRad;
+    const double q = o.instrument.scale_factor_rad, n = o.result.noiseArw_rad_sqrt_s;
+    const double e = std::sin(o.instrument.tilt_rad) * o.result.encoderNoise_rad;
+    o.result.residualRms_rad = std::sqrt(q * q / 6.0 + 2.0 * e * e + n * n * 1e-3);
+    const auto checks = qualityChecks(o, 5.0 * kArcsecToRad, 30.0 * kDegToRad);
+    EXPECT_EQ(level(checks, "residual"), QaLevel::Good);
+    EXPECT_EQ(level(checks, "encoder_noise"), QaLevel::Good);
 }
 
 }  // namespace
