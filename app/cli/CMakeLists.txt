@@ -10,6 +10,7 @@ add_executable(northfinder-cli
   cmd_monitor.cpp
   cmd_archive.cpp
   cmd_calibrate.cpp
+  cmd_characterize.cpp
   archive_store.cpp
 )
 target_link_libraries(northfinder-cli PRIVATE nf_operator nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)

@@ -23,6 +23,7 @@ const char* kUsage =
     "  monitor    print decoded frames and link statistics of an acquisition board\n"
     "  archive    list, show, reprocess and export archived sessions\n"
     "  calibrate  calibrate the turntable's periodic angle error with the gyro (CW and CCW turns)\n"
+    "  characterize  Allan deviation of the gyro and its ARW, bias instability, rate random walk\n"
     "\n"
     "Run 'northfinder-cli COMMAND --help' for the options of a command.\n"
     "Angles accept decimal degrees or DMS (30°15'20\", 30:15:20, 30.25N).\n";
@@ -41,7 +42,7 @@ int failure(const QString& command, const QString& message) {
 int main(int argc, char** argv) {
     // A PDF report needs fonts and a paint engine, i.e. a QGuiApplication; headless is fine.
     bool needsGui = false;
-    for (int i = 1; i < argc; ++i) needsGui = needsGui || std::strcmp(argv[i], "--pdf") == 0;
+    for (int i = 1; i < argc; ++i) needsGui = needsGui || std::strcmp(argv[i], "--pdf") == 0 || std::strcmp(argv[i], "--plot") == 0;
     if (needsGui && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     std::unique_ptr<QCoreApplication> appHolder(needsGui ? new QGuiApplication(argc, argv)
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
         if (command == "monitor") return nf::cli::runMonitor(args);
         if (command == "archive") return nf::cli::runArchive(args);
         if (command == "calibrate") return nf::cli::runCalibrate(args);
+        if (command == "characterize" || command == "characterise") return nf::cli::runCharacterize(args);
         std::fprintf(stderr, "northfinder-cli: unknown command '%s' (try --help)\n", command.toUtf8().constData());
         return 2;
     } catch (const nf::cli::UsageError& e) {

@@ -442,3 +442,30 @@ TEST_F(Cli, SimulatedBiasMatchesTheAnalyticCurve) {
 }
 
 }  // namespace
+
+namespace nf {
+namespace {
+
+class CliCharacterize : public Cli {};
+
+TEST_F(CliCharacterize, AllanFiguresOfASimulatedRecording) {
+    // Twenty minutes of a 0.003 deg/sqrt(h) gyro on the turning table.
+    simulateTo("--duration 1200 --arw 0.003 --seed 4", "gyro.nfr");
+    const json j = runJson("characterize gyro.nfr --plot allan.svg");
+    ASSERT_TRUE(j.contains("arw_deg_sqrt_h")) << j.dump();
+    const json arw = j["arw_deg_sqrt_h"];
+    EXPECT_LE(arw.value("low", 1.0), 0.003);
+    EXPECT_GE(arw.value("high", 0.0), 0.003);
+    EXPECT_TRUE(arw.value("resolved", false));
+    EXPECT_GT(j["allan"].size(), 10u);
+    EXPECT_EQ(j.value("sha256", std::string()).size(), 64u);
+    const Result bad = run("characterize gyro.nfr --plot allan.bmp");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find(".png or .svg"), std::string::npos) << bad.err;
+    const Result csv = run("characterize rec.csv");
+    EXPECT_EQ(csv.code, 2);
+    EXPECT_NE(csv.err.find(".nfr"), std::string::npos) << csv.err;
+}
+
+}  // namespace
+}  // namespace nf

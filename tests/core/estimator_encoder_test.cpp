@@ -19,9 +19,9 @@ using test::arcsec;
 using test::azimuthError;
 using test::paperSession;
 
-// 96 seeds: the rms of n errors scatters by 1/sqrt(2n), 7 % here, well inside the 20-25 %
-// margins asserted (24 seeds, 14 %, would make the verdict a matter of luck).
-constexpr int kSeeds = 96;
+// The rms of n errors scatters by 1/sqrt(2n): 24 seeds (14 %) would make a verdict at 20 %
+// a matter of luck. 384 short sessions (3.6 %) and 96 long ones (7 %) cost about the same.
+int seedsFor(double duration) { return duration < 300 ? 384 : 96; }
 
 struct EncoderCase {
     double arwDegSqrtH;
@@ -56,7 +56,8 @@ Outcome monteCarlo(const EncoderCase& k, const EstimatorOptions& options, std::u
     Outcome o;
     std::mt19937_64 azimuths(seedBase);
     double e2 = 0.0, s2 = 0.0, enc = 0.0;
-    for (int i = 0; i < kSeeds; ++i) {
+    const int seeds = seedsFor(k.duration_s);
+    for (int i = 0; i < seeds; ++i) {
         SimulationConfig c = paperSession(std::uniform_real_distribution<double>(0, 360)(azimuths), k.duration_s);
         c.gyro.arw_rad_sqrt_s = k.arwDegSqrtH * kDegToRad / 60.0;
         c.table.encoder_noise_rad = k.noiseArcsec * kArcsecToRad;
@@ -69,11 +70,11 @@ Outcome monteCarlo(const EncoderCase& k, const EstimatorOptions& options, std::u
         s2 += r.sigma_rad * r.sigma_rad;
         enc += r.encoderNoise_rad;
         if (r.positive.noiseSource == DirectionFit::NoiseSource::Residuals) ++o.fromResiduals;
-        o.excluded += static_cast<double>(r.excludedIncrements) / kSeeds;
+        o.excluded += static_cast<double>(r.excludedIncrements) / seeds;
     }
-    o.rms = std::sqrt(e2 / kSeeds);
-    o.sigmaRms = std::sqrt(s2 / kSeeds);
-    o.encoderNoise = enc / kSeeds;
+    o.rms = std::sqrt(e2 / seeds);
+    o.sigmaRms = std::sqrt(s2 / seeds);
+    o.encoderNoise = enc / seeds;
     return o;
 }
 
@@ -94,7 +95,7 @@ TEST_P(EncoderMonteCarlo, RmsNearCramerRaoAndSigmaHonest) {
     std::printf("%s: rms %.1f\" (%.2f x CRLB %.1f\"), sigma rms %.1f\" (%.2f of rms), encoder noise %.2f\", "
                 "N from residuals %d/%d, excluded %.0f\n",
                 caseName(k).c_str(), arcsec(o.rms), o.rms / bound, arcsec(bound), arcsec(o.sigmaRms),
-                o.sigmaRms / o.rms, arcsec(o.encoderNoise), o.fromResiduals, kSeeds, o.excluded);
+                o.sigmaRms / o.rms, arcsec(o.encoderNoise), o.fromResiduals, seedsFor(k.duration_s), o.excluded);
     EXPECT_LE(o.rms, k.rmsLimit * bound);
     EXPECT_NEAR(o.sigmaRms / o.rms, 1.0, 0.20);
 }
