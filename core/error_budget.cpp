@@ -8,6 +8,7 @@
 
 #include "core/analysis.h"
 #include "core/constants.h"
+#include "core/estimator.h"
 
 namespace nf {
 namespace {
@@ -32,7 +33,10 @@ std::vector<BudgetItem> errorBudget(const ErrorBudgetInputs& in) {
     const double td = in.reversal ? T / 2 : T;
     const double combine = in.reversal ? 1.0 / std::sqrt(2.0) : 1.0;  // mean of two independent estimates
     const double dt = usable ? 1.0 / in.instrument.sample_rate_hz : 0.0;
-    const double taper = in.taper_s * in.instrument.sample_rate_hz;
+    // The estimator lengthens its taper with the encoder's reading noise (up to 20-fold).
+    const double shortestTaper = in.taper_s * in.instrument.sample_rate_hz;
+    const double taper = boundaryTaperIncrements(shortestTaper, 20.0 * shortestTaper, in.instrument.scale_factor_rad,
+                                                 theta, in.table.encoder_noise_rad);
     const double firstHarmonicGain = std::tan(theta) * omega / (kEarthRate * std::cos(lat));
     std::vector<BudgetItem> items;
     auto add = [&](const char* id, const char* label, double sigma, double bias, const char* basis) {

@@ -24,7 +24,8 @@ struct ErrorBudgetInputs {
     /// With compensation: 1 sigma of the loaded calibration's first-harmonic coefficients (the
     /// rms of the sin and cos standard errors), rad. 0 when the file carries none.
     double calibrationSigma1_rad = 0.0;
-    /// The estimator's boundary taper, s (EstimatorOptions: a tenth of the 1 s noise block).
+    /// The estimator's shortest boundary taper, s (EstimatorOptions: a tenth of the 1 s noise
+    /// block); it lengthens with the encoder noise as the estimator's does.
     double taper_s = 0.1;
 };
 

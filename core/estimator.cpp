@@ -747,15 +747,19 @@ void Estimator::mergeLater(const Estimator& later) {
     turnBelow_ = later.turnBelow_;
 }
 
-std::size_t Estimator::taperFor(double encoderNoise_rad) const {
+double boundaryTaperIncrements(double shortest, double longest, double scaleFactor, double tilt, double encoderNoise) {
     // The ramp was sized for the pulse quantisation (Q^2/12 per reading); a reading noise on
     // the angle adds (sin(theta)*sigma_e)^2 to the ends' error. Lengthening the ramp in
     // proportion keeps their cost the same, up to twice the noise block: a longer ramp leaks
     // more of the encoder's higher harmonics (~ramp/T), but below the noise it saves.
-    const double q2 = instrument_.scale_factor_rad * instrument_.scale_factor_rad / 12.0;
-    const double e2 = encoderNoise_rad * sinTheta_ * encoderNoise_rad * sinTheta_;
-    const double m = static_cast<double>(minTaper_) * (1.0 + e2 / q2);
-    return static_cast<std::size_t>(std::clamp(m, static_cast<double>(minTaper_), static_cast<double>(pos_.taperLength)));
+    const double q2 = scaleFactor * scaleFactor / 12.0;
+    const double e = std::sin(tilt) * encoderNoise;
+    return std::clamp(shortest * (1.0 + e * e / q2), shortest, std::max(shortest, longest));
+}
+
+std::size_t Estimator::taperFor(double encoderNoise_rad) const {
+    return static_cast<std::size_t>(boundaryTaperIncrements(minTaper_, pos_.taperLength, instrument_.scale_factor_rad,
+                                                            instrument_.tilt_rad, encoderNoise_rad));
 }
 
 DirectionFit Estimator::solve(const DirectionSums& d) const {

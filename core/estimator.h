@@ -278,6 +278,12 @@ private:
     std::size_t pendingCount_ = 0;
 };
 
+/// The boundary taper, in increments, for reading errors of the angle: the shortest ramp
+/// (sized for pulse quantisation, Q^2/12 per reading) lengthened in proportion to the ends'
+/// error when the encoder adds (sin(theta)*sigma_e)^2, up to `longest`.
+double boundaryTaperIncrements(double shortest, double longest, double scaleFactor_rad, double tilt_rad,
+                               double encoderNoise_rad);
+
 /// Batch form: the estimate over a whole span (equal to streaming over the same epochs).
 FindResult estimate(std::span<const Epoch> epochs, const Site& site, const Instrument& instrument,
                     const EstimatorOptions& options);
