@@ -114,6 +114,50 @@ std::vector<EncoderCase> cases() {
     return out;
 }
 
+TEST(EncoderNoise, PaperGradeGyroWithoutCharacterisation) {
+    // With 0.5" of encoder noise the session resolves the paper's gyro (N = 0.0003 deg/sqrt(h))
+    // itself: sigma is honest with no figure stored. Under 2" the reading error outweighs its
+    // white noise tenfold in the windows (see docs/algorithm.md, section 8): N is resolved in
+    // few sessions, and sigma falls back to the bound, which must not understate.
+    const EncoderCase resolvable{0.0003, 120.0, 0.5, 24, 1.25};
+    const Outcome a = monteCarlo(resolvable, {}, 424242);
+    std::printf("0.5\": rms %.1f\", sigma rms %.1f\" (%.2f), N resolved %d/384\n", arcsec(a.rms), arcsec(a.sigmaRms),
+                a.sigmaRms / a.rms, a.fromResiduals);
+    EXPECT_NEAR(a.sigmaRms / a.rms, 1.0, 0.35);
+    const EncoderCase hidden{0.0003, 120.0, 2.0, 24, 1.25};
+    const Outcome b = monteCarlo(hidden, {}, 525252);
+    std::printf("2\": rms %.1f\", sigma rms %.1f\" (%.2f), N resolved %d/384\n", arcsec(b.rms), arcsec(b.sigmaRms),
+                b.sigmaRms / b.rms, b.fromResiduals);
+    EXPECT_LT(b.fromResiduals, 384 / 10);
+    EXPECT_GT(b.sigmaRms, b.rms);
+    EXPECT_LT(b.sigmaRms, 3.0 * b.rms);  // the bound is 1.8x, not the 80x of block sums
+}
+
+TEST(EncoderNoise, ASteadyTableIsNeverTakenForAnAcceleratingOne) {
+    // A noisy or coarse encoder on a table at constant rate: nothing may be cut out (each cut
+    // is an untapered boundary: hundreds of arcsec with 5" of noise), and the reading noise
+    // is measured from the angle record.
+    struct Encoder {
+        double noiseArcsec;
+        int bits;
+        double expectedArcsec;  // white noise, or one count / sqrt(12)
+    };
+    for (const Encoder e : {Encoder{2.0, 24, 2.0}, Encoder{5.0, 24, 5.0}, Encoder{0.0, 16, 1296000.0 / 65536 / std::sqrt(12.0)}}) {
+        SimulationConfig c = paperSession(75.0, 120);
+        c.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
+        c.table.encoder_noise_rad = e.noiseArcsec * kArcsecToRad;
+        c.instrument.counts_per_turn = std::int64_t{1} << e.bits;
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+            c.seed = seed;
+            const FindResult r = test::run(c);
+            ASSERT_TRUE(r.valid) << r.problem;
+            EXPECT_EQ(r.excludedIncrements, 0u) << e.noiseArcsec << "\" " << e.bits << " bits, seed " << seed;
+            // Quantisation is not white: its second differences read it ~15 % low.
+            EXPECT_NEAR(arcsec(r.encoderNoise_rad) / e.expectedArcsec, 1.0, e.noiseArcsec > 0 ? 0.03 : 0.2);
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Cases, EncoderMonteCarlo, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<EncoderCase>& i) { return caseName(i.param); });
 
