@@ -547,9 +547,10 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         // difference a spread of about (20 - 2)/s * sigma_e (sigma_e^2 = 1/6 of the second
         // difference's variance). The threshold stays well clear of it (8 of that spread), so
         // a steady table with a noisy or coarse encoder is never taken for an accelerating one.
-        const double noiseFloor = 8.0 * 18.0 * std::sqrt(secondDiffVar_ * (1.0 / 6.0));
-        const bool accelerating = options_.excludeAcceleration &&
-                                  std::abs(fastRate_ - slowRate_) > std::max(0.02 * std::abs(slowRate_), noiseFloor);
+        // (The floor's square root is taken only when the 2 % test fires: it costs a few ns.)
+        const double parting = std::abs(fastRate_ - slowRate_);
+        const bool accelerating = options_.excludeAcceleration && parting > 0.02 * std::abs(slowRate_) &&
+                                  parting > 8.0 * 18.0 * std::sqrt(secondDiffVar_ * (1.0 / 6.0));
         direction[i] = slow || accelerating ? 0 : (fastRate_ > 0 ? 1 : -1);
         if (direction[i] != 0 && lastKeptDt_ > 0.0 && std::abs(inc.dt[i] - lastKeptDt_) < 1e-6 * lastKeptDt_) {
             const double d2 = inc.measured[i] - lastKeptMeasured_;
