@@ -99,7 +99,7 @@ TEST(MainWindow, FindNorthReachesDoneWithin3SigmaAndArchivesTheSession) {
     EXPECT_DOUBLE_EQ(*sessions[0].azimuth_rad, g.outcome->result.azimuth_rad);
     // The QA lights were judged.
     const auto checks = g.window->resultPanel()->checks();
-    ASSERT_EQ(checks.size(), 5);
+    ASSERT_EQ(checks.size(), 6);  // earth rate, residuals, encoder noise, dropped, table rate, tilt
     EXPECT_EQ(checks[0].level, op::QaLevel::Good) << checks[0].advice.toStdString();
 }
 
