@@ -24,11 +24,14 @@ std::string validate(const QualityLimits& l) {
     return {};
 }
 
-double residualFloor(const Instrument& instrument, double arw) {
+double residualFloor(const Instrument& instrument, double arw, double encoderNoise_rad) {
     if (!(instrument.sample_rate_hz > 0)) return NAN;
     const double dt = 1.0 / instrument.sample_rate_hz;
     const double q = instrument.scale_factor_rad;
-    return std::sqrt(q * q / 6.0 + arw * arw * dt);
+    // White reading noise e on the angle enters Y through -d(alpha)*sin(theta): differenced,
+    // so each increment carries 2 e^2 sin^2(theta) of it.
+    const double e = std::sin(instrument.tilt_rad) * encoderNoise_rad;
+    return std::sqrt(q * q / 6.0 + 2.0 * e * e + arw * arw * dt);
 }
 
 double plannedSigma(const FindResult& r, const Site& site, const Instrument& instrument) {
@@ -46,7 +49,7 @@ QualityVerdict judgeQuality(const FindResult& r, const Site& site, const Instrum
         return v;
     }
     v.earthRateOff = std::abs(r.earthRateRatio - 1.0);
-    const double floor = residualFloor(instrument, r.noiseArw_rad_sqrt_s);
+    const double floor = residualFloor(instrument, r.noiseArw_rad_sqrt_s, r.encoderNoise_rad);
     v.residualFactor = floor > 0 ? r.residualRms_rad / floor : NAN;
     const double planned = plannedSigma(r, site, instrument);
     v.sigmaFactor = planned > 0 ? r.sigma_rad / planned : NAN;

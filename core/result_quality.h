@@ -29,8 +29,9 @@ struct QualityLimits {
 /// "" or one line naming the limit out of range.
 std::string validate(const QualityLimits& limits);
 
-/// The residual RMS per increment the instrument alone explains: sqrt(Q^2/6 + N^2*dt), rad.
-double residualFloor(const Instrument& instrument, double arw_rad_sqrt_s);
+/// The residual RMS per increment the instrument alone explains, rad:
+/// sqrt(Q^2/6 + 2 (e sin(theta))^2 + N^2*dt), with e the measured encoder reading noise.
+double residualFloor(const Instrument& instrument, double arw_rad_sqrt_s, double encoderNoise_rad = 0.0);
 
 /// The Cramer-Rao sigma for the instrument's nominal ARW over the duration the estimate used;
 /// NaN when the profile has no ARW.

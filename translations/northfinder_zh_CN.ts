@@ -201,6 +201,18 @@
         <source>Too little data at a steady rate to test for turntable harmonics.</source>
         <translation>稳定转速下的数据太少，无法检验转台谐波。</translation>
     </message>
+    <message>
+        <source>Encoder noise</source>
+        <translation>编码器噪声</translation>
+    </message>
+    <message>
+        <source>The table angle reads with %1 of noise per sample; the result allows for it.</source>
+        <translation>转台角度每次读数含 %1 的噪声；结果已计入其影响。</translation>
+    </message>
+    <message>
+        <source>The table angle reads with %1 of noise per sample: a coarse or noisy encoder, or electrical noise on its signal. The result and its sigma allow for it, but a longer session or a better encoder reading would shrink it.</source>
+        <translation>转台角度每次读数含 %1 的噪声：编码器分辨率低或噪声大，或其信号受电气干扰。结果及其 σ 已计入其影响，但延长测量时间或改善编码器读数可以减小它。</translation>
+    </message>
 </context>
 <context>
     <name>nf::op::SessionTableModel</name>

@@ -266,6 +266,16 @@ TEST_F(Cli, ReversalCancelsTheFirstHarmonic) {
     EXPECT_LT(pos * neg, 0.0);
 }
 
+TEST_F(Cli, FindReportsTheMeasuredEncoderNoise) {
+    // The simulated encoder reads with 2" of white noise; the estimator measures it from the
+    // angle record alone (the second differences of a smoothly turning table).
+    const json j = runJson("find --simulate --duration 60 --encoder-noise 2");
+    ASSERT_TRUE(j.contains("encoder_noise_arcsec")) << j.dump();
+    EXPECT_NEAR(num(j, "encoder_noise_arcsec"), 2.0, 0.05);
+    const json ideal = runJson("find --simulate --duration 60");
+    EXPECT_LT(num(ideal, "encoder_noise_arcsec"), 0.05);  // 2^24 counts: 0.02" of quantisation
+}
+
 TEST_F(Cli, CalibrationFileCompensatesTheEncoder) {
     write("cal.json", R"({"format": "northfinder-calibration", "version": 1, "turntable": "test table",
         "date": "2024-05-01", "units": "arcsec", "a0": 0, "harmonics": [{"k": 1, "sin": 2, "cos": 0}]})");
@@ -494,3 +504,30 @@ TEST_F(Cli, EncoderHarmonicsInTheResidualsAreFlagged) {
 }
 
 }  // namespace
+
+namespace nf {
+namespace {
+
+class CliCharacterize : public Cli {};
+
+TEST_F(CliCharacterize, AllanFiguresOfASimulatedRecording) {
+    // Twenty minutes of a 0.003 deg/sqrt(h) gyro on the turning table.
+    simulateTo("--duration 1200 --arw 0.003 --seed 4", "gyro.nfr");
+    const json j = runJson("characterize gyro.nfr --plot allan.svg");
+    ASSERT_TRUE(j.contains("arw_deg_sqrt_h")) << j.dump();
+    const json arw = j["arw_deg_sqrt_h"];
+    EXPECT_LE(arw.value("low", 1.0), 0.003);
+    EXPECT_GE(arw.value("high", 0.0), 0.003);
+    EXPECT_TRUE(arw.value("resolved", false));
+    EXPECT_GT(j["allan"].size(), 10u);
+    EXPECT_EQ(j.value("sha256", std::string()).size(), 64u);
+    const Result bad = run("characterize gyro.nfr --plot allan.bmp");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find(".png or .svg"), std::string::npos) << bad.err;
+    const Result csv = run("characterize rec.csv");
+    EXPECT_EQ(csv.code, 2);
+    EXPECT_NE(csv.err.find(".nfr"), std::string::npos) << csv.err;
+}
+
+}  // namespace
+}  // namespace nf
