@@ -39,12 +39,17 @@ public:
     virtual void moveTo(double rad) = 0;
     virtual void queryStatus() = 0;
     virtual TurntableStatus status() const = 0;
+    /// Arm the controller's watchdog (it stops the table when it hears no command for this
+    /// long) and keep it fed while connected; 0 disarms it. SI: s.
+    virtual void setWatchdog(double seconds) = 0;
 
 signals:
     void connected(const QString& identity);
     void disconnected(const QString& reason);
     void statusChanged(const nf::devices::TurntableStatus& status);
     void commandCompleted(const QString& command);
+    /// A reply that came after its command had timed out, recognised and dropped.
+    void lateReplyDropped(const QString& reply);
     /// A refused command ("ERR 3 …"), a timeout, an unknown reply, or the link failing.
     void errorOccurred(const QString& message);
 };

@@ -130,6 +130,7 @@ int runEmulate(const QStringList& args) {
         last = now;
         out.clear();
         world.advance(dt * timeScale, out);
+        world.turntable().hearNothingFor(dt);  // the controller's watchdog counts real time
         if (!out.empty() && boardPty.isOpen())
             boardPty.write(QByteArray(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size())));
     });

@@ -4,14 +4,13 @@
 #include <QCoreApplication>
 #include <QTimer>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 
 #include "app/operator/archive_state.h"
 #include "app/session/session_controller.h"
 #include "archive_store.h"
 #include "cli_common.h"
+#include "live_loop.h"
 #include "commands.h"
 #include "core/calibration_file.h"
 #include "core/units.h"
@@ -20,8 +19,6 @@
 namespace nf::cli {
 namespace {
 
-std::atomic<bool> abortRequested{false};
-void onSignal(int) { abortRequested = true; }
 
 qint32 baud(const QCommandLineParser& p, const char* name, qint32 fallback) {
     if (!p.isSet(name)) return fallback;
@@ -37,6 +34,8 @@ void addLiveOptions(QCommandLineParser& p) {
     p.addOption(QCommandLineOption("gyro", "Live session: the acquisition board's serial port.", "port"));
     p.addOption(QCommandLineOption("turntable-baud", "Turntable baud rate (default 115200).", "N"));
     p.addOption(QCommandLineOption("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
+    p.addOption(QCommandLineOption("turntable-watchdog",
+                                   "Live session: the controller stops the table after this long without a command (default 3; 0: off).", "s"));
     p.addOption(QCommandLineOption("target-sigma", "Live session: stop once sigma reaches this.", "arcsec"));
     p.addOption(QCommandLineOption("station", "Station / mark id.", "id"));
     p.addOption(QCommandLineOption("operator", "Operator name.", "name"));
@@ -68,6 +67,7 @@ int runLiveFind(const QCommandLineParser& p) {
     }
     if (p.isSet("acceleration")) plan.acceleration_rad_s2 = units::degToRad(readNumber(p, "acceleration"));
     if (p.isSet("target-sigma")) plan.targetSigma_rad = units::arcsecToRad(readNumber(p, "target-sigma"));
+    if (p.isSet("turntable-watchdog")) plan.turntableWatchdog_s = readNumber(p, "turntable-watchdog");
     plan.reversal = p.isSet("reverse");
     plan.wholeTurns = p.isSet("whole-turns");
     plan.station = p.value("station");
@@ -189,19 +189,10 @@ int runLiveFind(const QCommandLineParser& p) {
         exitCode = o.state == session::SessionState::Done ? 0 : 1;
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });
     });
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    QTimer watch;
-    QObject::connect(&watch, &QTimer::timeout, [&] {
-        if (!abortRequested) return;
-        abortRequested = false;
-        if (started) controller.abort();
-        else QCoreApplication::quit();
-    });
-    watch.start(50);
     d.turntable->connectDevice();
     d.acquisition->connectDevice();
-    QCoreApplication::exec();
+    runLiveLoop({[&] { return started && !session::isFinal(controller.state()) && controller.state() != session::SessionState::Idle; },
+                 [&] { controller.abort(); }});
     return exitCode;
 }
 

@@ -1,5 +1,7 @@
 #include "app/operator/calibration_run.h"
 
+#include "app/session/abort_and_wait.h"
+
 #include "app/operator/archive_state.h"
 
 #include <QDateTime>
@@ -50,7 +52,7 @@ CalibrationRun::~CalibrationRun() {
     // Closing the wizard mid-run: stop the table and end the sessions Aborted, samples kept.
     if (running_ && controller_) {
         controller_->disconnect(this);
-        controller_->abort();
+        session::abortAndWait(*controller_);  // the STOP goes out, and rest is confirmed
         if (archive::Archive* a = station_.archive(); a && a->isOpen()) {
             a->flush();
             for (qint64 id : result_.sessionIds)

@@ -1,5 +1,7 @@
 #include "app/operator/station.h"
 
+#include "app/session/abort_and_wait.h"
+
 #include "app/operator/archive_state.h"
 
 #include "devices/simulated/simulated_instrument.h"
@@ -31,9 +33,10 @@ Station::Station(QObject* parent) : QObject(parent), archive_(std::make_unique<a
 }
 
 Station::~Station() {
-    // A session still running when the program closes: stop the table if we can, and leave
-    // the archive session Interrupted (close() marks it) with its samples.
-    if (sessionRunning()) controller_->abort();
+    // A session still running when the program closes: stop the table and wait for rest (or
+    // the loud report that it could not be confirmed), and leave the archive session
+    // Interrupted (close() marks it) with its samples.
+    if (sessionRunning()) session::abortAndWait(*controller_);
     controller_.reset();
     teardownDevices();
     archive_->close();
@@ -119,7 +122,7 @@ void Station::onDeviceLost(const QString& reason) {
 }
 
 void Station::disconnectDevices() {
-    if (sessionRunning()) controller_->abort();
+    if (sessionRunning()) session::abortAndWait(*controller_);
     teardownDevices();
     setLinkState(LinkState::Disconnected);
 }

@@ -10,7 +10,6 @@ namespace {
 constexpr double kRateWindow_s = 0.2;    // board time over which the encoder rate is measured
 constexpr double kProgressEvery_s = 1.0;
 constexpr int kStatusPollMs = 200;
-constexpr int kSpinDownTimeoutMs = 30000;
 
 }  // namespace
 
@@ -47,21 +46,17 @@ QString validate(const CalibrationPlan& p) {
     if (p.fit.order < 1 || p.fit.order > 64) return QStringLiteral("order: must be from 1 to 64");
     if (!(p.settleTolerance > 0 && p.settleTolerance < 0.5)) return QStringLiteral("settle tolerance: (0, 0.5)");
     if (!(p.settleTime_s >= 0)) return QStringLiteral("settle time: must be >= 0");
+    if (!(p.turntableWatchdog_s == 0 || (p.turntableWatchdog_s >= 0.5 && p.turntableWatchdog_s <= 3600)))
+        return QStringLiteral("turntable watchdog: 0 (off) or 0.5 to 3600 s");
     return {};
 }
 
 CalibrationController::CalibrationController(devices::Turntable* turntable, devices::Acquisition* acquisition,
                                              const Instrument& instrument, QObject* parent)
-    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument) {
+    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument), stopper_(turntable) {
     statusPoll_.setInterval(kStatusPollMs);
     connect(&statusPoll_, &QTimer::timeout, this, [this] { turntable_->queryStatus(); });
-    watchdog_.setSingleShot(true);
-    connect(&watchdog_, &QTimer::timeout, this, [this] {
-        if (state_ != CalibrationState::SpinningDown) return;
-        // The table did not report rest in time; the data are complete all the same.
-        if (outcome_.reason.isEmpty()) outcome_.reason = QStringLiteral("the turntable did not report rest within 30 s");
-        finish();
-    });
+    connect(&stopper_, &TableStopper::finished, this, &CalibrationController::onStopped);
 }
 
 CalibrationController::~CalibrationController() {
@@ -98,6 +93,8 @@ QString CalibrationController::start(const CalibrationPlan& plan) {
     connections_ << connect(turntable_, &devices::Turntable::statusChanged, this, &CalibrationController::onTurntableStatus);
 
     setState(CalibrationState::Preparing);
+    // The controller stops the table by itself if this program dies or hangs.
+    if (plan.turntableWatchdog_s > 0) turntable_->setWatchdog(plan.turntableWatchdog_s);
     turntable_->setAcceleration(plan.acceleration_rad_s2);
     acquisition_->startStreaming();
     setState(CalibrationState::SpinningUp);
@@ -208,9 +205,20 @@ void CalibrationController::spinDown(CalibrationState finalState, const QString&
     outcome_.reason = reason;
     if (epochs_) outcome_.link[run_] = epochs_->stats();
     setState(CalibrationState::SpinningDown, reason);
-    acquisition_->stopStreaming();
-    turntable_->stop();
-    watchdog_.start(kSpinDownTimeoutMs);
+    statusPoll_.stop();  // the stopper polls now
+    if (acquisition_->isConnected()) acquisition_->stopStreaming();  // also a START not yet acknowledged
+    stopper_.begin();
+}
+
+void CalibrationController::onStopped(bool atRest, const QString& problem) {
+    if (state_ != CalibrationState::SpinningDown) return;
+    outcome_.tableAtRest = atRest;
+    if (!atRest) {
+        const QString warning = TableStopper::notAtRestText(problem);
+        outcome_.reason = outcome_.reason.isEmpty() ? warning : outcome_.reason + QStringLiteral("; ") + warning;
+        if (finalState_ == CalibrationState::Done) finalState_ = CalibrationState::Failed;
+    }
+    finish();
 }
 
 void CalibrationController::onTurntableStatus(const devices::TurntableStatus& status) {
@@ -219,13 +227,10 @@ void CalibrationController::onTurntableStatus(const devices::TurntableStatus& st
         fail(QStringLiteral("turntable fault (status bits %1)").arg(status.faults, 0, 16));
         return;
     }
-    if (state_ != CalibrationState::SpinningDown) return;
-    if (status.state == devices::TurntableStatus::State::Idle || status.rate_rad_s == 0.0) finish();
 }
 
 void CalibrationController::finish() {
     statusPoll_.stop();
-    watchdog_.stop();
     for (const auto& c : connections_) disconnect(c);
     connections_.clear();
     CalibrationState final = finalState_;
@@ -254,20 +259,16 @@ void CalibrationController::abort() {
 
 void CalibrationController::onDeviceError(const QString& message) {
     if (state_ == CalibrationState::Idle || isFinal(state_) || state_ == CalibrationState::Fitting) return;
+    // While spinning down the stopper deals with the turntable.
+    if (state_ == CalibrationState::SpinningDown) return;
     fail(message);
 }
 
 void CalibrationController::fail(const QString& reason) {
-    // Try to leave the table at rest; the devices may be gone, so do not wait for it.
-    statusPoll_.stop();
-    watchdog_.stop();
-    if (turntable_->isConnected()) turntable_->stop();
-    if (acquisition_->isConnected() && acquisition_->isStreaming()) acquisition_->stopStreaming();
+    // The procedure ends once the table is at rest, or known not to be (TableStopper).
     if (epochs_) outcome_.link[run_] = epochs_->stats();
-    finalState_ = CalibrationState::Failed;
-    outcome_.reason = reason;
     emit errorOccurred(reason);
-    finish();
+    spinDown(CalibrationState::Failed, reason);
 }
 
 }  // namespace nf::session

@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "app/session/table_stopper.h"
 #include "core/calibration_fit.h"
 #include "core/epoch_builder.h"
 #include "devices/acquisition.h"
@@ -32,6 +33,8 @@ struct CalibrationPlan {
     CalibrationFitOptions fit;       ///< order, minimum turns, bias warning
     double settleTolerance = 0.005;  ///< |measured - commanded| / commanded that counts as steady
     double settleTime_s = 2.0;
+    /// The turntable controller's watchdog, s (see SessionPlan); 0: off.
+    double turntableWatchdog_s = 3.0;
 };
 
 /// "" or what is wrong with the plan, naming the field.
@@ -45,6 +48,8 @@ struct CalibrationOutcome {
     double turnsDone[2] = {0, 0};    ///< [0]: first direction, [1]: second
     quint64 samples[2] = {0, 0};
     LinkGapStats link[2];
+    /// The controller reported the table at rest after the final STOP (see SessionOutcome).
+    bool tableAtRest = false;
 };
 
 class CalibrationController : public QObject {
@@ -82,6 +87,7 @@ private:
     void onSamples(const QVector<Sample>& samples);
     void onDeviceError(const QString& message);
     void onTurntableStatus(const devices::TurntableStatus& status);
+    void onStopped(bool atRest, const QString& problem);
     void beginSettling(double rate);
     void beginRun();
     void spinDown(CalibrationState finalState, const QString& reason);
@@ -98,7 +104,8 @@ private:
     std::unique_ptr<CalibrationAccumulator> data_;
     std::unique_ptr<EpochBuilder> epochs_;
     std::vector<Sample> recorded_[2];
-    QTimer watchdog_, statusPoll_;
+    QTimer statusPoll_;
+    TableStopper stopper_;
     QList<QMetaObject::Connection> connections_;
     int run_ = 0;
     double targetRate_ = 0.0;

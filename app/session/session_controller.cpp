@@ -12,7 +12,6 @@ namespace {
 constexpr double kRateWindow_s = 0.2;    // board time over which the encoder rate is measured
 constexpr double kLiveEvery_s = 1.0;     // live estimate cadence, board time
 constexpr int kStatusPollMs = 200;
-constexpr int kSpinDownTimeoutMs = 30000;
 
 }  // namespace
 
@@ -51,16 +50,17 @@ QString validate(const SessionPlan& p) {
     if (p.settleTimeout_s > 0 && p.settleTimeout_s <= p.settleTime_s)
         return QStringLiteral("settle timeout: must be longer than the settle time");
     if (!(p.targetSigma_rad >= 0)) return QStringLiteral("target sigma: must be >= 0");
+    if (!(p.turntableWatchdog_s == 0 || (p.turntableWatchdog_s >= 0.5 && p.turntableWatchdog_s <= 3600)))
+        return QStringLiteral("turntable watchdog: 0 (off) or 0.5 to 3600 s");
     return {};
 }
 
 SessionController::SessionController(devices::Turntable* turntable, devices::Acquisition* acquisition,
                                      const Instrument& instrument, QObject* parent)
-    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument) {
+    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument), stopper_(turntable) {
     statusPoll_.setInterval(kStatusPollMs);
     connect(&statusPoll_, &QTimer::timeout, this, [this] { turntable_->queryStatus(); });
-    watchdog_.setSingleShot(true);
-    connect(&watchdog_, &QTimer::timeout, this, &SessionController::onWatchdog);
+    connect(&stopper_, &TableStopper::finished, this, &SessionController::onStopped);
 }
 
 SessionController::~SessionController() {
@@ -118,6 +118,9 @@ QString SessionController::start(const SessionPlan& plan) {
     // protocol.md); at rest without a fault it changes nothing. A table still coasting down
     // refuses it, and the session fails with that reason instead of starting on a moving table.
     turntable_->stop();
+    // The controller stops the table by itself if this program dies or hangs; the driver
+    // feeds it while connected.
+    if (plan.turntableWatchdog_s > 0) turntable_->setWatchdog(plan.turntableWatchdog_s);
     turntable_->setAcceleration(plan.acceleration_rad_s2);
     acquisition_->startStreaming();
     setState(SessionState::SpinningUp);
@@ -262,30 +265,27 @@ void SessionController::spinDown(SessionState finalState, const QString& reason)
     finalState_ = finalState;
     outcome_.reason = reason;
     setState(SessionState::SpinningDown, reason);
-    acquisition_->stopStreaming();
-    turntable_->stop();
-    watchdog_.start(kSpinDownTimeoutMs);
+    statusPoll_.stop();  // the stopper polls now
+    if (acquisition_->isConnected()) acquisition_->stopStreaming();  // also a START not yet acknowledged
+    stopper_.begin();
 }
 
 void SessionController::onTurntableStatus(const devices::TurntableStatus& status) {
     if (status.state == devices::TurntableStatus::State::Fault && state_ != SessionState::SpinningDown &&
         !isFinal(state_) && state_ != SessionState::Idle) {
         fail(QStringLiteral("turntable fault (status bits %1)").arg(status.faults, 0, 16));
-        return;
-    }
-    if (state_ != SessionState::SpinningDown) return;
-    if (status.state == devices::TurntableStatus::State::Idle || status.rate_rad_s == 0.0) {
-        statusPoll_.stop();
-        watchdog_.stop();
-        compute();
     }
 }
 
-void SessionController::onWatchdog() {
+void SessionController::onStopped(bool atRest, const QString& problem) {
     if (state_ != SessionState::SpinningDown) return;
-    statusPoll_.stop();
-    // The table did not report rest in time; the data are complete all the same.
-    if (outcome_.reason.isEmpty()) outcome_.reason = QStringLiteral("the turntable did not report rest within 30 s");
+    outcome_.tableAtRest = atRest;
+    if (!atRest) {
+        const QString warning = TableStopper::notAtRestText(problem);
+        outcome_.reason = outcome_.reason.isEmpty() ? warning : outcome_.reason + QStringLiteral("; ") + warning;
+        // A session whose table may still turn did not end well, whatever the data say.
+        if (finalState_ == SessionState::Done) finalState_ = SessionState::Failed;
+    }
     compute();
 }
 
@@ -321,19 +321,16 @@ void SessionController::abort() {
 
 void SessionController::onDeviceError(const QString& message) {
     if (state_ == SessionState::Idle || isFinal(state_) || state_ == SessionState::Computing) return;
+    // While spinning down the data are complete and the stopper deals with the turntable.
+    if (state_ == SessionState::SpinningDown) return;
     fail(message);
 }
 
 void SessionController::fail(const QString& reason) {
-    // Try to leave the table at rest; the devices may be gone, so do not wait for it.
-    statusPoll_.stop();
-    watchdog_.stop();
-    if (turntable_->isConnected()) turntable_->stop();
-    if (acquisition_->isConnected() && acquisition_->isStreaming()) acquisition_->stopStreaming();
-    finalState_ = SessionState::Failed;
-    outcome_.reason = reason;
+    // The session ends, but only once the table is at rest (or known not to be): the devices
+    // may be gone, and the stopper says so instead of waiting.
     emit errorOccurred(reason);
-    compute();
+    spinDown(SessionState::Failed, reason);
 }
 
 }  // namespace nf::session

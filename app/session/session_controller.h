@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "app/session/session_plan.h"
+#include "app/session/table_stopper.h"
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
 #include "devices/acquisition.h"
@@ -37,6 +38,9 @@ struct SessionOutcome {
     LinkGapStats link;
     double acquired_s = 0.0;
     double rateStability = 0.0;            ///< rms relative rate deviation while acquiring
+    /// The controller reported the table at rest after the final STOP. When false, `reason`
+    /// says loudly that it could not be confirmed (TableStopper::notAtRestText).
+    bool tableAtRest = false;
 };
 
 class SessionController : public QObject {
@@ -77,7 +81,7 @@ private:
     void onSamples(const QVector<Sample>& samples);
     void onDeviceError(const QString& message);
     void onTurntableStatus(const devices::TurntableStatus& status);
-    void onWatchdog();
+    void onStopped(bool atRest, const QString& problem);
     void beginSettling(double targetRate);
     void fail(const QString& reason);
     void finishAcquisition();
@@ -97,7 +101,8 @@ private:
     std::vector<Sample> recorded_;
     quint64 recordedCount_ = 0;
     bool keepRecorded_ = true;
-    QTimer watchdog_, statusPoll_;
+    QTimer statusPoll_;
+    TableStopper stopper_;
     QList<QMetaObject::Connection> connections_;
     // Board clock.
     bool haveClock_ = false;

@@ -28,6 +28,9 @@ struct SessionPlan {
     /// A table that has not settled after this much board time ends the session as Failed
     /// (a drive that cannot hold the rate would otherwise keep the operator waiting); 0: never.
     double settleTimeout_s = 60.0;
+    /// The turntable controller's watchdog (docs/protocol.md §2.3): it stops the table when
+    /// it hears no command for this long; the driver keeps it fed while connected. 0: off.
+    double turntableWatchdog_s = 3.0;
 };
 
 /// "" or what is wrong with the plan, naming the field.

@@ -1,5 +1,6 @@
 #include "devices/client/protocol_turntable.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/constants.h"
@@ -45,7 +46,9 @@ QString stateName(TurntableStatus::State state) {
 ProtocolTurntable::ProtocolTurntable(Link* link, QObject* parent)
     : Turntable(parent), link_(link), commands_(link, &replyTimer_) {
     link_->setParent(this);
+    commands_.setMatchReplies(true);
     connect(&replyTimer_, &QTimer::timeout, this, &ProtocolTurntable::onTimeout);
+    connect(&keepAlive_, &QTimer::timeout, this, &ProtocolTurntable::feedWatchdog);
     connect(link_, &Link::readyRead, this, &ProtocolTurntable::onReadyRead);
     connect(link_, &Link::disconnected, this, &ProtocolTurntable::onLinkLost);
 }
@@ -61,7 +64,8 @@ void ProtocolTurntable::connectDevice() {
 }
 
 void ProtocolTurntable::disconnectDevice() {
-    commands_.clear();
+    keepAlive_.stop();
+    commands_.reset();
     link_->close();
     if (connected_) {
         connected_ = false;
@@ -73,7 +77,12 @@ void ProtocolTurntable::setRate(double rad_s) { enqueue(TurntableCommandKind::Se
 void ProtocolTurntable::setAcceleration(double rad_s2) {
     enqueue(TurntableCommandKind::SetAcceleration, rad_s2 * kRadToDeg);
 }
-void ProtocolTurntable::stop() { enqueue(TurntableCommandKind::Stop); }
+void ProtocolTurntable::stop() {
+    // Whatever was queued behind the command in flight was meant for a table that keeps
+    // turning: STOP goes next, not after it.
+    commands_.dropQueued();
+    enqueue(TurntableCommandKind::Stop);
+}
 void ProtocolTurntable::home() { enqueue(TurntableCommandKind::Home); }
 void ProtocolTurntable::moveTo(double rad) {
     double deg = std::fmod(rad * kRadToDeg, 360.0);
@@ -82,6 +91,20 @@ void ProtocolTurntable::moveTo(double rad) {
     enqueue(TurntableCommandKind::MoveTo, deg);
 }
 void ProtocolTurntable::queryStatus() { enqueue(TurntableCommandKind::QueryStatus); }
+
+void ProtocolTurntable::setWatchdog(double seconds) {
+    enqueue(TurntableCommandKind::Watchdog, seconds);
+    keepAlive_.stop();
+    if (seconds > 0) {
+        // A line at least every quarter of the watchdog time keeps the controller from
+        // stopping the table; any command counts, so a query only goes when the link is quiet.
+        keepAlive_.start(std::max(20, static_cast<int>(seconds * 1000.0 / 4.0)));
+    }
+}
+
+void ProtocolTurntable::feedWatchdog() {
+    if (link_->isOpen() && !commands_.inFlight()) queryStatus();
+}
 
 void ProtocolTurntable::enqueue(protocol::TurntableCommandKind kind, double value) {
     const protocol::TurntableCommand command{kind, value};
@@ -110,7 +133,13 @@ void ProtocolTurntable::onReadyRead() {
 
 void ProtocolTurntable::handleLine(const QByteArray& line) {
     if (line.isEmpty()) return;
-    if (!commands_.inFlight()) {
+    switch (commands_.matchReply()) {
+    case CommandQueue<Command>::ReplyMatch::Current: break;
+    case CommandQueue<Command>::ReplyMatch::Late:
+        // The answer to a command that already timed out: it must not answer the next one.
+        emit lateReplyDropped(QString::fromLatin1(line.left(80)));
+        return;
+    case CommandQueue<Command>::ReplyMatch::Unsolicited:
         emit errorOccurred(QStringLiteral("turntable: unsolicited reply '%1'").arg(QString::fromLatin1(line.left(80))));
         return;
     }
@@ -165,7 +194,8 @@ void ProtocolTurntable::onTimeout() {
 }
 
 void ProtocolTurntable::onLinkLost(const QString& reason) {
-    commands_.clear();
+    keepAlive_.stop();
+    commands_.reset();
     connecting_ = false;
     const bool was = connected_;
     connected_ = false;

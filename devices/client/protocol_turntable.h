@@ -30,6 +30,7 @@ public:
     void moveTo(double rad) override;
     void queryStatus() override;
     TurntableStatus status() const override { return status_; }
+    void setWatchdog(double seconds) override;
 
     /// Reply timeout (default 500 ms, docs/protocol.md).
     void setReplyTimeout(int ms) { commands_.setTimeout(ms); }
@@ -46,9 +47,11 @@ private:
     void onTimeout();
     void onLinkLost(const QString& reason);
     void handleLine(const QByteArray& line);
+    void feedWatchdog();
 
     Link* link_;
     QTimer replyTimer_;
+    QTimer keepAlive_;  // while the controller's watchdog is armed
     CommandQueue<Command> commands_;
     bool connected_ = false;
     bool connecting_ = false;

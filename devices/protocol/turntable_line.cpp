@@ -40,7 +40,7 @@ struct CommandSpec {
     bool takesValue;
 };
 
-constexpr std::array<CommandSpec, 8> kCommands{{
+constexpr std::array<CommandSpec, 9> kCommands{{
     {"ID?", TurntableCommandKind::Identify, false},
     {"RATE", TurntableCommandKind::SetRate, true},
     {"ACC", TurntableCommandKind::SetAcceleration, true},
@@ -49,6 +49,7 @@ constexpr std::array<CommandSpec, 8> kCommands{{
     {"POS", TurntableCommandKind::MoveTo, true},
     {"STAT?", TurntableCommandKind::QueryStatus, false},
     {"ERR?", TurntableCommandKind::QueryError, false},
+    {"WDOG", TurntableCommandKind::Watchdog, true},
 }};
 
 const CommandSpec& specOf(TurntableCommandKind kind) {
@@ -111,6 +112,8 @@ TurntableCommandParse commandError(TurntableError code, std::string text) {
 std::string valueRangeProblem(TurntableCommandKind kind, double v) {
     if (kind == TurntableCommandKind::SetAcceleration && !(v > 0.0)) return " (acceleration must be > 0)";
     if (kind == TurntableCommandKind::MoveTo && !(v >= 0.0 && v < 360.0)) return " (angle must be in [0, 360))";
+    if (kind == TurntableCommandKind::Watchdog && !(v >= 0.0 && v <= kMaxWatchdogSeconds))
+        return " (watchdog time must be in [0, 3600] s)";
     return {};
 }
 

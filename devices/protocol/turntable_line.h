@@ -82,11 +82,11 @@ private:
 
 // ---- turntable commands ------------------------------------------------------------------
 
-enum class TurntableCommandKind { Identify, SetRate, SetAcceleration, Stop, Home, MoveTo, QueryStatus, QueryError };
+enum class TurntableCommandKind { Identify, SetRate, SetAcceleration, Stop, Home, MoveTo, QueryStatus, QueryError, Watchdog };
 
 struct TurntableCommand {
     TurntableCommandKind kind = TurntableCommandKind::Identify;
-    double value = 0.0;  ///< deg/s (RATE), deg/s^2 (ACC, > 0), deg in [0, 360) (POS)
+    double value = 0.0;  ///< deg/s (RATE), deg/s^2 (ACC, > 0), deg in [0, 360) (POS), s in [0, 3600] (WDOG)
     bool operator==(const TurntableCommand&) const = default;
 };
 
@@ -99,9 +99,13 @@ enum class TurntableError : int {
     DriveFault = 4,
     OverSpeed = 5,
     EncoderFault = 6,
+    WatchdogStop = 7,  ///< the controller stopped the table itself: no command within the WDOG time
 };
 
-/// "ID?", "RATE 10.000", "ACC 5.000", "STOP", "HOME", "POS 123.456", "STAT?", "ERR?".
+/// Longest accepted WDOG time, s (0 disarms the watchdog).
+inline constexpr double kMaxWatchdogSeconds = 3600.0;
+
+/// "ID?", "RATE 10.000", "ACC 5.000", "STOP", "HOME", "POS 123.456", "STAT?", "ERR?", "WDOG 3.000".
 /// POS is wrapped into [0, 360) after rounding, so it is always acceptable.
 std::string formatTurntableCommand(const TurntableCommand& command);
 
@@ -113,7 +117,8 @@ struct TurntableCommandParse {
     bool ok() const { return command.has_value(); }
 };
 
-/// Parse one command line. Arguments: RATE any finite number, ACC > 0, POS in [0, 360);
+/// Parse one command line. Arguments: RATE any finite number, ACC > 0, POS in [0, 360),
+/// WDOG in [0, kMaxWatchdogSeconds];
 /// commands without an argument refuse one (ERR 2).
 TurntableCommandParse parseTurntableCommand(std::string_view line);
 

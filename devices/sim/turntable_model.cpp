@@ -445,6 +445,29 @@ TurntableResult TurntableModel::takeLastError() {
     return r;
 }
 
+TurntableResult TurntableModel::setWatchdog(double seconds) {
+    if (!(seconds >= 0.0 && seconds <= protocol::kMaxWatchdogSeconds))
+        return fail(TurntableError::BadArgument,
+                    "bad argument: watchdog " + shortNumber(seconds) + " s outside [0, 3600]");
+    watchdog_s_ = seconds;
+    silence_s_ = 0.0;
+    return {};
+}
+
+void TurntableModel::hearNothingFor(double wall_s) {
+    if (!(wall_s > 0.0) || !std::isfinite(wall_s) || watchdog_s_ <= 0.0 || watchdogTripped_) return;
+    silence_s_ += wall_s;
+    if (silence_s_ < watchdog_s_) return;
+    watchdogTripped_ = true;
+    // A coasting (faulted) table is already on its way to rest; anything else is told to stop.
+    const bool moving = !atRest() || commanded_ != 0.0 || mode_ == Mode::Home || mode_ == Mode::Move;
+    if (!moving || mode_ == Mode::Coast) return;
+    mode_ = Mode::Rate;
+    commanded_ = 0.0;
+    planRamp(0.0, accel_);
+    fail(TurntableError::WatchdogStop, "watchdog stop: no command for " + shortNumber(watchdog_s_) + " s");
+}
+
 // ---- knobs -----------------------------------------------------------------------------
 
 void TurntableModel::tripFault(TurntableFault fault) {
@@ -499,6 +522,9 @@ std::string TurntableModel::handleLine(std::string_view line) {
     };
     auto error = [&](TurntableError code, std::string text) { return reply(fail(code, std::move(text))); };
 
+    // Any line, even a bad one, shows the host is alive.
+    silence_s_ = 0.0;
+    watchdogTripped_ = false;
     if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.size() > kMaxLineLength)
@@ -519,6 +545,7 @@ std::string TurntableModel::handleLine(std::string_view line) {
     static constexpr Entry kCommands[] = {
         {"ID?", Arg::None},    {"RATE", Arg::Number}, {"ACC", Arg::Number}, {"STOP", Arg::None},
         {"HOME", Arg::None},   {"POS", Arg::Number},  {"STAT?", Arg::None}, {"ERR?", Arg::None},
+        {"WDOG", Arg::Number},
     };
     const Entry* entry = nullptr;
     for (const Entry& e : kCommands)
@@ -546,6 +573,7 @@ std::string TurntableModel::handleLine(std::string_view line) {
     if (name == "ACC") return reply(setAcceleration(value * kDegToRad));
     if (name == "STOP") return reply(stop());
     if (name == "HOME") return reply(home());
+    if (name == "WDOG") return reply(setWatchdog(value));
     // POS: range checked in degrees, where the contract states it; the conversion of a value
     // just below 360 may round to 2*pi, which is the same angle as 0.
     if (!(value >= 0.0 && value < 360.0))

@@ -34,6 +34,10 @@
 //    be reached without overshoot. Moves cruise at max(move rate, current speed), at most the
 //    rate limit. ACC during a move re-plans it from the current state by the same rule.
 //  * Lowering the rate limit below the current (or planned) speed trips the over-speed fault.
+//  * Watchdog (WDOG <s>, off at power-up): armed, a controller that hears no command line for
+//    <s> seconds stops the table by itself, as STOP would, and ERR? then reports ERR 7. The
+//    silence is counted on the controller's own clock, the wall clock: a host that dies stops
+//    the table after the same real time whether or not the simulation is accelerated.
 #pragma once
 
 #include <array>
@@ -131,6 +135,9 @@ public:
     TurntableResult moveTo(double rad);
     /// The protocol's ERR?: the last error, then cleared.
     TurntableResult takeLastError();
+    /// Arm (seconds > 0) or disarm (0) the watchdog; refused outside [0, kMaxWatchdogSeconds].
+    TurntableResult setWatchdog(double seconds);
+    double watchdog() const { return watchdog_s_; }
     const std::string& identity() const { return cfg_.identity; }
 
     // ---- time ----------------------------------------------------------------------------
@@ -139,6 +146,11 @@ public:
     /// The motion advance(dt_s) would perform, without performing it.
     StepProfile stepProfile(double dt_s) const;
     double time() const { return time_; }
+    /// Wall-clock time passed with no command line heard (handleLine() resets it). When it
+    /// reaches the armed watchdog time, the table is stopped and ERR 7 latched, once per silence.
+    void hearNothingFor(double wall_s);
+    /// The watchdog stopped the table during the current silence.
+    bool watchdogTripped() const { return watchdogTripped_; }
 
     // ---- state ---------------------------------------------------------------------------
     TurntableState state() const;
@@ -218,6 +230,9 @@ private:
     bool refuse_ = false;
     bool stalled_ = false;
     double replyDelay_ = 0.0;
+    double watchdog_s_ = 0.0;  // 0: disarmed
+    double silence_s_ = 0.0;
+    bool watchdogTripped_ = false;
 };
 
 }  // namespace nf::devicesim

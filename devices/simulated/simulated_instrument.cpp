@@ -172,6 +172,7 @@ void SimulatedInstrument::tick() {
     const double wallDt = std::min(0.25, static_cast<double>(now - lastWallNs_) * 1e-9);
     lastWallNs_ = now;
     step(wallDt * timeScale_);
+    world_.turntable().hearNothingFor(wallDt);  // the controller's watchdog counts real time
 }
 
 }  // namespace nf::devices

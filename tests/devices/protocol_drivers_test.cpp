@@ -130,6 +130,74 @@ TEST(ProtocolTurntable, RefusalAndUnsolicitedAndLostLink) {
     EXPECT_FALSE(r.turntable.isConnected());
 }
 
+// A controller that answers every line correctly but later than the driver's timeout (as
+// with a 700 ms delay against the 500 ms timeout): every command is sent twice, the first
+// reply answers it, the second is recognised as late and dropped, and nothing shifts.
+TEST(ProtocolTurntable, ReplyAfterItsTimeoutIsDroppedNotMatchedToTheNextCommand) {
+    TurntableRig r;
+    QStringList late;
+    QObject::connect(&r.turntable, &Turntable::lateReplyDropped, [&](const QString& l) { late << l; });
+    r.link->device = [&r](const QByteArray& b) -> QByteArray {
+        QByteArray reply = "OK\r\n";
+        if (b == "ID?\n") reply = "ID slow\r\n";
+        if (b == "STAT?\n") reply = "STAT RUN 10.000 1.000 0\r\n";
+        QTimer::singleShot(140, r.link, [&r, reply] { r.link->push(reply); });  // timeout: 100 ms
+        return {};
+    };
+    r.turntable.connectDevice();
+    r.turntable.setAcceleration(20.0 * kDegToRad);
+    r.turntable.setRate(10.0 * kDegToRad);
+    r.turntable.queryStatus();
+    r.turntable.home();
+    r.turntable.queryStatus();
+    ASSERT_TRUE(waitFor([&] { return r.completed.size() == 6 || !r.errors.isEmpty(); }, 5000));
+    EXPECT_TRUE(r.errors.isEmpty()) << r.errors.join("; ").toStdString();
+    EXPECT_EQ(r.completed, (QStringList{"ID?", "ACC 20.000", "RATE 10.000", "STAT?", "HOME", "STAT?"}));
+    EXPECT_TRUE(r.turntable.isConnected());
+    ASSERT_TRUE(waitFor([&] { return late.size() == 6; }, 1000)) << late.join("; ").toStdString();
+    EXPECT_EQ(late[1], "OK");
+}
+
+TEST(ProtocolTurntable, StopGoesNextNotBehindTheQueuedCommands) {
+    TurntableRig r;
+    r.link->device = [&r](const QByteArray& b) -> QByteArray {
+        if (b == "ID?\n") return "ID x\r\n";
+        QTimer::singleShot(30, r.link, [&r] { r.link->push("OK\r\n"); });
+        return {};
+    };
+    r.turntable.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return r.turntable.isConnected(); }, 1000));
+    r.turntable.setRate(10.0 * kDegToRad);  // in flight
+    r.turntable.home();
+    r.turntable.moveTo(1.0);
+    r.turntable.stop();
+    ASSERT_TRUE(waitFor([&] { return r.completed.contains("STOP"); }, 1000));
+    EXPECT_EQ(r.link->written, (QList<QByteArray>{"ID?\n", "RATE 10.000\n", "STOP\n"}));
+}
+
+TEST(ProtocolTurntable, ArmedWatchdogIsFedWhileTheLinkIsQuiet) {
+    TurntableRig r;
+    r.link->device = [](const QByteArray& b) -> QByteArray {
+        if (b == "ID?\n") return "ID x\r\n";
+        if (b == "STAT?\n") return "STAT IDLE 0.000 0.000 0\r\n";
+        return "OK\r\n";
+    };
+    r.turntable.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return r.turntable.isConnected(); }, 1000));
+    r.turntable.setWatchdog(0.2);
+    waitFor([] { return false; }, 400);
+    ASSERT_GE(r.link->written.size(), 2);
+    EXPECT_EQ(r.link->written[1], "WDOG 0.200\n");
+    // A line at least every 50 ms (a quarter of the watchdog time), none missed by a loaded
+    // machine by more than the watchdog time itself.
+    EXPECT_GE(r.link->written.count("STAT?\n"), 3);
+    r.turntable.setWatchdog(0);
+    ASSERT_TRUE(waitFor([&] { return r.link->written.last() == "WDOG 0.000\n"; }, 500));
+    const qsizetype before = r.link->written.size();
+    waitFor([] { return false; }, 200);
+    EXPECT_EQ(r.link->written.size(), before);  // disarmed: quiet
+}
+
 TEST(ProtocolAcquisition, ConnectsStreamsAndDecodesWhateverTheChunking) {
     test::qtApp();
     auto* link = new ScriptedLink;

@@ -826,3 +826,70 @@ TEST(TurntableModel, RandomLinesAlwaysGetOneWellFormedReply) {
 }
 
 }  // namespace
+
+// ---- watchdog (docs/protocol.md §2.3) ---------------------------------------------------
+
+namespace {
+
+// Run the model for `seconds` of both simulated and wall time, hearing nothing.
+void silence(TurntableModel& m, double seconds) {
+    for (double t = 0; t < seconds; t += 0.01) {
+        m.advance(0.01);
+        m.hearNothingFor(0.01);
+    }
+}
+
+}  // namespace
+
+TEST(TurntableModel, WatchdogIsOffAtPowerUpAndTakesItsRange) {
+    TurntableModel m;
+    EXPECT_EQ(m.watchdog(), 0.0);
+    EXPECT_EQ(m.handleLine("RATE 10"), "OK");
+    silence(m, 20.0);  // disarmed: the table keeps turning however long the silence
+    EXPECT_EQ(stat(m).state, "RUN");
+    EXPECT_EQ(m.handleLine("WDOG 2.5"), "OK");
+    EXPECT_EQ(m.watchdog(), 2.5);
+    EXPECT_EQ(m.handleLine("WDOG -1").rfind("ERR 2 bad argument", 0), 0u);
+    EXPECT_EQ(m.handleLine("WDOG 3601").rfind("ERR 2 bad argument", 0), 0u);
+    EXPECT_EQ(m.handleLine("WDOG").rfind("ERR 2 bad argument: missing value", 0), 0u);
+    EXPECT_EQ(m.watchdog(), 2.5);  // refused values change nothing
+    EXPECT_EQ(m.handleLine("WDOG 0"), "OK");
+    EXPECT_EQ(m.watchdog(), 0.0);
+}
+
+TEST(TurntableModel, WatchdogStopsTheTableAfterTheSilenceAndLatchesErr7) {
+    TurntableModel m;
+    ASSERT_EQ(m.handleLine("WDOG 2"), "OK");
+    ASSERT_EQ(m.handleLine("RATE 10"), "OK");
+    // Fed every second, it never trips.
+    for (int i = 0; i < 10; ++i) {
+        silence(m, 1.0);
+        m.handleLine("STAT?");
+        ASSERT_EQ(m.commandedRate(), 10.0 * kDegToRad) << i;
+    }
+    EXPECT_FALSE(m.watchdogTripped());
+    silence(m, 1.9);
+    EXPECT_EQ(m.commandedRate(), 10.0 * kDegToRad);
+    silence(m, 0.2);  // 2.1 s without a command
+    EXPECT_TRUE(m.watchdogTripped());
+    EXPECT_EQ(m.commandedRate(), 0.0);
+    silence(m, 5.0);  // decelerates at the ACC limit like STOP
+    EXPECT_TRUE(m.atRest());
+    EXPECT_EQ(m.handleLine("ERR?"), "ERR 7 watchdog stop: no command for 2 s");
+    EXPECT_EQ(stat(m).state, "IDLE");
+    // Any line re-arms it; a trip at rest changes nothing and latches nothing.
+    silence(m, 3.0);
+    EXPECT_TRUE(m.watchdogTripped());
+    EXPECT_EQ(m.handleLine("ERR?"), "ERR 0 none");
+}
+
+TEST(TurntableModel, WatchdogCountsOnlyTheWallClockItIsGiven) {
+    TurntableModel m;
+    ASSERT_EQ(m.handleLine("WDOG 1"), "OK");
+    ASSERT_EQ(m.handleLine("RATE 10"), "OK");
+    m.advance(100.0);  // accelerated simulated time is not silence
+    m.hearNothingFor(0.5);
+    EXPECT_EQ(m.commandedRate(), 10.0 * kDegToRad);
+    m.hearNothingFor(0.6);
+    EXPECT_EQ(m.commandedRate(), 0.0);
+}

@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 
 #include <cmath>
+#include <random>
 
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
@@ -222,6 +223,65 @@ TEST(PtyEndToEnd, TwentyKilohertzStreamArrivesWithoutGaps) {
     EXPECT_EQ(s.crcErrors, 0u);
     for (qsizetype i = 1; i < c.samples.size(); ++i)
         ASSERT_EQ(c.samples[i].sequence - c.samples[i - 1].sequence, 1u) << i;
+}
+
+}  // namespace
+}  // namespace nf::devices
+
+namespace nf::devices {
+namespace {
+
+// The turntable's state as the emulator's controller reports it, asked over its pty.
+QString emulatedTableState(const QString& turntablePort) {
+    ProtocolTurntable tt(new SerialLink(turntablePort, 115200));
+    bool up = false, answered = false;
+    QObject::connect(&tt, &Turntable::connected, [&](const QString&) { up = true; });
+    QObject::connect(&tt, &Turntable::statusChanged, [&](const TurntableStatus&) { answered = true; });
+    tt.connectDevice();
+    if (!waitFor([&] { return up; }, 3000)) return "no answer";
+    tt.queryStatus();
+    if (!waitFor([&] { return answered; }, 3000)) return "no status";
+    return stateName(tt.status().state) + (tt.status().rate_rad_s == 0.0 ? QString() : QStringLiteral(" turning"));
+}
+
+// The hostile test's case: the board unplugged at a random moment of a live `find`, then
+// STAT? to the emulator: idle every time. The controller's watchdog is off here, so it is the
+// program's own STOP that is checked (the watchdog is the next test).
+TEST(PtyEndToEnd, BoardUnpluggedAtRandomMomentsOfALiveFindLeavesTheTableIdle) {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> moment(0.3, 2.5);  // s: spin-up to the end of acquiring
+    for (int trial = 0; trial < 5; ++trial) {
+        const double unplugAt = moment(rng);
+        Emulator emu({"--time-scale", "10", "--unplug-after", QString::number(unplugAt)});
+        ASSERT_TRUE(emu.ready());
+        QProcess find;
+        find.start(QString(NF_BIN_DIR) + "/northfinder-cli",
+                   {"find", "--turntable", emu.turntable(), "--gyro", emu.gyro(), "--latitude", "30", "--duration",
+                    "30", "--turntable-watchdog", "0"});
+        ASSERT_TRUE(find.waitForStarted(5000));
+        ASSERT_TRUE(waitFor([&] { return find.state() == QProcess::NotRunning; }, 30000));
+        const QByteArray err = find.readAllStandardError();
+        EXPECT_NE(find.exitCode(), 0) << trial << ": " << err.toStdString();
+        EXPECT_EQ(emulatedTableState(emu.turntable()), "idle") << "trial " << trial << " unplug at " << unplugAt
+                                                               << " s: " << err.toStdString();
+    }
+}
+
+// kill -9 cannot be caught: the controller's watchdog stops the table once the host is silent.
+TEST(PtyEndToEnd, KilledProgramIsCaughtByTheControllerWatchdog) {
+    Emulator emu({"--time-scale", "10"});
+    ASSERT_TRUE(emu.ready());
+    QProcess find;
+    find.start(QString(NF_BIN_DIR) + "/northfinder-cli",
+               {"find", "--turntable", emu.turntable(), "--gyro", emu.gyro(), "--latitude", "30", "--duration", "60",
+                "--turntable-watchdog", "1"});
+    ASSERT_TRUE(find.waitForStarted(5000));
+    QByteArray err;
+    ASSERT_TRUE(waitFor([&] { err += find.readAllStandardError(); return err.contains("[Acquiring]"); }, 10000));
+    find.kill();
+    ASSERT_TRUE(find.waitForFinished(3000));
+    waitFor([] { return false; }, 2500);  // 1 s of silence, then the braking
+    EXPECT_EQ(emulatedTableState(emu.turntable()), "idle");
 }
 
 }  // namespace
