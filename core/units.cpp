@@ -110,9 +110,12 @@ std::string shortDecimal(double v) {
 // Markers: deg ° º d deg :   min ' ′ m :   sec " ″ '' s
 // Hemisphere letters are upper case so that the seconds marker 's' can never be mistaken for
 // South. Exponents are not accepted: "120E5" would otherwise be ambiguous with East.
+enum class AngleAxis { Any, Latitude, Longitude };
+
 class DegreeParser {
 public:
-    explicit DegreeParser(std::string_view text) : text_(text), s_(trim(text)) {}
+    explicit DegreeParser(std::string_view text, AngleAxis axis = AngleAxis::Any)
+        : text_(text), s_(trim(text)), axis_(axis) {}
 
     ParseResult run();
 
@@ -143,6 +146,7 @@ private:
 
     std::string_view text_;
     std::string_view s_;
+    AngleAxis axis_;
     std::size_t pos_ = 0;
     char leadHemi_ = 0, trailHemi_ = 0, sign_ = 0;
     std::array<Component, 3> parts_{};
@@ -288,6 +292,11 @@ ParseResult DegreeParser::run() {
         if (std::string why = (this->*step)(); !why.empty()) return fail(why);
 
     char hemi = leadHemi_ ? leadHemi_ : trailHemi_;
+    const bool eastWest = hemi == 'E' || hemi == 'W';
+    if (axis_ == AngleAxis::Latitude && eastWest)
+        return fail(std::string("'") + hemi + "' is not a latitude hemisphere (use N or S; E and W are for longitudes)");
+    if (axis_ == AngleAxis::Longitude && (hemi == 'N' || hemi == 'S'))
+        return fail(std::string("'") + hemi + "' is not a longitude hemisphere (use E or W; N and S are for latitudes)");
     double deg = parts_[0].value + parts_[1].value / 60.0 + parts_[2].value / 3600.0;
     if (sign_ == '-' || hemi == 'S' || hemi == 'W') deg = -deg;
     double rad = degToRad(deg);
@@ -467,6 +476,8 @@ std::string_view angleUnitName(AngleUnit unit) {
 }
 
 ParseResult parseAngle(std::string_view text) { return DegreeParser(text).run(); }
+ParseResult parseLatitude(std::string_view text) { return DegreeParser(text, AngleAxis::Latitude).run(); }
+ParseResult parseLongitude(std::string_view text) { return DegreeParser(text, AngleAxis::Longitude).run(); }
 
 ParseResult parseAngle(std::string_view text, AngleUnit unit) {
     if (unit == AngleUnit::Degrees || unit == AngleUnit::Dms) return parseAngle(text);

@@ -56,6 +56,12 @@ struct ParseResult {
 /// Minutes and seconds must be in [0, 60). Anything else is refused with a message.
 ParseResult parseAngle(std::string_view text);
 
+/// parseAngle() for a latitude: only N and S are hemispheres ("30W" is refused: E and W
+/// name longitudes, and taking W as a minus sign would silently put the site south).
+ParseResult parseLatitude(std::string_view text);
+/// parseAngle() for a longitude: only E and W are hemispheres.
+ParseResult parseLongitude(std::string_view text);
+
 /// Parse an angle written in the given unit (decimal number; DMS forms for Degrees/Dms).
 ParseResult parseAngle(std::string_view text, AngleUnit unit);
 

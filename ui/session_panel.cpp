@@ -206,7 +206,7 @@ void SessionPanel::updateDurationMode() {
 QString SessionPanel::siteName() const { return site_->text().trimmed(); }
 
 double SessionPanel::latitude() const {
-    const units::ParseResult r = units::parseAngle(latitude_->text().trimmed().toStdString());
+    const units::ParseResult r = units::parseLatitude(latitude_->text().trimmed().toStdString());
     return r.ok() ? r.value : NAN;
 }
 
@@ -222,7 +222,7 @@ QString SessionPanel::expectedSigmaText() const { return expected_->text(); }
 
 void SessionPanel::updateExpected() {
     const std::string text = latitude_->text().trimmed().toStdString();
-    const units::ParseResult lat = units::parseAngle(text);
+    const units::ParseResult lat = units::parseLatitude(text);
     if (!text.empty() && (!lat.ok() || std::abs(lat.value) >= units::degToRad(89.0))) {
         latitudeError_->setText(lat.ok() ? tr("North finding needs a latitude below 89° (the horizontal Earth "
                                               "rate vanishes at the poles).")
@@ -247,7 +247,7 @@ QString SessionPanel::buildPlan(session::SessionPlan& out) const {
     p.site.name = siteName().toStdString();
     const std::string latText = latitude_->text().trimmed().toStdString();
     if (latText.empty()) return tr("Latitude: enter the site's latitude");
-    const units::ParseResult lat = units::parseAngle(latText);
+    const units::ParseResult lat = units::parseLatitude(latText);
     if (!lat.ok()) return tr("Latitude: %1").arg(QString::fromStdString(lat.error));
     if (std::abs(lat.value) >= units::degToRad(89.0))
         return tr("Latitude: north finding needs |latitude| below 89° (the horizontal Earth rate vanishes at the poles)");

@@ -38,9 +38,11 @@ bool parseNumber(const QString& text, double& v) {
     return ok && std::isfinite(v);
 }
 
-// An angle typed as decimal degrees or DMS; "" or why it was refused.
-QString parseAngleText(const QString& text, double& rad) {
-    const nf::units::ParseResult r = nf::units::parseAngle(text.trimmed().toStdString());
+// An angle typed as decimal degrees or DMS; "" or why it was refused. `parse` is
+// nf::units::parseAngle, or parseLatitude / parseLongitude for the site's coordinates.
+QString parseAngleText(const QString& text, double& rad,
+                       nf::units::ParseResult (*parse)(std::string_view) = nf::units::parseAngle) {
+    const nf::units::ParseResult r = parse(text.trimmed().toStdString());
     if (!r.ok()) return fromStd(r.error);
     rad = r.value;
     return {};
@@ -215,8 +217,9 @@ void SettingsDialog::setHint(Field field, const QString& hint) {
 bool SettingsDialog::readSite(nf::op::SiteSettings& site) const {
     site.name = siteName_->text().trimmed();
     site.height_m = height_->value();
-    return parseAngleText(latitude_->text(), site.latitude_rad).isEmpty() &&
-           parseAngleText(longitude_->text(), site.longitude_rad).isEmpty() && nf::op::validate(site).isEmpty();
+    return parseAngleText(latitude_->text(), site.latitude_rad, nf::units::parseLatitude).isEmpty() &&
+           parseAngleText(longitude_->text(), site.longitude_rad, nf::units::parseLongitude).isEmpty() &&
+           nf::op::validate(site).isEmpty();
 }
 
 bool SettingsDialog::readInstrument(nf::Instrument& in) const {
@@ -246,7 +249,7 @@ void SettingsDialog::revalidate() {
     } angles[] = {{Field::Latitude, latitude_, true}, {Field::Longitude, longitude_, false}};
     for (const auto& a : angles) {
         double rad = 0.0;
-        QString e = parseAngleText(a.edit->text(), rad);
+        QString e = parseAngleText(a.edit->text(), rad, a.latitude ? parseLatitude : parseLongitude);
         if (e.isEmpty()) {
             nf::op::SiteSettings one;
             (a.latitude ? one.latitude_rad : one.longitude_rad) = rad;

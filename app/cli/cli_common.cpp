@@ -76,15 +76,24 @@ double readNumber(const QCommandLineParser& p, const QString& name) {
     return parseNumberText(name, p.value(name));
 }
 
-double readAngle(const QCommandLineParser& p, const QString& name) {
-    const std::string text = p.value(name).toStdString();
-    const units::ParseResult r = units::parseAngle(text);
+namespace {
+
+double readAngleWith(const QCommandLineParser& p, const QString& name, units::ParseResult (*parse)(std::string_view)) {
+    const units::ParseResult r = parse(p.value(name).toStdString());
     if (!r.ok()) throw UsageError{QStringLiteral("--%1: %2").arg(name, QString::fromStdString(r.error))};
     return r.value;
 }
 
+}  // namespace
+
+double readAngle(const QCommandLineParser& p, const QString& name) { return readAngleWith(p, name, units::parseAngle); }
+
+double readLatitude(const QCommandLineParser& p, const QString& name) {
+    return readAngleWith(p, name, units::parseLatitude);
+}
+
 void addSiteOptions(QCommandLineParser& p) {
-    p.addOption(opt("latitude", "Site latitude (decimal degrees or DMS, N/S allowed).", "deg"));
+    p.addOption(opt("latitude", "Site latitude (decimal degrees or DMS, N/S allowed; E/W refused).", "deg"));
     p.addOption(opt("site", "Site name.", "name"));
 }
 
@@ -130,7 +139,7 @@ void addEstimatorOptions(QCommandLineParser& p) {
 }
 
 void applySiteOptions(const QCommandLineParser& p, Site& site) {
-    if (p.isSet("latitude")) site.latitude_rad = readAngle(p, "latitude");
+    if (p.isSet("latitude")) site.latitude_rad = readLatitude(p, "latitude");
     if (p.isSet("site")) site.name = p.value("site").toStdString();
     check(validate(site));
 }

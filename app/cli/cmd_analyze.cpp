@@ -20,7 +20,7 @@ void addGeometry(QCommandLineParser& p) {
 
 void readGeometry(const QCommandLineParser& p, Site& site, Instrument& in) {
     site.latitude_rad = units::degToRad(30.0);
-    if (p.isSet("latitude")) site.latitude_rad = readAngle(p, "latitude");
+    if (p.isSet("latitude")) site.latitude_rad = readLatitude(p, "latitude");
     if (p.isSet("tilt")) in.tilt_rad = readAngle(p, "tilt");
     if (std::string e = validate(site); !e.empty()) throw UsageError{QString::fromStdString(e)};
     if (std::string e = validate(in); !e.empty()) throw UsageError{QString::fromStdString(e)};

@@ -251,6 +251,25 @@ TEST(UnitsParse, RefusesSignsInTheWrongPlace) {
     expectRefused("--30", "expected a number");
 }
 
+// A latitude takes N or S only: "30W" used to be taken silently as 30 deg south.
+TEST(UnitsParse, LatitudeRefusesEastWestAndLongitudeRefusesNorthSouth) {
+    for (const char* text : {"30W", "30E", "W 30", "30\xC2\xB0" "30'E", "30 15 0 W"}) {
+        const ParseResult r = parseLatitude(text);
+        ASSERT_FALSE(r.ok()) << text << " parsed as " << r.value;
+        EXPECT_NE(r.error.find("not a latitude hemisphere (use N or S"), std::string::npos) << r.error;
+        EXPECT_TRUE(parseAngle(text).ok()) << text;  // a plain angle still takes them
+    }
+    for (const char* text : {"120N", "S120", "120 30 0 S"}) {
+        const ParseResult r = parseLongitude(text);
+        ASSERT_FALSE(r.ok()) << text << " parsed as " << r.value;
+        EXPECT_NE(r.error.find("not a longitude hemisphere (use E or W"), std::string::npos) << r.error;
+    }
+    EXPECT_NEAR(parseLatitude("30.5S").value, -30.5 * kPi / 180.0, 1e-15);
+    EXPECT_NEAR(parseLatitude("30.5").value, 30.5 * kPi / 180.0, 1e-15);
+    EXPECT_NEAR(parseLongitude("120W").value, -120.0 * kPi / 180.0, 1e-15);
+    EXPECT_FALSE(parseLatitude("30.5NE").ok());  // the other refusals are unchanged
+}
+
 TEST(UnitsParse, RefusesSignWithHemisphereAndDoubleHemisphere) {
     expectRefused("-30.5N", "either a sign or a hemisphere");
     expectRefused("+30.5S", "either a sign or a hemisphere");
