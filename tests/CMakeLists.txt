@@ -65,3 +65,6 @@ endif()
 # Installation/packaging and translations: test set-ups of their own (scripts, a QApplication).
 add_subdirectory(install)
 add_subdirectory(translations)
+if(TARGET hostile_output_cli_test)
+  target_link_libraries(hostile_output_cli_test PRIVATE Qt6::Core)
+endif()

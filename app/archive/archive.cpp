@@ -502,13 +502,30 @@ QString connectOptions(bool readOnly) {
 /// database creates the -wal and -shm files beside it (and leaves them), so a file without a
 /// -wal is opened "immutable": no side files, no locks, the main file only, which then holds
 /// all of the database. A file with a -wal is in use or was left by a crash; its committed
-/// transactions live in the -wal, so it is read through it like any reader would.
+/// transactions live in the -wal, so it is read through it like any reader would. (A writer
+/// that opens the file during an "immutable" check can make it misread pages: a refusal is
+/// therefore checked again when a -wal has appeared meanwhile; see Archive::inspect.)
 QString inspectionName(const QString& path) {
     QString uri = QUrl::fromLocalFile(QFileInfo(path).absoluteFilePath()).toString(QUrl::FullyEncoded);
     uri += QStringLiteral("?mode=ro");
     if (!QFileInfo::exists(path + QStringLiteral("-wal"))) uri += QStringLiteral("&immutable=1");
     return uri;
 }
+
+/// How a read-only archive (list, show, export) is opened: "immutable" only when nobody can be
+/// writing it (no -wal, and not writable: a read-only file or directory, which could not get
+/// its side files anyway); otherwise as an ordinary reader with locks, which sees concurrent
+/// writers' commits consistently.
+QString readerName(const QString& path) {
+    QString uri = QUrl::fromLocalFile(QFileInfo(path).absoluteFilePath()).toString(QUrl::FullyEncoded);
+    uri += QStringLiteral("?mode=ro");
+    if (!QFileInfo::exists(path + QStringLiteral("-wal")) && !QFileInfo(path).isWritable())
+        uri += QStringLiteral("&immutable=1");
+    return uri;
+}
+
+/// Another connection has the archive open (its -wal exists while anyone uses it).
+bool inUse(const QString& path) { return QFileInfo::exists(path + QStringLiteral("-wal")); }
 
 }  // namespace
 
@@ -589,7 +606,8 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
     if (QString e = validateMigrations(migrations_); !e.isEmpty()) return fail(e);
 
     if (!QFileInfo::exists(path) && !QFileInfo(path).isSymLink()) {
-        if (!options.createIfMissing) return fail(QStringLiteral("no archive at %1").arg(path));
+        if (!options.createIfMissing || options.readOnly)
+            return fail(QStringLiteral("no archive at %1: the file does not exist").arg(path));
         if (QString e = createNew(path); !e.isEmpty()) return fail(e);
     }
     // Every check that can refuse the file runs on a read-only connection, so a refused file
@@ -597,7 +615,21 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
     if (QString e = inspect(path, options); !e.isEmpty()) return fail(e);
 
     QString error;
-    {
+    if (options.readOnly) {
+        QSqlDatabase db = QSqlDatabase::addDatabase(kDriver, connection_);
+        db.setDatabaseName(readerName(path));
+        db.setConnectOptions(connectOptions(true));
+        if (!db.open()) error = QStringLiteral("cannot open %1: %2").arg(path, sqlMessage(db.lastError()));
+        QVariant version;
+        if (error.isEmpty()) error = scalar(db, QStringLiteral("PRAGMA user_version"), version);
+        if (error.isEmpty() && version.toInt() != migrations_.back().version)
+            error = QStringLiteral("archive %1 has schema version %2, older than this program's %3: store a session in it "
+                                   "once to upgrade it (reading does not change it)")
+                        .arg(path)
+                        .arg(version.toInt())
+                        .arg(migrations_.back().version);
+        if (!error.isEmpty()) db.close();
+    } else {
         QSqlDatabase db = QSqlDatabase::addDatabase(kDriver, connection_);
         db.setDatabaseName(path);
         db.setConnectOptions(connectOptions(false));
@@ -686,10 +718,28 @@ QString Archive::createNew(const QString& path) {
 
 QString Archive::inspect(const QString& path, const OpenOptions& options) {
     if (QString e = checkFileHeader(path); !e.isEmpty()) return e;
+    const bool usedBefore = inUse(path);
+    QString verdict = inspectOnce(path, options);
+    // A writer opened the file while it was read as "immutable": what looked malformed may
+    // have been pages being checkpointed. Read it again, now through its -wal.
+    if (!verdict.isEmpty() && !usedBefore && inUse(path)) verdict = inspectOnce(path, options);
+    return verdict;
+}
+
+QString Archive::inspectOnce(const QString& path, const OpenOptions& options) {
     const int known = migrations_.back().version;
     return withConnection(
         connection_ + QStringLiteral("-inspect"), inspectionName(path), connectOptions(true),
         [&](QSqlDatabase& db) -> QString {
+            // One read transaction: every check sees the same snapshot, whatever writers do.
+            if (!db.transaction()) return readFailure(path, db.lastError());
+            const QString verdict = inspectSnapshot(db, path, options, known);
+            db.rollback();
+            return verdict;
+        });
+}
+
+QString Archive::inspectSnapshot(QSqlDatabase& db, const QString& path, const OpenOptions& options, int known) {
             QVariant v;
             QSqlError err;
             if (!scalar(db, QStringLiteral("PRAGMA application_id"), v, &err).isEmpty()) return readFailure(path, err);
@@ -719,6 +769,9 @@ QString Archive::inspect(const QString& path, const OpenOptions& options) {
                     .arg(version)
                     .arg(known);
             if (version < 1) return corrupt(path, QStringLiteral("no schema (version %1)").arg(version));
+            // A writer's own SQLite keeps a live archive consistent; a structural check racing
+            // it is what gave false "integrity check failed: invalid page number" refusals.
+            if (inUse(path)) return {};
 
             QSqlQuery q(db);
             q.setForwardOnly(true);
@@ -739,7 +792,6 @@ QString Archive::inspect(const QString& path, const OpenOptions& options) {
             if (problems.isEmpty()) problems = rows.isEmpty() ? QStringList{QStringLiteral("no answer")} : rows;
             return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1")
                                      .arg(problems.mid(0, 3).join(QLatin1String("; "))));
-        });
 }
 
 QString Archive::migrate(QSqlDatabase& db, const QString& path) {
@@ -1415,31 +1467,20 @@ QString Archive::exportRecording(qint64 id, const QString& path) {
     notes << QStringLiteral("archive session %1 (%2), %3").arg(s->id).arg(s->uuid, stateName(s->state));
     header.notes = notes.join(QLatin1Char('\n')).toStdString();
 
-    // Written beside the target and renamed when complete, so a failed export never leaves a
-    // truncated file under the requested name (or destroys an older one).
+    // The writer puts the file in place only when complete (a failed export leaves no
+    // truncated file, nor destroys an older one) and never replaces a device or FIFO.
     const std::string target = QFile::encodeName(path).toStdString();
-    const std::string temp = target + ".part";
     QString error;
     {
         BinaryRecordingWriter writer;
-        if (std::string e = writer.open(temp, header); !e.empty()) error = QString::fromStdString(e);
+        if (std::string e = writer.open(target, header); !e.empty()) error = QString::fromStdString(e);
         if (error.isEmpty())
             error = forEachChunk(
                 id, [&](std::span<const Sample> samples) { return QString::fromStdString(writer.append(samples)); });
-        if (error.isEmpty())
-            if (std::string e = writer.close(); !e.empty()) error = QString::fromStdString(e);
+        if (!error.isEmpty()) writer.abandon();
+        else if (std::string e = writer.close(); !e.empty()) error = QString::fromStdString(e);
     }
-    std::error_code ec;
-    if (error.isEmpty()) {
-        std::filesystem::rename(temp, target, ec);
-        if (ec)
-            error = QStringLiteral("cannot rename %1 to %2: %3")
-                        .arg(QString::fromStdString(temp), path, QString::fromStdString(ec.message()));
-    }
-    if (!error.isEmpty()) {
-        std::filesystem::remove(temp, ec);
-        return fail(error);
-    }
+    if (!error.isEmpty()) return fail(error);
     return succeed();
 }
 

@@ -53,6 +53,10 @@ struct OpenOptions {
     /// quick_check reads every page and checks the b-tree structure (about as fast as reading
     /// the file); integrity_check also cross-checks every index, which is several times slower.
     enum class Check { Quick, Full } check = Check::Quick;
+    /// Read only (listing, showing, exporting): the file must exist, nothing is ever written
+    /// (no WAL switch, no migration, no recovery), so an archive the user may only read can
+    /// still be read. Its schema must be this program's.
+    bool readOnly = false;
 };
 
 class Archive : public QObject {
@@ -138,6 +142,8 @@ private:
     QString succeed();
     QString createNew(const QString& path);
     QString inspect(const QString& path, const OpenOptions& options);
+    QString inspectOnce(const QString& path, const OpenOptions& options);
+    QString inspectSnapshot(QSqlDatabase& db, const QString& path, const OpenOptions& options, int known);
     QString migrate(QSqlDatabase& db, const QString& path);
     QString writeChunk(qint64 sessionId, Recording& rec, const Sample* samples, std::size_t count);
     QString writeDue(qint64 sessionId, Recording& rec, bool force);

@@ -10,6 +10,13 @@ void openArchive(archive::Archive& a, const QString& path) {
     a.recoverInterrupted();
 }
 
+void openArchiveForReading(archive::Archive& a, const QString& path) {
+    archive::OpenOptions options;
+    options.readOnly = true;
+    const QString p = path.isEmpty() ? archive::Archive::defaultPath() : path;
+    if (QString e = a.open(p, options); !e.isEmpty()) throw UsageError{QStringLiteral("--archive: %1").arg(e)};
+}
+
 QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id) {
     const qint64 sid = a.createSession(run.session);
     if (sid <= 0) return a.lastError();

@@ -29,6 +29,9 @@ struct StoredRun {
 /// The archive at --archive DB (or the default location), opened, with interrupted
 /// sessions recovered. Throws UsageError when it is refused.
 void openArchive(archive::Archive& a, const QString& path);
+/// The same for commands that only read (list, show, export): opened read only, never
+/// created (a mistyped path says that the file does not exist), nothing recovered.
+void openArchiveForReading(archive::Archive& a, const QString& path);
 
 /// Store session, samples and result; "" or an error. Sets *id.
 QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id);

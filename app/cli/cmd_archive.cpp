@@ -59,7 +59,7 @@ int reprocess(archive::Archive& a, qint64 id, const QCommandLineParser& p) {
     o.driftTerm = p.isSet("drift-term");
     if (p.isSet("latitude")) {
         Site site;
-        site.latitude_rad = readAngle(p, "latitude");
+        site.latitude_rad = readLatitude(p, "latitude");
         if (std::string e = validate(site); !e.empty()) throw UsageError{QString::fromStdString(e)};
         o.latitude_rad = site.latitude_rad;
     }
@@ -140,15 +140,20 @@ int runArchive(const QStringList& args) {
         throw UsageError{QStringLiteral("unknown verb '%1' (list, show, reprocess, export)").arg(verb)};
     }
     if (!parseOrHelp(p, "archive " + verb, rest, "The session archive.")) return 0;
-    archive::Archive a;
-    openArchive(a, p.value("archive"));
+    // The ids first: a usage error must not depend on the archive.
     const QStringList pos = p.positionalArguments();
-    if (verb == "list") return list(a);
-    if (pos.isEmpty()) throw UsageError{QStringLiteral("archive %1 needs a session id").arg(verb)};
-    if (verb == "show") return show(a, sessionId(pos.first()));
-    if (verb == "reprocess") return reprocess(a, sessionId(pos.first()), p);
     QList<qint64> ids;
-    for (const QString& s : pos) ids << sessionId(s);
+    if (verb != "list") {
+        if (pos.isEmpty()) throw UsageError{QStringLiteral("archive %1 needs a session id").arg(verb)};
+        for (const QString& s : pos) ids << sessionId(s);
+    }
+    archive::Archive a;
+    // Only reprocess stores anything; the others read, and must work on a read-only archive.
+    if (verb == "reprocess") openArchive(a, p.value("archive"));
+    else openArchiveForReading(a, p.value("archive"));
+    if (verb == "list") return list(a);
+    if (verb == "show") return show(a, ids.first());
+    if (verb == "reprocess") return reprocess(a, ids.first(), p);
     return exportSession(a, ids, p);
 }
 

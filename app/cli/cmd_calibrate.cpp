@@ -6,14 +6,14 @@
 // needs --latitude. The fit, its warnings and (with --compare) the change against a loaded
 // file are printed; the file is written only for a valid fit.
 #include <QCommandLineParser>
+#include <QFile>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QJsonArray>
 #include <QTimer>
 
-#include <atomic>
+#include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 
 #include "app/operator/archive_state.h"
@@ -21,6 +21,8 @@
 #include "app/session/calibration_controller.h"
 #include "archive_store.h"
 #include "cli_common.h"
+#include "core/atomic_file.h"
+#include "live_loop.h"
 #include "commands.h"
 #include "core/analysis.h"
 #include "core/calibration_fit.h"
@@ -37,8 +39,6 @@ namespace {
 
 const QString kCommand = QStringLiteral("calibrate");
 
-std::atomic<bool> abortRequested{false};
-void onSignal(int) { abortRequested = true; }
 
 struct Source {
     Site site;
@@ -249,14 +249,16 @@ int conclude(const QCommandLineParser& p, const CalibrationFit& fit, const std::
     if (std::string e = writeCalibrationFile(p.value("out").toStdString(), cal); !e.empty())
         return failure(kCommand, QString::fromStdString(e));
     if (p.isSet("curve")) {
-        std::FILE* f = std::fopen(p.value("curve").toLocal8Bit().constData(), "w");
-        if (!f) return failure(kCommand, QStringLiteral("--curve: cannot write '%1'").arg(p.value("curve")));
-        std::fputs("angle_deg,fitted_arcsec,sigma_arcsec,observed_arcsec,residual_arcsec,count\n", f);
-        for (const CalibrationCurvePoint& c : fit.curve)
-            std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%d\n", units::radToDeg(c.angle_rad), units::radToArcsec(c.fitted_rad),
-                         units::radToArcsec(c.sigma_rad), units::radToArcsec(c.observed_rad),
-                         units::radToArcsec(c.residual_rad), c.count);
-        if (std::fclose(f) != 0) return failure(kCommand, QStringLiteral("--curve: error writing '%1'").arg(p.value("curve")));
+        std::string text = "angle_deg,fitted_arcsec,sigma_arcsec,observed_arcsec,residual_arcsec,count\n";
+        for (const CalibrationCurvePoint& c : fit.curve) {
+            char line[192];
+            const int n = std::snprintf(line, sizeof line, "%.4f,%.6f,%.6f,%.6f,%.6f,%d\n", units::radToDeg(c.angle_rad),
+                                        units::radToArcsec(c.fitted_rad), units::radToArcsec(c.sigma_rad),
+                                        units::radToArcsec(c.observed_rad), units::radToArcsec(c.residual_rad), c.count);
+            text.append(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
+        }
+        if (std::string e = writeFileAtomically(QFile::encodeName(p.value("curve")).toStdString(), text); !e.empty())
+            return failure(kCommand, QStringLiteral("--curve: %1").arg(QString::fromLocal8Bit(e.c_str())));
     }
     std::fprintf(stderr, "wrote %s\n", p.value("out").toUtf8().constData());
     return 0;
@@ -344,6 +346,7 @@ int runLive(const QCommandLineParser& p) {
     Instrument instrument;
     applyInstrumentOptions(p, instrument);
     plan.turns = turnsOption(p);
+    if (p.isSet("turntable-watchdog")) plan.turntableWatchdog_s = readNumber(p, "turntable-watchdog");
     plan.fit = fitOptions(p);
     plan.tableRate_rad_s = instrument.table_rate_rad_s;
     if (p.isSet("acceleration")) plan.acceleration_rad_s2 = units::degToRad(readNumber(p, "acceleration"));
@@ -415,19 +418,10 @@ int runLive(const QCommandLineParser& p) {
         }
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });
     });
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    QTimer watch;
-    QObject::connect(&watch, &QTimer::timeout, [&] {
-        if (!abortRequested) return;
-        abortRequested = false;
-        if (started) controller.abort();
-        else QCoreApplication::quit();
-    });
-    watch.start(50);
     d.turntable->connectDevice();
     d.acquisition->connectDevice();
-    QCoreApplication::exec();
+    runLiveLoop({[&] { return started && !session::isFinal(controller.state()) && controller.state() != session::CalibrationState::Idle; },
+                 [&] { controller.abort(); }});
     return exitCode;
 }
 
@@ -456,6 +450,8 @@ int runCalibrate(const QStringList& args) {
     p.addOption(QCommandLineOption("turntable", "Live: the turntable controller's serial port.", "port"));
     p.addOption(QCommandLineOption("gyro", "Live: the acquisition board's serial port.", "port"));
     p.addOption(QCommandLineOption("turntable-baud", "Turntable baud rate (default 115200).", "N"));
+    p.addOption(QCommandLineOption("turntable-watchdog",
+                                   "Live: the controller stops the table after this long without a command (default 3; 0: off).", "s"));
     p.addOption(QCommandLineOption("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
     p.addOption(QCommandLineOption("station", "Station / mark id (archive).", "id"));
     p.addOption(QCommandLineOption("operator", "Operator name (archive).", "name"));

@@ -1,10 +1,12 @@
 #include <QCommandLineParser>
+#include <QFile>
 
 #include <cmath>
 #include <cstdio>
 #include <thread>
 
 #include "cli_common.h"
+#include "core/atomic_file.h"
 #include "commands.h"
 #include "core/epoch_builder.h"
 #include "core/find_pipeline.h"
@@ -103,16 +105,15 @@ int residualBlock(const QCommandLineParser& p, const Instrument& instrument) {
 
 // time_s,residual_deg_h,direction (C locale).
 int writeResiduals(const QString& path, const std::vector<ResidualPoint>& points) {
-    std::FILE* f = std::fopen(path.toLocal8Bit().constData(), "w");
-    if (!f) return failure("find", QStringLiteral("--residuals: cannot write '%1'").arg(path));
-    std::fputs("time_s,residual_deg_h,direction\n", f);
+    std::string text = "time_s,residual_deg_h,direction\n";
     for (const ResidualPoint& r : points) {
         char line[96];
         const int n = std::snprintf(line, sizeof line, "%.6f,%.6f,%d\n", r.time_s,
                                     units::radPerSecToDegPerHour(r.residual_rad_s), r.direction);
-        std::fwrite(line, 1, static_cast<std::size_t>(n), f);
+        text.append(line, static_cast<std::size_t>(n));
     }
-    if (std::fclose(f) != 0) return failure("find", QStringLiteral("--residuals: error writing '%1'").arg(path));
+    if (std::string e = writeFileAtomically(QFile::encodeName(path).toStdString(), text); !e.empty())
+        return failure("find", QStringLiteral("--residuals: %1").arg(QString::fromLocal8Bit(e.c_str())));
     return 0;
 }
 

@@ -2,6 +2,7 @@
 #include <QCoreApplication>
 #include <QGuiApplication>
 
+#include <csignal>
 #include <cstring>
 #include <memory>
 
@@ -39,6 +40,9 @@ int failure(const QString& command, const QString& message) {
 }  // namespace nf::cli
 
 int main(int argc, char** argv) {
+    // Past a file-size limit a write then fails with EFBIG, which is reported ("File too
+    // large") with nothing partial left behind, instead of the signal killing the process.
+    std::signal(SIGXFSZ, SIG_IGN);
     // A PDF report needs fonts and a paint engine, i.e. a QGuiApplication; headless is fine.
     bool needsGui = false;
     for (int i = 1; i < argc; ++i) needsGui = needsGui || std::strcmp(argv[i], "--pdf") == 0;

@@ -41,7 +41,8 @@ QByteArray samplesCsv(std::span<const Sample> samples);
 /// The PDF report. Needs a QGuiApplication (offscreen is fine). "" or an error naming the file.
 QString writePdf(const QString& path, const QList<ReportSession>& sessions);
 
-/// Write bytes to a file atomically (QSaveFile); "" or an error naming the file.
+/// Write bytes to a file atomically (nf::writeFileAtomically: complete or absent, a device
+/// or FIFO written in place, never replaced); "" or an error naming the file and the cause.
 QString writeFile(const QString& path, const QByteArray& bytes);
 
 }  // namespace nf::report

@@ -217,15 +217,20 @@ QString writePdf(const QString& path, const QList<ReportSession>& sessions) {
     for (int i = 0; i < sessions.size(); ++i) html += sessionSection(doc, sessions[i], i);
     doc.setHtml(html);
 
-    QPdfWriter writer(path);
-    writer.setPageSize(QPageSize(QPageSize::A4));
-    writer.setResolution(150);
-    writer.setTitle(Pdf::tr("North-finding report"));
-    writer.setCreator(QStringLiteral("northfinder"));
-    doc.print(&writer);  // paginates
-    const QFileInfo written(path);
-    if (!written.exists() || written.size() == 0) return QStringLiteral("cannot write %1").arg(path);
-    return {};
+    // Rendered in memory and written in one checked step: QPdfWriter on the file itself would
+    // leave a partial PDF on a full disk without saying so.
+    QBuffer pdf;
+    pdf.open(QIODevice::WriteOnly);
+    {
+        QPdfWriter writer(&pdf);
+        writer.setPageSize(QPageSize(QPageSize::A4));
+        writer.setResolution(150);
+        writer.setTitle(Pdf::tr("North-finding report"));
+        writer.setCreator(QStringLiteral("northfinder"));
+        doc.print(&writer);  // paginates
+    }
+    if (pdf.data().isEmpty()) return QStringLiteral("cannot write %1: the PDF could not be rendered").arg(path);
+    return writeFile(path, pdf.data());
 }
 
 }  // namespace nf::report

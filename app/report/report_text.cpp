@@ -2,12 +2,13 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
+#include <QFile>
 
 #include <charconv>
 #include <cmath>
 
 #include "app/report/report.h"
+#include "core/atomic_file.h"
 #include "core/constants.h"
 #include "core/units.h"
 
@@ -165,11 +166,9 @@ QByteArray samplesCsv(std::span<const Sample> samples) {
 }
 
 QString writeFile(const QString& path, const QByteArray& bytes) {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) return QStringLiteral("cannot write %1: %2").arg(path, f.errorString());
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        return QStringLiteral("error writing %1: %2").arg(path, f.errorString());
-    return {};
+    const std::string e = writeFileAtomically(QFile::encodeName(path).toStdString(),
+                                              std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+    return QString::fromLocal8Bit(e.c_str());
 }
 
 }  // namespace nf::report

@@ -1,5 +1,7 @@
 #include "core/recording/binary_recording.h"
 
+#include "core/atomic_file.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -101,10 +103,17 @@ std::size_t readUpTo(std::FILE* f, unsigned char* p, std::size_t n) { return std
 
 BinaryRecordingWriter::BinaryRecordingWriter() = default;
 
-BinaryRecordingWriter::~BinaryRecordingWriter() { close(); }
+BinaryRecordingWriter::~BinaryRecordingWriter() { abandon(); }
+
+void BinaryRecordingWriter::abandon() {
+    if (!file_) return;
+    std::fclose(file_);
+    file_ = nullptr;
+    abandonFile(stagingPath_, path_);
+}
 
 std::string BinaryRecordingWriter::open(const std::string& path, const RecordingHeader& header) {
-    close();
+    abandon();
     const std::string json = headerToJson(header);
     if (json.size() > kMaxHeaderJsonBytes)
         return path + ": header JSON is " + std::to_string(json.size()) + " bytes, above the 1 MiB limit";
@@ -118,9 +127,13 @@ std::string BinaryRecordingWriter::open(const std::string& path, const Recording
     const std::size_t crcAt = kFixedHeaderBytes + json.size();
     storeLe32(&bytes[crcAt], crc32(bytes.data(), crcAt));
 
-    file_ = std::fopen(path.c_str(), "wb");
+    std::string refused;
+    stagingPath_ = stagingPathFor(path, &refused);
+    if (stagingPath_.empty()) return refused;
+    file_ = std::fopen(stagingPath_.c_str(), "wb");
     if (!file_) return systemError(path, "cannot create");
     path_ = path;
+    error_.clear();
     written_ = 0;
     pending_.clear();
     pending_.reserve(kBlockSamples);
@@ -130,6 +143,7 @@ std::string BinaryRecordingWriter::open(const std::string& path, const Recording
         std::string error = systemError(path, "write failed");
         std::fclose(file_);
         file_ = nullptr;
+        abandonFile(stagingPath_, path_);
         return error;
     }
     return {};
@@ -137,6 +151,7 @@ std::string BinaryRecordingWriter::open(const std::string& path, const Recording
 
 std::string BinaryRecordingWriter::append(std::span<const Sample> samples) {
     if (!file_) return "recording is not open";
+    if (!error_.empty()) return error_;
     while (!samples.empty()) {
         // Whole blocks bypass the pending buffer when it is empty: the common bulk case.
         if (pending_.empty() && samples.size() >= kBlockSamples) {
@@ -163,15 +178,17 @@ std::string BinaryRecordingWriter::flush() {
         pending_.clear();
         if (!e.empty()) return e;
     }
-    if (std::fflush(file_) != 0) return systemError(path_, "write failed");
+    if (std::fflush(file_) != 0) return error_ = systemError(path_, "write failed");
     return {};
 }
 
 std::string BinaryRecordingWriter::close() {
     if (!file_) return {};
-    std::string error = flush();
+    std::string error = error_.empty() ? flush() : error_;
     if (std::fclose(file_) != 0 && error.empty()) error = systemError(path_, "close failed");
     file_ = nullptr;
+    if (error.empty()) error = commitFile(stagingPath_, path_);
+    else abandonFile(stagingPath_, path_);
     return error;
 }
 
@@ -185,7 +202,7 @@ std::string BinaryRecordingWriter::writeBlock(const Sample* samples, std::uint32
     storeLe64(p + 8, written_);
     storeLe32(p + 16, crc32(payload, payloadBytes));
     const std::size_t total = kBlockHeaderBytes + payloadBytes;
-    if (std::fwrite(p, 1, total, file_) != total) return systemError(path_, "write failed");
+    if (std::fwrite(p, 1, total, file_) != total) return error_ = systemError(path_, "write failed");
     written_ += count;
     return {};
 }

@@ -20,19 +20,27 @@ namespace nf {
 class BinaryRecordingWriter {
 public:
     BinaryRecordingWriter();
-    ~BinaryRecordingWriter();  // flushes and closes
+    ~BinaryRecordingWriter();  ///< without close(): abandon()
     BinaryRecordingWriter(const BinaryRecordingWriter&) = delete;
     BinaryRecordingWriter& operator=(const BinaryRecordingWriter&) = delete;
 
-    /// Create (truncate) the file and write the header. Returns "" or an error message.
+    /// Begin the file and write the header. Returns "" or an error message. The samples go to
+    /// a temporary beside `path` that close() renames over it once everything is on disk
+    /// (nf::commitFile): a failed or abandoned recording never leaves a partial file under the
+    /// name, nor replaces an older one; a device or FIFO target is written in place.
     std::string open(const std::string& path, const RecordingHeader& header);
     /// Buffer samples; full blocks (kBlockSamples) are written as they fill.
     std::string append(std::span<const Sample> samples);
-    /// Write the buffered partial block (if any) as a short block and fflush: after this
-    /// returns, everything appended so far survives a crash of the process.
+    /// Write the buffered partial block (if any) as a short block and fflush.
     std::string flush();
+    /// Finish: flush, close and put the file in place; after any failure the file is removed
+    /// instead and the first error returned.
     std::string close();
+    /// Give up: close and remove the file, leaving the target as it was.
+    void abandon();
     std::uint64_t samplesWritten() const { return written_; }
+    /// Where the samples go until close() (the target itself for a device or FIFO).
+    const std::string& stagingPath() const { return stagingPath_; }
 
     static constexpr std::uint32_t kBlockSamples = 4096;
 
@@ -42,7 +50,8 @@ private:
     std::vector<Sample> pending_;
     std::vector<unsigned char> staging_;  ///< one encoded block, reused
     std::uint64_t written_ = 0;
-    std::string path_;
+    std::string path_, stagingPath_;
+    std::string error_;  ///< the first failure: close() then abandons the file
 };
 
 /// Reads a .nfr file block by block.

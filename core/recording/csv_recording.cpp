@@ -1,5 +1,7 @@
 #include "core/recording/csv_recording.h"
 
+#include "core/atomic_file.h"
+
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -635,7 +637,11 @@ std::string writeCsvRecording(const std::string& path, std::span<const Epoch> ep
         if (!std::isfinite(e.time_s) || !std::isfinite(e.angle_rad))
             return path + ": epoch " + std::to_string(i) + " has a non-finite time or angle";
     }
-    std::FILE* f = std::fopen(path.c_str(), "wb");
+    // Written beside the target and put in place complete (nf::commitFile).
+    std::string refused;
+    const std::string staging = stagingPathFor(path, &refused);
+    if (staging.empty()) return refused;
+    std::FILE* f = std::fopen(staging.c_str(), "wb");
     if (!f) return path + ": cannot create: " + std::strerror(errno);
 
     // A row is at most ~360 characters (a 1e308 time printed in fixed notation).
@@ -657,8 +663,11 @@ std::string writeCsvRecording(const std::string& path, std::span<const Epoch> ep
     }
     drain();
     if (std::fclose(f) != 0 && writeErrno == 0) writeErrno = errno ? errno : EIO;
-    if (writeErrno != 0) return path + ": write failed: " + std::strerror(writeErrno);
-    return {};
+    if (writeErrno != 0) {
+        abandonFile(staging, path);
+        return path + ": write failed: " + std::strerror(writeErrno);
+    }
+    return commitFile(staging, path);
 }
 
 }  // namespace nf

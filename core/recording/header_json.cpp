@@ -1,5 +1,7 @@
 #include "core/recording/header_json.h"
 
+#include "core/json_document.h"
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -276,11 +278,7 @@ std::string headerToJson(const RecordingHeader& h) {
 
 std::string headerFromJson(const std::string& text, RecordingHeader& out) {
     json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::exception& e) {
-        return std::string("header JSON: ") + e.what();
-    }
+    if (std::string e = parseJsonDocument(text, j); !e.empty()) return "header JSON: " + e;
     std::string error;
     RecordingHeader parsed;
     readHeader(j, error, parsed);

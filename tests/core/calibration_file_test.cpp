@@ -124,6 +124,22 @@ TEST(CalibrationFile, RoundTripThroughTextAndDisk) {
     EXPECT_EQ(nf::calibrationToJson(fromDisk), nf::calibrationToJson(cal));
 }
 
+// The hostile test's file: "sin" twice in a harmonic gave 277.02 deg instead of 228.24 deg.
+TEST(CalibrationFile, DuplicateKeysAreRefusedNamingTheKeyAndItsPlace) {
+    Calibration cal;
+    cal.series = HarmonicSeries(arcsecToRad(1.0), {});
+    const Calibration before = cal;
+    EXPECT_EQ(nf::parseCalibration(replaced(kValid, R"("sin": -2.2607)", R"("sin": -2.2607, "sin": 9.0)"), cal),
+              "duplicate key \"sin\" in harmonics[0]");
+    EXPECT_EQ(nf::parseCalibration(replaced(kValid, R"({"k": 3,)", R"({"k": 3, "k": 3,)"), cal),
+              "duplicate key \"k\" in harmonics[2]");
+    EXPECT_EQ(nf::parseCalibration(replaced(kValid, R"("version": 1,)", R"("version": 1, "version": 1,)"), cal),
+              "duplicate key \"version\" in top level");
+    EXPECT_EQ(cal.series.a0(), before.series.a0());  // refused: nothing changed
+    // The same key in different objects is no duplicate.
+    EXPECT_EQ(nf::parseCalibration(kValid, cal), "");
+}
+
 TEST(CalibrationFile, OptionalFields) {
     Calibration cal;
     std::string minimal =
@@ -401,8 +417,8 @@ TEST(CalibrationFile, WriteRefusesWhatCouldNotBeReadBack) {
 
 // ---- randomised corruption ---------------------------------------------------------------------
 
-const std::vector<std::string> kPrefixes = {"not valid JSON", "top level", "format", "version", "units",
-                                            "a0",             "turntable", "date",   "harmonics"};
+const std::vector<std::string> kPrefixes = {"not valid JSON", "top level", "format", "version",      "units",
+                                            "a0",             "turntable", "date",   "harmonics", "duplicate key"};
 
 bool startsWithKnownField(const std::string& e) {
     for (const std::string& p : kPrefixes)

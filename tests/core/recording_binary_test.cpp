@@ -321,7 +321,10 @@ TEST_F(BinaryTest, FlushWritesShortBlocksAndTheFileIsReadableWhileOpen) {
     const auto samples = randomSamples(5013, 3);
     nf::BinaryRecordingWriter w;
     ASSERT_EQ(w.open(path_, header), "");
-    EXPECT_EQ(fs::file_size(path_), headerBytes(header));  // the header is on disk at once
+    // Written beside the target until close(): the name never shows a partial recording.
+    EXPECT_FALSE(fs::exists(path_));
+    const std::string staged = w.stagingPath();
+    EXPECT_EQ(fs::file_size(staged), headerBytes(header));  // the header is on disk at once
     ASSERT_EQ(w.append(std::span(samples).first(10)), "");
     ASSERT_EQ(w.flush(), "");
     ASSERT_EQ(w.flush(), "");  // nothing pending: no empty block
@@ -329,7 +332,7 @@ TEST_F(BinaryTest, FlushWritesShortBlocksAndTheFileIsReadableWhileOpen) {
         nf::RecordingHeader h;
         std::vector<nf::Sample> s;
         bool truncated = true;
-        ASSERT_EQ(nf::readBinaryRecording(path_, h, s, &truncated), "");  // writer still open
+        ASSERT_EQ(nf::readBinaryRecording(staged, h, s, &truncated), "");  // writer still open
         EXPECT_EQ(s.size(), 10u);
         EXPECT_FALSE(truncated);
     }
@@ -337,6 +340,7 @@ TEST_F(BinaryTest, FlushWritesShortBlocksAndTheFileIsReadableWhileOpen) {
     ASSERT_EQ(w.flush(), "");
     ASSERT_EQ(w.append(std::span(samples).subspan(5010)), "");
     ASSERT_EQ(w.close(), "");
+    EXPECT_FALSE(fs::exists(staged));
     EXPECT_EQ(w.samplesWritten(), 5013u);
     EXPECT_NE(w.append(std::span(samples).first(1)), "");  // closed
 
@@ -583,7 +587,10 @@ TEST(HeaderJson, ErrorsNameTheField) {
     EXPECT_EQ(errorAfter("\"source\": \"simulator\"", "\"source\": 5"), "source: expected a string");
     EXPECT_EQ(errorAfter("\"duration_s\": 1200.0", "\"duration_s\": null"), "truth.duration_s: not a finite number");
     EXPECT_EQ(errorAfter("\"direction\": -1", "\"direction\": 2"), "truth.direction: must be an integer from -1 to 1");
-    EXPECT_EQ(errorAfter("\"harmonics\": [", "\"harmonics\": {\"x\": [").substr(0, 16), "header JSON: [js");
+    EXPECT_EQ(errorAfter("\"harmonics\": [", "\"harmonics\": {\"x\": [").substr(0, 27), "header JSON: not valid JSON");
+    // A duplicated key is refused, named with its place (the last value used to win silently).
+    EXPECT_EQ(errorAfter("\"latitude_rad\"", "\"latitude_rad\": 0.1, \"latitude_rad\""),
+              "header JSON: duplicate key \"latitude_rad\" in site");
 
     nf::RecordingHeader out;
     EXPECT_EQ(nf::headerFromJson("[1,2]", out), "expected an object");
