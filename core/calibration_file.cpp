@@ -371,6 +371,8 @@ std::string readCalibrationFile(const std::string& path, Calibration& out) {
     auto status = std::filesystem::status(path, ec);
     if (ec || !std::filesystem::exists(status)) return "cannot read " + where + ": no such file";
     if (std::filesystem::is_directory(status)) return "cannot read " + where + ": it is a directory";
+    if (!std::filesystem::is_regular_file(status))  // a FIFO with no writer would block the read for ever
+        return "cannot read " + where + ": not a regular file";
 
     std::ifstream in(path, std::ios::binary);
     if (!in) return "cannot read " + where + ": " + errnoText(errno);

@@ -1,5 +1,7 @@
 #include "core/find_pipeline.h"
 
+#include "core/recording/regular_file.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -59,6 +61,7 @@ private:
 // The first data row of a CSV (after comments and the header line), so that every chunk
 // shares the same whole-turn reference angle and drift time origin.
 bool firstCsvRow(const std::string& path, Epoch& first) {
+    if (!notARegularFile(path).empty()) return false;  // the CSV reader says why
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) return false;
     char line[4200];

@@ -1,6 +1,7 @@
 #include "core/recording/binary_recording.h"
 
 #include "core/atomic_file.h"
+#include "core/recording/regular_file.h"
 
 #include <algorithm>
 #include <array>
@@ -226,6 +227,7 @@ std::string BinaryRecordingReader::open(const std::string& path) {
     done_ = true;  // until the header has been accepted
     path_ = path;
 
+    if (std::string e = notARegularFile(path); !e.empty()) return error_ = e;
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) return systemError(path, "cannot open");
     const auto fail = [&](const std::string& why) {

@@ -125,4 +125,21 @@ TEST(HostileInput, EastOrWestOnALatitudeIsRefused) {
     EXPECT_EQ(cli({"find", "--simulate", "--duration", "10", "--latitude", "30S"}).code, 0);
 }
 
+// A FIFO with no writer given as a recording (or a calibration) used to block for ever.
+TEST(HostileInput, AFifoIsRefusedNotWaitedFor) {
+    QTemporaryDir dir;
+    for (const char* name : {"f.nfr", "f.csv", "cal.json"}) {
+        const QString fifo = dir.filePath(name);
+        ASSERT_EQ(mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
+        const QStringList args = QString(name) == "cal.json"
+                                     ? QStringList{"find", "--simulate", "--duration", "10", "--calibration", fifo}
+                                     : QStringList{"find", fifo, "--latitude", "30"};
+        QProcess p;
+        p.start(QString(NF_BIN_DIR) + "/northfinder-cli", args);
+        ASSERT_TRUE(p.waitForFinished(10000)) << name << ": still waiting on the FIFO";
+        EXPECT_NE(p.exitCode(), 0) << name;
+        EXPECT_TRUE(p.readAllStandardError().contains("not a regular file")) << name;
+    }
+}
+
 }  // namespace
