@@ -97,8 +97,10 @@ private:
 };
 
 // Streams a recording into the accumulator; "" or an error.
-std::string readInto(const QString& path, CalibrationAccumulator& acc) {
+// *truncated: the file ends early (a cut copy, a recording killed mid-write).
+std::string readInto(const QString& path, CalibrationAccumulator& acc, bool* truncated) {
     acc.beginRecording();
+    *truncated = false;
     if (*recordingKindOf(path.toStdString()) == RecordingKind::Binary) {
         BinaryRecordingReader reader;
         if (std::string e = reader.open(path.toStdString()); !e.empty()) return e;
@@ -108,6 +110,7 @@ std::string readInto(const QString& path, CalibrationAccumulator& acc) {
         while (reader.readBlock(block))
             for (const Sample& s : block)
                 if (builder.push(s, e)) acc.add(e);
+        *truncated = reader.truncated();
         return reader.error();
     }
     AccumulatorSink sink(acc);
@@ -129,8 +132,20 @@ int directionOf(const CalibrationAccumulator& acc, std::size_t from) {
 const char* directionWord(int d) { return d > 0 ? "positive (CW)" : d < 0 ? "negative (CCW)" : "no"; }
 
 void checkDirection(const CalibrationAccumulator& acc, std::size_t from, const QString& option, const QString& path,
-                    int expected) {
+                    int expected, bool truncated) {
     const int d = directionOf(acc, from);
+    // Nothing to say a direction from: say what is missing instead of "turns in the no direction".
+    if (d == 0) {
+        const std::size_t rows = acc.rows().size() - from;
+        const QString cut = truncated ? QStringLiteral(" (the file is truncated: it ends in the middle of a block)") : QString();
+        if (rows == 0)
+            throw UsageError{QStringLiteral("--%1: '%2' holds no table motion: not one sample increment to fit%3")
+                                 .arg(option, path, cut)};
+        throw UsageError{QStringLiteral("--%1: '%2' holds %3 increments but the table never turned in them%4")
+                             .arg(option, path)
+                             .arg(rows)
+                             .arg(cut)};
+    }
     if (d != expected)
         throw UsageError{QStringLiteral("--%1: '%2' turns in the %3 direction, expected %4")
                              .arg(option, path, QString::fromLatin1(directionWord(d)),
@@ -281,8 +296,9 @@ int runFiles(const QCommandLineParser& p) {
     for (const auto& [option, path, expected] : {std::tuple{QStringLiteral("cw"), p.value("cw"), 1},
                                                 std::tuple{QStringLiteral("ccw"), p.value("ccw"), -1}}) {
         const std::size_t from = acc.rows().size();
-        if (std::string e = readInto(path, acc); !e.empty()) return failure(kCommand, QString::fromStdString(e));
-        checkDirection(acc, from, option, path, expected);
+        bool truncated = false;
+        if (std::string e = readInto(path, acc, &truncated); !e.empty()) return failure(kCommand, QString::fromStdString(e));
+        checkDirection(acc, from, option, path, expected, truncated);
     }
     return conclude(p, fitCalibration(acc, fitOptions(p)), {});
 }

@@ -125,6 +125,20 @@ TEST(HostileInput, EastOrWestOnALatitudeIsRefused) {
     EXPECT_EQ(cli({"find", "--simulate", "--duration", "10", "--latitude", "30S"}).code, 0);
 }
 
+// A truncated run used to be refused as turning "in the no direction".
+TEST(HostileInput, CalibrateOnATruncatedRecordingSaysWhatIsMissing) {
+    QTemporaryDir dir;
+    const QString cw = dir.filePath("cw.nfr"), ccw = dir.filePath("ccw.nfr");
+    ASSERT_EQ(cli({"simulate", "--duration", "40", "--out", cw}).code, 0);
+    ASSERT_EQ(cli({"simulate", "--duration", "40", "--rate", "-10", "--out", ccw}).code, 0);
+    ASSERT_EQ(truncate(cw.toLocal8Bit().constData(), 2000), 0);  // the header and a cut first block
+    const CliRun r = cli({"calibrate", "--cw", cw, "--ccw", ccw, "--out", dir.filePath("cal.json")});
+    EXPECT_NE(r.code, 0);
+    EXPECT_FALSE(r.err.contains("no direction")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("holds no table motion") && r.err.contains("truncated")) << r.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath("cal.json")));
+}
+
 // A FIFO with no writer given as a recording (or a calibration) used to block for ever.
 TEST(HostileInput, AFifoIsRefusedNotWaitedFor) {
     QTemporaryDir dir;
