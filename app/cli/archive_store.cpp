@@ -20,6 +20,7 @@ void openArchiveForReading(archive::Archive& a, const QString& path) {
 QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id) {
     const qint64 sid = a.createSession(run.session);
     if (sid <= 0) return a.lastError();
+    if (id) *id = sid;  // known to the caller even when a later step fails
     for (std::size_t at = 0; at < samples.size(); at += 65536) {
         const std::size_t n = std::min<std::size_t>(65536, samples.size() - at);
         if (QString e = a.appendSamples(sid, samples.subspan(at, n)); !e.isEmpty()) return e;
@@ -31,9 +32,7 @@ QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Samp
         r.tilt_rad = meanTilt(samples);
         if (a.addResult(sid, r) <= 0) return a.lastError();
     }
-    if (QString e = a.finishSession(sid, run.state, run.reason); !e.isEmpty()) return e;
-    if (id) *id = sid;
-    return {};
+    return a.finishSession(sid, run.state, run.reason);
 }
 
 }  // namespace nf::cli

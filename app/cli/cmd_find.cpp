@@ -158,6 +158,7 @@ int runFind(const QStringList& args) {
     }
 
     QString calibrationName;
+    QString storeError;  // the archive failed: reported after the result
     PipelineRun run;
     std::optional<double> truth;
     EstimatorOptions options;
@@ -185,8 +186,15 @@ int runFind(const QStringList& args) {
             stored.compensated = !options.compensation.empty();
             stored.uncompensated = run.uncompensated;
             qint64 id = 0;
-            if (QString e = storeRun(a, stored, samples, &id); !e.isEmpty()) return failure("find", e);
-            std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(id), a.path().toUtf8().constData());
+            if (QString e = storeRun(a, stored, samples, &id); !e.isEmpty()) {
+                // The result is still printed below; the session, when it exists, says why
+                // it is incomplete (a full disk: "database or disk is full"), if that fits.
+                storeError = QStringLiteral("the archive could not store the session: %1").arg(e);
+                if (id > 0) a.finishSession(id, archive::SessionState::Failed, storeError);
+            } else {
+                std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(id),
+                             a.path().toUtf8().constData());
+            }
         }
         if (p.isSet("residuals") && run.result.valid) {
             ResidualSeries series(config.site, config.instrument, options, run.result, run.firstTime_s,
@@ -231,6 +239,7 @@ int runFind(const QStringList& args) {
     } else {
         printLine(resultText(run, compensated, calibrationName, truth));
     }
+    if (!storeError.isEmpty()) return failure("find", storeError);
     if (!run.result.valid)
         return failure("find", QStringLiteral("no azimuth: %1").arg(QString::fromStdString(run.result.problem)));
     return 0;

@@ -85,6 +85,23 @@ TEST_F(HostileOutput, SimulateOnAFullDiskReportsTheCauseAndLeavesNoFile) {
     for (const QString& e : entries(dir_.path())) EXPECT_FALSE(e.contains(".part")) << e.toStdString();
 }
 
+// A full disk during `find --simulate --archive`: the azimuth is still printed and the command
+// fails naming the storage failure (it used to print nothing). SQLite reports a file-size limit
+// as "disk I/O error" and a full disk as "database or disk is full"; the session's own reason
+// can only be written where room remains, so it is not checked here.
+TEST(HostileArchive, AFullDiskDuringFindStillPrintsTheAzimuthAndNamesTheCause) {
+    QTemporaryDir dir;
+    const QString db = dir.filePath("a.sqlite");
+    ASSERT_EQ(cli({"find", "--simulate", "--duration", "10", "--archive", db}).code, 0);
+    const qint64 size = QFileInfo(db).size();
+    const CliRun r = cli({"find", "--simulate", "--duration", "120", "--json", "--archive", db},
+                         static_cast<rlim_t>(size + 256 * 1024));
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(r.out.contains("azimuth_deg")) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains("could not store the session") && r.err.contains("cannot store chunk"))
+        << r.err.toStdString();
+}
+
 // As root, `export --json /dev/full` used to rename a regular file over the device. Tested on
 // a device node of our own (the same major/minor as /dev/full), never on the system's.
 TEST_F(HostileOutput, ADeviceTargetIsWrittenInPlaceNeverReplaced) {
