@@ -740,58 +740,58 @@ QString Archive::inspectOnce(const QString& path, const OpenOptions& options) {
 }
 
 QString Archive::inspectSnapshot(QSqlDatabase& db, const QString& path, const OpenOptions& options, int known) {
-            QVariant v;
-            QSqlError err;
-            if (!scalar(db, QStringLiteral("PRAGMA application_id"), v, &err).isEmpty()) return readFailure(path, err);
-            const qint64 appId = v.toLongLong();
-            if (appId != kApplicationId)
-                return foreign(path, QStringLiteral("its SQLite application id is %1, an archive's is %2")
-                                         .arg(hex32(static_cast<std::uint32_t>(appId)), hex32(kApplicationId)));
-            if (!scalar(db,
-                        QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'nf_meta'"),
-                        v, &err)
-                     .isEmpty())
-                return readFailure(path, err);
-            if (v.toInt() != 1) return foreign(path, QStringLiteral("it has no northfinder meta table"));
-            if (!scalar(db, QStringLiteral("SELECT value FROM nf_meta WHERE key = 'application'"), v, &err).isEmpty()) {
-                if (err.isValid()) return readFailure(path, err);
-                return foreign(path, QStringLiteral("its meta table names no application"));
-            }
-            if (v.toString() != kApplicationName)
-                return foreign(path, QStringLiteral("its meta table names the application \"%1\"").arg(v.toString()));
-            if (!scalar(db, QStringLiteral("PRAGMA user_version"), v, &err).isEmpty()) return readFailure(path, err);
-            const int version = v.toInt();
-            if (version > known)
-                return QStringLiteral(
-                           "archive %1 has schema version %2, but this program knows versions up to %3: it "
-                           "was written by a newer northfinder and is not opened (nothing was changed)")
-                    .arg(path)
-                    .arg(version)
-                    .arg(known);
-            if (version < 1) return corrupt(path, QStringLiteral("no schema (version %1)").arg(version));
-            // A writer's own SQLite keeps a live archive consistent; a structural check racing
-            // it is what gave false "integrity check failed: invalid page number" refusals.
-            if (inUse(path)) return {};
+    QVariant v;
+    QSqlError err;
+    if (!scalar(db, QStringLiteral("PRAGMA application_id"), v, &err).isEmpty()) return readFailure(path, err);
+    const qint64 appId = v.toLongLong();
+    if (appId != kApplicationId)
+        return foreign(path, QStringLiteral("its SQLite application id is %1, an archive's is %2")
+                                 .arg(hex32(static_cast<std::uint32_t>(appId)), hex32(kApplicationId)));
+    if (!scalar(db,
+                QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'nf_meta'"),
+                v, &err)
+             .isEmpty())
+        return readFailure(path, err);
+    if (v.toInt() != 1) return foreign(path, QStringLiteral("it has no northfinder meta table"));
+    if (!scalar(db, QStringLiteral("SELECT value FROM nf_meta WHERE key = 'application'"), v, &err).isEmpty()) {
+        if (err.isValid()) return readFailure(path, err);
+        return foreign(path, QStringLiteral("its meta table names no application"));
+    }
+    if (v.toString() != kApplicationName)
+        return foreign(path, QStringLiteral("its meta table names the application \"%1\"").arg(v.toString()));
+    if (!scalar(db, QStringLiteral("PRAGMA user_version"), v, &err).isEmpty()) return readFailure(path, err);
+    const int version = v.toInt();
+    if (version > known)
+        return QStringLiteral(
+                   "archive %1 has schema version %2, but this program knows versions up to %3: it "
+                   "was written by a newer northfinder and is not opened (nothing was changed)")
+            .arg(path)
+            .arg(version)
+            .arg(known);
+    if (version < 1) return corrupt(path, QStringLiteral("no schema (version %1)").arg(version));
+    // A writer's own SQLite keeps a live archive consistent; a structural check racing
+    // it is what gave false "integrity check failed: invalid page number" refusals.
+    if (inUse(path)) return {};
 
-            QSqlQuery q(db);
-            q.setForwardOnly(true);
-            const QString check = options.check == OpenOptions::Check::Full
-                                      ? QStringLiteral("PRAGMA integrity_check(5)")
-                                      : QStringLiteral("PRAGMA quick_check(5)");
-            if (!q.exec(check)) return readFailure(path, q.lastError());
-            QStringList rows;
-            while (q.next()) rows << q.value(0).toString();
-            if (q.lastError().isValid()) return readFailure(path, q.lastError());
-            if (rows == QStringList{QStringLiteral("ok")}) return {};
-            // The first problem comes prefixed with a "*** in database main ***" line, which
-            // says nothing to the reader.
-            QStringList problems;
-            for (const QString& row : rows)
-                for (const QString& line : row.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
-                    if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
-            if (problems.isEmpty()) problems = rows.isEmpty() ? QStringList{QStringLiteral("no answer")} : rows;
-            return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1")
-                                     .arg(problems.mid(0, 3).join(QLatin1String("; "))));
+    QSqlQuery q(db);
+    q.setForwardOnly(true);
+    const QString check = options.check == OpenOptions::Check::Full
+                              ? QStringLiteral("PRAGMA integrity_check(5)")
+                              : QStringLiteral("PRAGMA quick_check(5)");
+    if (!q.exec(check)) return readFailure(path, q.lastError());
+    QStringList rows;
+    while (q.next()) rows << q.value(0).toString();
+    if (q.lastError().isValid()) return readFailure(path, q.lastError());
+    if (rows == QStringList{QStringLiteral("ok")}) return {};
+    // The first problem comes prefixed with a "*** in database main ***" line, which
+    // says nothing to the reader.
+    QStringList problems;
+    for (const QString& row : rows)
+        for (const QString& line : row.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+            if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
+    if (problems.isEmpty()) problems = rows.isEmpty() ? QStringList{QStringLiteral("no answer")} : rows;
+    return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1")
+                             .arg(problems.mid(0, 3).join(QLatin1String("; "))));
 }
 
 QString Archive::migrate(QSqlDatabase& db, const QString& path) {
