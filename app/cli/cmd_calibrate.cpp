@@ -6,14 +6,14 @@
 // needs --latitude. The fit, its warnings and (with --compare) the change against a loaded
 // file are printed; the file is written only for a valid fit.
 #include <QCommandLineParser>
+#include <QFile>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QJsonArray>
 #include <QTimer>
 
-#include <atomic>
+#include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 
 #include "app/operator/archive_state.h"
@@ -21,6 +21,8 @@
 #include "app/session/calibration_controller.h"
 #include "archive_store.h"
 #include "cli_common.h"
+#include "core/atomic_file.h"
+#include "live_loop.h"
 #include "commands.h"
 #include "core/analysis.h"
 #include "core/calibration_fit.h"
@@ -37,8 +39,6 @@ namespace {
 
 const QString kCommand = QStringLiteral("calibrate");
 
-std::atomic<bool> abortRequested{false};
-void onSignal(int) { abortRequested = true; }
 
 struct Source {
     Site site;
@@ -97,8 +97,10 @@ private:
 };
 
 // Streams a recording into the accumulator; "" or an error.
-std::string readInto(const QString& path, CalibrationAccumulator& acc) {
+// *truncated: the file ends early (a cut copy, a recording killed mid-write).
+std::string readInto(const QString& path, CalibrationAccumulator& acc, bool* truncated) {
     acc.beginRecording();
+    *truncated = false;
     if (*recordingKindOf(path.toStdString()) == RecordingKind::Binary) {
         BinaryRecordingReader reader;
         if (std::string e = reader.open(path.toStdString()); !e.empty()) return e;
@@ -108,6 +110,7 @@ std::string readInto(const QString& path, CalibrationAccumulator& acc) {
         while (reader.readBlock(block))
             for (const Sample& s : block)
                 if (builder.push(s, e)) acc.add(e);
+        *truncated = reader.truncated();
         return reader.error();
     }
     AccumulatorSink sink(acc);
@@ -129,8 +132,20 @@ int directionOf(const CalibrationAccumulator& acc, std::size_t from) {
 const char* directionWord(int d) { return d > 0 ? "positive (CW)" : d < 0 ? "negative (CCW)" : "no"; }
 
 void checkDirection(const CalibrationAccumulator& acc, std::size_t from, const QString& option, const QString& path,
-                    int expected) {
+                    int expected, bool truncated) {
     const int d = directionOf(acc, from);
+    // Nothing to say a direction from: say what is missing instead of "turns in the no direction".
+    if (d == 0) {
+        const std::size_t rows = acc.rows().size() - from;
+        const QString cut = truncated ? QStringLiteral(" (the file is truncated: it ends in the middle of a block)") : QString();
+        if (rows == 0)
+            throw UsageError{QStringLiteral("--%1: '%2' holds no table motion: not one sample increment to fit%3")
+                                 .arg(option, path, cut)};
+        throw UsageError{QStringLiteral("--%1: '%2' holds %3 increments but the table never turned in them%4")
+                             .arg(option, path)
+                             .arg(rows)
+                             .arg(cut)};
+    }
     if (d != expected)
         throw UsageError{QStringLiteral("--%1: '%2' turns in the %3 direction, expected %4")
                              .arg(option, path, QString::fromLatin1(directionWord(d)),
@@ -249,14 +264,16 @@ int conclude(const QCommandLineParser& p, const CalibrationFit& fit, const std::
     if (std::string e = writeCalibrationFile(p.value("out").toStdString(), cal); !e.empty())
         return failure(kCommand, QString::fromStdString(e));
     if (p.isSet("curve")) {
-        std::FILE* f = std::fopen(p.value("curve").toLocal8Bit().constData(), "w");
-        if (!f) return failure(kCommand, QStringLiteral("--curve: cannot write '%1'").arg(p.value("curve")));
-        std::fputs("angle_deg,fitted_arcsec,sigma_arcsec,observed_arcsec,residual_arcsec,count\n", f);
-        for (const CalibrationCurvePoint& c : fit.curve)
-            std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%d\n", units::radToDeg(c.angle_rad), units::radToArcsec(c.fitted_rad),
-                         units::radToArcsec(c.sigma_rad), units::radToArcsec(c.observed_rad),
-                         units::radToArcsec(c.residual_rad), c.count);
-        if (std::fclose(f) != 0) return failure(kCommand, QStringLiteral("--curve: error writing '%1'").arg(p.value("curve")));
+        std::string text = "angle_deg,fitted_arcsec,sigma_arcsec,observed_arcsec,residual_arcsec,count\n";
+        for (const CalibrationCurvePoint& c : fit.curve) {
+            char line[192];
+            const int n = std::snprintf(line, sizeof line, "%.4f,%.6f,%.6f,%.6f,%.6f,%d\n", units::radToDeg(c.angle_rad),
+                                        units::radToArcsec(c.fitted_rad), units::radToArcsec(c.sigma_rad),
+                                        units::radToArcsec(c.observed_rad), units::radToArcsec(c.residual_rad), c.count);
+            text.append(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
+        }
+        if (std::string e = writeFileAtomically(QFile::encodeName(p.value("curve")).toStdString(), text); !e.empty())
+            return failure(kCommand, QStringLiteral("--curve: %1").arg(QString::fromLocal8Bit(e.c_str())));
     }
     std::fprintf(stderr, "wrote %s\n", p.value("out").toUtf8().constData());
     return 0;
@@ -279,8 +296,9 @@ int runFiles(const QCommandLineParser& p) {
     for (const auto& [option, path, expected] : {std::tuple{QStringLiteral("cw"), p.value("cw"), 1},
                                                 std::tuple{QStringLiteral("ccw"), p.value("ccw"), -1}}) {
         const std::size_t from = acc.rows().size();
-        if (std::string e = readInto(path, acc); !e.empty()) return failure(kCommand, QString::fromStdString(e));
-        checkDirection(acc, from, option, path, expected);
+        bool truncated = false;
+        if (std::string e = readInto(path, acc, &truncated); !e.empty()) return failure(kCommand, QString::fromStdString(e));
+        checkDirection(acc, from, option, path, expected, truncated);
     }
     return conclude(p, fitCalibration(acc, fitOptions(p)), {});
 }
@@ -344,6 +362,7 @@ int runLive(const QCommandLineParser& p) {
     Instrument instrument;
     applyInstrumentOptions(p, instrument);
     plan.turns = turnsOption(p);
+    if (p.isSet("turntable-watchdog")) plan.turntableWatchdog_s = readNumber(p, "turntable-watchdog");
     plan.fit = fitOptions(p);
     plan.tableRate_rad_s = instrument.table_rate_rad_s;
     if (p.isSet("acceleration")) plan.acceleration_rad_s2 = units::degToRad(readNumber(p, "acceleration"));
@@ -415,19 +434,10 @@ int runLive(const QCommandLineParser& p) {
         }
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });
     });
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    QTimer watch;
-    QObject::connect(&watch, &QTimer::timeout, [&] {
-        if (!abortRequested) return;
-        abortRequested = false;
-        if (started) controller.abort();
-        else QCoreApplication::quit();
-    });
-    watch.start(50);
     d.turntable->connectDevice();
     d.acquisition->connectDevice();
-    QCoreApplication::exec();
+    runLiveLoop({[&] { return started && !session::isFinal(controller.state()) && controller.state() != session::CalibrationState::Idle; },
+                 [&] { controller.abort(); }});
     return exitCode;
 }
 
@@ -456,6 +466,8 @@ int runCalibrate(const QStringList& args) {
     p.addOption(QCommandLineOption("turntable", "Live: the turntable controller's serial port.", "port"));
     p.addOption(QCommandLineOption("gyro", "Live: the acquisition board's serial port.", "port"));
     p.addOption(QCommandLineOption("turntable-baud", "Turntable baud rate (default 115200).", "N"));
+    p.addOption(QCommandLineOption("turntable-watchdog",
+                                   "Live: the controller stops the table after this long without a command (default 3; 0: off).", "s"));
     p.addOption(QCommandLineOption("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
     p.addOption(QCommandLineOption("station", "Station / mark id (archive).", "id"));
     p.addOption(QCommandLineOption("operator", "Operator name (archive).", "name"));

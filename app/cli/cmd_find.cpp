@@ -1,10 +1,12 @@
 #include <QCommandLineParser>
+#include <QFile>
 
 #include <cmath>
 #include <cstdio>
 #include <thread>
 
 #include "cli_common.h"
+#include "core/atomic_file.h"
 #include "commands.h"
 #include "core/epoch_builder.h"
 #include "core/find_pipeline.h"
@@ -104,16 +106,15 @@ int residualBlock(const QCommandLineParser& p, const Instrument& instrument) {
 
 // time_s,residual_deg_h,direction (C locale).
 int writeResiduals(const QString& path, const std::vector<ResidualPoint>& points) {
-    std::FILE* f = std::fopen(path.toLocal8Bit().constData(), "w");
-    if (!f) return failure("find", QStringLiteral("--residuals: cannot write '%1'").arg(path));
-    std::fputs("time_s,residual_deg_h,direction\n", f);
+    std::string text = "time_s,residual_deg_h,direction\n";
     for (const ResidualPoint& r : points) {
         char line[96];
         const int n = std::snprintf(line, sizeof line, "%.6f,%.6f,%d\n", r.time_s,
                                     units::radPerSecToDegPerHour(r.residual_rad_s), r.direction);
-        std::fwrite(line, 1, static_cast<std::size_t>(n), f);
+        text.append(line, static_cast<std::size_t>(n));
     }
-    if (std::fclose(f) != 0) return failure("find", QStringLiteral("--residuals: error writing '%1'").arg(path));
+    if (std::string e = writeFileAtomically(QFile::encodeName(path).toStdString(), text); !e.empty())
+        return failure("find", QStringLiteral("--residuals: %1").arg(QString::fromLocal8Bit(e.c_str())));
     return 0;
 }
 
@@ -160,6 +161,7 @@ int runFind(const QStringList& args) {
 
     const QualityLimits limits = readQualityLimits(p);
     QString calibrationName;
+    QString storeError;  // the archive failed: reported after the result
     PipelineRun run;
     std::optional<double> truth;
     EstimatorOptions options;
@@ -191,8 +193,15 @@ int runFind(const QStringList& args) {
             stored.compensated = !options.compensation.empty();
             stored.uncompensated = run.uncompensated;
             qint64 id = 0;
-            if (QString e = storeRun(a, stored, samples, &id); !e.isEmpty()) return failure("find", e);
-            std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(id), a.path().toUtf8().constData());
+            if (QString e = storeRun(a, stored, samples, &id); !e.isEmpty()) {
+                // The result is still printed below; the session, when it exists, says why
+                // it is incomplete (a full disk: "database or disk is full"), if that fits.
+                storeError = QStringLiteral("the archive could not store the session: %1").arg(e);
+                if (id > 0) a.finishSession(id, archive::SessionState::Failed, storeError);
+            } else {
+                std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(id),
+                             a.path().toUtf8().constData());
+            }
         }
         if (p.isSet("residuals") && run.result.valid) {
             ResidualSeries series(config.site, config.instrument, options, run.result, run.firstTime_s,
@@ -241,6 +250,7 @@ int runFind(const QStringList& args) {
     } else {
         printLine(resultText(run, compensated, calibrationName, truth));
     }
+    if (!storeError.isEmpty()) return failure("find", storeError);
     if (!run.result.valid)
         return failure("find", QStringLiteral("no azimuth: %1").arg(QString::fromStdString(run.result.problem)));
     return 0;

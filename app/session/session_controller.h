@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "app/session/session_plan.h"
+#include "app/session/table_stopper.h"
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
 #include "core/increment_guard.h"
@@ -45,6 +46,9 @@ struct SessionOutcome {
     std::optional<FindResult> rejected;
     /// Encoder harmonics k >= 2 in the residuals of `result`'s data: an uncalibrated turntable.
     TurntableHarmonicsVerdict harmonics;
+    /// The controller reported the table at rest after the final STOP. When false, `reason`
+    /// says loudly that it could not be confirmed (TableStopper::notAtRestText).
+    bool tableAtRest = false;
 };
 
 class SessionController : public QObject {
@@ -85,7 +89,7 @@ private:
     void onSamples(const QVector<Sample>& samples);
     void onDeviceError(const QString& message);
     void onTurntableStatus(const devices::TurntableStatus& status);
-    void onWatchdog();
+    void onStopped(bool atRest, const QString& problem);
     void beginSettling(double targetRate);
     void fail(const QString& reason);
     void finishAcquisition();
@@ -107,7 +111,8 @@ private:
     std::vector<Sample> recorded_;
     quint64 recordedCount_ = 0;
     bool keepRecorded_ = true;
-    QTimer watchdog_, statusPoll_;
+    QTimer statusPoll_;
+    TableStopper stopper_;
     QList<QMetaObject::Connection> connections_;
     // Board clock.
     bool haveClock_ = false;

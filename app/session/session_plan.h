@@ -31,6 +31,9 @@ struct SessionPlan {
     double settleTimeout_s = 60.0;
     /// The quality gate: a result outside these limits ends the session as Failed.
     QualityLimits quality;
+    /// The turntable controller's watchdog (docs/protocol.md §2.3): it stops the table when
+    /// it hears no command for this long; the driver keeps it fed while connected. 0: off.
+    double turntableWatchdog_s = 3.0;
 };
 
 /// "" or what is wrong with the plan, naming the field.
