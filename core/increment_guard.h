@@ -5,8 +5,13 @@
 // is only the horizontal Earth rate, the gyro bias, noise and a reading error of the two
 // counters. The tolerance on |r| (docs/algorithm.md, "Implausible increments") is
 //   (w_ie + kMaxBias)*dt + kMaxRelative*|d_alpha|*sin(theta) + kReadingPulses*Q
-//   + kEncoderReading*sin(theta) + kNoiseSigmas*N*sqrt(dt)
-// with N the instrument's nominal ARW (at least kMinArw). A refused increment is a gap: the
+//   + kEncoderReading*sin(theta) + kNoiseSigmas*N*sqrt(dt) + kNoiseSigmas*s_d*sin(theta)
+// with N the instrument's nominal ARW (at least kMinArw) and s_d the reading noise of an
+// encoder difference as the angle record shows it: a noisy or coarse encoder (2" per reading,
+// 2^16 counts per turn) differences its reading noise into every r, and a fixed allowance
+// would refuse thousands of clean increments there (each one a gap that costs the fit an
+// untapered boundary). s_d comes from the angle's second differences, which a corrupt gyro
+// counter does not touch. A refused increment is a gap: the
 // epoch after it is marked `restart`, so no increment spans it, and it is counted.
 #pragma once
 
@@ -34,11 +39,21 @@ public:
     /// Reading error of the encoder difference (noise, latency), rad: 5 arcsec.
     static constexpr double kEncoderReading_rad = 5.0 * 3.14159265358979323846 / (180.0 * 3600.0);
     static constexpr double kNoiseSigmas = 8.0;
+    /// The encoder's reading noise is a running mean over about this many steps...
+    static constexpr std::uint64_t kLearnSpan = 1024;
+    /// ...whose first steps are taken unclipped, so that the mean can start.
+    static constexpr std::uint64_t kLearnFree = 16;
+    /// Until then the encoder is assumed as noisy as the quality check allows (20" per
+    /// reading, a step noise of sqrt(2) times that), rad.
+    static constexpr double kStartStepNoise_rad = 1.4142135623730951 * 20.0 * 3.14159265358979323846 / (180.0 * 3600.0);
     /// ARW assumed when the profile gives none (0.01 deg/sqrt(h)), rad/sqrt(s).
     static constexpr double kMinArw_rad_sqrt_s = 0.01 * 3.14159265358979323846 / 180.0 / 60.0;
 
     /// The largest |r| an increment of this length and table angle can show, rad.
     double tolerance(double dAngle_rad, double dt_s) const;
+    /// The reading noise of one encoder difference seen so far (s_d above; kStartStepNoise
+    /// while it is being learnt), rad.
+    double encoderDifferenceNoise() const;
     /// |r| of an increment, rad.
     double misfit(double dAngle_rad, std::int64_t pulses) const;
 
@@ -53,10 +68,19 @@ public:
     std::uint64_t refused() const { return refused_; }
 
 private:
+    /// Learn the encoder's reading noise from the difference of two consecutive angle steps.
+    void learnEncoderNoise(double dAngle_rad, double dt_s);
+
     double q_, sinTheta_, arw_;
     bool havePrev_ = false;
     Epoch prev_{};
     std::uint64_t refused_ = 0;
+    // Running mean square of the angle's second difference (6 s_e^2 for white reading noise
+    // s_e), the previous step it is formed from, and how many went into the mean.
+    double secondDiffMs_ = 0.0;
+    double prevDAngle_ = 0.0, prevDt_ = 0.0;
+    bool havePrevStep_ = false;
+    std::uint64_t learned_ = 0;
 };
 
 /// An EpochSink that guards the epochs before handing them on (the recording readers).

@@ -48,6 +48,38 @@ TEST(IncrementGuard, RefusesNoCleanIncrement) {
     }
 }
 
+// A noisy or coarse encoder differences its reading noise into every increment's misfit
+// (2 s_e^2 sin^2(theta)): with a fixed 5" allowance, 2" of noise had 403 and 5" had 28 737 of
+// 120 000 clean increments refused, and every refusal a gap (the azimuth moved 8 and 38 deg).
+// The guard learns the noise from the angle's second differences instead, and still refuses a
+// corrupt gyro counter there.
+TEST(IncrementGuard, ANoisyOrCoarseEncoderIsLearntNotRefused) {
+    struct Case { double noise_arcsec; std::int64_t countsPerTurn; };
+    for (const Case k : {Case{2.0, 1 << 24}, Case{5.0, 1 << 24}, Case{0.0, 1 << 16}}) {
+        SimulationConfig c = noisySession(7);
+        c.table.periodic = {};
+        c.table.encoder_noise_rad = k.noise_arcsec * kArcsecToRad;
+        c.instrument.counts_per_turn = k.countsPerTurn;
+        std::vector<Epoch> epochs = test::simulateEpochs(c);
+        IncrementGuard guard(c.instrument);
+        guard.apply(epochs);
+        EXPECT_EQ(guard.refused(), 0u) << k.noise_arcsec << "\" " << k.countsPerTurn;
+        // Independent figure: white reading noise s_e gives a step noise of sqrt(2) s_e. (A
+        // coarse encoder's rounding is not white at a steady rate, so it is not compared.)
+        if (k.noise_arcsec > 0)
+            EXPECT_NEAR(guard.encoderDifferenceNoise() / (std::sqrt(2.0) * k.noise_arcsec * kArcsecToRad), 1.0, 0.1)
+                << k.noise_arcsec << "\" " << k.countsPerTurn;
+
+        // One corrupt gyro counter (1000 pulses, 466") is still refused on the noisy encoder.
+        std::vector<Epoch> corrupt = test::simulateEpochs(c);
+        corrupt[60000].pulses += 1000;
+        IncrementGuard again(c.instrument);
+        again.apply(corrupt);
+        EXPECT_EQ(again.refused(), 1u) << k.noise_arcsec << "\" " << k.countsPerTurn;
+        EXPECT_TRUE(corrupt[60000].restart);
+    }
+}
+
 TEST(IncrementGuard, ToleranceIsTheDocumentedSum) {
     Instrument in;
     in.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;  // below the floor of 0.01 deg/sqrt(h)
@@ -55,7 +87,9 @@ TEST(IncrementGuard, ToleranceIsTheDocumentedSum) {
     const double dAngle = 0.01 * kDegToRad, dt = 1e-3;
     const double q = 0.466 * kArcsecToRad, s = 0.5;
     const double expected = (7.2921150e-5 + 100.0 * kDegToRad / 3600.0) * dt + 1e-3 * dAngle * s + 3.0 * q +
-                            5.0 * kArcsecToRad * s + 8.0 * (0.01 * kDegToRad / 60.0) * std::sqrt(dt);
+                            5.0 * kArcsecToRad * s + 8.0 * (0.01 * kDegToRad / 60.0) * std::sqrt(dt) +
+                            // a guard that has not yet seen the encoder assumes 20" of reading noise
+                            8.0 * std::sqrt(2.0) * 20.0 * kArcsecToRad * s;
     EXPECT_NEAR(g.tolerance(dAngle, dt), expected, 1e-15);
     // An increment just inside is kept, just outside refused.
     const double pulsesOfTable = dAngle * std::sin(in.tilt_rad) / q;
