@@ -1,5 +1,5 @@
 // What the physics predicts, independent of any recording: the Cramer-Rao bound of the
-// azimuth for white rate noise (DESIGN.md section 4) and the azimuth bias caused by an
+// azimuth for white rate noise (docs/design.md §4) and the azimuth bias caused by an
 // encoder periodic error (paper eq. 11, Fig. 2).
 #pragma once
 

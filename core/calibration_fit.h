@@ -1,4 +1,4 @@
-// In-situ turntable calibration with the gyro (DESIGN.md section 3, the paper's ref. 11):
+// In-situ turntable calibration with the gyro (docs/design.md §3, the paper's ref. 11):
 // the table turns whole turns in each direction; the gyro-integrated angle minus the encoder
 // angle times sin(theta) leaves -sin(theta)*f(alpha) (the encoder's periodic error, the same
 // in both directions) plus the Earth-rate term (which flips sign with the direction in the

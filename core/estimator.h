@@ -1,4 +1,4 @@
-// The north-finding estimator (DESIGN.md section 2): weighted least squares of the
+// The north-finding estimator (docs/design.md §2): weighted least squares of the
 // pre-processed gyro increments on the encoder angle, in batch and streaming form.
 //
 // Per increment i (epochs i-1 -> i, measured angles a0, a1, optionally compensated

@@ -1,6 +1,6 @@
 // The turntable controller as the application sees it: asynchronous commands, status and
 // errors as signals. Another vendor's controller is another subclass; the application never
-// knows which it has (DESIGN.md §5).
+// knows which it has (docs/design.md §5).
 #pragma once
 
 #include <QObject>

@@ -43,7 +43,7 @@ if(TARGET nf_ui)
   # the screen shows (real time, CPU measured): run alone.
   nf_add_test_dir(gui_xcb "nf_ui;nf_operator;nf_devicesim;nf_protocol;Qt6::Widgets;Qt6::Charts" RUN_SERIAL TRUE)
 endif()
-# The layering of DESIGN.md section 5, on every source's includes.
+# The layering of docs/design.md §5, on every source's includes.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering PROPERTIES LABELS layering)
 # Timing-sensitive: run alone, after the CLI exists.

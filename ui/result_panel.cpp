@@ -10,8 +10,8 @@
 namespace nf::ui {
 namespace {
 
-constexpr int kChecks = 9;
-// Two columns of lights, so that nine checks take no more height than five did.
+constexpr int kChecks = 10;
+// Two columns of lights, so that ten checks take no more height than five did.
 constexpr int kCheckRows = 5;
 
 QString lightStyle(op::QaLevel level) {

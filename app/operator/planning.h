@@ -1,5 +1,5 @@
 // What the session panel shows before a session starts: the duration presets and the 1-sigma
-// the Cramer-Rao bound promises for them (DESIGN.md section 4), and the serial ports there are.
+// the Cramer-Rao bound promises for them (docs/design.md §4), and the serial ports there are.
 #pragma once
 
 #include <QList>

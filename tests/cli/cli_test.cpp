@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kEarthRate = 7.2921150e-5;  // rad/s, as in DESIGN.md section 2
+constexpr double kEarthRate = 7.2921150e-5;  // rad/s, as in docs/design.md §2
 
 struct Result {
     int code = -1;
@@ -405,14 +405,14 @@ TEST_F(Cli, CramerRaoBound) {
     const double c30 = std::cos(30.0 * kPi / 180.0);
     const double expected = std::sqrt(2.0) * n / (kEarthRate * c30 * c30 * std::sqrt(600.0)) * (180.0 / kPi) * 3600.0;
     EXPECT_NEAR(num(j, "sigma_arcsec"), expected, 1e-3 * expected);
-    EXPECT_NEAR(num(j, "sigma_arcsec"), 190.0, 0.5);  // DESIGN.md section 4
+    EXPECT_NEAR(num(j, "sigma_arcsec"), 190.0, 0.5);  // docs/design.md §4
     EXPECT_NEAR(num(j, "sigma_deg") * 3600.0, num(j, "sigma_arcsec"), 1e-9);
 }
 
 TEST_F(Cli, PredictedBiasOfTheFirstHarmonic) {
     const json j = runJson("analyze bias --encoder-harmonic 1:1:0");
     const double maxBias = num(j, "max_bias_deg");
-    EXPECT_NEAR(maxBias, 0.443, 0.01 * 0.443);  // paper Fig. 2, DESIGN.md section 3
+    EXPECT_NEAR(maxBias, 0.443, 0.01 * 0.443);  // paper Fig. 2, docs/design.md §3
     ASSERT_TRUE(j.contains("curve") && j["curve"].is_array());
     ASSERT_EQ(j["curve"].size(), 36u);
     double peak = 0.0;

@@ -1,4 +1,4 @@
-// Analysis figures against DESIGN.md's worked examples and the paper's Fig. 2.
+// Analysis figures against docs/design.md's worked examples and the paper's Fig. 2.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -59,7 +59,7 @@ TEST(ErrorBudget, ListsEverySourceAndTotalsThemByRootSumOfSquares) {
     }
     EXPECT_DOUBLE_EQ(b.back().sigma_rad, std::sqrt(s2));
     EXPECT_DOUBLE_EQ(b.back().bias_rad, std::sqrt(b2));
-    // DESIGN.md section 4: 0.003 deg/sqrt(h), L = theta = 30 deg, 10 min -> 190".
+    // docs/design.md §4: 0.003 deg/sqrt(h), L = theta = 30 deg, 10 min -> 190".
     EXPECT_NEAR(arcsec(item(b, "arw").sigma_rad), 190.0, 1.0);
     // 1 ms at 10 deg/s is 36"; 10" of tilt at 30 deg latitude 5.77"; eq. 12 uncompensated: 2.40" * 0.443 deg/".
     EXPECT_NEAR(arcsec(item(b, "latency").bias_rad), 36.0, 0.01);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -77,6 +78,9 @@ Outcome monteCarlo(const EncoderCase& k, const EstimatorOptions& options, std::u
     o.encoderNoise = enc / seeds;
     return o;
 }
+
+// ctest names the cases by caseName() instead of the parameter's bytes.
+void PrintTo(const EncoderCase& k, std::ostream* os) { *os << caseName(k); }
 
 class EncoderMonteCarlo : public ::testing::TestWithParam<EncoderCase> {};
 

@@ -110,7 +110,7 @@ TEST(Estimator, MonteCarloArwOnlyReachesCramerRaoAndReportsHonestSigma) {
     }
     const double observed = std::sqrt(var / (kRuns - 1));
     const double reported = std::sqrt(sigma2 / kRuns);
-    // Cramer-Rao, computed here from DESIGN.md section 4.
+    // Cramer-Rao, computed here from docs/design.md §4.
     const double crlb = std::sqrt(2.0) * arw / (7.2921150e-5 * std::cos(kPi / 6) * std::cos(kPi / 6) * std::sqrt(kDuration));
     std::printf("Monte Carlo: observed std %.1f\", Cramer-Rao %.1f\", reported sigma (rms) %.1f\"\n",
                 arcsec(observed), arcsec(crlb), arcsec(reported));
@@ -126,7 +126,7 @@ TEST(Estimator, FullSessionSigmaIsNearCramerRao) {
     ASSERT_TRUE(r.valid);
     EXPECT_EQ(r.positive.noiseSource, DirectionFit::NoiseSource::Residuals);
     const double crlb = cramerRaoSigma(c.gyro.arw_rad_sqrt_s, c.site.latitude_rad, c.instrument.tilt_rad, 600);
-    EXPECT_NEAR(arcsec(crlb), 190.0, 0.5);  // DESIGN.md's example
+    EXPECT_NEAR(arcsec(crlb), 190.0, 0.5);  // docs/design.md's example
     EXPECT_NEAR(r.sigma_rad / crlb, 1.0, 0.15);
     // The white-noise level is measured, not assumed: it matches the simulated ARW.
     EXPECT_NEAR(r.noiseArw_rad_sqrt_s / c.gyro.arw_rad_sqrt_s, 1.0, 0.15);
@@ -301,7 +301,7 @@ TEST(Estimator, BiasColumnAbsorbsTiltAndScaleFactorErrors) {
     const FindResult without = estimate(epochs, c.site, believed, plain);
     ASSERT_TRUE(withBias.valid && without.valid);
     EXPECT_LT(std::abs(arcsec(azimuthError(withBias, c))), 2.0);
-    // DESIGN.md: without the constant column a 0.01 deg tilt error costs ~0.2 deg here.
+    // docs/design.md §2: without the constant column a 0.01 deg tilt error costs ~0.2 deg here.
     EXPECT_GT(std::abs(azimuthError(without, c)) * kRadToDeg, 0.05);
 
     SimulationConfig scaled = c;

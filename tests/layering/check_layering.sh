@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The layering of DESIGN.md section 5, checked on the includes of every source file:
+# The layering of docs/design.md §5, checked on the includes of every source file:
 #   core/     no Qt, nothing above it
 #   devices/  no widgets, nothing of app/ or ui/
 #   app/      no widgets and nothing of ui/ (except app/gui, the GUI's entry point)

@@ -28,7 +28,7 @@ archive::ResultRecord result(double earthRateRatio) {
 
 report::QaMark::Level earthMark(double ratio) {
     const QList<report::QaMark> marks = qaMarks(qualityChecks(sessionRecord(), result(ratio)));
-    EXPECT_EQ(marks.size(), 5);
+    EXPECT_EQ(marks.size(), 10);  // every live light has its mark (those a record cannot judge: "not judged")
     return marks.isEmpty() ? report::QaMark::Level::Unknown : marks.front().level;
 }
 

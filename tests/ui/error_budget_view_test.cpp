@@ -74,7 +74,7 @@ TEST(ErrorBudgetView, DurationSliderFollowsTheSqrtTLaw) {
     EXPECT_DOUBLE_EQ(v.duration(), 2400.0);
     const double arw2400 = item(v.items(), "arw").sigma_rad;
     EXPECT_NEAR(arw2400 / arw600, 0.5, 1e-12);
-    // The Cramer-Rao bound of DESIGN.md section 4, computed here: sqrt(2) N / (w_ie cosL cos(theta) sqrt(T)).
+    // The Cramer-Rao bound of docs/design.md §4, computed here: sqrt(2) N / (w_ie cosL cos(theta) sqrt(T)).
     const ErrorBudgetInputs in = sample();
     const double w = 7.2921150e-5 * std::cos(in.site.latitude_rad) * std::cos(in.instrument.tilt_rad);
     EXPECT_NEAR(arw2400, std::sqrt(2.0) * in.gyro.arw_rad_sqrt_s / (w * std::sqrt(2400.0)), 1e-12);

@@ -1,5 +1,5 @@
 // The result panel: a session the quality gate refused is shown in red with its reason, and
-// the nine quality lights all have a place (two columns).
+// the ten quality lights all have a place (two columns).
 #include "ui/result_panel.h"
 
 #include <gtest/gtest.h>
