@@ -68,6 +68,17 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile, 
         op::SessionDefaults d;
         d.duration_s = 120.0;
         s.setSessionDefaults(d);
+        // The pictures with a calibration show the paper's turntable, whose calibration it is:
+        // the simulator's encoder carries that error (an ideal one, compensated with it,
+        // would rightly be flagged).
+        if (!calibrationFile.isEmpty()) {
+            op::DeviceChoice devices = s.devices();
+            devices.simEncoderError = true;
+            if (const QString e = s.setDevices(devices); !e.isEmpty()) {
+                std::fprintf(stderr, "northfinder --screenshots: %s\n", e.toUtf8().constData());
+                return 1;
+            }
+        }
     }
 
     ui::MainWindow window(options);
