@@ -6,6 +6,8 @@
 // so the CPU figure is an upper bound of what the widgets cost with real hardware.
 #include <gtest/gtest.h>
 
+#include "qt_wait.h"
+
 #include <QPushButton>
 #include <QEventLoop>
 #include <QTemporaryDir>
@@ -25,22 +27,8 @@
 namespace nf::ui {
 namespace {
 
-// The event loop proper (blocking in poll until something happens), checking the condition
-// every 50 ms: unlike test::waitFor, which spins processEvents() and would itself burn the
-// CPU this test measures.
-bool waitFor(const std::function<bool()>& done, int timeoutMs) {
-    QEventLoop loop;
-    QTimer check, limit;
-    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
-        if (done()) loop.quit();
-    });
-    QObject::connect(&limit, &QTimer::timeout, &loop, &QEventLoop::quit);
-    check.start(50);
-    limit.setSingleShot(true);
-    limit.start(timeoutMs);
-    if (!done()) loop.exec();
-    return done();
-}
+// The event loop proper, not a spinning processEvents(): that would burn the CPU measured here.
+using test::waitBlocking;
 
 double threadCpuSeconds() {
     timespec ts{};
@@ -77,7 +65,7 @@ std::unique_ptr<MainWindow> makeWindow(QTemporaryDir& dir, double timeScale) {
     auto w = std::make_unique<MainWindow>(o);
     w->resize(1400, 900);
     w->show();
-    EXPECT_TRUE(waitFor([&] { return w->station().linkState() == op::LinkState::Connected; }, 5000));
+    EXPECT_TRUE(waitBlocking([&] { return w->station().linkState() == op::LinkState::Connected; }, 5000));
     return w;
 }
 
@@ -86,13 +74,13 @@ TEST(GuiPerformance, GuiThreadStaysBelow15PercentDuringA60SecondLiveSessionAt1kH
     auto w = makeWindow(dir, 1.0);
     w->sessionPanel()->setDuration(60.0);
     w->findButton()->click();
-    ASSERT_TRUE(waitFor([&] { return w->station().sessionState() == session::SessionState::Acquiring; }, 30000));
+    ASSERT_TRUE(waitBlocking([&] { return w->station().sessionState() == session::SessionState::Acquiring; }, 30000));
     const int refreshes0 = w->plots()->refreshCount();
     const double cpu0 = threadCpuSeconds(), wall0 = wallSeconds();
-    ASSERT_TRUE(waitFor([&] { return w->station().sessionState() != session::SessionState::Acquiring; }, 90000));
+    ASSERT_TRUE(waitBlocking([&] { return w->station().sessionState() != session::SessionState::Acquiring; }, 90000));
     const double cpu = threadCpuSeconds() - cpu0, wall = wallSeconds() - wall0;
     const int refreshes = w->plots()->refreshCount() - refreshes0;
-    ASSERT_TRUE(waitFor([&] { return !w->station().isRunning(); }, 30000));
+    ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning(); }, 30000));
     ASSERT_TRUE(w->station().lastOutcome().has_value());
     const double percent = 100.0 * cpu / wall;
     std::printf("GUI thread CPU: %.1f %% of one core over %.1f s of acquisition at 1 kHz "
@@ -124,7 +112,7 @@ TEST(GuiPerformance, MemoryStaysBoundedOverAOneHourSession) {
         }
         if (acquired >= 3590.0) at60 = rss;
     });
-    ASSERT_TRUE(waitFor([&] { return !w->station().isRunning() && w->station().lastOutcome().has_value(); }, 240000));
+    ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning() && w->station().lastOutcome().has_value(); }, 240000));
     ASSERT_EQ(w->station().lastOutcome()->state, session::SessionState::Done) << w->station().lastOutcome()->reason.toStdString();
     ASSERT_GT(at10, 0.0);
     ASSERT_GT(at60, 0.0);

@@ -9,6 +9,8 @@
 //    fresh render of the same chart (QWidget::grab); stale labels differ.
 #include <gtest/gtest.h>
 
+#include "qt_wait.h"
+
 #include <QEventLoop>
 #include <QGuiApplication>
 #include <QChart>
@@ -79,24 +81,11 @@ private:
     pid_t pid_ = -1;
 };
 
-// The event loop proper (blocking until something happens), checking every 50 ms: spinning
-// processEvents() would itself burn the CPU measured here.
-bool waitFor(const std::function<bool()>& done, int timeoutMs) {
-    QEventLoop loop;
-    QTimer check, limit;
-    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
-        if (done()) loop.quit();
-    });
-    QObject::connect(&limit, &QTimer::timeout, &loop, &QEventLoop::quit);
-    check.start(50);
-    limit.setSingleShot(true);
-    limit.start(timeoutMs);
-    if (!done()) loop.exec();
-    return done();
-}
+// The event loop proper, not a spinning processEvents(): that would burn the CPU measured here.
+using test::waitBlocking;
 
 void settle(int ms) {
-    waitFor([] { return false; }, ms);
+    waitBlocking([] { return false; }, ms);
 }
 
 // utime + stime of the whole process, every thread (the simulated instrument, Qt's, any
@@ -124,7 +113,7 @@ std::unique_ptr<MainWindow> makeWindow(QTemporaryDir& dir, double timeScale = 1.
     auto w = std::make_unique<MainWindow>(o);
     w->resize(1400, 900);
     w->show();
-    EXPECT_TRUE(waitFor([&] { return w->station().linkState() == op::LinkState::Connected; }, 5000));
+    EXPECT_TRUE(waitBlocking([&] { return w->station().linkState() == op::LinkState::Connected; }, 5000));
     return w;
 }
 
@@ -165,14 +154,14 @@ TEST(GuiOnXcb, WholeProcessCpuStaysBelow15PercentOfOneCoreDuringA1kHzLiveSession
     auto w = makeWindow(dir);
     w->sessionPanel()->setDuration(40.0);
     w->findButton()->click();
-    ASSERT_TRUE(waitFor([&] { return w->station().sessionState() == session::SessionState::Acquiring; }, 30000));
+    ASSERT_TRUE(waitBlocking([&] { return w->station().sessionState() == session::SessionState::Acquiring; }, 30000));
     settle(3000);  // past the first fits and the first layout of every plot
     const int refreshes0 = w->plots()->refreshCount();
     const double cpu0 = processCpuSeconds(), wall0 = wallSeconds();
-    ASSERT_TRUE(waitFor([&] { return w->station().sessionState() != session::SessionState::Acquiring; }, 90000));
+    ASSERT_TRUE(waitBlocking([&] { return w->station().sessionState() != session::SessionState::Acquiring; }, 90000));
     const double cpu = processCpuSeconds() - cpu0, wall = wallSeconds() - wall0;
     const int refreshes = w->plots()->refreshCount() - refreshes0;
-    ASSERT_TRUE(waitFor([&] { return !w->station().isRunning(); }, 30000));
+    ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning(); }, 30000));
     ASSERT_TRUE(w->station().lastOutcome().has_value());
     const double percent = 100.0 * cpu / wall;
     std::printf("whole process CPU on xcb (Xvfb): %.1f %% of one core over %.1f s of acquisition at 1 kHz "
@@ -198,7 +187,7 @@ TEST(GuiOnXcb, PlotsOnScreenMatchAFreshRenderAfterALiveSession) {
     w->sessionPanel()->setDuration(60.0);
     w->findButton()->click();
     // Long enough for the x axes to scroll and the y axes to rescale a few times.
-    ASSERT_TRUE(waitFor([&] { return !w->station().isRunning() && w->station().lastOutcome().has_value(); }, 90000));
+    ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning() && w->station().lastOutcome().has_value(); }, 90000));
     settle(500);
     QScreen* screen = w->screen();
     ASSERT_NE(screen, nullptr);

@@ -8,6 +8,7 @@
 #include "devices/device_factory.h"
 #include "devices/simulated/simulated_instrument.h"
 #include "qt_wait.h"
+#include "simulated_devices.h"
 #include "session.h"
 
 namespace nf::session {
@@ -23,17 +24,7 @@ struct Rig {
     bool finished = false;
 
     Rig(const SimulationConfig& truth, double timeScale) {
-        test::qtApp();
-        devices::DeviceSettings s;
-        s.simulation = truth;
-        s.timeScale = timeScale;
-        EXPECT_EQ(devices::createDevices(s, d), QString());
-        bool tt = false, board = false;
-        QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString&) { tt = true; });
-        QObject::connect(d.acquisition.get(), &devices::Acquisition::connected, [&](const devices::BoardInfo&) { board = true; });
-        d.turntable->connectDevice();
-        d.acquisition->connectDevice();
-        EXPECT_TRUE(waitFor([&] { return tt && board; }, 3000));
+        test::connectSimulated(truth, timeScale, d);
         Instrument profile = truth.instrument;
         profile.arw_rad_sqrt_s = truth.gyro.arw_rad_sqrt_s;
         controller = std::make_unique<SessionController>(d.turntable.get(), d.acquisition.get(), profile);

@@ -4,6 +4,8 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 
 #include <functional>
 
@@ -28,6 +30,22 @@ inline bool waitFor(const std::function<bool()>& done, int timeoutMs) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
     }
     return true;
+}
+
+/// The same, blocking in the event loop proper between checks (every 50 ms) instead of
+/// spinning processEvents(), which would itself burn the CPU that a CPU test measures.
+inline bool waitBlocking(const std::function<bool()>& done, int timeoutMs) {
+    QEventLoop loop;
+    QTimer check, limit;
+    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+        if (done()) loop.quit();
+    });
+    QObject::connect(&limit, &QTimer::timeout, &loop, &QEventLoop::quit);
+    check.start(50);
+    limit.setSingleShot(true);
+    limit.start(timeoutMs);
+    if (!done()) loop.exec();
+    return done();
 }
 
 }  // namespace nf::test
