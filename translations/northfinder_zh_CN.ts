@@ -887,6 +887,14 @@
         <source>session %1 (%2)</source>
         <translation>测量 %1（%2）</translation>
     </message>
+    <message>
+        <source>Loading session %1…</source>
+        <translation>正在加载测量 %1…</translation>
+    </message>
+    <message>
+        <source>Session %1 cannot be shown: %2</source>
+        <translation>无法显示测量 %1：%2</translation>
+    </message>
 </context>
 <context>
     <name>nf::ui::CalibrationDialog</name>

@@ -25,6 +25,7 @@
 #include <cmath>
 
 #include "app/operator/angle_text.h"
+#include "app/operator/session_detail_loader.h"
 #include "app/operator/session_table_model.h"
 #include "ui/plot/time_plot.h"
 #include "ui/reprocess_dialog.h"
@@ -50,7 +51,8 @@ ArchiveBrowser::ArchiveBrowser(archive::Archive* archive, QWidget* parent)
       archive_(archive),
       model_(new SessionTableModel(archive, this)),
       proxy_(new QSortFilterProxyModel(this)),
-      detailTimer_(new QTimer(this)) {
+      detailTimer_(new QTimer(this)),
+      loader_(new op::SessionDetailLoader(this)) {
     proxy_->setSourceModel(model_);
     proxy_->setSortRole(SessionTableModel::SortRole);
     proxy_->setFilterRole(SessionTableModel::FilterRole);
@@ -65,6 +67,7 @@ ArchiveBrowser::ArchiveBrowser(archive::Archive* archive, QWidget* parent)
     detailTimer_->setSingleShot(true);
     detailTimer_->setInterval(120);
     connect(detailTimer_, &QTimer::timeout, this, &ArchiveBrowser::showDetails);
+    connect(loader_, &op::SessionDetailLoader::loaded, this, &ArchiveBrowser::detailsLoaded);
     buildActions();
     buildLayout();
     retranslate();
@@ -130,7 +133,10 @@ void ArchiveBrowser::retranslate() {
     residualPlot_->setSeriesName(residualSeries_, tr("residual"));
     // The details and the axis titles are texts built from the session: build them again.
     setAngleUnit(unit_);
-    if (shownId_ <= 0) details_->setHtml(tr("<p>Select a session to see its details.</p>"));
+    if (loadingId_ > 0)
+        showLoading();
+    else if (shownId_ <= 0)
+        details_->setHtml(tr("<p>Select a session to see its details.</p>"));
 }
 
 void ArchiveBrowser::changeEvent(QEvent* event) {
@@ -301,10 +307,17 @@ void ArchiveBrowser::selectionChanged() {
         summary_->hide();
     }
     if (ids.size() == 1) {
-        if (ids.first() != shownId_) detailTimer_->start();
+        if (ids.first() != shownId_ && ids.first() != loadingId_) {
+            // A load still running for the previous selection must not land in the pane.
+            loader_->cancel();
+            loadingId_ = -1;
+            detailTimer_->start();
+        }
         return;
     }
     detailTimer_->stop();
+    loader_->cancel();
+    loadingId_ = -1;
     shownId_ = -1;
     shown_ = {};
     clearPlots();
@@ -324,25 +337,41 @@ void ArchiveBrowser::updateActions() {
     action(Action::Repeatability)->setEnabled(n >= 2);
 }
 
+// The samples are read and the plots computed in the loader's thread: the list stays
+// responsive, and a result that arrives for an older selection is never shown.
 void ArchiveBrowser::showDetails() {
     const QList<qint64> ids = selectedSessionIds();
-    if (ids.size() != 1 || !archive_) return;
-    QGuiApplication::setOverrideCursor(Qt::WaitCursor);
-    report::ReportSession rs;
-    QString plotProblem;
-    const QString e = op::loadReportSession(*archive_, ids.first(), true, rs, &plotProblem);
-    QGuiApplication::restoreOverrideCursor();
-    if (!e.isEmpty()) {
+    if (ids.size() != 1 || !archive_ || !archive_->isOpen()) return;
+    loadingId_ = ids.first();
+    shownId_ = -1;
+    shown_ = {};
+    clearPlots();
+    showLoading();
+    loader_->load(archive_->path(), loadingId_);
+}
+
+void ArchiveBrowser::showLoading() {
+    details_->setHtml(QStringLiteral("<p><i>%1</i></p>").arg(tr("Loading session %1…").arg(loadingId_).toHtmlEscaped()));
+}
+
+void ArchiveBrowser::detailsLoaded(const op::SessionDetail& detail) {
+    // The loader delivers only its newest request; this also drops one the selection has left.
+    if (detail.sessionId != loadingId_) return;
+    loadingId_ = -1;
+    if (!detail.error.isEmpty()) {
         shownId_ = -1;
         clearPlots();
-        details_->setHtml(QStringLiteral("<p>%1</p>").arg(e.toHtmlEscaped()));
+        details_->setHtml(QStringLiteral("<p>%1</p>")
+                              .arg(tr("Session %1 cannot be shown: %2").arg(detail.sessionId).arg(detail.error).toHtmlEscaped()));
+        emit detailsShown(detail.sessionId);
         return;
     }
-    shownId_ = ids.first();
-    shown_ = std::move(rs);
-    shownPlotProblem_ = plotProblem;
+    shownId_ = detail.sessionId;
+    shown_ = detail.session;
+    shownPlotProblem_ = detail.plotProblem;
     showSessionText(shown_, shownPlotProblem_);
     showPlots(shown_);
+    emit detailsShown(detail.sessionId);
 }
 
 void ArchiveBrowser::showSessionText(const report::ReportSession& rs, const QString& plotProblem) {

@@ -30,6 +30,8 @@ class QToolButton;
 
 namespace nf::op {
 class SessionTableModel;
+class SessionDetailLoader;
+struct SessionDetail;
 }
 
 namespace nf::ui {
@@ -54,8 +56,10 @@ public:
     QList<qint64> selectedSessionIds() const;
     /// Select these sessions (those visible through the filter).
     void selectSessions(const QList<qint64>& ids);
-    /// The session whose details are shown (-1: none).
+    /// The session whose details are shown (-1: none, or still loading).
     qint64 shownSessionId() const { return shownId_; }
+    /// The session whose details are being loaded in the background (-1: none).
+    qint64 loadingSessionId() const { return loadingId_; }
     /// "session 3 (Hill 7, <local time>)": how dialogs name a session.
     QString sessionLabel(qint64 id) const;
 
@@ -92,6 +96,8 @@ public slots:
 signals:
     /// Sessions or results were added or removed here (reprocess, delete).
     void sessionsChanged();
+    /// A session's details (or why they cannot be read) have just been put in the pane.
+    void detailsShown(qint64 sessionId);
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -103,6 +109,8 @@ private:
     void selectionChanged();
     void updateActions();
     void showDetails();
+    void detailsLoaded(const op::SessionDetail& detail);
+    void showLoading();
     void showSessionText(const report::ReportSession& rs, const QString& plotProblem);
     void showPlots(const report::ReportSession& rs);
     void clearPlots();
@@ -121,12 +129,14 @@ private:
     TimePlot* residualPlot_ = nullptr;
     int convergenceSeries_ = -1, convergenceBand_ = -1, residualSeries_ = -1;
     QTimer* detailTimer_;
+    op::SessionDetailLoader* loader_;
     QList<QAction*> actions_;
     Confirmation confirm_;
     units::AngleUnit unit_ = units::AngleUnit::Degrees;
     HarmonicSeries calibration_;
     QString calibrationName_;
     qint64 shownId_ = -1;
+    qint64 loadingId_ = -1;
     report::ReportSession shown_;  ///< the shown session as loaded (for a unit change)
     QString shownPlotProblem_;
 };

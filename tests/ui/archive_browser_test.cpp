@@ -411,5 +411,46 @@ TEST_F(Browser, RenderToPng) {
     EXPECT_TRUE(image.save(QStringLiteral("/tmp/archive_browser.png")));
 }
 
+// The details load in the background: a result for a session the user has left is dropped,
+// so after a quick change of selection only the second session is ever shown.
+TEST_F(Browser, SelectingTwoSessionsInQuickSuccessionShowsOnlyTheSecond) {
+    SimulatedSession slow;
+    slow.site = QStringLiteral("Long haul");
+    slow.durationS = 240.0;  // still loading when the second selection comes
+    const qint64 longId = storeSimulated(t.archive, slow);
+    ASSERT_GT(longId, 0);
+    browser->refresh();
+    QList<qint64> shown;
+    QObject::connect(browser.get(), &ArchiveBrowser::detailsShown, [&](qint64 id) { shown << id; });
+
+    browser->selectSessions({longId});
+    ASSERT_TRUE(waitUntil([&] { return browser->loadingSessionId() == longId; }));
+    EXPECT_EQ(browser->shownSessionId(), -1);
+    EXPECT_TRUE(browser->details()->toPlainText().contains(QStringLiteral("Loading session %1").arg(longId)))
+        << browser->details()->toPlainText().toStdString();
+    browser->selectSessions({ids[1]});
+    ASSERT_TRUE(waitUntil([&] { return browser->shownSessionId() == ids[1]; }));
+    waitUntil([] { return false; }, 1500);  // time for the long session's load to finish and be dropped
+    EXPECT_EQ(shown, QList<qint64>{ids[1]});
+    EXPECT_EQ(browser->shownSessionId(), ids[1]);
+    const QString text = browser->details()->toPlainText();
+    EXPECT_TRUE(text.contains(QStringLiteral("Quarry"))) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("Long haul")));
+}
+
+// A session deleted by another program after the list was read: a message in the pane.
+TEST_F(Browser, ASessionThatVanishedGivesAMessageInThePane) {
+    archive::Archive other;
+    ASSERT_EQ(other.open(t.archive.path()), QString());
+    ASSERT_EQ(other.deleteSession(ids[0]), QString());
+    QList<qint64> shown;
+    QObject::connect(browser.get(), &ArchiveBrowser::detailsShown, [&](qint64 id) { shown << id; });
+    browser->selectSessions({ids[0]});
+    ASSERT_TRUE(waitUntil([&] { return !shown.isEmpty(); }));
+    EXPECT_EQ(browser->shownSessionId(), -1);
+    const QString text = browser->details()->toPlainText();
+    EXPECT_TRUE(text.contains(QStringLiteral("Session %1 cannot be shown").arg(ids[0]))) << text.toStdString();
+}
+
 }  // namespace
 }  // namespace nf::test
