@@ -62,6 +62,42 @@ std::string notIncreasing(double previous, double current) {
     return "time_s not strictly increasing (" + shortest(current) + " after " + shortest(previous) + ")";
 }
 
+std::string fixed3(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
+    return std::string(buf, r.ptr);
+}
+
+/// Six significant digits: a time step without the noise of a difference of two decimals.
+std::string sixDigits(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+    return std::string(buf, r.ptr);
+}
+
+/// The hot-path test of the step between two consecutive rows: true when it is certainly
+/// acceptable. False sends it to stepProblem(), which also forgives an angle wrap (once a
+/// turn), so the common row costs one multiply-add and two compares.
+inline bool plainStep(double dt, double dAngle) {
+    return dt > 0.0 && dt <= kCsvMaxGap_s && std::abs(dAngle) <= kCsvMaxTableRate_rad_s * dt + kCsvAngleReading_rad;
+}
+
+/// Why the step from (t0, a0) to (t1, a1) cannot be in a recording, or "" when it can.
+std::string stepProblem(double t0, double a0, double t1, double a1) {
+    const double dt = t1 - t0;
+    if (!(dt > 0.0)) return notIncreasing(t0, t1);
+    if (dt > kCsvMaxGap_s)
+        return "a gap of " + sixDigits(dt) + " s in time_s (at most " + shortest(kCsvMaxGap_s) +
+               " s between rows; split the recording there)";
+    const double limit = kCsvMaxTableRate_rad_s * dt + kCsvAngleReading_rad;
+    // At half a turn or more the wrapped angle cannot tell a jump from a legal step.
+    if (limit >= kPi) return {};
+    const double jump = std::abs(std::remainder(a1 - a0, kTwoPi));
+    if (jump <= limit) return {};
+    return "the table angle jumps by " + fixed3(jump * kRadToDeg) + "\u00B0 in one sample of " + sixDigits(dt) +
+           " s (at most " + fixed3(limit * kRadToDeg) + "\u00B0 at this sample interval)";
+}
+
 std::string_view stripCr(std::string_view line) {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     return line;
@@ -338,6 +374,7 @@ struct ChunkResult {
     std::uint64_t rows = 0;
     std::uint64_t firstRowLine = 0;
     double firstTime = 0.0, lastTime = 0.0;
+    double firstAngle = 0.0, lastAngle = 0.0;  ///< rad, for the step across the seam
     double minDt = std::numeric_limits<double>::infinity();
     double maxDt = -std::numeric_limits<double>::infinity();
     bool content = false;               ///< any non-blank line
@@ -436,17 +473,21 @@ private:
     bool acceptEpoch(const Epoch& e) {
         if (r_.rows == 0) {
             r_.firstTime = e.time_s;
+            r_.firstAngle = e.angle_rad;
             r_.firstRowLine = r_.lines;
         } else {
             const double dt = e.time_s - r_.lastTime;
-            if (!(dt > 0.0)) {
-                fail(r_.lines, notIncreasing(r_.lastTime, e.time_s));
-                return false;
+            if (!plainStep(dt, e.angle_rad - r_.lastAngle)) {
+                if (std::string why = stepProblem(r_.lastTime, r_.lastAngle, e.time_s, e.angle_rad); !why.empty()) {
+                    fail(r_.lines, std::move(why));
+                    return false;
+                }
             }
             r_.minDt = std::min(r_.minDt, dt);
             r_.maxDt = std::max(r_.maxDt, dt);
         }
         r_.lastTime = e.time_s;
+        r_.lastAngle = e.angle_rad;
         ++r_.rows;
         batch_.push_back(e);
         return true;
@@ -505,15 +546,18 @@ public:
     /// False once the first error in file order has been recorded.
     bool add(const ChunkResult& r) {
         if (pendingBlank_ != 0 && r.content) return fail(pendingBlank_, "blank line inside the data");
+        // The chunks were parsed apart: the step from one chunk's last row to the next
+        // chunk's first is checked here, as acceptEpoch() checks every other step.
         if (r.rows > 0 && out_.rows > 0) {
-            const double dt = r.firstTime - out_.last_time_s;
-            if (!(dt > 0.0)) return fail(base_ + r.firstRowLine, notIncreasing(out_.last_time_s, r.firstTime));
-            noteDt(dt);
+            if (std::string why = stepProblem(out_.last_time_s, lastAngle_, r.firstTime, r.firstAngle); !why.empty())
+                return fail(base_ + r.firstRowLine, why);
+            noteDt(r.firstTime - out_.last_time_s);
         }
         if (r.problem.any()) return fail(base_ + r.problem.line, r.problem.what);
         if (r.rows > 0) {
             if (out_.rows == 0) out_.first_time_s = r.firstTime;
             out_.last_time_s = r.lastTime;
+            lastAngle_ = r.lastAngle;
             out_.rows += r.rows;
             if (r.rows > 1) {
                 noteDt(r.minDt);
@@ -551,6 +595,7 @@ private:
 
     const std::string& path_;
     std::uint64_t base_, headerLines_, pendingBlank_ = 0;
+    double lastAngle_ = 0.0;  ///< rad, of the last row so far
     double minDt_ = std::numeric_limits<double>::infinity();
     double maxDt_ = -std::numeric_limits<double>::infinity();
     CsvReadResult& out_;

@@ -1,5 +1,6 @@
 // CSV recordings with the documented header `time_s,angle_deg,pulses`:
-//   time_s    sample instant, seconds (any origin, strictly increasing)
+//   time_s    sample instant, seconds (any origin, strictly increasing, at most
+//             kCsvMaxGap_s between rows)
 //   angle_deg measured table angle, degrees, wrapped to [0,360) or unwrapped
 //   pulses    gyro pulses counted since the previous row (an integer; 0 on the first row)
 // Numbers are C locale ('.' decimal point). Optional '#' comment lines may precede the
@@ -15,6 +16,17 @@
 #include "core/sample.h"
 
 namespace nf {
+
+/// The largest time step between two rows, s. A longer one is refused: across it the
+/// wrapped angle is ambiguous and the gyro may have been switched off; record sessions
+/// separately instead.
+inline constexpr double kCsvMaxGap_s = 10.0;
+/// The fastest table the reader accepts, rad/s (one turn a second, far above any turntable
+/// that finds north), and the reading allowance of one angle step, rad (0.01 deg, about two
+/// counts of a 2^16-count encoder). A step larger than kCsvMaxTableRate_rad_s * dt +
+/// kCsvAngleReading_rad (modulo a turn, for wrapped angles) is an impossible jump.
+inline constexpr double kCsvMaxTableRate_rad_s = 2.0 * 3.14159265358979323846;
+inline constexpr double kCsvAngleReading_rad = 0.01 * 3.14159265358979323846 / 180.0;
 
 /// Receives parsed epochs of one chunk of the file, in file order, in batches.
 class EpochSink {

@@ -94,6 +94,15 @@ std::string row(std::size_t i) {
     return buf;
 }
 
+/// The row starting at `at` (a row() line) with its angle moved by `deg`, same width.
+std::string shiftAngle(std::string text, std::size_t at, double deg) {
+    double angle = 0.0;
+    std::from_chars(text.data() + at + 12, text.data() + at + 25, angle);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%013.9f", std::fmod(angle + deg, 360.0));
+    return text.replace(at + 12, 13, buf);
+}
+
 std::string bigCsv(std::size_t rows) {
     std::string text = "# generated\ntime_s,angle_deg,pulses\n";
     text.reserve(rows * 30 + 64);
@@ -143,7 +152,8 @@ TEST_F(CsvTest, WriteThenReadRoundTripsWithinPrintingPrecision) {
     std::uniform_int_distribution<std::int64_t> pulses(-100000, 100000);
     std::vector<nf::Epoch> epochs(5000);
     for (std::size_t i = 0; i < epochs.size(); ++i)
-        epochs[i] = {-2.5 + 0.001 * static_cast<double>(i) + (i % 7 == 0 ? 1e-4 : 0.0), angle(rng), pulses(rng)};
+        // 0.6 s apart: random angles are then legal steps (under 0.5 s they are impossible jumps).
+        epochs[i] = {-2.5 + 0.6 * static_cast<double>(i) + (i % 7 == 0 ? 1e-4 : 0.0), angle(rng), pulses(rng)};
     epochs[0].pulses = 0;
     epochs[3].pulses = std::numeric_limits<std::int64_t>::min();
     epochs[4].pulses = std::numeric_limits<std::int64_t>::max();
@@ -166,8 +176,8 @@ TEST_F(CsvTest, WriteThenReadRoundTripsWithinPrintingPrecision) {
     }
     EXPECT_NEAR(p.result.first_time_s, epochs.front().time_s, 5.01e-7);
     EXPECT_NEAR(p.result.last_time_s, epochs.back().time_s, 5.01e-7);
-    EXPECT_NEAR(p.result.min_dt_s, 0.0009, 2e-6);
-    EXPECT_NEAR(p.result.max_dt_s, 0.0011, 2e-6);
+    EXPECT_NEAR(p.result.min_dt_s, 0.5999, 2e-6);
+    EXPECT_NEAR(p.result.max_dt_s, 0.6001, 2e-6);
 }
 
 TEST_F(CsvTest, WriterUsesTheDocumentedFormat) {
@@ -314,6 +324,13 @@ TEST_F(CsvTest, ErrorsNearAndAfterTheChunkBoundaryReportGlobalLines) {
          "column angle_deg", 0},
         {"long line", [](std::string t, std::size_t at) { return t.insert(at, std::string(5000, '1') + ",1,1\n"); },
          "longer than", 0},
+        // One row's angle or time moved: a spike of 90 or 180 deg, a 1000 s gap.
+        {"90 deg spike", [](std::string t, std::size_t at) { return shiftAngle(t, at, 90.0); },
+         "the table angle jumps by 90.010\u00B0 in one sample of 0.001 s", 0},
+        {"180 deg spike", [](std::string t, std::size_t at) { return shiftAngle(t, at, 180.0); },
+         "the table angle jumps by 179.990\u00B0", 0},
+        {"1000 s gap", [](std::string t, std::size_t at) { return t.replace(at, 1, "2"); }, "a gap of 1000 s in time_s",
+         0},
     };
     for (const Plant& plant : plants) {
         for (std::size_t r = middle - 3; r <= middle + 3; ++r) {
@@ -432,6 +449,93 @@ TEST_F(CsvTest, TimeMustStrictlyIncrease) {
     expectError("time_s,angle_deg,pulses\n1,2,3\n2,2,3\n1.5,2,3\n", 4, "(1.5 after 2)");
 }
 
+/// A 1 kHz recording from t = 1000 s turning at 10 deg/s, `rows` rows, angle wrapped, with
+/// `edit` applied to row i's (time, angle) before printing. Fixed-width rows (as long as the
+/// time stays in [1000, 10000) s), so that an edit does not move the chunk boundary.
+template <class Edit>
+std::string turningCsv(std::size_t rows, Edit edit) {
+    std::string text = "time_s,angle_deg,pulses\n";
+    for (std::size_t i = 0; i < rows; ++i) {
+        double t = 1000.0 + static_cast<double>(i) * 1e-3, a = static_cast<double>(i) * 0.01;
+        edit(i, t, a);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%011.6f,%013.9f,38\n", t, std::fmod(std::fmod(a, 360.0) + 360.0, 360.0));
+        text += buf;
+    }
+    return text;
+}
+
+// Rows 0.. are file lines 2..: the row index i is line i + 2.
+TEST_F(CsvTest, AnAngleJumpIsRefusedNamingItsRow) {
+    expectError(turningCsv(40000, [](std::size_t i, double&, double& a) { a += i >= 19999 ? 90.0 : 0.0; }), 20001,
+                "the table angle jumps by 90.010\u00B0 in one sample of 0.001 s (at most 0.370\u00B0 at this "
+                "sample interval)");
+}
+
+TEST_F(CsvTest, AnAngleSpikeIsRefusedNamingItsRow) {
+    expectError(turningCsv(40000, [](std::size_t i, double&, double& a) { a += i == 19999 ? 180.0 : 0.0; }), 20001,
+                "the table angle jumps by 179.990\u00B0");
+}
+
+TEST_F(CsvTest, ATimeGapBeyondTheLimitIsRefusedNamingItsRow) {
+    expectError(turningCsv(40000, [](std::size_t i, double& t, double&) { t += i >= 19999 ? 1000.0 : 0.0; }), 20001,
+                "a gap of 1000 s in time_s (at most 10 s between rows; split the recording there)");
+    expectError(turningCsv(100, [](std::size_t i, double& t, double&) { t += i >= 50 ? 10.01 : 0.0; }), 52,
+                "a gap of 10.011 s");
+}
+
+TEST_F(CsvTest, JumpSpikeAndGapAtTheChunkSeamNameTheirRowWithTwoThreads) {
+    // ~3.2 MB: two chunks. The row that starts chunk 2 is only compared with chunk 1's last
+    // row after the parallel part; find it from where its sink's epochs begin.
+    constexpr std::size_t kRows = 120000;
+    const Parsed clean = parse(file("clean.csv", turningCsv(kRows, [](std::size_t, double&, double&) {})), 2);
+    ASSERT_TRUE(clean.result.ok()) << clean.result.error;
+    ASSERT_EQ(clean.chunks, 2);
+    const auto seam = static_cast<std::size_t>(std::llround((clean.sinks[1]->received[1].time_s - 1000.0) * 1e3));
+    ASSERT_GT(seam, 1000u);
+    struct Case {
+        const char* name;
+        std::size_t from, to;  // rows edited
+        double dt, dAngle;
+        const char* what;
+    };
+    const Case cases[] = {
+        {"jump", seam, kRows, 0.0, 90.0, "the table angle jumps by 90.010\u00B0"},
+        {"spike", seam, seam + 1, 0.0, 180.0, "the table angle jumps by 179.990\u00B0"},
+        {"gap", seam, kRows, 1000.0, 0.0, "a gap of 1000 s in time_s"},
+        {"spike before the seam", seam - 1, seam, 0.0, 180.0, "the table angle jumps by 179.990\u00B0"},
+    };
+    for (const Case& c : cases) {
+        const std::string path = file("seam.csv", turningCsv(kRows, [&](std::size_t i, double& t, double& a) {
+            if (i >= c.from && i < c.to) t += c.dt, a += c.dAngle;
+        }));
+        const Parsed two = parse(path, 2);
+        ASSERT_EQ(two.chunks, 2) << c.name;
+        EXPECT_EQ(errorLine(two.result.error, path), c.from + 2) << c.name << ": " << two.result.error;
+        EXPECT_NE(two.result.error.find(c.what), std::string::npos) << c.name << ": " << two.result.error;
+        EXPECT_EQ(parse(path, 1).result.error, two.result.error) << c.name;
+    }
+}
+
+TEST_F(CsvTest, LegalStepsAreAcceptedAsGaps) {
+    // Lost rows (a 5 s gap, the table moving 50 deg meanwhile), a wrap from 359.99 to 0, an
+    // unwrapped angle, and a 10 Hz file at 300 deg/s: all ordinary steps.
+    const std::string lost = turningCsv(40000, [](std::size_t i, double& t, double& a) {
+        if (i >= 20000) t += 5.0, a += 50.0;
+    });
+    const Parsed p = parse(file("lost.csv", lost), 1);
+    ASSERT_TRUE(p.result.ok()) << p.result.error;
+    EXPECT_NEAR(p.result.max_dt_s, 5.001, 1e-6);
+    const Parsed wrap = parse(file("w.csv", "time_s,angle_deg,pulses\n0,359.995,0\n0.001,0.005,3\n"), 1);
+    EXPECT_TRUE(wrap.result.ok()) << wrap.result.error;
+    const Parsed unwrapped = parse(file("u.csv", "time_s,angle_deg,pulses\n0,-0.005,0\n0.001,0.005,3\n"), 1);
+    EXPECT_TRUE(unwrapped.result.ok()) << unwrapped.result.error;
+    const Parsed slow = parse(file("s.csv", "time_s,angle_deg,pulses\n0,0,0\n0.1,30,3\n0.2,60,3\n0.3,90,3\n"), 1);
+    EXPECT_TRUE(slow.result.ok()) << slow.result.error;
+    // The same 30 deg steps at 100 Hz are three times too fast.
+    expectError("time_s,angle_deg,pulses\n0,0,0\n0.01,30,3\n", 3, "at most 3.610\u00B0");
+}
+
 TEST_F(CsvTest, BlankLineInsideTheData) {
     expectError("time_s,angle_deg,pulses\n1,2,3\n\n\n2,2,3\n", 3, "blank line inside the data");
     expectError("time_s,angle_deg,pulses\n1,2,3\n\r\n2,2,3\n", 3, "blank line");
@@ -475,6 +579,18 @@ bool referenceField(std::string_view f, bool integer, double& d, std::int64_t& n
     return r.ec == std::errc{} && r.ptr == e && std::isfinite(d);
 }
 
+/// The documented step rule in degrees: time increases by at most 10 s, and the angle, taken
+/// the short way round, by at most 360 deg/s * dt + 0.01 deg while that is under half a turn.
+bool referenceStep(double t0, double deg0, double t1, double deg1) {
+    const double dt = t1 - t0;
+    if (!(dt > 0.0) || dt > 10.0) return false;
+    const double limit = 360.0 * dt + 0.01;
+    if (limit >= 180.0) return true;
+    double d = std::fmod(std::fabs(deg1 - deg0), 360.0);
+    d = std::min(d, 360.0 - d);
+    return d <= limit;
+}
+
 Reference referenceParse(std::string text) {
     Reference ref;
     if (text.empty()) {
@@ -510,6 +626,7 @@ Reference referenceParse(std::string text) {
     }
     const std::size_t headerLines = i + 1;
     std::size_t blankStart = 0;
+    double previousDeg = 0.0;
     for (i = headerLines; i < lines.size(); ++i) {
         const std::string_view line = lines[i];
         if (line.empty()) {
@@ -529,11 +646,12 @@ Reference referenceParse(std::string text) {
             !referenceField(line.substr(0, c1), false, e.time_s, unused) ||
             !referenceField(line.substr(c1 + 1, c2 - c1 - 1), false, angleDeg, unused) ||
             !referenceField(line.substr(c2 + 1), true, unusedD, e.pulses) ||
-            (!ref.epochs.empty() && !(e.time_s > ref.epochs.back().time_s))) {
+            (!ref.epochs.empty() && !referenceStep(ref.epochs.back().time_s, previousDeg, e.time_s, angleDeg))) {
             ref.errorLine = i + 1;
             return ref;
         }
         e.angle_rad = angleDeg * nf::kDegToRad;
+        previousDeg = angleDeg;
         ref.epochs.push_back(e);
     }
     if (ref.epochs.empty()) {
