@@ -267,6 +267,50 @@ TEST(PtyEndToEnd, BoardUnpluggedAtRandomMomentsOfALiveFindLeavesTheTableIdle) {
     }
 }
 
+// The field case of a slow controller: every reply comes 700 ms after its command, past the
+// driver's 500 ms timeout, over a real pty. Each command is sent twice; the first reply
+// answers it and the second must be dropped as late, never taken as the next command's
+// answer (which once shifted every later reply by one: "unexpected reply to STOP: ID ...").
+TEST(PtyEndToEnd, SlowTurntableRepliesAreNeverMatchedToTheWrongCommand) {
+    Emulator emu({"--reply-delay", "700"});
+    ASSERT_TRUE(emu.ready()) << emu.output().toStdString();
+    QStringList completed, late, errors;
+    TurntableStatus status;
+    {
+        ProtocolTurntable tt(new SerialLink(emu.turntable(), 115200));
+        QObject::connect(&tt, &Turntable::commandCompleted, [&](const QString& c) { completed << c; });
+        QObject::connect(&tt, &Turntable::lateReplyDropped, [&](const QString& l) { late << l; });
+        QObject::connect(&tt, &Turntable::errorOccurred, [&](const QString& m) { errors << m; });
+        QObject::connect(&tt, &Turntable::statusChanged, [&](const TurntableStatus& s) { status = s; });
+        // One command at a time, as a session sends them (a STOP would drop queued ones).
+        const auto step = [&](auto&& send, qsizetype done) {
+            send();
+            return waitFor([&] { return completed.size() == done || !errors.isEmpty(); }, 3000);
+        };
+        ASSERT_TRUE(step([&] { tt.connectDevice(); }, 1)) << errors.join("; ").toStdString();
+        ASSERT_TRUE(step([&] { tt.setRate(10.0 * kDegToRad); }, 2)) << completed.join(", ").toStdString();
+        ASSERT_TRUE(step([&] { tt.queryStatus(); }, 3)) << completed.join(", ").toStdString();
+        ASSERT_TRUE(step([&] { tt.stop(); }, 4)) << completed.join(", ").toStdString();
+        EXPECT_TRUE(errors.isEmpty()) << errors.join("; ").toStdString();
+        EXPECT_EQ(completed, (QStringList{"ID?", "RATE 10.000", "STAT?", "STOP"}));
+        EXPECT_TRUE(tt.isConnected());
+        // The STAT? reply is the status line, not the OK owed to RATE: it says the table turns.
+        using State = TurntableStatus::State;
+        EXPECT_TRUE(status.state == State::Accelerating || status.state == State::Running)
+            << stateName(status.state).toStdString();
+        EXPECT_GT(status.rate_rad_s, 0.0);
+        // The four second replies, each dropped in its turn: ID, OK, STAT, OK.
+        ASSERT_TRUE(waitFor([&] { return late.size() == 4; }, 2000)) << late.join("; ").toStdString();
+        EXPECT_TRUE(late[0].startsWith("ID")) << late[0].toStdString();
+        EXPECT_EQ(late[1], "OK");
+        EXPECT_TRUE(late[2].startsWith("STAT")) << late[2].toStdString();
+        EXPECT_EQ(late[3], "OK");
+    }
+    // Left at rest: the STOP was obeyed (asked through a fresh connection, just as slow).
+    waitFor([] { return false; }, 500);
+    EXPECT_EQ(emulatedTableState(emu.turntable()), "idle");
+}
+
 // kill -9 cannot be caught: the controller's watchdog stops the table once the host is silent.
 TEST(PtyEndToEnd, KilledProgramIsCaughtByTheControllerWatchdog) {
     Emulator emu({"--time-scale", "10"});
