@@ -79,7 +79,8 @@ std::string sixDigits(double v) {
 /// acceptable. False sends it to stepProblem(), which also forgives an angle wrap (once a
 /// turn), so the common row costs one multiply-add and two compares.
 inline bool plainStep(double dt, double dAngle) {
-    return dt > 0.0 && dt <= kCsvMaxGap_s && std::abs(dAngle) <= kCsvMaxTableRate_rad_s * dt + kCsvAngleReading_rad;
+    // Non-short-circuit '&': one well-predicted branch instead of three.
+    return (dt > 0.0) & (dt <= kCsvMaxGap_s) & (std::abs(dAngle) <= kCsvMaxTableRate_rad_s * dt + kCsvAngleReading_rad);
 }
 
 /// Why the step from (t0, a0) to (t1, a1) cannot be in a recording, or "" when it can.
