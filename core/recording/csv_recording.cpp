@@ -77,9 +77,8 @@ std::string sixDigits(double v) {
 
 /// The hot-path test of the step between two consecutive rows: true when it is certainly
 /// acceptable. False sends it to stepProblem(), which also forgives an angle wrap (once a
-/// turn), so the common row costs one multiply-add and two compares.
+/// turn), so the common row costs one multiply-add, three compares and one branch.
 inline bool plainStep(double dt, double dAngle) {
-    // Non-short-circuit '&': one well-predicted branch instead of three.
     return (dt > 0.0) & (dt <= kCsvMaxGap_s) & (std::abs(dAngle) <= kCsvMaxTableRate_rad_s * dt + kCsvAngleReading_rad);
 }
 
