@@ -46,6 +46,10 @@ endif()
 # The layering of docs/design.md §5, on every source's includes.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering PROPERTIES LABELS layering)
+# An archive the user cannot write is listed, shown and exported read-only (issue 12 D5).
+add_test(NAME readonly_archive
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/readonly_archive_test.sh $<TARGET_FILE:northfinder-cli>)
+set_tests_properties(readonly_archive PROPERTIES LABELS cli TIMEOUT 120)
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_test_dir(perf nf_core RUN_SERIAL TRUE)
 
