@@ -214,8 +214,7 @@ void CalibrationController::onStopped(bool atRest, const QString& problem) {
     if (state_ != CalibrationState::SpinningDown) return;
     outcome_.tableAtRest = atRest;
     if (!atRest) {
-        const QString warning = TableStopper::notAtRestText(problem);
-        outcome_.reason = outcome_.reason.isEmpty() ? warning : outcome_.reason + QStringLiteral("; ") + warning;
+        outcome_.reason = TableStopper::withNotAtRest(outcome_.reason, problem);
         if (finalState_ == CalibrationState::Done) finalState_ = CalibrationState::Failed;
     }
     finish();

@@ -289,8 +289,7 @@ void SessionController::onStopped(bool atRest, const QString& problem) {
     if (state_ != SessionState::SpinningDown) return;
     outcome_.tableAtRest = atRest;
     if (!atRest) {
-        const QString warning = TableStopper::notAtRestText(problem);
-        outcome_.reason = outcome_.reason.isEmpty() ? warning : outcome_.reason + QStringLiteral("; ") + warning;
+        outcome_.reason = TableStopper::withNotAtRest(outcome_.reason, problem);
         // A session whose table may still turn did not end well, whatever the data say.
         if (finalState_ == SessionState::Done) finalState_ = SessionState::Failed;
     }

@@ -24,6 +24,11 @@ QString TableStopper::notAtRestText(const QString& problem) {
     return QStringLiteral("the table could not be confirmed at rest (%1): check it and stop it by hand").arg(problem);
 }
 
+QString TableStopper::withNotAtRest(const QString& reason, const QString& problem) {
+    const QString warning = notAtRestText(problem);
+    return reason.isEmpty() ? warning : reason + QStringLiteral("; ") + warning;
+}
+
 void TableStopper::begin() {
     if (active_) return;
     active_ = true;

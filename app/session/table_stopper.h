@@ -27,6 +27,8 @@ public:
     /// The words of a loud warning that the table could not be confirmed at rest, for
     /// outcome reasons and messages: "the table could not be confirmed at rest (…)".
     static QString notAtRestText(const QString& problem);
+    /// `reason` with that warning added (after "; " when there already is a reason).
+    static QString withNotAtRest(const QString& reason, const QString& problem);
 
 signals:
     /// atRest: the controller reported rest after the STOP; otherwise `problem` says why not.
