@@ -11,6 +11,10 @@ chmod 0755 "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 
 mkdir "$work/ro" "$work/out"
+# The reader runs a copy beside the data: the build tree may lie where nobody cannot reach
+# (under /root, say). The program links its own libraries statically, Qt from the system.
+cp "$cli" "$work/northfinder-cli" && chmod 0755 "$work/northfinder-cli" || fail "cannot copy $cli"
+cli=$work/northfinder-cli
 "$cli" find --simulate --duration 60 --archive "$work/ro/a.sqlite" --json >/dev/null 2>"$work/err" ||
     fail "could not record a session: $(cat "$work/err")"
 chmod 0444 "$work/ro/a.sqlite"
