@@ -6,7 +6,6 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -31,6 +30,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 # Qt is found from the start; core/ never links it (the layering rule).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Sql Test LinguistTools)
+# AUTOMOC and AUTOUIC on every target, and GNUInstallDirs.
 qt_standard_project_setup()
 
 add_subdirectory(core)
@@ -38,6 +38,8 @@ add_subdirectory(devices)
 add_subdirectory(app)
 add_subdirectory(ui)
 add_subdirectory(resources)
+add_subdirectory(apps)
+add_subdirectory(tools)
 add_subdirectory(translations)
 
 # Installation and the .deb (cmake/install.cmake, cmake/packaging.cmake).

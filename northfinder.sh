@@ -73,8 +73,8 @@ cmd_screenshots() {
     install_packages
     build default
     log "rendering the GUI offscreen into docs/screenshots/"
-    QT_QPA_PLATFORM=offscreen ./build/bin/northfinder --screenshots docs/screenshots \
-        --screenshot-calibration tests/data/paper_eq12.json
+    QT_QPA_PLATFORM=offscreen ./build/bin/northfinder-screenshots docs/screenshots \
+        --calibration tests/data/paper_eq12.json
 }
 
 cmd_gui() {

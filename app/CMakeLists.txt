@@ -1,8 +1,9 @@
-# app: the application layer without widgets (session controller, archive, reports) and the
-# entry points (northfinder-cli, the northfinder GUI).
+# app: the application layer without widgets, one library a concern (docs/design.md §5).
+# The entry points live in apps/.
 add_subdirectory(session)
 add_subdirectory(archive)
 add_subdirectory(report)
+add_subdirectory(presentation)
+add_subdirectory(station)
+add_subdirectory(settings)
 add_subdirectory(cli)
-add_subdirectory(operator)
-add_subdirectory(gui)

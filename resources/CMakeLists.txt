@@ -31,10 +31,6 @@ target_include_directories(nf_resources PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_resources PUBLIC Qt6::Gui Qt6::Core)
 qt_add_resources(nf_resources "nf_icons" PREFIX "/icons" BASE ${NF_ICON_DIR} FILES ${NF_ICON_PNGS})
 
-# The GUI's window icon comes from here (link from this directory: app/gui is added earlier).
-if(TARGET northfinder)
-  target_link_libraries(northfinder PRIVATE nf_resources)
-endif()
 
 install(FILES northfinder.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES ${NF_ICON_SVG} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)

@@ -1,48 +1,78 @@
-# tests: GoogleTest suites (one executable per *_test.cpp) and Google Benchmark programs.
+# tests: GoogleTest suites (one executable per *_test.cpp, listed by name below) and Google
+# Benchmark programs.
 include(GoogleTest)
 
-function(nf_add_test_dir dir libs)
-  set(extra_properties ${ARGN})
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
-  foreach(src IN LISTS test_sources)
-    get_filename_component(name ${src} NAME_WE)
+set(NF_ALL_TEST_SOURCES "")
+
+# nf_add_tests(DIR LIBS LIBRARIES... TESTS NAMES... [RUNS_CLI] [PROPERTIES ...]): one executable
+# per DIR/NAME.cpp, linked to LIBRARIES. RUNS_CLI: the test starts the northfinder-cli
+# executable, so it is built first and its directory is passed in NF_BIN_DIR.
+function(nf_add_tests dir)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "RUNS_CLI" "" "LIBS;TESTS;PROPERTIES")
+  foreach(name IN LISTS arg_TESTS)
+    set(src ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${name}.cpp)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
-    target_compile_definitions(${name} PRIVATE NF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                               NF_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-    add_dependencies(${name} northfinder-cli)  # the CLI tests run the executable
+    target_compile_definitions(${name} PRIVATE NF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    if(arg_RUNS_CLI)
+      add_dependencies(${name} northfinder-cli)
+      target_compile_definitions(${name} PRIVATE NF_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    endif()
     if(NF_SANITIZE)
       target_compile_definitions(${name} PRIVATE NF_SANITIZED=1)
     endif()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir} ${extra_properties})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir} ${arg_PROPERTIES})
+    list(APPEND NF_ALL_TEST_SOURCES ${src})
   endforeach()
+  set(NF_ALL_TEST_SOURCES ${NF_ALL_TEST_SOURCES} PARENT_SCOPE)
 endfunction()
 
-nf_add_test_dir(core nf_core)
-nf_add_test_dir(cli nf_core)
-if(TARGET nf_devices)
-  nf_add_test_dir(devices "nf_devices;nf_devicesim;nf_protocol;nf_core;Qt6::Core")
-  # Real pseudo-terminals against `northfinder-cli emulate`, in real time: run alone.
-  nf_add_test_dir(pty "nf_devices;nf_devicesim;nf_protocol;nf_core;Qt6::Core" RUN_SERIAL TRUE)
-endif()
-if(TARGET nf_report)
-  nf_add_test_dir(report "nf_report;nf_archive;nf_core;Qt6::Gui;Qt6::Core")
-endif()
-if(TARGET nf_session)
-  nf_add_test_dir(session "nf_session;nf_devices;nf_devicesim;nf_protocol;nf_core;Qt6::Core")
-endif()
-if(TARGET nf_operator)
-  nf_add_test_dir(operator "nf_operator;nf_devicesim;nf_protocol;Qt6::Gui;Qt6::Core")
-endif()
-if(TARGET nf_ui)
-  nf_add_test_dir(ui "nf_ui;nf_operator;nf_devicesim;nf_protocol;Qt6::Widgets;Qt6::Charts;Qt6::Test")
-  # What the GUI costs in CPU and memory during a live session (real time): run alone.
-  nf_add_test_dir(gui_perf "nf_ui;nf_operator;nf_devicesim;nf_protocol;Qt6::Widgets;Qt6::Charts" RUN_SERIAL TRUE)
-  # The real window under an Xvfb the test starts (xcb platform): whole-process CPU and what
-  # the screen shows (real time, CPU measured): run alone.
-  nf_add_test_dir(gui_xcb "nf_ui;nf_operator;nf_devicesim;nf_protocol;Qt6::Widgets;Qt6::Charts" RUN_SERIAL TRUE)
-endif()
+nf_add_tests(core LIBS nf_core TESTS
+  allan_deviation_test analysis_test calibration_file_test calibration_fit_test checksum_test
+  epoch_builder_test error_budget_test estimator_encoder_test estimator_test fast_trig_test
+  harmonic_curve_fit_test harmonic_series_test increment_guard_test params_test
+  recording_binary_test recording_csv_test recording_mutation_test residuals_test
+  result_quality_test simulator_test turntable_harmonics_test units_test)
+nf_add_tests(cli RUNS_CLI LIBS nf_core nlohmann_json::nlohmann_json Qt6::Core TESTS
+  archive_cli_test archive_concurrency_cli_test calibrate_cli_test cli_test hostile_output_cli_test)
+nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
+  gyro_decoder_test gyro_frame_test protocol_drivers_test simulated_backend_test
+  turntable_line_test turntable_model_test)
+# Real pseudo-terminals against `northfinder-cli emulate`, in real time: run alone.
+nf_add_tests(pty RUNS_CLI LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core
+  TESTS pty_end_to_end_test PROPERTIES RUN_SERIAL TRUE)
+nf_add_tests(report LIBS nf_report nf_archive nf_core Qt6::Gui Qt6::Core TESTS report_test)
+nf_add_tests(session LIBS nf_session nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
+  calibration_controller_test session_controller_test table_safety_test)
+nf_add_tests(presentation LIBS nf_presentation nf_devicesim nf_protocol Qt6::Gui Qt6::Core TESTS
+  live_signals_test quality_of_record_test quality_test session_table_model_test)
+nf_add_tests(station LIBS nf_station nf_settings nf_devicesim nf_protocol Qt6::Gui Qt6::Core TESTS
+  calibration_loader_test reprocess_test session_detail_loader_test station_test)
+nf_add_tests(settings LIBS nf_settings Qt6::Core TESTS app_settings_test)
+set(NF_GUI_TEST_LIBS nf_ui nf_station nf_settings nf_devicesim nf_protocol Qt6::Widgets Qt6::Charts)
+nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} nf_translations Qt6::Test TESTS
+  archive_browser_test calibration_dialog_test calibration_wizard_test error_budget_view_test
+  main_window_test main_window_translation_test plot_test result_panel_test settings_dialog_test)
+# What the GUI costs in CPU and memory during a live session (real time): run alone.
+nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS
+  archive_load_responsiveness_test gui_perf_test PROPERTIES RUN_SERIAL TRUE)
+# The real window under an Xvfb the test starts (xcb platform): whole-process CPU and what
+# the screen shows (real time, CPU measured): run alone.
+nf_add_tests(gui_xcb LIBS ${NF_GUI_TEST_LIBS} TESTS gui_xcb_test PROPERTIES RUN_SERIAL TRUE)
+nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS
+  archive_bench_test archive_kill_test archive_refusal_test archive_test)
+# Timing-sensitive: run alone, after the CLI exists.
+nf_add_tests(perf RUNS_CLI LIBS nf_core TESTS find_csv_process_test PROPERTIES RUN_SERIAL TRUE)
+
+# Every *_test.cpp is listed above: a test file added without its line would silently not run.
+file(GLOB_RECURSE nf_test_files_on_disk ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(file IN LISTS nf_test_files_on_disk)
+  if(NOT file IN_LIST NF_ALL_TEST_SOURCES AND NOT file MATCHES "/translations/|/install/")
+    message(FATAL_ERROR "tests/CMakeLists.txt does not list ${file}")
+  endif()
+endforeach()
+
 # The layering of docs/design.md §5, on every source's includes.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering PROPERTIES LABELS layering)
@@ -50,31 +80,12 @@ set_tests_properties(layering PROPERTIES LABELS layering)
 add_test(NAME readonly_archive
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/readonly_archive_test.sh $<TARGET_FILE:northfinder-cli>)
 set_tests_properties(readonly_archive PROPERTIES LABELS cli TIMEOUT 120)
-# Timing-sensitive: run alone, after the CLI exists.
-nf_add_test_dir(perf nf_core RUN_SERIAL TRUE)
 
 if(NF_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
 
-if(TARGET cli_test)
-  target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
-endif()
-if(TARGET nf_archive)
-  nf_add_test_dir(archive "nf_archive;nf_core;Qt6::Core;Qt6::Sql")
-endif()
-
-if(TARGET archive_cli_test)
-  target_link_libraries(archive_cli_test PRIVATE Qt6::Core)
-endif()
-
 # Installation/packaging and translations: test set-ups of their own (scripts, a QApplication).
 add_subdirectory(install)
 add_subdirectory(translations)
-if(TARGET hostile_output_cli_test)
-  target_link_libraries(hostile_output_cli_test PRIVATE Qt6::Core)
-endif()
-if(TARGET archive_concurrency_cli_test)
-  target_link_libraries(archive_concurrency_cli_test PRIVATE Qt6::Core)
-endif()

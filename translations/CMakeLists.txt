@@ -1,13 +1,13 @@
 # translations: the catalogues of the GUI's texts (northfinder_zh_CN.ts, northfinder_en.ts,
 # maintained with lupdate), compiled by lrelease into nf_translations, which embeds the .qm
-# files under ":/i18n" for nf::op::applyLanguage (app/operator/translation_loader.h).
+# files under ":/i18n" for nf::op::applyLanguage (app/settings/translation_loader.h).
 #
 #   cmake --build <build> --target update_translations   # rescan the sources into the .ts files
 # then translate in Linguist (or by hand) and rebuild. tests/translations checks the result.
 include(${PROJECT_SOURCE_DIR}/cmake/translation_sources.cmake)
 
 # Every target whose sources carry user-visible strings.
-set(NF_TRANSLATED_TARGETS nf_ui nf_operator nf_report northfinder)
+set(NF_TRANSLATED_TARGETS nf_ui nf_presentation nf_station nf_settings nf_report northfinder)
 nf_absolute_sources(NF_TRANSLATED_SOURCES ${NF_TRANSLATED_TARGETS})
 
 # Line numbers would change the .ts files on every edit of the sources; removed strings are
@@ -39,10 +39,6 @@ qt_add_resources(nf_translations "nf_translations" PREFIX "/i18n" BASE ${CMAKE_C
                  FILES ${NF_QM_FILES})
 target_link_libraries(nf_translations PUBLIC Qt6::Core)
 
-# The GUI carries its catalogues (link from this directory: app/gui is added earlier).
-if(TARGET northfinder)
-  target_link_libraries(northfinder PRIVATE nf_translations)
-endif()
 
 # Also installed as files, for translators' tools and distributions that look there.
 install(FILES ${NF_QM_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/northfinder/translations)

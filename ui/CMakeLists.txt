@@ -1,8 +1,24 @@
 # nf_ui: Qt Widgets and Qt Charts only (windows, panels, plots, dialogs). No serial, SQL or
-# physics here: the widgets bind to app/operator and show what it computes.
-file(GLOB_RECURSE NF_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(nf_ui STATIC ${NF_UI_SOURCES})
-set_target_properties(nf_ui PROPERTIES AUTOMOC ON)
+# physics here: the widgets bind to app/station and app/presentation and show what they compute.
+add_library(nf_ui STATIC
+  archive_browser.cpp archive_browser.h
+  calibration_dialog.cpp calibration_dialog.h
+  calibration_wizard.cpp calibration_wizard.h
+  connection_dialog.cpp connection_dialog.h
+  error_budget_view.cpp error_budget_view.h
+  export_dialogs.cpp export_dialogs.h
+  help_actions.cpp help_actions.h
+  live_plots_panel.cpp live_plots_panel.h
+  main_window.cpp main_window.h
+  reprocess_dialog.cpp reprocess_dialog.h
+  result_panel.cpp result_panel.h
+  session_panel.cpp session_panel.h
+  settings_dialog.cpp settings_dialog.h
+  unit_labels.cpp unit_labels.h
+  plot/charts_time_plot.cpp plot/charts_time_plot.h
+  plot/decimate.cpp plot/decimate.h
+  plot/time_plot.h
+)
 target_include_directories(nf_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_ui PUBLIC nf_operator Qt6::Widgets Qt6::Charts Qt6::Gui Qt6::Core)
+target_link_libraries(nf_ui PUBLIC nf_station nf_presentation nf_settings Qt6::Widgets Qt6::Charts Qt6::Gui Qt6::Core)
 target_compile_definitions(nf_ui PRIVATE NF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

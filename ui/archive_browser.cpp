@@ -24,9 +24,9 @@
 #include <utility>
 #include <cmath>
 
-#include "app/operator/angle_text.h"
-#include "app/operator/session_detail_loader.h"
-#include "app/operator/session_table_model.h"
+#include "app/presentation/angle_text.h"
+#include "app/station/session_detail_loader.h"
+#include "app/presentation/session_table_model.h"
 #include "ui/plot/time_plot.h"
 #include "ui/reprocess_dialog.h"
 

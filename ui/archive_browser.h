@@ -13,7 +13,7 @@
 #include <functional>
 
 #include "app/archive/archive.h"
-#include "app/operator/reprocess.h"
+#include "app/station/reprocess.h"
 #include "app/report/report.h"
 #include "core/harmonic_series.h"
 #include "core/units.h"
@@ -76,7 +76,7 @@ public:
     /// Delete the selected sessions after the confirmation. True when something was deleted.
     bool deleteSelected();
     /// Export the selection; with a path no dialog is shown. Returns the file written or "".
-    QString exportSelected(ExportKind kind, const QString& path = {});
+    [[nodiscard]] QString exportSelected(ExportKind kind, const QString& path = {});
     /// Show the repeatability summary of the selection in the detail pane.
     void showRepeatability();
 

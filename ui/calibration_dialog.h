@@ -8,7 +8,7 @@
 
 #include <optional>
 
-#include "app/operator/calibration_loader.h"
+#include "app/station/calibration_loader.h"
 
 class QDialogButtonBox;
 class QLabel;

@@ -18,8 +18,8 @@
 #include <algorithm>
 #include <functional>
 
-#include "app/operator/planning.h"
-#include "app/operator/station.h"
+#include "app/presentation/planning.h"
+#include "app/station/station.h"
 #include "core/calibration_file.h"
 #include "core/constants.h"
 #include "core/units.h"

@@ -11,7 +11,7 @@
 
 #include <optional>
 
-#include "app/operator/calibration_run.h"
+#include "app/station/calibration_run.h"
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -60,7 +60,7 @@ public:
     QString recommendationText() const;
 
     /// Start the procedure (what Next on the first page does): "" or why it cannot start.
-    QString startRun();
+    [[nodiscard]] QString startRun();
     void abortRun();
     op::CalibrationRun& run() { return run_; }
     bool runFinished() const { return finished_; }
@@ -71,7 +71,7 @@ public:
     const op::CalibrationRunResult& result() const { return run_.result(); }
     QString resultWarningText() const;
     /// Write the fitted calibration: "" or a message naming the problem (nothing written then).
-    QString saveTo(const QString& path);
+    [[nodiscard]] QString saveTo(const QString& path);
     QString savedPath() const { return saved_; }
     QCheckBox* loadAfterSaveBox() const { return loadAfterSave_; }
     TimePlot* curvePlot() const { return curvePlot_; }

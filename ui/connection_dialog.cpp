@@ -12,7 +12,7 @@
 #include <QRadioButton>
 #include <QVBoxLayout>
 
-#include "app/operator/planning.h"
+#include "app/presentation/planning.h"
 #include "core/units.h"
 
 namespace nf::ui {

@@ -6,7 +6,7 @@
 #include <QDialog>
 #include <QTimer>
 
-#include "app/operator/simulator_presets.h"
+#include "app/station/simulator_presets.h"
 
 class QCheckBox;
 class QComboBox;

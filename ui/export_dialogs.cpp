@@ -12,8 +12,8 @@
 #include <memory>
 #include <vector>
 
-#include "app/operator/app_settings.h"
-#include "app/operator/reprocess.h"
+#include "app/settings/app_settings.h"
+#include "app/station/reprocess.h"
 #include "app/report/report.h"
 
 namespace nf::ui {

@@ -32,11 +32,11 @@ void rememberExportFolder(const QString& filePath);
 /// The file name the dialog proposes (e.g. "session-12.pdf", "sessions-3.csv").
 QString suggestedExportName(ExportKind kind, const QList<qint64>& ids);
 /// "" or why `ids` cannot be exported as `kind` (none selected; several for a one-session kind).
-QString exportProblem(ExportKind kind, const QList<qint64>& ids);
+[[nodiscard]] QString exportProblem(ExportKind kind, const QList<qint64>& ids);
 
 /// Write the export to `path` without asking. "" or an error naming the file or session.
 /// A PDF is made with its plots recomputed from the raw samples.
-QString writeExport(archive::Archive& archive, const QList<qint64>& ids, ExportKind kind, const QString& path);
+[[nodiscard]] QString writeExport(archive::Archive& archive, const QList<qint64>& ids, ExportKind kind, const QString& path);
 
 /// Ask for the file (unless `path` is given), write it, show any error in a message box.
 /// Returns the path written, or "" when cancelled or failed.

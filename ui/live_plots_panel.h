@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "app/operator/live_signals.h"
+#include "app/presentation/live_signals.h"
 #include "core/units.h"
 #include "ui/plot/time_plot.h"
 

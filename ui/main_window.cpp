@@ -23,12 +23,12 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
-#include "app/operator/app_settings.h"
-#include "app/operator/calibration_loader.h"
-#include "app/operator/quality.h"
-#include "app/operator/translation_loader.h"
+#include "app/settings/app_settings.h"
+#include "app/station/calibration_loader.h"
+#include "app/presentation/quality.h"
+#include "app/settings/translation_loader.h"
 #include "ui/archive_browser.h"
-#include "app/operator/budget_inputs.h"
+#include "app/presentation/budget_inputs.h"
 #include "ui/calibration_dialog.h"
 #include "ui/calibration_wizard.h"
 #include "ui/error_budget_view.h"
@@ -53,10 +53,9 @@ QString findButtonStyle(bool running) {
 
 }  // namespace
 
-MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
-    : QMainWindow(parent), options_(options), settings_(options.settingsPath.isEmpty() ? std::make_unique<op::AppSettings>()
-                                                        : std::make_unique<op::AppSettings>(options.settingsPath)),
-      station_(std::make_unique<op::Station>()) {
+MainWindow::MainWindow(op::Station& station, op::AppSettings& settings, const MainWindowOptions& options,
+                       QWidget* parent)
+    : QMainWindow(parent), options_(options), settings_(&settings), station_(&station) {
     setObjectName(QStringLiteral("mainWindow"));
     // The archive first: the archive browser reads it as soon as it exists.
     const QString archivePath = options_.archivePath.isEmpty() ? settings_->archivePath() : options_.archivePath;
@@ -64,15 +63,15 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     buildLayout();
     buildActions();
 
-    connect(station_.get(), &op::Station::linkStateChanged, this, &MainWindow::onLinkState);
-    connect(station_.get(), &op::Station::sessionStateChanged, this, &MainWindow::onSessionState);
-    connect(station_.get(), &op::Station::progress, this, &MainWindow::onProgress);
-    connect(station_.get(), &op::Station::liveEstimate, resultPanel_, &ResultPanel::showLive);
-    connect(station_.get(), &op::Station::sessionFinished, this, &MainWindow::onFinished);
-    connect(station_.get(), &op::Station::statisticsChanged, this, &MainWindow::onStatistics);
-    connect(station_.get(), &op::Station::deviceError, this,
+    connect(station_, &op::Station::linkStateChanged, this, &MainWindow::onLinkState);
+    connect(station_, &op::Station::sessionStateChanged, this, &MainWindow::onSessionState);
+    connect(station_, &op::Station::progress, this, &MainWindow::onProgress);
+    connect(station_, &op::Station::liveEstimate, resultPanel_, &ResultPanel::showLive);
+    connect(station_, &op::Station::sessionFinished, this, &MainWindow::onFinished);
+    connect(station_, &op::Station::statisticsChanged, this, &MainWindow::onStatistics);
+    connect(station_, &op::Station::deviceError, this,
             [this](const QString& m) { showError(tr("Instrument error"), m); });
-    connect(station_.get(), &op::Station::archiveError, this,
+    connect(station_, &op::Station::archiveError, this,
             [this](const QString& m) { showError(tr("Archive error"), m); });
 
     loadSettings();

@@ -1,6 +1,6 @@
 // The operator's main window: session set-up, one large Find North / Abort button, progress,
 // the result with its QA lights, live plots, and the archive browser in a dock. It binds the
-// widgets to the station (app/operator) and keeps no physics of its own.
+// widgets to the station (app/station) and keeps no physics of its own.
 #pragma once
 
 #include <QMainWindow>
@@ -9,7 +9,7 @@
 #include <memory>
 #include <optional>
 
-#include "app/operator/station.h"
+#include "app/station/station.h"
 #include "core/calibration_file.h"
 #include "core/units.h"
 #include "ui/connection_dialog.h"
@@ -37,8 +37,6 @@ class ResultPanel;
 class SessionPanel;
 
 struct MainWindowOptions {
-    /// Settings in this INI file instead of the user's (tests, portable installs).
-    QString settingsPath;
     /// Archive file; empty: the one in the settings (default: the app data folder).
     QString archivePath;
     /// Connect to the saved instrument at start when it is the simulator (the default), so a
@@ -51,7 +49,10 @@ struct MainWindowOptions {
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(const MainWindowOptions& options = {}, QWidget* parent = nullptr);
+    /// The window binds to a station and settings that its caller (main(), a test) built and
+    /// that outlive it.
+    MainWindow(op::Station& station, op::AppSettings& settings, const MainWindowOptions& options = {},
+               QWidget* parent = nullptr);
     ~MainWindow() override;
 
     op::Station& station() { return *station_; }
@@ -112,8 +113,8 @@ private:
     QString stateLabel(session::SessionState state) const;
 
     MainWindowOptions options_;
-    std::unique_ptr<op::AppSettings> settings_;
-    std::unique_ptr<op::Station> station_;
+    op::AppSettings* settings_;
+    op::Station* station_;
     ConnectionChoice connection_;
     units::AngleUnit unit_ = units::AngleUnit::Degrees;
     bool pendingStart_ = false;

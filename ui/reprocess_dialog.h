@@ -5,7 +5,7 @@
 
 #include <QDialog>
 
-#include "app/operator/reprocess.h"
+#include "app/station/reprocess.h"
 
 class QCheckBox;
 

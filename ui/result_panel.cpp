@@ -5,7 +5,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
-#include "app/operator/angle_text.h"
+#include "app/presentation/angle_text.h"
 
 namespace nf::ui {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <optional>
 
-#include "app/operator/quality.h"
+#include "app/presentation/quality.h"
 #include "app/session/session_controller.h"
 #include "core/units.h"
 

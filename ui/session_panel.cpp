@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "app/operator/planning.h"
+#include "app/presentation/planning.h"
 #include "core/units.h"
 
 namespace nf::ui {

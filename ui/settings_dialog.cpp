@@ -16,7 +16,7 @@
 
 #include <cmath>
 
-#include "app/operator/translation_loader.h"
+#include "app/settings/translation_loader.h"
 #include "core/units.h"
 #include "ui/unit_labels.h"
 

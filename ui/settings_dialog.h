@@ -8,7 +8,7 @@
 #include <QDialog>
 #include <QMap>
 
-#include "app/operator/app_settings.h"
+#include "app/settings/app_settings.h"
 
 class QComboBox;
 class QDialogButtonBox;

@@ -2,6 +2,5 @@
 file(GLOB NF_ARCHIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB NF_ARCHIVE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(nf_archive STATIC ${NF_ARCHIVE_SOURCES} ${NF_ARCHIVE_HEADERS})
-set_target_properties(nf_archive PROPERTIES AUTOMOC ON)
 target_include_directories(nf_archive PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_archive PUBLIC nf_core Qt6::Core Qt6::Sql)

@@ -1,18 +1,20 @@
-# northfinder-cli: the headless command line (simulate, find, analyze, emulate, monitor).
-add_executable(northfinder-cli
-  main.cpp
-  cli_common.cpp
-  cmd_simulate.cpp
-  cmd_find.cpp
-  cmd_find_live.cpp
+# nf_cli: the commands of northfinder-cli (simulate, find, analyze, emulate, monitor, archive,
+# calibrate, characterize); apps/northfinder-cli holds its main().
+add_library(nf_cli STATIC
+  archive_store.cpp archive_store.h
+  cli_common.cpp cli_common.h
   cmd_analyze.cpp
-  cmd_emulate.cpp
-  cmd_monitor.cpp
   cmd_archive.cpp
   cmd_calibrate.cpp
   cmd_characterize.cpp
-  archive_store.cpp
-  live_loop.cpp
+  cmd_emulate.cpp
+  cmd_find.cpp
+  cmd_find_live.cpp
+  cmd_monitor.cpp
+  cmd_simulate.cpp
+  commands.h
+  live_loop.cpp live_loop.h
 )
-target_link_libraries(northfinder-cli PRIVATE nf_operator nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)
-target_compile_definitions(northfinder-cli PRIVATE NF_VERSION="${PROJECT_VERSION}")
+target_include_directories(nf_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nf_cli PUBLIC nf_station nf_settings nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)
+target_compile_definitions(nf_cli PRIVATE NF_VERSION="${PROJECT_VERSION}")

@@ -15,6 +15,15 @@
 #include "core/units.h"
 
 namespace nf::cli {
+
+int failure(const QString& command, const QString& message) {
+    std::fprintf(stderr, "northfinder-cli %s: %s\n", command.toUtf8().constData(), message.toUtf8().constData());
+    return 1;
+}
+
+}  // namespace nf::cli
+
+namespace nf::cli {
 namespace {
 
 using units::AngleUnit;

@@ -7,7 +7,7 @@
 #include "archive_store.h"
 #include "cli_common.h"
 #include "commands.h"
-#include "app/operator/reprocess.h"
+#include "app/station/reprocess.h"
 #include "core/calibration_file.h"
 #include "core/units.h"
 

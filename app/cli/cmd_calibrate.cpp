@@ -16,8 +16,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/operator/archive_state.h"
-#include "app/operator/calibration_run.h"
+#include "app/session/archive_state.h"
+#include "app/station/calibration_run.h"
 #include "app/session/calibration_controller.h"
 #include "archive_store.h"
 #include "cli_common.h"

@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "app/operator/archive_state.h"
+#include "app/session/archive_state.h"
 #include "app/session/session_controller.h"
 #include "archive_store.h"
 #include "cli_common.h"

@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "app/operator/reprocess.h"
+#include "app/station/reprocess.h"
 #include "archive_sessions.h"
 #include "gui_app.h"
 #include "ui/archive_browser.h"

@@ -18,9 +18,10 @@
 #include <fstream>
 #include <functional>
 
-#include "app/operator/app_settings.h"
+#include "app/settings/app_settings.h"
 #include "gui_app.h"
 #include "ui/live_plots_panel.h"
+#include "owning_main_window.h"
 #include "ui/main_window.h"
 #include "ui/session_panel.h"
 
@@ -59,10 +60,9 @@ std::unique_ptr<MainWindow> makeWindow(QTemporaryDir& dir, double timeScale) {
         EXPECT_EQ(s.setDevices(d), QString());
     }
     MainWindowOptions o;
-    o.settingsPath = ini;
-    o.archivePath = dir.filePath("archive.sqlite");
+        o.archivePath = dir.filePath("archive.sqlite");
     o.simulatorTimeScale = timeScale;
-    auto w = std::make_unique<MainWindow>(o);
+    auto w = std::make_unique<test::OwningMainWindow>(ini, o);
     w->resize(1400, 900);
     w->show();
     EXPECT_TRUE(waitBlocking([&] { return w->station().linkState() == op::LinkState::Connected; }, 5000));

@@ -32,9 +32,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "app/operator/app_settings.h"
+#include "app/settings/app_settings.h"
 #include "gui_app.h"
 #include "ui/live_plots_panel.h"
+#include "owning_main_window.h"
 #include "ui/main_window.h"
 #include "ui/plot/charts_time_plot.h"
 #include "ui/session_panel.h"
@@ -107,10 +108,9 @@ std::unique_ptr<MainWindow> makeWindow(QTemporaryDir& dir, double timeScale = 1.
     test::guiApp();
     const QString ini = dir.filePath("settings.ini");
     MainWindowOptions o;
-    o.settingsPath = ini;
-    o.archivePath = dir.filePath("archive.sqlite");
+        o.archivePath = dir.filePath("archive.sqlite");
     o.simulatorTimeScale = timeScale;
-    auto w = std::make_unique<MainWindow>(o);
+    auto w = std::make_unique<test::OwningMainWindow>(ini, o);
     w->resize(1400, 900);
     w->show();
     EXPECT_TRUE(waitBlocking([&] { return w->station().linkState() == op::LinkState::Connected; }, 5000));

@@ -11,10 +11,8 @@ add_executable(ts_audit_test ts_audit_test.cpp)
 target_link_libraries(ts_audit_test PRIVATE nf_ts_audit GTest::gtest GTest::gtest_main)
 gtest_discover_tests(ts_audit_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS translations)
 
-# The loader is QtCore-only: compiled in directly rather than linking all of nf_operator.
-add_executable(translation_loader_test translation_loader_test.cpp
-               ${PROJECT_SOURCE_DIR}/app/operator/translation_loader.cpp)
-target_link_libraries(translation_loader_test PRIVATE nf_translations nf_ts_audit Qt6::Widgets GTest::gtest)
+add_executable(translation_loader_test translation_loader_test.cpp)
+target_link_libraries(translation_loader_test PRIVATE nf_settings nf_translations nf_ts_audit Qt6::Widgets GTest::gtest)
 target_include_directories(translation_loader_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(translation_loader_test PRIVATE NF_TS_DIR="${NF_TS_DIR}"
                            NF_QM_DIR="${PROJECT_BINARY_DIR}/translations")
@@ -31,18 +29,10 @@ if(NF_CHECK_TRANSLATIONS)
 endif()
 
 # The PDF report in Chinese (pdftotext reads it back): nf_report with the catalogues and the loader.
-if(TARGET nf_report)
-  add_executable(report_translation_test report_translation_test.cpp
-                 ${PROJECT_SOURCE_DIR}/app/operator/translation_loader.cpp)
-  target_link_libraries(report_translation_test PRIVATE nf_report nf_translations nf_ts_audit Qt6::Gui
-                        GTest::gtest GTest::gtest_main)
-  target_include_directories(report_translation_test PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(report_translation_test PRIVATE NF_TS_DIR="${NF_TS_DIR}")
-  gtest_discover_tests(report_translation_test DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS translations ENVIRONMENT QT_QPA_PLATFORM=offscreen)
-endif()
-
-# The main window walked in zh_CN (tests/ui/main_window_translation_test.cpp) needs the catalogues.
-if(TARGET main_window_translation_test)
-  target_link_libraries(main_window_translation_test PRIVATE nf_translations)
-endif()
+add_executable(report_translation_test report_translation_test.cpp)
+target_link_libraries(report_translation_test PRIVATE nf_report nf_settings nf_translations nf_ts_audit Qt6::Gui
+                      GTest::gtest GTest::gtest_main)
+target_include_directories(report_translation_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(report_translation_test PRIVATE NF_TS_DIR="${NF_TS_DIR}")
+gtest_discover_tests(report_translation_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS translations ENVIRONMENT QT_QPA_PLATFORM=offscreen)

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <utility>
 
-#include "app/operator/translation_loader.h"
+#include "app/settings/translation_loader.h"
 #include "app/report/report.h"
 #include "core/constants.h"
 #include "ts_audit.h"

@@ -10,7 +10,7 @@
 #include <QTemporaryDir>
 #include <QWidget>
 
-#include "app/operator/translation_loader.h"
+#include "app/settings/translation_loader.h"
 #include "ts_audit.h"
 
 namespace {

@@ -29,8 +29,8 @@
 
 #include <memory>
 
-#include "app/operator/angle_text.h"
-#include "app/operator/session_table_model.h"
+#include "app/presentation/angle_text.h"
+#include "app/presentation/session_table_model.h"
 #include "archive_sessions.h"
 #include "ui/archive_browser.h"
 #include "ui/export_dialogs.h"

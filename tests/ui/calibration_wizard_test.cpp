@@ -14,9 +14,9 @@
 
 #include <cmath>
 
-#include "app/operator/calibration_loader.h"
-#include "app/operator/simulator_presets.h"
-#include "app/operator/station.h"
+#include "app/station/calibration_loader.h"
+#include "app/station/simulator_presets.h"
+#include "app/station/station.h"
 #include "core/calibration_file.h"
 #include "core/constants.h"
 #include "core/units.h"

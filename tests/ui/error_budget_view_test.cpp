@@ -11,8 +11,8 @@
 
 #include <cmath>
 
-#include "app/operator/budget_inputs.h"
-#include "app/operator/simulator_presets.h"
+#include "app/presentation/budget_inputs.h"
+#include "app/station/simulator_presets.h"
 #include "core/calibration_file.h"
 #include "core/units.h"
 #include "gui_app.h"

@@ -16,14 +16,15 @@
 
 #include <cmath>
 
-#include "app/operator/app_settings.h"
-#include "app/operator/calibration_loader.h"
+#include "app/settings/app_settings.h"
+#include "app/station/calibration_loader.h"
 #include "devices/simulated/simulated_instrument.h"
 #include "gui_app.h"
 #include "ui/archive_browser.h"
 #include "ui/connection_dialog.h"
 #include "ui/help_actions.h"
 #include "ui/live_plots_panel.h"
+#include "owning_main_window.h"
 #include "ui/main_window.h"
 #include "ui/plot/charts_time_plot.h"
 #include "ui/result_panel.h"
@@ -60,10 +61,9 @@ struct Gui {
         }
         truth_rad = azimuthDeg * kDegToRad;
         MainWindowOptions o;
-        o.settingsPath = ini;
-        o.archivePath = dir.filePath("archive.sqlite");
+                o.archivePath = dir.filePath("archive.sqlite");
         o.simulatorTimeScale = timeScale;
-        window = std::make_unique<MainWindow>(o);
+        window = std::make_unique<test::OwningMainWindow>(ini, o);
         window->show();
         QObject::connect(&window->station(), &op::Station::sessionFinished,
                          [this](const session::SessionOutcome& out, qint64 id) {
@@ -232,9 +232,8 @@ TEST(MainWindow, UnitAndSimulatorSpeedSurviveARestart) {
     }
     {
         MainWindowOptions o;
-        o.settingsPath = ini;
-        o.archivePath = keep.filePath("archive.sqlite");
-        MainWindow w(o);
+                o.archivePath = keep.filePath("archive.sqlite");
+        test::OwningMainWindow w(ini, o);
         w.show();
         ConnectionChoice sim;
         sim.simulation.timeScale = 60.0;
@@ -249,10 +248,9 @@ TEST(MainWindow, UnitAndSimulatorSpeedSurviveARestart) {
     const QString file = QString::fromUtf8(f.readAll());
     EXPECT_LE(file.count(QStringLiteral("[%General]")), 1) << file.toStdString();
     MainWindowOptions o;
-    o.settingsPath = ini;
-    o.archivePath = keep.filePath("archive.sqlite");
+        o.archivePath = keep.filePath("archive.sqlite");
     o.autoConnectSimulator = false;
-    MainWindow w(o);
+    test::OwningMainWindow w(ini, o);
     EXPECT_EQ(w.angleUnit(), units::AngleUnit::Gon) << file.toStdString();
     EXPECT_EQ(w.resultPanel()->angleUnit(), units::AngleUnit::Gon);
     EXPECT_EQ(op::AppSettings(ini).devices().simTimeScale, 60.0);

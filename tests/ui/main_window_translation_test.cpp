@@ -26,10 +26,11 @@
 #include <QtCharts/QLegend>
 #include <QtCharts/QLegendMarker>
 
-#include "app/operator/translation_loader.h"
+#include "app/settings/translation_loader.h"
 #include "gui_app.h"
-#include "app/operator/station.h"
+#include "app/station/station.h"
 #include "ui/archive_browser.h"
+#include "owning_main_window.h"
 #include "ui/main_window.h"
 #include "ui/session_panel.h"
 
@@ -129,10 +130,9 @@ TEST(MainWindowTranslation, LiveSwitchAfterASessionLeavesNoOldLanguageTextBothWa
     test::guiApp();
     QTemporaryDir dir;
     MainWindowOptions o;
-    o.settingsPath = dir.filePath("settings.ini");
-    o.archivePath = dir.filePath("archive.sqlite");
+        o.archivePath = dir.filePath("archive.sqlite");
     o.simulatorTimeScale = 200.0;
-    MainWindow window(o);
+    test::OwningMainWindow window(dir.filePath("settings.ini"), o);
     window.resize(1400, 900);
     window.show();
     ASSERT_TRUE(test::waitFor([&] { return window.station().linkState() == op::LinkState::Connected; }, 5000));
@@ -171,10 +171,9 @@ TEST(MainWindowTranslation, EveryVisibleTextIsChineseThenEnglishAgain) {
     test::guiApp();
     QTemporaryDir dir;
     MainWindowOptions o;
-    o.settingsPath = dir.filePath("settings.ini");
-    o.archivePath = dir.filePath("archive.sqlite");
+        o.archivePath = dir.filePath("archive.sqlite");
     o.autoConnectSimulator = false;
-    MainWindow window(o);
+    test::OwningMainWindow window(dir.filePath("settings.ini"), o);
     window.show();
     ASSERT_EQ(window.findButton()->text(), "Find North");
 

@@ -17,7 +17,7 @@
 #include <random>
 #include <vector>
 
-#include "app/operator/live_signals.h"
+#include "app/presentation/live_signals.h"
 #include "core/constants.h"
 #include "core/epoch_builder.h"
 #include "core/estimator.h"

@@ -6,7 +6,7 @@
 
 #include <QLabel>
 
-#include "app/operator/quality.h"
+#include "app/presentation/quality.h"
 #include "gui_app.h"
 
 namespace nf::ui {

@@ -1,0 +1,13 @@
+# nf_station: stations and runs: the Station (devices, session, archive recording), the
+# calibration run, reprocessing of archived sessions, calibration loading, the simulator's
+# presets and the archive browser's detail loader.
+add_library(nf_station STATIC
+  calibration_loader.cpp calibration_loader.h
+  calibration_run.cpp calibration_run.h
+  reprocess.cpp reprocess.h
+  session_detail_loader.cpp session_detail_loader.h
+  simulator_presets.cpp simulator_presets.h
+  station.cpp station.h
+)
+target_include_directories(nf_station PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nf_station PUBLIC nf_presentation nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)

@@ -1,0 +1,2 @@
+# Developer tools that are not shipped.
+add_subdirectory(screenshots)

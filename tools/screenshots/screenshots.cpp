@@ -1,0 +1,198 @@
+#include "tools/screenshots/screenshots.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <functional>
+
+#include "app/settings/app_settings.h"
+#include "app/presentation/budget_inputs.h"
+#include "app/station/calibration_loader.h"
+#include "ui/archive_browser.h"
+#include "ui/calibration_dialog.h"
+#include "ui/calibration_wizard.h"
+#include "ui/error_budget_view.h"
+#include "ui/main_window.h"
+#include "ui/connection_dialog.h"
+#include "ui/session_panel.h"
+#include "ui/settings_dialog.h"
+
+namespace nf::gui {
+namespace {
+
+bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
+    QElapsedTimer t;
+    t.start();
+    while (!done()) {
+        if (t.elapsed() > timeoutMs) return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    }
+    return true;
+}
+
+void settle(int ms) { waitUntil([] { return false; }, ms); }
+
+bool save(QWidget* w, const QString& dir, const QString& name) {
+    settle(150);  // let layouts and the plots' last refresh land
+    const QString path = QDir(dir).filePath(name);
+    if (!w->grab().save(path)) {
+        std::fprintf(stderr, "northfinder-screenshots: cannot write %s\n", path.toUtf8().constData());
+        return false;
+    }
+    std::fprintf(stderr, "wrote %s\n", path.toUtf8().constData());
+    return true;
+}
+
+}  // namespace
+
+int renderScreenshots(const QString& directory, const QString& calibrationFile) {
+    if (!QDir().mkpath(directory)) {
+        std::fprintf(stderr, "northfinder-screenshots: cannot create %s\n", directory.toUtf8().constData());
+        return 1;
+    }
+    // A scratch archive and settings file, so that the user's own are never touched.
+    QTemporaryDir scratch;
+    const QString settingsPath = scratch.filePath(QStringLiteral("settings.ini"));
+    ui::MainWindowOptions options;
+    options.archivePath = scratch.filePath(QStringLiteral("archive.sqlite"));
+    options.simulatorTimeScale = 20.0;
+    op::AppSettings windowSettings(settingsPath);
+    {
+        // A sample site, so that the pictures show a filled-in session.
+        op::AppSettings& s = windowSettings;
+        op::SiteSettings site;
+        site.name = QStringLiteral("Pillar A");
+        site.latitude_rad = 30.0 * 3.14159265358979323846 / 180.0;
+        op::SessionDefaults d;
+        d.duration_s = 120.0;
+        for (const QString& e : {s.setDefaultSite(site), s.setSessionDefaults(d)})
+            if (!e.isEmpty()) {
+                std::fprintf(stderr, "northfinder-screenshots: %s\n", e.toUtf8().constData());
+                return 1;
+            }
+        // The pictures with a calibration show the paper's turntable, whose calibration it is:
+        // the simulator's encoder carries that error (an ideal one, compensated with it,
+        // would rightly be flagged).
+        if (!calibrationFile.isEmpty()) {
+            op::DeviceChoice devices = s.devices();
+            devices.simEncoderError = true;
+            if (const QString e = s.setDevices(devices); !e.isEmpty()) {
+                std::fprintf(stderr, "northfinder-screenshots: %s\n", e.toUtf8().constData());
+                return 1;
+            }
+        }
+    }
+
+    op::Station station;
+    ui::MainWindow window(station, windowSettings, options);
+    window.resize(1400, 900);
+    window.show();
+    bool ok = true;
+    if (!waitUntil([&] { return window.station().linkState() == op::LinkState::Connected; }, 5000)) {
+        std::fprintf(stderr, "northfinder-screenshots: the simulator did not connect\n");
+        return 1;
+    }
+    if (!calibrationFile.isEmpty()) {
+        op::LoadedCalibration c;
+        if (QString e = op::loadCalibration(calibrationFile, op::kDefaultCsvOrder, c); !e.isEmpty()) {
+            std::fprintf(stderr, "northfinder-screenshots: %s\n", e.toUtf8().constData());
+            return 1;
+        }
+        window.applyCalibration(c);
+    }
+    ok &= save(&window, directory, QStringLiteral("main-idle.png"));
+
+    auto runSession = [&](bool grabRunning) {
+        window.findButton()->click();
+        if (grabRunning) {
+            waitUntil([&] { return window.progressBar()->value() > 450; }, 60000);
+            ok &= save(&window, directory, QStringLiteral("main-running.png"));
+        }
+        return waitUntil([&] { return !window.station().isRunning() && window.station().lastOutcome().has_value(); },
+                         120000);
+    };
+    if (!runSession(true)) {
+        std::fprintf(stderr, "northfinder-screenshots: the session did not finish\n");
+        return 1;
+    }
+    ok &= save(&window, directory, QStringLiteral("main-done.png"));
+    // A 1280x720 laptop screen: the result box is brought into view after a session.
+    {
+        const QSize size = window.size();
+        window.resize(1280, 720);
+        settle(200);
+        window.showResultBox();
+        settle(200);
+        ok &= save(&window, directory, QStringLiteral("main-1280x720.png"));
+        window.resize(size);
+        settle(200);
+    }
+
+    // Two more sessions (one with reversal) so that the archive has something to browse.
+    window.sessionPanel()->setReversal(true);
+    runSession(false);
+    window.sessionPanel()->setReversal(false);
+    runSession(false);
+    window.resize(1400, 1250);  // room for the docked archive below the plots
+    window.toggleArchive();
+    window.archiveBrowser()->selectSessions({window.station().sessionId()});
+    settle(600);
+    ok &= save(window.archiveBrowser(), directory, QStringLiteral("archive-browser.png"));
+    ok &= save(&window, directory, QStringLiteral("main-archive.png"));
+
+    if (!calibrationFile.isEmpty()) {
+        ui::CalibrationDialog dialog(30.0 * 3.14159265358979323846 / 180.0, 30.0 * 3.14159265358979323846 / 180.0,
+                                     10.0 * 3.14159265358979323846 / 180.0, &window);
+        dialog.resize(980, 720);
+        dialog.show();
+        dialog.loadFile(calibrationFile);
+        ok &= save(&dialog, directory, QStringLiteral("calibration-dialog.png"));
+    }
+    {
+        ui::ConnectionDialog dialog(&window);
+        dialog.show();
+        ok &= save(&dialog, directory, QStringLiteral("connection-dialog.png"));
+    }
+    {
+        ui::SettingsDialog dialog(windowSettings, &window);
+        dialog.show();
+        ok &= save(&dialog, directory, QStringLiteral("settings-dialog.png"));
+    }
+    {
+        // The calibration wizard's result page after a short run (2 turns each way) on the
+        // simulator's eq. 12 turntable.
+        ui::CalibrationWizardContext context;
+        context.site.latitude_rad = 30.0 * 3.14159265358979323846 / 180.0;
+        ui::CalibrationWizard wizard(window.station(), context, &window);
+        wizard.resize(1100, 800);
+        wizard.setTurns(2);
+        wizard.show();
+        wizard.next();
+        if (waitUntil([&] { return wizard.runFinished(); }, 120000) && wizard.result().valid) {
+            wizard.next();
+            ok &= save(&wizard, directory, QStringLiteral("calibration-wizard.png"));
+        } else {
+            std::fprintf(stderr, "northfinder-screenshots: the calibration did not finish: %s\n",
+                         wizard.statusText().toUtf8().constData());
+            ok = false;
+        }
+    }
+    {
+        Site site;
+        site.latitude_rad = 30.0 * 3.14159265358979323846 / 180.0;
+        const SimulationConfig& sim = window.station().deviceSettings().simulation;
+        ui::ErrorBudgetView view(op::budgetInputsFor(site, window.station().instrumentProfile(), nullptr, &sim, 600.0, false),
+                                 QString(), &window);
+        view.show();
+        ok &= save(&view, directory, QStringLiteral("error-budget.png"));
+    }
+    window.station().disconnectDevices();
+    return ok ? 0 : 1;
+}
+
+}  // namespace nf::gui
