@@ -1,5 +1,6 @@
 #include "devices/protocol/turntable_line.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -13,6 +14,14 @@ constexpr bool isPrintable(char c) { return c >= 0x20 && c <= 0x7E; }
 std::string_view trimBlanks(std::string_view s) {
     while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
     while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+// A controller ignores spaces, tabs and stray line-end bytes at either end of a command line.
+std::string_view trimCommandLine(std::string_view s) {
+    auto edge = [](char c) { return isBlank(c) || c == '\r' || c == '\n'; };
+    while (!s.empty() && edge(s.front())) s.remove_prefix(1);
+    while (!s.empty() && edge(s.back())) s.remove_suffix(1);
     return s;
 }
 
@@ -60,15 +69,6 @@ const CommandSpec& specOf(TurntableCommandKind kind) {
 
 constexpr std::array<std::string_view, 7> kStateNames{"IDLE", "ACCEL", "RUN", "DECEL", "HOMING", "MOVING", "FAULT"};
 
-// Fixed 3 decimals, without the "-0.000" that a tiny negative value would print.
-std::string formatFixed3(double v) {
-    std::array<char, 400> buf;  // the widest double in fixed notation is 309 digits
-    const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed, 3);
-    std::string s(buf.data(), r.ptr);
-    if (s == "-0.000") s.erase(0, 1);
-    return s;
-}
-
 // Rounding can carry 359.9996 up to "360.000", which is outside [0, 360): that is 0.
 std::string formatDegrees360(double deg) {
     double wrapped = std::fmod(deg, 360.0);
@@ -108,21 +108,28 @@ TurntableCommandParse commandError(TurntableError code, std::string text) {
     return p;
 }
 
-// The range rules of §2 for the commands that take a value; "" when acceptable.
-std::string valueRangeProblem(TurntableCommandKind kind, double v) {
-    if (kind == TurntableCommandKind::SetAcceleration && !(v > 0.0)) return " (acceleration must be > 0)";
-    if (kind == TurntableCommandKind::MoveTo && !(v >= 0.0 && v < 360.0)) return " (angle must be in [0, 360))";
-    if (kind == TurntableCommandKind::Watchdog && !(v >= 0.0 && v <= kMaxWatchdogSeconds))
-        return " (watchdog time must be in [0, 3600] s)";
+// The range rules of §2.1 for the commands that take a value; "" when acceptable.
+std::string valueRangeProblem(TurntableCommandKind kind, double v, std::string_view token) {
+    if (kind == TurntableCommandKind::SetAcceleration && !(v >= kMinAccelerationDeg && v <= kMaxAccelerationDeg))
+        return accelerationRangeText(v);
+    if (kind == TurntableCommandKind::MoveTo && !(v >= 0.0 && v < 360.0)) return positionRangeText(echoText(token));
+    if (kind == TurntableCommandKind::Watchdog && !(v >= 0.0 && v <= kMaxWatchdogSeconds)) return watchdogRangeText(v);
     return {};
 }
 
-TurntableCommandParse parseValueCommand(TurntableCommandKind kind, std::string_view argument) {
-    if (argument.empty()) return commandError(TurntableError::BadArgument, "bad argument: missing value");
-    const std::optional<double> v = parseFiniteNumber(argument);
-    if (!v) return commandError(TurntableError::BadArgument, "bad argument: " + printableText(argument));
-    if (std::string problem = valueRangeProblem(kind, *v); !problem.empty())
-        return commandError(TurntableError::BadArgument, "bad argument: " + printableText(argument) + problem);
+TurntableCommandParse unexpectedArgument(std::string_view token) {
+    return commandError(TurntableError::BadArgument, "bad argument: unexpected " + echoText(token));
+}
+
+// The argument is the first token after the command word; a second token is one too many.
+TurntableCommandParse parseValueCommand(TurntableCommandKind kind, std::string_view rest) {
+    const CommandWords w = splitCommandWord(rest);
+    if (w.word.empty()) return commandError(TurntableError::BadArgument, "bad argument: missing value");
+    const std::optional<double> v = parseFiniteNumber(w.word);
+    if (!v) return commandError(TurntableError::BadArgument, "bad argument: " + echoText(w.word));
+    if (!w.rest.empty()) return unexpectedArgument(splitCommandWord(w.rest).word);
+    if (std::string problem = valueRangeProblem(kind, *v, w.word); !problem.empty())
+        return commandError(TurntableError::BadArgument, std::move(problem));
     TurntableCommandParse p;
     p.command = TurntableCommand{kind, *v};
     return p;
@@ -251,6 +258,43 @@ std::string lineTooLongText() {
     return "bad argument: line longer than " + std::to_string(kMaxLineBytes) + " bytes";
 }
 
+std::string formatFixed3(double v) {
+    std::array<char, 400> buf;  // the widest double in fixed notation is 309 digits
+    const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed, 3);
+    std::string s(buf.data(), r.ptr);
+    if (s == "-0.000") s.erase(0, 1);
+    return s;
+}
+
+std::string formatShortNumber(double v) {
+    std::array<char, 64> buf;  // 6 significant digits and an exponent always fit
+    const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 6);
+    return std::string(buf.data(), r.ptr);
+}
+
+std::string echoText(std::string_view bytes) {
+    std::string out;
+    const std::size_t n = std::min(bytes.size(), kMaxEchoChars);
+    out.reserve(n + 3);
+    for (std::size_t i = 0; i < n; ++i) out.push_back(isPrintable(bytes[i]) ? bytes[i] : '?');
+    if (bytes.size() > kMaxEchoChars) out += "...";
+    return out;
+}
+
+std::string accelerationRangeText(double degPerS2) {
+    return "bad argument: acceleration " + formatShortNumber(degPerS2) + " outside [" +
+           formatShortNumber(kMinAccelerationDeg) + ", " + formatShortNumber(kMaxAccelerationDeg) + "]";
+}
+
+std::string positionRangeText(std::string_view deg) {
+    return "bad argument: position " + std::string(deg) + " outside [0, 360)";
+}
+
+std::string watchdogRangeText(double seconds) {
+    return "bad argument: watchdog " + formatShortNumber(seconds) + " s outside [0, " +
+           formatShortNumber(kMaxWatchdogSeconds) + "]";
+}
+
 std::string formatTurntableCommand(const TurntableCommand& command) {
     const CommandSpec& spec = specOf(command.kind);
     std::string line(spec.word);
@@ -264,17 +308,17 @@ std::string formatTurntableCommand(const TurntableCommand& command) {
 TurntableCommandParse parseTurntableCommand(std::string_view rawLine) {
     const std::string_view line = stripLineTerminator(rawLine);
     if (line.size() > kMaxLineBytes) return commandError(TurntableError::BadArgument, lineTooLongText());
-    const CommandWords w = splitCommandWord(line);
-    if (w.word.empty()) return commandError(TurntableError::UnknownCommand, "unknown command: (empty line)");
+    const CommandWords w = splitCommandWord(trimCommandLine(line));
+    if (w.word.empty()) return commandError(TurntableError::UnknownCommand, "unknown command: empty line");
     for (const CommandSpec& spec : kCommands) {
         if (w.word != spec.word) continue;
         if (spec.takesValue) return parseValueCommand(spec.kind, w.rest);
-        if (!w.rest.empty()) return commandError(TurntableError::BadArgument, "bad argument: " + printableText(w.rest));
+        if (!w.rest.empty()) return unexpectedArgument(splitCommandWord(w.rest).word);
         TurntableCommandParse p;
         p.command = TurntableCommand{spec.kind, 0.0};
         return p;
     }
-    return commandError(TurntableError::UnknownCommand, "unknown command: " + printableText(w.word));
+    return commandError(TurntableError::UnknownCommand, "unknown command: " + echoText(w.word));
 }
 
 std::string_view turntableStateName(TurntableState state) {

@@ -11,8 +11,10 @@
 //  * Numbers are C-locale decimals (std::from_chars; an optional leading '+'); inf and nan are
 //    refused. Formatters write angles and rates with 3 decimals.
 //  * Replies are printable ASCII; any other byte makes the reply unknown. Texts that a
-//    formatter echoes (a bad command word, an identity) have such bytes escaped as \xHH, so a
-//    formatted line can never break the line framing.
+//    formatter writes into a line (an identity, an error text) have such bytes escaped as
+//    \xHH, so a formatted line can never break the line framing. What the turntable
+//    controller echoes of a bad command (echoText) is shorter: other bytes become '?', cut at
+//    kMaxEchoChars, as docs/protocol.md §2.1 says.
 //
 // Formatters return the line without its terminator; append kCommandTerminator (host) or
 // kReplyTerminator (controller) on the wire.
@@ -51,6 +53,11 @@ std::string printableText(std::string_view bytes, std::size_t limit = 64);
 
 /// The error text of an over-long line (LineSplitter cuts them, so no length is quoted).
 std::string lineTooLongText();
+
+/// Fixed 3 decimals, C locale; "-0.000" prints as "0.000".
+std::string formatFixed3(double v);
+/// At most 6 significant digits, C locale ("0.001", "100000", "1e+06").
+std::string formatShortNumber(double v);
 
 /// Splits a byte stream into lines. An over-long line is delivered cut to kMaxLineBytes + 1
 /// bytes, so the parsers refuse it, and the rest of it up to its '\n' is dropped: the buffer
@@ -104,6 +111,21 @@ enum class TurntableError : int {
 
 /// Longest accepted WDOG time, s (0 disarms the watchdog).
 inline constexpr double kMaxWatchdogSeconds = 3600.0;
+/// Accepted ACC range, deg/s^2: keeps every motion plan of a controller finite.
+inline constexpr double kMinAccelerationDeg = 1e-3;
+inline constexpr double kMaxAccelerationDeg = 1e5;
+/// Characters of a bad command that the controller echoes in its error text.
+inline constexpr std::size_t kMaxEchoChars = 32;
+
+/// A bad command's text as the controller echoes it (docs/protocol.md §2.1): printable ASCII,
+/// every other byte as '?', cut at kMaxEchoChars characters with "..." after the cut.
+std::string echoText(std::string_view bytes);
+
+/// The ERR 2 texts of values outside the ranges of docs/protocol.md §2.1, written once for the
+/// command parser and the simulated controller's typed commands.
+std::string accelerationRangeText(double degPerS2);  ///< "bad argument: acceleration 0 outside [0.001, 100000]"
+std::string positionRangeText(std::string_view deg);  ///< "bad argument: position 360 outside [0, 360)"
+std::string watchdogRangeText(double seconds);        ///< "bad argument: watchdog 3601 s outside [0, 3600]"
 
 /// "ID?", "RATE 10.000", "ACC 5.000", "STOP", "HOME", "POS 123.456", "STAT?", "ERR?", "WDOG 3.000".
 /// POS is wrapped into [0, 360) after rounding, so it is always acceptable.
@@ -117,9 +139,11 @@ struct TurntableCommandParse {
     bool ok() const { return command.has_value(); }
 };
 
-/// Parse one command line. Arguments: RATE any finite number, ACC > 0, POS in [0, 360),
-/// WDOG in [0, kMaxWatchdogSeconds];
-/// commands without an argument refuse one (ERR 2).
+/// Parse one command line, with the error texts of docs/protocol.md §2.1: "unknown command:
+/// empty line", "unknown command: <word>", "bad argument: missing value", "bad argument:
+/// <token>", "bad argument: unexpected <token>", the range texts above, and lineTooLongText().
+/// Ranges: RATE any finite number (the controller applies its own limit), ACC in
+/// [kMinAccelerationDeg, kMaxAccelerationDeg], POS in [0, 360), WDOG in [0, kMaxWatchdogSeconds].
 TurntableCommandParse parseTurntableCommand(std::string_view line);
 
 // ---- turntable replies -------------------------------------------------------------------

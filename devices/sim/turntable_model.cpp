@@ -1,11 +1,9 @@
 #include "devices/sim/turntable_model.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <system_error>
 #include <utility>
 
 #include "core/units.h"
@@ -22,89 +20,10 @@ constexpr double kLimitSlack = 1e-12;
 // "can we still stop before it" test, so that rounding never sends HOME round a full turn.
 constexpr double kAngleTolerance = 1e-9;
 
-constexpr double kMinAccel = TurntableModel::kMinAccelerationDeg * kDegToRad;
-constexpr double kMaxAccel = TurntableModel::kMaxAccelerationDeg * kDegToRad;
+constexpr double kMinAccel = protocol::kMinAccelerationDeg * kDegToRad;
+constexpr double kMaxAccel = protocol::kMaxAccelerationDeg * kDegToRad;
 
 double signOf(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
-
-// Error texts echo what the host sent; the echo must not break the one-line ASCII reply.
-std::string sanitize(std::string_view text) {
-    constexpr std::size_t kMaxEcho = 32;
-    std::string out;
-    const std::size_t n = std::min(text.size(), kMaxEcho);
-    out.reserve(n + 3);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        out.push_back(c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?');
-    }
-    if (text.size() > kMaxEcho) out += "...";
-    return out;
-}
-
-// to_chars, not printf: the emulator runs inside a QCoreApplication, which sets the user's
-// locale, and a decimal comma would break the wire format.
-std::string fixed3(double v) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
-    if (r.ec != std::errc()) return "nan";
-    std::string s(buf, r.ptr);
-    if (s == "-0.000") s = "0.000";
-    return s;
-}
-
-std::string shortNumber(double v) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-    if (r.ec != std::errc()) return "?";
-    return std::string(buf, r.ptr);
-}
-
-std::string hexUpper(std::uint32_t v) {
-    char buf[16];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, 16);
-    std::string s(buf, r.ptr);
-    for (char& c : s)
-        if (c >= 'a' && c <= 'f') c = static_cast<char>(c - 'a' + 'A');
-    return s;
-}
-
-bool isBlank(char c) { return c == ' ' || c == '\t'; }
-
-std::string_view trim(std::string_view s) {
-    auto edge = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
-    while (!s.empty() && edge(s.front())) s.remove_prefix(1);
-    while (!s.empty() && edge(s.back())) s.remove_suffix(1);
-    return s;
-}
-
-std::string_view nextToken(std::string_view& rest) {
-    while (!rest.empty() && isBlank(rest.front())) rest.remove_prefix(1);
-    std::size_t n = 0;
-    while (n < rest.size() && !isBlank(rest[n])) ++n;
-    const std::string_view token = rest.substr(0, n);
-    rest.remove_prefix(n);
-    return token;
-}
-
-// Decimal number, optional sign and exponent, finite, the whole token.
-bool parseNumber(std::string_view token, double& value) {
-    std::string_view digits = token;
-    if (!digits.empty() && digits.front() == '+') {
-        digits.remove_prefix(1);
-        if (!digits.empty() && digits.front() == '-') return false;
-    }
-    if (digits.empty()) return false;
-    // from_chars would accept "inf" and "nan" spelled out; they are not decimal numbers.
-    const char lead = digits.front() == '-' && digits.size() > 1 ? digits[1] : digits.front();
-    if (!((lead >= '0' && lead <= '9') || lead == '.')) return false;
-    double v = 0.0;
-    const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v,
-                                   std::chars_format::general);
-    if (r.ec != std::errc() || r.ptr != digits.data() + digits.size()) return false;
-    if (!std::isfinite(v)) return false;
-    value = v;
-    return true;
-}
 
 std::string_view faultText(TurntableFault f) {
     switch (f) {
@@ -376,8 +295,8 @@ TurntableResult TurntableModel::setRate(double rad_per_s) {
         return fail(TurntableError::BadArgument, "bad argument: rate not finite");
     if (std::abs(rad_per_s) > maxRate_ * (1.0 + kLimitSlack))
         return fail(TurntableError::BadArgument,
-                    "bad argument: rate " + shortNumber(rad_per_s * kRadToDeg) +
-                        " exceeds the limit " + fixed3(maxRate_ * kRadToDeg));
+                    "bad argument: rate " + protocol::formatShortNumber(rad_per_s * kRadToDeg) +
+                        " exceeds the limit " + protocol::formatFixed3(maxRate_ * kRadToDeg));
     if (auto r = motionAllowed(); !r.ok()) return fail(r.code, std::move(r.text));
     mode_ = Mode::Rate;
     commanded_ = rad_per_s;
@@ -387,10 +306,7 @@ TurntableResult TurntableModel::setRate(double rad_per_s) {
 
 TurntableResult TurntableModel::setAcceleration(double rad_per_s2) {
     if (!(rad_per_s2 >= kMinAccel * (1.0 - kLimitSlack) && rad_per_s2 <= kMaxAccel * (1.0 + kLimitSlack)))
-        return fail(TurntableError::BadArgument,
-                    "bad argument: acceleration " + shortNumber(rad_per_s2 * kRadToDeg) +
-                        " outside [" + shortNumber(kMinAccelerationDeg) + ", " +
-                        shortNumber(kMaxAccelerationDeg) + "]");
+        return fail(TurntableError::BadArgument, protocol::accelerationRangeText(rad_per_s2 * kRadToDeg));
     accel_ = rad_per_s2;
     // A ramp or move under way continues under the new limit; coasting is friction, not drive.
     switch (mode_) {
@@ -432,7 +348,7 @@ TurntableResult TurntableModel::home() {
 TurntableResult TurntableModel::moveTo(double rad) {
     if (!(rad >= 0.0 && rad < kTwoPi))
         return fail(TurntableError::BadArgument,
-                    "bad argument: position " + shortNumber(rad * kRadToDeg) + " outside [0, 360)");
+                    protocol::positionRangeText(protocol::formatShortNumber(rad * kRadToDeg)));
     if (auto r = motionAllowed(); !r.ok()) return fail(r.code, std::move(r.text));
     planMove(rad, Mode::Move);
     return {};
@@ -447,8 +363,7 @@ TurntableResult TurntableModel::takeLastError() {
 
 TurntableResult TurntableModel::setWatchdog(double seconds) {
     if (!(seconds >= 0.0 && seconds <= protocol::kMaxWatchdogSeconds))
-        return fail(TurntableError::BadArgument,
-                    "bad argument: watchdog " + shortNumber(seconds) + " s outside [0, 3600]");
+        return fail(TurntableError::BadArgument, protocol::watchdogRangeText(seconds));
     watchdog_s_ = seconds;
     silence_s_ = 0.0;
     return {};
@@ -465,7 +380,7 @@ void TurntableModel::hearNothingFor(double wall_s) {
     mode_ = Mode::Rate;
     commanded_ = 0.0;
     planRamp(0.0, accel_);
-    fail(TurntableError::WatchdogStop, "watchdog stop: no command for " + shortNumber(watchdog_s_) + " s");
+    fail(TurntableError::WatchdogStop, "watchdog stop: no command for " + protocol::formatShortNumber(watchdog_s_) + " s");
 }
 
 // ---- knobs -----------------------------------------------------------------------------
@@ -499,86 +414,37 @@ void TurntableModel::setMaxRate(double rad_per_s) {
 
 // ---- protocol edge ---------------------------------------------------------------------
 
-std::string TurntableModel::formatStat() const {
-    double deg = trueAngle() * kRadToDeg;
-    if (deg >= 360.0) deg -= 360.0;
-    std::string angle = fixed3(deg);
-    // Just below 360 rounds up to "360.000", outside the documented [0, 360).
-    if (angle == "360.000") angle = "0.000";
-    std::string out = "STAT ";
-    out += turntableStateName(state());
-    out += ' ';
-    out += fixed3(trueRate() * kRadToDeg);
-    out += ' ';
-    out += angle;
-    out += ' ';
-    out += hexUpper(faults_);
-    return out;
-}
-
 std::string TurntableModel::handleLine(std::string_view line) {
+    using Kind = protocol::TurntableCommandKind;
     auto reply = [](const TurntableResult& r) {
-        return r.ok() ? std::string("OK") : "ERR " + std::to_string(static_cast<int>(r.code)) + " " + r.text;
+        return r.ok() ? protocol::formatOkReply() : protocol::formatErrorReply(r.code, r.text);
     };
-    auto error = [&](TurntableError code, std::string text) { return reply(fail(code, std::move(text))); };
 
     // Any line, even a bad one, shows the host is alive.
     silence_s_ = 0.0;
     watchdogTripped_ = false;
-    if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.size() > kMaxLineLength)
-        return error(TurntableError::BadArgument,
-                     "bad argument: line longer than " + std::to_string(kMaxLineLength) + " bytes");
+    const protocol::TurntableCommandParse parsed = protocol::parseTurntableCommand(line);
+    if (!parsed.ok()) return reply(fail(parsed.error, parsed.errorText));
 
-    std::string_view rest = trim(line);
-    const std::string_view command = nextToken(rest);
-    if (command.empty()) return error(TurntableError::UnknownCommand, "unknown command: empty line");
-    const std::string_view argument = nextToken(rest);
-    const std::string_view extra = nextToken(rest);
-
-    enum class Arg { None, Number };
-    struct Entry {
-        std::string_view name;
-        Arg arg;
-    };
-    static constexpr Entry kCommands[] = {
-        {"ID?", Arg::None},    {"RATE", Arg::Number}, {"ACC", Arg::Number}, {"STOP", Arg::None},
-        {"HOME", Arg::None},   {"POS", Arg::Number},  {"STAT?", Arg::None}, {"ERR?", Arg::None},
-        {"WDOG", Arg::Number},
-    };
-    const Entry* entry = nullptr;
-    for (const Entry& e : kCommands)
-        if (e.name == command) entry = &e;
-    if (entry == nullptr) return error(TurntableError::UnknownCommand, "unknown command: " + sanitize(command));
-
-    double value = 0.0;
-    if (entry->arg == Arg::Number) {
-        if (argument.empty()) return error(TurntableError::BadArgument, "bad argument: missing value");
-        if (!parseNumber(argument, value))
-            return error(TurntableError::BadArgument, "bad argument: " + sanitize(argument));
-        if (!extra.empty()) return error(TurntableError::BadArgument, "bad argument: unexpected " + sanitize(extra));
-    } else if (!argument.empty()) {
-        return error(TurntableError::BadArgument, "bad argument: unexpected " + sanitize(argument));
+    const double value = parsed.command->value;
+    switch (parsed.command->kind) {
+        case Kind::Identify: return protocol::formatIdentityReply(cfg_.identity);
+        case Kind::QueryStatus:
+            return protocol::formatStatusReply({state(), trueRate() * kRadToDeg, trueAngle() * kRadToDeg, faults_});
+        case Kind::QueryError: {
+            const TurntableResult last = takeLastError();
+            return protocol::formatErrorReply(last.code, last.text);
+        }
+        case Kind::SetRate: return reply(setRate(value * kDegToRad));
+        case Kind::SetAcceleration: return reply(setAcceleration(value * kDegToRad));
+        case Kind::Stop: return reply(stop());
+        case Kind::Home: return reply(home());
+        case Kind::Watchdog: return reply(setWatchdog(value));
+        // The parser checked [0, 360) in degrees, where the contract states it; the conversion
+        // of a value just below 360 may round to 2*pi, which is the same angle as 0.
+        case Kind::MoveTo: return reply(moveTo(units::wrapTwoPi(value * kDegToRad)));
     }
-
-    const std::string_view name = entry->name;
-    if (name == "ID?") return "ID " + cfg_.identity;
-    if (name == "STAT?") return formatStat();
-    if (name == "ERR?") {
-        const TurntableResult last = takeLastError();
-        return "ERR " + std::to_string(static_cast<int>(last.code)) + " " + last.text;
-    }
-    if (name == "RATE") return reply(setRate(value * kDegToRad));
-    if (name == "ACC") return reply(setAcceleration(value * kDegToRad));
-    if (name == "STOP") return reply(stop());
-    if (name == "HOME") return reply(home());
-    if (name == "WDOG") return reply(setWatchdog(value));
-    // POS: range checked in degrees, where the contract states it; the conversion of a value
-    // just below 360 may round to 2*pi, which is the same angle as 0.
-    if (!(value >= 0.0 && value < 360.0))
-        return error(TurntableError::BadArgument, "bad argument: position " + sanitize(argument) + " outside [0, 360)");
-    return reply(moveTo(units::wrapTwoPi(value * kDegToRad)));
+    return reply(fail(TurntableError::UnknownCommand, "unknown command"));  // not reached: every kind is served
 }
 
 }  // namespace nf::devicesim

@@ -10,7 +10,8 @@
 // Units: SI everywhere in the typed API (rad, rad/s, rad/s^2, s). Degrees exist only in
 // handleLine(), the protocol edge, and in the human-readable error texts that go on the wire.
 //
-// Choices the protocol document leaves open (proposed for docs/protocol.md §2):
+// Choices the protocol document now states (docs/protocol.md §2.1; the line syntax and its
+// texts live in devices/protocol/turntable_line.*):
 //  * Commands are case-sensitive upper case; anything else is ERR 1. Surrounding spaces, tabs
 //    and a trailing "\r" are ignored; tokens are separated by runs of spaces or tabs.
 //  * A line longer than 256 bytes (terminator excluded) is ERR 2 before it is parsed; an empty
@@ -108,13 +109,9 @@ public:
         double start_angle = 0.0;                ///< rad
     };
 
-    /// Accepted ACC range at the protocol edge, deg/s^2: keeps every plan duration finite.
-    static constexpr double kMinAccelerationDeg = 1e-3;
-    static constexpr double kMaxAccelerationDeg = 1e5;  // as core's validate(TableErrors)
     /// Highest rate limit the model accepts, rad/s (~57 000 deg/s): keeps every plan finite.
+    /// (The ACC range and the line length are the protocol's: devices/protocol/turntable_line.h.)
     static constexpr double kMaxRateLimit = 1000.0;
-    /// Longest accepted line, bytes, terminator excluded.
-    static constexpr std::size_t kMaxLineLength = 256;
 
     TurntableModel();
     /// Throws std::invalid_argument for rates or decelerations that are not finite and > 0, a
@@ -125,6 +122,8 @@ public:
     // ---- protocol edge -------------------------------------------------------------------
     /// Execute one command line (with or without its "\n" / "\r\n") and return the single reply
     /// line, without terminator (the caller appends "\r\n"). Never throws for any input bytes.
+    /// Lines are parsed and replies formatted by the protocol library (protocol::
+    /// parseTurntableCommand, format*Reply), so the texts are those of docs/protocol.md §2.
     std::string handleLine(std::string_view line);
 
     // ---- typed commands (SI) -------------------------------------------------------------
@@ -209,7 +208,6 @@ private:
     void tripFault(TurntableFault fault);
     TurntableResult fail(TurntableError code, std::string text);
     TurntableResult motionAllowed() const;
-    std::string formatStat() const;
 
     Config cfg_;
     double maxRate_ = 0.0;

@@ -91,25 +91,34 @@ TEST(TurntableCommands, BadInputGetsTheRightError) {
     const std::vector<Case> cases = {
         {"FOO", TurntableError::UnknownCommand, "unknown command: FOO"},
         {"rate 10", TurntableError::UnknownCommand, "unknown command: rate"},
-        {"", TurntableError::UnknownCommand, "unknown command: (empty line)"},
-        {" \t\r\n", TurntableError::UnknownCommand, "unknown command: (empty line)"},
-        {"R\xC3\x84TE 1", TurntableError::UnknownCommand, "unknown command: R\\xC3\\x84TE"},
-        {std::string("ID?\0", 4), TurntableError::UnknownCommand, "unknown command: ID?\\x00"},
+        {"", TurntableError::UnknownCommand, "unknown command: empty line"},
+        {" \t\r\n", TurntableError::UnknownCommand, "unknown command: empty line"},
+        {"R\xC3\x84TE 1", TurntableError::UnknownCommand, "unknown command: R??TE"},
+        {std::string("ID?\0", 4), TurntableError::UnknownCommand, "unknown command: ID??"},
         {"RATE abc", TurntableError::BadArgument, "bad argument: abc"},
         {"RATE", TurntableError::BadArgument, "bad argument: missing value"},
         {"RATE inf", TurntableError::BadArgument, "bad argument: inf"},
         {"RATE -nan", TurntableError::BadArgument, "bad argument: -nan"},
         {"RATE 1e400", TurntableError::BadArgument, "bad argument: 1e400"},
         {"RATE 1,5", TurntableError::BadArgument, "bad argument: 1,5"},  // C locale only
-        {"RATE 1 2", TurntableError::BadArgument, "bad argument: 1 2"},
+        {"RATE 1 2", TurntableError::BadArgument, "bad argument: unexpected 2"},
         {"RATE ++1", TurntableError::BadArgument, "bad argument: ++1"},
-        {"ACC 0", TurntableError::BadArgument, "bad argument: 0 (acceleration must be > 0)"},
-        {"ACC -2", TurntableError::BadArgument, "bad argument: -2 (acceleration must be > 0)"},
-        {"POS 360", TurntableError::BadArgument, "bad argument: 360 (angle must be in [0, 360))"},
-        {"POS -0.5", TurntableError::BadArgument, "bad argument: -0.5 (angle must be in [0, 360))"},
-        {"STOP 5", TurntableError::BadArgument, "bad argument: 5"},
-        {"HOME now please", TurntableError::BadArgument, "bad argument: now please"},
-        {"RATE \x7F", TurntableError::BadArgument, "bad argument: \\x7F"},
+        {"ACC 0", TurntableError::BadArgument, "bad argument: acceleration 0 outside [0.001, 100000]"},
+        {"ACC -2", TurntableError::BadArgument, "bad argument: acceleration -2 outside [0.001, 100000]"},
+        {"POS 360", TurntableError::BadArgument, "bad argument: position 360 outside [0, 360)"},
+        {"POS -0.5", TurntableError::BadArgument, "bad argument: position -0.5 outside [0, 360)"},
+        {"STOP 5", TurntableError::BadArgument, "bad argument: unexpected 5"},
+        {"HOME now please", TurntableError::BadArgument, "bad argument: unexpected now"},
+        {"RATE \x7F", TurntableError::BadArgument, "bad argument: ?"},
+        // The rest of docs/protocol.md §2.1: the ACC and WDOG ranges, the echo cut at 32 characters.
+        {"ACC 1e6", TurntableError::BadArgument, "bad argument: acceleration 1e+06 outside [0.001, 100000]"},
+        {"ACC 0.0009", TurntableError::BadArgument, "bad argument: acceleration 0.0009 outside [0.001, 100000]"},
+        {"WDOG 3601", TurntableError::BadArgument, "bad argument: watchdog 3601 s outside [0, 3600]"},
+        {"WDOG -1", TurntableError::BadArgument, "bad argument: watchdog -1 s outside [0, 3600]"},
+        {"RATE abc def", TurntableError::BadArgument, "bad argument: abc"},  // the value is judged first
+        {"\rSTAT? x\r", TurntableError::BadArgument, "bad argument: unexpected x"},
+        {std::string(40, 'Q'), TurntableError::UnknownCommand, "unknown command: " + std::string(32, 'Q') + "..."},
+        {std::string(32, 'Q'), TurntableError::UnknownCommand, "unknown command: " + std::string(32, 'Q')},
     };
     for (const Case& c : cases) {
         const TurntableCommandParse p = parseTurntableCommand(c.line);
@@ -293,6 +302,18 @@ TEST(LineSyntax, PrintableTextEscapesAndCuts) {
     EXPECT_EQ(printableText("ab\x01\x02", 9), "ab\\x01...");  // an escape is never split
     EXPECT_EQ(printableText("ab\x01\x02", 8), "ab...");
     EXPECT_EQ(printableText("abcdef", 2), "");  // too narrow even for the ellipsis
+}
+
+TEST(LineSyntax, EchoTextIsPrintableAndCutAt32Characters) {
+    // docs/protocol.md §2.1: "Echoed text is printable ASCII (others become ?), cut at 32 characters."
+    EXPECT_EQ(echoText("FOO"), "FOO");
+    EXPECT_EQ(echoText(std::string("F\x01O\xFF", 4)), "F?O?");
+    EXPECT_EQ(echoText(std::string("a\0b", 3)), "a?b");
+    EXPECT_EQ(echoText("\t\x7F"), "??");
+    EXPECT_EQ(echoText(std::string(32, 'x')), std::string(32, 'x'));  // fits: no ellipsis
+    EXPECT_EQ(echoText(std::string(33, 'x')), std::string(32, 'x') + "...");
+    EXPECT_EQ(echoText(std::string(10000, '\xC3')), std::string(32, '?') + "...");
+    EXPECT_EQ(echoText(""), "");
 }
 
 TEST(LineSyntax, NumbersAreFiniteCLocaleDecimals) {

@@ -150,6 +150,38 @@ TEST(TurntableModel, ErrorEchoIsSanitisedAndShort) {
               "ERR 2 bad argument: " + std::string(32, '9') + "...");
 }
 
+// The controller speaks through the protocol library: every refusal is the library's parse
+// of the line, formatted by the library, and both give the texts docs/protocol.md §2.1 states.
+TEST(TurntableModel, RefusalsAreTheTextsOfTheProtocolDocument) {
+    struct Case {
+        std::string line, reply;
+    };
+    const std::vector<Case> cases = {
+        {"", "ERR 1 unknown command: empty line"},
+        {" \t\r", "ERR 1 unknown command: empty line"},
+        {"rate 10", "ERR 1 unknown command: rate"},
+        {std::string("F\x01O\xFF"), "ERR 1 unknown command: F?O?"},
+        {std::string(40, 'A'), "ERR 1 unknown command: " + std::string(32, 'A') + "..."},
+        {"RATE abc", "ERR 2 bad argument: abc"},
+        {"RATE", "ERR 2 bad argument: missing value"},
+        {"RATE 10 20", "ERR 2 bad argument: unexpected 20"},
+        {"STOP now please", "ERR 2 bad argument: unexpected now"},
+        {"RATE " + std::string(40, '9') + "x", "ERR 2 bad argument: " + std::string(32, '9') + "..."},
+        {"ACC 0", "ERR 2 bad argument: acceleration 0 outside [0.001, 100000]"},
+        {"POS 360", "ERR 2 bad argument: position 360 outside [0, 360)"},
+        {"WDOG 3601", "ERR 2 bad argument: watchdog 3601 s outside [0, 3600]"},
+        {std::string(300, 'A'), "ERR 2 bad argument: line longer than 256 bytes"},
+    };
+    for (const Case& c : cases) {
+        TurntableModel m;
+        EXPECT_EQ(m.handleLine(c.line), c.reply) << c.line;
+        const nf::protocol::TurntableCommandParse p = nf::protocol::parseTurntableCommand(c.line);
+        ASSERT_FALSE(p.ok()) << c.line;
+        EXPECT_EQ(nf::protocol::formatErrorReply(p.error, p.errorText), c.reply) << c.line;
+        EXPECT_EQ(m.handleLine("ERR?"), c.reply) << c.line;  // and it is the last error
+    }
+}
+
 // ---- error codes -----------------------------------------------------------------------
 
 TEST(TurntableModel, BadArguments) {
