@@ -3,34 +3,38 @@
 #
 # nf_protocol: the wire formats of docs/protocol.md as plain C++ (no Qt), so that the codecs
 # are fuzzed and benchmarked on their own; nf_devicesim: Qt-free device models (simulated
-# turntable controller, acquisition board) that the simulated backend and the pty emulator share.
-file(GLOB NF_PROTOCOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/protocol/*.cpp)
-if(NF_PROTOCOL_SOURCES)
-  add_library(nf_protocol STATIC ${NF_PROTOCOL_SOURCES})
-  target_include_directories(nf_protocol PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(nf_protocol PUBLIC nf_core)
-endif()
+# turntable controller and its responder, acquisition board) that the simulated backend and
+# the pty emulator share.
+add_library(nf_protocol STATIC
+  protocol/gyro_decoder.cpp protocol/gyro_decoder.h
+  protocol/gyro_frame.cpp protocol/gyro_frame.h
+  protocol/turntable_line.cpp protocol/turntable_line.h)
+target_include_directories(nf_protocol PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nf_protocol PUBLIC nf_core)
 
-file(GLOB NF_DEVICESIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
-if(NF_DEVICESIM_SOURCES)
-  add_library(nf_devicesim STATIC ${NF_DEVICESIM_SOURCES})
-  target_include_directories(nf_devicesim PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(nf_devicesim PUBLIC nf_protocol nf_core)
-endif()
+add_library(nf_devicesim STATIC
+  sim/board_engine.cpp sim/board_engine.h
+  sim/simulated_world.cpp sim/simulated_world.h
+  sim/turntable_model.cpp sim/turntable_model.h
+  sim/turntable_responder.cpp sim/turntable_responder.h)
+target_include_directories(nf_devicesim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nf_devicesim PUBLIC nf_protocol nf_core)
 
 # nf_devices: the Qt side (QtCore + QtSerialPort, no widgets): the Turntable and Acquisition
-# interfaces, the protocol drivers over a Link, serial and simulated links, the pty endpoint.
-file(GLOB NF_DEVICES_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/link/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/client/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/simulated/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/pty/*.cpp)
-file(GLOB NF_DEVICES_HEADERS CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/link/*.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/client/*.h ${CMAKE_CURRENT_SOURCE_DIR}/simulated/*.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/pty/*.h)
-if(TARGET nf_protocol AND TARGET nf_devicesim)
-  add_library(nf_devices STATIC ${NF_DEVICES_SOURCES} ${NF_DEVICES_HEADERS})
-  set_target_properties(nf_devices PROPERTIES AUTOMOC ON)
-  target_include_directories(nf_devices PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(nf_devices PUBLIC nf_devicesim nf_protocol nf_core Qt6::Core Qt6::SerialPort util)
-endif()
+# interfaces, the protocol drivers over a Link, serial and simulated links, the pty endpoint
+# and the emulator that serves a simulated world on two ptys.
+add_library(nf_devices STATIC
+  acquisition.h turntable.h
+  device_factory.cpp device_factory.h
+  logging.cpp logging.h
+  client/command_queue.h
+  client/protocol_acquisition.cpp client/protocol_acquisition.h
+  client/protocol_turntable.cpp client/protocol_turntable.h
+  emulator/emulator.cpp emulator/emulator.h
+  link/link.h
+  link/serial_link.cpp link/serial_link.h
+  pty/pty_endpoint.cpp pty/pty_endpoint.h
+  simulated/simulated_instrument.cpp simulated/simulated_instrument.h)
+set_target_properties(nf_devices PROPERTIES AUTOMOC ON)
+target_include_directories(nf_devices PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nf_devices PUBLIC nf_devicesim nf_protocol nf_core Qt6::Core Qt6::SerialPort util)

@@ -1,56 +1,23 @@
 // northfinder-cli emulate: both instruments on pseudo-terminals, from the simulator, speaking
-// the real protocols in real time (or accelerated), until interrupted.
+// the real protocols in real time (or accelerated), until interrupted. The machinery is
+// devices::Emulator; this file reads the options and runs it.
 #include <QCommandLineParser>
 #include <QCoreApplication>
-#include <QElapsedTimer>
 #include <QTimer>
 
-#include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 
 #include "cli_common.h"
 #include "commands.h"
-#include "core/units.h"
-#include "devices/pty/pty_endpoint.h"
-#include "devices/sim/simulated_world.h"
+#include "devices/emulator/emulator.h"
 
 namespace nf::cli {
 namespace {
 
 std::atomic<bool> interrupted{false};
 void onSignal(int) { interrupted = true; }
-
-// The controller's side of the turntable pty: command lines in, reply lines out after the
-// model's reply delay, none while it is stalled.
-class TurntablePort : public QObject {
-public:
-    TurntablePort(devices::PtyEndpoint& pty, devicesim::TurntableModel& model, double timeScale)
-        : pty_(pty), model_(model), timeScale_(timeScale) {
-        connect(&pty_, &devices::PtyEndpoint::received, this, [this](const QByteArray& b) { onBytes(b); });
-    }
-
-private:
-    void onBytes(const QByteArray& bytes) {
-        buffer_ += bytes;
-        int nl;
-        while ((nl = buffer_.indexOf('\n')) >= 0) {
-            const QByteArray line = buffer_.left(nl);
-            buffer_.remove(0, nl + 1);
-            if (model_.stalled()) continue;
-            const QByteArray reply = QByteArray::fromStdString(model_.handleLine(line.toStdString())) + "\r\n";
-            const int ms = static_cast<int>(std::lround(model_.replyDelay() * 1000.0 / timeScale_));
-            QTimer::singleShot(ms, this, [this, reply] { pty_.write(reply); });
-        }
-        if (buffer_.size() > 4096) buffer_.clear();  // no line end in sight: a babbling host
-    }
-    devices::PtyEndpoint& pty_;
-    devicesim::TurntableModel& model_;
-    double timeScale_;
-    QByteArray buffer_;
-};
 
 double optionalNumber(const QCommandLineParser& p, const char* name, double fallback) {
     return p.isSet(name) ? readNumber(p, name) : fallback;
@@ -87,89 +54,54 @@ int runEmulate(const QStringList& args) {
     const double timeScale = optionalNumber(p, "time-scale", 1.0);
     if (!(timeScale > 0 && timeScale <= 1000)) throw UsageError{"--time-scale: must be in (0, 1000]"};
 
-    devicesim::SimulatedWorld world(config);
-    devicesim::BoardFaults& faults = world.board().faults();
-    faults.dropFraction = optionalNumber(p, "drop", 0.0);
-    faults.corruptFraction = optionalNumber(p, "corrupt", 0.0);
-    faults.garbageFraction = optionalNumber(p, "garbage", 0.0);
-    for (double f : {faults.dropFraction, faults.corruptFraction, faults.garbageFraction})
+    devices::EmulatorOptions o;
+    o.turntableLink = p.value("turntable-link");
+    o.gyroLink = p.value("gyro-link");
+    o.timeScale = timeScale;
+    o.boardFaults.dropFraction = optionalNumber(p, "drop", 0.0);
+    o.boardFaults.corruptFraction = optionalNumber(p, "corrupt", 0.0);
+    o.boardFaults.garbageFraction = optionalNumber(p, "garbage", 0.0);
+    for (double f : {o.boardFaults.dropFraction, o.boardFaults.corruptFraction, o.boardFaults.garbageFraction})
         if (!(f >= 0 && f <= 1)) throw UsageError{"--drop, --corrupt, --garbage: fractions in [0, 1]"};
-    world.turntable().setReplyDelay(optionalNumber(p, "reply-delay", 0.0) * 1e-3);
-    world.turntable().setRefuseCommands(p.isSet("turntable-refuse"));
+    o.replyDelay_s = optionalNumber(p, "reply-delay", 0.0) * 1e-3;
+    o.turntableRefuses = p.isSet("turntable-refuse");
+    // Scheduled faults, in wall-clock seconds from the start (read before the event loop runs:
+    // nothing may throw from inside it).
+    o.replugAfter_s = optionalNumber(p, "replug-after", -1.0);
+    auto after = [&](const char* option) {
+        if (!p.isSet(option)) return -1.0;
+        const double s = readNumber(p, option);
+        if (!(s >= 0)) throw UsageError{QStringLiteral("--%1: must be >= 0").arg(option)};
+        return s;
+    };
+    o.unplugAfter_s = after("unplug-after");
+    o.stallBoardAfter_s = after("stall-board-after");
+    o.stallTurntableAfter_s = after("stall-turntable-after");
+    o.turntableFaultAfter_s = after("turntable-fault-after");
+    o.exitAfter_s = after("exit-after");
 
-    devices::PtyEndpoint turntablePty, boardPty;
-    const QString boardLink = p.value("gyro-link");
-    if (QString e = turntablePty.open(p.value("turntable-link")); !e.isEmpty()) return failure("emulate", e);
-    if (QString e = boardPty.open(boardLink); !e.isEmpty()) return failure("emulate", e);
-    TurntablePort turntablePort(turntablePty, world.turntable(), timeScale);
-    std::vector<std::uint8_t> out;
-    QObject::connect(&boardPty, &devices::PtyEndpoint::received, [&](const QByteArray& b) {
-        out.clear();
-        world.board().receive(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(b.constData()),
-                                                            static_cast<std::size_t>(b.size())),
-                              out);
-        if (!out.empty() && !faults.stalled)
-            boardPty.write(QByteArray(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size())));
-    });
-    std::printf("turntable: %s -> %s\ngyro: %s -> %s\n", p.value("turntable-link").toUtf8().constData(),
-                turntablePty.slavePath().toUtf8().constData(), boardLink.toUtf8().constData(),
-                boardPty.slavePath().toUtf8().constData());
-    std::fflush(stdout);
+    devices::Emulator emulator(config, o);
+    if (QString e = emulator.start(); !e.isEmpty()) return failure("emulate", e);
+    auto print = [](const QString& line) {
+        std::printf("%s\n", line.toUtf8().constData());
+        std::fflush(stdout);
+    };
+    print(QStringLiteral("turntable: %1 -> %2").arg(o.turntableLink, emulator.turntablePty()));
+    print(QStringLiteral("gyro: %1 -> %2").arg(o.gyroLink, emulator.gyroPty()));
+    QObject::connect(&emulator, &devices::Emulator::status, print);
+    QObject::connect(&emulator, &devices::Emulator::problem,
+                     [](const QString& m) { std::fprintf(stderr, "%s\n", m.toUtf8().constData()); });
+    QObject::connect(&emulator, &devices::Emulator::finished, [] { interrupted = true; });
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    QElapsedTimer wall;
-    wall.start();
-    qint64 last = 0;
-    QTimer tick;
-    tick.setTimerType(Qt::PreciseTimer);
-    tick.setInterval(2);
-    QObject::connect(&tick, &QTimer::timeout, [&] {
-        const qint64 now = wall.nsecsElapsed();
-        const double dt = std::min(0.25, static_cast<double>(now - last) * 1e-9);
-        last = now;
-        out.clear();
-        world.advance(dt * timeScale, out);
-        world.turntable().hearNothingFor(dt);  // the controller's watchdog counts real time
-        if (!out.empty() && boardPty.isOpen())
-            boardPty.write(QByteArray(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size())));
-    });
-    tick.start();
-
-    // Scheduled faults, in wall-clock seconds from the start (read before the event loop runs:
-    // nothing may throw from inside it).
-    const double replugAfter = optionalNumber(p, "replug-after", -1.0);
-    auto at = [&](const char* option, auto action) {
-        if (!p.isSet(option)) return;
-        const double s = readNumber(p, option);
-        if (!(s >= 0)) throw UsageError{QStringLiteral("--%1: must be >= 0").arg(option)};
-        QTimer::singleShot(static_cast<int>(s * 1000), action);
-    };
-    at("unplug-after", [&] {
-        boardPty.close();
-        std::printf("gyro: unplugged\n");
-        std::fflush(stdout);
-        if (replugAfter >= 0) {
-            QTimer::singleShot(static_cast<int>(replugAfter * 1000), [&] {
-                if (QString e = boardPty.open(boardLink); !e.isEmpty()) std::fprintf(stderr, "replug: %s\n", e.toUtf8().constData());
-                std::printf("gyro: replugged -> %s\n", boardPty.slavePath().toUtf8().constData());
-                std::fflush(stdout);
-            });
-        }
-    });
-    at("stall-board-after", [&] { faults.stalled = true; });
-    at("stall-turntable-after", [&] { world.turntable().setStalled(true); });
-    at("turntable-fault-after", [&] { world.turntable().injectFault(devicesim::TurntableFault::Drive); });
-    at("exit-after", [] { interrupted = true; });
-
     QTimer watch;
     QObject::connect(&watch, &QTimer::timeout, [] {
         if (interrupted) QCoreApplication::quit();
     });
     watch.start(50);
     QCoreApplication::exec();
-    turntablePty.close();
-    boardPty.close();
+    emulator.stop();
     return 0;
 }
 

@@ -10,8 +10,11 @@ BoardEngine::BoardEngine(const SimulationConfig& config, TableMotion* motion, st
     : config_(config), motion_(motion), identity_(std::move(identity)), faultRng_(config.seed ^ 0xB0A2Dull) {}
 
 void BoardEngine::receive(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out) {
+    const std::size_t before = out.size();
     lines_.feed(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
                 [&](std::string_view line) { handleCommand(std::string(line), out); });
+    // A hung board still acts on what it hears but answers nothing.
+    if (faults_.stalled) out.resize(before);
 }
 
 void BoardEngine::handleCommand(const std::string& line, std::vector<std::uint8_t>& out) {

@@ -31,7 +31,8 @@ public:
     /// `motion` drives the table (not owned); config supplies site, instrument, gyro errors.
     BoardEngine(const SimulationConfig& config, TableMotion* motion, std::string identity);
 
-    /// Bytes from the host (command lines, possibly split anywhere); replies are appended.
+    /// Bytes from the host (command lines, possibly split anywhere); replies are appended
+    /// (none while faults().stalled: the commands still take effect).
     void receive(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out);
     /// Advance simulated time; while streaming the table moves through the simulator and the
     /// frames due are appended. Returns false when not streaming (the caller moves the table).

@@ -1,5 +1,7 @@
 #include "devices/sim/simulated_world.h"
 
+#include <algorithm>
+
 namespace nf::devicesim {
 
 TableMotion::Step ModelMotion::advance(double h) {
@@ -33,6 +35,12 @@ void SimulatedWorld::advance(double dt, std::vector<std::uint8_t>& boardOut) {
     // then lags the clock by less than one sample interval); otherwise it moves on its own.
     if (board_->advance(dt, boardOut)) return;
     turntable_.advance(dt);
+}
+
+void SimulatedWorld::advanceWall(double wall_s, double timeScale, std::vector<std::uint8_t>& boardOut) {
+    const double dt = std::min(kMaxWallStep_s, wall_s);
+    advance(dt * timeScale, boardOut);
+    turntable_.hearNothingFor(dt);
 }
 
 }  // namespace nf::devicesim

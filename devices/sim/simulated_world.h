@@ -37,6 +37,12 @@ public:
 
     /// Advance the whole instrument by dt of simulated time; board frames are appended.
     void advance(double dt, std::vector<std::uint8_t>& boardOut);
+    /// Longest wall-clock step advanceWall() takes: a stalled event loop (debugger, suspended
+    /// laptop) must not make the simulation leap.
+    static constexpr double kMaxWallStep_s = 0.25;
+    /// Advance by wall_s of wall-clock time (cut to kMaxWallStep_s) at timeScale simulated
+    /// seconds per second; the controller's watchdog counts the wall time, not the simulated.
+    void advanceWall(double wall_s, double timeScale, std::vector<std::uint8_t>& boardOut);
     double time() const { return time_; }
 
 private:

@@ -2,6 +2,8 @@
 
 #include <QPointer>
 
+#include "devices/logging.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -10,7 +12,8 @@ namespace nf::devices {
 // ---- turntable link ----------------------------------------------------------------------
 
 SimulatedTurntableLink::SimulatedTurntableLink(SimulatedInstrument* instrument, QObject* parent)
-    : Link(parent), instrument_(instrument) {}
+    : Link(parent), instrument_(instrument),
+      responder_(instrument->world().turntable(), instrument->timeScale()) {}
 
 bool SimulatedTurntableLink::open(QString*) {
     if (!open_) {
@@ -26,29 +29,24 @@ void SimulatedTurntableLink::close() {
         instrument_->linkClosed();
     }
     rx_.clear();
-    lineBuffer_.clear();
+    responder_.clear();
 }
 
 void SimulatedTurntableLink::write(const QByteArray& bytes) {
     if (!open_) return;
-    lineBuffer_ += bytes;
-    int nl;
-    while ((nl = lineBuffer_.indexOf('\n')) >= 0) {
-        const QByteArray line = lineBuffer_.left(nl);
-        lineBuffer_.remove(0, nl + 1);
-        devicesim::TurntableModel& model = instrument_->world().turntable();
-        if (model.stalled()) continue;  // a hung controller: no reply at all
-        const QByteArray reply = QByteArray::fromStdString(model.handleLine(line.toStdString())) + "\r\n";
-        // The reply comes after the model's delay, in simulated time, and always from the
-        // event loop (as a serial port's readyRead would).
-        const int ms = static_cast<int>(std::lround(model.replyDelay() * 1000.0 / instrument_->timeScale()));
+    responder_.receive(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                       [this](const devicesim::TurntableResponder::Reply& r) {
+        qCDebug(lcSim) << "simulated turntable replies" << QByteArray::fromStdString(r.line).trimmed() << "in"
+                       << r.delay.count() << "ms";
+        // Always from the event loop (as a serial port's readyRead would), after the delay.
         QPointer<SimulatedTurntableLink> self(this);
-        QTimer::singleShot(ms, this, [self, reply] {
+        const QByteArray reply = QByteArray::fromStdString(r.line);
+        QTimer::singleShot(r.delay, this, [self, reply] {
             if (!self || !self->open_) return;
             self->rx_ += reply;
             emit self->readyRead();
         });
-    }
+    });
 }
 
 QByteArray SimulatedTurntableLink::readAll() {
@@ -59,6 +57,7 @@ QByteArray SimulatedTurntableLink::readAll() {
 
 void SimulatedTurntableLink::unplug() {
     if (!open_) return;
+    qCDebug(lcSim) << "simulated turntable unplugged";
     close();
     emit disconnected(QStringLiteral("device disconnected (simulated turntable unplugged)"));
 }
@@ -91,7 +90,7 @@ void SimulatedBoardLink::write(const QByteArray& bytes) {
         std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
                                       static_cast<std::size_t>(bytes.size())),
         out);
-    if (out.empty() || instrument_->boardFaults().stalled) return;
+    if (out.empty()) return;
     QPointer<SimulatedBoardLink> self(this);
     QTimer::singleShot(0, this, [self, out] {
         if (self) self->deliver(out);
@@ -112,6 +111,7 @@ QByteArray SimulatedBoardLink::readAll() {
 
 void SimulatedBoardLink::unplug() {
     if (!open_) return;
+    qCDebug(lcSim) << "simulated acquisition board unplugged";
     close();
     emit disconnected(QStringLiteral("device disconnected (simulated acquisition board unplugged)"));
 }
@@ -144,6 +144,7 @@ SimulatedBoardLink* SimulatedInstrument::takeBoardLink() {
 
 void SimulatedInstrument::linkOpened() {
     if (openLinks_++ == 0) {
+        qCDebug(lcSim) << "simulated instrument starts its clock at" << timeScale_ << "x";
         wall_.start();
         lastWallNs_ = 0;
         timer_.start();
@@ -168,11 +169,11 @@ void SimulatedInstrument::step(double simulatedSeconds) {
 
 void SimulatedInstrument::tick() {
     const qint64 now = wall_.nsecsElapsed();
-    // A stalled event loop (debugger, suspended laptop) must not make the simulation leap.
-    const double wallDt = std::min(0.25, static_cast<double>(now - lastWallNs_) * 1e-9);
+    const double wallDt = static_cast<double>(now - lastWallNs_) * 1e-9;
     lastWallNs_ = now;
-    step(wallDt * timeScale_);
-    world_.turntable().hearNothingFor(wallDt);  // the controller's watchdog counts real time
+    scratch_.clear();
+    world_.advanceWall(wallDt, timeScale_, scratch_);
+    if (!scratch_.empty()) boardLink_->deliver(scratch_);
 }
 
 }  // namespace nf::devices

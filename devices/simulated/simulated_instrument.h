@@ -11,6 +11,7 @@
 
 #include "devices/link/link.h"
 #include "devices/sim/simulated_world.h"
+#include "devices/sim/turntable_responder.h"
 
 namespace nf::devices {
 
@@ -33,7 +34,8 @@ public:
 
 private:
     SimulatedInstrument* instrument_;
-    QByteArray rx_, lineBuffer_;
+    devicesim::TurntableResponder responder_;
+    QByteArray rx_;
     bool open_ = false;
 };
 

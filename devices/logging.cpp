@@ -1,0 +1,10 @@
+#include "devices/logging.h"
+
+namespace nf::devices {
+
+Q_LOGGING_CATEGORY(lcTurntable, "nf.devices.turntable", QtWarningMsg)
+Q_LOGGING_CATEGORY(lcBoard, "nf.devices.board", QtWarningMsg)
+Q_LOGGING_CATEGORY(lcLink, "nf.devices.link", QtWarningMsg)
+Q_LOGGING_CATEGORY(lcSim, "nf.devices.sim", QtWarningMsg)
+
+}  // namespace nf::devices
