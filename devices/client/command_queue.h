@@ -10,6 +10,7 @@
 #pragma once
 
 #include <QByteArray>
+#include <QLoggingCategory>
 #include <QObject>
 #include <QQueue>
 #include <QTimer>
@@ -21,7 +22,9 @@ namespace nf::devices {
 template <class Command>
 class CommandQueue {
 public:
-    CommandQueue(Link* link, QTimer* replyTimer) : link_(link), timer_(replyTimer) {
+    /// log: the driver's logging category; every line written goes to its debug output.
+    using LogCategory = const QLoggingCategory& (*)();
+    CommandQueue(Link* link, QTimer* replyTimer, LogCategory log) : link_(link), timer_(replyTimer), log_(log) {
         timer_->setSingleShot(true);
         drainTimer_.setSingleShot(true);
         QObject::connect(&drainTimer_, &QTimer::timeout, [this] { endDrain(); });
@@ -76,6 +79,8 @@ public:
         Command& c = queue_.head();
         ++c.attempts;
         if (matchReplies_) ++owed_;
+        if (c.attempts > 1) qCDebug(log_) << "sent again, after a timeout:" << c.text;
+        else qCDebug(log_) << "sent" << c.text;
         link_->write(c.text + "\n");
         timer_->start(timeoutMs_);
     }
@@ -121,6 +126,7 @@ private:
 
     Link* link_;
     QTimer* timer_;
+    LogCategory log_;
     QTimer drainTimer_;
     QQueue<Command> queue_;
     int owed_ = 0;  // replies still owed for lines written

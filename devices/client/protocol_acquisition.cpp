@@ -1,13 +1,14 @@
 #include "devices/client/protocol_acquisition.h"
 
 #include "core/constants.h"
+#include "devices/logging.h"
 
 namespace nf::devices {
 
 using protocol::FrameType;
 
 ProtocolAcquisition::ProtocolAcquisition(Link* link, QObject* parent)
-    : Acquisition(parent), link_(link), commands_(link, &replyTimer_) {
+    : Acquisition(parent), link_(link), commands_(link, &replyTimer_, lcBoard) {
     link_->setParent(this);
     decoder_.setControlHandler([this](const protocol::ControlFrame& f) { onControl(f); });
     connect(&replyTimer_, &QTimer::timeout, this, &ProtocolAcquisition::onTimeout);
@@ -96,8 +97,10 @@ void ProtocolAcquisition::onReadyRead() {
     const QByteArray bytes = link_->readAll();
     if (bytes.isEmpty()) return;
     samples_.clear();
+    const protocol::GyroDecoderStats before = decoder_.stats();
     decoder_.feed(reinterpret_cast<const std::uint8_t*>(bytes.constData()), static_cast<std::size_t>(bytes.size()),
                   samples_);
+    if (lcBoard().isDebugEnabled()) logChunk(before);
     if (!samples_.empty()) {
         if (streaming_) stallTimer_.start();  // data arrived: re-arm the stall watch
         stalled_ = false;
@@ -105,7 +108,27 @@ void ProtocolAcquisition::onReadyRead() {
     }
 }
 
+// What a field engineer needs to follow the stream: the sample frames of each chunk, and
+// every decoder fault as it happens (the totals are in statistics()).
+void ProtocolAcquisition::logChunk(const protocol::GyroDecoderStats& before) const {
+    const protocol::GyroDecoderStats& now = decoder_.stats();
+    if (!samples_.empty())
+        qCDebug(lcBoard) << "received" << samples_.size() << "sample frames, sequence" << samples_.front().sequence
+                         << "to" << samples_.back().sequence;
+    if (now.crcErrors != before.crcErrors || now.badVersion != before.badVersion ||
+        now.badLength != before.badLength || now.resyncs != before.resyncs ||
+        now.sequenceGaps != before.sequenceGaps || now.sequenceRegressions != before.sequenceRegressions)
+        qCDebug(lcBoard) << "decoder faults in this chunk: CRC errors" << now.crcErrors - before.crcErrors
+                         << ", bad version" << now.badVersion - before.badVersion << ", bad length"
+                         << now.badLength - before.badLength << ", resyncs" << now.resyncs - before.resyncs
+                         << ", bytes discarded" << now.discardedBytes - before.discardedBytes << ", sequence gaps"
+                         << now.sequenceGaps - before.sequenceGaps << "(" << now.lostFrames - before.lostFrames
+                         << "frames lost), regressions" << now.sequenceRegressions - before.sequenceRegressions;
+}
+
 void ProtocolAcquisition::onControl(const protocol::ControlFrame& f) {
+    qCDebug(lcBoard).nospace() << "received control frame type 0x" << Qt::hex << static_cast<int>(f.type)
+                               << Qt::dec << ", " << f.payload.size() << " payload bytes";
     switch (f.type) {
     case FrameType::Identity:
         info_.identity = QString::fromUtf8(reinterpret_cast<const char*>(f.payload.data()),
@@ -160,6 +183,7 @@ void ProtocolAcquisition::onTimeout() {
 void ProtocolAcquisition::onStall() {
     if (!streaming_ || stalled_) return;
     stalled_ = true;
+    qCDebug(lcBoard) << "stream stalled after" << decoder_.stats().sampleFrames << "sample frames";
     emit errorOccurred(QStringLiteral("acquisition board stalled: no samples for %1 ms").arg(stallTimer_.interval()));
 }
 

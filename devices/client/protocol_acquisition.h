@@ -45,6 +45,7 @@ private:
     void enqueue(const QByteArray& text, Expect expect);
     void complete(Expect got);
     void onReadyRead();
+    void logChunk(const protocol::GyroDecoderStats& before) const;
     void onControl(const protocol::ControlFrame& frame);
     void onTimeout();
     void onStall();

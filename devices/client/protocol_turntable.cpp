@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/constants.h"
+#include "devices/logging.h"
 
 namespace nf::devices {
 namespace {
@@ -44,7 +45,7 @@ QString stateName(TurntableStatus::State state) {
 }
 
 ProtocolTurntable::ProtocolTurntable(Link* link, QObject* parent)
-    : Turntable(parent), link_(link), commands_(link, &replyTimer_) {
+    : Turntable(parent), link_(link), commands_(link, &replyTimer_, lcTurntable) {
     link_->setParent(this);
     commands_.setMatchReplies(true);
     connect(&replyTimer_, &QTimer::timeout, this, &ProtocolTurntable::onTimeout);
@@ -126,6 +127,7 @@ void ProtocolTurntable::onReadyRead() {
         handleLine(line.trimmed());
     }
     if (lineBuffer_.size() > static_cast<int>(protocol::kMaxLineBytes)) {
+        qCDebug(lcTurntable) << "discarded an over-long reply:" << lineBuffer_.left(80) << "...";
         lineBuffer_.clear();
         emit errorOccurred(QStringLiteral("turntable: reply longer than %1 bytes discarded").arg(static_cast<int>(protocol::kMaxLineBytes)));
     }
@@ -133,6 +135,7 @@ void ProtocolTurntable::onReadyRead() {
 
 void ProtocolTurntable::handleLine(const QByteArray& line) {
     if (line.isEmpty()) return;
+    qCDebug(lcTurntable) << "received" << line;
     switch (commands_.matchReply()) {
     case CommandQueue<Command>::ReplyMatch::Current: break;
     case CommandQueue<Command>::ReplyMatch::Late:
@@ -199,6 +202,7 @@ void ProtocolTurntable::onLinkLost(const QString& reason) {
     connecting_ = false;
     const bool was = connected_;
     connected_ = false;
+    qCDebug(lcTurntable) << "link lost:" << reason;
     emit errorOccurred(QStringLiteral("turntable: %1").arg(reason));
     if (was) emit disconnected(reason);
 }

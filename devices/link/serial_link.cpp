@@ -4,6 +4,8 @@
 
 #include <QFileInfo>
 
+#include "devices/logging.h"
+
 namespace nf::devices {
 
 SerialLink::SerialLink(const QString& port, qint32 baud, QObject* parent)
@@ -24,15 +26,20 @@ SerialLink::SerialLink(const QString& port, qint32 baud, QObject* parent)
 bool SerialLink::open(QString* error) {
     if (port_.isOpen()) return true;
     if (!port_.open(QIODevice::ReadWrite)) {
-        if (error) *error = QStringLiteral("cannot open %1: %2").arg(name_, port_.errorString());
+        const QString why = QStringLiteral("cannot open %1: %2").arg(name_, port_.errorString());
+        qCDebug(lcLink) << why;
+        if (error) *error = why;
         return false;
     }
     port_.clear();
+    qCDebug(lcLink) << "opened" << description() << "(" << port_.portName() << ")";
     return true;
 }
 
 void SerialLink::close() {
-    if (port_.isOpen()) port_.close();
+    if (!port_.isOpen()) return;
+    port_.close();
+    qCDebug(lcLink) << "closed" << description();
 }
 
 bool SerialLink::isOpen() const { return port_.isOpen(); }
@@ -49,6 +56,7 @@ void SerialLink::onError(QSerialPort::SerialPortError error) {
     // ResourceError is what an unplugged USB adapter gives; a pty whose other end closed
     // reads EIO, which Qt reports as ReadError. Either way the device is gone.
     if (error == QSerialPort::NoError || error == QSerialPort::TimeoutError) return;
+    qCDebug(lcLink) << description() << "error" << error << port_.errorString();
     if (error == QSerialPort::ResourceError || error == QSerialPort::PermissionError ||
         error == QSerialPort::DeviceNotFoundError || error == QSerialPort::ReadError) {
         const QString reason = QStringLiteral("device disconnected (%1: %2)").arg(name_, port_.errorString());
