@@ -67,6 +67,7 @@ void ProtocolTurntable::connectDevice() {
 void ProtocolTurntable::disconnectDevice() {
     keepAlive_.stop();
     commands_.reset();
+    lines_.clear();
     link_->close();
     if (connected_) {
         connected_ = false;
@@ -118,19 +119,13 @@ void ProtocolTurntable::enqueue(protocol::TurntableCommandKind kind, double valu
 }
 
 void ProtocolTurntable::onReadyRead() {
-    lineBuffer_ += link_->readAll();
-    int nl;
-    while ((nl = lineBuffer_.indexOf('\n')) >= 0) {
-        QByteArray line = lineBuffer_.left(nl);
-        lineBuffer_.remove(0, nl + 1);
-        if (line.endsWith('\r')) line.chop(1);
-        handleLine(line.trimmed());
-    }
-    if (lineBuffer_.size() > static_cast<int>(protocol::kMaxLineBytes)) {
-        qCDebug(lcTurntable) << "discarded an over-long reply:" << lineBuffer_.left(80) << "...";
-        lineBuffer_.clear();
-        emit errorOccurred(QStringLiteral("turntable: reply longer than %1 bytes discarded").arg(static_cast<int>(protocol::kMaxLineBytes)));
-    }
+    const QByteArray bytes = link_->readAll();
+    // The protocol's one line framing: an over-long reply arrives cut, so that the reply
+    // parser refuses it as a whole (and it still counts as the reply it is).
+    lines_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                [this](std::string_view line) {
+        handleLine(QByteArray(line.data(), static_cast<qsizetype>(line.size())).trimmed());
+    });
 }
 
 void ProtocolTurntable::handleLine(const QByteArray& line) {
@@ -199,6 +194,7 @@ void ProtocolTurntable::onTimeout() {
 void ProtocolTurntable::onLinkLost(const QString& reason) {
     keepAlive_.stop();
     commands_.reset();
+    lines_.clear();
     connecting_ = false;
     const bool was = connected_;
     connected_ = false;

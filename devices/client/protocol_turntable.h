@@ -55,7 +55,7 @@ private:
     CommandQueue<Command> commands_;
     bool connected_ = false;
     bool connecting_ = false;
-    QByteArray lineBuffer_;
+    protocol::LineSplitter lines_;
     QString identity_;
     TurntableStatus status_;
 };

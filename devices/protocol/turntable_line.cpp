@@ -365,7 +365,7 @@ std::string formatErrorReply(TurntableError code, std::string_view text) {
 TurntableReply parseTurntableReply(std::string_view rawLine, TurntableCommandKind answering) {
     const std::string_view line = stripLineTerminator(rawLine);
     if (line.size() > kMaxLineBytes)
-        return unknownReply("reply too long (" + std::to_string(line.size()) + " bytes)", line);
+        return unknownReply("reply longer than " + std::to_string(kMaxLineBytes) + " bytes", line);
     if (const auto bad = firstNonPrintable(line)) {
         static constexpr char kHex[] = "0123456789ABCDEF";
         return unknownReply(std::string("non-ASCII byte 0x") + kHex[*bad >> 4] + kHex[*bad & 0xFu] + " in reply", line);

@@ -95,6 +95,30 @@ TEST(ProtocolTurntable, UnknownReplyIsReportedNotIgnored) {
     EXPECT_TRUE(r.errors.first().contains("WHAT")) << r.errors.first().toStdString();
 }
 
+// One line framing with a cap (LineSplitter): an over-long reply, however it is cut, is one
+// unknown reply to the command it answers, and the next reply answers the next command. (The
+// driver's own buffer used to drop the first 256 bytes and take the tail for another reply.)
+TEST(ProtocolTurntable, OverlongReplyIsOneUnknownReplyAndTheNextReplyMatches) {
+    TurntableRig r;
+    r.link->device = [](const QByteArray& b) -> QByteArray {
+        if (b == "ID?\n") return "ID x\r\n";
+        if (b == "STAT?\n") return "STAT IDLE 0.000 1.000 0\r\n";
+        return {};  // STOP: answered by hand below
+    };
+    r.turntable.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return r.turntable.isConnected(); }, 1000));
+    r.turntable.stop();
+    ASSERT_TRUE(waitFor([&] { return r.link->written.contains("STOP\n"); }, 1000));
+    const QByteArray babble = QByteArray(1000, 'K') + "\r\n";
+    for (qsizetype at = 0; at < babble.size(); at += 100) r.link->push(babble.mid(at, 100));
+    r.turntable.queryStatus();
+    ASSERT_TRUE(waitFor([&] { return r.completed.contains("STAT?"); }, 1000)) << r.errors.join("; ").toStdString();
+    ASSERT_EQ(r.errors.size(), 1) << r.errors.join("; ").toStdString();
+    EXPECT_TRUE(r.errors[0].contains("unknown reply to 'STOP'")) << r.errors[0].toStdString();
+    EXPECT_TRUE(r.errors[0].contains("longer than 256 bytes")) << r.errors[0].toStdString();
+    EXPECT_NEAR(r.turntable.status().angle_rad, 1.0 * kDegToRad, 1e-12);
+}
+
 TEST(ProtocolTurntable, TimeoutIsRetriedOnceThenReported) {
     TurntableRig r;
     r.link->device = [](const QByteArray& b) -> QByteArray { return b == "ID?\n" ? "ID x\r\n" : QByteArray(); };
