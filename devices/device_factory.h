@@ -39,6 +39,6 @@ struct Devices {
 
 /// "" and the devices, or an error naming the setting that is wrong (no device is opened yet:
 /// call connectDevice() on each).
-QString createDevices(const DeviceSettings& settings, Devices& out);
+[[nodiscard]] QString createDevices(const DeviceSettings& settings, Devices& out);
 
 }  // namespace nf::devices

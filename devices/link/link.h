@@ -16,7 +16,7 @@ public:
     ~Link() override = default;
 
     /// Open the link; false with *error set (naming the port and the reason) on failure.
-    virtual bool open(QString* error) = 0;
+    [[nodiscard]] virtual bool open(QString* error) = 0;
     virtual void close() = 0;
     virtual bool isOpen() const = 0;
     /// Queue bytes for the device (never blocks).

@@ -13,7 +13,7 @@ class SerialLink : public Link {
     Q_OBJECT
 public:
     SerialLink(const QString& port, qint32 baud, QObject* parent = nullptr);
-    bool open(QString* error) override;
+    [[nodiscard]] bool open(QString* error) override;
     void close() override;
     bool isOpen() const override;
     void write(const QByteArray& bytes) override;

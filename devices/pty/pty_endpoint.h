@@ -21,7 +21,7 @@ public:
 
     /// Create the pty and the symlink `linkPath` (replacing an old symlink, never a regular
     /// file). Returns "" or an error naming the path and the reason.
-    QString open(const QString& linkPath);
+    [[nodiscard]] QString open(const QString& linkPath);
     /// Remove the symlink and close the pty: the application sees the device vanish.
     void close();
     bool isOpen() const { return master_ >= 0; }

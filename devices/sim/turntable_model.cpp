@@ -380,7 +380,9 @@ void TurntableModel::hearNothingFor(double wall_s) {
     mode_ = Mode::Rate;
     commanded_ = 0.0;
     planRamp(0.0, accel_);
-    fail(TurntableError::WatchdogStop, "watchdog stop: no command for " + protocol::formatShortNumber(watchdog_s_) + " s");
+    // Nobody is asking: the stop is latched as the last error for the next ERR?, not returned.
+    (void)fail(TurntableError::WatchdogStop,
+               "watchdog stop: no command for " + protocol::formatShortNumber(watchdog_s_) + " s");
 }
 
 // ---- knobs -----------------------------------------------------------------------------

@@ -66,7 +66,7 @@ constexpr std::uint32_t turntableFaultBit(TurntableFault f) {
 }
 
 /// Outcome of a command: code None with empty text on success.
-struct TurntableResult {
+struct [[nodiscard]] TurntableResult {
     TurntableError code = TurntableError::None;
     std::string text;  ///< the protocol text, e.g. "bad argument: abc"
     bool ok() const { return code == TurntableError::None; }

@@ -23,7 +23,7 @@ class SimulatedTurntableLink : public Link {
     Q_OBJECT
 public:
     explicit SimulatedTurntableLink(SimulatedInstrument* instrument, QObject* parent = nullptr);
-    bool open(QString* error) override;
+    [[nodiscard]] bool open(QString* error) override;
     void close() override;
     bool isOpen() const override { return open_; }
     void write(const QByteArray& bytes) override;
@@ -44,7 +44,7 @@ class SimulatedBoardLink : public Link {
     Q_OBJECT
 public:
     explicit SimulatedBoardLink(SimulatedInstrument* instrument, QObject* parent = nullptr);
-    bool open(QString* error) override;
+    [[nodiscard]] bool open(QString* error) override;
     void close() override;
     bool isOpen() const override { return open_; }
     void write(const QByteArray& bytes) override;
