@@ -4,18 +4,16 @@
 
 #include "devices/logging.h"
 
-#include <algorithm>
-#include <cmath>
+#include <utility>
 
 namespace nf::devices {
 
-// ---- turntable link ----------------------------------------------------------------------
+// ---- either link -----------------------------------------------------------------------
 
-SimulatedTurntableLink::SimulatedTurntableLink(SimulatedInstrument* instrument, QObject* parent)
-    : Link(parent), instrument_(instrument),
-      responder_(instrument->world().turntable(), instrument->timeScale()) {}
+SimulatedLink::SimulatedLink(SimulatedInstrument* instrument, QString name, QObject* parent)
+    : Link(parent), instrument_(instrument), name_(std::move(name)) {}
 
-bool SimulatedTurntableLink::open(QString*) {
+bool SimulatedLink::open(QString*) {
     if (!open_) {
         open_ = true;
         instrument_->linkOpened();
@@ -23,68 +21,61 @@ bool SimulatedTurntableLink::open(QString*) {
     return true;
 }
 
-void SimulatedTurntableLink::close() {
+void SimulatedLink::close() {
     if (open_) {
         open_ = false;
         instrument_->linkClosed();
     }
     rx_.clear();
-    responder_.clear();
+    forget();
 }
 
-void SimulatedTurntableLink::write(const QByteArray& bytes) {
-    if (!open_) return;
-    responder_.receive(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
-                       [this](const devicesim::TurntableResponder::Reply& r) {
-        qCDebug(lcSim) << "simulated turntable replies" << QByteArray::fromStdString(r.line).trimmed() << "in"
-                       << r.delay.count() << "ms";
-        // Always from the event loop (as a serial port's readyRead would), after the delay.
-        QPointer<SimulatedTurntableLink> self(this);
-        const QByteArray reply = QByteArray::fromStdString(r.line);
-        QTimer::singleShot(r.delay, this, [self, reply] {
-            if (!self || !self->open_) return;
-            self->rx_ += reply;
-            emit self->readyRead();
-        });
-    });
-}
-
-QByteArray SimulatedTurntableLink::readAll() {
+QByteArray SimulatedLink::readAll() {
     QByteArray out;
     out.swap(rx_);
     return out;
 }
 
-void SimulatedTurntableLink::unplug() {
+void SimulatedLink::deliver(const QByteArray& bytes) {
+    if (!open_ || bytes.isEmpty()) return;
+    rx_ += bytes;
+    emit readyRead();
+}
+
+void SimulatedLink::unplug() {
     if (!open_) return;
-    qCDebug(lcSim) << "simulated turntable unplugged";
+    qCDebug(lcSim) << "simulated" << name_ << "unplugged";
     close();
-    emit disconnected(QStringLiteral("device disconnected (simulated turntable unplugged)"));
+    emit disconnected(QStringLiteral("device disconnected (simulated %1 unplugged)").arg(name_));
+}
+
+// ---- turntable link ----------------------------------------------------------------------
+
+SimulatedTurntableLink::SimulatedTurntableLink(SimulatedInstrument* instrument, QObject* parent)
+    : SimulatedLink(instrument, QStringLiteral("turntable"), parent),
+      responder_(instrument->world().turntable(), instrument->timeScale()) {}
+
+void SimulatedTurntableLink::write(const QByteArray& bytes) {
+    if (!isOpen()) return;
+    responder_.receive(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                       [this](const devicesim::TurntableResponder::Reply& r) {
+        const QByteArray reply = QByteArray::fromStdString(r.line);
+        qCDebug(lcSim) << "simulated turntable replies" << reply.trimmed() << "in" << r.delay.count() << "ms";
+        // Always from the event loop (as a serial port's readyRead would), after the delay.
+        QPointer<SimulatedTurntableLink> self(this);
+        QTimer::singleShot(r.delay, this, [self, reply] {
+            if (self) self->deliver(reply);
+        });
+    });
 }
 
 // ---- board link --------------------------------------------------------------------------
 
 SimulatedBoardLink::SimulatedBoardLink(SimulatedInstrument* instrument, QObject* parent)
-    : Link(parent), instrument_(instrument) {}
-
-bool SimulatedBoardLink::open(QString*) {
-    if (!open_) {
-        open_ = true;
-        instrument_->linkOpened();
-    }
-    return true;
-}
-
-void SimulatedBoardLink::close() {
-    if (open_) {
-        open_ = false;
-        instrument_->linkClosed();
-    }
-    rx_.clear();
-}
+    : SimulatedLink(instrument, QStringLiteral("acquisition board"), parent) {}
 
 void SimulatedBoardLink::write(const QByteArray& bytes) {
-    if (!open_) return;
+    if (!isOpen()) return;
     std::vector<std::uint8_t> out;
     instrument_->world().board().receive(
         std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
@@ -92,28 +83,10 @@ void SimulatedBoardLink::write(const QByteArray& bytes) {
         out);
     if (out.empty()) return;
     QPointer<SimulatedBoardLink> self(this);
-    QTimer::singleShot(0, this, [self, out] {
-        if (self) self->deliver(out);
+    const QByteArray reply(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size()));
+    QTimer::singleShot(0, this, [self, reply] {
+        if (self) self->deliver(reply);
     });
-}
-
-void SimulatedBoardLink::deliver(const std::vector<std::uint8_t>& bytes) {
-    if (!open_ || bytes.empty()) return;
-    rx_.append(reinterpret_cast<const char*>(bytes.data()), static_cast<qsizetype>(bytes.size()));
-    emit readyRead();
-}
-
-QByteArray SimulatedBoardLink::readAll() {
-    QByteArray out;
-    out.swap(rx_);
-    return out;
-}
-
-void SimulatedBoardLink::unplug() {
-    if (!open_) return;
-    qCDebug(lcSim) << "simulated acquisition board unplugged";
-    close();
-    emit disconnected(QStringLiteral("device disconnected (simulated acquisition board unplugged)"));
 }
 
 // ---- instrument --------------------------------------------------------------------------
@@ -164,7 +137,7 @@ void SimulatedInstrument::unplugTurntable() { turntableLink_->unplug(); }
 void SimulatedInstrument::step(double simulatedSeconds) {
     scratch_.clear();
     world_.advance(simulatedSeconds, scratch_);
-    if (!scratch_.empty()) boardLink_->deliver(scratch_);
+    sendBoardFrames();
 }
 
 void SimulatedInstrument::tick() {
@@ -173,7 +146,12 @@ void SimulatedInstrument::tick() {
     lastWallNs_ = now;
     scratch_.clear();
     world_.advanceWall(wallDt, timeScale_, scratch_);
-    if (!scratch_.empty()) boardLink_->deliver(scratch_);
+    sendBoardFrames();
+}
+
+void SimulatedInstrument::sendBoardFrames() {
+    if (scratch_.empty()) return;
+    boardLink_->deliver(QByteArray(reinterpret_cast<const char*>(scratch_.data()), static_cast<qsizetype>(scratch_.size())));
 }
 
 }  // namespace nf::devices

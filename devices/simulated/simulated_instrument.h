@@ -17,47 +17,53 @@ namespace nf::devices {
 
 class SimulatedInstrument;
 
-/// The turntable controller's end: command lines in, reply lines out (after the model's
-/// reply delay; never, while it is stalled).
-class SimulatedTurntableLink : public Link {
+/// What both simulated ends share: open and close count towards the instrument's clock, the
+/// bytes received wait for readAll(), and unplug() makes the port vanish as when a USB cable
+/// is pulled. Subclasses decide what a write does.
+class SimulatedLink : public Link {
     Q_OBJECT
 public:
-    explicit SimulatedTurntableLink(SimulatedInstrument* instrument, QObject* parent = nullptr);
+    SimulatedLink(SimulatedInstrument* instrument, QString name, QObject* parent = nullptr);
     [[nodiscard]] bool open(QString* error) override;
     void close() override;
     bool isOpen() const override { return open_; }
-    void write(const QByteArray& bytes) override;
     QByteArray readAll() override;
-    QString description() const override { return QStringLiteral("simulated turntable"); }
-    /// The port vanishes, as when a USB cable is pulled.
+    QString description() const override { return QStringLiteral("simulated %1").arg(name_); }
     void unplug();
+    /// Bytes from the device, now (readyRead is emitted); dropped while closed.
+    void deliver(const QByteArray& bytes);
+
+protected:
+    /// Called when the link closes: forget what was half received.
+    virtual void forget() {}
+
+    SimulatedInstrument* instrument_;
 
 private:
-    SimulatedInstrument* instrument_;
-    devicesim::TurntableResponder responder_;
+    QString name_;
     QByteArray rx_;
     bool open_ = false;
 };
 
+/// The turntable controller's end: command lines in, reply lines out, through the one
+/// TurntableResponder (after the model's reply delay; never, while it is stalled).
+class SimulatedTurntableLink : public SimulatedLink {
+    Q_OBJECT
+public:
+    explicit SimulatedTurntableLink(SimulatedInstrument* instrument, QObject* parent = nullptr);
+    void write(const QByteArray& bytes) override;
+
+private:
+    void forget() override { responder_.clear(); }
+    devicesim::TurntableResponder responder_;
+};
+
 /// The acquisition board's end: command lines in, frames out.
-class SimulatedBoardLink : public Link {
+class SimulatedBoardLink : public SimulatedLink {
     Q_OBJECT
 public:
     explicit SimulatedBoardLink(SimulatedInstrument* instrument, QObject* parent = nullptr);
-    [[nodiscard]] bool open(QString* error) override;
-    void close() override;
-    bool isOpen() const override { return open_; }
     void write(const QByteArray& bytes) override;
-    QByteArray readAll() override;
-    QString description() const override { return QStringLiteral("simulated acquisition board"); }
-    void unplug();
-    /// Frames from the board (called by the instrument's clock).
-    void deliver(const std::vector<std::uint8_t>& bytes);
-
-private:
-    SimulatedInstrument* instrument_;
-    QByteArray rx_;
-    bool open_ = false;
 };
 
 class SimulatedInstrument : public QObject {
@@ -82,9 +88,9 @@ public:
     void step(double simulatedSeconds);
 
 private:
-    friend class SimulatedTurntableLink;
-    friend class SimulatedBoardLink;
+    friend class SimulatedLink;
     void tick();
+    void sendBoardFrames();  // the frames in scratch_
     void linkOpened();
     void linkClosed();
 
