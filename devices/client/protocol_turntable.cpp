@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/constants.h"
+#include "devices/logging.h"
 
 namespace nf::devices {
 namespace {
@@ -44,7 +45,7 @@ QString stateName(TurntableStatus::State state) {
 }
 
 ProtocolTurntable::ProtocolTurntable(Link* link, QObject* parent)
-    : Turntable(parent), link_(link), commands_(link, &replyTimer_) {
+    : Turntable(parent), link_(link), commands_(link, &replyTimer_, lcTurntable) {
     link_->setParent(this);
     commands_.setMatchReplies(true);
     connect(&replyTimer_, &QTimer::timeout, this, &ProtocolTurntable::onTimeout);
@@ -66,6 +67,7 @@ void ProtocolTurntable::connectDevice() {
 void ProtocolTurntable::disconnectDevice() {
     keepAlive_.stop();
     commands_.reset();
+    lines_.clear();
     link_->close();
     if (connected_) {
         connected_ = false;
@@ -117,22 +119,18 @@ void ProtocolTurntable::enqueue(protocol::TurntableCommandKind kind, double valu
 }
 
 void ProtocolTurntable::onReadyRead() {
-    lineBuffer_ += link_->readAll();
-    int nl;
-    while ((nl = lineBuffer_.indexOf('\n')) >= 0) {
-        QByteArray line = lineBuffer_.left(nl);
-        lineBuffer_.remove(0, nl + 1);
-        if (line.endsWith('\r')) line.chop(1);
-        handleLine(line.trimmed());
-    }
-    if (lineBuffer_.size() > static_cast<int>(protocol::kMaxLineBytes)) {
-        lineBuffer_.clear();
-        emit errorOccurred(QStringLiteral("turntable: reply longer than %1 bytes discarded").arg(static_cast<int>(protocol::kMaxLineBytes)));
-    }
+    const QByteArray bytes = link_->readAll();
+    // The protocol's one line framing: an over-long reply arrives cut, so that the reply
+    // parser refuses it as a whole (and it still counts as the reply it is).
+    lines_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                [this](std::string_view line) {
+        handleLine(QByteArray(line.data(), static_cast<qsizetype>(line.size())).trimmed());
+    });
 }
 
 void ProtocolTurntable::handleLine(const QByteArray& line) {
     if (line.isEmpty()) return;
+    qCDebug(lcTurntable) << "received" << line;
     switch (commands_.matchReply()) {
     case CommandQueue<Command>::ReplyMatch::Current: break;
     case CommandQueue<Command>::ReplyMatch::Late:
@@ -196,9 +194,11 @@ void ProtocolTurntable::onTimeout() {
 void ProtocolTurntable::onLinkLost(const QString& reason) {
     keepAlive_.stop();
     commands_.reset();
+    lines_.clear();
     connecting_ = false;
     const bool was = connected_;
     connected_ = false;
+    qCDebug(lcTurntable) << "link lost:" << reason;
     emit errorOccurred(QStringLiteral("turntable: %1").arg(reason));
     if (was) emit disconnected(reason);
 }

@@ -2,17 +2,18 @@
 
 #include <QPointer>
 
-#include <algorithm>
-#include <cmath>
+#include "devices/logging.h"
+
+#include <utility>
 
 namespace nf::devices {
 
-// ---- turntable link ----------------------------------------------------------------------
+// ---- either link -----------------------------------------------------------------------
 
-SimulatedTurntableLink::SimulatedTurntableLink(SimulatedInstrument* instrument, QObject* parent)
-    : Link(parent), instrument_(instrument) {}
+SimulatedLink::SimulatedLink(SimulatedInstrument* instrument, QString name, QObject* parent)
+    : Link(parent), instrument_(instrument), name_(std::move(name)) {}
 
-bool SimulatedTurntableLink::open(QString*) {
+bool SimulatedLink::open(QString*) {
     if (!open_) {
         open_ = true;
         instrument_->linkOpened();
@@ -20,100 +21,72 @@ bool SimulatedTurntableLink::open(QString*) {
     return true;
 }
 
-void SimulatedTurntableLink::close() {
+void SimulatedLink::close() {
     if (open_) {
         open_ = false;
         instrument_->linkClosed();
     }
     rx_.clear();
-    lineBuffer_.clear();
+    forget();
 }
 
-void SimulatedTurntableLink::write(const QByteArray& bytes) {
-    if (!open_) return;
-    lineBuffer_ += bytes;
-    int nl;
-    while ((nl = lineBuffer_.indexOf('\n')) >= 0) {
-        const QByteArray line = lineBuffer_.left(nl);
-        lineBuffer_.remove(0, nl + 1);
-        devicesim::TurntableModel& model = instrument_->world().turntable();
-        if (model.stalled()) continue;  // a hung controller: no reply at all
-        const QByteArray reply = QByteArray::fromStdString(model.handleLine(line.toStdString())) + "\r\n";
-        // The reply comes after the model's delay, in simulated time, and always from the
-        // event loop (as a serial port's readyRead would).
-        const int ms = static_cast<int>(std::lround(model.replyDelay() * 1000.0 / instrument_->timeScale()));
-        QPointer<SimulatedTurntableLink> self(this);
-        QTimer::singleShot(ms, this, [self, reply] {
-            if (!self || !self->open_) return;
-            self->rx_ += reply;
-            emit self->readyRead();
-        });
-    }
-}
-
-QByteArray SimulatedTurntableLink::readAll() {
+QByteArray SimulatedLink::readAll() {
     QByteArray out;
     out.swap(rx_);
     return out;
 }
 
-void SimulatedTurntableLink::unplug() {
+void SimulatedLink::deliver(const QByteArray& bytes) {
+    if (!open_ || bytes.isEmpty()) return;
+    rx_ += bytes;
+    emit readyRead();
+}
+
+void SimulatedLink::unplug() {
     if (!open_) return;
+    qCDebug(lcSim) << "simulated" << name_ << "unplugged";
     close();
-    emit disconnected(QStringLiteral("device disconnected (simulated turntable unplugged)"));
+    emit disconnected(QStringLiteral("device disconnected (simulated %1 unplugged)").arg(name_));
+}
+
+// ---- turntable link ----------------------------------------------------------------------
+
+SimulatedTurntableLink::SimulatedTurntableLink(SimulatedInstrument* instrument, QObject* parent)
+    : SimulatedLink(instrument, QStringLiteral("turntable"), parent),
+      responder_(instrument->world().turntable(), instrument->timeScale()) {}
+
+void SimulatedTurntableLink::write(const QByteArray& bytes) {
+    if (!isOpen()) return;
+    responder_.receive(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                       [this](const devicesim::TurntableResponder::Reply& r) {
+        const QByteArray reply = QByteArray::fromStdString(r.line);
+        qCDebug(lcSim) << "simulated turntable replies" << reply.trimmed() << "in" << r.delay.count() << "ms";
+        // Always from the event loop (as a serial port's readyRead would), after the delay.
+        QPointer<SimulatedTurntableLink> self(this);
+        QTimer::singleShot(r.delay, this, [self, reply] {
+            if (self) self->deliver(reply);
+        });
+    });
 }
 
 // ---- board link --------------------------------------------------------------------------
 
 SimulatedBoardLink::SimulatedBoardLink(SimulatedInstrument* instrument, QObject* parent)
-    : Link(parent), instrument_(instrument) {}
-
-bool SimulatedBoardLink::open(QString*) {
-    if (!open_) {
-        open_ = true;
-        instrument_->linkOpened();
-    }
-    return true;
-}
-
-void SimulatedBoardLink::close() {
-    if (open_) {
-        open_ = false;
-        instrument_->linkClosed();
-    }
-    rx_.clear();
-}
+    : SimulatedLink(instrument, QStringLiteral("acquisition board"), parent) {}
 
 void SimulatedBoardLink::write(const QByteArray& bytes) {
-    if (!open_) return;
+    if (!isOpen()) return;
     std::vector<std::uint8_t> out;
     instrument_->world().board().receive(
         std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
                                       static_cast<std::size_t>(bytes.size())),
         out);
-    if (out.empty() || instrument_->boardFaults().stalled) return;
+    if (out.empty()) return;
     QPointer<SimulatedBoardLink> self(this);
-    QTimer::singleShot(0, this, [self, out] {
-        if (self) self->deliver(out);
+    const QByteArray reply(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size()));
+    QTimer::singleShot(0, this, [self, reply] {
+        if (self) self->deliver(reply);
     });
-}
-
-void SimulatedBoardLink::deliver(const std::vector<std::uint8_t>& bytes) {
-    if (!open_ || bytes.empty()) return;
-    rx_.append(reinterpret_cast<const char*>(bytes.data()), static_cast<qsizetype>(bytes.size()));
-    emit readyRead();
-}
-
-QByteArray SimulatedBoardLink::readAll() {
-    QByteArray out;
-    out.swap(rx_);
-    return out;
-}
-
-void SimulatedBoardLink::unplug() {
-    if (!open_) return;
-    close();
-    emit disconnected(QStringLiteral("device disconnected (simulated acquisition board unplugged)"));
 }
 
 // ---- instrument --------------------------------------------------------------------------
@@ -144,6 +117,7 @@ SimulatedBoardLink* SimulatedInstrument::takeBoardLink() {
 
 void SimulatedInstrument::linkOpened() {
     if (openLinks_++ == 0) {
+        qCDebug(lcSim) << "simulated instrument starts its clock at" << timeScale_ << "x";
         wall_.start();
         lastWallNs_ = 0;
         timer_.start();
@@ -163,16 +137,21 @@ void SimulatedInstrument::unplugTurntable() { turntableLink_->unplug(); }
 void SimulatedInstrument::step(double simulatedSeconds) {
     scratch_.clear();
     world_.advance(simulatedSeconds, scratch_);
-    if (!scratch_.empty()) boardLink_->deliver(scratch_);
+    sendBoardFrames();
 }
 
 void SimulatedInstrument::tick() {
     const qint64 now = wall_.nsecsElapsed();
-    // A stalled event loop (debugger, suspended laptop) must not make the simulation leap.
-    const double wallDt = std::min(0.25, static_cast<double>(now - lastWallNs_) * 1e-9);
+    const double wallDt = static_cast<double>(now - lastWallNs_) * 1e-9;
     lastWallNs_ = now;
-    step(wallDt * timeScale_);
-    world_.turntable().hearNothingFor(wallDt);  // the controller's watchdog counts real time
+    scratch_.clear();
+    world_.advanceWall(wallDt, timeScale_, scratch_);
+    sendBoardFrames();
+}
+
+void SimulatedInstrument::sendBoardFrames() {
+    if (scratch_.empty()) return;
+    boardLink_->deliver(QByteArray(reinterpret_cast<const char*>(scratch_.data()), static_cast<qsizetype>(scratch_.size())));
 }
 
 }  // namespace nf::devices
