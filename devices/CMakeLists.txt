@@ -35,6 +35,5 @@ add_library(nf_devices STATIC
   link/serial_link.cpp link/serial_link.h
   pty/pty_endpoint.cpp pty/pty_endpoint.h
   simulated/simulated_instrument.cpp simulated/simulated_instrument.h)
-set_target_properties(nf_devices PROPERTIES AUTOMOC ON)
 target_include_directories(nf_devices PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_devices PUBLIC nf_devicesim nf_protocol nf_core Qt6::Core Qt6::SerialPort util)
