@@ -14,9 +14,11 @@
 //    sense. It is reported in [0, 2*pi).
 #pragma once
 
+#include <numbers>
+
 namespace nf {
 
-inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kTwoPi = 2.0 * kPi;
 
 /// Earth rotation rate relative to inertial space (WGS-84), rad/s.

@@ -43,7 +43,7 @@ struct EstimatorOptions {
     bool wholeTurns = false;  ///< keep only whole turns of each direction
     HarmonicSeries compensation;  ///< encoder error to remove (empty: none)
     /// Increments slower than this are left out (table stopped, or turning round).
-    double deadBandRate_rad_s = 0.5 * 3.14159265358979323846 / 180.0;
+    double deadBandRate_rad_s = 0.5 * std::numbers::pi / 180.0;
     /// Noise block length in samples at the nominal sample rate; 0 = about one second.
     /// (Blocks are laid out in time from the time origin, so parallel chunks of one file
     /// share them.) A tenth of it is the shortest boundary taper; the taper grows with the

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "core/increment_guard.h"
@@ -85,7 +86,7 @@ bool firstCsvRow(const std::string& path, Epoch& first) {
         auto r2 = std::from_chars(r1.ptr + 1, end, a);
         if (r2.ec != std::errc()) break;
         first.time_s = t;
-        first.angle_rad = a * (3.14159265358979323846 / 180.0);
+        first.angle_rad = a * (std::numbers::pi / 180.0);
         found = true;
         break;
     }

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -31,13 +32,13 @@ public:
 
     /// Allowance besides the Earth rate (gyro bias), rad/s: 100 deg/h, far above any gyro
     /// that can find north.
-    static constexpr double kMaxBias_rad_s = 100.0 * 3.14159265358979323846 / 180.0 / 3600.0;
+    static constexpr double kMaxBias_rad_s = 100.0 * std::numbers::pi / 180.0 / 3600.0;
     /// Relative error of the gyro's view of the table rate: scale factor and encoder slope.
     static constexpr double kMaxRelative = 1e-3;
     /// Two counter readings, each within one pulse, plus one pulse of margin.
     static constexpr double kReadingPulses = 3.0;
     /// Reading error of the encoder difference (noise, latency), rad: 5 arcsec.
-    static constexpr double kEncoderReading_rad = 5.0 * 3.14159265358979323846 / (180.0 * 3600.0);
+    static constexpr double kEncoderReading_rad = 5.0 * std::numbers::pi / (180.0 * 3600.0);
     static constexpr double kNoiseSigmas = 8.0;
     /// The encoder's reading noise is a running mean over about this many steps...
     static constexpr std::uint64_t kLearnSpan = 1024;
@@ -45,9 +46,9 @@ public:
     static constexpr std::uint64_t kLearnFree = 16;
     /// Until then the encoder is assumed as noisy as the quality check allows (20" per
     /// reading, a step noise of sqrt(2) times that), rad.
-    static constexpr double kStartStepNoise_rad = 1.4142135623730951 * 20.0 * 3.14159265358979323846 / (180.0 * 3600.0);
+    static constexpr double kStartStepNoise_rad = 1.4142135623730951 * 20.0 * std::numbers::pi / (180.0 * 3600.0);
     /// ARW assumed when the profile gives none (0.01 deg/sqrt(h)), rad/sqrt(s).
-    static constexpr double kMinArw_rad_sqrt_s = 0.01 * 3.14159265358979323846 / 180.0 / 60.0;
+    static constexpr double kMinArw_rad_sqrt_s = 0.01 * std::numbers::pi / 180.0 / 60.0;
 
     /// The largest |r| an increment of this length and table angle can show, rad.
     double tolerance(double dAngle_rad, double dt_s) const;

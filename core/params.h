@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 #include <string>
 
 #include "core/harmonic_series.h"
@@ -16,11 +17,11 @@ struct Site {
 
 /// What the north finder knows about its own hardware (the instrument profile).
 struct Instrument {
-    double tilt_rad = 30.0 * 3.14159265358979323846 / 180.0;  ///< gyro axis elevation theta
-    double scale_factor_rad = 0.466 * 3.14159265358979323846 / (180.0 * 3600.0);  ///< Q, rad/pulse
+    double tilt_rad = 30.0 * std::numbers::pi / 180.0;  ///< gyro axis elevation theta
+    double scale_factor_rad = 0.466 * std::numbers::pi / (180.0 * 3600.0);  ///< Q, rad/pulse
     double sample_rate_hz = 1000.0;
     std::int64_t counts_per_turn = 1 << 24;  ///< encoder counts per revolution
-    double table_rate_rad_s = 10.0 * 3.14159265358979323846 / 180.0;  ///< nominal |Omega|
+    double table_rate_rad_s = 10.0 * std::numbers::pi / 180.0;  ///< nominal |Omega|
     double arw_rad_sqrt_s = 0.0;  ///< nominal angle random walk (the planner's figure), rad/sqrt(s)
 };
 
@@ -43,7 +44,7 @@ struct TableErrors {
     double latency_s = 0.0;                  ///< encoder latched this much after the gyro
     double level_tilt_x_rad = 0.0;           ///< rotation-axis tilt about the base x axis
     double level_tilt_y_rad = 0.0;           ///< rotation-axis tilt about the base y axis
-    double acceleration_rad_s2 = 20.0 * 3.14159265358979323846 / 180.0;  ///< acceleration limit
+    double acceleration_rad_s2 = 20.0 * std::numbers::pi / 180.0;  ///< acceleration limit
 };
 
 /// Empty string when valid; otherwise one line naming the field and the accepted range.

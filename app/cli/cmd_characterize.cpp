@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "cli_common.h"
 #include "commands.h"
@@ -24,7 +25,7 @@
 namespace nf::cli {
 namespace {
 
-constexpr double kDegPerHour = 3.14159265358979323846 / 180.0 / 3600.0;  // rad/s per deg/h
+constexpr double kDegPerHour = std::numbers::pi / 180.0 / 3600.0;  // rad/s per deg/h
 
 QJsonObject figureJson(const NoiseFigure& f, double unit) {
     QJsonObject o;

@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <numbers>
 
 #include "app/operator/app_settings.h"
 #include "app/operator/budget_inputs.h"
@@ -63,7 +64,7 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile, 
         op::AppSettings s(options.settingsPath);
         op::SiteSettings site;
         site.name = QStringLiteral("Pillar A");
-        site.latitude_rad = 30.0 * 3.14159265358979323846 / 180.0;
+        site.latitude_rad = 30.0 * std::numbers::pi / 180.0;
         s.setDefaultSite(site);
         op::SessionDefaults d;
         d.duration_s = 120.0;
@@ -138,8 +139,8 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile, 
     ok &= save(&window, directory, QStringLiteral("main-archive.png"));
 
     if (!calibrationFile.isEmpty()) {
-        ui::CalibrationDialog dialog(30.0 * 3.14159265358979323846 / 180.0, 30.0 * 3.14159265358979323846 / 180.0,
-                                     10.0 * 3.14159265358979323846 / 180.0, &window);
+        ui::CalibrationDialog dialog(30.0 * std::numbers::pi / 180.0, 30.0 * std::numbers::pi / 180.0,
+                                     10.0 * std::numbers::pi / 180.0, &window);
         dialog.resize(980, 720);
         dialog.show();
         dialog.loadFile(calibrationFile);
@@ -160,7 +161,7 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile, 
         // The calibration wizard's result page after a short run (2 turns each way) on the
         // simulator's eq. 12 turntable.
         ui::CalibrationWizardContext context;
-        context.site.latitude_rad = 30.0 * 3.14159265358979323846 / 180.0;
+        context.site.latitude_rad = 30.0 * std::numbers::pi / 180.0;
         ui::CalibrationWizard wizard(window.station(), context, &window);
         wizard.resize(1100, 800);
         wizard.setTurns(2);
@@ -177,7 +178,7 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile, 
     }
     {
         Site site;
-        site.latitude_rad = 30.0 * 3.14159265358979323846 / 180.0;
+        site.latitude_rad = 30.0 * std::numbers::pi / 180.0;
         const SimulationConfig& sim = window.station().deviceSettings().simulation;
         ui::ErrorBudgetView view(op::budgetInputsFor(site, window.station().instrumentProfile(), nullptr, &sim, 600.0, false),
                                  QString(), &window);

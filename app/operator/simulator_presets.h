@@ -3,6 +3,8 @@
 // into the simulator's full configuration.
 #pragma once
 
+#include <numbers>
+
 #include "core/harmonic_series.h"
 #include "core/params.h"
 #include "core/simulation_config.h"
@@ -11,10 +13,10 @@
 namespace nf::op {
 
 struct SimulatorChoice {
-    double azimuth_rad = 226.54 * 3.14159265358979323846 / 180.0;  ///< the paper's reference azimuth
+    double azimuth_rad = 226.54 * std::numbers::pi / 180.0;  ///< the paper's reference azimuth
     /// Gyro angle random walk, rad/sqrt(s); default 0.003 deg/sqrt(h), the design brief's
     /// example (a 10-minute session gives about 190" at 30 deg latitude).
-    double arw_rad_sqrt_s = 0.003 * 3.14159265358979323846 / 180.0 / 60.0;
+    double arw_rad_sqrt_s = 0.003 * std::numbers::pi / 180.0 / 60.0;
     /// The turntable of the paper's eq. 12 (a preset: choosing it loads its calibration, see
     /// paperTurntableCalibration). Off by default, so that the out-of-the-box instrument is
     /// consistent: an ideal encoder and no calibration.

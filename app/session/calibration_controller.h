@@ -10,6 +10,7 @@
 #include <QVector>
 
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "app/session/table_stopper.h"
@@ -26,8 +27,8 @@ bool isFinal(CalibrationState state);
 
 struct CalibrationPlan {
     Site site;
-    double tableRate_rad_s = 10.0 * 3.14159265358979323846 / 180.0;
-    double acceleration_rad_s2 = 20.0 * 3.14159265358979323846 / 180.0;
+    double tableRate_rad_s = 10.0 * std::numbers::pi / 180.0;
+    double acceleration_rad_s2 = 20.0 * std::numbers::pi / 180.0;
     int turns = 10;                  ///< whole turns in each direction
     int firstDirection = +1;         ///< +1: encoder-increasing (CW) first
     CalibrationFitOptions fit;       ///< order, minimum turns, bias warning

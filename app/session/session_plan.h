@@ -2,6 +2,7 @@
 #pragma once
 
 #include <QString>
+#include <numbers>
 
 #include "core/harmonic_series.h"
 #include "core/params.h"
@@ -16,8 +17,8 @@ struct SessionPlan {
     QString notes;
     double duration_s = 600.0;  ///< acquisition time (both directions together for a reversal)
     double targetSigma_rad = 0.0;  ///< > 0: stop early once the live sigma reaches it
-    double tableRate_rad_s = 10.0 * 3.14159265358979323846 / 180.0;
-    double acceleration_rad_s2 = 20.0 * 3.14159265358979323846 / 180.0;
+    double tableRate_rad_s = 10.0 * std::numbers::pi / 180.0;
+    double acceleration_rad_s2 = 20.0 * std::numbers::pi / 180.0;
     int direction = +1;         ///< first direction: +1 encoder-increasing, -1 the other way
     bool reversal = false;      ///< CW then CCW, combined
     bool wholeTurns = false;

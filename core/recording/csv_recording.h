@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <numbers>
 #include <span>
 #include <string>
 
@@ -25,8 +26,8 @@ inline constexpr double kCsvMaxGap_s = 10.0;
 /// that finds north), and the reading allowance of one angle step, rad (0.01 deg, about two
 /// counts of a 2^16-count encoder). A step larger than kCsvMaxTableRate_rad_s * dt +
 /// kCsvAngleReading_rad (modulo a turn, for wrapped angles) is an impossible jump.
-inline constexpr double kCsvMaxTableRate_rad_s = 2.0 * 3.14159265358979323846;
-inline constexpr double kCsvAngleReading_rad = 0.01 * 3.14159265358979323846 / 180.0;
+inline constexpr double kCsvMaxTableRate_rad_s = 2.0 * std::numbers::pi;
+inline constexpr double kCsvAngleReading_rad = 0.01 * std::numbers::pi / 180.0;
 
 /// Receives parsed epochs of one chunk of the file, in file order, in batches.
 class EpochSink {

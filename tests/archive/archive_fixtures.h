@@ -19,6 +19,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <numbers>
 #include <vector>
 
 #include "app/archive/archive.h"
@@ -28,7 +29,7 @@
 
 namespace nf::archive::test {
 
-inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kPi = std::numbers::pi;
 
 /// Every field set to something other than its default.
 inline SessionRecord fullSession(const QString& site = QStringLiteral("Pillar 3 / 北京")) {

@@ -2,6 +2,7 @@
 // fresh temporary directory and checks its exit code, stdout (JSON where asked) and stderr.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -20,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kEarthRate = 7.2921150e-5;  // rad/s, as in docs/design.md §2
 
 struct Result {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
@@ -88,7 +89,7 @@ TEST(CalibrationFile, PaperEq12LoadsInRadians) {
     EXPECT_EQ(cal.extraJson, "{}");
     expectSamePaperValues(cal);
     // Spot check against the hand conversion: 2.0549" = 2.0549 * pi / 648000 rad.
-    EXPECT_NEAR(cal.series.a0(), 2.0549 * 3.14159265358979323846 / 648000.0, 1e-18);
+    EXPECT_NEAR(cal.series.a0(), 2.0549 * std::numbers::pi / 648000.0, 1e-18);
     EXPECT_NEAR(cal.series.harmonics()[0].sin, -1.09602e-5, 1e-10);
     EXPECT_TRUE(cal.series.validate().empty());
 }
