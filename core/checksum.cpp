@@ -1,5 +1,7 @@
 #include "core/checksum.h"
 
+#include "core/little_endian.h"
+
 #include <array>
 
 namespace nf {
@@ -41,12 +43,6 @@ constexpr std::array<std::uint16_t, 256> kCrc16 = makeCrc16Table();
 
 static_assert(kCrc32[0][1] == 0x77073096u, "CRC-32 table");
 static_assert(kCrc16[1] == 0x1021u, "CRC-16 table");
-
-// Little-endian load independent of alignment and host byte order.
-inline std::uint32_t loadLe32(const unsigned char* p) {
-    return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-           static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-}
 
 std::uint32_t crc32Register(std::uint32_t c, const unsigned char* p, std::size_t n) {
     while (n >= 8) {

@@ -5,14 +5,15 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cerrno>
 #include <cinttypes>
 #include <cstring>
 #include <filesystem>
 
 #include "core/checksum.h"
+#include "core/little_endian.h"
 #include "core/recording/header_json.h"
+#include "core/recording/sample_record.h"
 
 namespace nf {
 namespace {
@@ -27,63 +28,8 @@ constexpr std::size_t kCrcBytes = 4;
 // A length field is never trusted for an allocation: a header is a few KiB of JSON.
 constexpr std::uint32_t kMaxHeaderJsonBytes = 1u << 20;
 constexpr std::size_t kBlockHeaderBytes = 4 + 4 + 8 + 4;  // magic, count, first index, CRC
-constexpr std::size_t kSampleBytes = 32;
+constexpr std::size_t kSampleBytes = kSampleRecordBytes;
 constexpr std::size_t kMaxBlockBytes = kBlockHeaderBytes + BinaryRecordingWriter::kBlockSamples * kSampleBytes;
-
-void storeLe16(unsigned char* p, std::uint16_t v) {
-    p[0] = static_cast<unsigned char>(v);
-    p[1] = static_cast<unsigned char>(v >> 8);
-}
-
-void storeLe32(unsigned char* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
-}
-
-void storeLe64(unsigned char* p, std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
-}
-
-std::uint16_t loadLe16(const unsigned char* p) {
-    return static_cast<std::uint16_t>(p[0] | p[1] << 8);
-}
-
-std::uint32_t loadLe32(const unsigned char* p) {
-    std::uint32_t v = 0;
-    for (int i = 3; i >= 0; --i) v = v << 8 | p[i];
-    return v;
-}
-
-std::uint64_t loadLe64(const unsigned char* p) {
-    std::uint64_t v = 0;
-    for (int i = 7; i >= 0; --i) v = v << 8 | p[i];
-    return v;
-}
-
-void encodeSample(const Sample& s, unsigned char* p) {
-    storeLe32(p + 0, s.sequence);
-    storeLe32(p + 4, s.time_us);
-    storeLe32(p + 8, s.gyro_count);
-    storeLe32(p + 12, s.encoder_count);
-    storeLe16(p + 16, s.flags);
-    storeLe16(p + 18, s.reserved);
-    storeLe32(p + 20, std::bit_cast<std::uint32_t>(s.temperature_c));
-    storeLe32(p + 24, std::bit_cast<std::uint32_t>(s.tilt_x_rad));
-    storeLe32(p + 28, std::bit_cast<std::uint32_t>(s.tilt_y_rad));
-}
-
-Sample decodeSample(const unsigned char* p) {
-    Sample s;
-    s.sequence = loadLe32(p + 0);
-    s.time_us = loadLe32(p + 4);
-    s.gyro_count = loadLe32(p + 8);
-    s.encoder_count = loadLe32(p + 12);
-    s.flags = loadLe16(p + 16);
-    s.reserved = loadLe16(p + 18);
-    s.temperature_c = std::bit_cast<float>(loadLe32(p + 20));
-    s.tilt_x_rad = std::bit_cast<float>(loadLe32(p + 24));
-    s.tilt_y_rad = std::bit_cast<float>(loadLe32(p + 28));
-    return s;
-}
 
 std::string systemError(const std::string& path, const char* what) {
     return path + ": " + what + ": " + std::strerror(errno);
@@ -196,7 +142,7 @@ std::string BinaryRecordingWriter::close() {
 std::string BinaryRecordingWriter::writeBlock(const Sample* samples, std::uint32_t count) {
     unsigned char* p = staging_.data();
     unsigned char* payload = p + kBlockHeaderBytes;
-    for (std::uint32_t i = 0; i < count; ++i) encodeSample(samples[i], payload + i * kSampleBytes);
+    encodeSampleRecords({samples, count}, payload);
     const std::size_t payloadBytes = std::size_t{count} * kSampleBytes;
     std::copy(kBlockMagic.begin(), kBlockMagic.end(), p);
     storeLe32(p + 4, count);
@@ -321,7 +267,7 @@ bool BinaryRecordingReader::readBlock(std::vector<Sample>& out) {
         return fail("payload checksum mismatch (stored " + hex32(stored) + ", computed " + hex32(computed) + ")");
 
     out.resize(count);
-    for (std::uint32_t i = 0; i < count; ++i) out[i] = decodeSample(payload + i * kSampleBytes);
+    decodeSampleRecords(payload, out);
     samplesRead_ += count;
     ++blockIndex_;
     offset_ += kBlockHeaderBytes + payloadBytes;

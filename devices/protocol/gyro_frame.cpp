@@ -36,23 +36,6 @@ constexpr Crc16Tables makeCrc16Tables() {
 constexpr Crc16Tables kCrc16 = makeCrc16Tables();
 static_assert(kCrc16[0][1] == 0x1021u, "CRC-16/CCITT table");
 
-void storeLe16(std::uint8_t* p, std::uint16_t v) {
-    p[0] = static_cast<std::uint8_t>(v);
-    p[1] = static_cast<std::uint8_t>(v >> 8);
-}
-
-void storeLe32(std::uint8_t* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-
-void storeLe64(std::uint8_t* p, std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-
-std::uint64_t loadLe64(const std::uint8_t* p) {
-    return static_cast<std::uint64_t>(loadLe32(p)) | static_cast<std::uint64_t>(loadLe32(p + 4)) << 32;
-}
-
 // Round half away from zero and clamp into [lo, hi]; NaN has no wire value, so it becomes 0.
 template <class Int>
 Int roundClamped(double x) {

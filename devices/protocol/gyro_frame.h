@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/little_endian.h"
 #include "core/sample.h"
 
 namespace nf::protocol {
@@ -64,12 +65,8 @@ enum class BoardError : std::uint16_t {
     HardwareFault = 4,
 };
 
-/// Little-endian loads, independent of alignment and host byte order.
-constexpr std::uint16_t loadLe16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
-constexpr std::uint32_t loadLe32(const std::uint8_t* p) {
-    return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-           static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-}
+using nf::loadLe16;
+using nf::loadLe32;
 
 /// CRC-16/CCITT-FALSE continued over `n` bytes: the same function as nf::crc16CcittUpdate,
 /// computed 8 bytes per step because the decoder checks one CRC per 36 bytes received.
