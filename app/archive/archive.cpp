@@ -36,6 +36,8 @@
 
 #include "core/checksum.h"
 #include "core/recording/binary_recording.h"
+#include "core/recording/header_json.h"
+#include "core/recording/sample_record.h"
 
 namespace nf::archive {
 namespace {
@@ -43,68 +45,10 @@ namespace {
 const QString kDriver = QStringLiteral("QSQLITE");
 const QString kApplicationName = QStringLiteral("northfinder-archive");
 constexpr int kBusyTimeoutMs = 5000;
-constexpr std::size_t kSampleBytes = 32;
+constexpr std::size_t kSampleBytes = kSampleRecordBytes;
 
 // Several Archive objects may share a thread, and Qt SQL keys connections by name.
 std::atomic<quint64> gConnectionCounter{0};
-
-// ---- samples <-> the .nfr block payload layout --------------------------------------------
-
-// On a little-endian host struct Sample is the record byte for byte, so a chunk is one
-// memcpy; the asserts make sure a change to Sample cannot silently change the stored layout.
-static_assert(sizeof(Sample) == kSampleBytes);
-static_assert(offsetof(Sample, sequence) == 0 && offsetof(Sample, time_us) == 4 && offsetof(Sample, gyro_count) == 8 &&
-              offsetof(Sample, encoder_count) == 12 && offsetof(Sample, flags) == 16 &&
-              offsetof(Sample, reserved) == 18 && offsetof(Sample, temperature_c) == 20 &&
-              offsetof(Sample, tilt_x_rad) == 24 && offsetof(Sample, tilt_y_rad) == 28);
-
-void store32(unsigned char* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
-}
-void store16(unsigned char* p, std::uint16_t v) {
-    p[0] = static_cast<unsigned char>(v);
-    p[1] = static_cast<unsigned char>(v >> 8);
-}
-std::uint32_t load32(const unsigned char* p) {
-    return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
-}
-std::uint16_t load16(const unsigned char* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
-
-void encodeSamples(const Sample* s, std::size_t n, unsigned char* out) {
-    if constexpr (std::endian::native == std::endian::little) {
-        std::memcpy(out, s, n * kSampleBytes);
-    } else {
-        for (std::size_t i = 0; i < n; ++i, out += kSampleBytes) {
-            store32(out + 0, s[i].sequence);
-            store32(out + 4, s[i].time_us);
-            store32(out + 8, s[i].gyro_count);
-            store32(out + 12, s[i].encoder_count);
-            store16(out + 16, s[i].flags);
-            store16(out + 18, s[i].reserved);
-            store32(out + 20, std::bit_cast<std::uint32_t>(s[i].temperature_c));
-            store32(out + 24, std::bit_cast<std::uint32_t>(s[i].tilt_x_rad));
-            store32(out + 28, std::bit_cast<std::uint32_t>(s[i].tilt_y_rad));
-        }
-    }
-}
-
-void decodeSamples(const unsigned char* in, std::size_t n, Sample* s) {
-    if constexpr (std::endian::native == std::endian::little) {
-        std::memcpy(s, in, n * kSampleBytes);
-    } else {
-        for (std::size_t i = 0; i < n; ++i, in += kSampleBytes) {
-            s[i].sequence = load32(in + 0);
-            s[i].time_us = load32(in + 4);
-            s[i].gyro_count = load32(in + 8);
-            s[i].encoder_count = load32(in + 12);
-            s[i].flags = load16(in + 16);
-            s[i].reserved = load16(in + 18);
-            s[i].temperature_c = std::bit_cast<float>(load32(in + 20));
-            s[i].tilt_x_rad = std::bit_cast<float>(load32(in + 24));
-            s[i].tilt_y_rad = std::bit_cast<float>(load32(in + 28));
-        }
-    }
-}
 
 QString hex32(std::uint32_t v) {
     return QStringLiteral("0x") + QString::number(v, 16).toUpper().rightJustified(8, QLatin1Char('0'));
@@ -221,25 +165,11 @@ SessionPlan planFromJson(const QString& text) {
     return p;
 }
 
-// The keys of the .nfr header's "instrument" object (docs/recording-format.md).
-QString instrumentToJson(const Instrument& in) {
-    return jsonText(QJsonObject{{QStringLiteral("tilt_rad"), in.tilt_rad},
-                                {QStringLiteral("scale_factor_rad_per_pulse"), in.scale_factor_rad},
-                                {QStringLiteral("sample_rate_hz"), in.sample_rate_hz},
-                                {QStringLiteral("counts_per_turn"), qint64{in.counts_per_turn}},
-                                {QStringLiteral("table_rate_rad_s"), in.table_rate_rad_s},
-                                {QStringLiteral("arw_rad_sqrt_s"), in.arw_rad_sqrt_s}});
-}
-
-Instrument instrumentFromJson(const QString& text) {
-    const QJsonObject o = parseObject(text);
+Instrument instrumentFromColumn(const QString& text) {
     Instrument in;
-    in.tilt_rad = o.value(QLatin1String("tilt_rad")).toDouble(in.tilt_rad);
-    in.scale_factor_rad = o.value(QLatin1String("scale_factor_rad_per_pulse")).toDouble(in.scale_factor_rad);
-    in.sample_rate_hz = o.value(QLatin1String("sample_rate_hz")).toDouble(in.sample_rate_hz);
-    in.counts_per_turn = o.value(QLatin1String("counts_per_turn")).toInteger(in.counts_per_turn);
-    in.table_rate_rad_s = o.value(QLatin1String("table_rate_rad_s")).toDouble(in.table_rate_rad_s);
-    in.arw_rad_sqrt_s = o.value(QLatin1String("arw_rad_sqrt_s")).toDouble(in.arw_rad_sqrt_s);
+    // A damaged column reads as the default instrument (as a missing key takes its default):
+    // the session stays listable and its samples exportable.
+    if (const std::string e = instrumentFromJson(text.toStdString(), in); !e.empty()) in = Instrument{};
     return in;
 }
 
@@ -909,7 +839,7 @@ qint64 Archive::createSession(const SessionRecord& s) {
     q.addBindValue(text(s.operatorName));
     q.addBindValue(text(s.notes));
     q.addBindValue(planToJson(s.plan));
-    q.addBindValue(instrumentToJson(s.instrument));
+    q.addBindValue(QString::fromStdString(instrumentToJson(s.instrument)));
     q.addBindValue(text(s.calibration.name));
     q.addBindValue(text(sha));
     q.addBindValue(text(s.calibration.json));
@@ -1019,7 +949,7 @@ std::optional<SessionRecord> Archive::session(qint64 id) {
     s.operatorName = q.value(c++).toString();
     s.notes = q.value(c++).toString();
     s.plan = planFromJson(q.value(c++).toString());
-    s.instrument = instrumentFromJson(q.value(c++).toString());
+    s.instrument = instrumentFromColumn(q.value(c++).toString());
     s.calibration.name = q.value(c++).toString();
     s.calibration.sha256 = q.value(c++).toString();
     s.calibration.json = q.value(c++).toString();
@@ -1292,7 +1222,7 @@ QString Archive::writeChunk(qint64 id, Recording& rec, const Sample* samples, st
     const auto bytes = static_cast<qsizetype>(count * kSampleBytes);
     if (chunkBuffer_.size() < bytes) chunkBuffer_.resize(bytes);
     auto* raw = reinterpret_cast<unsigned char*>(chunkBuffer_.data());
-    encodeSamples(samples, count, raw);
+    encodeSampleRecords({samples, count}, raw);
     const std::uint32_t crc = crc32(raw, count * kSampleBytes);
     // A single INSERT in autocommit mode is its own transaction: the chunk is there whole or
     // not at all.
@@ -1413,7 +1343,7 @@ QString Archive::forEachChunk(qint64 id, const std::function<QString(std::span<c
             return where() + QStringLiteral(": payload checksum mismatch (stored %1, computed %2)")
                                  .arg(hex32(stored), hex32(computed));
         block.resize(static_cast<std::size_t>(count));
-        decodeSamples(raw, block.size(), block.data());
+        decodeSampleRecords(raw, block);
         if (QString e = sink(block); !e.isEmpty()) return e;
         ++expectIndex;
         expectFirst += count;

@@ -81,8 +81,12 @@ json toJson(const SimulationConfig& c) {
 // way a user would find it in the file. The first error sticks; later reads are no-ops.
 class Fields {
 public:
-    Fields(const json& object, std::string path, std::string& error)
-        : object_(object), path_(std::move(path)), error_(error) {
+    /// KeepMissing: a missing key leaves its field as it was (the archive's columns, which rows
+    /// of an older program may lack); otherwise it is an error.
+    enum class Missing { Error, Keep };
+
+    Fields(const json& object, std::string path, std::string& error, Missing missing = Missing::Error)
+        : object_(object), path_(std::move(path)), error_(error), missing_(missing) {
         if (error_.empty() && !object_.is_object()) error_ = where() + "expected an object";
     }
 
@@ -136,7 +140,7 @@ private:
         if (!ok()) return nullptr;
         auto it = object_.find(key);
         if (it == object_.end()) {
-            fail(key, "missing");
+            if (missing_ == Missing::Error) fail(key, "missing");
             return nullptr;
         }
         return &*it;
@@ -159,6 +163,7 @@ private:
     const json& object_;
     std::string path_;
     std::string& error_;
+    Missing missing_;
 };
 
 void readSite(const json& j, const std::string& path, std::string& error, Site& out) {
@@ -167,8 +172,9 @@ void readSite(const json& j, const std::string& path, std::string& error, Site& 
     f.number("latitude_rad", out.latitude_rad);
 }
 
-void readInstrument(const json& j, const std::string& path, std::string& error, Instrument& out) {
-    Fields f(j, path, error);
+void readInstrument(const json& j, const std::string& path, std::string& error, Instrument& out,
+                    Fields::Missing missing = Fields::Missing::Error) {
+    Fields f(j, path, error, missing);
     f.number("tilt_rad", out.tilt_rad);
     f.number("scale_factor_rad_per_pulse", out.scale_factor_rad);
     f.number("sample_rate_hz", out.sample_rate_hz);
@@ -274,6 +280,18 @@ std::string headerToJson(const RecordingHeader& h) {
               {"instrument", toJson(h.instrument)}};
     if (h.truth) j["truth"] = toJson(*h.truth);
     return j.dump(2, ' ', false, json::error_handler_t::replace);
+}
+
+std::string instrumentToJson(const Instrument& instrument) { return toJson(instrument).dump(); }
+
+std::string instrumentFromJson(const std::string& text, Instrument& out) {
+    json j;
+    if (std::string e = parseJsonDocument(text, j); !e.empty()) return "instrument JSON: " + e;
+    std::string error;
+    Instrument parsed = out;
+    readInstrument(j, "instrument", error, parsed, Fields::Missing::Keep);
+    if (error.empty()) out = parsed;
+    return error;
 }
 
 std::string headerFromJson(const std::string& text, RecordingHeader& out) {
