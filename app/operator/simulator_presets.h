@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/harmonic_series.h"
+#include "core/paper_turntable.h"
 #include "core/params.h"
 #include "core/simulation_config.h"
 #include "app/operator/calibration_loader.h"
@@ -25,8 +26,8 @@ struct SimulatorChoice {
     std::uint64_t seed = 1;
 };
 
-/// The paper's turntable angle error (its eq. 12), rad.
-HarmonicSeries paperTurntableError();
+/// The paper's turntable angle error (its eq. 12), rad: core's, offered with the presets.
+using nf::paperTurntableError;
 
 /// The calibration of the paper's turntable, as the operator loads it with that preset (it is
 /// the simulator's own: compensating with it removes the simulated error exactly).

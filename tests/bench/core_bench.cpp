@@ -7,6 +7,7 @@
 #include "core/constants.h"
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
+#include "core/paper_turntable.h"
 #include "core/simulator.h"
 
 namespace {
@@ -18,15 +19,6 @@ nf::SimulationConfig tenMinuteSession() {
     c.duration_s = 600.0;
     c.gyro.arw_rad_sqrt_s = 0.003 * nf::kDegToRad / 60.0;
     return c;
-}
-
-nf::HarmonicSeries paperEq12() {
-    const double k = nf::kArcsecToRad;
-    return nf::HarmonicSeries(2.0549 * k, {{1, -2.2607 * k, -0.8042 * k},
-                                           {2, 0.0953 * k, -1.6863 * k},
-                                           {3, -0.2602 * k, 0.9975 * k},
-                                           {4, 0.0083 * k, 0.0769 * k},
-                                           {5, 0.0693 * k, -0.0006 * k}});
 }
 
 const std::vector<nf::Epoch>& sessionEpochs() {
@@ -42,7 +34,7 @@ void runBatch(benchmark::State& state, bool compensate) {
     const nf::SimulationConfig c = tenMinuteSession();
     const auto& epochs = sessionEpochs();
     nf::EstimatorOptions options;
-    if (compensate) options.compensation = paperEq12();
+    if (compensate) options.compensation = nf::paperTurntableError();
     for (auto _ : state) {
         nf::FindResult r = nf::estimate(epochs, c.site, c.instrument, options);
         benchmark::DoNotOptimize(r.azimuth_rad);
@@ -57,7 +49,7 @@ void BM_StreamingUpdate(benchmark::State& state) {
     const nf::SimulationConfig c = tenMinuteSession();
     const auto& epochs = sessionEpochs();
     nf::EstimatorOptions options;
-    options.compensation = paperEq12();
+    options.compensation = nf::paperTurntableError();
     for (auto _ : state) {
         nf::Estimator est(c.site, c.instrument, options);
         for (const nf::Epoch& e : epochs) est.add(e);
@@ -68,7 +60,7 @@ void BM_StreamingUpdate(benchmark::State& state) {
 
 void BM_Simulator(benchmark::State& state) {
     nf::SimulationConfig c = tenMinuteSession();
-    c.table.periodic = paperEq12();
+    c.table.periodic = nf::paperTurntableError();
     std::vector<nf::Sample> out;
     for (auto _ : state) {
         nf::Simulator sim(c);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/paper_turntable.h"
 #include "core/units.h"
 
 namespace {
@@ -92,6 +93,20 @@ TEST(CalibrationFile, PaperEq12LoadsInRadians) {
     EXPECT_NEAR(cal.series.a0(), 2.0549 * std::numbers::pi / 648000.0, 1e-18);
     EXPECT_NEAR(cal.series.harmonics()[0].sin, -1.09602e-5, 1e-10);
     EXPECT_TRUE(cal.series.validate().empty());
+}
+
+TEST(CalibrationFile, CoresPaperTurntableErrorIsTheFile) {
+    // The presets and tests take eq. 12 from core; the file holds the paper's printed figures.
+    Calibration cal;
+    ASSERT_EQ(nf::readCalibrationFile(kPaperFile, cal), "");
+    const HarmonicSeries core = nf::paperTurntableError();
+    EXPECT_NEAR(core.a0(), cal.series.a0(), 1e-18);
+    ASSERT_EQ(core.harmonics().size(), cal.series.harmonics().size());
+    for (std::size_t i = 0; i < core.harmonics().size(); ++i) {
+        EXPECT_EQ(core.harmonics()[i].k, cal.series.harmonics()[i].k);
+        EXPECT_NEAR(core.harmonics()[i].sin, cal.series.harmonics()[i].sin, 1e-18) << i;
+        EXPECT_NEAR(core.harmonics()[i].cos, cal.series.harmonics()[i].cos, 1e-18) << i;
+    }
 }
 
 TEST(CalibrationFile, WrittenTextKeepsTheFileDigits) {

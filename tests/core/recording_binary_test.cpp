@@ -13,6 +13,7 @@
 
 #include "core/checksum.h"
 #include "core/constants.h"
+#include "core/paper_turntable.h"
 #include "core/recording/header_json.h"
 
 namespace {
@@ -51,11 +52,7 @@ nf::RecordingHeader makeHeader(bool withTruth) {
     t.gyro.rate_random_walk_rad_s_sqrt_s = 4.4e-10;
     t.gyro.scale_factor_error = 5e-6;
     const double as = nf::kArcsecToRad;
-    t.table.periodic = nf::HarmonicSeries(2.0549 * as, {{1, -2.2607 * as, -0.8042 * as},
-                                                         {2, 0.0953 * as, -1.6863 * as},
-                                                         {3, -0.2602 * as, 0.9975 * as},
-                                                         {4, 0.0083 * as, 0.0769 * as},
-                                                         {5, 0.0693 * as, -0.0006 * as}});
+    t.table.periodic = nf::paperTurntableError();
     t.table.encoder_noise_rad = 0.1 * as;
     t.table.rate_ripple_relative = 1e-4;
     t.table.rate_ripple_hz = 0.5;

@@ -8,6 +8,7 @@
 #include "core/constants.h"
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
+#include "core/paper_turntable.h"
 #include "core/simulator.h"
 
 namespace nf::test {
@@ -22,14 +23,8 @@ inline SimulationConfig paperSession(double azimuthDeg = 226.54, double duration
     return c;
 }
 
-inline HarmonicSeries paperEq12() {
-    const double k = kArcsecToRad;
-    return HarmonicSeries(2.0549 * k, {{1, -2.2607 * k, -0.8042 * k},
-                                       {2, 0.0953 * k, -1.6863 * k},
-                                       {3, -0.2602 * k, 0.9975 * k},
-                                       {4, 0.0083 * k, 0.0769 * k},
-                                       {5, 0.0693 * k, -0.0006 * k}});
-}
+/// The paper's eq. 12 turntable error (core's one copy), under the name the tests use.
+inline HarmonicSeries paperEq12() { return paperTurntableError(); }
 
 inline std::vector<Epoch> simulateEpochs(const SimulationConfig& c) {
     EpochBuilder builder(c.instrument.counts_per_turn);
