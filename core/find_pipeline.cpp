@@ -1,13 +1,8 @@
 #include "core/find_pipeline.h"
 
-#include "core/recording/regular_file.h"
-
 #include <algorithm>
 #include <cctype>
-#include <charconv>
-#include <cstdio>
 #include <memory>
-#include <numbers>
 #include <vector>
 
 #include "core/increment_guard.h"
@@ -64,36 +59,6 @@ private:
     TurntableHarmonicsTest harmonics_;
 };
 
-// The first data row of a CSV (after comments and the header line), so that every chunk
-// shares the same whole-turn reference angle and drift time origin.
-bool firstCsvRow(const std::string& path, Epoch& first) {
-    if (!notARegularFile(path).empty()) return false;  // the CSV reader says why
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return false;
-    char line[4200];
-    bool headerSeen = false, found = false;
-    while (std::fgets(line, sizeof line, f)) {
-        if (line[0] == '#') continue;
-        if (!headerSeen) {
-            headerSeen = true;
-            continue;
-        }
-        const char* p = line;
-        const char* end = line + std::char_traits<char>::length(line);
-        double t = 0, a = 0;
-        auto r1 = std::from_chars(p, end, t);
-        if (r1.ec != std::errc() || r1.ptr == end || *r1.ptr != ',') break;
-        auto r2 = std::from_chars(r1.ptr + 1, end, a);
-        if (r2.ec != std::errc()) break;
-        first.time_s = t;
-        first.angle_rad = a * (std::numbers::pi / 180.0);
-        found = true;
-        break;
-    }
-    std::fclose(f);
-    return found;
-}
-
 PipelineRun runBinary(const std::string& path, const Site& site, const Instrument& instrument,
                       const EstimatorOptions& options) {
     PipelineRun run;
@@ -137,8 +102,8 @@ PipelineRun runBinary(const std::string& path, const Site& site, const Instrumen
 PipelineRun runCsv(const std::string& path, const Site& site, const Instrument& instrument,
                    const EstimatorOptions& options, int threads) {
     PipelineRun run;
-    Epoch first;
-    const bool haveFirst = firstCsvRow(path, first);
+    // Every chunk shares the file's whole-turn reference angle and drift time origin.
+    const std::optional<Epoch> first = readCsvFirstRow(path);
     std::vector<std::unique_ptr<EstimatorPair>> chunks;
     std::vector<std::unique_ptr<GuardedSink>> guards;
     run.csv = readCsvRecording(path, std::max(1, threads), [&](int k) -> EpochSink* {
@@ -148,7 +113,7 @@ PipelineRun runCsv(const std::string& path, const Site& site, const Instrument& 
             guards.resize(index + 1);
         }
         chunks[index] = std::make_unique<EstimatorPair>(site, instrument, options);
-        if (haveFirst) chunks[index]->setReference(first.angle_rad, first.time_s);
+        if (first) chunks[index]->setReference(first->angle_rad, first->time_s);
         // Each chunk's first epoch is a seed (the previous chunk's last row), never checked
         // twice: a guard checks only increments it forms itself.
         guards[index] = std::make_unique<GuardedSink>(instrument, *chunks[index]);

@@ -23,6 +23,7 @@
 #include <system_error>
 
 #include "core/constants.h"
+#include "core/csv_fields.h"
 #include "core/units.h"
 
 namespace nf {
@@ -257,12 +258,11 @@ std::string parseCurveCsv(const std::string& text, std::vector<CurvePoint>& poin
             readComment(s.substr(1), line, meta);
             continue;
         }
-        const std::size_t comma = s.find(',');
-        const std::size_t columns = static_cast<std::size_t>(std::count(s.begin(), s.end(), ',')) + 1;
-        if (columns != 2)
+        const std::vector<std::string_view> fields = splitCsvFields(s);
+        if (fields.size() != 2)
             return "line " + std::to_string(line) + ": expected 2 comma-separated columns (angle_deg, error_arcsec), found " +
-                   std::to_string(columns);
-        const std::string_view a = trim(s.substr(0, comma)), e = trim(s.substr(comma + 1));
+                   std::to_string(fields.size());
+        const std::string_view a = trim(fields[0]), e = trim(fields[1]);
         double dummy = 0.0;
         if (!sawData && !meta.hasHeader && parseNumber(a, dummy) == Number::NotANumber &&
             parseNumber(e, dummy) == Number::NotANumber) {

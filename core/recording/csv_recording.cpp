@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/constants.h"
+#include "core/csv_fields.h"
 
 namespace nf {
 namespace {
@@ -173,17 +174,9 @@ std::string diagnoseField(int column, std::string_view field) {
 /// Why parseRow() refused a non-empty line.
 std::string diagnose(std::string_view line) {
     if (line.front() == '#') return "comment lines are allowed only before the header";
-    std::string_view fields[3];
-    std::size_t count = 0, start = 0;
-    for (std::size_t i = 0; i <= line.size(); ++i) {
-        if (i == line.size() || line[i] == ',') {
-            if (count < 3) fields[count] = line.substr(start, i - start);
-            ++count;
-            start = i + 1;
-        }
-    }
-    if (count != 3)
-        return "expected 3 columns (" + std::string(kHeader) + "), found " + std::to_string(count);
+    const std::vector<std::string_view> fields = splitCsvFields(line);
+    if (fields.size() != 3)
+        return "expected 3 columns (" + std::string(kHeader) + "), found " + std::to_string(fields.size());
     for (int c = 0; c < 3; ++c)
         if (std::string e = diagnoseField(c, fields[c]); !e.empty()) return e;
     return "unreadable row";  // unreachable while parseRow and diagnoseField agree
@@ -199,6 +192,10 @@ public:
     }
     FileDescriptor(const FileDescriptor&) = delete;
     FileDescriptor& operator=(const FileDescriptor&) = delete;
+    FileDescriptor& operator=(FileDescriptor&& other) noexcept {
+        std::swap(fd_, other.fd_);
+        return *this;
+    }
     int get() const { return fd_; }
 
 private:
@@ -621,32 +618,45 @@ char* formatRow(char* p, char* end, const Epoch& e) {
     return p;
 }
 
+/// Opens `path` as a CSV recording and reads its header; "" or the reader's message.
+std::string openRecording(const std::string& path, FileDescriptor& fd, std::uint64_t& size, HeaderInfo& header) {
+    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer before the
+    // regular-file check below could refuse it. It changes nothing for regular files.
+    fd = FileDescriptor(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
+    struct stat st {};
+    if (fd.get() < 0 || ::fstat(fd.get(), &st) != 0) return path + ": cannot open: " + std::strerror(errno);
+    if (!S_ISREG(st.st_mode)) return path + ": not a regular file";
+    size = static_cast<std::uint64_t>(st.st_size);
+    if (size == 0) return path + ":1: empty file";
+    header = readHeader(fd.get(), size);
+    if (header.problem.any()) return path + ":" + std::to_string(header.problem.line) + ": " + header.problem.what;
+    return {};
+}
+
 }  // namespace
+
+std::optional<Epoch> readCsvFirstRow(const std::string& path) {
+    FileDescriptor fd(-1);
+    std::uint64_t size = 0;
+    HeaderInfo header;
+    if (!openRecording(path, fd, size, header).empty()) return std::nullopt;
+    LineWindow lines(fd.get(), header.dataBegin, size, kHeaderWindowBytes);
+    std::string_view line;
+    Epoch first;
+    if (lines.next(line) != LineWindow::Next::Line || !parseRow(line.data(), line.data() + line.size(), first))
+        return std::nullopt;
+    return first;
+}
 
 CsvReadResult readCsvRecording(const std::string& path, int threads,
                                const std::function<EpochSink*(int chunk)>& makeSink, int* chunksUsed) {
     CsvReadResult result;
     if (chunksUsed) *chunksUsed = 0;
-    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer before the
-    // regular-file check below could refuse it. It changes nothing for regular files.
-    FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
-    struct stat st {};
-    if (fd.get() < 0 || ::fstat(fd.get(), &st) != 0) {
-        result.error = path + ": cannot open: " + std::strerror(errno);
-        return result;
-    }
-    if (!S_ISREG(st.st_mode)) {
-        result.error = path + ": not a regular file";
-        return result;
-    }
-    const auto size = static_cast<std::uint64_t>(st.st_size);
-    if (size == 0) {
-        result.error = path + ":1: empty file";
-        return result;
-    }
-    HeaderInfo header = readHeader(fd.get(), size);
-    if (header.problem.any()) {
-        result.error = path + ":" + std::to_string(header.problem.line) + ": " + header.problem.what;
+    FileDescriptor fd(-1);
+    std::uint64_t size = 0;
+    HeaderInfo header;
+    if (std::string e = openRecording(path, fd, size, header); !e.empty()) {
+        result.error = std::move(e);
         return result;
     }
 

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <numbers>
 #include <span>
 #include <string>
@@ -59,6 +60,11 @@ struct CsvReadResult {
 CsvReadResult readCsvRecording(const std::string& path, int threads,
                                const std::function<EpochSink*(int chunk)>& makeSink,
                                int* chunksUsed = nullptr);
+
+/// The first data row of a CSV recording (the line after the comments and the header), as
+/// readCsvRecording() reads it; nothing when the file has no valid first row (readCsvRecording
+/// says why). Lets every chunk of a parallel read share one reference angle and time origin.
+std::optional<Epoch> readCsvFirstRow(const std::string& path);
 
 /// Write epochs as CSV (header line, then one row per epoch, angle wrapped to [0,360)):
 /// "%.6f,%.9f,%lld". Returns "" or an error message.
