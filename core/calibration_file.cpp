@@ -24,6 +24,7 @@
 
 #include "core/atomic_file.h"
 #include "core/json_document.h"
+#include "core/printable_excerpt.h"
 #include "core/units.h"
 
 namespace nf {
@@ -52,16 +53,7 @@ bool isKnown(const std::string& key, const std::array<const char*, N>& keys) {
 std::string dumpText(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 // What was found, short enough for a one-line message.
-std::string found(const Json& j) {
-    constexpr std::size_t kMaxShown = 40;
-    std::string text = dumpText(j);
-    if (text.size() > kMaxShown) {
-        std::size_t n = kMaxShown;
-        while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // whole UTF-8
-        text = text.substr(0, n) + "...";
-    }
-    return " (found " + text + ")";
-}
+std::string found(const Json& j) { return " (found " + printableExcerpt(dumpText(j), 43, NonAscii::Keep) + ")"; }
 
 std::string checkFormat(const Json& doc) {
     auto it = doc.find("format");

@@ -6,8 +6,7 @@
 // dependent, and equally spaced points make H'H diagonal. The residuals are recomputed from
 // the points in a second pass rather than from y'y - x'H'y, which would cancel.
 //
-// Numbers are read with std::from_chars only: a Qt application sets the user's locale at
-// start-up, and strtod would then refuse "1.5" under a German desktop.
+// Numbers are read with the strict parser (core/strict_number.h), which is locale-free.
 #include "core/harmonic_curve_fit.h"
 
 #include <Eigen/Dense>
@@ -24,6 +23,8 @@
 
 #include "core/constants.h"
 #include "core/csv_fields.h"
+#include "core/printable_excerpt.h"
+#include "core/strict_number.h"
 #include "core/units.h"
 
 namespace nf {
@@ -109,22 +110,18 @@ bool startsWithNoCase(std::string_view s, std::string_view prefix) {
 enum class Number { Ok, NotANumber, NotFinite };
 
 Number parseNumber(std::string_view field, double& v) {
-    std::string_view s = field;
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);  // from_chars refuses a '+' sign
-    if (s.empty() || s.front() == '+' || s.front() == ' ') return Number::NotANumber;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-    if (r.ptr != s.data() + s.size()) return Number::NotANumber;
-    if (r.ec == std::errc::result_out_of_range) return Number::NotFinite;
-    if (r.ec != std::errc()) return Number::NotANumber;
-    return std::isfinite(v) ? Number::Ok : Number::NotFinite;
+    const StrictNumber r = parseStrictNumber(field);
+    v = r.value;
+    switch (r.error) {
+    case NumberError::None: return Number::Ok;
+    case NumberError::OutOfRange:
+    case NumberError::NotFinite: return Number::NotFinite;
+    case NumberError::NotANumber: break;
+    }
+    return Number::NotANumber;
 }
 
-std::string quoted(std::string_view s) {
-    constexpr std::size_t kMaxShown = 40;
-    std::string text(s.substr(0, kMaxShown));
-    if (s.size() > kMaxShown) text += "...";
-    return "\"" + text + "\"";
-}
+std::string quoted(std::string_view s) { return "\"" + printableExcerpt(s, 43) + "\""; }
 
 const char* const kColumnNames[2] = {"angle_deg", "error_arcsec"};
 

@@ -1,5 +1,7 @@
 #include "core/json_document.h"
 
+#include "core/printable_excerpt.h"
+
 #include <utility>
 #include <vector>
 
@@ -125,12 +127,7 @@ private:
     }
 
     // Keys come from the file and may hold decoded control characters or be huge.
-    static std::string printable(const std::string& key) {
-        constexpr std::size_t kMaxKey = 40;
-        std::string out;
-        for (char c : key.substr(0, kMaxKey)) out += (static_cast<unsigned char>(c) < 0x20) ? '?' : c;
-        return key.size() > kMaxKey ? out + "..." : out;
-    }
+    static std::string printable(const std::string& key) { return printableExcerpt(key, 43, NonAscii::Keep); }
 
     Json root_;
     std::vector<Frame> frames_;

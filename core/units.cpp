@@ -3,6 +3,8 @@
 // printf/strtod would start writing "30,5" or refuse "30.5" under a German desktop.
 #include "core/units.h"
 
+#include "core/printable_excerpt.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -61,30 +63,13 @@ bool startsNonFinite(std::string_view s) { return startsWithNoCase(s, "nan") || 
 // Messages are one line: control characters in user text must not break them, and a pasted
 // novel must not flood a status bar.
 std::string quote(std::string_view text) {
-    constexpr std::size_t kMaxShown = 60;
-    bool cut = text.size() > kMaxShown;
-    if (cut) {
-        std::size_t n = kMaxShown;
-        while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // whole UTF-8
-        text = text.substr(0, n);
-    }
-    std::string out = "\"";
+    // Quotes and backslashes are escaped first, so that the quoted text cannot end the quote.
+    std::string escaped;
     for (char c : text) {
-        auto u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (u < 0x20 || u == 0x7F) {
-            constexpr char kHex[] = "0123456789abcdef";
-            out += "\\x";
-            out += kHex[u >> 4];
-            out += kHex[u & 0xF];
-        } else {
-            out += c;
-        }
+        if (c == '"' || c == '\\') escaped += '\\';
+        escaped += c;
     }
-    out += cut ? "...\"" : "\"";
-    return out;
+    return "\"" + printableExcerpt(escaped, 64, NonAscii::Keep) + "\"";
 }
 
 ParseResult refuse(std::string_view text, std::string_view why) {

@@ -6,12 +6,12 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
 #include "core/calibration_file.h"
 #include "core/constants.h"
+#include "core/strict_number.h"
 #include "core/units.h"
 
 namespace nf::cli {
@@ -24,14 +24,9 @@ QCommandLineOption opt(const QString& name, const QString& help, const QString& 
 }
 
 double parseNumberText(const QString& option, const QString& text) {
-    const QByteArray bytes = text.trimmed().toUtf8();
-    double v = 0.0;
-    const char* begin = bytes.constData();
-    const char* end = begin + bytes.size();
-    const auto r = std::from_chars(begin, end, v);
-    if (bytes.isEmpty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
-        throw UsageError{QStringLiteral("--%1: '%2' is not a number").arg(option, text)};
-    return v;
+    const std::optional<double> v = parseFiniteNumber(text.trimmed().toStdString());
+    if (!v) throw UsageError{QStringLiteral("--%1: '%2' is not a number").arg(option, text)};
+    return *v;
 }
 
 void check(const std::string& problem) {

@@ -22,6 +22,7 @@
 
 #include "core/constants.h"
 #include "core/csv_fields.h"
+#include "core/printable_excerpt.h"
 
 namespace nf {
 namespace {
@@ -42,16 +43,7 @@ constexpr int kMaxThreads = 64;
 // ---- small text helpers ------------------------------------------------------------------
 
 /// A short, printable excerpt of untrusted text for an error message.
-std::string excerpt(std::string_view text) {
-    constexpr std::size_t kMax = 40;
-    std::string out;
-    for (std::size_t i = 0; i < text.size() && i < kMax; ++i) {
-        const unsigned char c = static_cast<unsigned char>(text[i]);
-        out.push_back(c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?');
-    }
-    if (text.size() > kMax) out += "...";
-    return out;
-}
+std::string excerpt(std::string_view text) { return printableExcerpt(text, 43); }
 
 std::string shortest(double v) {
     char buf[32];

@@ -4,6 +4,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/printable_excerpt.h"
+#include "core/strict_number.h"
+
 namespace nf::protocol {
 namespace {
 
@@ -134,18 +137,6 @@ TurntableReply unknownReply(std::string why, std::string_view line) {
     return r;
 }
 
-void appendEscaped(std::string& out, char c) {
-    static constexpr char kHex[] = "0123456789ABCDEF";
-    if (isPrintable(c)) {
-        out += c;
-        return;
-    }
-    const auto u = static_cast<unsigned char>(c);
-    out += "\\x";
-    out += kHex[u >> 4];
-    out += kHex[u & 0xFu];
-}
-
 // The first byte that a reply line must not contain, if any.
 std::optional<unsigned char> firstNonPrintable(std::string_view line) {
     for (const char c : line)
@@ -218,34 +209,9 @@ CommandWords splitCommandWord(std::string_view line) {
     return {line.substr(0, end), trimBlanks(line.substr(end))};
 }
 
-std::optional<double> parseFiniteNumber(std::string_view token) {
-    // from_chars takes no '+'; a second sign after it must still be refused.
-    if (!token.empty() && token.front() == '+') {
-        token.remove_prefix(1);
-        if (!token.empty() && (token.front() == '+' || token.front() == '-')) return std::nullopt;
-    }
-    double v = 0.0;
-    const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
-    if (token.empty() || r.ec != std::errc() || r.ptr != token.data() + token.size() || !std::isfinite(v))
-        return std::nullopt;
-    return v;
-}
+std::optional<double> parseFiniteNumber(std::string_view token) { return nf::parseFiniteNumber(token); }
 
-std::string printableText(std::string_view bytes, std::size_t limit) {
-    constexpr std::string_view kEllipsis = "...";
-    std::string out;
-    std::size_t cut = 0;  // the longest output so far that still leaves room for the ellipsis
-    for (const char c : bytes) {
-        if (out.size() + kEllipsis.size() <= limit) cut = out.size();
-        appendEscaped(out, c);
-        if (out.size() > limit) {
-            out.resize(cut);
-            if (cut + kEllipsis.size() <= limit) out += kEllipsis;
-            return out;
-        }
-    }
-    return out;
-}
+std::string printableText(std::string_view bytes, std::size_t limit) { return printableExcerpt(bytes, limit); }
 
 std::string lineTooLongText() {
     return "bad argument: line longer than " + std::to_string(kMaxLineBytes) + " bytes";

@@ -294,7 +294,7 @@ TEST(UnitsParse, LongGarbageGivesShortMessage) {
     ParseResult ctl = parseAngle("30\n\x01junk");
     ASSERT_FALSE(ctl.ok());
     EXPECT_EQ(ctl.error.find('\n'), std::string::npos);
-    EXPECT_NE(ctl.error.find("\\x0a"), std::string::npos) << ctl.error;
+    EXPECT_NE(ctl.error.find("\\x0A"), std::string::npos) << ctl.error;  // the one excerpt helper writes \xHH
 }
 
 TEST(UnitsParse, InOtherUnits) {
