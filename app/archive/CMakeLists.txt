@@ -1,7 +1,14 @@
 # nf_archive: the session archive (SQLite through Qt SQL): sessions, results and raw recordings.
-file(GLOB NF_ARCHIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB NF_ARCHIVE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(nf_archive STATIC ${NF_ARCHIVE_SOURCES} ${NF_ARCHIVE_HEADERS})
+add_library(nf_archive STATIC
+  archive.cpp archive.h
+  column_values.cpp column_values.h
+  file_inspection.cpp file_inspection.h
+  logging.cpp logging.h
+  owner_liveness.cpp owner_liveness.h
+  records.cpp records.h
+  result_from_find.cpp result_from_find.h
+  schema.cpp schema.h
+  sql_helpers.cpp sql_helpers.h)
 set_target_properties(nf_archive PROPERTIES AUTOMOC ON)
 target_include_directories(nf_archive PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_archive PUBLIC nf_core Qt6::Core Qt6::Sql)

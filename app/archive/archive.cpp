@@ -3,485 +3,44 @@
 #include <QAbstractEventDispatcher>
 #include <QCoreApplication>
 #include <QCryptographicHash>
-#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QJsonObject>
 #include <QJsonParseError>
 #include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QStandardPaths>
-#include <QSysInfo>
-#include <QUrl>
 #include <QUuid>
 #include <QVariant>
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
-#include <cerrno>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
-#include <filesystem>
-#include <system_error>
 
-#if defined(Q_OS_UNIX)
-#include <signal.h>
-#include <sys/types.h>
-#endif
-
+#include "app/archive/column_values.h"
+#include "app/archive/file_inspection.h"
+#include "app/archive/logging.h"
+#include "app/archive/owner_liveness.h"
+#include "app/archive/schema.h"
+#include "app/archive/sql_helpers.h"
 #include "core/checksum.h"
 #include "core/recording/binary_recording.h"
-#include "core/recording/header_json.h"
 #include "core/recording/sample_record.h"
 
 namespace nf::archive {
 namespace {
 
-const QString kDriver = QStringLiteral("QSQLITE");
-const QString kApplicationName = QStringLiteral("northfinder-archive");
-constexpr int kBusyTimeoutMs = 5000;
 constexpr std::size_t kSampleBytes = kSampleRecordBytes;
 
 // Several Archive objects may share a thread, and Qt SQL keys connections by name.
 std::atomic<quint64> gConnectionCounter{0};
 
-QString hex32(std::uint32_t v) {
-    return QStringLiteral("0x") + QString::number(v, 16).toUpper().rightJustified(8, QLatin1Char('0'));
-}
-
-// ---- SQL helpers ----------------------------------------------------------------------------
-
-QString sqlMessage(const QSqlError& e) {
-    // databaseText is SQLite's own message ("database disk image is malformed"); the driver
-    // text ("Unable to fetch row") says little.
-    const QString db = e.databaseText().trimmed();
-    return db.isEmpty() ? e.driverText().trimmed() : db;
-}
-
-/// SQLite's primary result code (SQLITE_CORRUPT = 11, ...), or -1.
-int sqliteCode(const QSqlError& e) {
-    bool ok = false;
-    const int code = e.nativeErrorCode().toInt(&ok);
-    return ok ? (code & 0xff) : -1;
-}
-
-constexpr int kSqliteBusy = 5, kSqliteLocked = 6, kSqliteCorrupt = 11, kSqliteNotADb = 26;
-
-QString exec(QSqlDatabase& db, const QString& sql) {
-    QSqlQuery q(db);
-    if (!q.exec(sql)) return sqlMessage(q.lastError());
-    return {};
-}
-
-/// The first column of the first row of `sql`.
-QString scalar(QSqlDatabase& db, const QString& sql, QVariant& out, QSqlError* error = nullptr) {
-    QSqlQuery q(db);
-    q.setForwardOnly(true);
-    if (!q.exec(sql) || !q.next()) {
-        if (error) *error = q.lastError();
-        return q.lastError().isValid() ? sqlMessage(q.lastError()) : QStringLiteral("no result from: ") + sql;
-    }
-    out = q.value(0);
-    return {};
-}
-
-/// BEGIN IMMEDIATE takes the write lock up front: a deferred transaction that reads first and
-/// then writes can fail with SQLITE_BUSY at once, without waiting, when another connection
-/// committed in between (its snapshot is stale), which the busy timeout cannot cure.
-class WriteTransaction {
-public:
-    explicit WriteTransaction(QSqlDatabase& db) : db_(db) {
-        QSqlQuery q(db_);
-        active_ = q.exec(QStringLiteral("BEGIN IMMEDIATE"));
-        if (!active_) error_ = sqlMessage(q.lastError());
-    }
-    ~WriteTransaction() {
-        if (active_) exec(db_, QStringLiteral("ROLLBACK"));
-    }
-    WriteTransaction(const WriteTransaction&) = delete;
-    WriteTransaction& operator=(const WriteTransaction&) = delete;
-    bool ok() const { return active_; }
-    const QString& error() const { return error_; }
-    QString commit() {
-        if (QString e = exec(db_, QStringLiteral("COMMIT")); !e.isEmpty()) return e;
-        active_ = false;
-        return {};
-    }
-
-private:
-    QSqlDatabase& db_;
-    bool active_ = false;
-    QString error_;
-};
-
-// ---- timestamps and JSON columns -------------------------------------------------------------
-
-// One fixed format, so that the text sorts in time order (listSessions orders by it).
-QString toDbTime(const QDateTime& t) { return t.toUTC().toString(Qt::ISODateWithMs); }
-QDateTime fromDbTime(const QVariant& v) {
-    if (v.isNull()) return {};
-    QDateTime t = QDateTime::fromString(v.toString(), Qt::ISODateWithMs);
-    return t.isValid() ? t.toUTC() : QDateTime();
-}
-QDateTime nowUtc() { return QDateTime::currentDateTimeUtc(); }
-
-// Qt binds a null QString as SQL NULL, which the NOT NULL text columns refuse; a
-// default-constructed QString in a record means "empty".
-QString text(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
-
-QString jsonText(const QJsonObject& o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)); }
-
-// Missing keys take the default: a row written by an older program simply lacks them.
-QJsonObject parseObject(const QString& text) {
-    const QJsonDocument d = QJsonDocument::fromJson(text.toUtf8());
-    return d.isObject() ? d.object() : QJsonObject();
-}
-
-QString planToJson(const SessionPlan& p) {
-    return jsonText(QJsonObject{{QStringLiteral("duration_s"), p.duration_s},
-                                {QStringLiteral("sigma_target_rad"), p.sigmaTarget_rad},
-                                {QStringLiteral("table_rate_rad_s"), p.tableRate_rad_s},
-                                {QStringLiteral("direction"), p.direction},
-                                {QStringLiteral("reversal"), p.reversal},
-                                {QStringLiteral("whole_turns"), p.wholeTurns},
-                                {QStringLiteral("compensation"), p.compensation}});
-}
-
-SessionPlan planFromJson(const QString& text) {
-    const QJsonObject o = parseObject(text);
-    SessionPlan p;
-    p.duration_s = o.value(QLatin1String("duration_s")).toDouble(p.duration_s);
-    p.sigmaTarget_rad = o.value(QLatin1String("sigma_target_rad")).toDouble(p.sigmaTarget_rad);
-    p.tableRate_rad_s = o.value(QLatin1String("table_rate_rad_s")).toDouble(p.tableRate_rad_s);
-    p.direction = o.value(QLatin1String("direction")).toInt(p.direction);
-    p.reversal = o.value(QLatin1String("reversal")).toBool(p.reversal);
-    p.wholeTurns = o.value(QLatin1String("whole_turns")).toBool(p.wholeTurns);
-    p.compensation = o.value(QLatin1String("compensation")).toBool(p.compensation);
-    return p;
-}
-
-Instrument instrumentFromColumn(const QString& text) {
-    Instrument in;
-    // A damaged column reads as the default instrument (as a missing key takes its default):
-    // the session stays listable and its samples exportable.
-    if (const std::string e = instrumentFromJson(text.toStdString(), in); !e.empty()) in = Instrument{};
-    return in;
-}
-
-QVariant optionalReal(const std::optional<double>& v) {
-    return v ? QVariant(*v) : QVariant(QMetaType::fromType<double>());
-}
-std::optional<double> realOrNull(const QVariant& v) {
-    if (v.isNull()) return std::nullopt;
-    return v.toDouble();
-}
-
-// ---- who is writing a session ------------------------------------------------------------------
-
-// A Running session records the process writing it. A pid alone is not enough (pids are
-// reused, and a reused pid would keep a dead session Running for ever), so on Linux the
-// owner also carries the boot id and the process start time.
-struct Owner {
-    QString host;
-    qint64 pid = 0;
-    QString token;
-};
-
-#if defined(Q_OS_LINUX)
-QString bootId() {
-    QFile f(QStringLiteral("/proc/sys/kernel/random/boot_id"));
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return QString::fromLatin1(f.readAll().trimmed());
-}
-
-/// State (field 3) and start time (field 22) of /proc/PID/stat.
-bool processStat(qint64 pid, char& state, QString& startTime) {
-    QFile f(QStringLiteral("/proc/%1/stat").arg(pid));
-    if (!f.open(QIODevice::ReadOnly)) return false;
-    const QByteArray text = f.readAll();
-    // The command name (field 2) is in parentheses and may itself contain spaces or ')'.
-    const qsizetype close = text.lastIndexOf(')');
-    if (close < 0 || close + 2 > text.size()) return false;
-    const QList<QByteArray> fields = text.mid(close + 2).split(' ');
-    if (fields.size() < 20 || fields[0].isEmpty()) return false;
-    state = fields[0].at(0);
-    startTime = QString::fromLatin1(fields[19]);
-    return true;
-}
-
-QString processToken(qint64 pid) {
-    char state = '?';
-    QString start;
-    if (!processStat(pid, state, start)) return {};
-    return bootId() + QLatin1Char('/') + start;
-}
-#endif
-
-Owner currentOwner() {
-    Owner o;
-    o.host = QSysInfo::machineHostName();
-    o.pid = QCoreApplication::applicationPid();
-#if defined(Q_OS_LINUX)
-    o.token = processToken(o.pid);
-#endif
-    return o;
-}
-
-bool ownerAlive(const QString& host, qint64 pid, const QString& token) {
-    if (pid <= 0) return false;
-    // WAL needs memory shared by every user of the file, so an archive is only ever written
-    // from one machine at a time: an owner on another host no longer has this file open.
-    if (host != QSysInfo::machineHostName()) return false;
-#if defined(Q_OS_LINUX)
-    char state = '?';
-    QString start;
-    if (processStat(pid, state, start)) {
-        if (state == 'Z' || state == 'X') return false;  // dead, not yet reaped
-        return token.isEmpty() || token == bootId() + QLatin1Char('/') + start;
-    }
-    // /proc may hide other users' processes (hidepid): then only the pid can be asked, and
-    // a session must not be taken from a writer that may still be alive.
-    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
-#elif defined(Q_OS_UNIX)
-    Q_UNUSED(token);
-    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
-#else
-    Q_UNUSED(token);
-    return pid == QCoreApplication::applicationPid();
-#endif
-}
-
-// ---- the schema ---------------------------------------------------------------------------------
-
-// Written once when the file is created, before any migration: identifies the file as an
-// archive whatever its schema version.
-const QStringList kBootstrap = {
-    QStringLiteral("PRAGMA application_id = %1").arg(Archive::kApplicationId),
-    QStringLiteral("CREATE TABLE nf_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL)"),
-};
-
-const QStringList kSchemaV1 = {
-    QStringLiteral(R"(CREATE TABLE sessions (
-        id INTEGER PRIMARY KEY,
-        uuid TEXT NOT NULL UNIQUE,
-        created_utc TEXT NOT NULL,
-        finished_utc TEXT,
-        state TEXT NOT NULL CHECK (state IN ('Running', 'Done', 'Failed', 'Aborted', 'Interrupted')),
-        failure_reason TEXT NOT NULL DEFAULT '',
-        source TEXT NOT NULL DEFAULT '',
-        site_name TEXT NOT NULL,
-        latitude_rad REAL NOT NULL,
-        station_id TEXT NOT NULL DEFAULT '',
-        operator TEXT NOT NULL DEFAULT '',
-        notes TEXT NOT NULL DEFAULT '',
-        plan_json TEXT NOT NULL,
-        instrument_json TEXT NOT NULL,
-        calibration_name TEXT NOT NULL DEFAULT '',
-        calibration_sha256 TEXT NOT NULL DEFAULT '',
-        calibration_json TEXT NOT NULL DEFAULT '',
-        turntable_identity TEXT NOT NULL DEFAULT '',
-        board_identity TEXT NOT NULL DEFAULT '',
-        owner_host TEXT,
-        owner_pid INTEGER,
-        owner_token TEXT))"),
-    QStringLiteral("CREATE INDEX sessions_by_time ON sessions (created_utc)"),
-    QStringLiteral(R"(CREATE TABLE results (
-        id INTEGER PRIMARY KEY,
-        session_id INTEGER NOT NULL REFERENCES sessions (id) ON DELETE CASCADE,
-        created_utc TEXT NOT NULL,
-        label TEXT NOT NULL,
-        options_json TEXT NOT NULL,
-        compensated INTEGER NOT NULL CHECK (compensated IN (0, 1)),
-        azimuth_rad REAL NOT NULL,
-        sigma_rad REAL NOT NULL,
-        earth_rate_ratio REAL NOT NULL,
-        residual_rms_rad REAL NOT NULL,
-        samples INTEGER NOT NULL,
-        turns REAL NOT NULL,
-        dropped_samples INTEGER NOT NULL,
-        rate_stability REAL NOT NULL,
-        tilt_rad REAL NOT NULL,
-        uncompensated_azimuth_rad REAL,
-        uncompensated_sigma_rad REAL))"),
-    QStringLiteral("CREATE INDEX results_by_session ON results (session_id, id)"),
-    QStringLiteral(R"(CREATE TABLE chunks (
-        id INTEGER PRIMARY KEY,
-        session_id INTEGER NOT NULL REFERENCES sessions (id) ON DELETE CASCADE,
-        chunk_index INTEGER NOT NULL CHECK (chunk_index >= 0),
-        first_sample INTEGER NOT NULL CHECK (first_sample >= 0),
-        sample_count INTEGER NOT NULL CHECK (sample_count BETWEEN 1 AND 4096),
-        crc32 INTEGER NOT NULL CHECK (crc32 BETWEEN 0 AND 4294967295),
-        payload BLOB NOT NULL CHECK (typeof(payload) = 'blob' AND length(payload) = 32 * sample_count),
-        UNIQUE (session_id, chunk_index)))"),
-    // The database itself keeps the promises, whoever writes to it.
-    QStringLiteral(R"(CREATE TRIGGER results_never_overwritten BEFORE UPDATE ON results
-        BEGIN SELECT RAISE(ABORT, 'results are never overwritten: add a new result'); END)"),
-    QStringLiteral(R"(CREATE TRIGGER chunks_never_modified BEFORE UPDATE ON chunks
-        BEGIN SELECT RAISE(ABORT, 'recorded samples are never modified'); END)"),
-    QStringLiteral(R"(CREATE TRIGGER chunks_only_while_running BEFORE INSERT ON chunks
-        WHEN (SELECT state FROM sessions WHERE id = NEW.session_id) IS NOT 'Running'
-        BEGIN SELECT RAISE(ABORT, 'samples can only be added to a Running session'); END)"),
-    QStringLiteral(R"(CREATE TRIGGER sessions_final_state BEFORE UPDATE OF state ON sessions
-        WHEN OLD.state <> 'Running' AND NEW.state <> OLD.state
-        BEGIN SELECT RAISE(ABORT, 'a finished session keeps its state'); END)"),
-};
-
-QString validateMigrations(const std::vector<Migration>& m) {
-    if (m.empty()) return QStringLiteral("internal error: the archive has no schema");
-    for (std::size_t i = 0; i < m.size(); ++i)
-        if (m[i].version != static_cast<int>(i) + 1 || !m[i].apply)
-            return QStringLiteral("internal error: schema step %1 has version %2, expected %3")
-                .arg(i)
-                .arg(m[i].version)
-                .arg(i + 1);
-    return {};
-}
-
-// ---- the raw file, before SQLite sees it --------------------------------------------------------
-
-QString notSqlite(const QString& path, const QString& detail = {}) {
-    return QStringLiteral("not an archive: %1 is not an SQLite database%2")
-        .arg(path, detail.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(detail));
-}
-QString corrupt(const QString& path, const QString& detail) {
-    return QStringLiteral("corrupt archive: %1: %2").arg(path, detail);
-}
-QString foreign(const QString& path, const QString& detail) {
-    return QStringLiteral("not an archive: %1 belongs to another application (%2)").arg(path, detail);
-}
-
-// SQLite would treat an empty file as a new database and write a schema into it, and reads a
-// damaged header only lazily; checking the 100-byte header ourselves refuses those files
-// before any connection exists (https://www.sqlite.org/fileformat.html, section 1.3).
-QString checkFileHeader(const QString& path) {
-    const QFileInfo info(path);
-    if (info.isDir()) return QStringLiteral("not an archive: %1 is a directory").arg(path);
-    if (!info.isFile()) return QStringLiteral("not an archive: %1 is not a regular file").arg(path);
-    const qint64 size = info.size();
-    if (size == 0) return notSqlite(path, QStringLiteral("the file is empty"));
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return QStringLiteral("cannot read %1: %2").arg(path, f.errorString());
-    const QByteArray h = f.read(100);
-    static constexpr char kMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f',
-                                        'o', 'r', 'm', 'a', 't', ' ', '3', '\0'};
-    if (h.size() < 16 || std::memcmp(h.constData(), kMagic, 16) != 0) return notSqlite(path);
-    if (h.size() < 100) return corrupt(path, QStringLiteral("the file ends inside the SQLite header"));
-    const auto u8 = [&](int i) { return static_cast<unsigned>(static_cast<unsigned char>(h[i])); };
-    const auto be16 = [&](int i) { return u8(i) << 8 | u8(i + 1); };
-    const auto be32 = [&](int i) { return u8(i) << 24 | u8(i + 1) << 16 | u8(i + 2) << 8 | u8(i + 3); };
-    const unsigned raw = be16(16);
-    const unsigned page = raw == 1 ? 65536u : raw;
-    if (page < 512 || !std::has_single_bit(page))
-        return corrupt(path, QStringLiteral("damaged SQLite header (page size field %1)").arg(raw));
-    if (u8(18) < 1 || u8(18) > 2 || u8(19) < 1 || u8(19) > 2)
-        return corrupt(path,
-                       QStringLiteral("damaged SQLite header (file format versions %1/%2)").arg(u8(18)).arg(u8(19)));
-    if (u8(21) != 64 || u8(22) != 32 || u8(23) != 32)
-        return corrupt(
-            path,
-            QStringLiteral("damaged SQLite header (payload fractions %1/%2/%3)").arg(u8(21)).arg(u8(22)).arg(u8(23)));
-    if (be32(44) > 4) return corrupt(path, QStringLiteral("damaged SQLite header (schema format %1)").arg(be32(44)));
-    if (be32(56) > 3) return corrupt(path, QStringLiteral("damaged SQLite header (text encoding %1)").arg(be32(56)));
-    if (size % page != 0)
-        return corrupt(
-            path,
-            QStringLiteral("the file size %1 is not a multiple of the page size %2 (truncated?)").arg(size).arg(page));
-    return {};
-}
-
-/// A query error while checking a file, as the refusal the user sees.
-QString readFailure(const QString& path, const QSqlError& e) {
-    const int code = sqliteCode(e);
-    if (code == kSqliteCorrupt || code == kSqliteNotADb) return corrupt(path, sqlMessage(e));
-    if (code == kSqliteBusy || code == kSqliteLocked)
-        return QStringLiteral("archive %1 is locked by another program: %2").arg(path, sqlMessage(e));
-    return QStringLiteral("cannot read archive %1: %2").arg(path, sqlMessage(e));
-}
-
-/// Runs `body` on a connection of its own that is removed again afterwards (Qt requires every
-/// QSqlDatabase handle of a connection to be gone before removeDatabase()).
-template <class Body>
-QString withConnection(const QString& name, const QString& path, const QString& options, Body body) {
-    QString result;
-    {
-        QSqlDatabase db = QSqlDatabase::addDatabase(kDriver, name);
-        db.setDatabaseName(path);
-        db.setConnectOptions(options);
-        if (!db.open())
-            result = QStringLiteral("cannot open %1: %2").arg(path, sqlMessage(db.lastError()));
-        else
-            result = body(db);
-        db.close();
-    }
-    QSqlDatabase::removeDatabase(name);
-    return result;
-}
-
-QString connectOptions(bool readOnly) {
-    QString o = QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs);
-    if (readOnly) o += QStringLiteral(";QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI");
-    return o;
-}
-
-/// How the checks open `path` without leaving a trace. Even a read-only connection to a WAL
-/// database creates the -wal and -shm files beside it (and leaves them), so a file without a
-/// -wal is opened "immutable": no side files, no locks, the main file only, which then holds
-/// all of the database. A file with a -wal is in use or was left by a crash; its committed
-/// transactions live in the -wal, so it is read through it like any reader would. (A writer
-/// that opens the file during an "immutable" check can make it misread pages: a refusal is
-/// therefore checked again when a -wal has appeared meanwhile; see Archive::inspect.)
-QString inspectionName(const QString& path) {
-    QString uri = QUrl::fromLocalFile(QFileInfo(path).absoluteFilePath()).toString(QUrl::FullyEncoded);
-    uri += QStringLiteral("?mode=ro");
-    if (!QFileInfo::exists(path + QStringLiteral("-wal"))) uri += QStringLiteral("&immutable=1");
-    return uri;
-}
-
-/// How a read-only archive (list, show, export) is opened: "immutable" only when nobody can be
-/// writing it (no -wal, and not writable: a read-only file or directory, which could not get
-/// its side files anyway); otherwise as an ordinary reader with locks, which sees concurrent
-/// writers' commits consistently.
-QString readerName(const QString& path) {
-    QString uri = QUrl::fromLocalFile(QFileInfo(path).absoluteFilePath()).toString(QUrl::FullyEncoded);
-    uri += QStringLiteral("?mode=ro");
-    if (!QFileInfo::exists(path + QStringLiteral("-wal")) && !QFileInfo(path).isWritable())
-        uri += QStringLiteral("&immutable=1");
-    return uri;
-}
-
-/// Another connection has the archive open (its -wal exists while anyone uses it).
-bool inUse(const QString& path) { return QFileInfo::exists(path + QStringLiteral("-wal")); }
-
 }  // namespace
 
 // ---- construction ---------------------------------------------------------------------------
-
-Migration sqlMigration(int version, const QString& description, const QStringList& statements) {
-    Migration m;
-    m.version = version;
-    m.description = description;
-    m.apply = [statements](QSqlDatabase& db) -> QString {
-        for (const QString& sql : statements)
-            if (QString e = exec(db, sql); !e.isEmpty())
-                return e + QStringLiteral(" (in: ") + sql.simplified().left(80) + QStringLiteral(")");
-        return {};
-    };
-    return m;
-}
-
-const std::vector<Migration>& Archive::schemaMigrations() {
-    static const std::vector<Migration> steps = {
-        sqlMigration(1, QStringLiteral("sessions, results and raw recording chunks"), kSchemaV1),
-    };
-    return steps;
-}
-
-int Archive::schemaVersion() { return schemaMigrations().back().version; }
 
 Archive::Archive(QObject* parent) : Archive(schemaMigrations(), parent) {}
 
@@ -509,6 +68,8 @@ QString Archive::sha256Hex(const QByteArray& content) {
 }
 
 QString Archive::fail(const QString& message) {
+    // Every refusal and SQL failure of the archive passes here.
+    qCDebug(lcArchive) << "error:" << message;
     lastError_ = message;
     return message;
 }
@@ -528,9 +89,11 @@ void Archive::setFlushInterval(std::chrono::milliseconds interval) {
 
 QString Archive::open(const QString& path, const OpenOptions& options) {
     close();
+    qCDebug(lcArchive) << "opening" << path << (options.readOnly ? "read-only" : "read-write")
+                       << (options.check == OpenOptions::Check::Full ? "with the full integrity check" : "");
     if (!QCoreApplication::instance())
         return fail(QStringLiteral("the archive needs a QCoreApplication (the SQLite driver is a Qt plugin)"));
-    if (!QSqlDatabase::isDriverAvailable(kDriver))
+    if (!QSqlDatabase::isDriverAvailable(kSqlDriver))
         return fail(QStringLiteral("the Qt SQLite driver (QSQLITE) is not installed"));
     if (path.isEmpty()) return fail(QStringLiteral("no archive path given"));
     if (QString e = validateMigrations(migrations_); !e.isEmpty()) return fail(e);
@@ -546,7 +109,7 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
 
     QString error;
     if (options.readOnly) {
-        QSqlDatabase db = QSqlDatabase::addDatabase(kDriver, connection_);
+        QSqlDatabase db = QSqlDatabase::addDatabase(kSqlDriver, connection_);
         db.setDatabaseName(readerName(path));
         db.setConnectOptions(connectOptions(true));
         if (!db.open()) error = QStringLiteral("cannot open %1: %2").arg(path, sqlMessage(db.lastError()));
@@ -560,7 +123,7 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
                         .arg(migrations_.back().version);
         if (!error.isEmpty()) db.close();
     } else {
-        QSqlDatabase db = QSqlDatabase::addDatabase(kDriver, connection_);
+        QSqlDatabase db = QSqlDatabase::addDatabase(kSqlDriver, connection_);
         db.setDatabaseName(path);
         db.setConnectOptions(connectOptions(false));
         if (!db.open()) error = QStringLiteral("cannot open %1: %2").arg(path, sqlMessage(db.lastError()));
@@ -594,174 +157,12 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
     }
     path_ = path;
     open_ = true;
+    qCDebug(lcArchive) << "opened" << path << "as connection" << connection_;
     return succeed();
 }
 
-QString Archive::createNew(const QString& path) {
-    const QFileInfo info(path);
-    const QString dir = info.absolutePath();
-    if (!QDir().mkpath(dir)) return QStringLiteral("cannot create the directory %1").arg(dir);
-    // Built under a temporary name and renamed into place complete: a process killed while
-    // creating leaves no half-made archive (which the next start would have to refuse).
-    const QString temp = path + QStringLiteral(".creating-") + QUuid::createUuid().toString(QUuid::Id128).left(12);
-    const auto removeTemp = [&] {
-        for (const char* suffix : {"", "-wal", "-shm", "-journal"}) QFile::remove(temp + QLatin1String(suffix));
-    };
-    QString error = withConnection(
-        connection_ + QStringLiteral("-create"), temp, connectOptions(false), [&](QSqlDatabase& db) -> QString {
-            QVariant mode;
-            if (QString e = scalar(db, QStringLiteral("PRAGMA journal_mode = WAL"), mode); !e.isEmpty()) return e;
-            {
-                WriteTransaction tx(db);
-                if (!tx.ok()) return tx.error();
-                for (const QString& sql : kBootstrap)
-                    if (QString e = exec(db, sql); !e.isEmpty()) return e;
-                QSqlQuery q(db);
-                q.prepare(QStringLiteral("INSERT INTO nf_meta (key, value) VALUES (?, ?)"));
-                const std::pair<QString, QString> rows[] = {
-                    {QStringLiteral("application"), kApplicationName},
-                    {QStringLiteral("created_utc"), toDbTime(nowUtc())},
-                    {QStringLiteral("created_by"), QCoreApplication::applicationName()},
-                };
-                for (const auto& [key, value] : rows) {
-                    q.addBindValue(key);
-                    q.addBindValue(value);
-                    if (!q.exec()) return sqlMessage(q.lastError());
-                }
-                q.finish();
-                if (QString e = tx.commit(); !e.isEmpty()) return e;
-            }
-            return migrate(db, path);
-        });
-    if (!error.isEmpty()) {
-        removeTemp();
-        return QStringLiteral("cannot create the archive %1: %2").arg(path, error);
-    }
-    if (!QFile::rename(temp, path)) {
-        removeTemp();
-        // Another process created it in the meantime: open that one.
-        if (QFileInfo::exists(path)) return {};
-        return QStringLiteral("cannot create the archive %1: renaming %2 failed").arg(path, temp);
-    }
-    return {};
-}
 
-QString Archive::inspect(const QString& path, const OpenOptions& options) {
-    if (QString e = checkFileHeader(path); !e.isEmpty()) return e;
-    const bool usedBefore = inUse(path);
-    QString verdict = inspectOnce(path, options);
-    // A writer opened the file while it was read as "immutable": what looked malformed may
-    // have been pages being checkpointed. Read it again, now through its -wal.
-    if (!verdict.isEmpty() && !usedBefore && inUse(path)) verdict = inspectOnce(path, options);
-    return verdict;
-}
 
-QString Archive::inspectOnce(const QString& path, const OpenOptions& options) {
-    const int known = migrations_.back().version;
-    return withConnection(
-        connection_ + QStringLiteral("-inspect"), inspectionName(path), connectOptions(true),
-        [&](QSqlDatabase& db) -> QString {
-            // One read transaction: every check sees the same snapshot, whatever writers do.
-            if (!db.transaction()) return readFailure(path, db.lastError());
-            const QString verdict = inspectSnapshot(db, path, options, known);
-            db.rollback();
-            return verdict;
-        });
-}
-
-QString Archive::inspectSnapshot(QSqlDatabase& db, const QString& path, const OpenOptions& options, int known) {
-    QVariant v;
-    QSqlError err;
-    if (!scalar(db, QStringLiteral("PRAGMA application_id"), v, &err).isEmpty()) return readFailure(path, err);
-    const qint64 appId = v.toLongLong();
-    if (appId != kApplicationId)
-        return foreign(path, QStringLiteral("its SQLite application id is %1, an archive's is %2")
-                                 .arg(hex32(static_cast<std::uint32_t>(appId)), hex32(kApplicationId)));
-    if (!scalar(db,
-                QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'nf_meta'"),
-                v, &err)
-             .isEmpty())
-        return readFailure(path, err);
-    if (v.toInt() != 1) return foreign(path, QStringLiteral("it has no northfinder meta table"));
-    if (!scalar(db, QStringLiteral("SELECT value FROM nf_meta WHERE key = 'application'"), v, &err).isEmpty()) {
-        if (err.isValid()) return readFailure(path, err);
-        return foreign(path, QStringLiteral("its meta table names no application"));
-    }
-    if (v.toString() != kApplicationName)
-        return foreign(path, QStringLiteral("its meta table names the application \"%1\"").arg(v.toString()));
-    if (!scalar(db, QStringLiteral("PRAGMA user_version"), v, &err).isEmpty()) return readFailure(path, err);
-    const int version = v.toInt();
-    if (version > known)
-        return QStringLiteral(
-                   "archive %1 has schema version %2, but this program knows versions up to %3: it "
-                   "was written by a newer northfinder and is not opened (nothing was changed)")
-            .arg(path)
-            .arg(version)
-            .arg(known);
-    if (version < 1) return corrupt(path, QStringLiteral("no schema (version %1)").arg(version));
-    // A writer's own SQLite keeps a live archive consistent; a structural check racing
-    // it is what gave false "integrity check failed: invalid page number" refusals.
-    if (inUse(path)) return {};
-
-    QSqlQuery q(db);
-    q.setForwardOnly(true);
-    const QString check = options.check == OpenOptions::Check::Full
-                              ? QStringLiteral("PRAGMA integrity_check(5)")
-                              : QStringLiteral("PRAGMA quick_check(5)");
-    if (!q.exec(check)) return readFailure(path, q.lastError());
-    QStringList rows;
-    while (q.next()) rows << q.value(0).toString();
-    if (q.lastError().isValid()) return readFailure(path, q.lastError());
-    if (rows == QStringList{QStringLiteral("ok")}) return {};
-    // The first problem comes prefixed with a "*** in database main ***" line, which
-    // says nothing to the reader.
-    QStringList problems;
-    for (const QString& row : rows)
-        for (const QString& line : row.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
-            if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
-    if (problems.isEmpty()) problems = rows.isEmpty() ? QStringList{QStringLiteral("no answer")} : rows;
-    return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1")
-                             .arg(problems.mid(0, 3).join(QLatin1String("; "))));
-}
-
-QString Archive::migrate(QSqlDatabase& db, const QString& path) {
-    const int known = migrations_.back().version;
-    for (;;) {
-        QVariant v;
-        if (QString e = scalar(db, QStringLiteral("PRAGMA user_version"), v); !e.isEmpty()) return e;
-        if (v.toInt() == known) return {};
-        WriteTransaction tx(db);
-        if (!tx.ok()) return QStringLiteral("cannot migrate %1: %2").arg(path, tx.error());
-        // Read again under the write lock: another process may have migrated meanwhile.
-        if (QString e = scalar(db, QStringLiteral("PRAGMA user_version"), v); !e.isEmpty()) return e;
-        const int version = v.toInt();
-        if (version == known) return tx.commit();
-        if (version > known || version < 0)
-            return QStringLiteral("archive %1 has schema version %2, but this program knows versions up to %3")
-                .arg(path)
-                .arg(version)
-                .arg(known);
-        const Migration& step = migrations_[static_cast<std::size_t>(version)];
-        QString e = step.apply(db);
-        if (e.isEmpty()) {
-            QSqlQuery fk(db);
-            if (!fk.exec(QStringLiteral("PRAGMA foreign_key_check")))
-                e = sqlMessage(fk.lastError());
-            else if (fk.next())
-                e = QStringLiteral("the step leaves rows of table %1 without their parent").arg(fk.value(0).toString());
-        }
-        if (e.isEmpty()) e = exec(db, QStringLiteral("PRAGMA user_version = %1").arg(step.version));
-        if (e.isEmpty()) e = tx.commit();
-        if (!e.isEmpty())
-            return QStringLiteral(
-                       "archive %1: the migration from schema version %2 to %3 (%4) failed, the archive "
-                       "stays at version %2: %5")
-                .arg(path)
-                .arg(version)
-                .arg(step.version)
-                .arg(step.description, e);
-    }
-}
 
 void Archive::close() {
     if (!open_) return;
@@ -853,6 +254,8 @@ qint64 Archive::createSession(const SessionRecord& s) {
         return -1;
     }
     const qint64 id = q.lastInsertId().toLongLong();
+    qCDebug(lcArchive) << "session" << id << "created, owned by pid" << owner.pid << "on" << owner.host << "token"
+                       << owner.token;
     recordings_[id] = Recording{};
     succeed();
     return id;
@@ -899,6 +302,7 @@ QString Archive::finishSession(qint64 id, SessionState state, const QString& rea
                         .arg(current ? stateName(current->state) : QStringLiteral("finished")));
     }
     recordings_.erase(id);
+    qCDebug(lcArchive) << "session" << id << "finished:" << stateName(state) << reason;
     return succeed();
 }
 
@@ -1066,7 +470,13 @@ QList<qint64> Archive::recoverInterrupted() {
         while (q.next()) {
             const qint64 id = q.value(0).toLongLong();
             if (recordings_.count(id)) continue;
-            if (ownerAlive(q.value(1).toString(), q.value(2).toLongLong(), q.value(3).toString())) continue;
+            if (ownerAlive(q.value(1).toString(), q.value(2).toLongLong(), q.value(3).toString())) {
+                qCDebug(lcArchive) << "session" << id << "is Running and its owner, pid" << q.value(2).toLongLong()
+                                   << "on" << q.value(1).toString() << ", is alive: left as it is";
+                continue;
+            }
+            qCDebug(lcArchive) << "session" << id << "is Running but its owner, pid" << q.value(2).toLongLong() << "on"
+                               << q.value(1).toString() << ", is gone: it becomes Interrupted";
             orphans.push_back({id, q.value(1).toString(), q.value(2).toLongLong()});
         }
     }

@@ -82,7 +82,7 @@ public:
 
     /// Open (or create) the archive at `path`. Returns "" or the reason it was refused; a
     /// refused file is never written to. Closes a previously open archive first.
-    QString open(const QString& path, const OpenOptions& options = {});
+    [[nodiscard]] QString open(const QString& path, const OpenOptions& options = {});
     /// Flush buffered samples; sessions of this object still Running become Interrupted
     /// (nobody could finish them any more).
     void close();
@@ -101,11 +101,11 @@ public:
     /// Buffer samples of a Running session of this object; whole chunks of 4096 and any
     /// samples older than flushInterval() are written at once, one transaction per chunk.
     /// On a write error the samples stay buffered and the error is returned.
-    QString appendSamples(qint64 sessionId, std::span<const Sample> samples);
+    [[nodiscard]] QString appendSamples(qint64 sessionId, std::span<const Sample> samples);
     /// Write every buffered sample now.
-    QString flush();
+    [[nodiscard]] QString flush();
     /// End a Running session: Done, Failed, Aborted (or Interrupted), with the reason.
-    QString finishSession(qint64 sessionId, SessionState state, const QString& reason = {});
+    [[nodiscard]] QString finishSession(qint64 sessionId, SessionState state, const QString& reason = {});
     /// Store a result of a session (any state). Returns its id (> 0) or -1 (lastError()).
     qint64 addResult(qint64 sessionId, const ResultRecord& result);
 
@@ -117,14 +117,14 @@ public:
     QList<ResultRecord> results(qint64 sessionId);
     /// All stored samples of the session in order, each chunk's CRC verified. On an error
     /// `out` is empty and the message names the chunk.
-    QString readSamples(qint64 sessionId, std::vector<Sample>& out);
+    [[nodiscard]] QString readSamples(qint64 sessionId, std::vector<Sample>& out);
     /// Remove a session with its results and samples (not one that is still being recorded).
-    QString deleteSession(qint64 sessionId);
+    [[nodiscard]] QString deleteSession(qint64 sessionId);
     /// Sessions left Running by a process that no longer exists are marked Interrupted,
     /// their samples kept. Returns their ids (lastError() on an error).
     QList<qint64> recoverInterrupted();
     /// Write the session's raw recording as a .nfr file (core's format).
-    QString exportRecording(qint64 sessionId, const QString& path);
+    [[nodiscard]] QString exportRecording(qint64 sessionId, const QString& path);
 
 signals:
     /// A write started by the flush timer failed (nobody else would hear of it).
@@ -140,16 +140,16 @@ private:
 
     QString fail(const QString& message);
     QString succeed();
-    QString createNew(const QString& path);
-    QString inspect(const QString& path, const OpenOptions& options);
-    QString inspectOnce(const QString& path, const OpenOptions& options);
-    QString inspectSnapshot(QSqlDatabase& db, const QString& path, const OpenOptions& options, int known);
-    QString migrate(QSqlDatabase& db, const QString& path);
-    QString writeChunk(qint64 sessionId, Recording& rec, const Sample* samples, std::size_t count);
-    QString writeDue(qint64 sessionId, Recording& rec, bool force);
-    QString flushSession(qint64 sessionId);
+    [[nodiscard]] QString createNew(const QString& path);
+    [[nodiscard]] QString inspect(const QString& path, const OpenOptions& options);
+    [[nodiscard]] QString inspectOnce(const QString& path, const OpenOptions& options);
+    [[nodiscard]] QString inspectSnapshot(QSqlDatabase& db, const QString& path, const OpenOptions& options, int known);
+    [[nodiscard]] QString migrate(QSqlDatabase& db, const QString& path);
+    [[nodiscard]] QString writeChunk(qint64 sessionId, Recording& rec, const Sample* samples, std::size_t count);
+    [[nodiscard]] QString writeDue(qint64 sessionId, Recording& rec, bool force);
+    [[nodiscard]] QString flushSession(qint64 sessionId);
     void scheduleFlush();
-    QString forEachChunk(qint64 sessionId, const std::function<QString(std::span<const Sample>)>& sink);
+    [[nodiscard]] QString forEachChunk(qint64 sessionId, const std::function<QString(std::span<const Sample>)>& sink);
     std::optional<qint64> storedSampleCount(qint64 sessionId);
     bool sessionExists(qint64 sessionId, QString& error);
 

@@ -1,0 +1,219 @@
+#include "app/archive/schema.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QSqlQuery>
+#include <QUuid>
+#include <QVariant>
+
+#include "app/archive/column_values.h"
+#include "app/archive/logging.h"
+#include "app/archive/sql_helpers.h"
+
+namespace nf::archive {
+namespace {
+
+// Written once when the file is created, before any migration: identifies the file as an
+// archive whatever its schema version.
+const QStringList kBootstrap = {
+    QStringLiteral("PRAGMA application_id = %1").arg(Archive::kApplicationId),
+    QStringLiteral("CREATE TABLE nf_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL)"),
+};
+
+const QStringList kSchemaV1 = {
+    QStringLiteral(R"(CREATE TABLE sessions (
+        id INTEGER PRIMARY KEY,
+        uuid TEXT NOT NULL UNIQUE,
+        created_utc TEXT NOT NULL,
+        finished_utc TEXT,
+        state TEXT NOT NULL CHECK (state IN ('Running', 'Done', 'Failed', 'Aborted', 'Interrupted')),
+        failure_reason TEXT NOT NULL DEFAULT '',
+        source TEXT NOT NULL DEFAULT '',
+        site_name TEXT NOT NULL,
+        latitude_rad REAL NOT NULL,
+        station_id TEXT NOT NULL DEFAULT '',
+        operator TEXT NOT NULL DEFAULT '',
+        notes TEXT NOT NULL DEFAULT '',
+        plan_json TEXT NOT NULL,
+        instrument_json TEXT NOT NULL,
+        calibration_name TEXT NOT NULL DEFAULT '',
+        calibration_sha256 TEXT NOT NULL DEFAULT '',
+        calibration_json TEXT NOT NULL DEFAULT '',
+        turntable_identity TEXT NOT NULL DEFAULT '',
+        board_identity TEXT NOT NULL DEFAULT '',
+        owner_host TEXT,
+        owner_pid INTEGER,
+        owner_token TEXT))"),
+    QStringLiteral("CREATE INDEX sessions_by_time ON sessions (created_utc)"),
+    QStringLiteral(R"(CREATE TABLE results (
+        id INTEGER PRIMARY KEY,
+        session_id INTEGER NOT NULL REFERENCES sessions (id) ON DELETE CASCADE,
+        created_utc TEXT NOT NULL,
+        label TEXT NOT NULL,
+        options_json TEXT NOT NULL,
+        compensated INTEGER NOT NULL CHECK (compensated IN (0, 1)),
+        azimuth_rad REAL NOT NULL,
+        sigma_rad REAL NOT NULL,
+        earth_rate_ratio REAL NOT NULL,
+        residual_rms_rad REAL NOT NULL,
+        samples INTEGER NOT NULL,
+        turns REAL NOT NULL,
+        dropped_samples INTEGER NOT NULL,
+        rate_stability REAL NOT NULL,
+        tilt_rad REAL NOT NULL,
+        uncompensated_azimuth_rad REAL,
+        uncompensated_sigma_rad REAL))"),
+    QStringLiteral("CREATE INDEX results_by_session ON results (session_id, id)"),
+    QStringLiteral(R"(CREATE TABLE chunks (
+        id INTEGER PRIMARY KEY,
+        session_id INTEGER NOT NULL REFERENCES sessions (id) ON DELETE CASCADE,
+        chunk_index INTEGER NOT NULL CHECK (chunk_index >= 0),
+        first_sample INTEGER NOT NULL CHECK (first_sample >= 0),
+        sample_count INTEGER NOT NULL CHECK (sample_count BETWEEN 1 AND 4096),
+        crc32 INTEGER NOT NULL CHECK (crc32 BETWEEN 0 AND 4294967295),
+        payload BLOB NOT NULL CHECK (typeof(payload) = 'blob' AND length(payload) = 32 * sample_count),
+        UNIQUE (session_id, chunk_index)))"),
+    // The database itself keeps the promises, whoever writes to it.
+    QStringLiteral(R"(CREATE TRIGGER results_never_overwritten BEFORE UPDATE ON results
+        BEGIN SELECT RAISE(ABORT, 'results are never overwritten: add a new result'); END)"),
+    QStringLiteral(R"(CREATE TRIGGER chunks_never_modified BEFORE UPDATE ON chunks
+        BEGIN SELECT RAISE(ABORT, 'recorded samples are never modified'); END)"),
+    QStringLiteral(R"(CREATE TRIGGER chunks_only_while_running BEFORE INSERT ON chunks
+        WHEN (SELECT state FROM sessions WHERE id = NEW.session_id) IS NOT 'Running'
+        BEGIN SELECT RAISE(ABORT, 'samples can only be added to a Running session'); END)"),
+    QStringLiteral(R"(CREATE TRIGGER sessions_final_state BEFORE UPDATE OF state ON sessions
+        WHEN OLD.state <> 'Running' AND NEW.state <> OLD.state
+        BEGIN SELECT RAISE(ABORT, 'a finished session keeps its state'); END)"),
+};
+
+}  // namespace
+
+const QStringList& bootstrapStatements() { return kBootstrap; }
+
+QString validateMigrations(const std::vector<Migration>& m) {
+    if (m.empty()) return QStringLiteral("internal error: the archive has no schema");
+    for (std::size_t i = 0; i < m.size(); ++i)
+        if (m[i].version != static_cast<int>(i) + 1 || !m[i].apply)
+            return QStringLiteral("internal error: schema step %1 has version %2, expected %3")
+                .arg(i)
+                .arg(m[i].version)
+                .arg(i + 1);
+    return {};
+}
+
+Migration sqlMigration(int version, const QString& description, const QStringList& statements) {
+    Migration m;
+    m.version = version;
+    m.description = description;
+    m.apply = [statements](QSqlDatabase& db) -> QString {
+        for (const QString& sql : statements)
+            if (QString e = exec(db, sql); !e.isEmpty())
+                return e + QStringLiteral(" (in: ") + sql.simplified().left(80) + QStringLiteral(")");
+        return {};
+    };
+    return m;
+}
+
+const std::vector<Migration>& Archive::schemaMigrations() {
+    static const std::vector<Migration> steps = {
+        sqlMigration(1, QStringLiteral("sessions, results and raw recording chunks"), kSchemaV1),
+    };
+    return steps;
+}
+
+int Archive::schemaVersion() { return schemaMigrations().back().version; }
+
+QString Archive::createNew(const QString& path) {
+    qCDebug(lcArchive) << "creating a new archive at" << path;
+    const QFileInfo info(path);
+    const QString dir = info.absolutePath();
+    if (!QDir().mkpath(dir)) return QStringLiteral("cannot create the directory %1").arg(dir);
+    // Built under a temporary name and renamed into place complete: a process killed while
+    // creating leaves no half-made archive (which the next start would have to refuse).
+    const QString temp = path + QStringLiteral(".creating-") + QUuid::createUuid().toString(QUuid::Id128).left(12);
+    const auto removeTemp = [&] {
+        for (const char* suffix : {"", "-wal", "-shm", "-journal"}) QFile::remove(temp + QLatin1String(suffix));
+    };
+    QString error = withConnection(
+        connection_ + QStringLiteral("-create"), temp, connectOptions(false), [&](QSqlDatabase& db) -> QString {
+            QVariant mode;
+            if (QString e = scalar(db, QStringLiteral("PRAGMA journal_mode = WAL"), mode); !e.isEmpty()) return e;
+            {
+                WriteTransaction tx(db);
+                if (!tx.ok()) return tx.error();
+                for (const QString& sql : bootstrapStatements())
+                    if (QString e = exec(db, sql); !e.isEmpty()) return e;
+                QSqlQuery q(db);
+                q.prepare(QStringLiteral("INSERT INTO nf_meta (key, value) VALUES (?, ?)"));
+                const std::pair<QString, QString> rows[] = {
+                    {QStringLiteral("application"), kArchiveApplicationName},
+                    {QStringLiteral("created_utc"), toDbTime(nowUtc())},
+                    {QStringLiteral("created_by"), QCoreApplication::applicationName()},
+                };
+                for (const auto& [key, value] : rows) {
+                    q.addBindValue(key);
+                    q.addBindValue(value);
+                    if (!q.exec()) return sqlMessage(q.lastError());
+                }
+                q.finish();
+                if (QString e = tx.commit(); !e.isEmpty()) return e;
+            }
+            return migrate(db, path);
+        });
+    if (!error.isEmpty()) {
+        removeTemp();
+        return QStringLiteral("cannot create the archive %1: %2").arg(path, error);
+    }
+    if (!QFile::rename(temp, path)) {
+        removeTemp();
+        // Another process created it in the meantime: open that one.
+        if (QFileInfo::exists(path)) return {};
+        return QStringLiteral("cannot create the archive %1: renaming %2 failed").arg(path, temp);
+    }
+    return {};
+}
+
+QString Archive::migrate(QSqlDatabase& db, const QString& path) {
+    const int known = migrations_.back().version;
+    for (;;) {
+        QVariant v;
+        if (QString e = scalar(db, QStringLiteral("PRAGMA user_version"), v); !e.isEmpty()) return e;
+        if (v.toInt() == known) return {};
+        WriteTransaction tx(db);
+        if (!tx.ok()) return QStringLiteral("cannot migrate %1: %2").arg(path, tx.error());
+        // Read again under the write lock: another process may have migrated meanwhile.
+        if (QString e = scalar(db, QStringLiteral("PRAGMA user_version"), v); !e.isEmpty()) return e;
+        const int version = v.toInt();
+        if (version == known) return tx.commit();
+        if (version > known || version < 0)
+            return QStringLiteral("archive %1 has schema version %2, but this program knows versions up to %3")
+                .arg(path)
+                .arg(version)
+                .arg(known);
+        const Migration& step = migrations_[static_cast<std::size_t>(version)];
+        qCDebug(lcArchive) << "migrating" << path << "from schema version" << version << "to" << step.version << "("
+                           << step.description << ")";
+        QString e = step.apply(db);
+        if (e.isEmpty()) {
+            QSqlQuery fk(db);
+            if (!fk.exec(QStringLiteral("PRAGMA foreign_key_check")))
+                e = sqlMessage(fk.lastError());
+            else if (fk.next())
+                e = QStringLiteral("the step leaves rows of table %1 without their parent").arg(fk.value(0).toString());
+        }
+        if (e.isEmpty()) e = exec(db, QStringLiteral("PRAGMA user_version = %1").arg(step.version));
+        if (e.isEmpty()) e = tx.commit();
+        if (!e.isEmpty())
+            return QStringLiteral(
+                       "archive %1: the migration from schema version %2 to %3 (%4) failed, the archive "
+                       "stays at version %2: %5")
+                .arg(path)
+                .arg(version)
+                .arg(step.version)
+                .arg(step.description, e);
+    }
+}
+
+}  // namespace nf::archive

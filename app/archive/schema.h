@@ -1,0 +1,24 @@
+// The archive's schema and its history: what a new file is bootstrapped with, the migration
+// steps, and how Archive runs them (one transaction per step, with the version bump).
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+#include "app/archive/archive.h"
+
+namespace nf::archive {
+
+/// The application named in every archive's nf_meta table.
+inline const QString kArchiveApplicationName = QStringLiteral("northfinder-archive");
+
+/// The statements that make an empty file an archive (application id, meta table), run once
+/// before the first migration.
+const QStringList& bootstrapStatements();
+
+/// "" when the steps are numbered 1, 2, ... and each can run; otherwise an internal error.
+[[nodiscard]] QString validateMigrations(const std::vector<Migration>& m);
+
+}  // namespace nf::archive
