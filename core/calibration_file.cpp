@@ -9,6 +9,7 @@
 // They are keyed by k, not by position, because HarmonicSeries is free to reorder entries.
 #include "core/calibration_file.h"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <system_error>
 #include <string>
 #include <utility>
@@ -39,8 +41,12 @@ constexpr int kMaxOrder = 64;
 constexpr std::size_t kMaxFileBytes = 1u << 20;
 constexpr const char* kHarmonicExtrasKey = "harmonics";
 
-constexpr std::array<const char*, 7> kTopLevelKeys = {"format", "version", "units", "a0",
-                                                      "turntable", "date", "harmonics"};
+constexpr const char* kProcedureKey = "procedure";
+constexpr const char* kSourceSessionsKey = "source_sessions";
+
+constexpr std::array<const char*, 9> kTopLevelKeys = {"format",    "version", "units",     "a0",
+                                                      "turntable", "date",    "harmonics", "procedure",
+                                                      "source_sessions"};
 constexpr std::array<const char*, 3> kHarmonicKeys = {"k", "sin", "cos"};
 
 template <std::size_t N>
@@ -194,7 +200,8 @@ std::string readOrder(const Json& j, const std::string& path, int& k) {
     return {};
 }
 
-std::string readHarmonic(const Json& entry, const std::string& path, Harmonic& h, Json& extras) {
+std::string readHarmonic(const Json& entry, const std::string& path, Harmonic& h, std::optional<HarmonicSigma>& sigma,
+                         Json& extras) {
     if (!entry.is_object()) return path + ": expected an object with k, sin and cos" + found(entry);
     for (const char* key : kHarmonicKeys)
         if (!entry.contains(key)) return path + "." + key + ": missing";
@@ -207,29 +214,38 @@ std::string readHarmonic(const Json& entry, const std::string& path, Harmonic& h
     for (const char* key : kSigmaKeys)
         if (auto it = entry.find(key); it != entry.end())
             if (auto e = readSigma(*it, path + "." + key); !e.empty()) return e;
+    // Only a pair is a standard error; a lone sigma key stays an unknown key of the entry.
+    const bool pair = entry.contains(kSigmaKeys[0]) && entry.contains(kSigmaKeys[1]);
+    if (pair)
+        sigma = HarmonicSigma{h.k, units::arcsecToRad(entry.at(kSigmaKeys[0]).get<double>()),
+                              units::arcsecToRad(entry.at(kSigmaKeys[1]).get<double>())};
     extras = Json::object();
     for (const auto& [key, value] : entry.items())
-        if (!isKnown(key, kHarmonicKeys)) extras[key] = value;
+        if (!isKnown(key, kHarmonicKeys) && !(pair && isKnown(key, kSigmaKeys))) extras[key] = value;
     return {};
 }
 
-std::string readHarmonics(const Json& doc, std::vector<Harmonic>& harmonics, Json& extrasByK) {
+std::string readHarmonics(const Json& doc, std::vector<Harmonic>& harmonics, std::vector<HarmonicSigma>& sigmas,
+                          Json& extrasByK) {
     auto it = doc.find("harmonics");
     if (it == doc.end()) return "harmonics: missing";
     if (!it->is_array()) return "harmonics: expected an array" + found(*it);
     std::map<int, std::size_t> indexOfK;
     for (std::size_t i = 0; i < it->size(); ++i) {
         Harmonic h;
+        std::optional<HarmonicSigma> sigma;
         Json extras;
         std::string path = "harmonics[" + std::to_string(i) + "]";
-        if (auto e = readHarmonic((*it)[i], path, h, extras); !e.empty()) return e;
+        if (auto e = readHarmonic((*it)[i], path, h, sigma, extras); !e.empty()) return e;
         auto [seen, fresh] = indexOfK.emplace(h.k, i);
         if (!fresh)
             return "harmonics: k = " + std::to_string(h.k) + " appears twice (harmonics[" +
                    std::to_string(seen->second) + "] and " + path + ")";
         if (!extras.empty()) extrasByK[std::to_string(h.k)] = std::move(extras);
+        if (sigma) sigmas.push_back(*sigma);
         harmonics.push_back(h);
     }
+    std::sort(sigmas.begin(), sigmas.end(), [](const HarmonicSigma& a, const HarmonicSigma& b) { return a.k < b.k; });
     return {};
 }
 
@@ -273,15 +289,20 @@ Json parseExtras(const std::string& text) {
     return extras;
 }
 
-Json harmonicEntry(const Harmonic& h, const Json& harmonicExtras) {
+Json harmonicEntry(const Harmonic& h, const std::vector<HarmonicSigma>& sigmas, const Json& harmonicExtras) {
     Json entry = Json::object();
     entry["k"] = h.k;
     entry["sin"] = toFileArcsec(h.sin);
     entry["cos"] = toFileArcsec(h.cos);
+    auto sigma = std::find_if(sigmas.begin(), sigmas.end(), [&](const HarmonicSigma& s) { return s.k == h.k; });
+    if (sigma != sigmas.end()) {
+        entry[kSigmaKeys[0]] = toFileArcsec(sigma->sin);
+        entry[kSigmaKeys[1]] = toFileArcsec(sigma->cos);
+    }
     auto it = harmonicExtras.find(std::to_string(h.k));
     if (it != harmonicExtras.end() && it->is_object())
         for (const auto& [key, value] : it->items())
-            if (!isKnown(key, kHarmonicKeys)) entry[key] = value;
+            if (!isKnown(key, kHarmonicKeys) && !(sigma != sigmas.end() && isKnown(key, kSigmaKeys))) entry[key] = value;
     return entry;
 }
 
@@ -326,6 +347,64 @@ std::string layout(const Json& doc) {
 
 std::string errnoText(int err) { return std::generic_category().message(err); }
 
+double numberOr(const Json& obj, const char* key, double fallback) {
+    auto it = obj.find(key);
+    return it != obj.end() && it->is_number() ? it->get<double>() : fallback;
+}
+
+bool isProcedureKey(const std::string& key) {
+    if (key == "method" || key == "order") return true;
+    for (const ProcedureNumber& n : kProcedureNumbers)
+        if (key == n.key) return true;
+    return false;
+}
+
+/// The "procedure" object (checked by checkProcedure) into its type; members this program does
+/// not know go to `unknown`.
+CalibrationProcedure readProcedure(const Json& p, Json& unknown) {
+    CalibrationProcedure r;
+    if (auto m = p.find("method"); m != p.end() && m->is_string()) r.method = m->get<std::string>();
+    r.order = static_cast<int>(numberOr(p, "order", 0.0));
+    r.tableRate_rad_s = units::degToRad(numberOr(p, "table_rate_deg_s", 0.0));
+    r.latitude_rad = units::degToRad(numberOr(p, "latitude_deg", 0.0));
+    r.tilt_rad = units::degToRad(numberOr(p, "tilt_deg", 0.0));
+    r.sampleRate_hz = numberOr(p, "sample_rate_hz", 0.0);
+    r.turnsPositive = numberOr(p, "turns_cw", 0.0);
+    r.turnsNegative = numberOr(p, "turns_ccw", 0.0);
+    r.durationPositive_s = numberOr(p, "duration_cw_s", 0.0);
+    r.durationNegative_s = numberOr(p, "duration_ccw_s", 0.0);
+    r.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(numberOr(p, "arw_deg_sqrt_h", 0.0));
+    r.earthRateRatio = numberOr(p, "earth_rate_ratio", 0.0);
+    r.firstHarmonicBiasSigma_rad = units::arcsecToRad(numberOr(p, "first_harmonic_bias_sigma_arcsec", 0.0));
+    unknown = Json::object();
+    for (const auto& [key, value] : p.items())
+        if (!isProcedureKey(key)) unknown[key] = value;
+    return r;
+}
+
+Json procedureJson(const CalibrationProcedure& r, const Json& unknown) {
+    Json p = Json::object();
+    p["method"] = r.method;
+    if (r.order >= 1 && r.order <= kMaxOrder) p["order"] = r.order;
+    // Rounded like the coefficients: these are read by people.
+    auto put = [&](const char* key, double v) { p[key] = std::round(v * 1e9) / 1e9; };
+    put("table_rate_deg_s", units::radToDeg(r.tableRate_rad_s));
+    put("latitude_deg", units::radToDeg(r.latitude_rad));
+    put("tilt_deg", units::radToDeg(r.tilt_rad));
+    put("sample_rate_hz", r.sampleRate_hz);
+    put("turns_cw", r.turnsPositive);
+    put("turns_ccw", r.turnsNegative);
+    put("duration_cw_s", r.durationPositive_s);
+    put("duration_ccw_s", r.durationNegative_s);
+    put("arw_deg_sqrt_h", units::radPerSqrtSecToDegPerSqrtHour(r.arw_rad_sqrt_s));
+    put("earth_rate_ratio", r.earthRateRatio);
+    put("first_harmonic_bias_sigma_arcsec", units::radToArcsec(r.firstHarmonicBiasSigma_rad));
+    if (unknown.is_object())
+        for (const auto& [key, value] : unknown.items())
+            if (!isProcedureKey(key)) p[key] = value;
+    return p;
+}
+
 }  // namespace
 
 std::string parseCalibration(const std::string& jsonText, Calibration& out) {
@@ -344,13 +423,20 @@ std::string parseCalibration(const std::string& jsonText, Calibration& out) {
     if (std::string e = readA0(doc, a0Arcsec); !e.empty()) return e;
     std::vector<Harmonic> harmonics;
     Json harmonicExtras = Json::object();
-    if (std::string e = readHarmonics(doc, harmonics, harmonicExtras); !e.empty()) return e;
+    if (std::string e = readHarmonics(doc, harmonics, cal.sigmas, harmonicExtras); !e.empty()) return e;
     if (std::string e = buildSeries(a0Arcsec, std::move(harmonics), cal.series); !e.empty()) return e;
 
     Json extras = Json::object();
     for (const auto& [key, value] : doc.items())
         if (!isKnown(key, kTopLevelKeys)) extras[key] = value;
     if (!harmonicExtras.empty()) extras[kHarmonicExtrasKey] = std::move(harmonicExtras);
+    if (auto it = doc.find(kProcedureKey); it != doc.end()) {
+        Json unknown;
+        cal.procedure = readProcedure(*it, unknown);
+        if (!unknown.empty()) extras[kProcedureKey] = std::move(unknown);
+    }
+    if (auto it = doc.find(kSourceSessionsKey); it != doc.end())
+        for (const Json& id : *it) cal.sourceSessions.push_back(id.get<std::string>());
     cal.extraJson = dumpText(extras);
 
     out = std::move(cal);
@@ -392,8 +478,13 @@ std::string calibrationToJson(const Calibration& cal) {
     doc["units"] = "arcsec";
     doc["a0"] = toFileArcsec(cal.series.a0());
     Json harmonics = Json::array();
-    for (const Harmonic& h : cal.series.harmonics()) harmonics.push_back(harmonicEntry(h, harmonicExtras));
+    for (const Harmonic& h : cal.series.harmonics()) harmonics.push_back(harmonicEntry(h, cal.sigmas, harmonicExtras));
     doc["harmonics"] = std::move(harmonics);
+    if (cal.procedure) {
+        auto unknown = extras.find(kProcedureKey);
+        doc[kProcedureKey] = procedureJson(*cal.procedure, unknown != extras.end() ? *unknown : Json::object());
+    }
+    if (!cal.sourceSessions.empty()) doc[kSourceSessionsKey] = cal.sourceSessions;
     for (const auto& [key, value] : extras.items())
         if (!isKnown(key, kTopLevelKeys)) doc[key] = value;
     return layout(doc);
@@ -413,112 +504,6 @@ std::string writeCalibrationFile(const std::string& path, const Calibration& cal
     if (std::string e = writeFileAtomically(path, text); !e.empty())
         return "cannot write " + where + e.substr(e.rfind(": "));  // the system's reason
     return {};
-}
-
-// ---- the in-situ fit's additions (kept in extraJson, so that they round-trip like any
-// extra key and a file stays readable by older programs) -----------------------------------
-
-namespace {
-
-Json extrasOf(const Calibration& cal) {
-    Json extras = parseExtras(cal.extraJson);
-    return extras.is_object() ? extras : Json::object();
-}
-
-double numberOr(const Json& obj, const char* key, double fallback) {
-    auto it = obj.find(key);
-    return it != obj.end() && it->is_number() ? it->get<double>() : fallback;
-}
-
-}  // namespace
-
-std::vector<HarmonicSigma> harmonicSigmas(const Calibration& cal) {
-    std::vector<HarmonicSigma> out;
-    const Json extras = extrasOf(cal);
-    auto byK = extras.find(kHarmonicExtrasKey);
-    if (byK == extras.end() || !byK->is_object()) return out;
-    for (const Harmonic& h : cal.series.harmonics()) {
-        auto it = byK->find(std::to_string(h.k));
-        if (it == byK->end() || !it->is_object() || !it->contains("sin_sigma") || !it->contains("cos_sigma")) continue;
-        out.push_back({h.k, units::arcsecToRad(numberOr(*it, "sin_sigma", 0.0)),
-                       units::arcsecToRad(numberOr(*it, "cos_sigma", 0.0))});
-    }
-    return out;
-}
-
-void setHarmonicSigmas(Calibration& cal, const std::vector<HarmonicSigma>& sigmas) {
-    Json extras = extrasOf(cal);
-    Json byK = extras.contains(kHarmonicExtrasKey) && extras[kHarmonicExtrasKey].is_object() ? extras[kHarmonicExtrasKey]
-                                                                                             : Json::object();
-    for (const HarmonicSigma& s : sigmas) {
-        Json& entry = byK[std::to_string(s.k)];
-        if (!entry.is_object()) entry = Json::object();
-        entry["sin_sigma"] = toFileArcsec(s.sin);
-        entry["cos_sigma"] = toFileArcsec(s.cos);
-    }
-    extras[kHarmonicExtrasKey] = std::move(byK);
-    cal.extraJson = dumpText(extras);
-}
-
-bool calibrationProcedure(const Calibration& cal, CalibrationProcedure& out) {
-    const Json extras = extrasOf(cal);
-    auto it = extras.find("procedure");
-    if (it == extras.end() || !it->is_object()) return false;
-    const Json& p = *it;
-    CalibrationProcedure r;
-    if (auto m = p.find("method"); m != p.end() && m->is_string()) r.method = m->get<std::string>();
-    r.order = static_cast<int>(numberOr(p, "order", 0.0));
-    r.tableRate_rad_s = units::degToRad(numberOr(p, "table_rate_deg_s", 0.0));
-    r.latitude_rad = units::degToRad(numberOr(p, "latitude_deg", 0.0));
-    r.tilt_rad = units::degToRad(numberOr(p, "tilt_deg", 0.0));
-    r.sampleRate_hz = numberOr(p, "sample_rate_hz", 0.0);
-    r.turnsPositive = numberOr(p, "turns_cw", 0.0);
-    r.turnsNegative = numberOr(p, "turns_ccw", 0.0);
-    r.durationPositive_s = numberOr(p, "duration_cw_s", 0.0);
-    r.durationNegative_s = numberOr(p, "duration_ccw_s", 0.0);
-    r.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(numberOr(p, "arw_deg_sqrt_h", 0.0));
-    r.earthRateRatio = numberOr(p, "earth_rate_ratio", 0.0);
-    r.firstHarmonicBiasSigma_rad = units::arcsecToRad(numberOr(p, "first_harmonic_bias_sigma_arcsec", 0.0));
-    out = r;
-    return true;
-}
-
-void setCalibrationProcedure(Calibration& cal, const CalibrationProcedure& r) {
-    Json extras = extrasOf(cal);
-    Json p = Json::object();
-    p["method"] = r.method;
-    if (r.order >= 1 && r.order <= kMaxOrder) p["order"] = r.order;
-    // Rounded like the coefficients: these are read by people.
-    auto put = [&](const char* key, double v) { p[key] = std::round(v * 1e9) / 1e9; };
-    put("table_rate_deg_s", units::radToDeg(r.tableRate_rad_s));
-    put("latitude_deg", units::radToDeg(r.latitude_rad));
-    put("tilt_deg", units::radToDeg(r.tilt_rad));
-    put("sample_rate_hz", r.sampleRate_hz);
-    put("turns_cw", r.turnsPositive);
-    put("turns_ccw", r.turnsNegative);
-    put("duration_cw_s", r.durationPositive_s);
-    put("duration_ccw_s", r.durationNegative_s);
-    put("arw_deg_sqrt_h", units::radPerSqrtSecToDegPerSqrtHour(r.arw_rad_sqrt_s));
-    put("earth_rate_ratio", r.earthRateRatio);
-    put("first_harmonic_bias_sigma_arcsec", units::radToArcsec(r.firstHarmonicBiasSigma_rad));
-    extras["procedure"] = std::move(p);
-    cal.extraJson = dumpText(extras);
-}
-
-std::vector<std::string> sourceSessions(const Calibration& cal) {
-    std::vector<std::string> out;
-    const Json extras = extrasOf(cal);
-    auto it = extras.find("source_sessions");
-    if (it == extras.end() || !it->is_array()) return out;
-    for (const Json& v : *it)
-        if (v.is_string()) out.push_back(v.get<std::string>());
-    return out;
-}
-
-void setSourceSessions(Calibration& cal, const std::vector<std::string>& ids) {
-    Json extras = extrasOf(cal);
-    extras["source_sessions"] = ids;
-    cal.extraJson = dumpText(extras);
 }
 
 }  // namespace nf

@@ -479,9 +479,7 @@ Calibration calibrationFromFit(const CalibrationFit& fit, const std::string& tur
     cal.date = date;
     cal.series = fit.series;
     cal.extraJson = "{}";
-    std::vector<HarmonicSigma> sigmas;
-    for (const FittedHarmonic& h : fit.harmonics) sigmas.push_back({h.k, h.sigmaSin, h.sigmaCos});
-    setHarmonicSigmas(cal, sigmas);
+    for (const FittedHarmonic& h : fit.harmonics) cal.sigmas.push_back({h.k, h.sigmaSin, h.sigmaCos});
     CalibrationProcedure p;
     p.method = "gyro-reversal";
     p.order = fit.order;
@@ -496,8 +494,8 @@ Calibration calibrationFromFit(const CalibrationFit& fit, const std::string& tur
     p.arw_rad_sqrt_s = fit.arw_rad_sqrt_s;
     p.earthRateRatio = fit.earthRateRatio;
     p.firstHarmonicBiasSigma_rad = fit.firstHarmonicBiasSigma(fit.site.latitude_rad, fit.instrument.tilt_rad, p.tableRate_rad_s);
-    setCalibrationProcedure(cal, p);
-    if (!sources.empty()) setSourceSessions(cal, sources);
+    cal.procedure = p;
+    cal.sourceSessions = sources;
     return cal;
 }
 

@@ -292,7 +292,7 @@ std::string curveCsvToCalibration(const std::string& text, int order, const std:
     cal.series = fit.series;
     // The fit's provenance and standard errors travel with the calibration, so a JSON file
     // saved from it still says where its numbers came from: "fit" here, the per-harmonic
-    // "sin_sigma"/"cos_sigma" keys through calibration_file.h (the in-situ fit writes the same).
+    // "sin_sigma"/"cos_sigma" keys from Calibration::sigmas (the in-situ fit writes the same).
     nlohmann::ordered_json extra;
     extra["fit"] = {{"source", "curve"},
                     {"order", order},
@@ -300,9 +300,7 @@ std::string curveCsvToCalibration(const std::string& text, int order, const std:
                     {"rms_residual_arcsec", units::radToArcsec(fit.quality.rmsResidual_rad)},
                     {"a0_sigma_arcsec", units::radToArcsec(fit.quality.a0StdError_rad)}};
     cal.extraJson = extra.dump();
-    std::vector<HarmonicSigma> sigmas;
-    for (const Harmonic& se : fit.quality.stdErrors) sigmas.push_back({se.k, se.sin, se.cos});
-    setHarmonicSigmas(cal, sigmas);
+    for (const Harmonic& se : fit.quality.stdErrors) cal.sigmas.push_back({se.k, se.sin, se.cos});
 
     // Exactly what a calibration file must satisfy: the result can always be saved and re-read.
     Calibration check;

@@ -6,7 +6,7 @@
 namespace nf::op {
 
 double firstHarmonicSigma(const Calibration& cal) {
-    for (const HarmonicSigma& s : harmonicSigmas(cal))
+    for (const HarmonicSigma& s : cal.sigmas)
         if (s.k == 1) return std::sqrt((s.sin * s.sin + s.cos * s.cos) / 2.0);
     return 0.0;
 }

@@ -105,7 +105,7 @@ QList<QPointF> measuredPoints(const LoadedCalibration& loaded) {
 std::vector<HarmonicRow> harmonicRows(const LoadedCalibration& loaded) {
     using nf::units::radToArcsec;
     // A fitted file (CSV now, or an in-situ calibration saved earlier) carries its standard errors.
-    const std::vector<nf::HarmonicSigma> sigmas = nf::harmonicSigmas(loaded.cal);
+    const std::vector<nf::HarmonicSigma>& sigmas = loaded.cal.sigmas;
     std::vector<HarmonicRow> rows;
     for (const nf::Harmonic& h : loaded.cal.series.harmonics()) {
         HarmonicRow r;

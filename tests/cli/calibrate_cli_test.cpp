@@ -75,10 +75,9 @@ protected:
             EXPECT_NEAR(h.sin * nf::kRadToArcsec, truth[k - 1][0], tolerance) << k;
             EXPECT_NEAR(h.cos * nf::kRadToArcsec, truth[k - 1][1], tolerance) << k;
         }
-        EXPECT_EQ(nf::harmonicSigmas(cal).size(), 8u);
-        nf::CalibrationProcedure proc;
-        EXPECT_TRUE(nf::calibrationProcedure(cal, proc));
-        EXPECT_EQ(proc.method, "gyro-reversal");
+        EXPECT_EQ(cal.sigmas.size(), 8u);
+        ASSERT_TRUE(cal.procedure.has_value());
+        EXPECT_EQ(cal.procedure->method, "gyro-reversal");
     }
     fs::path dir_;
 };
@@ -122,7 +121,7 @@ TEST_F(CalibrateCli, SimulateArchivesBothRunsAndNamesThemInTheFile) {
     EXPECT_TRUE(contains(r.err, "stored the CCW run as session 2")) << r.err;
     nf::Calibration cal;
     ASSERT_EQ(nf::readCalibrationFile(path("cal.json").string(), cal), "");
-    EXPECT_EQ(nf::sourceSessions(cal), (std::vector<std::string>{"1", "2"}));
+    EXPECT_EQ(cal.sourceSessions, (std::vector<std::string>{"1", "2"}));
     const Result list = run("archive list --archive a.db");
     ASSERT_EQ(list.code, 0) << list.err;
     EXPECT_EQ(std::count(list.out.begin(), list.out.end(), '\n'), 2) << list.out;

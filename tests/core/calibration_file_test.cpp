@@ -325,6 +325,46 @@ TEST(CalibrationFile, UnknownKeysAreKept) {
     EXPECT_EQ(cal.extraJson.find("\"format\""), std::string::npos);
 }
 
+// The in-situ fit's additions are typed fields; every key this program does not know, at the
+// top level, in a harmonic entry and in the procedure, comes back from a round trip.
+TEST(CalibrationFile, TypedAdditionsAndUnknownKeysRoundTrip) {
+    const std::string text =
+        R"({"format": "northfinder-calibration", "version": 1, "units": "arcsec", "a0": 1,)"
+        R"( "harmonics": [{"k": 1, "sin": -1, "cos": 1, "sin_sigma": 0.03, "cos_sigma": 0.04, "note": "x"},)"
+        R"( {"k": 2, "sin": 0.5, "cos": 0.25, "sin_sigma": 0.5}],)"
+        R"( "procedure": {"method": "gyro-reversal", "order": 2, "latitude_deg": 30, "rig": "B"},)"
+        R"( "source_sessions": ["11", "12"], "station": {"id": "S7"}})";
+    Calibration cal;
+    ASSERT_EQ(nf::parseCalibration(text, cal), "");
+    ASSERT_EQ(cal.sigmas.size(), 1u);  // k = 2 has only one sigma: not a standard error pair
+    EXPECT_EQ(cal.sigmas[0].k, 1);
+    EXPECT_NEAR(cal.sigmas[0].sin, arcsecToRad(0.03), 1e-18);
+    EXPECT_NEAR(cal.sigmas[0].cos, arcsecToRad(0.04), 1e-18);
+    ASSERT_TRUE(cal.procedure.has_value());
+    EXPECT_EQ(cal.procedure->method, "gyro-reversal");
+    EXPECT_EQ(cal.procedure->order, 2);
+    EXPECT_NEAR(cal.procedure->latitude_rad, 30.0 * std::numbers::pi / 180.0, 1e-15);
+    EXPECT_EQ(cal.sourceSessions, (std::vector<std::string>{"11", "12"}));
+    // Only the unknown keys are left as JSON.
+    EXPECT_NE(cal.extraJson.find(R"("station":{"id":"S7"})"), std::string::npos) << cal.extraJson;
+    EXPECT_NE(cal.extraJson.find(R"("rig":"B")"), std::string::npos) << cal.extraJson;
+    EXPECT_EQ(cal.extraJson.find("cos_sigma"), std::string::npos) << cal.extraJson;
+    EXPECT_EQ(cal.extraJson.find("source_sessions"), std::string::npos) << cal.extraJson;
+
+    const std::string written = nf::calibrationToJson(cal);
+    Calibration back;
+    ASSERT_EQ(nf::parseCalibration(written, back), "");
+    EXPECT_EQ(back.sigmas, cal.sigmas);
+    ASSERT_TRUE(back.procedure.has_value());
+    EXPECT_EQ(back.procedure->order, 2);
+    EXPECT_EQ(back.sourceSessions, cal.sourceSessions);
+    EXPECT_EQ(back.extraJson, cal.extraJson);
+    for (const char* kept : {R"("station": {)", R"("rig": "B")", R"("note": "x")", R"("sin_sigma": 0.5)",
+                             R"("cos_sigma": 0.04)", R"("source_sessions": [)"})
+        EXPECT_NE(written.find(kept), std::string::npos) << kept << "\n" << written;
+    EXPECT_EQ(nf::calibrationToJson(back), written);  // a fixed point: nothing drifts on rewrite
+}
+
 TEST(CalibrationFile, UnknownKeysRoundTrip) {
     Calibration cal;
     ASSERT_EQ(nf::parseCalibration(kWithExtras, cal), "");

@@ -120,12 +120,12 @@ TEST(CalibrationFit, CompensationWithTheFittedFileFindsNorthWithin10Arcsec) {
     ASSERT_EQ(writeCalibrationFile(path, calibrationFromFit(fit, "sim table", "2026-01-02", {"7", "8"})), "");
     Calibration loaded;
     ASSERT_EQ(readCalibrationFile(path, loaded), "");
-    EXPECT_EQ(sourceSessions(loaded), (std::vector<std::string>{"7", "8"}));
-    const std::vector<HarmonicSigma> sigmas = harmonicSigmas(loaded);
+    EXPECT_EQ(loaded.sourceSessions, (std::vector<std::string>{"7", "8"}));
+    const std::vector<HarmonicSigma>& sigmas = loaded.sigmas;
     ASSERT_EQ(sigmas.size(), 8u);
     EXPECT_NEAR(sigmas[0].sin, fit.harmonics[0].sigmaSin, 1e-9 * kArcsecToRad);
-    CalibrationProcedure proc;
-    ASSERT_TRUE(calibrationProcedure(loaded, proc));
+    ASSERT_TRUE(loaded.procedure.has_value());
+    const CalibrationProcedure& proc = *loaded.procedure;
     EXPECT_EQ(proc.method, "gyro-reversal");
     EXPECT_EQ(proc.order, 8);
     EXPECT_NEAR(proc.turnsPositive, 5.0, 0.01);
@@ -236,10 +236,9 @@ TEST(CalibrationFit, FileAdditionsAreValidatedAndOldFilesStillRead) {
     const std::string head = R"({"format": "northfinder-calibration", "version": 1, "units": "arcsec", )";
     Calibration cal;
     EXPECT_EQ(readCalibrationFile(NF_TEST_DATA_DIR "/paper_eq12.json", cal), "");
-    EXPECT_TRUE(harmonicSigmas(cal).empty());
-    CalibrationProcedure proc;
-    EXPECT_FALSE(calibrationProcedure(cal, proc));
-    EXPECT_TRUE(sourceSessions(cal).empty());
+    EXPECT_TRUE(cal.sigmas.empty());
+    EXPECT_FALSE(cal.procedure.has_value());
+    EXPECT_TRUE(cal.sourceSessions.empty());
     const std::pair<std::string, std::string> bad[] = {
         {R"("harmonics": [{"k": 1, "sin": 1, "cos": 2, "sin_sigma": -1, "cos_sigma": 0.1}]})",
          "harmonics[0].sin_sigma: must be from 0 to below 3600 arcsec (found -1)"},
@@ -262,10 +261,10 @@ TEST(CalibrationFit, FileAdditionsAreValidatedAndOldFilesStillRead) {
                                          "procedure": {"method": "gyro-reversal", "order": 8, "operator_note": "ok"}})",
                                cal),
               "");
-    ASSERT_TRUE(calibrationProcedure(cal, proc));
-    EXPECT_EQ(proc.order, 8);
-    ASSERT_EQ(harmonicSigmas(cal).size(), 1u);
-    EXPECT_NEAR(arcsec(harmonicSigmas(cal)[0].cos), 0.2, 1e-12);
+    ASSERT_TRUE(cal.procedure.has_value());
+    EXPECT_EQ(cal.procedure->order, 8);
+    ASSERT_EQ(cal.sigmas.size(), 1u);
+    EXPECT_NEAR(arcsec(cal.sigmas[0].cos), 0.2, 1e-12);
     Calibration again;
     ASSERT_EQ(parseCalibration(calibrationToJson(cal), again), "");
     EXPECT_NE(calibrationToJson(again).find("\"operator_note\": \"ok\""), std::string::npos) << calibrationToJson(again);

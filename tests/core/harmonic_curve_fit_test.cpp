@@ -243,7 +243,15 @@ TEST(HarmonicCurveCsv, FitsThePaperCurveFromAFile) {
     ASSERT_EQ(nf::parseCalibration(nf::calibrationToJson(out.calibration), back), "");
     expectPaperSeries(back.series, 1e-8);
     EXPECT_NE(back.extraJson.find("\"fit\""), std::string::npos) << back.extraJson;
-    EXPECT_NE(back.extraJson.find("\"sin_sigma\""), std::string::npos) << back.extraJson;
+    // The standard errors are typed now: every fitted harmonic's pair comes back, as it was fitted.
+    ASSERT_EQ(back.sigmas.size(), out.quality.stdErrors.size());
+    ASSERT_FALSE(back.sigmas.empty());
+    for (std::size_t i = 0; i < back.sigmas.size(); ++i) {
+        EXPECT_EQ(back.sigmas[i].k, out.quality.stdErrors[i].k);
+        EXPECT_NEAR(back.sigmas[i].sin, out.quality.stdErrors[i].sin, 1e-9 * nf::kArcsecToRad);
+        EXPECT_GT(back.sigmas[i].sin, 0.0);
+    }
+    EXPECT_NE(nf::calibrationToJson(back).find("\"sin_sigma\""), std::string::npos);
 }
 
 TEST(HarmonicCurveCsv, HeaderIsOptionalAndSignsBlanksAndBomAreAccepted) {

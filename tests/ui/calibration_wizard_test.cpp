@@ -120,7 +120,7 @@ TEST(CalibrationWizard, CompletesAndWritesAFileThatLoadsBackWithEq12) {
     const HarmonicSeries truth = op::paperTurntableError();
     ASSERT_GE(loaded.cal.series.harmonics().size(), 1u);
     const Harmonic& k1 = loaded.cal.series.harmonics()[0];
-    const std::vector<HarmonicSigma> sigmas = harmonicSigmas(loaded.cal);
+    const std::vector<HarmonicSigma>& sigmas = loaded.cal.sigmas;
     ASSERT_FALSE(sigmas.empty());
     ASSERT_EQ(sigmas[0].k, 1);
     // 4 sigma: a 1-in-16000 chance of a false failure for a correct fit. The sigma must be
@@ -132,7 +132,7 @@ TEST(CalibrationWizard, CompletesAndWritesAFileThatLoadsBackWithEq12) {
     EXPECT_NEAR(k1.cos, truth.harmonics()[0].cos, 4.0 * sigmas[0].cos);
 
     // Both runs archived, Done, with their samples, and named in the file.
-    const std::vector<std::string> ids = sourceSessions(loaded.cal);
+    const std::vector<std::string>& ids = loaded.cal.sourceSessions;
     ASSERT_EQ(ids.size(), 2u);
     for (int run = 0; run < 2; ++run) {
         EXPECT_EQ(ids[static_cast<std::size_t>(run)], std::to_string(r.sessionIds[run]));

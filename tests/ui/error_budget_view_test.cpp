@@ -101,7 +101,7 @@ TEST(ErrorBudgetView, OperatorSetUpBecomesTheInputs) {
     profile.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(0.001);
     Calibration loaded;
     loaded.series = op::paperTurntableError();
-    setHarmonicSigmas(loaded, {{1, units::arcsecToRad(0.03), units::arcsecToRad(0.04)}});
+    loaded.sigmas = {{1, units::arcsecToRad(0.03), units::arcsecToRad(0.04)}};
     const ErrorBudgetInputs in = op::budgetInputsFor(site, profile, &loaded, nullptr, 300.0, false);
     EXPECT_TRUE(in.compensated);
     EXPECT_NEAR(in.calibrationSigma1_rad, units::arcsecToRad(std::sqrt((0.03 * 0.03 + 0.04 * 0.04) / 2)), 1e-15);
