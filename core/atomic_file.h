@@ -14,7 +14,7 @@ namespace nf {
 /// (a device such as /dev/full, a FIFO, a socket) is never replaced by a file: a character
 /// device or a FIFO is written in place, opened without blocking, and anything else is refused.
 /// Messages name the file and the system's reason ("No space left on device", "File too large").
-std::string writeFileAtomically(const std::string& path, std::string_view bytes);
+[[nodiscard]] std::string writeFileAtomically(const std::string& path, std::string_view bytes);
 
 /// For writers that stream (recordings): where to write before commitFile(), i.e. a temporary
 /// beside a regular or new target, or the target itself when it is a device or a FIFO; ""
@@ -22,7 +22,7 @@ std::string writeFileAtomically(const std::string& path, std::string_view bytes)
 std::string stagingPathFor(const std::string& path, std::string* error);
 /// Finish a streamed write begun at stagingPathFor(path): flush (fsync) and rename the
 /// temporary over the target. On failure the temporary is removed. "" or why.
-std::string commitFile(const std::string& staging, const std::string& path);
+[[nodiscard]] std::string commitFile(const std::string& staging, const std::string& path);
 /// Give up a streamed write: remove the temporary (never the target's device).
 void abandonFile(const std::string& staging, const std::string& path);
 

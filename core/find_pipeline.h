@@ -22,7 +22,7 @@ enum class RecordingKind { Binary, Csv };
 std::optional<RecordingKind> recordingKindOf(const std::string& path);
 
 /// The header of a .nfr file (nothing is read for a CSV, which has none). "" or an error.
-std::string readRecordingHeaderOnly(const std::string& path, RecordingHeader& header);
+[[nodiscard]] std::string readRecordingHeaderOnly(const std::string& path, RecordingHeader& header);
 
 struct PipelineRun {
     std::string error;             ///< "" on success
@@ -53,7 +53,7 @@ PipelineRun runFinder(const std::string& path, const Site& site, const Instrumen
 
 /// Residuals of `run` (block means of `blockIncrements` increments), from a second pass over
 /// the recording. "" or an error.
-std::string residualsOf(const std::string& path, const Site& site, const Instrument& instrument,
+[[nodiscard]] std::string residualsOf(const std::string& path, const Site& site, const Instrument& instrument,
                         const EstimatorOptions& options, const PipelineRun& run, int blockIncrements,
                         std::vector<ResidualPoint>& out);
 

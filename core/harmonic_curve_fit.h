@@ -50,7 +50,7 @@ struct HarmonicFit {
 /// p so that the residual gives a noise estimate), too few distinct angles, or points that do
 /// not cover the circle (largest gap between neighbouring angles above min(90 deg,
 /// 180 deg/order), i.e. half the period of the highest harmonic).
-std::string fitHarmonics(const std::vector<CurvePoint>& points, int order, HarmonicFit& out);
+[[nodiscard]] std::string fitHarmonics(const std::vector<CurvePoint>& points, int order, HarmonicFit& out);
 
 /// What a curve file says besides its points.
 struct CurveFileInfo {
@@ -63,7 +63,7 @@ struct CurveFileInfo {
 /// Parse a curve CSV text (C locale; "angle_deg,error_arcsec" columns; optional header line;
 /// '#' comment lines; blank lines ignored). Returns "" or a message naming the line and the
 /// column, e.g. `line 7, column 2 (error_arcsec): not a number (found "1.2.3")`.
-std::string parseCurveCsv(const std::string& text, std::vector<CurvePoint>& points, CurveFileInfo& info);
+[[nodiscard]] std::string parseCurveCsv(const std::string& text, std::vector<CurvePoint>& points, CurveFileInfo& info);
 
 /// A calibration made from a curve file: the fitted series plus how well it fits.
 struct CurveCalibration {
@@ -76,11 +76,11 @@ struct CurveCalibration {
 /// "# turntable:" comment (callers pass the file name). The calibration is checked as a
 /// calibration file would be (coefficients below 3600", a real date), so it can be saved as
 /// JSON with writeCalibrationFile().
-std::string curveCsvToCalibration(const std::string& text, int order, const std::string& defaultName,
+[[nodiscard]] std::string curveCsvToCalibration(const std::string& text, int order, const std::string& defaultName,
                                   CurveCalibration& out);
 
 /// Read a curve file (at most 16 MiB) and fit it. Messages are prefixed with
 /// `calibration curve "<path>": `.
-std::string readCurveCsvFile(const std::string& path, int order, CurveCalibration& out);
+[[nodiscard]] std::string readCurveCsvFile(const std::string& path, int order, CurveCalibration& out);
 
 }  // namespace nf

@@ -40,7 +40,7 @@ public:
     void amplitudePhase(int k, double& amplitude, double& psi) const;
 
     /// Empty string when valid; otherwise a message naming the offending entry.
-    std::string validate() const;
+    [[nodiscard]] std::string validate() const;
 
 private:
     double a0_ = 0.0;

@@ -12,7 +12,7 @@ namespace nf {
 /// in harmonics[0]`: JSON leaves duplicates undefined and nlohmann keeps the last, so a
 /// hand-edited file would silently lose a value), a number too large for a double (named by
 /// its path), or nesting deeper than 64 levels. `doc` is unchanged on error.
-std::string parseJsonDocument(const std::string& text, nlohmann::json& doc);
-std::string parseJsonDocument(const std::string& text, nlohmann::ordered_json& doc);
+[[nodiscard]] std::string parseJsonDocument(const std::string& text, nlohmann::json& doc);
+[[nodiscard]] std::string parseJsonDocument(const std::string& text, nlohmann::ordered_json& doc);
 
 }  // namespace nf

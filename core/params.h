@@ -48,9 +48,9 @@ struct TableErrors {
 };
 
 /// Empty string when valid; otherwise one line naming the field and the accepted range.
-std::string validate(const Site& site);
-std::string validate(const Instrument& instrument);
-std::string validate(const GyroErrors& errors);
-std::string validate(const TableErrors& errors);
+[[nodiscard]] std::string validate(const Site& site);
+[[nodiscard]] std::string validate(const Instrument& instrument);
+[[nodiscard]] std::string validate(const GyroErrors& errors);
+[[nodiscard]] std::string validate(const TableErrors& errors);
 
 }  // namespace nf

@@ -27,7 +27,7 @@ struct QualityLimits {
 };
 
 /// "" or one line naming the limit out of range.
-std::string validate(const QualityLimits& limits);
+[[nodiscard]] std::string validate(const QualityLimits& limits);
 
 /// The residual RMS per increment the instrument alone explains, rad:
 /// sqrt(Q^2/6 + 2 (e sin(theta))^2 + N^2*dt), with e the measured encoder reading noise.

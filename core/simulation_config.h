@@ -26,6 +26,6 @@ struct SimulationConfig {
 };
 
 /// Empty string when valid, otherwise one line naming the field.
-std::string validate(const SimulationConfig& config);
+[[nodiscard]] std::string validate(const SimulationConfig& config);
 
 }  // namespace nf

@@ -55,10 +55,10 @@ QByteArray sessionsCsv(const QList<ReportSession>& sessions);
 QByteArray samplesCsv(std::span<const Sample> samples);
 
 /// The PDF report. Needs a QGuiApplication (offscreen is fine). "" or an error naming the file.
-QString writePdf(const QString& path, const QList<ReportSession>& sessions);
+[[nodiscard]] QString writePdf(const QString& path, const QList<ReportSession>& sessions);
 
 /// Write bytes to a file atomically (nf::writeFileAtomically: complete or absent, a device
 /// or FIFO written in place, never replaced); "" or an error naming the file and the cause.
-QString writeFile(const QString& path, const QByteArray& bytes);
+[[nodiscard]] QString writeFile(const QString& path, const QByteArray& bytes);
 
 }  // namespace nf::report

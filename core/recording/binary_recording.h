@@ -28,14 +28,14 @@ public:
     /// a temporary beside `path` that close() renames over it once everything is on disk
     /// (nf::commitFile): a failed or abandoned recording never leaves a partial file under the
     /// name, nor replaces an older one; a device or FIFO target is written in place.
-    std::string open(const std::string& path, const RecordingHeader& header);
+    [[nodiscard]] std::string open(const std::string& path, const RecordingHeader& header);
     /// Buffer samples; full blocks (kBlockSamples) are written as they fill.
-    std::string append(std::span<const Sample> samples);
+    [[nodiscard]] std::string append(std::span<const Sample> samples);
     /// Write the buffered partial block (if any) as a short block and fflush.
-    std::string flush();
+    [[nodiscard]] std::string flush();
     /// Finish: flush, close and put the file in place; after any failure the file is removed
     /// instead and the first error returned.
-    std::string close();
+    [[nodiscard]] std::string close();
     /// Give up: close and remove the file, leaving the target as it was.
     void abandon();
     std::uint64_t samplesWritten() const { return written_; }
@@ -45,7 +45,7 @@ public:
     static constexpr std::uint32_t kBlockSamples = 4096;
 
 private:
-    std::string writeBlock(const Sample* samples, std::uint32_t count);
+    [[nodiscard]] std::string writeBlock(const Sample* samples, std::uint32_t count);
     std::FILE* file_ = nullptr;
     std::vector<Sample> pending_;
     std::vector<unsigned char> staging_;  ///< one encoded block, reused
@@ -65,7 +65,7 @@ public:
     /// Open and validate the header. Returns "" or a message naming the problem
     /// ("not a northfinder recording", "unsupported format version 7", "header checksum
     /// mismatch", ...). Nothing is read past the header yet.
-    std::string open(const std::string& path);
+    [[nodiscard]] std::string open(const std::string& path);
     const RecordingHeader& header() const { return header_; }
 
     /// Read the next whole block into `out` (cleared first). Returns false at the end of the
@@ -92,10 +92,10 @@ private:
 };
 
 /// Convenience: read a whole .nfr file. Returns "" or the error message.
-std::string readBinaryRecording(const std::string& path, RecordingHeader& header,
+[[nodiscard]] std::string readBinaryRecording(const std::string& path, RecordingHeader& header,
                                 std::vector<Sample>& samples, bool* truncated = nullptr);
 /// Convenience: write a whole .nfr file.
-std::string writeBinaryRecording(const std::string& path, const RecordingHeader& header,
+[[nodiscard]] std::string writeBinaryRecording(const std::string& path, const RecordingHeader& header,
                                  std::span<const Sample> samples);
 
 }  // namespace nf

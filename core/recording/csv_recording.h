@@ -68,6 +68,6 @@ std::optional<Epoch> readCsvFirstRow(const std::string& path);
 
 /// Write epochs as CSV (header line, then one row per epoch, angle wrapped to [0,360)):
 /// "%.6f,%.9f,%lld". Returns "" or an error message.
-std::string writeCsvRecording(const std::string& path, std::span<const Epoch> epochs);
+[[nodiscard]] std::string writeCsvRecording(const std::string& path, std::span<const Epoch> epochs);
 
 }  // namespace nf
