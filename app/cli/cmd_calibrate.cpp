@@ -416,16 +416,23 @@ int runLive(const QCommandLineParser& p) {
         if (ids[run] <= 0) std::fprintf(stderr, "northfinder-cli calibrate: archive: %s\n", store->lastError().toUtf8().constData());
         else sessions.push_back(std::to_string(ids[run]));
     });
+    bool appendFailed = false;  // one message, not one per batch
     QObject::connect(&controller, &session::CalibrationController::samplesRecorded, [&](int run, const QVector<Sample>& v) {
-        if (store && ids[run] > 0)
-            store->appendSamples(ids[run], std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size())));
+        if (!store || ids[run] <= 0) return;
+        const QString e = store->appendSamples(ids[run], std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size())));
+        if (!e.isEmpty() && !appendFailed) {
+            appendFailed = true;
+            std::fprintf(stderr, "northfinder-cli calibrate: archive: %s\n", e.toUtf8().constData());
+        }
     });
     QObject::connect(&controller, &session::CalibrationController::finished, [&](const session::CalibrationOutcome& o) {
         const archive::SessionState st = op::archiveStateOf(o.state);
         if (store) {
-            store->flush();
+            (void)store->flush();  // finishSession() below writes what is left again and reports it
             for (qint64 id : ids)
-                if (id > 0) store->finishSession(id, st, o.reason);
+                if (id > 0)
+                    if (const QString e = store->finishSession(id, st, o.reason); !e.isEmpty())
+                        std::fprintf(stderr, "northfinder-cli calibrate: archive: %s\n", e.toUtf8().constData());
         }
         if (o.state == session::CalibrationState::Done) {
             exitCode = conclude(p, o.fit, sessions);

@@ -197,7 +197,9 @@ int runFind(const QStringList& args) {
                 // The result is still printed below; the session, when it exists, says why
                 // it is incomplete (a full disk: "database or disk is full"), if that fits.
                 storeError = QStringLiteral("the archive could not store the session: %1").arg(e);
-                if (id > 0) a.finishSession(id, archive::SessionState::Failed, storeError);
+                // storeError is reported below; failing to mark the session as well changes nothing
+                // the user can act on (the next open marks a session left Running Interrupted).
+                if (id > 0) (void)a.finishSession(id, archive::SessionState::Failed, storeError);
             } else {
                 std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(id),
                              a.path().toUtf8().constData());

@@ -152,12 +152,18 @@ int runLiveFind(const QCommandLineParser& p) {
                          units::formatAngle(live.sigma_rad, units::AngleUnit::Arcsec, 1).c_str());
         std::fputc('\n', stderr);
     });
+    bool appendFailed = false;  // one message, not one per batch
     QObject::connect(&controller, &session::SessionController::samplesRecorded, [&](const QVector<Sample>& v) {
-        if (store && storedId > 0) store->appendSamples(storedId, std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size())));
+        if (!store || storedId <= 0) return;
+        const QString e = store->appendSamples(storedId, std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size())));
+        if (!e.isEmpty() && !appendFailed) {
+            appendFailed = true;
+            std::fprintf(stderr, "northfinder-cli find: archive: %s\n", e.toUtf8().constData());
+        }
     });
     QObject::connect(&controller, &session::SessionController::finished, [&](const session::SessionOutcome& o) {
         if (store && storedId > 0) {
-            store->flush();
+            (void)store->flush();  // finishSession() below writes what is left again and reports it
             if (o.result.valid) {
                 archive::ResultRecord r = toResult(o.result, o.compensated, o.compensated ? o.alternate : std::nullopt,
                                                    static_cast<qint64>(o.link.dropped), o.rateStability,
@@ -165,7 +171,8 @@ int runLiveFind(const QCommandLineParser& p) {
                 r.tilt_rad = meanTilt(controller.recorded());
                 store->addResult(storedId, r);
             }
-            store->finishSession(storedId, op::archiveStateOf(o.state), o.reason);
+            if (const QString e = store->finishSession(storedId, op::archiveStateOf(o.state), o.reason); !e.isEmpty())
+                std::fprintf(stderr, "northfinder-cli find: archive: %s\n", e.toUtf8().constData());
             std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(storedId),
                          store->path().toUtf8().constData());
         }

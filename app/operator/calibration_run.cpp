@@ -54,9 +54,12 @@ CalibrationRun::~CalibrationRun() {
         controller_->disconnect(this);
         session::abortAndWait(*controller_);  // the STOP goes out, and rest is confirmed
         if (archive::Archive* a = station_.archive(); a && a->isOpen()) {
-            a->flush();
+            // The window is going away: nobody is left to tell of a failed write. A session that
+            // cannot be finished stays Running, and the next open marks it Interrupted.
+            (void)a->flush();
             for (qint64 id : result_.sessionIds)
-                if (id > 0) a->finishSession(id, archive::SessionState::Aborted, tr("the calibration window was closed"));
+                if (id > 0)
+                    (void)a->finishSession(id, archive::SessionState::Aborted, tr("the calibration window was closed"));
         }
         station_.setBusy(false);
     }
