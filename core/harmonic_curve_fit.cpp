@@ -110,6 +110,9 @@ bool startsWithNoCase(std::string_view s, std::string_view prefix) {
 enum class Number { Ok, NotANumber, NotFinite };
 
 Number parseNumber(std::string_view field, double& v) {
+    // Curve files have always taken an explicit '+' before any number, a negative one too
+    // ("+-180", as a spreadsheet's ="+"&A1 writes it); the strict parser takes one sign only.
+    if (field.starts_with("+-")) field.remove_prefix(1);
     const StrictNumber r = parseStrictNumber(field);
     v = r.value;
     switch (r.error) {

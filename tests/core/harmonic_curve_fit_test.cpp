@@ -249,7 +249,7 @@ TEST(HarmonicCurveCsv, FitsThePaperCurveFromAFile) {
     for (std::size_t i = 0; i < back.sigmas.size(); ++i) {
         EXPECT_EQ(back.sigmas[i].k, out.quality.stdErrors[i].k);
         EXPECT_NEAR(back.sigmas[i].sin, out.quality.stdErrors[i].sin, 1e-9 * nf::kArcsecToRad);
-        EXPECT_GT(back.sigmas[i].sin, 0.0);
+        EXPECT_NEAR(back.sigmas[i].cos, out.quality.stdErrors[i].cos, 1e-9 * nf::kArcsecToRad);
     }
     EXPECT_NE(nf::calibrationToJson(back).find("\"sin_sigma\""), std::string::npos);
 }
