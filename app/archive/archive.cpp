@@ -28,6 +28,7 @@
 #include "app/archive/sql_helpers.h"
 #include "core/checksum.h"
 #include "core/recording/binary_recording.h"
+#include "core/recording/header_json.h"
 #include "core/recording/sample_record.h"
 
 namespace nf::archive {
@@ -69,7 +70,7 @@ QString Archive::sha256Hex(const QByteArray& content) {
 
 QString Archive::fail(const QString& message) {
     // Every refusal and SQL failure of the archive passes here.
-    qCDebug(lcArchive) << "error:" << message;
+    qCDebug(lcArchive).noquote() << "error:" << message;
     lastError_ = message;
     return message;
 }
@@ -89,8 +90,8 @@ void Archive::setFlushInterval(std::chrono::milliseconds interval) {
 
 QString Archive::open(const QString& path, const OpenOptions& options) {
     close();
-    qCDebug(lcArchive) << "opening" << path << (options.readOnly ? "read-only" : "read-write")
-                       << (options.check == OpenOptions::Check::Full ? "with the full integrity check" : "");
+    qCDebug(lcArchive).noquote() << "opening" << path << (options.readOnly ? "read-only" : "read-write")
+                                 << (options.check == OpenOptions::Check::Full ? "(full integrity check)" : "(quick check)");
     if (!QCoreApplication::instance())
         return fail(QStringLiteral("the archive needs a QCoreApplication (the SQLite driver is a Qt plugin)"));
     if (!QSqlDatabase::isDriverAvailable(kSqlDriver))
@@ -157,7 +158,7 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
     }
     path_ = path;
     open_ = true;
-    qCDebug(lcArchive) << "opened" << path << "as connection" << connection_;
+    qCDebug(lcArchive).noquote() << "opened" << path << "as connection" << connection_;
     return succeed();
 }
 
@@ -173,9 +174,11 @@ void Archive::close() {
     std::vector<qint64> orphans;
     for (const auto& [id, rec] : recordings_) orphans.push_back(id);
     std::sort(orphans.begin(), orphans.end());
+    // A session that cannot be finished here stays Running, and the next process that opens the
+    // archive marks it Interrupted (recoverInterrupted()); close() reports the flush error only.
     for (qint64 id : orphans)
-        finishSession(id, SessionState::Interrupted,
-                      QStringLiteral("interrupted: the archive was closed while the session was still running"));
+        (void)finishSession(id, SessionState::Interrupted,
+                            QStringLiteral("interrupted: the archive was closed while the session was still running"));
     recordings_.clear();
     insertChunk_.reset();
     {
@@ -254,8 +257,8 @@ qint64 Archive::createSession(const SessionRecord& s) {
         return -1;
     }
     const qint64 id = q.lastInsertId().toLongLong();
-    qCDebug(lcArchive) << "session" << id << "created, owned by pid" << owner.pid << "on" << owner.host << "token"
-                       << owner.token;
+    qCDebug(lcArchive).noquote() << "session" << id << "created, owned by pid" << owner.pid << "on" << owner.host
+                                 << "token" << owner.token;
     recordings_[id] = Recording{};
     succeed();
     return id;
@@ -302,7 +305,7 @@ QString Archive::finishSession(qint64 id, SessionState state, const QString& rea
                         .arg(current ? stateName(current->state) : QStringLiteral("finished")));
     }
     recordings_.erase(id);
-    qCDebug(lcArchive) << "session" << id << "finished:" << stateName(state) << reason;
+    qCDebug(lcArchive).noquote() << "session" << id << "finished:" << stateName(state) << reason;
     return succeed();
 }
 
@@ -471,12 +474,13 @@ QList<qint64> Archive::recoverInterrupted() {
             const qint64 id = q.value(0).toLongLong();
             if (recordings_.count(id)) continue;
             if (ownerAlive(q.value(1).toString(), q.value(2).toLongLong(), q.value(3).toString())) {
-                qCDebug(lcArchive) << "session" << id << "is Running and its owner, pid" << q.value(2).toLongLong()
-                                   << "on" << q.value(1).toString() << ", is alive: left as it is";
+                qCDebug(lcArchive).noquote() << "session" << id << "is Running and its owner (pid"
+                                             << q.value(2).toLongLong() << "on" << q.value(1).toString()
+                                             << ") is alive: left as it is";
                 continue;
             }
-            qCDebug(lcArchive) << "session" << id << "is Running but its owner, pid" << q.value(2).toLongLong() << "on"
-                               << q.value(1).toString() << ", is gone: it becomes Interrupted";
+            qCDebug(lcArchive).noquote() << "session" << id << "is Running but its owner (pid" << q.value(2).toLongLong()
+                                         << "on" << q.value(1).toString() << ") is gone: it becomes Interrupted";
             orphans.push_back({id, q.value(1).toString(), q.value(2).toLongLong()});
         }
     }

@@ -56,7 +56,7 @@ Instrument instrumentFromColumn(const QString& text) {
     // A damaged column reads as the default instrument (as a missing key takes its default):
     // the session stays listable and its samples exportable.
     if (const std::string e = instrumentFromJson(text.toStdString(), in); !e.empty())
-        qCWarning(lcArchive) << "the instrument_json column is damaged, the default instrument is shown:"
+        qCWarning(lcArchive).noquote() << "the instrument_json column is damaged, the default instrument is shown:"
                              << QString::fromStdString(e);
     return in;
 }

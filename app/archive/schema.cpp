@@ -126,7 +126,7 @@ const std::vector<Migration>& Archive::schemaMigrations() {
 int Archive::schemaVersion() { return schemaMigrations().back().version; }
 
 QString Archive::createNew(const QString& path) {
-    qCDebug(lcArchive) << "creating a new archive at" << path;
+    qCDebug(lcArchive).noquote() << "creating a new archive at" << path;
     const QFileInfo info(path);
     const QString dir = info.absolutePath();
     if (!QDir().mkpath(dir)) return QStringLiteral("cannot create the directory %1").arg(dir);
@@ -193,8 +193,8 @@ QString Archive::migrate(QSqlDatabase& db, const QString& path) {
                 .arg(version)
                 .arg(known);
         const Migration& step = migrations_[static_cast<std::size_t>(version)];
-        qCDebug(lcArchive) << "migrating" << path << "from schema version" << version << "to" << step.version << "("
-                           << step.description << ")";
+        qCDebug(lcArchive).noquote() << "migrating" << path << "from schema version" << version << "to"
+                                     << step.version << "(" + step.description + ")";
         QString e = step.apply(db);
         if (e.isEmpty()) {
             QSqlQuery fk(db);
