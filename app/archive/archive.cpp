@@ -305,7 +305,7 @@ QString Archive::finishSession(qint64 id, SessionState state, const QString& rea
                         .arg(current ? stateName(current->state) : QStringLiteral("finished")));
     }
     recordings_.erase(id);
-    qCDebug(lcArchive).noquote() << "session" << id << "finished:" << stateName(state) << reason;
+    qCDebug(lcArchive).noquote() << "session" << id << "finished:" << stateName(state) + (reason.isEmpty() ? QString() : QStringLiteral(", ") + reason);
     return succeed();
 }
 
