@@ -6,8 +6,7 @@
 // dependent, and equally spaced points make H'H diagonal. The residuals are recomputed from
 // the points in a second pass rather than from y'y - x'H'y, which would cancel.
 //
-// Numbers are read with std::from_chars only: a Qt application sets the user's locale at
-// start-up, and strtod would then refuse "1.5" under a German desktop.
+// Numbers are read with the strict parser (core/strict_number.h), which is locale-free.
 #include "core/harmonic_curve_fit.h"
 
 #include <Eigen/Dense>
@@ -23,6 +22,9 @@
 #include <system_error>
 
 #include "core/constants.h"
+#include "core/csv_fields.h"
+#include "core/printable_excerpt.h"
+#include "core/strict_number.h"
 #include "core/units.h"
 
 namespace nf {
@@ -108,22 +110,21 @@ bool startsWithNoCase(std::string_view s, std::string_view prefix) {
 enum class Number { Ok, NotANumber, NotFinite };
 
 Number parseNumber(std::string_view field, double& v) {
-    std::string_view s = field;
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);  // from_chars refuses a '+' sign
-    if (s.empty() || s.front() == '+' || s.front() == ' ') return Number::NotANumber;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-    if (r.ptr != s.data() + s.size()) return Number::NotANumber;
-    if (r.ec == std::errc::result_out_of_range) return Number::NotFinite;
-    if (r.ec != std::errc()) return Number::NotANumber;
-    return std::isfinite(v) ? Number::Ok : Number::NotFinite;
+    // Curve files have always taken an explicit '+' before any number, a negative one too
+    // ("+-180", as a spreadsheet's ="+"&A1 writes it); the strict parser takes one sign only.
+    if (field.starts_with("+-")) field.remove_prefix(1);
+    const StrictNumber r = parseStrictNumber(field);
+    v = r.value;
+    switch (r.error) {
+    case NumberError::None: return Number::Ok;
+    case NumberError::OutOfRange:
+    case NumberError::NotFinite: return Number::NotFinite;
+    case NumberError::NotANumber: break;
+    }
+    return Number::NotANumber;
 }
 
-std::string quoted(std::string_view s) {
-    constexpr std::size_t kMaxShown = 40;
-    std::string text(s.substr(0, kMaxShown));
-    if (s.size() > kMaxShown) text += "...";
-    return "\"" + text + "\"";
-}
+std::string quoted(std::string_view s) { return "\"" + printableExcerpt(s, 43) + "\""; }
 
 const char* const kColumnNames[2] = {"angle_deg", "error_arcsec"};
 
@@ -257,12 +258,11 @@ std::string parseCurveCsv(const std::string& text, std::vector<CurvePoint>& poin
             readComment(s.substr(1), line, meta);
             continue;
         }
-        const std::size_t comma = s.find(',');
-        const std::size_t columns = static_cast<std::size_t>(std::count(s.begin(), s.end(), ',')) + 1;
-        if (columns != 2)
+        const std::vector<std::string_view> fields = splitCsvFields(s);
+        if (fields.size() != 2)
             return "line " + std::to_string(line) + ": expected 2 comma-separated columns (angle_deg, error_arcsec), found " +
-                   std::to_string(columns);
-        const std::string_view a = trim(s.substr(0, comma)), e = trim(s.substr(comma + 1));
+                   std::to_string(fields.size());
+        const std::string_view a = trim(fields[0]), e = trim(fields[1]);
         double dummy = 0.0;
         if (!sawData && !meta.hasHeader && parseNumber(a, dummy) == Number::NotANumber &&
             parseNumber(e, dummy) == Number::NotANumber) {
@@ -295,7 +295,7 @@ std::string curveCsvToCalibration(const std::string& text, int order, const std:
     cal.series = fit.series;
     // The fit's provenance and standard errors travel with the calibration, so a JSON file
     // saved from it still says where its numbers came from: "fit" here, the per-harmonic
-    // "sin_sigma"/"cos_sigma" keys through calibration_file.h (the in-situ fit writes the same).
+    // "sin_sigma"/"cos_sigma" keys from Calibration::sigmas (the in-situ fit writes the same).
     nlohmann::ordered_json extra;
     extra["fit"] = {{"source", "curve"},
                     {"order", order},
@@ -303,9 +303,7 @@ std::string curveCsvToCalibration(const std::string& text, int order, const std:
                     {"rms_residual_arcsec", units::radToArcsec(fit.quality.rmsResidual_rad)},
                     {"a0_sigma_arcsec", units::radToArcsec(fit.quality.a0StdError_rad)}};
     cal.extraJson = extra.dump();
-    std::vector<HarmonicSigma> sigmas;
-    for (const Harmonic& se : fit.quality.stdErrors) sigmas.push_back({se.k, se.sin, se.cos});
-    setHarmonicSigmas(cal, sigmas);
+    for (const Harmonic& se : fit.quality.stdErrors) cal.sigmas.push_back({se.k, se.sin, se.cos});
 
     // Exactly what a calibration file must satisfy: the result can always be saved and re-read.
     Calibration check;

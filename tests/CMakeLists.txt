@@ -30,10 +30,11 @@ endfunction()
 
 nf_add_tests(core LIBS nf_core TESTS
   allan_deviation_test analysis_test calibration_file_test calibration_fit_test checksum_test
-  epoch_builder_test error_budget_test estimator_encoder_test estimator_test fast_trig_test
-  harmonic_curve_fit_test harmonic_series_test increment_guard_test params_test
-  recording_binary_test recording_csv_test recording_mutation_test residuals_test
-  result_quality_test simulator_test turntable_harmonics_test units_test)
+  csv_fields_test epoch_builder_test error_budget_test estimator_encoder_test estimator_test
+  fast_trig_test harmonic_curve_fit_test harmonic_series_test increment_guard_test
+  instrument_json_test params_test printable_excerpt_test recording_binary_test
+  recording_csv_test recording_mutation_test residuals_test result_quality_test
+  sample_record_test simulator_test strict_number_test turntable_harmonics_test units_test)
 nf_add_tests(cli RUNS_CLI LIBS nf_core nlohmann_json::nlohmann_json Qt6::Core TESTS
   archive_cli_test archive_concurrency_cli_test calibrate_cli_test cli_test hostile_output_cli_test)
 nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS

@@ -10,6 +10,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <numbers>
 #include <span>
 #include <string>
 
@@ -25,8 +27,8 @@ inline constexpr double kCsvMaxGap_s = 10.0;
 /// that finds north), and the reading allowance of one angle step, rad (0.01 deg, about two
 /// counts of a 2^16-count encoder). A step larger than kCsvMaxTableRate_rad_s * dt +
 /// kCsvAngleReading_rad (modulo a turn, for wrapped angles) is an impossible jump.
-inline constexpr double kCsvMaxTableRate_rad_s = 2.0 * 3.14159265358979323846;
-inline constexpr double kCsvAngleReading_rad = 0.01 * 3.14159265358979323846 / 180.0;
+inline constexpr double kCsvMaxTableRate_rad_s = 2.0 * std::numbers::pi;
+inline constexpr double kCsvAngleReading_rad = 0.01 * std::numbers::pi / 180.0;
 
 /// Receives parsed epochs of one chunk of the file, in file order, in batches.
 class EpochSink {
@@ -59,8 +61,13 @@ CsvReadResult readCsvRecording(const std::string& path, int threads,
                                const std::function<EpochSink*(int chunk)>& makeSink,
                                int* chunksUsed = nullptr);
 
+/// The first data row of a CSV recording (the line after the comments and the header), as
+/// readCsvRecording() reads it; nothing when the file has no valid first row (readCsvRecording
+/// says why). Lets every chunk of a parallel read share one reference angle and time origin.
+std::optional<Epoch> readCsvFirstRow(const std::string& path);
+
 /// Write epochs as CSV (header line, then one row per epoch, angle wrapped to [0,360)):
 /// "%.6f,%.9f,%lld". Returns "" or an error message.
-std::string writeCsvRecording(const std::string& path, std::span<const Epoch> epochs);
+[[nodiscard]] std::string writeCsvRecording(const std::string& path, std::span<const Epoch> epochs);
 
 }  // namespace nf
