@@ -3,6 +3,7 @@
 add_subdirectory(session)
 add_subdirectory(archive)
 add_subdirectory(report)
+add_subdirectory(runs)
 add_subdirectory(cli)
 add_subdirectory(operator)
 add_subdirectory(gui)

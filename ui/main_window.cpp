@@ -409,7 +409,7 @@ void MainWindow::findNorth() {
     }
     plan.quality = settings_->qualityLimits();
     op::SessionLabels labels;
-    if (plan.compensate) labels.calibration = calibrationIdentity_;
+    if (plan.compensation) labels.calibration = calibrationIdentity_;
     resultPanel_->clear();
     sessionDuration_ = plan.duration_s;
     progress_->setValue(0);

@@ -255,7 +255,7 @@ QString SessionPanel::buildPlan(session::SessionPlan& out) const {
     p.duration_s = duration();
     p.tableRate_rad_s = tableRate();
     p.reversal = reversal();
-    p.compensate = compensation() && !calibration_.empty();
+    p.compensation = compensation() && !calibration_.empty();
     p.calibration = calibration_;
     p.calibrationName = calibrationName_;
     p.station = station_->text().trimmed();

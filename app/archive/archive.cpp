@@ -198,7 +198,7 @@ QJsonObject parseObject(const QString& text) {
     return d.isObject() ? d.object() : QJsonObject();
 }
 
-QString planToJson(const SessionPlan& p) {
+QString planToJson(const session::AcquisitionPlan& p) {
     return jsonText(QJsonObject{{QStringLiteral("duration_s"), p.duration_s},
                                 {QStringLiteral("sigma_target_rad"), p.sigmaTarget_rad},
                                 {QStringLiteral("table_rate_rad_s"), p.tableRate_rad_s},
@@ -208,9 +208,9 @@ QString planToJson(const SessionPlan& p) {
                                 {QStringLiteral("compensation"), p.compensation}});
 }
 
-SessionPlan planFromJson(const QString& text) {
+session::AcquisitionPlan planFromJson(const QString& text) {
     const QJsonObject o = parseObject(text);
-    SessionPlan p;
+    session::AcquisitionPlan p;
     p.duration_s = o.value(QLatin1String("duration_s")).toDouble(p.duration_s);
     p.sigmaTarget_rad = o.value(QLatin1String("sigma_target_rad")).toDouble(p.sigmaTarget_rad);
     p.tableRate_rad_s = o.value(QLatin1String("table_rate_rad_s")).toDouble(p.tableRate_rad_s);
@@ -873,7 +873,7 @@ qint64 Archive::createSession(const SessionRecord& s) {
         fail(QStringLiteral("session: instrument: %1").arg(QString::fromStdString(e)));
         return -1;
     }
-    const SessionPlan& p = s.plan;
+    const session::AcquisitionPlan& p = s.plan;
     if (!std::isfinite(p.duration_s) || p.duration_s < 0 || !std::isfinite(p.sigmaTarget_rad) ||
         p.sigmaTarget_rad < 0 || !std::isfinite(p.tableRate_rad_s) || p.tableRate_rad_s < 0) {
         fail(QStringLiteral("session: plan: duration, sigma target and table rate must be finite and >= 0"));

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "app/session/session_plan.h"
 #include "core/params.h"
 
 namespace nf::archive {
@@ -18,18 +19,6 @@ enum class SessionState { Running, Done, Failed, Aborted, Interrupted };
 /// "Running", "Done", ... (the text stored in the database and shown to people).
 QString stateName(SessionState state);
 std::optional<SessionState> stateFromName(const QString& name);
-
-/// The session plan as the operator set it up.
-struct SessionPlan {
-    double duration_s = 0.0;       ///< planned acquisition time (per direction for a reversal)
-    double sigmaTarget_rad = 0.0;  ///< stop early once sigma <= this; 0: run the full duration
-    double tableRate_rad_s = 0.0;  ///< |Omega|
-    int direction = +1;            ///< +1 encoder-increasing, -1 reverse (first run of a reversal)
-    bool reversal = false;         ///< run both directions and combine
-    bool wholeTurns = false;
-    bool compensation = false;  ///< encoder compensation with the loaded calibration
-    bool operator==(const SessionPlan&) const = default;
-};
 
 /// Which calibration was loaded: enough to tell later whether a file is the same one.
 struct CalibrationIdentity {
@@ -57,7 +46,7 @@ struct SessionRecord {
     QString stationId;  ///< station or survey mark id, optional
     QString operatorName;
     QString notes;
-    SessionPlan plan;
+    session::AcquisitionPlan plan;  ///< the acquisition asked for (duration: whole session)
     Instrument instrument;
     CalibrationIdentity calibration;
     QString turntableIdentity;

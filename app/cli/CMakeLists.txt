@@ -14,5 +14,5 @@ add_executable(northfinder-cli
   archive_store.cpp
   live_loop.cpp
 )
-target_link_libraries(northfinder-cli PRIVATE nf_operator nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)
+target_link_libraries(northfinder-cli PRIVATE nf_runs nf_operator nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)
 target_compile_definitions(northfinder-cli PRIVATE NF_VERSION="${PROJECT_VERSION}")

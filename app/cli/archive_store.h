@@ -35,7 +35,7 @@ void openArchiveForReading(archive::Archive& a, const QString& path);
 
 /// Store session, samples and result; "" or an error. Sets *id once the session exists
 /// (also when a later step fails, so that the caller can name the failure in it).
-QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id);
+[[nodiscard]] QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id);
 
 using archive::meanTilt;
 using archive::toResult;

@@ -97,6 +97,40 @@ void addSiteOptions(QCommandLineParser& p) {
     p.addOption(opt("site", "Site name.", "name"));
 }
 
+void addDeviceOptions(QCommandLineParser& p, const QString& what) {
+    p.addOption(opt("turntable", what + ": the turntable controller's serial port.", "port"));
+    p.addOption(opt("gyro", what + ": the acquisition board's serial port.", "port"));
+    p.addOption(opt("turntable-baud", "Turntable baud rate (default 115200).", "N"));
+    p.addOption(opt("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
+    p.addOption(opt("turntable-watchdog",
+                    what + ": the controller stops the table after this long without a command (default 3; 0: off).", "s"));
+}
+
+void addOperatorOptions(QCommandLineParser& p, const QString& purpose) {
+    p.addOption(opt("station", "Station / mark id" + purpose + ".", "id"));
+    p.addOption(opt("operator", "Operator name" + purpose + ".", "name"));
+    p.addOption(opt("notes", "Notes" + purpose + ".", "text"));
+}
+
+qint32 readBaud(const QCommandLineParser& p, const QString& name, qint32 fallback) {
+    if (!p.isSet(name)) return fallback;
+    const double b = readNumber(p, name);
+    if (!(b >= 50 && b <= 20e6)) throw UsageError{QStringLiteral("--%1: out of range").arg(name)};
+    return static_cast<qint32>(b);
+}
+
+devices::DeviceSettings readSerialDevices(const QCommandLineParser& p, const QString& what) {
+    if (!p.isSet("turntable") || !p.isSet("gyro"))
+        throw UsageError{QStringLiteral("a %1 needs both --turntable and --gyro").arg(what)};
+    devices::DeviceSettings settings;
+    settings.backend = devices::DeviceSettings::Backend::Serial;
+    settings.turntablePort = p.value("turntable");
+    settings.gyroPort = p.value("gyro");
+    settings.turntableBaud = readBaud(p, "turntable-baud", 115200);
+    settings.gyroBaud = readBaud(p, "gyro-baud", 921600);
+    return settings;
+}
+
 void addInstrumentOptions(QCommandLineParser& p) {
     p.addOption(opt("tilt", "Gyro axis tilt theta above the table plane (default 30).", "deg"));
     p.addOption(opt("scale-factor", "Gyro scale factor Q (default 0.466).", "arcsec/pulse"));

@@ -13,6 +13,7 @@
 #include "core/estimator.h"
 #include "core/find_pipeline.h"
 #include "core/simulation_config.h"
+#include "devices/device_factory.h"
 
 namespace nf::cli {
 
@@ -58,6 +59,17 @@ struct CalibrationFileIdentity {
     QString name, sha256, json;
 };
 CalibrationFileIdentity calibrationIdentity(const QCommandLineParser& p);
+
+/// The options of a run on live devices: --turntable PORT, --gyro PORT, --turntable-baud,
+/// --gyro-baud, --turntable-watchdog (`what` names the run in the help: "Live session").
+void addDeviceOptions(QCommandLineParser& p, const QString& what);
+/// --station, --operator, --notes (`purpose` ends each help line, e.g. " (archive)").
+void addOperatorOptions(QCommandLineParser& p, const QString& purpose = {});
+/// A baud-rate option, 50 to 20e6; `fallback` when it is not given.
+qint32 readBaud(const QCommandLineParser& p, const QString& name, qint32 fallback);
+/// The serial devices of a live run: --turntable and --gyro (both required; `what` names the
+/// run in the message) and their baud rates.
+devices::DeviceSettings readSerialDevices(const QCommandLineParser& p, const QString& what);
 
 double readNumber(const QCommandLineParser& p, const QString& name);
 double readAngle(const QCommandLineParser& p, const QString& name);

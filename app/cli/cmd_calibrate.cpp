@@ -18,6 +18,8 @@
 
 #include "app/operator/archive_state.h"
 #include "app/operator/calibration_run.h"
+#include "app/runs/session_record.h"
+#include "app/runs/session_recorder.h"
 #include "app/session/calibration_controller.h"
 #include "archive_store.h"
 #include "cli_common.h"
@@ -279,11 +281,15 @@ int conclude(const QCommandLineParser& p, const CalibrationFit& fit, const std::
     return 0;
 }
 
+// The archive record of one calibration run (as the GUI's wizard writes it).
 archive::SessionRecord calibrationSession(const QCommandLineParser& p, const Site& site, const Instrument& in,
-                                          double duration, int direction) {
-    archive::SessionRecord s = sessionRecordFor(p, site, in, duration, false, direction, EstimatorOptions{});
-    s.notes = op::calibrationRunNotes(direction, p.value("notes"));
-    return s;
+                                          const session::AcquisitionPlan& run, const QString& source) {
+    runs::RecordLabels labels;
+    labels.stationId = p.value("station");
+    labels.operatorName = p.value("operator");
+    labels.notes = runs::calibrationRunNotes(run.direction, p.value("notes"));
+    labels.source = source;
+    return runs::sessionRecordOf(site, run, in, labels);
 }
 
 int runFiles(const QCommandLineParser& p) {
@@ -327,8 +333,11 @@ int runSimulated(const QCommandLineParser& p) {
         acc.add(epochs);
         if (store) {
             StoredRun run;
-            run.session = calibrationSession(p, c.site, c.instrument, c.duration_s, direction);
-            run.session.source = QStringLiteral("simulator");
+            session::CalibrationPlan plan;
+            plan.turns = turns;
+            plan.tableRate_rad_s = c.instrument.table_rate_rad_s;
+            run.session = calibrationSession(p, c.site, c.instrument, runs::calibrationRunPlan(plan, direction),
+                                             QStringLiteral("simulator"));
             run.result = runFinder(epochs, c.site, c.instrument, EstimatorOptions{}).result;
             run.state = archive::SessionState::Done;
             qint64 id = 0;
@@ -341,22 +350,9 @@ int runSimulated(const QCommandLineParser& p) {
     return conclude(p, fitCalibration(acc, options), sessions);
 }
 
-qint32 baud(const QCommandLineParser& p, const char* name, qint32 fallback) {
-    if (!p.isSet(name)) return fallback;
-    const double b = readNumber(p, name);
-    if (!(b >= 50 && b <= 20e6)) throw UsageError{QStringLiteral("--%1: out of range").arg(name)};
-    return static_cast<qint32>(b);
-}
-
 int runLive(const QCommandLineParser& p) {
-    if (!p.isSet("turntable") || !p.isSet("gyro")) throw UsageError{"a live calibration needs both --turntable and --gyro"};
+    const devices::DeviceSettings settings = readSerialDevices(p, QStringLiteral("live calibration"));
     if (!p.isSet("latitude")) throw UsageError{"a live calibration needs the site's --latitude"};
-    devices::DeviceSettings settings;
-    settings.backend = devices::DeviceSettings::Backend::Serial;
-    settings.turntablePort = p.value("turntable");
-    settings.gyroPort = p.value("gyro");
-    settings.turntableBaud = baud(p, "turntable-baud", 115200);
-    settings.gyroBaud = baud(p, "gyro-baud", 921600);
     session::CalibrationPlan plan;
     applySiteOptions(p, plan.site);
     Instrument instrument;
@@ -376,10 +372,17 @@ int runLive(const QCommandLineParser& p) {
     devices::Devices d;
     if (QString e = devices::createDevices(settings, d); !e.isEmpty()) throw UsageError{e};
     session::CalibrationController controller(d.turntable.get(), d.acquisition.get(), instrument);
+    controller.setKeepRecorded(false);  // the recorders store the samples as they arrive
     int exitCode = 1;
     bool turntableUp = false, boardUp = false, started = false;
-    qint64 ids[2] = {0, 0};
-    std::vector<std::string> sessions;
+    runs::SessionRecorder recorders[2] = {runs::SessionRecorder(store.get()), runs::SessionRecorder(store.get())};
+    QStringList archiveErrors;
+    // Each archive problem once: a full disk refuses every block of samples after the first.
+    auto reportArchiveError = [&](const QString& e) {
+        if (e.isEmpty() || archiveErrors.contains(e)) return;
+        archiveErrors << e;
+        std::fprintf(stderr, "northfinder-cli calibrate: archive: %s\n", e.toUtf8().constData());
+    };
     auto tryStart = [&] {
         if (started || !turntableUp || !boardUp) return;
         started = true;
@@ -407,37 +410,34 @@ int runLive(const QCommandLineParser& p) {
     });
     // Each run is an archive session of its own, its samples stored as they arrive.
     QObject::connect(&controller, &session::CalibrationController::runStarted, [&](int run, int direction) {
-        if (!store) return;
         archive::SessionRecord rec = calibrationSession(p, plan.site, controller.outcome().instrument,
-                                                        plan.turns * kTwoPi / plan.tableRate_rad_s, direction);
+                                                        runs::calibrationRunPlan(plan, direction), QStringLiteral("device"));
         rec.turntableIdentity = d.turntable->identity();
         rec.boardIdentity = d.acquisition->info().identity;
-        ids[run] = store->createSession(rec);
-        if (ids[run] <= 0) std::fprintf(stderr, "northfinder-cli calibrate: archive: %s\n", store->lastError().toUtf8().constData());
-        else sessions.push_back(std::to_string(ids[run]));
+        reportArchiveError(recorders[run == 0 ? 0 : 1].begin(rec));
     });
     QObject::connect(&controller, &session::CalibrationController::samplesRecorded, [&](int run, const QVector<Sample>& v) {
-        if (store && ids[run] > 0)
-            store->appendSamples(ids[run], std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size())));
+        reportArchiveError(recorders[run == 0 ? 0 : 1].append(
+            std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size()))));
     });
     QObject::connect(&controller, &session::CalibrationController::finished, [&](const session::CalibrationOutcome& o) {
-        const archive::SessionState st = op::archiveStateOf(o.state);
-        if (store) {
-            store->flush();
-            for (qint64 id : ids)
-                if (id > 0) store->finishSession(id, st, o.reason);
+        std::vector<std::string> sessions;
+        for (runs::SessionRecorder& r : recorders) {
+            if (r.id() > 0) sessions.push_back(std::to_string(r.id()));
+            reportArchiveError(r.finish(op::archiveStateOf(o.state), o.reason));
         }
         if (o.state == session::CalibrationState::Done) {
             exitCode = conclude(p, o.fit, sessions);
         } else {
             exitCode = failure(kCommand, QStringLiteral("calibration %1: %2").arg(session::stateName(o.state), o.reason));
         }
+        // Runs the archive did not keep whole are not a success (as find does).
+        if (exitCode == 0 && !archiveErrors.isEmpty()) exitCode = 1;
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });
     });
     d.turntable->connectDevice();
     d.acquisition->connectDevice();
-    runLiveLoop({[&] { return started && !session::isFinal(controller.state()) && controller.state() != session::CalibrationState::Idle; },
-                 [&] { controller.abort(); }});
+    runUntilFinishedOrInterrupted(liveSessionOf(controller, started));
     return exitCode;
 }
 
@@ -463,15 +463,8 @@ int runCalibrate(const QStringList& args) {
     p.addOption(QCommandLineOption("date", "Calibration date for the file (default today, UTC).", "YYYY-MM-DD"));
     p.addOption(QCommandLineOption("archive", "Archive the runs in this database.", "db"));
     p.addOption(QCommandLineOption("json", "Print the fit as JSON."));
-    p.addOption(QCommandLineOption("turntable", "Live: the turntable controller's serial port.", "port"));
-    p.addOption(QCommandLineOption("gyro", "Live: the acquisition board's serial port.", "port"));
-    p.addOption(QCommandLineOption("turntable-baud", "Turntable baud rate (default 115200).", "N"));
-    p.addOption(QCommandLineOption("turntable-watchdog",
-                                   "Live: the controller stops the table after this long without a command (default 3; 0: off).", "s"));
-    p.addOption(QCommandLineOption("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
-    p.addOption(QCommandLineOption("station", "Station / mark id (archive).", "id"));
-    p.addOption(QCommandLineOption("operator", "Operator name (archive).", "name"));
-    p.addOption(QCommandLineOption("notes", "Notes (archive).", "text"));
+    addDeviceOptions(p, QStringLiteral("Live"));
+    addOperatorOptions(p, QStringLiteral(" (archive)"));
     if (!parseOrHelp(p, kCommand, args,
                      "Calibrate the turntable's periodic angle error with the gyro: whole turns CW and CCW, "
                      "fitted harmonics with standard errors, written as a calibration file."))

@@ -6,22 +6,18 @@
 #include <QTimer>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 
 #include "cli_common.h"
 #include "commands.h"
+#include "live_loop.h"
 #include "core/units.h"
 #include "devices/pty/pty_endpoint.h"
 #include "devices/sim/simulated_world.h"
 
 namespace nf::cli {
 namespace {
-
-std::atomic<bool> interrupted{false};
-void onSignal(int) { interrupted = true; }
 
 // The controller's side of the turntable pty: command lines in, reply lines out after the
 // model's reply delay, none while it is stalled.
@@ -116,8 +112,6 @@ int runEmulate(const QStringList& args) {
                 boardPty.slavePath().toUtf8().constData());
     std::fflush(stdout);
 
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
     QElapsedTimer wall;
     wall.start();
     qint64 last = 0;
@@ -160,14 +154,9 @@ int runEmulate(const QStringList& args) {
     at("stall-board-after", [&] { faults.stalled = true; });
     at("stall-turntable-after", [&] { world.turntable().setStalled(true); });
     at("turntable-fault-after", [&] { world.turntable().injectFault(devicesim::TurntableFault::Drive); });
-    at("exit-after", [] { interrupted = true; });
+    at("exit-after", [] { requestInterrupt(); });
 
-    QTimer watch;
-    QObject::connect(&watch, &QTimer::timeout, [] {
-        if (interrupted) QCoreApplication::quit();
-    });
-    watch.start(50);
-    QCoreApplication::exec();
+    runUntilFinishedOrInterrupted();
     turntablePty.close();
     boardPty.close();
     return 0;

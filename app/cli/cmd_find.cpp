@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "app/runs/session_record.h"
 #include "cli_common.h"
 #include "core/atomic_file.h"
 #include "commands.h"
@@ -73,24 +74,20 @@ void checkSampleRate(const QCommandLineParser& p, const PipelineRun& run, const 
 
 archive::SessionRecord sessionRecordFor(const QCommandLineParser& p, const Site& site, const Instrument& instrument,
                                         double duration, bool reversal, int direction, const EstimatorOptions& options) {
-    archive::SessionRecord s;
-    s.siteName = QString::fromStdString(site.name);
-    s.latitude_rad = site.latitude_rad;
-    // Never null strings: an unset option is an empty field, not SQL NULL.
-    s.siteName = s.siteName.isNull() ? QStringLiteral("") : s.siteName;
-    s.stationId = p.value("station") + QStringLiteral("");
-    s.operatorName = p.value("operator") + QStringLiteral("");
-    s.notes = p.value("notes") + QStringLiteral("");
-    s.plan.duration_s = duration;
-    s.plan.tableRate_rad_s = instrument.table_rate_rad_s;
-    s.plan.direction = direction;
-    s.plan.reversal = reversal;
-    s.plan.wholeTurns = options.wholeTurns;
-    s.plan.compensation = !options.compensation.empty();
-    s.instrument = instrument;
+    session::AcquisitionPlan plan;
+    plan.duration_s = duration;
+    plan.tableRate_rad_s = instrument.table_rate_rad_s;
+    plan.direction = direction;
+    plan.reversal = reversal;
+    plan.wholeTurns = options.wholeTurns;
+    plan.compensation = !options.compensation.empty();
+    runs::RecordLabels labels;
+    labels.stationId = p.value("station");
+    labels.operatorName = p.value("operator");
+    labels.notes = p.value("notes");
     const CalibrationFileIdentity cal = calibrationIdentity(p);
-    s.calibration = {cal.name, cal.sha256, cal.json};
-    return s;
+    labels.calibration = {cal.name, cal.sha256, cal.json};
+    return runs::sessionRecordOf(site, plan, instrument, labels);
 }
 
 namespace {

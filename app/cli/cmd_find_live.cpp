@@ -7,6 +7,8 @@
 #include <cstdio>
 
 #include "app/operator/archive_state.h"
+#include "app/runs/session_record.h"
+#include "app/runs/session_recorder.h"
 #include "app/session/session_controller.h"
 #include "archive_store.h"
 #include "cli_common.h"
@@ -19,40 +21,26 @@
 namespace nf::cli {
 namespace {
 
-
-qint32 baud(const QCommandLineParser& p, const char* name, qint32 fallback) {
-    if (!p.isSet(name)) return fallback;
-    const double b = readNumber(p, name);
-    if (!(b >= 50 && b <= 20e6)) throw UsageError{QStringLiteral("--%1: out of range").arg(name)};
-    return static_cast<qint32>(b);
+// Each archive problem once: a full disk refuses every block of samples after the first.
+void reportArchiveError(const QString& e, QStringList& seen) {
+    if (e.isEmpty() || seen.contains(e)) return;
+    seen << e;
+    std::fprintf(stderr, "northfinder-cli find: archive: %s\n", e.toUtf8().constData());
 }
 
 }  // namespace
 
 void addLiveOptions(QCommandLineParser& p) {
-    p.addOption(QCommandLineOption("turntable", "Live session: the turntable controller's serial port.", "port"));
-    p.addOption(QCommandLineOption("gyro", "Live session: the acquisition board's serial port.", "port"));
-    p.addOption(QCommandLineOption("turntable-baud", "Turntable baud rate (default 115200).", "N"));
-    p.addOption(QCommandLineOption("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
-    p.addOption(QCommandLineOption("turntable-watchdog",
-                                   "Live session: the controller stops the table after this long without a command (default 3; 0: off).", "s"));
+    addDeviceOptions(p, QStringLiteral("Live session"));
     p.addOption(QCommandLineOption("target-sigma", "Live session: stop once sigma reaches this.", "arcsec"));
-    p.addOption(QCommandLineOption("station", "Station / mark id.", "id"));
-    p.addOption(QCommandLineOption("operator", "Operator name.", "name"));
-    p.addOption(QCommandLineOption("notes", "Notes.", "text"));
+    addOperatorOptions(p);
 }
 
 bool isLive(const QCommandLineParser& p) { return p.isSet("turntable") || p.isSet("gyro"); }
 
 int runLiveFind(const QCommandLineParser& p) {
-    if (!p.isSet("turntable") || !p.isSet("gyro")) throw UsageError{"a live session needs both --turntable and --gyro"};
+    const devices::DeviceSettings settings = readSerialDevices(p, QStringLiteral("live session"));
     if (!p.isSet("latitude")) throw UsageError{"a live session needs the site's --latitude"};
-    devices::DeviceSettings settings;
-    settings.backend = devices::DeviceSettings::Backend::Serial;
-    settings.turntablePort = p.value("turntable");
-    settings.gyroPort = p.value("gyro");
-    settings.turntableBaud = baud(p, "turntable-baud", 115200);
-    settings.gyroBaud = baud(p, "gyro-baud", 921600);
 
     session::SessionPlan plan;
     applySiteOptions(p, plan.site);
@@ -66,7 +54,7 @@ int runLiveFind(const QCommandLineParser& p) {
         plan.tableRate_rad_s = units::degPerSecToRadPerSec(std::abs(r));
     }
     if (p.isSet("acceleration")) plan.acceleration_rad_s2 = units::degToRad(readNumber(p, "acceleration"));
-    if (p.isSet("target-sigma")) plan.targetSigma_rad = units::arcsecToRad(readNumber(p, "target-sigma"));
+    if (p.isSet("target-sigma")) plan.sigmaTarget_rad = units::arcsecToRad(readNumber(p, "target-sigma"));
     if (p.isSet("turntable-watchdog")) plan.turntableWatchdog_s = readNumber(p, "turntable-watchdog");
     plan.reversal = p.isSet("reverse");
     plan.wholeTurns = p.isSet("whole-turns");
@@ -75,13 +63,16 @@ int runLiveFind(const QCommandLineParser& p) {
     plan.notes = p.value("notes");
     plan.quality = readQualityLimits(p);
     QString calibrationName;
+    runs::RecordLabels labels;
     if (p.isSet("calibration")) {
         Calibration cal;
         if (std::string e = readCalibrationFile(p.value("calibration").toStdString(), cal); !e.empty())
             throw UsageError{QStringLiteral("--calibration: %1").arg(QString::fromStdString(e))};
         plan.calibration = cal.series;
         plan.calibrationName = calibrationName = p.value("calibration");
-        plan.compensate = true;
+        plan.compensation = true;
+        const CalibrationFileIdentity id = calibrationIdentity(p);
+        labels.calibration = {id.name, id.sha256, id.json};
     }
     if (QString e = session::validate(plan); !e.isEmpty()) throw UsageError{e};
 
@@ -92,11 +83,13 @@ int runLiveFind(const QCommandLineParser& p) {
         store = std::make_unique<archive::Archive>();
         openArchive(*store, p.value("archive"));
     }
-    qint64 storedId = 0;
+    runs::SessionRecorder recorder(store.get());
+    QStringList archiveErrors;
 
     devices::Devices d;
     if (QString e = devices::createDevices(settings, d); !e.isEmpty()) throw UsageError{e};
     session::SessionController controller(d.turntable.get(), d.acquisition.get(), instrument);
+    controller.setKeepRecorded(false);  // the recorder stores the samples as they arrive
     int exitCode = 1;
     bool turntableUp = false, boardUp = false, started = false;
     QString connectError;
@@ -108,17 +101,13 @@ int runLiveFind(const QCommandLineParser& p) {
             QCoreApplication::quit();
             return;
         }
-        if (store) {
-            EstimatorOptions o;
-            o.wholeTurns = plan.wholeTurns;
-            if (plan.compensate) o.compensation = plan.calibration;
-            archive::SessionRecord rec = sessionRecordFor(p, plan.site, controller.outcome().instrument, plan.duration_s,
-                                                          plan.reversal, plan.direction, o);
-            rec.turntableIdentity = d.turntable->identity();
-            rec.boardIdentity = d.acquisition->info().identity;
-            storedId = store->createSession(rec);
-            if (storedId <= 0) std::fprintf(stderr, "northfinder-cli find: archive: %s\n", store->lastError().toUtf8().constData());
-        }
+        labels.stationId = plan.station;
+        labels.operatorName = plan.operatorName;
+        labels.notes = plan.notes;
+        labels.turntableIdentity = d.turntable->identity();
+        labels.boardIdentity = d.acquisition->info().identity;
+        reportArchiveError(recorder.begin(runs::sessionRecordOf(plan.site, plan, controller.outcome().instrument, labels)),
+                           archiveErrors);
     };
     QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString& id) {
         std::fprintf(stderr, "turntable: %s\n", id.toUtf8().constData());
@@ -153,20 +142,13 @@ int runLiveFind(const QCommandLineParser& p) {
         std::fputc('\n', stderr);
     });
     QObject::connect(&controller, &session::SessionController::samplesRecorded, [&](const QVector<Sample>& v) {
-        if (store && storedId > 0) store->appendSamples(storedId, std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size())));
+        reportArchiveError(recorder.append(std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size()))),
+                           archiveErrors);
     });
     QObject::connect(&controller, &session::SessionController::finished, [&](const session::SessionOutcome& o) {
-        if (store && storedId > 0) {
-            store->flush();
-            if (o.result.valid) {
-                archive::ResultRecord r = toResult(o.result, o.compensated, o.compensated ? o.alternate : std::nullopt,
-                                                   static_cast<qint64>(o.link.dropped), o.rateStability,
-                                                   QStringLiteral("live"), QStringLiteral("{}"));
-                r.tilt_rad = meanTilt(controller.recorded());
-                store->addResult(storedId, r);
-            }
-            store->finishSession(storedId, op::archiveStateOf(o.state), o.reason);
-            std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(storedId),
+        if (recorder.recording()) {
+            reportArchiveError(recorder.finish(o, op::archiveStateOf(o.state)), archiveErrors);
+            std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(recorder.id()),
                          store->path().toUtf8().constData());
         }
         PipelineRun run;
@@ -190,13 +172,13 @@ int runLiveFind(const QCommandLineParser& p) {
         if (o.state != session::SessionState::Done)
             std::fprintf(stderr, "northfinder-cli find: session %s: %s\n", session::stateName(o.state).toUtf8().constData(),
                          o.reason.toUtf8().constData());
-        exitCode = o.state == session::SessionState::Done ? 0 : 1;
+        // A session the archive did not keep whole is not a success (as find --simulate).
+        exitCode = o.state == session::SessionState::Done && archiveErrors.isEmpty() ? 0 : 1;
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });
     });
     d.turntable->connectDevice();
     d.acquisition->connectDevice();
-    runLiveLoop({[&] { return started && !session::isFinal(controller.state()) && controller.state() != session::SessionState::Idle; },
-                 [&] { controller.abort(); }});
+    runUntilFinishedOrInterrupted(liveSessionOf(controller, started));
     return exitCode;
 }
 

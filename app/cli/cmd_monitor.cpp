@@ -3,23 +3,15 @@
 #include <QCoreApplication>
 #include <QTimer>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 
 #include "cli_common.h"
 #include "commands.h"
+#include "live_loop.h"
 #include "devices/client/protocol_acquisition.h"
 #include "devices/link/serial_link.h"
 
 namespace nf::cli {
-namespace {
-
-std::atomic<bool> stopRequested{false};
-void onSignal(int) { stopRequested = true; }
-
-}  // namespace
-
 int runMonitor(const QStringList& args) {
     QCommandLineParser p;
     p.addOption(QCommandLineOption("gyro", "Serial port or device path of the acquisition board.", "port"));
@@ -28,13 +20,12 @@ int runMonitor(const QStringList& args) {
     p.addOption(QCommandLineOption("duration", "Stop after this long (default: until interrupted).", "s"));
     if (!parseOrHelp(p, "monitor", args, "Print decoded frames and link statistics of an acquisition board.")) return 0;
     if (!p.isSet("gyro")) throw UsageError{"--gyro PORT is required"};
-    const double baud = p.isSet("baud") ? readNumber(p, "baud") : 921600.0;
+    const qint32 baud = readBaud(p, "baud", 921600);
     const double every = p.isSet("every") ? readNumber(p, "every") : 1000.0;
-    if (!(baud >= 50 && baud <= 20e6)) throw UsageError{"--baud: out of range"};
     if (!(every >= 1)) throw UsageError{"--every: must be >= 1"};
     const double duration = p.isSet("duration") ? readNumber(p, "duration") : -1.0;
 
-    devices::ProtocolAcquisition board(new devices::SerialLink(p.value("gyro"), static_cast<qint32>(baud)));
+    devices::ProtocolAcquisition board(new devices::SerialLink(p.value("gyro"), baud));
     int exitCode = 0;
     quint64 seen = 0;
     QObject::connect(&board, &devices::Acquisition::errorOccurred, [&](const QString& m) {
@@ -68,14 +59,11 @@ int runMonitor(const QStringList& args) {
                     static_cast<unsigned long long>(l.resyncs), static_cast<unsigned long long>(l.sequenceGaps),
                     static_cast<unsigned long long>(l.lostFrames), static_cast<unsigned long long>(l.discardedBytes));
         std::fflush(stdout);
-        if (stopRequested) QCoreApplication::quit();
     });
     stats.start(1000);
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
     if (duration > 0) QTimer::singleShot(static_cast<int>(duration * 1000), [] { QCoreApplication::quit(); });
     QTimer::singleShot(0, &board, [&] { board.connectDevice(); });
-    QCoreApplication::exec();
+    runUntilFinishedOrInterrupted();
     if (board.isStreaming()) board.stopStreaming();
     return exitCode;
 }

@@ -1,8 +1,6 @@
 #include "live_loop.h"
 
 #include <QCoreApplication>
-#include <QElapsedTimer>
-#include <QEventLoop>
 #include <QTimer>
 
 #include <atomic>
@@ -12,41 +10,33 @@
 namespace nf::cli {
 namespace {
 
-std::atomic<bool> abortRequested{false};
-void onSignal(int) { abortRequested = true; }
-
-// Longer than the stopper's own wait for rest, which then reports on its own.
-constexpr int kSafeStopMs = 35000;
+std::atomic<bool> interruptRequested{false};
+void onSignal(int) { interruptRequested = true; }
 
 }  // namespace
 
-void runLiveLoop(const LiveSession& session) {
-    abortRequested = false;
+void requestInterrupt() { interruptRequested = true; }
+
+void runUntilFinishedOrInterrupted(const LiveSession& session) {
+    const auto running = [&session] { return session.running && session.running(); };
+    interruptRequested = false;
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     QTimer watch;
     QObject::connect(&watch, &QTimer::timeout, [&] {
-        if (!abortRequested) return;
-        abortRequested = false;
-        if (session.running()) session.abort();  // the session's end quits the loop
+        if (!interruptRequested) return;
+        interruptRequested = false;
+        if (running()) session.abort();  // the session's end quits the loop
         else QCoreApplication::quit();
     });
     watch.start(50);
     try {
         QCoreApplication::exec();
     } catch (...) {
-        if (session.running()) {
+        if (running()) {
             std::fprintf(stderr, "northfinder-cli: an internal error ended the session; stopping the table\n");
             session.abort();
-            QEventLoop loop;
-            QElapsedTimer waited;
-            waited.start();
-            QTimer poll;
-            QObject::connect(&poll, &QTimer::timeout, [&] {
-                if (!session.running() || waited.elapsed() > kSafeStopMs) loop.quit();
-            });
-            poll.start(20);
-            loop.exec();
+            session::waitWhile(running);
         }
         throw;
     }

@@ -5,4 +5,4 @@ file(GLOB NF_OPERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(nf_operator STATIC ${NF_OPERATOR_SOURCES})
 set_target_properties(nf_operator PROPERTIES AUTOMOC ON)
 target_include_directories(nf_operator PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_operator PUBLIC nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)
+target_link_libraries(nf_operator PUBLIC nf_runs nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)

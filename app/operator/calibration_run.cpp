@@ -11,38 +11,12 @@
 #include <span>
 
 #include "app/operator/station.h"
+#include "app/runs/logging.h"
+#include "app/runs/session_record.h"
 #include "core/analysis.h"
 #include "core/constants.h"
 
 namespace nf::op {
-namespace {
-
-// Never null strings: an empty field is stored as "", not SQL NULL (as the station does).
-QString field(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
-
-}  // namespace
-
-archive::SessionRecord calibrationRunRecord(const session::CalibrationPlan& plan, const Instrument& instrument,
-                                            int direction, const QString& notes) {
-    archive::SessionRecord rec;
-    rec.siteName = field(QString::fromStdString(plan.site.name));
-    rec.latitude_rad = plan.site.latitude_rad;
-    rec.plan.duration_s = plan.turns * kTwoPi / plan.tableRate_rad_s;
-    rec.plan.tableRate_rad_s = plan.tableRate_rad_s;
-    rec.plan.direction = direction;
-    rec.plan.wholeTurns = true;
-    rec.instrument = instrument;
-    rec.instrument.table_rate_rad_s = plan.tableRate_rad_s;
-    // The archive browser filters on notes: every calibration run says what it is.
-    rec.notes = calibrationRunNotes(direction, notes);
-    return rec;
-}
-
-QString calibrationRunNotes(int direction, const QString& notes) {
-    return QStringLiteral("in-situ calibration run (%1)%2%3")
-        .arg(direction > 0 ? QStringLiteral("CW") : QStringLiteral("CCW"),
-             notes.isEmpty() ? QString() : QStringLiteral(": "), notes);
-}
 
 CalibrationRun::CalibrationRun(Station& station, QObject* parent) : QObject(parent), station_(station) {
     qRegisterMetaType<nf::op::CalibrationRunResult>();
@@ -53,11 +27,10 @@ CalibrationRun::~CalibrationRun() {
     if (running_ && controller_) {
         controller_->disconnect(this);
         session::abortAndWait(*controller_);  // the STOP goes out, and rest is confirmed
-        if (archive::Archive* a = station_.archive(); a && a->isOpen()) {
-            a->flush();
-            for (qint64 id : result_.sessionIds)
-                if (id > 0) a->finishSession(id, archive::SessionState::Aborted, tr("the calibration window was closed"));
-        }
+        // Nobody is left to show an archive error to: the log has it.
+        for (runs::SessionRecorder& r : recorders_)
+            if (QString e = r.finish(archive::SessionState::Aborted, tr("the calibration window was closed")); !e.isEmpty())
+                qCWarning(runs::lcStation) << "calibration run: the archive did not end a run cleanly:" << e;
         station_.setBusy(false);
     }
 }
@@ -72,19 +45,22 @@ QString CalibrationRun::start(const CalibrationRunRequest& request) {
     if (QString e = session::validate(request.plan); !e.isEmpty()) return e;
     controller_ = std::make_unique<session::CalibrationController>(station_.turntable(), station_.acquisition(),
                                                                     station_.effectiveInstrument());
+    controller_->setKeepRecorded(false);  // the recorders store the samples as they arrive
     session::CalibrationController* c = controller_.get();
     connect(c, &session::CalibrationController::stateChanged, this, &CalibrationRun::stateChanged);
     connect(c, &session::CalibrationController::progress, this, &CalibrationRun::progress);
     connect(c, &session::CalibrationController::runStarted, this, &CalibrationRun::onRunStarted);
     connect(c, &session::CalibrationController::samplesRecorded, this, [this](int run, const QVector<Sample>& v) {
-        const qint64 id = result_.sessionIds[run == 0 ? 0 : 1];
-        if (id <= 0) return;
         const std::span<const Sample> s(v.constData(), static_cast<std::size_t>(v.size()));
-        if (QString e = station_.archive()->appendSamples(id, s); !e.isEmpty()) emit archiveError(e);
+        if (QString e = recorders_[run == 0 ? 0 : 1].append(s); !e.isEmpty()) emit archiveError(e);
     });
     connect(c, &session::CalibrationController::finished, this, &CalibrationRun::onFinished);
     request_ = request;
     result_ = CalibrationRunResult{};
+    for (runs::SessionRecorder& r : recorders_) {
+        r.setArchive(station_.archive());
+        r.reset();
+    }
     // Busy before start(): the station leaves the devices' errors to the controller.
     station_.setBusy(true);
     running_ = true;
@@ -102,33 +78,30 @@ void CalibrationRun::abort() {
 }
 
 void CalibrationRun::onRunStarted(int run, int direction) {
-    archive::Archive* a = station_.archive();
-    if (!a || !a->isOpen()) return;
-    archive::SessionRecord rec = calibrationRunRecord(request_.plan, controller_->outcome().instrument, direction,
-                                                      request_.notes);
-    rec.operatorName = field(request_.operatorName);
-    rec.stationId = field(request_.stationId);
-    rec.turntableIdentity = field(station_.turntableIdentity());
-    rec.boardIdentity = field(station_.boardIdentity());
-    rec.source = station_.simulated() ? QStringLiteral("simulator") : QStringLiteral("device");
-    const qint64 id = a->createSession(rec);
-    if (id <= 0) {
-        emit archiveError(tr("the calibration run is not archived: %1").arg(a->lastError()));
+    runs::RecordLabels labels;
+    labels.operatorName = request_.operatorName;
+    labels.stationId = request_.stationId;
+    // The archive browser filters on notes: every calibration run says what it is.
+    labels.notes = runs::calibrationRunNotes(direction, request_.notes);
+    labels.turntableIdentity = station_.turntableIdentity();
+    labels.boardIdentity = station_.boardIdentity();
+    labels.source = station_.simulated() ? QStringLiteral("simulator") : QStringLiteral("device");
+    const int i = run == 0 ? 0 : 1;
+    const archive::SessionRecord rec = runs::sessionRecordOf(
+        request_.plan.site, runs::calibrationRunPlan(request_.plan, direction), controller_->outcome().instrument, labels);
+    if (QString e = recorders_[i].begin(rec); !e.isEmpty()) {
+        emit archiveError(tr("the calibration run is not archived: %1").arg(e));
         return;
     }
-    result_.sessionIds[run == 0 ? 0 : 1] = id;
+    result_.sessionIds[i] = recorders_[i].id();
 }
 
 void CalibrationRun::onFinished(const session::CalibrationOutcome& o) {
     result_.outcome = o;
-    if (archive::Archive* a = station_.archive(); a && a->isOpen()) {
-        QStringList errors;
-        if (QString e = a->flush(); !e.isEmpty()) errors << e;
-        for (qint64 id : result_.sessionIds)
-            if (id > 0)
-                if (QString e = a->finishSession(id, archiveStateOf(o.state), o.reason); !e.isEmpty()) errors << e;
-        if (!errors.isEmpty()) emit archiveError(errors.join(QStringLiteral("; ")));
-    }
+    QStringList errors;
+    for (runs::SessionRecorder& r : recorders_)
+        if (QString e = r.finish(archiveStateOf(o.state), o.reason); !e.isEmpty()) errors << e;
+    if (!errors.isEmpty()) emit archiveError(errors.join(QStringLiteral("; ")));
     const CalibrationFit& fit = o.fit;
     if (o.state == session::CalibrationState::Done && fit.valid) {
         std::vector<std::string> ids;

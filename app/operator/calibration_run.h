@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/archive/records.h"
+#include "app/runs/session_recorder.h"
 #include "app/session/calibration_controller.h"
 #include "core/calibration_file.h"
 #include "core/calibration_fit.h"
@@ -48,16 +49,6 @@ struct CalibrationRunResult {
     bool biasAboveLimit = false;    ///< firstHarmonicBiasSigma above request.biasLimit_rad (> 0)
 };
 
-/// The archive record of one calibration run (shared with the CLI's live procedure): the
-/// plan's site and rate, direction, planned duration of N whole turns, notes naming the run.
-archive::SessionRecord calibrationRunRecord(const session::CalibrationPlan& plan, const Instrument& instrument,
-                                            int direction, const QString& notes);
-/// Done -> Done, Aborted -> Aborted, anything else -> Failed.
-
-/// The archive notes of a calibration run: "in-situ calibration run (CW): <notes>", the text
-/// the archive browser's filter finds them by.
-QString calibrationRunNotes(int direction, const QString& notes);
-
 class CalibrationRun : public QObject {
     Q_OBJECT
 public:
@@ -66,7 +57,7 @@ public:
     ~CalibrationRun() override;
 
     /// "" or why it cannot start (not connected, the station busy, a bad plan).
-    QString start(const CalibrationRunRequest& request);
+    [[nodiscard]] QString start(const CalibrationRunRequest& request);
     /// Stop the table; finished() follows with the state Aborted.
     void abort();
     bool isRunning() const;
@@ -89,6 +80,7 @@ private:
     CalibrationRunRequest request_;
     CalibrationRunResult result_;
     std::unique_ptr<session::CalibrationController> controller_;
+    runs::SessionRecorder recorders_[2];  // one archive session per direction
     bool running_ = false;
 };
 

@@ -3,6 +3,8 @@
 #include "app/session/abort_and_wait.h"
 
 #include "app/operator/archive_state.h"
+#include "app/runs/logging.h"
+#include "app/runs/session_record.h"
 
 #include "devices/simulated/simulated_instrument.h"
 
@@ -10,9 +12,6 @@ namespace nf::op {
 namespace {
 
 constexpr int kStatisticsIntervalMs = 500;
-
-// Never null strings: an empty field is stored as "", not SQL NULL.
-QString field(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
 
 }  // namespace
 
@@ -25,7 +24,8 @@ QString linkStateName(LinkState state) {
     return {};
 }
 
-Station::Station(QObject* parent) : QObject(parent), archive_(std::make_unique<archive::Archive>()) {
+Station::Station(QObject* parent)
+    : QObject(parent), archive_(std::make_unique<archive::Archive>()), recorder_(archive_.get()) {
     qRegisterMetaType<nf::op::LinkState>();
     statsTimer_.setInterval(kStatisticsIntervalMs);
     connect(&statsTimer_, &QTimer::timeout, this, [this] { emit statisticsChanged(statistics()); });
@@ -105,6 +105,9 @@ QString Station::connectDevices(const devices::DeviceSettings& settings) {
     });
     connectErrors_.clear();
     ++attempt_;
+    qCDebug(runs::lcStation) << "station: connecting, attempt" << attempt_ << "turntable" << settings.turntablePort
+                       << "board" << settings.gyroPort << (settings.backend == devices::DeviceSettings::Backend::Serial
+                                                              ? "(serial)" : "(simulated)");
     setLinkState(LinkState::Connecting);
     // Both ports are opened before any failure is reported, so that one message names both.
     openingDevices_ = true;
@@ -120,6 +123,7 @@ void Station::failConnection() {
     const QString message =
         errors.size() == 1 ? errors.front() : tr("cannot connect: %1").arg(errors.join(QStringLiteral("; ")));
     connectErrors_.clear();
+    qCWarning(runs::lcStation) << "station: connection failed:" << message;
     // Nothing of this attempt may speak later (a retry timer, a late "disconnected"); the
     // devices themselves go once control is back in the event loop (this may run inside
     // one of their signals), unless a new attempt has replaced them by then.
@@ -138,6 +142,7 @@ void Station::failConnection() {
 
 void Station::onDeviceConnected() {
     if (turntableUp_ && boardUp_) {
+        qCDebug(runs::lcStation) << "station: connected:" << turntableIdentity() << ";" << boardIdentity();
         setLinkState(LinkState::Connected, tr("%1; %2").arg(turntableIdentity(), boardIdentity()));
         statsTimer_.start();
     }
@@ -150,11 +155,13 @@ void Station::onDeviceLost(const QString& reason) {
     turntableUp_ = turntableUp_ && devices_.turntable && devices_.turntable->isConnected();
     boardUp_ = boardUp_ && devices_.acquisition && devices_.acquisition->isConnected();
     statsTimer_.stop();
+    qCWarning(runs::lcStation) << "station: device lost:" << reason << (isRunning() ? "(during a session)" : "");
     setLinkState(LinkState::Disconnected, reason);
     if (wasUp && !isRunning()) emit deviceError(reason);
 }
 
 void Station::disconnectDevices() {
+    qCDebug(runs::lcStation) << "station: disconnecting the devices";
     if (sessionRunning()) session::abortAndWait(*controller_);
     teardownDevices();
     setLinkState(LinkState::Disconnected);
@@ -217,10 +224,7 @@ QString Station::startSession(const session::SessionPlan& plan, const SessionLab
     connect(c, &session::SessionController::errorOccurred, this, &Station::deviceError);
     connect(c, &session::SessionController::samplesRecorded, this, [this](const QVector<Sample>& v) {
         const std::span<const Sample> s(v.constData(), static_cast<std::size_t>(v.size()));
-        tilt_.add(s);
-        if (sessionId_ > 0) {
-            if (QString e = archive_->appendSamples(sessionId_, s); !e.isEmpty()) emit archiveError(e);
-        }
+        if (QString e = recorder_.append(s); !e.isEmpty()) emit archiveError(e);
     });
     connect(c, &session::SessionController::finished, this, &Station::onFinished);
 
@@ -231,8 +235,7 @@ QString Station::startSession(const session::SessionPlan& plan, const SessionLab
         settings_.simulation.site = plan.site;
     }
     plan_ = plan;
-    sessionId_ = 0;
-    tilt_ = archive::TiltMean();
+    recorder_.reset();
     lastOutcome_.reset();
     if (QString e = c->start(plan); !e.isEmpty()) {
         controller_.reset();
@@ -245,36 +248,20 @@ QString Station::startSession(const session::SessionPlan& plan, const SessionLab
     // 0.1 s rate blocks: the pulse quantisation averages down to Q/0.1 s (0.0013 deg/s), below
     // the Earth-rate modulation (about 0.003 deg/s), so the plotted gyro rate shows the signal.
     lc.rateBlock_s = 0.1;
-    if (plan.compensate) lc.options.compensation = plan.calibration;
+    if (plan.compensation) lc.options.compensation = plan.calibration;
     live_.reset(lc);
 
     if (archive_->isOpen()) {
-        archive::SessionRecord rec;
-        rec.siteName = field(QString::fromStdString(plan.site.name));
-        rec.latitude_rad = plan.site.latitude_rad;
-        rec.stationId = field(plan.station);
-        rec.operatorName = field(plan.operatorName);
-        rec.notes = field(plan.notes);
-        rec.plan.duration_s = plan.duration_s;
-        rec.plan.sigmaTarget_rad = plan.targetSigma_rad;
-        rec.plan.tableRate_rad_s = plan.tableRate_rad_s;
-        rec.plan.direction = plan.direction;
-        rec.plan.reversal = plan.reversal;
-        rec.plan.wholeTurns = plan.wholeTurns;
-        rec.plan.compensation = plan.compensate;
-        rec.instrument = c->outcome().instrument;
-        rec.calibration = labels.calibration;
-        rec.calibration.name = field(rec.calibration.name);
-        rec.calibration.sha256 = field(rec.calibration.sha256);
-        rec.calibration.json = field(rec.calibration.json);
-        rec.turntableIdentity = field(turntableIdentity());
-        rec.boardIdentity = field(boardIdentity());
-        rec.source = devices_.simulated ? QStringLiteral("simulator") : QStringLiteral("device");
-        sessionId_ = archive_->createSession(rec);
-        if (sessionId_ <= 0) {
-            sessionId_ = 0;
-            emit archiveError(tr("the session is not archived: %1").arg(archive_->lastError()));
-        }
+        runs::RecordLabels rl;
+        rl.stationId = plan.station;
+        rl.operatorName = plan.operatorName;
+        rl.notes = plan.notes;
+        rl.calibration = labels.calibration;
+        rl.turntableIdentity = turntableIdentity();
+        rl.boardIdentity = boardIdentity();
+        rl.source = devices_.simulated ? QStringLiteral("simulator") : QStringLiteral("device");
+        if (QString e = recorder_.begin(runs::sessionRecordOf(plan.site, plan, c->outcome().instrument, rl)); !e.isEmpty())
+            emit archiveError(tr("the session is not archived: %1").arg(e));
     }
     return {};
 }
@@ -285,20 +272,8 @@ void Station::abortSession() {
 
 void Station::onFinished(const session::SessionOutcome& o) {
     lastOutcome_ = o;
-    if (sessionId_ > 0) {
-        QStringList errors;
-        if (QString e = archive_->flush(); !e.isEmpty()) errors << e;
-        if (o.result.valid) {
-            archive::ResultRecord r = archive::toResult(o.result, o.compensated, o.compensated ? o.alternate : std::nullopt,
-                                                        static_cast<qint64>(o.link.dropped), o.rateStability,
-                                                        QStringLiteral("live"), QStringLiteral("{}"));
-            r.tilt_rad = tilt_.value();
-            if (archive_->addResult(sessionId_, r) <= 0) errors << archive_->lastError();
-        }
-        if (QString e = archive_->finishSession(sessionId_, archiveStateOf(o.state), o.reason); !e.isEmpty()) errors << e;
-        if (!errors.isEmpty()) emit archiveError(errors.join(QStringLiteral("; ")));
-    }
-    emit sessionFinished(o, sessionId_);
+    if (QString e = recorder_.finish(o, archiveStateOf(o.state)); !e.isEmpty()) emit archiveError(e);
+    emit sessionFinished(o, recorder_.id());
 }
 
 }  // namespace nf::op

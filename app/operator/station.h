@@ -18,6 +18,7 @@
 #include "app/archive/archive.h"
 #include "app/archive/result_from_find.h"
 #include "app/operator/live_signals.h"
+#include "app/runs/session_recorder.h"
 #include "app/session/session_controller.h"
 #include "devices/device_factory.h"
 
@@ -43,7 +44,7 @@ public:
     // ---- archive ------------------------------------------------------------------------
     /// Open (or create) the archive; interrupted sessions of earlier runs are recovered.
     /// "" or why it was refused (sessions then run unarchived, and the caller says so).
-    QString openArchive(const QString& path);
+    [[nodiscard]] QString openArchive(const QString& path);
     archive::Archive* archive() { return archive_.get(); }
     bool archiveOpen() const;
 
@@ -56,7 +57,7 @@ public:
 
     /// Create the devices and start connecting: linkStateChanged(Connected) or deviceError()
     /// follow. Returns "" or what is wrong with the settings (nothing is opened then).
-    QString connectDevices(const devices::DeviceSettings& settings);
+    [[nodiscard]] QString connectDevices(const devices::DeviceSettings& settings);
     void disconnectDevices();
     LinkState linkState() const { return linkState_; }
     const devices::DeviceSettings& deviceSettings() const { return settings_; }
@@ -75,17 +76,17 @@ public:
 
     // ---- sessions -----------------------------------------------------------------------
     /// "" or why the session cannot start (not connected, a bad plan, one already running).
-    QString startSession(const session::SessionPlan& plan, const SessionLabels& labels = {});
+    [[nodiscard]] QString startSession(const session::SessionPlan& plan, const SessionLabels& labels = {});
     void abortSession();
     bool isRunning() const;
     session::SessionState sessionState() const;
     const session::SessionPlan& currentPlan() const { return plan_; }
     const LiveSignals& live() const { return live_; }
     /// The archive id of the running (or last) session; 0 when it is not archived.
-    qint64 sessionId() const { return sessionId_; }
+    qint64 sessionId() const { return recorder_.id(); }
     const std::optional<session::SessionOutcome>& lastOutcome() const { return lastOutcome_; }
     /// Mean level tilt the board reported over the acquired samples (rad), a QA figure.
-    double meanTilt() const { return tilt_.value(); }
+    double meanTilt() const { return recorder_.meanTilt(); }
 
 signals:
     void linkStateChanged(nf::op::LinkState state, const QString& detail);
@@ -124,8 +125,7 @@ private:
     quint64 attempt_ = 0;          // connection attempts made (a late teardown checks it)
     std::unique_ptr<session::SessionController> controller_;
     session::SessionPlan plan_;
-    qint64 sessionId_ = 0;
-    archive::TiltMean tilt_;
+    runs::SessionRecorder recorder_;  // the running (or last) session's archive recording
     std::optional<session::SessionOutcome> lastOutcome_;
     LiveSignals live_;
     QTimer statsTimer_;

@@ -6,14 +6,14 @@
 #pragma once
 
 #include <QObject>
-#include <QTimer>
 #include <QVector>
 
 #include <memory>
 #include <vector>
 
-#include "app/session/table_stopper.h"
+#include "app/session/table_run.h"
 #include "core/calibration_fit.h"
+#include "core/constants.h"
 #include "core/epoch_builder.h"
 #include "devices/acquisition.h"
 #include "devices/turntable.h"
@@ -24,21 +24,18 @@ enum class CalibrationState { Idle, Preparing, SpinningUp, Settling, Acquiring, 
 QString stateName(CalibrationState state);
 bool isFinal(CalibrationState state);
 
-struct CalibrationPlan {
+/// The calibration procedure as the operator set it up; how the table moves is the
+/// TableRunSettings (never a settle timeout unless one is set).
+struct CalibrationPlan : TableRunSettings {
     Site site;
-    double tableRate_rad_s = 10.0 * 3.14159265358979323846 / 180.0;
-    double acceleration_rad_s2 = 20.0 * 3.14159265358979323846 / 180.0;
+    double tableRate_rad_s = 10.0 * kDegToRad;
     int turns = 10;                  ///< whole turns in each direction
     int firstDirection = +1;         ///< +1: encoder-increasing (CW) first
     CalibrationFitOptions fit;       ///< order, minimum turns, bias warning
-    double settleTolerance = 0.005;  ///< |measured - commanded| / commanded that counts as steady
-    double settleTime_s = 2.0;
-    /// The turntable controller's watchdog, s (see SessionPlan); 0: off.
-    double turntableWatchdog_s = 3.0;
 };
 
 /// "" or what is wrong with the plan, naming the field.
-QString validate(const CalibrationPlan& plan);
+[[nodiscard]] QString validate(const CalibrationPlan& plan);
 
 struct CalibrationOutcome {
     CalibrationState state = CalibrationState::Idle;
@@ -61,7 +58,7 @@ public:
     ~CalibrationController() override;
 
     /// "" or why it cannot start (a bad plan, devices not connected, already running).
-    QString start(const CalibrationPlan& plan);
+    [[nodiscard]] QString start(const CalibrationPlan& plan);
     /// Stop the table; the procedure ends as Aborted with what was recorded.
     void abort();
 
@@ -69,6 +66,9 @@ public:
     const CalibrationOutcome& outcome() const { return outcome_; }
     /// The samples of each run (index 0: the first direction), for archiving and re-fitting.
     const std::vector<Sample>& recorded(int run) const { return recorded_[run == 0 ? 0 : 1]; }
+    /// Keep every recorded sample in memory (the default). A caller that archives them as
+    /// they arrive (samplesRecorded) turns it off: memory stays bounded, recorded() empty.
+    void setKeepRecorded(bool keep) { keepRecorded_ = keep; }
     /// The accumulated data (re-fit with another order without measuring again).
     const CalibrationAccumulator* data() const { return data_.get(); }
 
@@ -85,35 +85,25 @@ signals:
 private:
     void setState(CalibrationState s, const QString& detail = {});
     void onSamples(const QVector<Sample>& samples);
-    void onDeviceError(const QString& message);
-    void onTurntableStatus(const devices::TurntableStatus& status);
-    void onStopped(bool atRest, const QString& problem);
-    void beginSettling(double rate);
-    void beginRun();
-    void spinDown(CalibrationState finalState, const QString& reason);
-    void fail(const QString& reason);
-    void finish();
+    void onSpinningDown(RunEnd end, const QString& reason);
+    void onEnded(RunEnd end, const QString& reason, bool atRest);
+    void beginRun(double t, qint64 encoder);
+    void finish(RunEnd end);
 
     devices::Turntable* turntable_;
     devices::Acquisition* acquisition_;
     Instrument instrument_;
     CalibrationPlan plan_;
     CalibrationState state_ = CalibrationState::Idle;
-    CalibrationState finalState_ = CalibrationState::Done;
     CalibrationOutcome outcome_;
     std::unique_ptr<CalibrationAccumulator> data_;
     std::unique_ptr<EpochBuilder> epochs_;
     std::vector<Sample> recorded_[2];
-    QTimer statusPoll_;
-    TableStopper stopper_;
-    QList<QMetaObject::Connection> connections_;
+    bool keepRecorded_ = true;
+    TableRun table_;
     int run_ = 0;
-    double targetRate_ = 0.0;
-    // Board clock and encoder (unwrapped counts).
-    bool haveClock_ = false, haveEncoder_ = false, haveWindow_ = false;
-    quint32 lastTimeUs_ = 0, lastEncoder_ = 0;
-    double clock_s_ = 0.0, windowStart_ = 0.0, steadySince_ = -1.0, lastProgress_ = 0.0;
-    qint64 encoderCount_ = 0, windowStartCount_ = 0, runStartCount_ = 0;
+    double lastProgress_ = 0.0;
+    qint64 runStartCount_ = 0;
 };
 
 }  // namespace nf::session

@@ -1,17 +1,14 @@
 #include "app/session/session_controller.h"
 
-#include <QElapsedTimer>
-
 #include <cmath>
 
+#include "app/session/logging.h"
 #include "core/constants.h"
 
 namespace nf::session {
 namespace {
 
-constexpr double kRateWindow_s = 0.2;    // board time over which the encoder rate is measured
-constexpr double kLiveEvery_s = 1.0;     // live estimate cadence, board time
-constexpr int kStatusPollMs = 200;
+constexpr double kLiveEvery_s = 1.0;  // live estimate cadence, board time
 
 }  // namespace
 
@@ -42,31 +39,23 @@ QString validate(const SessionPlan& p) {
     if (!(p.duration_s >= 1.0 && p.duration_s <= 86400.0)) return QStringLiteral("duration: must be 1 s to 24 h");
     if (!(p.tableRate_rad_s > 0.01 * kDegToRad && p.tableRate_rad_s <= 60.0 * kDegToRad))
         return QStringLiteral("table rate: must be in (0.01, 60] deg/s");
-    if (!(p.acceleration_rad_s2 > 0)) return QStringLiteral("acceleration: must be positive");
     if (p.direction != 1 && p.direction != -1) return QStringLiteral("direction: +1 or -1");
-    if (p.compensate && p.calibration.empty()) return QStringLiteral("compensation: no calibration is loaded");
-    if (!(p.settleTolerance > 0 && p.settleTolerance < 0.5)) return QStringLiteral("settle tolerance: (0, 0.5)");
-    if (!(p.settleTime_s >= 0)) return QStringLiteral("settle time: must be >= 0");
-    if (!(p.settleTimeout_s >= 0)) return QStringLiteral("settle timeout: must be >= 0");
-    if (p.settleTimeout_s > 0 && p.settleTimeout_s <= p.settleTime_s)
-        return QStringLiteral("settle timeout: must be longer than the settle time");
-    if (!(p.targetSigma_rad >= 0)) return QStringLiteral("target sigma: must be >= 0");
-    if (!(p.turntableWatchdog_s == 0 || (p.turntableWatchdog_s >= 0.5 && p.turntableWatchdog_s <= 3600)))
-        return QStringLiteral("turntable watchdog: 0 (off) or 0.5 to 3600 s");
-    return {};
+    if (p.compensation && p.calibration.empty()) return QStringLiteral("compensation: no calibration is loaded");
+    if (!(p.sigmaTarget_rad >= 0)) return QStringLiteral("target sigma: must be >= 0");
+    return validate(static_cast<const TableRunSettings&>(p));
 }
 
 SessionController::SessionController(devices::Turntable* turntable, devices::Acquisition* acquisition,
                                      const Instrument& instrument, QObject* parent)
-    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument), stopper_(turntable) {
-    statusPoll_.setInterval(kStatusPollMs);
-    connect(&statusPoll_, &QTimer::timeout, this, [this] { turntable_->queryStatus(); });
-    connect(&stopper_, &TableStopper::finished, this, &SessionController::onStopped);
+    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument),
+      run_(turntable, acquisition) {
+    connect(&run_, &TableRun::samplesArrived, this, &SessionController::onSamples);
+    connect(&run_, &TableRun::errorOccurred, this, &SessionController::errorOccurred);
+    connect(&run_, &TableRun::spinningDown, this, &SessionController::onSpinningDown);
+    connect(&run_, &TableRun::ended, this, &SessionController::onEnded);
 }
 
-SessionController::~SessionController() {
-    for (const auto& c : connections_) disconnect(c);
-}
+SessionController::~SessionController() = default;
 
 QString SessionController::start(const SessionPlan& plan) {
     if (state_ != SessionState::Idle && !isFinal(state_)) return QStringLiteral("a session is already running");
@@ -78,12 +67,11 @@ QString SessionController::start(const SessionPlan& plan) {
     outcome_ = SessionOutcome();
     recorded_.clear();
     recordedCount_ = 0;
-    haveClock_ = haveEncoder_ = haveWindow_ = false;
-    clock_s_ = 0.0;
     segment_ = 0;
     acquiredBefore_ = 0.0;
     rateDev2_ = 0.0;
     rateDevN_ = 0;
+    epochs_.reset();
 
     // The board knows its own configuration better than the profile.
     const devices::BoardInfo board = acquisition_->info();
@@ -96,121 +84,58 @@ QString SessionController::start(const SessionPlan& plan) {
     EstimatorOptions options;
     options.wholeTurns = plan.wholeTurns;
     options.fallbackArw_rad_sqrt_s = instrument_.arw_rad_sqrt_s;
-    if (plan.compensate) options.compensation = plan.calibration;
+    if (plan.compensation) options.compensation = plan.calibration;
     estimator_ = std::make_unique<Estimator>(plan.site, instrument_, options);
     guard_ = std::make_unique<IncrementGuard>(instrument_);
     harmonics_ = std::make_unique<TurntableHarmonicsTest>(instrument_, plan.site,
-                                                          plan.compensate ? plan.calibration : HarmonicSeries());
-    outcome_.compensated = plan.compensate;
+                                                          plan.compensation ? plan.calibration : HarmonicSeries());
+    outcome_.compensated = plan.compensation;
     alternate_.reset();
     if (!plan.calibration.empty()) {
-        options.compensation = plan.compensate ? HarmonicSeries() : plan.calibration;
+        options.compensation = plan.compensation ? HarmonicSeries() : plan.calibration;
         alternate_ = std::make_unique<Estimator>(plan.site, instrument_, options);
     }
 
-    for (const auto& c : connections_) disconnect(c);
-    connections_.clear();
-    connections_ << connect(acquisition_, &devices::Acquisition::samplesReceived, this, &SessionController::onSamples);
-    connections_ << connect(acquisition_, &devices::Acquisition::errorOccurred, this, &SessionController::onDeviceError);
-    connections_ << connect(acquisition_, &devices::Acquisition::disconnected, this, &SessionController::onDeviceError);
-    connections_ << connect(turntable_, &devices::Turntable::errorOccurred, this, &SessionController::onDeviceError);
-    connections_ << connect(turntable_, &devices::Turntable::disconnected, this, &SessionController::onDeviceError);
-    connections_ << connect(turntable_, &devices::Turntable::statusChanged, this, &SessionController::onTurntableStatus);
-
+    qCDebug(lcSession) << "session: start," << plan.duration_s << "s" << (plan.reversal ? "with reversal" : "one direction")
+                      << "at" << plan.direction * plan.tableRate_rad_s * kRadToDeg << "deg/s"
+                      << (plan.compensation ? "compensated" : "");
     setState(SessionState::Preparing);
-    // A STOP at rest clears a fault the controller latched in an earlier session (docs/
-    // protocol.md); at rest without a fault it changes nothing. A table still coasting down
-    // refuses it, and the session fails with that reason instead of starting on a moving table.
-    turntable_->stop();
-    // The controller stops the table by itself if this program dies or hangs; the driver
-    // feeds it while connected.
-    if (plan.turntableWatchdog_s > 0) turntable_->setWatchdog(plan.turntableWatchdog_s);
-    turntable_->setAcceleration(plan.acceleration_rad_s2);
-    acquisition_->startStreaming();
     setState(SessionState::SpinningUp);
-    const double rate = plan.direction * plan.tableRate_rad_s;
-    turntable_->setRate(rate);
-    beginSettling(rate);
-    statusPoll_.start();  // a controller fault is only seen in its status
+    // A STOP at rest first clears a fault the controller latched in an earlier session.
+    run_.start(plan, instrument_.counts_per_turn, plan.direction * plan.tableRate_rad_s, /*stopFirst=*/true);
     return {};
 }
 
 void SessionController::setState(SessionState s, const QString& detail) {
     if (s == state_ && detail.isEmpty()) return;
     state_ = s;
+    qCDebug(lcSession) << "session state" << stateName(s) << detail;
     emit stateChanged(s, detail);
 }
 
-void SessionController::beginSettling(double targetRate) {
-    targetRate_ = targetRate;
-    settleStart_ = haveClock_ ? clock_s_ : 0.0;
-    steadySince_ = -1.0;
-    haveWindow_ = false;
-}
-
-double SessionController::boardTime(const Sample& s) {
-    if (!haveClock_) {
-        haveClock_ = true;
-        lastTimeUs_ = s.time_us;
-        return clock_s_;
-    }
-    clock_s_ += static_cast<double>(static_cast<quint32>(s.time_us - lastTimeUs_)) * 1e-6;
-    lastTimeUs_ = s.time_us;
-    return clock_s_;
-}
-
 void SessionController::onSamples(const QVector<Sample>& samples) {
-    if (isFinal(state_) || state_ == SessionState::Idle || state_ == SessionState::Computing) return;
-    const double radPerCount = kTwoPi / static_cast<double>(instrument_.counts_per_turn);
+    if (state_ == SessionState::SpinningDown || state_ == SessionState::Computing || state_ == SessionState::Idle ||
+        isFinal(state_))
+        return;
     QVector<Sample> recordedNow;
     QString unsettled;
     for (const Sample& s : samples) {
-        const double t = boardTime(s);
-        if ((state_ == SessionState::SpinningUp || state_ == SessionState::Settling || state_ == SessionState::Reversing) &&
-            plan_.settleTimeout_s > 0 && t - settleStart_ > plan_.settleTimeout_s) {
-            unsettled = QStringLiteral("the table did not settle at %1 deg/s within %2 s (check the drive and its load)")
-                            .arg(targetRate_ * kRadToDeg, 0, 'f', 2)
-                            .arg(plan_.settleTimeout_s, 0, 'f', 0);
+        const TableRun::Step step = run_.step(s);
+        const double t = step.t;
+        if (step.unsettled) {
+            unsettled = run_.unsettledReason();
             break;
         }
-        if (!haveEncoder_) {
-            haveEncoder_ = true;
-            encoderCount_ = static_cast<qint32>(s.encoder_count);
-        } else {
-            encoderCount_ += static_cast<qint32>(s.encoder_count - lastEncoder_);
-        }
-        lastEncoder_ = s.encoder_count;
-
-        // The encoder rate over short windows of board time: the settling test, and the
-        // rate stability while acquiring.
-        if (!haveWindow_) {
-            haveWindow_ = true;
-            windowStart_ = t;
-            windowStartCount_ = encoderCount_;
-        } else if (t - windowStart_ >= kRateWindow_s) {
-            const double rate = static_cast<double>(encoderCount_ - windowStartCount_) * radPerCount / (t - windowStart_);
-            const double deviation = std::abs(rate - targetRate_) / std::abs(targetRate_);
-            windowStart_ = t;
-            windowStartCount_ = encoderCount_;
-            if (state_ == SessionState::SpinningUp || state_ == SessionState::Settling || state_ == SessionState::Reversing) {
-                if (state_ == SessionState::SpinningUp && rate * targetRate_ > 0 && deviation < 0.1)
-                    setState(SessionState::Settling);
-                if (deviation <= plan_.settleTolerance) {
-                    if (steadySince_ < 0) steadySince_ = t;
-                    if (t - steadySince_ >= plan_.settleTime_s) {
-                        segmentStart_ = t;
-                        nextLive_ = t + kLiveEvery_s;
-                        epochs_ = std::make_unique<EpochBuilder>(instrument_.counts_per_turn);
-                        guard_->reset();
-                        setState(SessionState::Acquiring, segment_ == 0 ? QString() : QStringLiteral("second direction"));
-                    }
-                } else {
-                    steadySince_ = -1.0;
-                }
-            } else if (state_ == SessionState::Acquiring) {
-                rateDev2_ += deviation * deviation;
-                ++rateDevN_;
-            }
+        if (step.nearRate && state_ == SessionState::SpinningUp) setState(SessionState::Settling);
+        if (step.settled) {
+            segmentStart_ = t;
+            nextLive_ = t + kLiveEvery_s;
+            epochs_ = std::make_unique<EpochBuilder>(instrument_.counts_per_turn);
+            guard_->reset();
+            setState(SessionState::Acquiring, segment_ == 0 ? QString() : QStringLiteral("second direction"));
+        } else if (step.steadyDeviation && state_ == SessionState::Acquiring) {
+            rateDev2_ += *step.steadyDeviation * *step.steadyDeviation;
+            ++rateDevN_;
         }
         if (state_ != SessionState::Acquiring) continue;
 
@@ -237,8 +162,9 @@ void SessionController::onSamples(const QVector<Sample>& samples) {
             emit progress(acquired, std::max(0.0, plan_.duration_s - acquired));
             if (live.valid) {
                 emit liveEstimate(live);
-                if (plan_.targetSigma_rad > 0 && live.turns >= 1.0 && live.sigma_rad <= plan_.targetSigma_rad &&
+                if (plan_.sigmaTarget_rad > 0 && live.turns >= 1.0 && live.sigma_rad <= plan_.sigmaTarget_rad &&
                     (!plan_.reversal || segment_ == 1)) {
+                    qCDebug(lcSession) << "session: target sigma reached after" << acquired << "s";
                     outcome_.acquired_s = acquired;
                     finishAcquisition();
                     break;
@@ -251,9 +177,7 @@ void SessionController::onSamples(const QVector<Sample>& samples) {
                 segment_ = 1;
                 acquiredBefore_ = acquired;
                 setState(SessionState::Reversing);
-                const double rate = -plan_.direction * plan_.tableRate_rad_s;
-                turntable_->setRate(rate);
-                beginSettling(rate);
+                run_.settleAt(-plan_.direction * plan_.tableRate_rad_s);
             } else {
                 finishAcquisition();
                 break;
@@ -261,42 +185,26 @@ void SessionController::onSamples(const QVector<Sample>& samples) {
         }
     }
     if (!recordedNow.isEmpty()) emit samplesRecorded(recordedNow);
-    if (!unsettled.isEmpty()) fail(unsettled);
+    if (!unsettled.isEmpty()) run_.fail(unsettled);
 }
 
 void SessionController::finishAcquisition() {
     outcome_.samples = recordedCount_;
-    spinDown(SessionState::Done, {});
+    run_.finish();
 }
 
-void SessionController::spinDown(SessionState finalState, const QString& reason) {
-    finalState_ = finalState;
+void SessionController::onSpinningDown(RunEnd, const QString& reason) {
     outcome_.reason = reason;
     setState(SessionState::SpinningDown, reason);
-    statusPoll_.stop();  // the stopper polls now
-    if (acquisition_->isConnected()) acquisition_->stopStreaming();  // also a START not yet acknowledged
-    stopper_.begin();
 }
 
-void SessionController::onTurntableStatus(const devices::TurntableStatus& status) {
-    if (status.state == devices::TurntableStatus::State::Fault && state_ != SessionState::SpinningDown &&
-        !isFinal(state_) && state_ != SessionState::Idle) {
-        fail(QStringLiteral("turntable fault (status bits %1)").arg(status.faults, 0, 16));
-    }
-}
-
-void SessionController::onStopped(bool atRest, const QString& problem) {
-    if (state_ != SessionState::SpinningDown) return;
+void SessionController::onEnded(RunEnd end, const QString& reason, bool atRest) {
     outcome_.tableAtRest = atRest;
-    if (!atRest) {
-        outcome_.reason = TableStopper::withNotAtRest(outcome_.reason, problem);
-        // A session whose table may still turn did not end well, whatever the data say.
-        if (finalState_ == SessionState::Done) finalState_ = SessionState::Failed;
-    }
-    compute();
+    outcome_.reason = reason;
+    compute(end);
 }
 
-void SessionController::compute() {
+void SessionController::compute(RunEnd end) {
     setState(SessionState::Computing);
     outcome_.samples = recordedCount_;
     if (epochs_) outcome_.link = epochs_->stats();
@@ -305,7 +213,9 @@ void SessionController::compute() {
     if (rateDevN_ > 0) outcome_.rateStability = std::sqrt(rateDev2_ / static_cast<double>(rateDevN_));
     if (estimator_) outcome_.result = estimator_->result();
     if (alternate_) outcome_.alternate = alternate_->result();
-    SessionState final = finalState_;
+    SessionState final = end == RunEnd::Done ? SessionState::Done
+                         : end == RunEnd::Aborted ? SessionState::Aborted
+                                                  : SessionState::Failed;
     outcome_.quality = judgeQuality(outcome_.result, plan_.site, instrument_, plan_.quality);
     if (outcome_.result.valid && !outcome_.quality.valid) {
         outcome_.rejected = outcome_.result;
@@ -319,35 +229,15 @@ void SessionController::compute() {
         outcome_.reason = QStringLiteral("no azimuth: %1").arg(QString::fromStdString(outcome_.result.problem));
     }
     outcome_.state = final;
-    statusPoll_.stop();
-    for (const auto& c : connections_) disconnect(c);
-    connections_.clear();
+    if (final != SessionState::Done) qCDebug(lcSession) << "session" << stateName(final) << outcome_.reason;
     setState(final, outcome_.reason);
     emit finished(outcome_);
 }
 
 void SessionController::abort() {
     if (state_ == SessionState::Idle || isFinal(state_) || state_ == SessionState::Computing) return;
-    if (state_ == SessionState::SpinningDown) {
-        finalState_ = SessionState::Aborted;
-        outcome_.reason = QStringLiteral("aborted by the operator");
-        return;
-    }
-    spinDown(SessionState::Aborted, QStringLiteral("aborted by the operator"));
-}
-
-void SessionController::onDeviceError(const QString& message) {
-    if (state_ == SessionState::Idle || isFinal(state_) || state_ == SessionState::Computing) return;
-    // While spinning down the data are complete and the stopper deals with the turntable.
-    if (state_ == SessionState::SpinningDown) return;
-    fail(message);
-}
-
-void SessionController::fail(const QString& reason) {
-    // The session ends, but only once the table is at rest (or known not to be): the devices
-    // may be gone, and the stopper says so instead of waiting.
-    emit errorOccurred(reason);
-    spinDown(SessionState::Failed, reason);
+    run_.abort();
+    if (state_ == SessionState::SpinningDown) outcome_.reason = TableRun::abortReason();
 }
 
 }  // namespace nf::session

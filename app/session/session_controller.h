@@ -13,7 +13,7 @@
 #include <optional>
 
 #include "app/session/session_plan.h"
-#include "app/session/table_stopper.h"
+#include "app/session/table_run.h"
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
 #include "core/increment_guard.h"
@@ -60,7 +60,7 @@ public:
     ~SessionController() override;
 
     /// Start a session; "" or why it cannot start (a bad plan, devices not connected, busy).
-    QString start(const SessionPlan& plan);
+    [[nodiscard]] QString start(const SessionPlan& plan);
     /// Stop the table and end the session as Aborted, keeping what was acquired.
     void abort();
 
@@ -87,22 +87,16 @@ signals:
 private:
     void setState(SessionState s, const QString& detail = {});
     void onSamples(const QVector<Sample>& samples);
-    void onDeviceError(const QString& message);
-    void onTurntableStatus(const devices::TurntableStatus& status);
-    void onStopped(bool atRest, const QString& problem);
-    void beginSettling(double targetRate);
-    void fail(const QString& reason);
+    void onSpinningDown(RunEnd end, const QString& reason);
+    void onEnded(RunEnd end, const QString& reason, bool atRest);
     void finishAcquisition();
-    void spinDown(SessionState finalState, const QString& reason);
-    void compute();
-    double boardTime(const Sample& s);
+    void compute(RunEnd end);
 
     devices::Turntable* turntable_;
     devices::Acquisition* acquisition_;
     Instrument instrument_;
     SessionPlan plan_;
     SessionState state_ = SessionState::Idle;
-    SessionState finalState_ = SessionState::Done;
     SessionOutcome outcome_;
     std::unique_ptr<Estimator> estimator_, alternate_;
     std::unique_ptr<EpochBuilder> epochs_;
@@ -111,26 +105,12 @@ private:
     std::vector<Sample> recorded_;
     quint64 recordedCount_ = 0;
     bool keepRecorded_ = true;
-    QTimer statusPoll_;
-    TableStopper stopper_;
-    QList<QMetaObject::Connection> connections_;
-    // Board clock.
-    bool haveClock_ = false;
-    quint32 lastTimeUs_ = 0;
-    double clock_s_ = 0.0;
-    // Settling: encoder rate over short windows of board time.
-    double targetRate_ = 0.0, windowStart_ = 0.0, steadySince_ = -1.0, settleStart_ = 0.0;
-    qint64 windowStartCount_ = 0;
-    bool haveWindow_ = false;
-    qint64 encoderCount_ = 0;
-    bool haveEncoder_ = false;
-    quint32 lastEncoder_ = 0;
+    TableRun run_;
     // Acquisition.
     double segmentStart_ = 0.0, acquiredBefore_ = 0.0, nextLive_ = 0.0;
     int segment_ = 0;
     double rateDev2_ = 0.0;
     quint64 rateDevN_ = 0;
-    double wallAtSpinDown_ = 0.0;
 };
 
 }  // namespace nf::session

@@ -3,40 +3,47 @@
 
 #include <QString>
 
+#include "app/session/table_run_settings.h"
+#include "core/constants.h"
 #include "core/harmonic_series.h"
 #include "core/params.h"
 #include "core/result_quality.h"
 
 namespace nf::session {
 
-struct SessionPlan {
+/// What a session acquires: the part of the plan the archive keeps with the session (its
+/// `plan` column). `duration_s` is the acquisition time of the whole session: for a reversal
+/// both directions together, each direction getting half of it (docs/design.md, conventions).
+struct AcquisitionPlan {
+    double duration_s = 0.0;       ///< acquisition time, both directions together for a reversal
+    double sigmaTarget_rad = 0.0;  ///< > 0: stop early once the live sigma reaches it; 0: run the full duration
+    double tableRate_rad_s = 0.0;  ///< |Omega|
+    int direction = +1;            ///< first direction: +1 encoder-increasing, -1 the other way
+    bool reversal = false;         ///< CW then CCW, combined
+    bool wholeTurns = false;
+    bool compensation = false;     ///< encoder compensation with the loaded calibration
+    bool operator==(const AcquisitionPlan&) const = default;
+};
+
+/// The whole plan of a session as the operator set it up: the acquisition, how the table
+/// moves, and what the controller needs beside them.
+struct SessionPlan : AcquisitionPlan, TableRunSettings {
+    SessionPlan() {
+        duration_s = 600.0;
+        tableRate_rad_s = 10.0 * kDegToRad;
+        settleTimeout_s = 60.0;
+    }
     Site site;
     QString station;            ///< station / mark id
     QString operatorName;
     QString notes;
-    double duration_s = 600.0;  ///< acquisition time (both directions together for a reversal)
-    double targetSigma_rad = 0.0;  ///< > 0: stop early once the live sigma reaches it
-    double tableRate_rad_s = 10.0 * 3.14159265358979323846 / 180.0;
-    double acceleration_rad_s2 = 20.0 * 3.14159265358979323846 / 180.0;
-    int direction = +1;         ///< first direction: +1 encoder-increasing, -1 the other way
-    bool reversal = false;      ///< CW then CCW, combined
-    bool wholeTurns = false;
-    bool compensate = false;    ///< with `calibration`
-    HarmonicSeries calibration; ///< the loaded turntable calibration (may be empty)
+    HarmonicSeries calibration; ///< the loaded turntable calibration (may be empty); used when `compensation`
     QString calibrationName;
-    double settleTolerance = 0.005;  ///< |measured - commanded| / commanded that counts as steady
-    double settleTime_s = 2.0;       ///< how long the rate must stay steady
-    /// A table that has not settled after this much board time ends the session as Failed
-    /// (a drive that cannot hold the rate would otherwise keep the operator waiting); 0: never.
-    double settleTimeout_s = 60.0;
     /// The quality gate: a result outside these limits ends the session as Failed.
     QualityLimits quality;
-    /// The turntable controller's watchdog (docs/protocol.md §2.3): it stops the table when
-    /// it hears no command for this long; the driver keeps it fed while connected. 0: off.
-    double turntableWatchdog_s = 3.0;
 };
 
 /// "" or what is wrong with the plan, naming the field.
-QString validate(const SessionPlan& plan);
+[[nodiscard]] QString validate(const SessionPlan& plan);
 
 }  // namespace nf::session

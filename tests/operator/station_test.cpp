@@ -182,7 +182,7 @@ TEST(Station, ThePapersTurntablePresetWithItsCalibrationIsWithin3Sigma) {
     const LoadedCalibration cal = paperTurntableCalibration();
     EXPECT_EQ(cal.cal.series.harmonics().size(), paperTurntableError().harmonics().size());
     p.calibration = cal.cal.series;
-    p.compensate = true;
+    p.compensation = true;
     f.find(p);
     ASSERT_EQ(f.outcome->state, session::SessionState::Done) << f.outcome->reason.toStdString();
     const double error = std::remainder(f.outcome->result.azimuth_rad - choice.azimuth_rad, kTwoPi);

@@ -126,7 +126,7 @@ TEST(SessionController, CompensationGivesBothResults) {
     truth.table.periodic = test::paperEq12();
     Rig rig(truth, 300.0);
     SessionPlan plan = planFor(truth, 180);
-    plan.compensate = true;
+    plan.compensation = true;
     plan.calibration = test::paperEq12();
     ASSERT_EQ(rig.controller->start(plan), QString());
     ASSERT_TRUE(waitFor([&] { return rig.finished; }, 30000));
@@ -243,13 +243,41 @@ TEST(SessionController, AFaultLatchedInOneSessionIsClearedWhenTheNextStarts) {
     EXPECT_TRUE(waitFor([&] { return rig.finished; }, 10000));
 }
 
+// Issue 14: the controller unwrapped the board clock itself, and a frame whose time_us went
+// back (a repeated or reordered frame with a valid CRC) made
+// static_cast<quint32>(s.time_us - lastTimeUs_) jump by about 4295 s: a 60 s session ended at
+// once with "4295 s acquired". The run's clock is now the EpochBuilder's, which refuses it.
+TEST(SessionController, ARepeatedOrBackwardBoardTimeDoesNotJumpTheClock) {
+    SimulationConfig truth = test::paperSession(80.0, 1);
+    Rig rig(truth, 50.0);
+    ASSERT_EQ(rig.controller->start(planFor(truth, 60)), QString());
+    int injected = 0;
+    int acquiredBatches = 0;
+    devices::Acquisition* board = rig.d.acquisition.get();
+    QObject::connect(board, &devices::Acquisition::samplesReceived, [&](const QVector<Sample>& v) {
+        if (injected > 0 || v.isEmpty() || rig.controller->state() != SessionState::Acquiring) return;
+        if (++acquiredBatches < 5) return;  // well inside the acquisition
+        injected = 2;
+        Sample repeated = v.back();
+        Sample backward = v.back();
+        backward.time_us -= 1000;
+        emit board->samplesReceived(QVector<Sample>{repeated, backward});
+    });
+    ASSERT_TRUE(waitFor([&] { return rig.finished; }, 20000));
+    ASSERT_EQ(injected, 2);
+    const SessionOutcome& o = rig.controller->outcome();
+    EXPECT_EQ(o.state, SessionState::Done) << o.reason.toStdString();
+    EXPECT_NEAR(o.acquired_s, 60.0, 0.5);
+    EXPECT_GT(o.samples, static_cast<quint64>(59.0 * truth.instrument.sample_rate_hz));
+}
+
 TEST(SessionController, RefusesToStartWithoutDevicesOrWithABadPlan) {
     SimulationConfig truth = test::paperSession(50.0, 1);
     Rig rig(truth, 20.0);
     SessionPlan bad = planFor(truth, 0.5);
     EXPECT_TRUE(rig.controller->start(bad).contains("duration"));
     SessionPlan comp = planFor(truth, 60);
-    comp.compensate = true;
+    comp.compensation = true;
     EXPECT_TRUE(rig.controller->start(comp).contains("calibration"));
     rig.d.acquisition->disconnectDevice();
     EXPECT_TRUE(rig.controller->start(planFor(truth, 60)).contains("not connected"));

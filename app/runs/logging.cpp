@@ -1,0 +1,7 @@
+#include "app/runs/logging.h"
+
+namespace nf::runs {
+
+Q_LOGGING_CATEGORY(lcStation, "nf.station", QtWarningMsg)
+
+}  // namespace nf::runs
