@@ -52,14 +52,9 @@ QString Station::openArchive(const QString& path) {
 bool Station::archiveOpen() const { return archive_->isOpen(); }
 
 Instrument Station::effectiveInstrument() const {
-    Instrument i = profile_;
-    if (devices_.acquisition && devices_.acquisition->isConnected()) {
-        const devices::BoardInfo b = devices_.acquisition->info();
-        if (b.countsPerTurn > 0) i.counts_per_turn = b.countsPerTurn;
-        if (b.scaleFactor_rad > 0) i.scale_factor_rad = b.scaleFactor_rad;
-        if (b.sampleRate_hz > 0) i.sample_rate_hz = b.sampleRate_hz;
-    }
-    return i;
+    if (devices_.acquisition && devices_.acquisition->isConnected())
+        return session::withBoardConfiguration(profile_, devices_.acquisition->info());
+    return profile_;
 }
 
 QString Station::connectDevices(const devices::DeviceSettings& settings) {

@@ -24,7 +24,7 @@ QString SessionRecorder::begin(const archive::SessionRecord& record) {
     }
     id_ = id;
     open_ = true;
-    qCDebug(lcStation) << "recording: session" << id_ << "in" << archive_->path() << "(" << record.notes << ")";
+    qCDebug(lcStation) << "recording: session" << id_ << "in" << archive_->path() << "from" << record.source;
     return {};
 }
 

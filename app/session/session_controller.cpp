@@ -60,8 +60,7 @@ SessionController::~SessionController() = default;
 QString SessionController::start(const SessionPlan& plan) {
     if (state_ != SessionState::Idle && !isFinal(state_)) return QStringLiteral("a session is already running");
     if (QString e = validate(plan); !e.isEmpty()) return e;
-    if (!turntable_->isConnected()) return QStringLiteral("the turntable is not connected");
-    if (!acquisition_->isConnected()) return QStringLiteral("the acquisition board is not connected");
+    if (QString e = devicesReady(*turntable_, *acquisition_); !e.isEmpty()) return e;
 
     plan_ = plan;
     outcome_ = SessionOutcome();
@@ -73,11 +72,7 @@ QString SessionController::start(const SessionPlan& plan) {
     rateDevN_ = 0;
     epochs_.reset();
 
-    // The board knows its own configuration better than the profile.
-    const devices::BoardInfo board = acquisition_->info();
-    if (board.countsPerTurn > 0) instrument_.counts_per_turn = board.countsPerTurn;
-    if (board.scaleFactor_rad > 0) instrument_.scale_factor_rad = board.scaleFactor_rad;
-    if (board.sampleRate_hz > 0) instrument_.sample_rate_hz = board.sampleRate_hz;
+    instrument_ = withBoardConfiguration(instrument_, acquisition_->info());
     instrument_.table_rate_rad_s = plan.tableRate_rad_s;
     outcome_.instrument = instrument_;
 

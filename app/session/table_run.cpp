@@ -35,6 +35,19 @@ QString validate(const TableRunSettings& p) {
     return {};
 }
 
+QString devicesReady(const devices::Turntable& turntable, const devices::Acquisition& acquisition) {
+    if (!turntable.isConnected()) return QStringLiteral("the turntable is not connected");
+    if (!acquisition.isConnected()) return QStringLiteral("the acquisition board is not connected");
+    return {};
+}
+
+Instrument withBoardConfiguration(Instrument i, const devices::BoardInfo& b) {
+    if (b.countsPerTurn > 0) i.counts_per_turn = b.countsPerTurn;
+    if (b.scaleFactor_rad > 0) i.scale_factor_rad = b.scaleFactor_rad;
+    if (b.sampleRate_hz > 0) i.sample_rate_hz = b.sampleRate_hz;
+    return i;
+}
+
 QString TableRun::abortReason() { return QStringLiteral("aborted by the operator"); }
 
 TableRun::TableRun(devices::Turntable* turntable, devices::Acquisition* acquisition, QObject* parent)

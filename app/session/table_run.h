@@ -18,6 +18,7 @@
 #include "app/session/table_run_settings.h"
 #include "app/session/table_stopper.h"
 #include "core/epoch_builder.h"
+#include "core/params.h"
 #include "devices/acquisition.h"
 #include "devices/turntable.h"
 
@@ -107,5 +108,11 @@ private:
 };
 
 QString runEndName(RunEnd end);
+
+/// "" or why a run cannot start on these devices (one of them not connected).
+[[nodiscard]] QString devicesReady(const devices::Turntable& turntable, const devices::Acquisition& acquisition);
+/// The instrument as used: the profile, with the board's own configuration (counts per turn,
+/// scale factor, sample rate) where the board reports it; the board knows it better.
+Instrument withBoardConfiguration(Instrument profile, const devices::BoardInfo& board);
 
 }  // namespace nf::session
