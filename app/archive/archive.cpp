@@ -207,7 +207,7 @@ qint64 Archive::createSession(const SessionRecord& s) {
         fail(QStringLiteral("session: instrument: %1").arg(QString::fromStdString(e)));
         return -1;
     }
-    const SessionPlan& p = s.plan;
+    const AcquisitionPlan& p = s.plan;
     if (!std::isfinite(p.duration_s) || p.duration_s < 0 || !std::isfinite(p.sigmaTarget_rad) ||
         p.sigmaTarget_rad < 0 || !std::isfinite(p.tableRate_rad_s) || p.tableRate_rad_s < 0) {
         fail(QStringLiteral("session: plan: duration, sigma target and table rate must be finite and >= 0"));

@@ -28,7 +28,7 @@ QJsonObject parseObject(const QString& text) {
     return d.isObject() ? d.object() : QJsonObject();
 }
 
-QString planToJson(const SessionPlan& p) {
+QString planToJson(const AcquisitionPlan& p) {
     return jsonText(QJsonObject{{QStringLiteral("duration_s"), p.duration_s},
                                 {QStringLiteral("sigma_target_rad"), p.sigmaTarget_rad},
                                 {QStringLiteral("table_rate_rad_s"), p.tableRate_rad_s},
@@ -38,9 +38,9 @@ QString planToJson(const SessionPlan& p) {
                                 {QStringLiteral("compensation"), p.compensation}});
 }
 
-SessionPlan planFromJson(const QString& text) {
+AcquisitionPlan planFromJson(const QString& text) {
     const QJsonObject o = parseObject(text);
-    SessionPlan p;
+    AcquisitionPlan p;
     p.duration_s = o.value(QLatin1String("duration_s")).toDouble(p.duration_s);
     p.sigmaTarget_rad = o.value(QLatin1String("sigma_target_rad")).toDouble(p.sigmaTarget_rad);
     p.tableRate_rad_s = o.value(QLatin1String("table_rate_rad_s")).toDouble(p.tableRate_rad_s);

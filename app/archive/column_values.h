@@ -29,9 +29,9 @@ QString jsonText(const QJsonObject& o);
 /// The JSON object in `text`, or an empty one.
 QJsonObject parseObject(const QString& text);
 
-QString planToJson(const SessionPlan& p);
+QString planToJson(const AcquisitionPlan& p);
 /// Missing keys take the default: a row written by an older program simply lacks them.
-SessionPlan planFromJson(const QString& text);
+AcquisitionPlan planFromJson(const QString& text);
 /// The instrument_json column (core's instrument JSON); a damaged column reads as the default.
 Instrument instrumentFromColumn(const QString& text);
 

@@ -5,19 +5,16 @@
 #include <QCoreApplication>
 #include <QTimer>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "devices/emulator/emulator.h"
+#include "live_loop.h"
 
 namespace nf::cli {
 namespace {
 
-std::atomic<bool> interrupted{false};
-void onSignal(int) { interrupted = true; }
 
 double optionalNumber(const QCommandLineParser& p, const char* name, double fallback) {
     return p.isSet(name) ? readNumber(p, name) : fallback;
@@ -91,16 +88,9 @@ int runEmulate(const QStringList& args) {
     QObject::connect(&emulator, &devices::Emulator::status, print);
     QObject::connect(&emulator, &devices::Emulator::problem,
                      [](const QString& m) { std::fprintf(stderr, "%s\n", m.toUtf8().constData()); });
-    QObject::connect(&emulator, &devices::Emulator::finished, [] { interrupted = true; });
+    QObject::connect(&emulator, &devices::Emulator::finished, [] { requestInterrupt(); });
 
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    QTimer watch;
-    QObject::connect(&watch, &QTimer::timeout, [] {
-        if (interrupted) QCoreApplication::quit();
-    });
-    watch.start(50);
-    QCoreApplication::exec();
+    runUntilFinishedOrInterrupted();
     emulator.stop();
     return 0;
 }

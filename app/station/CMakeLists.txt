@@ -1,10 +1,14 @@
 # nf_station: stations and runs: the Station (devices, session, archive recording), the
-# calibration run, reprocessing of archived sessions, calibration loading, the simulator's
+# calibration run, the one recorder of a run into the archive (SessionRecorder,
+# sessionRecordOf), reprocessing of archived sessions, calibration loading, the simulator's
 # presets and the archive browser's detail loader.
 add_library(nf_station STATIC
   calibration_loader.cpp calibration_loader.h
   calibration_run.cpp calibration_run.h
+  logging.cpp logging.h
   reprocess.cpp reprocess.h
+  session_record.cpp session_record.h
+  session_recorder.cpp session_recorder.h
   session_detail_loader.cpp session_detail_loader.h
   simulator_presets.cpp simulator_presets.h
   station.cpp station.h
