@@ -10,26 +10,27 @@
 #include "core/reversal.h"
 
 namespace nf {
+
+using namespace detail;
+
 namespace {
 
-constexpr int kColumns = 4;           // c, s, bias, drift
 constexpr double kDriftTimeScale = 1000.0;  // s; keeps the drift column O(1)
 constexpr std::size_t kBatch = IncrementBatch::kCapacity;
 // How far before the detected onset of a ramp increments are taken back: the smoothed rates
 // part some tens of ms after the table starts to accelerate.
 constexpr double kAccelerationGuard_s = 0.08;
+// How many epochs ahead process() prefetches (a few kB, beyond what the hardware fetches).
+constexpr std::size_t kPrefetchAhead = 128;
 
-inline int tri(int i, int j) {  // index into an upper-triangular 4x4 stored row-major
-    if (i > j) std::swap(i, j);
-    static constexpr int offset[4] = {0, 4, 7, 9};
-    return offset[i] + (j - i);
-}
+// Fixed-size Eigen types of the active columns (2 to 4 of them): no allocation in solve().
+using ActiveMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kColumns, kColumns>;
+using ActiveVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kColumns, 1>;
 
-inline void addOuter(std::array<double, 10>& m, const double* u, double w) {
-    m[0] += w * u[0] * u[0]; m[1] += w * u[0] * u[1]; m[2] += w * u[0] * u[2]; m[3] += w * u[0] * u[3];
-    m[4] += w * u[1] * u[1]; m[5] += w * u[1] * u[2]; m[6] += w * u[1] * u[3];
-    m[7] += w * u[2] * u[2]; m[8] += w * u[2] * u[3];
-    m[9] += w * u[3] * u[3];
+// m += w*u*u' over the columns u = (c, s, 1, tau).
+inline void addOuter(PackedMatrix& m, const double* u, double w) {
+    for (std::size_t i = 0; i < kColumns; ++i)
+        for (std::size_t j = i; j < kColumns; ++j) m[packedIndex(i, j)] += w * u[i] * u[j];
 }
 
 // Append up to `cap` entries of `from` to `to`.
@@ -56,9 +57,9 @@ void applyTaper(NormalSums& n, const std::vector<RawIncrement>& edge, std::size_
         const RawIncrement& r = fromEnd ? edge[edge.size() - 1 - k] : edge[k];
         const double keep = (static_cast<double>(k) + 0.5) / static_cast<double>(m);
         const double drop = 1.0 - keep;
-        const double u[4] = {r.c, r.s, 1.0, r.tau};
+        const double u[kColumns] = {r.c, r.s, 1.0, r.tau};
         addOuter(n.hh, u, -drop * r.dt);
-        for (int i = 0; i < 4; ++i) n.hy[static_cast<std::size_t>(i)] -= drop * u[i] * r.y;
+        for (std::size_t i = 0; i < kColumns; ++i) n.hy[i] -= drop * u[i] * r.y;
         n.yy -= drop * r.y * r.y / r.dt;
     }
 }
@@ -101,30 +102,39 @@ void sinCosBatch(const double* x, double* s, double* c, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) sinCos(x[i], s[i], c[i]);
 }
 
+// The columns the options fit, in order: always kCos and kSin (positions 0 and 1).
 struct ActiveSet {
-    int cols[kColumns];
+    Column cols[kColumns];
     int k = 0;
 };
 
 ActiveSet activeColumns(const EstimatorOptions& o) {
     ActiveSet a;
-    a.cols[a.k++] = 0;
-    a.cols[a.k++] = 1;
-    if (o.biasTerm) a.cols[a.k++] = 2;
-    if (o.driftTerm) a.cols[a.k++] = 3;
+    a.cols[a.k++] = kCos;
+    a.cols[a.k++] = kSin;
+    if (o.biasTerm) a.cols[a.k++] = kBias;
+    if (o.driftTerm) a.cols[a.k++] = kDrift;
     return a;
 }
 
-Eigen::MatrixXd symmetric(const std::array<double, 10>& m, const ActiveSet& a) {
-    Eigen::MatrixXd out(a.k, a.k);
+ActiveMatrix symmetric(const PackedMatrix& m, const ActiveSet& a) {
+    ActiveMatrix out(a.k, a.k);
     for (int i = 0; i < a.k; ++i)
-        for (int j = 0; j < a.k; ++j) out(i, j) = m[static_cast<std::size_t>(tri(a.cols[i], a.cols[j]))];
+        for (int j = 0; j < a.k; ++j) out(i, j) = m[packedIndex(a.cols[i], a.cols[j])];
     return out;
 }
 
-Eigen::VectorXd vec(const std::array<double, 4>& v, const ActiveSet& a) {
-    Eigen::VectorXd out(a.k);
-    for (int i = 0; i < a.k; ++i) out(i) = v[static_cast<std::size_t>(a.cols[i])];
+// a'b as a plain loop: Eigen's vectorised dot over a vector of at most 4 makes GCC 12 warn
+// of reads past its end on paths that never run (-Warray-bounds).
+double dot(const ActiveVector& a, const ActiveVector& b) {
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < a.size(); ++i) sum += a(i) * b(i);
+    return sum;
+}
+
+ActiveVector vec(const std::array<double, kColumns>& v, const ActiveSet& a) {
+    ActiveVector out(a.k);
+    for (int i = 0; i < a.k; ++i) out(i) = v[a.cols[i]];
     return out;
 }
 
@@ -133,12 +143,12 @@ struct BlockMoments {
     double meanSquare = 0.0, meanTime = 0.0, meanWhite = 0.0, blocks = 0.0;
 };
 
-BlockMoments blockMoments(const NoiseSums& n, const ActiveSet& a, const Eigen::VectorXd& x) {
+BlockMoments blockMoments(const NoiseSums& n, const ActiveSet& a, const ActiveVector& x) {
     BlockMoments m;
     if (n.blocks <= 0) return m;
-    const Eigen::MatrixXd g = symmetric(n.gg, a);
-    const Eigen::VectorXd gy = vec(n.gy, a);
-    const double sumSquares = n.yy - 2.0 * x.dot(gy) + x.dot(g * x);
+    const ActiveMatrix g = symmetric(n.gg, a);
+    const ActiveVector gy = vec(n.gy, a);
+    const double sumSquares = n.yy - 2.0 * dot(x, gy) + dot(x, g * x);
     m.meanSquare = std::max(0.0, sumSquares) / n.blocks;
     m.meanTime = n.time / n.blocks;
     m.meanWhite = n.white / n.blocks;
@@ -147,6 +157,8 @@ BlockMoments blockMoments(const NoiseSums& n, const ActiveSet& a, const Eigen::V
 }
 
 }  // namespace
+
+namespace detail {
 
 NormalSums& NormalSums::operator+=(const NormalSums& o) {
     for (std::size_t i = 0; i < hh.size(); ++i) hh[i] += o.hh[i];
@@ -214,9 +226,9 @@ std::size_t DirectionSums::retract(std::size_t n) {
     while (done < n && !kept.empty() && total.count > 0) {
         const RawIncrement r = kept.back();
         kept.pop_back();
-        const double u[4] = {r.c, r.s, 1.0, r.tau};
+        const double u[kColumns] = {r.c, r.s, 1.0, r.tau};
         addOuter(total.hh, u, -r.dt);
-        for (int i = 0; i < 4; ++i) total.hy[static_cast<std::size_t>(i)] -= u[i] * r.y;
+        for (std::size_t i = 0; i < kColumns; ++i) total.hy[i] -= u[i] * r.y;
         total.yy -= r.y * r.y / r.dt;
         total.count -= 1.0;
         total.time -= r.dt;
@@ -282,6 +294,8 @@ NormalSums DirectionSums::window(bool wholeTurns) const {
     w -= atFirstCrossing;
     return w;
 }
+
+}  // namespace detail
 
 Estimator::Estimator(const Site& site, const Instrument& instrument, const EstimatorOptions& options)
     : instrument_(instrument), options_(options) {
@@ -442,14 +456,78 @@ void Estimator::closeBlocks() {
     blockDirection_ = 0;
 }
 
-void Estimator::updateTurnBounds() {
-    // Steps are below half a turn, so the bounds move by at most one turn per step.
-    while (turnAngle_ > turnAbove_) turnAbove_ += kTwoPi;
-    while (turnAngle_ <= turnAbove_ - kTwoPi) turnAbove_ -= kTwoPi;
-    while (turnAngle_ < turnBelow_) turnBelow_ -= kTwoPi;
-    while (turnAngle_ >= turnBelow_ + kTwoPi) turnBelow_ += kTwoPi;
+
+
+namespace {
+
+struct IncrementModel {
+    double sinTheta, verticalEarth, origin;
+};
+
+// An epoch as an end of an increment: its time and cos, sin of its (compensated) angle.
+struct IncrementEnd {
+    double time, cos, sin;
+};
+
+// Increment k from epoch a to epoch b, whose measured angles differ by dMeasured and
+// compensated ones by dAlpha: its regressors and pre-processed Y (see core/estimator.h).
+// Branch-free, so that the loop of cleanRunIncrements() vectorises.
+__attribute__((always_inline)) inline void setIncrement(IncrementBatch& inc, std::size_t k, const IncrementModel& m,
+                                                        const IncrementEnd& a, const IncrementEnd& b, double dMeasured,
+                                                        double dAlpha, double pulseAngle) {
+    const double dt = b.time - a.time;
+    // No step read: the limits d(sin)/da and d(cos)/da, selected rather than branched on.
+    const bool step = dAlpha != 0.0;
+    const double inv = 1.0 / (step ? dAlpha : 1.0);
+    inc.c[k] = step ? (b.sin - a.sin) * inv : b.cos;
+    inc.s[k] = step ? (b.cos - a.cos) * inv : -b.sin;
+    inc.tau[k] = (0.5 * (b.time + a.time) - m.origin) * (1.0 / kDriftTimeScale);
+    inc.y[k] = pulseAngle - dAlpha * m.sinTheta - m.verticalEarth * dt;
+    inc.dt[k] = dt;
+    inc.absAlpha[k] = __builtin_fabs(dAlpha);
+    inc.measured[k] = dMeasured;
+    inc.time[k] = b.time;
 }
 
+// The increments of a batch that continues the previous epoch without a restart, as one
+// loop over arrays (the common case, vectorised); false if any of them is not clean: time
+// stalls or steps back, or the angle jumps by more than half a turn (a wrapped angle, once a
+// turn). Entry 0 of each array is the epoch before the batch.
+// Without no-trapping-math GCC will not turn the selects around the division into blends
+// (it keeps the division from running where the source would not); nothing here enables
+// floating-point traps, and the values are the same. __builtin_fabs, because std::abs is not
+// inlined into a function with its own optimisation options.
+__attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math")))
+bool cleanRunIncrements(const double* __restrict time, const double* __restrict angle,
+                        const double* __restrict pulseAngle, const double* __restrict c, const double* __restrict s,
+                        const double* __restrict f, std::size_t n, const IncrementModel& m,
+                        IncrementBatch& __restrict inc) {
+    int bad = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double dMeasured = angle[k + 1] - angle[k];
+        const double dAlpha = dMeasured - (f[k + 1] - f[k]);
+        setIncrement(inc, k, m, {time[k], c[k], s[k]}, {time[k + 1], c[k + 1], s[k + 1]}, dMeasured, dAlpha,
+                     pulseAngle[k + 1]);
+        bad |= (time[k + 1] - time[k] > 0.0 ? 0 : 1) | (__builtin_fabs(dMeasured) > kPi ? 1 : 0);
+    }
+    inc.n = n;
+    return bad == 0;
+}
+
+}  // namespace
+
+bool Estimator::cleanIncrements(const EpochArrays& e, IncrementBatch& inc) {
+    // Entry 0 of the arrays is the epoch before the batch.
+    if (!cleanRunIncrements(e.time, e.angle, e.pulseAngle, e.c, e.s, e.f, e.n, {sinTheta_, verticalEarth_, origin_}, inc))
+        return false;
+    epochs_ += e.n;
+    prevAngle_ = e.angle[e.n];
+    prevTime_ = e.time[e.n];
+    prevCos_ = e.c[e.n];
+    prevSin_ = e.s[e.n];
+    prevF_ = e.f[e.n];
+    return true;
+}
 
 // Stage 1 of add(): increments (regressors, pre-processed Y) of a batch of epochs whose
 // cos/sin (compensated) and f are known.
@@ -469,17 +547,17 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                 inc.n = 0;
                 if (blockDirection_ == 0 && !haveFirstBlock_) headOpen_ = false;
                 closeBlocks();
-                fastRate_ = slowRate_ = 0.0;
-                rateSamples_ = 0;
-                lastKeptDt_ = 0.0;
-                accelerating_ = false;
-                lastDirection_ = 0;
+                classifier_.fastRate = classifier_.slowRate = 0.0;
+                classifier_.rateSamples = 0;
+                classifier_.lastKeptDt = 0.0;
+                classifier_.accelerating = false;
+                classifier_.lastDirection = 0;
             }
             double rel = std::fmod(e[i].angle_rad - reference_, kTwoPi);
             if (rel < 0) rel += kTwoPi;
-            turnAngle_ = rel;
-            turnBelow_ = 0.0;                       // largest multiple of 2pi <= rel
-            turnAbove_ = rel == 0.0 ? 0.0 : kTwoPi;  // smallest multiple of 2pi >= rel
+            classifier_.turnAngle = rel;
+            classifier_.turnBelow = 0.0;                       // largest multiple of 2pi <= rel
+            classifier_.turnAbove = rel == 0.0 ? 0.0 : kTwoPi;  // smallest multiple of 2pi >= rel
             havePrev_ = true;
         } else {
             const double dt = e[i].time_s - prevTime_;
@@ -489,23 +567,10 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
             // baseline x86-64.
             if (std::abs(dMeasured) > kPi) dMeasured = std::remainder(dMeasured, kTwoPi);
             if (dt > 0.0) {
-                const std::size_t k = inc.n++;
                 const double dAlpha = dMeasured - (f[i] - prevF_);
-                if (dAlpha != 0.0) {
-                    const double inv = 1.0 / dAlpha;
-                    inc.c[k] = (s[i] - prevSin_) * inv;
-                    inc.s[k] = (c[i] - prevCos_) * inv;
-                } else {  // no step read: the limits d(sin)/da and d(cos)/da
-                    inc.c[k] = c[i];
-                    inc.s[k] = -s[i];
-                }
-                inc.tau[k] = (0.5 * (e[i].time_s + prevTime_) - origin_) * (1.0 / kDriftTimeScale);
-                inc.y[k] = static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad - dAlpha * sinTheta_ -
-                           verticalEarth_ * dt;
-                inc.dt[k] = dt;
-                inc.absAlpha[k] = std::abs(dAlpha);
-                inc.measured[k] = dMeasured;
-                inc.time[k] = e[i].time_s;
+                setIncrement(inc, inc.n++, {sinTheta_, verticalEarth_, origin_}, {prevTime_, prevCos_, prevSin_},
+                             {e[i].time_s, c[i], s[i]}, dMeasured, dAlpha,
+                             static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad);
             } else {
                 ++excluded_;  // time must advance; the readers already refuse such files
             }
@@ -518,52 +583,105 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
     }
 }
 
+namespace {
+
+// The multiples of 2pi bracketing the unwrapped angle: below <= angle < below + 2pi, above - 2pi < angle <= above.
+// Steps are below half a turn, so the bounds move by at most one turn per step.
+inline void updateTurnBounds(double angle, double& below, double& above) {
+    while (angle > above) above += kTwoPi;
+    while (angle <= above - kTwoPi) above -= kTwoPi;
+    while (angle < below) below -= kTwoPi;
+    while (angle >= below + kTwoPi) below += kTwoPi;
+}
+
+// The per-increment inputs of the smoothed rates (0.05 s and 0.5 s, weights w), as a loop
+// over arrays (vectorised): what each step keeps (1 - w) and adds (w * rate), so that the
+// recurrence is one multiply-add per step.
+struct Smoothing {
+    double fastKeep[kBatch], fastAdd[kBatch], slowKeep[kBatch], slowAdd[kBatch];
+};
+
+inline double fastWeight(double dt) { return std::min(1.0, dt * 20.0); }
+inline double slowWeight(double dt) { return std::min(1.0, dt * 2.0); }
+
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void smoothingInputs(const IncrementBatch& inc, Smoothing& out) {
+    for (std::size_t i = 0; i < inc.n; ++i) {
+        const double rate = inc.measured[i] / inc.dt[i];
+        const double fast = fastWeight(inc.dt[i]), slow = slowWeight(inc.dt[i]);
+        out.fastKeep[i] = 1.0 - fast;
+        out.fastAdd[i] = fast * rate;
+        out.slowKeep[i] = 1.0 - slow;
+        out.slowAdd[i] = slow * rate;
+    }
+}
+
+}  // namespace
+
 // Stage 2: classify each increment (direction or dead band; reference crossing) and add
-// runs of like increments with register accumulators.
+// runs of like increments with register accumulators. Cloned for AVX2 machines: the
+// recurrences are then one fused multiply-add per step.
+__attribute__((target_clones("arch=x86-64-v3", "default")))
 void Estimator::accumulate(const IncrementBatch& inc) {
     signed char direction[kBatch];
     bool crossing[kBatch];
+    Smoothing sm;
+    smoothingInputs(inc, sm);
     const double deadBand = options_.deadBandRate_rad_s;
+    const bool excludeAcceleration = options_.excludeAcceleration;
+    // The classification is a recurrence through the smoothed rates and the turn angle. It
+    // runs on local copies of that state, which stay in registers: the members would be
+    // stored and reloaded every increment, since a store to the byte arrays may alias them.
+    ClassifierState st = classifier_;
+    double posDiffSq = pos_.angleSecondDiffSq, posDiffs = pos_.angleSecondDiffs;
+    double negDiffSq = neg_.angleSecondDiffSq, negDiffs = neg_.angleSecondDiffs;
     for (std::size_t i = 0; i < inc.n; ++i) {
-        const double above = turnAbove_, below = turnBelow_;
-        turnAngle_ += inc.measured[i];
-        updateTurnBounds();
-        const double rate = inc.measured[i] / inc.dt[i];
+        const double above = st.turnAbove, below = st.turnBelow;
+        st.turnAngle += inc.measured[i];
+        updateTurnBounds(st.turnAngle, st.turnBelow, st.turnAbove);
         // Two smoothed rates (0.05 s and 0.5 s): they part while the table accelerates. Until
         // their own weights take over they are the plain mean of the rates so far, so that
         // neither starts from one reading's noise (that would look like a ramp).
-        double fastWeight = std::min(1.0, inc.dt[i] * 20.0), slowWeight = std::min(1.0, inc.dt[i] * 2.0);
-        if (rateSamples_ < kRateWarmup) {
-            const double k = 1.0 / static_cast<double>(++rateSamples_);
-            fastWeight = std::max(fastWeight, k);
-            slowWeight = std::max(slowWeight, k);
+        double fastKeep = sm.fastKeep[i], fastAdd = sm.fastAdd[i], slowKeep = sm.slowKeep[i], slowAdd = sm.slowAdd[i];
+        if (st.rateSamples < kRateWarmup) {
+            const double k = 1.0 / static_cast<double>(++st.rateSamples);
+            const double fast = std::max(fastWeight(inc.dt[i]), k), slow = std::max(slowWeight(inc.dt[i]), k);
+            const double rate = inc.measured[i] / inc.dt[i];
+            fastKeep = 1.0 - fast;
+            fastAdd = fast * rate;
+            slowKeep = 1.0 - slow;
+            slowAdd = slow * rate;
         }
-        fastRate_ += fastWeight * (rate - fastRate_);
-        slowRate_ += slowWeight * (rate - slowRate_);
+        st.fastRate = fastKeep * st.fastRate + fastAdd;
+        st.slowRate = slowKeep * st.slowRate + slowAdd;
         // The dead band and the direction follow the smoothed rate: one reading's noise (5" on a
         // 36" step) must not cut the data, and a coarse encoder may read no step at all.
-        const bool slow = std::abs(fastRate_) < deadBand;
+        const bool slow = std::abs(st.fastRate) < deadBand;
         // The smoothed rates differ by noise too: white readings of sigma_e give the
         // difference a spread of about (20 - 2)/s * sigma_e (sigma_e^2 = 1/6 of the second
         // difference's variance). The threshold stays well clear of it (8 of that spread), so
         // a steady table with a noisy or coarse encoder is never taken for an accelerating one.
         // (The floor's square root is taken only when the 2 % test fires: it costs a few ns.)
-        const double parting = std::abs(fastRate_ - slowRate_);
-        const bool accelerating = options_.excludeAcceleration && parting > 0.02 * std::abs(slowRate_) &&
-                                  parting > 8.0 * 18.0 * std::sqrt(secondDiffVar_ * (1.0 / 6.0));
-        direction[i] = slow || accelerating ? 0 : (fastRate_ > 0 ? 1 : -1);
-        if (direction[i] != 0 && lastKeptDt_ > 0.0 && std::abs(inc.dt[i] - lastKeptDt_) < 1e-6 * lastKeptDt_) {
-            const double d2 = inc.measured[i] - lastKeptMeasured_;
-            DirectionSums& kept = direction[i] > 0 ? pos_ : neg_;
-            kept.angleSecondDiffSq += d2 * d2;
-            kept.angleSecondDiffs += 1.0;
-            double weight = std::min(1.0, inc.dt[i] * 2.0);
-            if (secondDiffSamples_ < kRateWarmup) weight = std::max(weight, 1.0 / static_cast<double>(++secondDiffSamples_));
-            secondDiffVar_ += weight * (d2 * d2 - secondDiffVar_);
+        const double parting = std::abs(st.fastRate - st.slowRate);
+        const bool accelerating = excludeAcceleration && parting > 0.02 * std::abs(st.slowRate) &&
+                                  parting > 8.0 * 18.0 * std::sqrt(st.secondDiffVar * (1.0 / 6.0));
+        direction[i] = slow || accelerating ? 0 : (st.fastRate > 0 ? 1 : -1);
+        if (direction[i] != 0 && st.lastKeptDt > 0.0 && std::abs(inc.dt[i] - st.lastKeptDt) < 1e-6 * st.lastKeptDt) {
+            const double d2 = inc.measured[i] - st.lastKeptMeasured;
+            if (direction[i] > 0) {
+                posDiffSq += d2 * d2;
+                posDiffs += 1.0;
+            } else {
+                negDiffSq += d2 * d2;
+                negDiffs += 1.0;
+            }
+            double weight = slowWeight(inc.dt[i]);
+            if (st.secondDiffSamples < kRateWarmup) weight = std::max(weight, 1.0 / static_cast<double>(++st.secondDiffSamples));
+            st.secondDiffVar = (1.0 - weight) * st.secondDiffVar + weight * (d2 * d2);
         }
-        lastKeptMeasured_ = inc.measured[i];
-        lastKeptDt_ = direction[i] != 0 ? inc.dt[i] : 0.0;
-        if (accelerating && !accelerating_ && lastDirection_ != 0) {
+        st.lastKeptMeasured = inc.measured[i];
+        st.lastKeptDt = direction[i] != 0 ? inc.dt[i] : 0.0;
+        if (accelerating && !st.accelerating && st.lastDirection != 0) {
             // The smoothed rates part only some tens of ms into a ramp: take back the
             // increments of that lead-in too, those of this batch and those already added.
             const std::size_t guard = std::max<std::size_t>(1, static_cast<std::size_t>(kAccelerationGuard_s / inc.dt[i]));
@@ -573,13 +691,18 @@ void Estimator::accumulate(const IncrementBatch& inc) {
                 direction[j - 1] = 0;
                 crossing[j - 1] = false;
             }
-            if (back < guard) excluded_ += (lastDirection_ > 0 ? pos_ : neg_).retract(guard - back);
+            if (back < guard) excluded_ += (st.lastDirection > 0 ? pos_ : neg_).retract(guard - back);
         }
-        accelerating_ = accelerating;
-        if (direction[i] != 0) lastDirection_ = direction[i];
+        st.accelerating = accelerating;
+        if (direction[i] != 0) st.lastDirection = direction[i];
         // A multiple of 2pi in [before, after) going up, or in (after, before] going down.
-        crossing[i] = direction[i] > 0 ? turnAngle_ > above : (direction[i] < 0 && turnAngle_ < below);
+        crossing[i] = direction[i] > 0 ? st.turnAngle > above : (direction[i] < 0 && st.turnAngle < below);
     }
+    classifier_ = st;
+    pos_.angleSecondDiffSq = posDiffSq;
+    pos_.angleSecondDiffs = posDiffs;
+    neg_.angleSecondDiffSq = negDiffSq;
+    neg_.angleSecondDiffs = negDiffs;
     std::size_t i = 0;
     while (i < inc.n) {
         if (direction[i] == 0) {
@@ -610,26 +733,22 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         SegmentSums seg;
         accumulateSegment(inc, i, j, seg);
         NormalSums& t = d.total;
-        for (std::size_t k = 0; k < 10; ++k) t.hh[k] += seg.hh[k];
-        for (std::size_t k = 0; k < 4; ++k) t.hy[k] += seg.hy[k];
+        for (std::size_t k = 0; k < t.hh.size(); ++k) t.hh[k] += seg.hh[k];
+        for (std::size_t k = 0; k < kColumns; ++k) t.hy[k] += seg.hy[k];
         t.yy += seg.yy;
         t.count += static_cast<double>(j - i);
-        t.time += seg.hh[7];
+        t.time += seg.hh[packedIndex(kBias, kBias)];  // sum dt
         t.angle += seg.angle;
-        // The block sums H_B = sum dt*u and Y_B = sum Y are columns of the normal sums
-        // (u2 = 1), so they come for free.
-        // and so are the time-weighted ones (u3 = tau): the drift column's sums.
-        block_.h[0] += seg.hh[2];
-        block_.h[1] += seg.hh[5];
-        block_.h[2] += seg.hh[7];
-        block_.h[3] += seg.hh[8];
-        block_.ht[0] += seg.hh[3];
-        block_.ht[1] += seg.hh[6];
-        block_.ht[2] += seg.hh[8];
-        block_.ht[3] += seg.hh[9];
-        block_.y += seg.hy[2];
-        block_.yt += seg.hy[3];
-        block_.t += seg.hh[7];
+        // The block sums H_B = sum dt*u and Y_B = sum Y are the bias column of the normal
+        // sums (u[kBias] = 1), and the time-weighted ones the drift column (u[kDrift] = tau),
+        // so they come for free.
+        for (std::size_t k = 0; k < kColumns; ++k) {
+            block_.h[k] += seg.hh[packedIndex(k, kBias)];
+            block_.ht[k] += seg.hh[packedIndex(k, kDrift)];
+        }
+        block_.y += seg.hy[kBias];
+        block_.yt += seg.hy[kDrift];
+        block_.t += seg.hh[packedIndex(kBias, kBias)];
         block_.n += static_cast<int>(j - i);
         d.pushIncrements(inc, i, j);
         if (crossing[j - 1]) {
@@ -660,24 +779,39 @@ void Estimator::flush() {
 
 __attribute__((target_clones("arch=x86-64-v3", "default")))
 void Estimator::process(std::span<const Epoch> epochs) {
-    double angle[kBatch], s[kBatch], c[kBatch], f[kBatch];
+    // Entry 0 of each array is the epoch before the batch (for cleanIncrements()); the
+    // batch's epochs start at entry 1.
+    double angle[kBatch + 1], time[kBatch + 1], pulseAngle[kBatch + 1], s[kBatch + 1], c[kBatch + 1], f[kBatch + 1];
     IncrementBatch inc;
     for (std::size_t start = 0; start < epochs.size(); start += kBatch) {
         const std::size_t n = std::min(kBatch, epochs.size() - start);
         const Epoch* e = epochs.data() + start;
-        for (std::size_t i = 0; i < n; ++i) angle[i] = e[i].angle_rad;
-        sinCosBatch(angle, s, c, n);
-        if (compensating_) {
-            options_.compensation.evaluate(c, s, f, n);
-            correctForError(c, s, f, n);
-        } else {
-            std::fill(f, f + n, 0.0);
+        bool restart = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            // The epochs are read once, in order, from memory: ask for them ahead of time.
+            __builtin_prefetch(e + i + kPrefetchAhead);
+            angle[i + 1] = e[i].angle_rad;
+            time[i + 1] = e[i].time_s;
+            pulseAngle[i + 1] = static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad;
+            restart |= e[i].restart;
         }
-        buildIncrements(e, c, s, f, n, inc);
+        sinCosBatch(angle + 1, s + 1, c + 1, n);
+        if (compensating_) {
+            options_.compensation.evaluate(c + 1, s + 1, f + 1, n);
+            correctForError(c + 1, s + 1, f + 1, n);
+        } else {
+            std::fill(f + 1, f + 1 + n, 0.0);
+        }
+        angle[0] = prevAngle_;
+        time[0] = prevTime_;
+        c[0] = prevCos_;
+        s[0] = prevSin_;
+        f[0] = prevF_;
+        const EpochArrays arrays{time, angle, pulseAngle, c, s, f, n};
+        if (!havePrev_ || restart || !cleanIncrements(arrays, inc)) buildIncrements(e, c + 1, s + 1, f + 1, n, inc);
         accumulate(inc);
     }
 }
-
 
 void Estimator::joinSeam(Estimator& later) {
     // A chunk seam cuts one noise block in two: this estimator's open last block and the
@@ -736,16 +870,12 @@ void Estimator::mergeLater(const Estimator& later) {
     prevCos_ = later.prevCos_;
     prevSin_ = later.prevSin_;
     prevF_ = later.prevF_;
-    turnAngle_ = later.turnAngle_;
-    turnAbove_ = later.turnAbove_;
-    fastRate_ = later.fastRate_;
-    slowRate_ = later.slowRate_;
-    lastKeptMeasured_ = later.lastKeptMeasured_;
-    lastKeptDt_ = later.lastKeptDt_;
-    secondDiffVar_ = later.secondDiffVar_;
-    rateSamples_ = later.rateSamples_;
-    secondDiffSamples_ = later.secondDiffSamples_;
-    turnBelow_ = later.turnBelow_;
+    // (The acceleration flag and the last direction stay this estimator's, as they always have.)
+    const bool accelerating = classifier_.accelerating;
+    const int lastDirection = classifier_.lastDirection;
+    classifier_ = later.classifier_;
+    classifier_.accelerating = accelerating;
+    classifier_.lastDirection = lastDirection;
 }
 
 double boundaryTaperIncrements(double shortest, double longest, double scaleFactor, double tilt, double encoderNoise) {
@@ -780,29 +910,28 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
         fit.problem = "the table turned less than a quarter turn";
         return fit;
     }
-    const Eigen::MatrixXd a = symmetric(w.hh, active);
-    const Eigen::VectorXd b = vec(w.hy, active);
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(a);
+    const ActiveMatrix a = symmetric(w.hh, active);
+    const ActiveVector b = vec(w.hy, active);
+    const Eigen::LDLT<ActiveMatrix> ldlt(a);
     if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-13)) {
         fit.problem = "the angle coverage does not determine the azimuth (singular normal equations)";
         return fit;
     }
-    const Eigen::VectorXd x = ldlt.solve(b);
-    const Eigen::MatrixXd aInv = ldlt.solve(Eigen::MatrixXd::Identity(active.k, active.k));
+    const ActiveVector x = ldlt.solve(b);
+    const ActiveMatrix aInv = ldlt.solve(ActiveMatrix::Identity(active.k, active.k));
 
     const double x0 = x(0), x1 = x(1);
-    fit.x[0] = x0;
-    fit.x[1] = x1;
+    fit.x = {x0, x1};
     const double norm2 = x0 * x0 + x1 * x1;
     double phi = std::atan2(x1, x0);
     if (phi < 0) phi += kTwoPi;
     fit.azimuth_rad = phi >= kTwoPi ? 0.0 : phi;
     fit.earthRateRatio = std::sqrt(norm2) / horizontalScale_;
     for (int i = 2; i < active.k; ++i) {
-        if (active.cols[i] == 2) fit.bias_rad_s = x(i);
-        if (active.cols[i] == 3) fit.drift_rad_s2 = x(i) / kDriftTimeScale;
+        if (active.cols[i] == kBias) fit.bias_rad_s = x(i);
+        if (active.cols[i] == kDrift) fit.drift_rad_s2 = x(i) / kDriftTimeScale;
     }
-    const double weightedResidual = std::max(0.0, w.yy - x.dot(b));
+    const double weightedResidual = std::max(0.0, w.yy - dot(x, b));
     fit.residualRms_rad = std::sqrt(weightedResidual / w.count * (w.time / w.count));
 
     // White-noise level from the two triangle widths (see the header comment): their mean
@@ -841,7 +970,7 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
         pairM.blocks > 0 && pairM.meanWhite > 0 ? std::max(0.0, (pairM.meanSquare - n2 * pairM.meanTime) / pairM.meanWhite) : 0.0;
     // Their share of Cov(X): S*A^-1*B*A^-1 with B = sum of (w*u)_i - (w*u)_i+1 squared: at each
     // end u*u'/m (a ramp of m; 1 untapered), inside ~ d alpha^2/2 per increment on c and s.
-    Eigen::MatrixXd ends = Eigen::MatrixXd::Zero(active.k, active.k);
+    ActiveMatrix ends = ActiveMatrix::Zero(active.k, active.k);
     const double inner = w.count > 0 ? 0.5 * w.angle * w.angle / w.count : 0.0;
     ends(0, 0) += inner;
     ends(1, 1) += inner;
@@ -850,16 +979,14 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
     const std::vector<RawIncrement>& leading = options_.wholeTurns ? d.leadCross : d.lead;
     for (const RawIncrement* r : {leading.empty() ? nullptr : &leading.front(), trailing.empty() ? nullptr : &trailing.back()}) {
         if (!r) continue;
-        const double u[4] = {r->c, r->s, 1.0, r->tau};
+        const double u[kColumns] = {r->c, r->s, 1.0, r->tau};
         for (int i = 0; i < active.k; ++i)
             for (int j = 0; j < active.k; ++j) ends(i, j) += endWeight * u[active.cols[i]] * u[active.cols[j]];
     }
-    const Eigen::MatrixXd readCov = readLevel * (aInv * ends * aInv);
+    const ActiveMatrix readCov = readLevel * (aInv * ends * aInv);
     const double c00 = n2 * aInv(0, 0) + readCov(0, 0), c01 = n2 * aInv(0, 1) + readCov(0, 1),
                  c11 = n2 * aInv(1, 1) + readCov(1, 1);
-    fit.cov[0][0] = c00;
-    fit.cov[0][1] = fit.cov[1][0] = c01;
-    fit.cov[1][1] = c11;
+    fit.cov << c00, c01, c01, c11;
     const double varPhi = (x1 * x1 * c00 - 2.0 * x0 * x1 * c01 + x0 * x0 * c11) / (norm2 * norm2);
     fit.sigma_rad = std::sqrt(std::max(0.0, varPhi));
     if (!(norm2 > 0) || !std::isfinite(fit.sigma_rad)) {

@@ -19,9 +19,9 @@ FindResult combineDirections(const DirectionFit& a, const DirectionFit& b) {
     FindResult r;
     r.reversal = true;
     const double x0 = 0.5 * (a.x[0] + b.x[0]), x1 = 0.5 * (a.x[1] + b.x[1]);
-    const double c00 = 0.25 * (a.cov[0][0] + b.cov[0][0]);
-    const double c01 = 0.25 * (a.cov[0][1] + b.cov[0][1]);
-    const double c11 = 0.25 * (a.cov[1][1] + b.cov[1][1]);
+    const double c00 = 0.25 * (a.cov(0, 0) + b.cov(0, 0));
+    const double c01 = 0.25 * (a.cov(0, 1) + b.cov(0, 1));
+    const double c11 = 0.25 * (a.cov(1, 1) + b.cov(1, 1));
     const double norm2 = x0 * x0 + x1 * x1;
     if (!(norm2 > 0)) {
         r.reversal = false;
