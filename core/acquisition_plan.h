@@ -14,7 +14,7 @@ struct AcquisitionPlan {
     int direction = +1;            ///< first direction: +1 encoder-increasing, -1 the other way
     bool reversal = false;         ///< CW then CCW, combined
     bool wholeTurns = false;
-    bool compensation = false;     ///< encoder compensation with the loaded calibration
+    bool compensation = false;  ///< encoder compensation with the loaded calibration
     bool operator==(const AcquisitionPlan&) const = default;
 };
 

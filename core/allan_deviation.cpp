@@ -58,10 +58,10 @@ AllanFit fitAllan(const std::vector<AllanPoint>& points) {
     // Columns: white angle (tau^-2), white rate (tau^-1), flat floor (1), rate walk (tau/3).
     auto basis = [](double tau, int j) {
         switch (j) {
-            case 0: return 1.0 / (tau * tau);
-            case 1: return 1.0 / tau;
-            case 2: return 1.0;
-            default: return tau / 3.0;
+        case 0: return 1.0 / (tau * tau);
+        case 1: return 1.0 / tau;
+        case 2: return 1.0;
+        default: return tau / 3.0;
         }
     };
     std::vector<int> active = {0, 1, 2, 3};
@@ -101,7 +101,8 @@ AllanFit fitAllan(const std::vector<AllanPoint>& points) {
             // worse than the points' own scatter widens the intervals further.
             const double dofFit = static_cast<double>(used.size()) - k;
             const double chi2 = dofFit > 0 ? (as * qr.solve(b) - b).squaredNorm() / dofFit : 1.0;
-            cov = 2.0 * std::max(1.0, chi2) * (scale.cwiseInverse().asDiagonal() * inv * scale.cwiseInverse().asDiagonal());
+            cov = 2.0 * std::max(1.0, chi2) *
+                  (scale.cwiseInverse().asDiagonal() * inv * scale.cwiseInverse().asDiagonal());
             break;
         }
         active.erase(active.begin() + worst);
@@ -120,9 +121,9 @@ AllanFit fitAllan(const std::vector<AllanPoint>& points) {
         }
         return f;
     };
-    fit.arw = figure(1, 1.0);                              // sigma(1 s) of the N^2/tau line
-    fit.biasInstability = figure(2, 1.0 / kFlickerFloor);  // floor / 0.664
-    fit.rateRandomWalk = figure(3, 1.0);                   // sigma(3 s) of the K^2*tau/3 line
+    fit.arw = figure(1, 1.0);                                   // sigma(1 s) of the N^2/tau line
+    fit.biasInstability = figure(2, 1.0 / kFlickerFloor);       // floor / 0.664
+    fit.rateRandomWalk = figure(3, 1.0);                        // sigma(3 s) of the K^2*tau/3 line
     const NoiseFigure angle = figure(0, 1.0 / std::sqrt(3.0));  // overlapping ADEV: 3*s^2/tau^2
     fit.angleNoise_rad = angle.value;
     return fit;

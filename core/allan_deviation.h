@@ -17,9 +17,9 @@ namespace nf {
 
 struct AllanPoint {
     double tau_s = 0.0;
-    double adev_rad_s = 0.0;                  ///< overlapping Allan deviation
-    double low_rad_s = 0.0, high_rad_s = 0.0; ///< 95 % confidence interval (chi-square)
-    double dof = 0.0;                         ///< equivalent degrees of freedom
+    double adev_rad_s = 0.0;                   ///< overlapping Allan deviation
+    double low_rad_s = 0.0, high_rad_s = 0.0;  ///< 95 % confidence interval (chi-square)
+    double dof = 0.0;                          ///< equivalent degrees of freedom
 };
 
 /// A fitted figure with its 95 % confidence interval; `resolved` when it is more than two
@@ -30,10 +30,10 @@ struct NoiseFigure {
 };
 
 struct AllanFit {
-    NoiseFigure arw;               ///< rad/sqrt(s)
-    NoiseFigure biasInstability;   ///< rad/s
-    NoiseFigure rateRandomWalk;    ///< rad/s/sqrt(s)
-    double angleNoise_rad = 0.0;   ///< white angle (reading) noise, slope -1: quantisation
+    NoiseFigure arw;              ///< rad/sqrt(s)
+    NoiseFigure biasInstability;  ///< rad/s
+    NoiseFigure rateRandomWalk;   ///< rad/s/sqrt(s)
+    double angleNoise_rad = 0.0;  ///< white angle (reading) noise, slope -1: quantisation
 };
 
 /// Overlapping Allan deviation of the rate whose integral `angle` is sampled every tau0

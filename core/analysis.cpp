@@ -40,8 +40,7 @@ double predictedMaxBias(const HarmonicSeries& series, double latitude, double ti
     return std::asin(std::min(1.0, std::abs(biasRatio(amplitude, latitude, tilt, omega))));
 }
 
-std::vector<BiasPoint> biasCurve(const HarmonicSeries& series, double latitude, double tilt, double omega,
-                                 int points) {
+std::vector<BiasPoint> biasCurve(const HarmonicSeries& series, double latitude, double tilt, double omega, int points) {
     std::vector<BiasPoint> curve;
     curve.reserve(static_cast<std::size_t>(std::max(points, 0)));
     for (int i = 0; i < points; ++i) {

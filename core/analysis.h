@@ -35,8 +35,8 @@ struct BiasPoint {
 };
 
 /// The Fig. 2 curve: analytic bias at `points` azimuths evenly spread over [0, 2pi).
-std::vector<BiasPoint> biasCurve(const HarmonicSeries& series, double latitude_rad, double tilt_rad,
-                                 double omega_rad_s, int points);
+std::vector<BiasPoint> biasCurve(const HarmonicSeries& series, double latitude_rad, double tilt_rad, double omega_rad_s,
+                                 int points);
 
 /// The same curve by simulation: for each point, a noise-free session of `base` (whose
 /// table.periodic is replaced by `series` and azimuth by the point) estimated without

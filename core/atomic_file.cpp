@@ -60,9 +60,10 @@ std::string stagingPathFor(const std::string& path, std::string* error) {
     case Target::WriteInPlace: return path;
     case Target::Refused: break;
     }
-    if (error) *error = err == EISDIR ? "cannot write " + path + ": it is a directory"
-                        : err == EINVAL ? "cannot write " + path + ": it exists and is not a regular file"
-                                        : failed(path, err);
+    if (error)
+        *error = err == EISDIR   ? "cannot write " + path + ": it is a directory"
+                 : err == EINVAL ? "cannot write " + path + ": it exists and is not a regular file"
+                                 : failed(path, err);
     return {};
 }
 

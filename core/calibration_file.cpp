@@ -44,9 +44,8 @@ constexpr const char* kHarmonicExtrasKey = "harmonics";
 constexpr const char* kProcedureKey = "procedure";
 constexpr const char* kSourceSessionsKey = "source_sessions";
 
-constexpr std::array<const char*, 9> kTopLevelKeys = {"format",    "version", "units",     "a0",
-                                                      "turntable", "date",    "harmonics", "procedure",
-                                                      "source_sessions"};
+constexpr std::array<const char*, 9> kTopLevelKeys = {
+    "format", "version", "units", "a0", "turntable", "date", "harmonics", "procedure", "source_sessions"};
 constexpr std::array<const char*, 3> kHarmonicKeys = {"k", "sin", "cos"};
 
 template <std::size_t N>
@@ -302,7 +301,8 @@ Json harmonicEntry(const Harmonic& h, const std::vector<HarmonicSigma>& sigmas, 
     auto it = harmonicExtras.find(std::to_string(h.k));
     if (it != harmonicExtras.end() && it->is_object())
         for (const auto& [key, value] : it->items())
-            if (!isKnown(key, kHarmonicKeys) && !(sigma != sigmas.end() && isKnown(key, kSigmaKeys))) entry[key] = value;
+            if (!isKnown(key, kHarmonicKeys) && !(sigma != sigmas.end() && isKnown(key, kSigmaKeys)))
+                entry[key] = value;
     return entry;
 }
 

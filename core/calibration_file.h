@@ -23,13 +23,13 @@ struct HarmonicSigma {
 
 /// How the calibration was made ("procedure" object; SI here, degrees and deg/sqrt(h) in the file).
 struct CalibrationProcedure {
-    std::string method;            ///< "gyro-reversal" for the in-situ fit
-    int order = 0;                 ///< highest harmonic fitted
+    std::string method;  ///< "gyro-reversal" for the in-situ fit
+    int order = 0;       ///< highest harmonic fitted
     double tableRate_rad_s = 0.0;
     double latitude_rad = 0.0, tilt_rad = 0.0, sampleRate_hz = 0.0;
     double turnsPositive = 0.0, turnsNegative = 0.0;            ///< "turns_cw", "turns_ccw"
     double durationPositive_s = 0.0, durationNegative_s = 0.0;  ///< "duration_cw_s", "duration_ccw_s"
-    double arw_rad_sqrt_s = 0.0;   ///< white noise found in the fit's residuals
+    double arw_rad_sqrt_s = 0.0;                                ///< white noise found in the fit's residuals
     double earthRateRatio = 0.0;
     double firstHarmonicBiasSigma_rad = 0.0;  ///< azimuth bias the k = 1 uncertainty leaves (1 sigma)
 };
@@ -39,8 +39,8 @@ struct CalibrationProcedure {
 /// before; in the file it sits beside the harmonics as keys an older program keeps.
 struct Calibration {
     std::string turntable;
-    std::string date;            ///< YYYY-MM-DD
-    HarmonicSeries series;       ///< SI (rad) inside core
+    std::string date;       ///< YYYY-MM-DD
+    HarmonicSeries series;  ///< SI (rad) inside core
     /// The harmonics that carry both sigmas, in k order (only harmonics of `series` are written).
     std::vector<HarmonicSigma> sigmas;
     /// Written with every member; a file's procedure members that are absent read as 0.

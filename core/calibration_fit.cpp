@@ -133,7 +133,7 @@ struct Layout {
     int order = 0;
     bool drift = false;
     int harmonics() const { return 2 * order; }
-    int earth() const { return 2 * order; }                 // X0, X1
+    int earth() const { return 2 * order; }  // X0, X1
     int bias(int dir) const { return 2 * order + 2 + (dir > 0 ? 0 : 1); }
     int drift_(int dir) const { return 2 * order + 4 + (dir > 0 ? 0 : 1); }
     int columns() const { return 2 * order + 4 + (drift ? 2 : 0); }
@@ -150,8 +150,14 @@ void designRow(const Row& r, const Layout& L, double sinTheta, double tauOrigin,
         x[2 * (k - 1) + 1] = -sinTheta * (ck1 - ck0);
         const double cn0 = 2 * c0 * ck0 - cp0, sn0 = 2 * c0 * sk0 - sp0;
         const double cn1 = 2 * c1 * ck1 - cp1, sn1 = 2 * c1 * sk1 - sp1;
-        cp0 = ck0; sp0 = sk0; ck0 = cn0; sk0 = sn0;
-        cp1 = ck1; sp1 = sk1; ck1 = cn1; sk1 = sn1;
+        cp0 = ck0;
+        sp0 = sk0;
+        ck0 = cn0;
+        sk0 = sn0;
+        cp1 = ck1;
+        sp1 = sk1;
+        ck1 = cn1;
+        sk1 = sn1;
     }
     x[L.earth()] = r.earthC;
     x[L.earth() + 1] = r.earthS;
@@ -194,8 +200,8 @@ void variogram(const Prepared& p, const VectorXd& r, int m, double& gamma, doubl
 // (adjacent[i]: row i shares its first epoch with row i-1). Z is the workspace (whitened and
 // decomposed in place: the matrices are the bulk of the work, copies of them are not free).
 // Returns the rank; fills beta and the covariance of beta when the rank is full.
-int solveWhitened(const MatrixXd& X, const VectorXd& y, const std::vector<char>& adjacent, const std::vector<double>& dt,
-                  double n2, double s2, MatrixXd& Z, VectorXd& beta, MatrixXd& cov) {
+int solveWhitened(const MatrixXd& X, const VectorXd& y, const std::vector<char>& adjacent,
+                  const std::vector<double>& dt, double n2, double s2, MatrixXd& Z, VectorXd& beta, MatrixXd& cov) {
     const Eigen::Index n = X.rows(), cols = X.cols();
     std::vector<double> d(static_cast<std::size_t>(n)), l(static_cast<std::size_t>(n), 0.0);
     for (std::size_t i = 0; i < d.size(); ++i) {
@@ -291,7 +297,8 @@ CalibrationFit fitCalibration(const CalibrationAccumulator& data, const Calibrat
     }
     // The mean rate (the median of block rates carries the encoder error's slope).
     for (int d = 0; d < 2; ++d)
-        if (runs[d]->duration_s > 0) runs[d]->rate_rad_s = runs[d]->direction * runs[d]->turns * kTwoPi / runs[d]->duration_s;
+        if (runs[d]->duration_s > 0)
+            runs[d]->rate_rad_s = runs[d]->direction * runs[d]->turns * kTwoPi / runs[d]->duration_s;
     for (int d = 0; d < 2; ++d) {
         if (runs[d]->rowsUsed == 0) {
             fit.problem = std::string("no data turning in the ") + directionName(runs[d]->direction) +
@@ -309,8 +316,9 @@ CalibrationFit fitCalibration(const CalibrationAccumulator& data, const Calibrat
     // The noise model (and the Earth separation) assumes both directions at one speed.
     const double rateRatio = std::abs(medianRate[0] / medianRate[1]);
     if (std::abs(rateRatio - 1.0) > 0.05) {
-        fit.problem = fmt("the two directions turned at different rates (%.3f and %.3f deg/s); run both at the same rate",
-                          medianRate[0] * kRadToDeg, -medianRate[1] * kRadToDeg);
+        fit.problem =
+            fmt("the two directions turned at different rates (%.3f and %.3f deg/s); run both at the same rate",
+                medianRate[0] * kRadToDeg, -medianRate[1] * kRadToDeg);
         return fit;
     }
 
@@ -381,8 +389,7 @@ CalibrationFit fitCalibration(const CalibrationAccumulator& data, const Calibrat
         for (int b = 0; b < nh; ++b) fit.covariance[static_cast<std::size_t>(a * nh + b)] = cov(a, b);
     const double x0 = beta[L.earth()], x1 = beta[L.earth() + 1];
     fit.azimuth_rad = std::fmod(std::atan2(x1, x0) + kTwoPi, kTwoPi);
-    fit.earthRateRatio =
-        std::hypot(x0, x1) / (kEarthRate * std::cos(data.site().latitude_rad) * std::cos(in.tilt_rad));
+    fit.earthRateRatio = std::hypot(x0, x1) / (kEarthRate * std::cos(data.site().latitude_rad) * std::cos(in.tilt_rad));
     fit.positive.bias_rad_s = beta[L.bias(1)];
     fit.negative.bias_rad_s = beta[L.bias(-1)];
 
@@ -421,7 +428,8 @@ CalibrationFit fitCalibration(const CalibrationAccumulator& data, const Calibrat
                 const double meanTurn = (prefix[hi] - prefix[lo]) / std::abs(ang[hi] - ang[lo]);
                 const double observed = val[i] - meanTurn;
                 const double wrapped = std::fmod(std::fmod(ang[i], kTwoPi) + kTwoPi, kTwoPi);
-                const auto b = std::min(static_cast<std::size_t>(wrapped / kTwoPi * bins), static_cast<std::size_t>(bins - 1));
+                const auto b =
+                    std::min(static_cast<std::size_t>(wrapped / kTwoPi * bins), static_cast<std::size_t>(bins - 1));
                 obsSum[b] += observed;
                 resSum[b] += observed - fit.series(ang[i]);
                 cnt[b] += 1.0;
@@ -442,7 +450,8 @@ CalibrationFit fitCalibration(const CalibrationAccumulator& data, const Calibrat
             g[static_cast<std::size_t>(2 * (k - 1) + 1)] = std::cos(k * pt.angle_rad);
         }
         for (int a = 0; a < nh; ++a)
-            for (int c = 0; c < nh; ++c) var += g[static_cast<std::size_t>(a)] * cov(a, c) * g[static_cast<std::size_t>(c)];
+            for (int c = 0; c < nh; ++c)
+                var += g[static_cast<std::size_t>(a)] * cov(a, c) * g[static_cast<std::size_t>(c)];
         pt.sigma_rad = std::sqrt(std::max(var, 0.0));
         pt.count = static_cast<int>(cnt[static_cast<std::size_t>(b)]);
         if (pt.count > 0) {
@@ -458,8 +467,9 @@ CalibrationFit fitCalibration(const CalibrationAccumulator& data, const Calibrat
     fit.residualRms_rad = filled ? std::sqrt(res2 / filled) : 0.0;
 
     if (std::abs(fit.earthRateRatio - 1.0) > 0.1)
-        fit.warnings.push_back(fmt("the Earth-rate ratio is %.3f (expected 1): check the latitude, tilt and scale factor",
-                                   fit.earthRateRatio));
+        fit.warnings.push_back(
+            fmt("the Earth-rate ratio is %.3f (expected 1): check the latitude, tilt and scale factor",
+                fit.earthRateRatio));
     if (o.maxBiasWarning_rad > 0) {
         const double bias = fit.firstHarmonicBiasSigma(data.site().latitude_rad, in.tilt_rad, medianRate[0]);
         if (bias > o.maxBiasWarning_rad)
@@ -493,7 +503,8 @@ Calibration calibrationFromFit(const CalibrationFit& fit, const std::string& tur
     p.durationNegative_s = fit.negative.duration_s;
     p.arw_rad_sqrt_s = fit.arw_rad_sqrt_s;
     p.earthRateRatio = fit.earthRateRatio;
-    p.firstHarmonicBiasSigma_rad = fit.firstHarmonicBiasSigma(fit.site.latitude_rad, fit.instrument.tilt_rad, p.tableRate_rad_s);
+    p.firstHarmonicBiasSigma_rad =
+        fit.firstHarmonicBiasSigma(fit.site.latitude_rad, fit.instrument.tilt_rad, p.tableRate_rad_s);
     cal.procedure = p;
     cal.sourceSessions = sources;
     return cal;

@@ -23,17 +23,17 @@
 namespace nf {
 
 struct CalibrationFitOptions {
-    int order = 8;                 ///< highest harmonic fitted, 1..64
-    double minTurns = 1.0;         ///< whole turns required in each direction
+    int order = 8;          ///< highest harmonic fitted, 1..64
+    double minTurns = 1.0;  ///< whole turns required in each direction
     /// Blocks whose rate differs from the direction's median by more than this fraction are
     /// left out (spin-up, reversal, a table that stalls): latency is a steady bias only at
     /// steady rate.
     double rateTolerance = 0.02;
-    bool driftTerm = false;        ///< a linear bias drift per direction
+    bool driftTerm = false;  ///< a linear bias drift per direction
     /// Warn when the first-harmonic uncertainty would leave more than this azimuth bias
     /// (1 sigma) on a north-finding session at the calibration's rate; 0: no warning.
     double maxBiasWarning_rad = 0.0;
-    int curvePoints = 360;         ///< points of the fitted curve and of the binned data
+    int curvePoints = 360;  ///< points of the fitted curve and of the binned data
 };
 
 /// One recording's worth of data, or several: epochs in board order. A restart flag, a gap
@@ -54,11 +54,11 @@ public:
 
     /// A block: the summed increments between two epochs of one chain.
     struct Row {
-        std::int64_t chain = 0;     ///< rows of one chain are contiguous and adjacent
-        int direction = 0;          ///< +1 / -1
-        double t0 = 0, t1 = 0;      ///< epoch times at the ends, s
-        double a0 = 0, a1 = 0;      ///< measured angles at the ends (unwrapped), rad
-        double y = 0;               ///< sum of pulses*Q - da*sin(theta) - w_ie*sinL*sin(theta)*dt, rad
+        std::int64_t chain = 0;         ///< rows of one chain are contiguous and adjacent
+        int direction = 0;              ///< +1 / -1
+        double t0 = 0, t1 = 0;          ///< epoch times at the ends, s
+        double a0 = 0, a1 = 0;          ///< measured angles at the ends (unwrapped), rad
+        double y = 0;                   ///< sum of pulses*Q - da*sin(theta) - w_ie*sinL*sin(theta)*dt, rad
         double earthC = 0, earthS = 0;  ///< sums of c*dt and s*dt (the estimator's Earth regressors)
     };
     const std::vector<Row>& rows() const { return rows_; }
@@ -93,10 +93,10 @@ struct FittedHarmonic {
 /// Per direction of rotation.
 struct CalibrationRunSummary {
     int direction = 0;
-    double duration_s = 0.0;   ///< time used by the fit
-    double turns = 0.0;        ///< angle used / 2pi
-    double rate_rad_s = 0.0;   ///< mean signed rate of the blocks used
-    double bias_rad_s = 0.0;   ///< fitted constant (gyro bias and scale-factor/tilt effects)
+    double duration_s = 0.0;  ///< time used by the fit
+    double turns = 0.0;       ///< angle used / 2pi
+    double rate_rad_s = 0.0;  ///< mean signed rate of the blocks used
+    double bias_rad_s = 0.0;  ///< fitted constant (gyro bias and scale-factor/tilt effects)
     std::uint64_t rowsUsed = 0, rowsExcluded = 0;
 };
 
@@ -112,12 +112,12 @@ struct CalibrationCurvePoint {
 
 struct CalibrationFit {
     bool valid = false;
-    std::string problem;                     ///< why not valid (a sentence naming the cause)
-    std::vector<std::string> warnings;       ///< valid, but look at this
+    std::string problem;                ///< why not valid (a sentence naming the cause)
+    std::vector<std::string> warnings;  ///< valid, but look at this
     int order = 0;
-    Site site;                               ///< as given to the accumulator
+    Site site;  ///< as given to the accumulator
     Instrument instrument;
-    std::vector<FittedHarmonic> harmonics;   ///< k = 1..order
+    std::vector<FittedHarmonic> harmonics;  ///< k = 1..order
     /// The fitted error as a series (a0 = 0: the constant is a zero offset the gyro cannot see).
     HarmonicSeries series;
     /// Covariance of (sin_1, cos_1, sin_2, cos_2, ...), rad^2, row-major 2*order squared.
@@ -129,7 +129,7 @@ struct CalibrationFit {
     /// The noise model found in the residuals: white rate noise and per-epoch angle noise.
     double arw_rad_sqrt_s = 0.0;
     double angleNoise_rad = 0.0;
-    double residualRms_rad = 0.0;            ///< rms of the binned residual curve (observed - fitted)
+    double residualRms_rad = 0.0;  ///< rms of the binned residual curve (observed - fitted)
     std::vector<CalibrationCurvePoint> curve;
 
     /// Azimuth bias (1 sigma) the first-harmonic uncertainty leaves on a north-finding
@@ -161,8 +161,7 @@ struct CalibrationComparison {
     /// file (the envelope of the difference's first harmonic), rad.
     double maxBiasChange_rad = 0.0;
 };
-CalibrationComparison compareCalibrations(const HarmonicSeries& newer, const HarmonicSeries& older,
-                                          double latitude_rad, double tilt_rad, double omega_rad_s,
-                                          int points = 360);
+CalibrationComparison compareCalibrations(const HarmonicSeries& newer, const HarmonicSeries& older, double latitude_rad,
+                                          double tilt_rad, double omega_rad_s, int points = 360);
 
 }  // namespace nf

@@ -48,9 +48,8 @@ std::uint32_t crc32Register(std::uint32_t c, const unsigned char* p, std::size_t
     while (n >= 8) {
         const std::uint32_t lo = loadLe32(p) ^ c;
         const std::uint32_t hi = loadLe32(p + 4);
-        c = kCrc32[7][lo & 0xFFu] ^ kCrc32[6][(lo >> 8) & 0xFFu] ^ kCrc32[5][(lo >> 16) & 0xFFu] ^
-            kCrc32[4][lo >> 24] ^ kCrc32[3][hi & 0xFFu] ^ kCrc32[2][(hi >> 8) & 0xFFu] ^
-            kCrc32[1][(hi >> 16) & 0xFFu] ^ kCrc32[0][hi >> 24];
+        c = kCrc32[7][lo & 0xFFu] ^ kCrc32[6][(lo >> 8) & 0xFFu] ^ kCrc32[5][(lo >> 16) & 0xFFu] ^ kCrc32[4][lo >> 24] ^
+            kCrc32[3][hi & 0xFFu] ^ kCrc32[2][(hi >> 8) & 0xFFu] ^ kCrc32[1][(hi >> 16) & 0xFFu] ^ kCrc32[0][hi >> 24];
         p += 8;
         n -= 8;
     }
@@ -76,9 +75,7 @@ std::uint16_t crc16CcittUpdate(std::uint16_t crc, const void* data, std::size_t 
     return crc;
 }
 
-std::uint16_t crc16Ccitt(const void* data, std::size_t size) {
-    return crc16CcittUpdate(kCrc16CcittInit, data, size);
-}
+std::uint16_t crc16Ccitt(const void* data, std::size_t size) { return crc16CcittUpdate(kCrc16CcittInit, data, size); }
 
 std::uint16_t crc16Ccitt(std::span<const std::byte> data) { return crc16Ccitt(data.data(), data.size()); }
 

@@ -4,8 +4,7 @@
 
 namespace nf {
 
-EpochBuilder::EpochBuilder(std::int64_t countsPerTurn)
-    : radPerCount_(kTwoPi / static_cast<double>(countsPerTurn)) {}
+EpochBuilder::EpochBuilder(std::int64_t countsPerTurn) : radPerCount_(kTwoPi / static_cast<double>(countsPerTurn)) {}
 
 bool EpochBuilder::push(const Sample& s, Epoch& out) {
     if (!started_) {

@@ -12,11 +12,11 @@
 namespace nf {
 
 struct LinkGapStats {
-    std::uint64_t samples = 0;     ///< samples turned into epochs
-    std::uint64_t dropped = 0;     ///< samples missing according to the sequence counter
-    std::uint64_t rejected = 0;    ///< duplicates / out-of-order / clock not advancing
-    std::uint64_t gaps = 0;        ///< number of separate sequence gaps
-    std::uint64_t restarts = 0;    ///< resynchronisations after an implausible jump
+    std::uint64_t samples = 0;   ///< samples turned into epochs
+    std::uint64_t dropped = 0;   ///< samples missing according to the sequence counter
+    std::uint64_t rejected = 0;  ///< duplicates / out-of-order / clock not advancing
+    std::uint64_t gaps = 0;      ///< number of separate sequence gaps
+    std::uint64_t restarts = 0;  ///< resynchronisations after an implausible jump
     /// Increments refused as physically impossible (IncrementGuard), each left out as a gap;
     /// filled by whoever guards the epochs.
     std::uint64_t implausible = 0;
@@ -48,7 +48,7 @@ private:
     double radPerCount_;
     bool started_ = false;
     Sample last_{};
-    Sample candidate_{};   // last rejected sample, for recognising a restart
+    Sample candidate_{};  // last rejected sample, for recognising a restart
     int candidateRun_ = 0;
     std::int64_t timeUs_ = 0;
     std::int64_t encoder_ = 0;

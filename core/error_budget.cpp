@@ -54,7 +54,8 @@ std::vector<BudgetItem> errorBudget(const ErrorBudgetInputs& in) {
         "reading error Q/sqrt(12) at the tapered ends of the data: 2*s*sqrt(Omega^2*T*dt/2 + 1/m)/(W*T)");
 
     double periodicBias = 0.0;
-    const char* periodicBasis = "first harmonic A: A*tan(theta)*Omega/(w_ie*cosL) (paper eq. 11); cancels in a reversal";
+    const char* periodicBasis =
+        "first harmonic A: A*tan(theta)*Omega/(w_ie*cosL) (paper eq. 11); cancels in a reversal";
     if (!in.reversal) {
         if (in.compensated) {
             periodicBias = in.calibrationSigma1_rad * firstHarmonicGain;
@@ -66,7 +67,8 @@ std::vector<BudgetItem> errorBudget(const ErrorBudgetInputs& in) {
     add("encoder_periodic", "Encoder periodic error (residual)", 0.0, periodicBias, periodicBasis);
 
     add("encoder_noise", "Encoder random error",
-        usable ? combine * readingErrorSigma(std::sin(theta) * in.table.encoder_noise_rad, omega, dt, taper, w, td) : 0.0,
+        usable ? combine * readingErrorSigma(std::sin(theta) * in.table.encoder_noise_rad, omega, dt, taper, w, td)
+               : 0.0,
         0.0, "white reading noise xi, like quantisation with s = sin(theta)*xi");
 
     // The measured angle carries the ripple, so the model follows it; what is left is the

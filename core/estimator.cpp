@@ -77,18 +77,29 @@ inline void correctForError(double* c, double* s, const double* f, std::size_t n
 }
 
 // Sums of one run of increments of the same direction, in registers.
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-void accumulateSegment(const IncrementBatch& inc, std::size_t from, std::size_t to, SegmentSums& out) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void accumulateSegment(const IncrementBatch& inc,
+                                                                                   std::size_t from, std::size_t to,
+                                                                                   SegmentSums& out) {
     double h00 = 0, h01 = 0, h02 = 0, h03 = 0, h11 = 0, h12 = 0, h13 = 0, h22 = 0, h23 = 0, h33 = 0;
     double g0 = 0, g1 = 0, g2 = 0, g3 = 0, yy = 0, angle = 0;
 #pragma omp simd reduction(+ : h00, h01, h02, h03, h11, h12, h13, h22, h23, h33, g0, g1, g2, g3, yy, angle)
     for (std::size_t i = from; i < to; ++i) {
         const double w = inc.dt[i], u0 = inc.c[i], u1 = inc.s[i], u3 = inc.tau[i], y = inc.y[i];
         const double wu0 = w * u0, wu1 = w * u1, wu3 = w * u3;
-        h00 += wu0 * u0; h01 += wu0 * u1; h02 += wu0; h03 += wu0 * u3;
-        h11 += wu1 * u1; h12 += wu1; h13 += wu1 * u3;
-        h22 += w; h23 += wu3; h33 += wu3 * u3;
-        g0 += u0 * y; g1 += u1 * y; g2 += y; g3 += u3 * y;
+        h00 += wu0 * u0;
+        h01 += wu0 * u1;
+        h02 += wu0;
+        h03 += wu0 * u3;
+        h11 += wu1 * u1;
+        h12 += wu1;
+        h13 += wu1 * u3;
+        h22 += w;
+        h23 += wu3;
+        h33 += wu3 * u3;
+        g0 += u0 * y;
+        g1 += u1 * y;
+        g2 += y;
+        g3 += u3 * y;
         yy += y * y / w;
         angle += inc.absAlpha[i];
     }
@@ -97,8 +108,8 @@ void accumulateSegment(const IncrementBatch& inc, std::size_t from, std::size_t 
 
 // sin and cos of a batch of angles; a plain loop over arrays so that it vectorises, cloned
 // for AVX2 machines at load time.
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-void sinCosBatch(const double* x, double* s, double* c, std::size_t n) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void sinCosBatch(const double* x, double* s, double* c,
+                                                                             std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) sinCos(x[i], s[i], c[i]);
 }
 
@@ -163,21 +174,30 @@ namespace detail {
 NormalSums& NormalSums::operator+=(const NormalSums& o) {
     for (std::size_t i = 0; i < hh.size(); ++i) hh[i] += o.hh[i];
     for (std::size_t i = 0; i < hy.size(); ++i) hy[i] += o.hy[i];
-    yy += o.yy; count += o.count; time += o.time; angle += o.angle;
+    yy += o.yy;
+    count += o.count;
+    time += o.time;
+    angle += o.angle;
     return *this;
 }
 
 NormalSums& NormalSums::operator-=(const NormalSums& o) {
     for (std::size_t i = 0; i < hh.size(); ++i) hh[i] -= o.hh[i];
     for (std::size_t i = 0; i < hy.size(); ++i) hy[i] -= o.hy[i];
-    yy -= o.yy; count -= o.count; time -= o.time; angle -= o.angle;
+    yy -= o.yy;
+    count -= o.count;
+    time -= o.time;
+    angle -= o.angle;
     return *this;
 }
 
 NoiseSums& NoiseSums::operator+=(const NoiseSums& o) {
     for (std::size_t i = 0; i < gg.size(); ++i) gg[i] += o.gg[i];
     for (std::size_t i = 0; i < gy.size(); ++i) gy[i] += o.gy[i];
-    yy += o.yy; time += o.time; white += o.white; blocks += o.blocks;
+    yy += o.yy;
+    time += o.time;
+    white += o.white;
+    blocks += o.blocks;
     return *this;
 }
 
@@ -278,7 +298,8 @@ NormalSums DirectionSums::taperedWindow(bool wholeTurns, std::size_t taper, std:
     if (used) *used = 0;
     if (taperLength <= 0) return w;
     // Short data get a proportionally shorter ramp, leaving at least half untapered.
-    const std::size_t m = std::min({taper, static_cast<std::size_t>(taperLength), static_cast<std::size_t>(w.count / 4)});
+    const std::size_t m =
+        std::min({taper, static_cast<std::size_t>(taperLength), static_cast<std::size_t>(w.count / 4)});
     if (m < 2) return w;
     if (used) *used = m;
     const std::vector<RawIncrement> end = wholeTurns ? trailCross : trail();
@@ -456,8 +477,6 @@ void Estimator::closeBlocks() {
     blockDirection_ = 0;
 }
 
-
-
 namespace {
 
 struct IncrementModel {
@@ -497,11 +516,10 @@ __attribute__((always_inline)) inline void setIncrement(IncrementBatch& inc, std
 // (it keeps the division from running where the source would not); nothing here enables
 // floating-point traps, and the values are the same. __builtin_fabs, because std::abs is not
 // inlined into a function with its own optimisation options.
-__attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math")))
-bool cleanRunIncrements(const double* __restrict time, const double* __restrict angle,
-                        const double* __restrict pulseAngle, const double* __restrict c, const double* __restrict s,
-                        const double* __restrict f, std::size_t n, const IncrementModel& m,
-                        IncrementBatch& __restrict inc) {
+__attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math"))) bool cleanRunIncrements(
+    const double* __restrict time, const double* __restrict angle, const double* __restrict pulseAngle,
+    const double* __restrict c, const double* __restrict s, const double* __restrict f, std::size_t n,
+    const IncrementModel& m, IncrementBatch& __restrict inc) {
     int bad = 0;
     for (std::size_t k = 0; k < n; ++k) {
         const double dMeasured = angle[k + 1] - angle[k];
@@ -518,7 +536,8 @@ bool cleanRunIncrements(const double* __restrict time, const double* __restrict 
 
 bool Estimator::cleanIncrements(const EpochArrays& e, IncrementBatch& inc) {
     // Entry 0 of the arrays is the epoch before the batch.
-    if (!cleanRunIncrements(e.time, e.angle, e.pulseAngle, e.c, e.s, e.f, e.n, {sinTheta_, verticalEarth_, origin_}, inc))
+    if (!cleanRunIncrements(e.time, e.angle, e.pulseAngle, e.c, e.s, e.f, e.n, {sinTheta_, verticalEarth_, origin_},
+                            inc))
         return false;
     epochs_ += e.n;
     prevAngle_ = e.angle[e.n];
@@ -531,8 +550,8 @@ bool Estimator::cleanIncrements(const EpochArrays& e, IncrementBatch& inc) {
 
 // Stage 1 of add(): increments (regressors, pre-processed Y) of a batch of epochs whose
 // cos/sin (compensated) and f are known.
-void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s, const double* f,
-                                std::size_t n, IncrementBatch& inc) {
+void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s, const double* f, std::size_t n,
+                                IncrementBatch& inc) {
     inc.n = 0;
     for (std::size_t i = 0; i < n; ++i) {
         ++epochs_;
@@ -556,7 +575,7 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
             double rel = std::fmod(e[i].angle_rad - reference_, kTwoPi);
             if (rel < 0) rel += kTwoPi;
             classifier_.turnAngle = rel;
-            classifier_.turnBelow = 0.0;                       // largest multiple of 2pi <= rel
+            classifier_.turnBelow = 0.0;                        // largest multiple of 2pi <= rel
             classifier_.turnAbove = rel == 0.0 ? 0.0 : kTwoPi;  // smallest multiple of 2pi >= rel
             havePrev_ = true;
         } else {
@@ -604,8 +623,8 @@ struct Smoothing {
 inline double fastWeight(double dt) { return std::min(1.0, dt * 20.0); }
 inline double slowWeight(double dt) { return std::min(1.0, dt * 2.0); }
 
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-void smoothingInputs(const IncrementBatch& inc, Smoothing& out) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void smoothingInputs(const IncrementBatch& inc,
+                                                                                 Smoothing& out) {
     for (std::size_t i = 0; i < inc.n; ++i) {
         const double rate = inc.measured[i] / inc.dt[i];
         const double fast = fastWeight(inc.dt[i]), slow = slowWeight(inc.dt[i]);
@@ -621,8 +640,7 @@ void smoothingInputs(const IncrementBatch& inc, Smoothing& out) {
 // Stage 2: classify each increment (direction or dead band; reference crossing) and add
 // runs of like increments with register accumulators. Cloned for AVX2 machines: the
 // recurrences are then one fused multiply-add per step.
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-void Estimator::accumulate(const IncrementBatch& inc) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::accumulate(const IncrementBatch& inc) {
     signed char direction[kBatch];
     bool crossing[kBatch];
     Smoothing sm;
@@ -676,7 +694,8 @@ void Estimator::accumulate(const IncrementBatch& inc) {
                 negDiffs += 1.0;
             }
             double weight = slowWeight(inc.dt[i]);
-            if (st.secondDiffSamples < kRateWarmup) weight = std::max(weight, 1.0 / static_cast<double>(++st.secondDiffSamples));
+            if (st.secondDiffSamples < kRateWarmup)
+                weight = std::max(weight, 1.0 / static_cast<double>(++st.secondDiffSamples));
             st.secondDiffVar = (1.0 - weight) * st.secondDiffVar + weight * (d2 * d2);
         }
         st.lastKeptMeasured = inc.measured[i];
@@ -684,7 +703,8 @@ void Estimator::accumulate(const IncrementBatch& inc) {
         if (accelerating && !st.accelerating && st.lastDirection != 0) {
             // The smoothed rates part only some tens of ms into a ramp: take back the
             // increments of that lead-in too, those of this batch and those already added.
-            const std::size_t guard = std::max<std::size_t>(1, static_cast<std::size_t>(kAccelerationGuard_s / inc.dt[i]));
+            const std::size_t guard =
+                std::max<std::size_t>(1, static_cast<std::size_t>(kAccelerationGuard_s / inc.dt[i]));
             std::size_t back = 0;
             for (std::size_t j = i; j > 0 && back < guard; --j, ++back) {
                 if (direction[j - 1] != 0) ++excluded_;
@@ -763,12 +783,10 @@ void Estimator::accumulate(const IncrementBatch& inc) {
     }
 }
 
-
 void Estimator::add(std::span<const Epoch> epochs) {
     flush();
     process(epochs);
 }
-
 
 void Estimator::flush() {
     if (pendingCount_ == 0) return;
@@ -777,8 +795,7 @@ void Estimator::flush() {
     process(std::span<const Epoch>(pending_.data(), n));
 }
 
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-void Estimator::process(std::span<const Epoch> epochs) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::process(std::span<const Epoch> epochs) {
     // Entry 0 of each array is the epoch before the batch (for cleanIncrements()); the
     // batch's epochs start at entry 1.
     double angle[kBatch + 1], time[kBatch + 1], pulseAngle[kBatch + 1], s[kBatch + 1], c[kBatch + 1], f[kBatch + 1];
@@ -845,7 +862,8 @@ void Estimator::joinSeam(Estimator& later) {
     addBlock(block_, mine);
     headOpen_ = headOpen;
     // Windows ending on the later's next blocks that reach back across the seam.
-    for (int j = 0; j < later.headCount_ && recentCount_ > 0; ++j) addForm(later.head_[static_cast<std::size_t>(j)], mine, j == 0);
+    for (int j = 0; j < later.headCount_ && recentCount_ > 0; ++j)
+        addForm(later.head_[static_cast<std::size_t>(j)], mine, j == 0);
 }
 
 void Estimator::mergeLater(const Estimator& later) {
@@ -966,8 +984,9 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
     n2 = std::max(0.0, n2);
     fit.noiseArw_rad_sqrt_s = std::sqrt(n2);
     // The reading errors' level S: what of the pairs' mean square the rate noise leaves.
-    const double readLevel =
-        pairM.blocks > 0 && pairM.meanWhite > 0 ? std::max(0.0, (pairM.meanSquare - n2 * pairM.meanTime) / pairM.meanWhite) : 0.0;
+    const double readLevel = pairM.blocks > 0 && pairM.meanWhite > 0
+                                 ? std::max(0.0, (pairM.meanSquare - n2 * pairM.meanTime) / pairM.meanWhite)
+                                 : 0.0;
     // Their share of Cov(X): S*A^-1*B*A^-1 with B = sum of (w*u)_i - (w*u)_i+1 squared: at each
     // end u*u'/m (a ramp of m; 1 untapered), inside ~ d alpha^2/2 per increment on c and s.
     ActiveMatrix ends = ActiveMatrix::Zero(active.k, active.k);
@@ -977,7 +996,8 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
     const double endWeight = taperUsed >= 2 ? 1.0 / static_cast<double>(taperUsed) : 1.0;
     const std::vector<RawIncrement> trailing = options_.wholeTurns ? d.trailCross : d.trail();
     const std::vector<RawIncrement>& leading = options_.wholeTurns ? d.leadCross : d.lead;
-    for (const RawIncrement* r : {leading.empty() ? nullptr : &leading.front(), trailing.empty() ? nullptr : &trailing.back()}) {
+    for (const RawIncrement* r :
+         {leading.empty() ? nullptr : &leading.front(), trailing.empty() ? nullptr : &trailing.back()}) {
         if (!r) continue;
         const double u[kColumns] = {r->c, r->s, 1.0, r->tau};
         for (int i = 0; i < active.k; ++i)

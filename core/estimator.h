@@ -40,9 +40,9 @@
 namespace nf {
 
 struct EstimatorOptions {
-    bool biasTerm = true;     ///< unknown constant column (gyro bias, scale-factor, tilt errors)
-    bool driftTerm = false;   ///< linear bias drift column
-    bool wholeTurns = false;  ///< keep only whole turns of each direction
+    bool biasTerm = true;         ///< unknown constant column (gyro bias, scale-factor, tilt errors)
+    bool driftTerm = false;       ///< linear bias drift column
+    bool wholeTurns = false;      ///< keep only whole turns of each direction
     HarmonicSeries compensation;  ///< encoder error to remove (empty: none)
     /// Increments slower than this are left out (table stopped, or turning round).
     double deadBandRate_rad_s = 0.5 * std::numbers::pi / 180.0;
@@ -61,16 +61,16 @@ struct EstimatorOptions {
 
 struct DirectionFit {
     bool valid = false;
-    std::string problem;           ///< why not valid
-    double azimuth_rad = 0.0;      ///< phi in [0, 2pi)
-    double sigma_rad = 0.0;        ///< 1 sigma of phi
-    double earthRateRatio = 0.0;   ///< |X| / (w_ie cos L cos theta)
-    double bias_rad_s = 0.0;       ///< fitted constant (gyro bias + scale/tilt effects)
+    std::string problem;          ///< why not valid
+    double azimuth_rad = 0.0;     ///< phi in [0, 2pi)
+    double sigma_rad = 0.0;       ///< 1 sigma of phi
+    double earthRateRatio = 0.0;  ///< |X| / (w_ie cos L cos theta)
+    double bias_rad_s = 0.0;      ///< fitted constant (gyro bias + scale/tilt effects)
     double drift_rad_s2 = 0.0;
-    double samples = 0.0;          ///< increments used
+    double samples = 0.0;  ///< increments used
     double duration_s = 0.0;
     double turns = 0.0;
-    double residualRms_rad = 0.0;  ///< raw per-increment residual RMS (quantisation dominated)
+    double residualRms_rad = 0.0;      ///< raw per-increment residual RMS (quantisation dominated)
     double noiseArw_rad_sqrt_s = 0.0;  ///< white-noise level used for sigma
     double encoderNoise_rad = 0.0;     ///< measured white reading noise of the table angle, 1 sigma
     enum class NoiseSource { Residuals, Instrument, Bound } noiseSource = NoiseSource::Residuals;
@@ -88,9 +88,9 @@ struct FindResult {
     double turns = 0.0;
     double residualRms_rad = 0.0;
     double noiseArw_rad_sqrt_s = 0.0;
-    double encoderNoise_rad = 0.0;   ///< measured white reading noise of the table angle, 1 sigma
-    bool reversal = false;           ///< both directions used, mean taken
-    DirectionFit positive, negative; ///< per direction (invalid when absent)
+    double encoderNoise_rad = 0.0;         ///< measured white reading noise of the table angle, 1 sigma
+    bool reversal = false;                 ///< both directions used, mean taken
+    DirectionFit positive, negative;       ///< per direction (invalid when absent)
     std::uint64_t excludedIncrements = 0;  ///< in the dead band
 };
 
@@ -113,7 +113,7 @@ public:
         if (pendingCount_ == kPending) flush();
     }
     void add(std::span<const Epoch> epochs);  ///< same result as one add() per epoch
-    void flush();  ///< process buffered epochs now
+    void flush();                             ///< process buffered epochs now
 
     /// Append the sums of an estimator that consumed the epochs that follow this one's
     /// (parallel chunks of one file). Both must share reference angle and time origin.

@@ -15,7 +15,7 @@ inline constexpr std::size_t kColumns = 4;
 
 /// A symmetric 4x4 matrix over the columns, as its upper triangle packed row by row
 /// (00, 01, 02, 03, 11, 12, 13, 22, 23, 33): what the hot loops accumulate.
-using PackedMatrix = std::array<double, kColumns * (kColumns + 1) / 2>;
+using PackedMatrix = std::array<double, kColumns*(kColumns + 1) / 2>;
 
 /// Where entry (i, j) of a PackedMatrix is stored.
 constexpr std::size_t packedIndex(std::size_t i, std::size_t j) {
@@ -26,12 +26,12 @@ static_assert(packedIndex(kCos, kCos) == 0 && packedIndex(kSin, kSin) == 4 && pa
 
 /// Additive least-squares sums of one direction of rotation.
 struct NormalSums {
-    PackedMatrix hh{};          ///< sum dt*u*u'
+    PackedMatrix hh{};                  ///< sum dt*u*u'
     std::array<double, kColumns> hy{};  ///< sum u*Y
-    double yy = 0.0;              ///< sum Y^2/dt
-    double count = 0.0;           ///< increments
-    double time = 0.0;            ///< sum dt
-    double angle = 0.0;           ///< sum |da|
+    double yy = 0.0;                    ///< sum Y^2/dt
+    double count = 0.0;                 ///< increments
+    double time = 0.0;                  ///< sum dt
+    double angle = 0.0;                 ///< sum |da|
     NormalSums& operator+=(const NormalSums& o);
     NormalSums& operator-=(const NormalSums& o);
 };
@@ -41,10 +41,10 @@ struct NormalSums {
 struct NoiseSums {
     PackedMatrix gg{};                  ///< sum over windows of G*G'
     std::array<double, kColumns> gy{};  ///< sum G*z
-    double yy = 0.0;              ///< sum z^2
-    double time = 0.0;            ///< sum of sum(g^2*dt): what white rate noise N^2 contributes
-    double white = 0.0;           ///< sum of sum((g_i - g_i+1)^2): what a white reading error contributes
-    double blocks = 0.0;          ///< windows
+    double yy = 0.0;                    ///< sum z^2
+    double time = 0.0;                  ///< sum of sum(g^2*dt): what white rate noise N^2 contributes
+    double white = 0.0;                 ///< sum of sum((g_i - g_i+1)^2): what a white reading error contributes
+    double blocks = 0.0;                ///< windows
     NoiseSums& operator+=(const NoiseSums& o);
 };
 
@@ -80,8 +80,8 @@ struct EpochArrays {
 /// them ~sqrt(12*taperLength)-fold. The weights are applied at solve time from the
 /// increments kept at the ends, so accumulation stays O(1) and additive.
 struct DirectionSums {
-    int taperLength = 0;         ///< longest taper (edge buffer length); 0: no taper
-    int ringCapacity = 0;        ///< taperLength plus the acceleration guard
+    int taperLength = 0;                   ///< longest taper (edge buffer length); 0: no taper
+    int ringCapacity = 0;                  ///< taperLength plus the acceleration guard
     std::vector<RawIncrement> lead;        ///< first taperLength increments
     std::vector<RawIncrement> leadCross;   ///< taperLength increments after the first crossing
     std::vector<RawIncrement> trailCross;  ///< taperLength increments up to the last crossing
@@ -127,11 +127,11 @@ struct BlockForm {
 /// The noise block being filled.
 struct BlockState {
     std::array<double, kColumns> h{}, ht{};  // sum dt*u, sum dt*u*tau
-    double y = 0.0, yt = 0.0, t = 0.0;  // sum Y, sum Y*tau, sum dt
-    double start = 0.0;   // start of its first increment
+    double y = 0.0, yt = 0.0, t = 0.0;       // sum Y, sum Y*tau, sum dt
+    double start = 0.0;                      // start of its first increment
     int n = 0;
-    double length = 0.0;   // nominal duration, s
-    double end = 0.0;        // end of the current block: boundary(k + 1)
+    double length = 0.0;  // nominal duration, s
+    double end = 0.0;     // end of the current block: boundary(k + 1)
 };
 
 /// What the classification of increments (direction, dead band, acceleration, turn

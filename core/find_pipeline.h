@@ -25,19 +25,19 @@ std::optional<RecordingKind> recordingKindOf(const std::string& path);
 [[nodiscard]] std::string readRecordingHeaderOnly(const std::string& path, RecordingHeader& header);
 
 struct PipelineRun {
-    std::string error;             ///< "" on success
-    FindResult result;             ///< with the requested options
+    std::string error;                        ///< "" on success
+    FindResult result;                        ///< with the requested options
     std::optional<FindResult> uncompensated;  ///< when compensation was requested
-    LinkGapStats link;             ///< sequence gaps (binary recordings)
-    CsvReadResult csv;             ///< CSV statistics (CSV recordings)
-    bool truncated = false;        ///< the binary recording ended in a partial block
+    LinkGapStats link;                        ///< sequence gaps (binary recordings)
+    CsvReadResult csv;                        ///< CSV statistics (CSV recordings)
+    bool truncated = false;                   ///< the binary recording ended in a partial block
     std::uint64_t epochs = 0;
     double firstTime_s = 0.0, lastTime_s = 0.0;
-    QualityVerdict quality;                 ///< the quality gate's verdict (gateRun)
+    QualityVerdict quality;  ///< the quality gate's verdict (gateRun)
     /// Encoder harmonics k >= 2 in the residuals (an uncalibrated turntable), of `result`'s
     /// data with its compensation.
     TurntableHarmonicsVerdict harmonics;
-    std::optional<FindResult> rejected;     ///< the estimate the gate refused, for its figures
+    std::optional<FindResult> rejected;  ///< the estimate the gate refused, for its figures
 };
 
 /// Judge run.result against the limits; a refused estimate is kept in run.rejected and
@@ -54,8 +54,8 @@ PipelineRun runFinder(const std::string& path, const Site& site, const Instrumen
 /// Residuals of `run` (block means of `blockIncrements` increments), from a second pass over
 /// the recording. "" or an error.
 [[nodiscard]] std::string residualsOf(const std::string& path, const Site& site, const Instrument& instrument,
-                        const EstimatorOptions& options, const PipelineRun& run, int blockIncrements,
-                        std::vector<ResidualPoint>& out);
+                                      const EstimatorOptions& options, const PipelineRun& run, int blockIncrements,
+                                      std::vector<ResidualPoint>& out);
 
 /// The same on epochs already in memory (simulated sessions). The caller guards them
 /// (IncrementGuard) first and fills run.link.

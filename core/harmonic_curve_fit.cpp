@@ -129,8 +129,8 @@ std::string quoted(std::string_view s) { return "\"" + printableExcerpt(s, 43) +
 const char* const kColumnNames[2] = {"angle_deg", "error_arcsec"};
 
 std::string where(int line, int column) {
-    return "line " + std::to_string(line) + ", column " + std::to_string(column) + " (" +
-           kColumnNames[column - 1] + ")";
+    return "line " + std::to_string(line) + ", column " + std::to_string(column) + " (" + kColumnNames[column - 1] +
+           ")";
 }
 
 // One data line into a point, or a message naming the line and column.
@@ -141,8 +141,7 @@ std::string parseDataLine(std::string_view a, std::string_view e, int line, Curv
         switch (parseNumber(fields[c], v[c])) {
         case Number::Ok: break;
         case Number::NotFinite: return where(line, c + 1) + ": not a finite number (found " + quoted(fields[c]) + ")";
-        case Number::NotANumber:
-            return where(line, c + 1) + ": not a number (found " + quoted(fields[c]) + ")";
+        case Number::NotANumber: return where(line, c + 1) + ": not a number (found " + quoted(fields[c]) + ")";
         }
     }
     if (std::fabs(v[0]) > kLimitAngleDeg)
@@ -187,8 +186,10 @@ std::string fitHarmonics(const std::vector<CurvePoint>& points, int order, Harmo
         return "order: must be an integer from 1 to 64 (found " + std::to_string(order) + ")";
     const int p = 2 * order + 1;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        if (!std::isfinite(points[i].angle_rad)) return "point " + std::to_string(i + 1) + ": angle is not a finite number";
-        if (!std::isfinite(points[i].error_rad)) return "point " + std::to_string(i + 1) + ": error is not a finite number";
+        if (!std::isfinite(points[i].angle_rad))
+            return "point " + std::to_string(i + 1) + ": angle is not a finite number";
+        if (!std::isfinite(points[i].error_rad))
+            return "point " + std::to_string(i + 1) + ": error is not a finite number";
     }
     const int n = static_cast<int>(points.size());
     if (n <= p)
@@ -260,7 +261,8 @@ std::string parseCurveCsv(const std::string& text, std::vector<CurvePoint>& poin
         }
         const std::vector<std::string_view> fields = splitCsvFields(s);
         if (fields.size() != 2)
-            return "line " + std::to_string(line) + ": expected 2 comma-separated columns (angle_deg, error_arcsec), found " +
+            return "line " + std::to_string(line) +
+                   ": expected 2 comma-separated columns (angle_deg, error_arcsec), found " +
                    std::to_string(fields.size());
         const std::string_view a = trim(fields[0]), e = trim(fields[1]);
         double dummy = 0.0;

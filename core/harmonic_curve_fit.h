@@ -29,10 +29,10 @@ struct CurvePoint {
 struct HarmonicFitQuality {
     int order = 0;
     int points = 0;
-    int dof = 0;                    ///< points - (2*order + 1), >= 1
-    double rmsResidual_rad = 0.0;   ///< sqrt(SSR / n): what the fit leaves, per point
-    double sigma_rad = 0.0;         ///< sqrt(SSR / dof): the noise estimate behind the std errors
-    double maxResidual_rad = 0.0;   ///< largest |residual|
+    int dof = 0;                   ///< points - (2*order + 1), >= 1
+    double rmsResidual_rad = 0.0;  ///< sqrt(SSR / n): what the fit leaves, per point
+    double sigma_rad = 0.0;        ///< sqrt(SSR / dof): the noise estimate behind the std errors
+    double maxResidual_rad = 0.0;  ///< largest |residual|
     double a0StdError_rad = 0.0;
     /// Per harmonic k = 1..order: sin = std error of s_k, cos = std error of c_k (rad).
     std::vector<Harmonic> stdErrors;
@@ -54,9 +54,9 @@ struct HarmonicFit {
 
 /// What a curve file says besides its points.
 struct CurveFileInfo {
-    std::string turntable;   ///< "# turntable: ..." comment, or empty
-    std::string date;        ///< "# date: YYYY-MM-DD" comment, or empty
-    int dateLine = 0;        ///< line of the date comment (for messages), 0 if none
+    std::string turntable;  ///< "# turntable: ..." comment, or empty
+    std::string date;       ///< "# date: YYYY-MM-DD" comment, or empty
+    int dateLine = 0;       ///< line of the date comment (for messages), 0 if none
     bool hasHeader = false;
 };
 
@@ -67,7 +67,7 @@ struct CurveFileInfo {
 
 /// A calibration made from a curve file: the fitted series plus how well it fits.
 struct CurveCalibration {
-    Calibration calibration;       ///< a0 and harmonics k = 1..order; extraJson records the fit
+    Calibration calibration;  ///< a0 and harmonics k = 1..order; extraJson records the fit
     HarmonicFitQuality quality;
     std::vector<CurvePoint> points;  ///< the file's points, rad
 };
@@ -77,7 +77,7 @@ struct CurveCalibration {
 /// calibration file would be (coefficients below 3600", a real date), so it can be saved as
 /// JSON with writeCalibrationFile().
 [[nodiscard]] std::string curveCsvToCalibration(const std::string& text, int order, const std::string& defaultName,
-                                  CurveCalibration& out);
+                                                CurveCalibration& out);
 
 /// Read a curve file (at most 16 MiB) and fit it. Messages are prefixed with
 /// `calibration curve "<path>": `.

@@ -6,10 +6,8 @@
 
 namespace nf {
 
-HarmonicSeries::HarmonicSeries(double a0, std::vector<Harmonic> harmonics)
-    : a0_(a0), harmonics_(std::move(harmonics)) {
-    std::sort(harmonics_.begin(), harmonics_.end(),
-              [](const Harmonic& a, const Harmonic& b) { return a.k < b.k; });
+HarmonicSeries::HarmonicSeries(double a0, std::vector<Harmonic> harmonics) : a0_(a0), harmonics_(std::move(harmonics)) {
+    std::sort(harmonics_.begin(), harmonics_.end(), [](const Harmonic& a, const Harmonic& b) { return a.k < b.k; });
     for (const Harmonic& h : harmonics_) maxOrder_ = std::max(maxOrder_, h.k);
     sinByK_.assign(static_cast<std::size_t>(maxOrder_) + 1, 0.0);
     cosByK_.assign(static_cast<std::size_t>(maxOrder_) + 1, 0.0);
@@ -35,13 +33,17 @@ double HarmonicSeries::evaluate(double c1, double s1) const {
         f += sinByK_[static_cast<std::size_t>(k)] * s + cosByK_[static_cast<std::size_t>(k)] * c;
         const double cNext = twoC * c - cPrev;
         const double sNext = twoC * s - sPrev;
-        cPrev = c; sPrev = s; c = cNext; s = sNext;
+        cPrev = c;
+        sPrev = s;
+        c = cNext;
+        s = sNext;
     }
     return f;
 }
 
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-void HarmonicSeries::evaluate(const double* c1, const double* s1, double* f, std::size_t n) const {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void HarmonicSeries::evaluate(const double* c1,
+                                                                                          const double* s1, double* f,
+                                                                                          std::size_t n) const {
     constexpr std::size_t kChunk = 256;
     double cPrev[kChunk], sPrev[kChunk], c[kChunk], s[kChunk];
     for (std::size_t start = 0; start < n; start += kChunk) {

@@ -9,9 +9,9 @@
 namespace nf {
 
 struct Harmonic {
-    int k = 1;          ///< harmonic order, >= 1
-    double sin = 0.0;   ///< coefficient of sin(k*alpha), rad
-    double cos = 0.0;   ///< coefficient of cos(k*alpha), rad
+    int k = 1;         ///< harmonic order, >= 1
+    double sin = 0.0;  ///< coefficient of sin(k*alpha), rad
+    double cos = 0.0;  ///< coefficient of cos(k*alpha), rad
 };
 
 class HarmonicSeries {

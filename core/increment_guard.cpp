@@ -14,8 +14,8 @@ IncrementGuard::IncrementGuard(const Instrument& instrument)
 
 double IncrementGuard::tolerance(double dAngle_rad, double dt_s) const {
     const double dt = std::max(dt_s, 0.0);
-    return (kEarthRate + kMaxBias_rad_s) * dt + kMaxRelative * std::abs(dAngle_rad) * sinTheta_ +
-           kReadingPulses * q_ + kEncoderReading_rad * sinTheta_ + kNoiseSigmas * arw_ * std::sqrt(dt) +
+    return (kEarthRate + kMaxBias_rad_s) * dt + kMaxRelative * std::abs(dAngle_rad) * sinTheta_ + kReadingPulses * q_ +
+           kEncoderReading_rad * sinTheta_ + kNoiseSigmas * arw_ * std::sqrt(dt) +
            kNoiseSigmas * encoderDifferenceNoise() * sinTheta_;
 }
 

@@ -12,10 +12,8 @@ namespace {
 // "field: value unit is outside [lo, hi] unit" in the units a person typed.
 std::string outOfRange(const char* field, double value, double lo, double hi, const char* unit) {
     char buf[200];
-    if (!std::isfinite(value))
-        std::snprintf(buf, sizeof buf, "%s: not a finite number", field);
-    else
-        std::snprintf(buf, sizeof buf, "%s: %g %s is outside [%g, %g] %s", field, value, unit, lo, hi, unit);
+    if (!std::isfinite(value)) std::snprintf(buf, sizeof buf, "%s: not a finite number", field);
+    else std::snprintf(buf, sizeof buf, "%s: %g %s is outside [%g, %g] %s", field, value, unit, lo, hi, unit);
     return buf;
 }
 
@@ -34,12 +32,12 @@ std::string validate(const Instrument& in) {
     const double tiltDeg = in.tilt_rad * kRadToDeg;
     if (!within(tiltDeg, 0.0, 89.0)) return outOfRange("tilt", tiltDeg, 0.0, 89.0, "deg");
     const double q = in.scale_factor_rad * kRadToArcsec;
-    if (!within(q, 1e-6, 1e3) ) return outOfRange("scale factor", q, 1e-6, 1e3, "arcsec/pulse");
+    if (!within(q, 1e-6, 1e3)) return outOfRange("scale factor", q, 1e-6, 1e3, "arcsec/pulse");
     if (!within(in.sample_rate_hz, 1.0, 100000.0))
         return outOfRange("sample rate", in.sample_rate_hz, 1.0, 100000.0, "Hz");
     if (in.counts_per_turn < 360 || in.counts_per_turn > (std::int64_t{1} << 31))
-        return outOfRange("encoder counts per turn", static_cast<double>(in.counts_per_turn), 360.0,
-                          2147483648.0, "counts");
+        return outOfRange("encoder counts per turn", static_cast<double>(in.counts_per_turn), 360.0, 2147483648.0,
+                          "counts");
     const double rateDeg = in.table_rate_rad_s * kRadToDeg;
     if (!within(rateDeg, 0.01, 360.0)) return outOfRange("table rate", rateDeg, 0.01, 360.0, "deg/s");
     // One sample interval must advance the table by well under half a turn, or the angle
@@ -77,8 +75,10 @@ std::string validate(const TableErrors& t) {
     if (!within(xi, 0.0, 3600.0)) return outOfRange("encoder noise", xi, 0.0, 3600.0, "arcsec");
     if (!within(t.rate_ripple_relative, 0.0, 0.5))
         return outOfRange("rate ripple", t.rate_ripple_relative, 0.0, 0.5, "(relative)");
-    if (!within(t.rate_ripple_hz, 0.0, 1000.0)) return outOfRange("rate ripple frequency", t.rate_ripple_hz, 0.0, 1000.0, "Hz");
-    if (!within(t.latency_s * 1e3, -1000.0, 1000.0)) return outOfRange("latency", t.latency_s * 1e3, -1000.0, 1000.0, "ms");
+    if (!within(t.rate_ripple_hz, 0.0, 1000.0))
+        return outOfRange("rate ripple frequency", t.rate_ripple_hz, 0.0, 1000.0, "Hz");
+    if (!within(t.latency_s * 1e3, -1000.0, 1000.0))
+        return outOfRange("latency", t.latency_s * 1e3, -1000.0, 1000.0, "ms");
     const double tx = t.level_tilt_x_rad * kRadToDeg, ty = t.level_tilt_y_rad * kRadToDeg;
     if (!within(tx, -10.0, 10.0)) return outOfRange("level tilt x", tx, -10.0, 10.0, "deg");
     if (!within(ty, -10.0, 10.0)) return outOfRange("level tilt y", ty, -10.0, 10.0, "deg");

@@ -8,7 +8,10 @@ namespace nf {
 
 ResidualSeries::ResidualSeries(const Site& site, const Instrument& instrument, const EstimatorOptions& options,
                                const FindResult& result, double timeOrigin, int blockIncrements)
-    : instrument_(instrument), options_(options), result_(result), origin_(timeOrigin),
+    : instrument_(instrument),
+      options_(options),
+      result_(result),
+      origin_(timeOrigin),
       sinTheta_(std::sin(instrument.tilt_rad)),
       verticalEarth_(kEarthRate * std::sin(site.latitude_rad) * std::sin(instrument.tilt_rad)),
       blockIncrements_(blockIncrements < 1 ? 1 : blockIncrements) {}
@@ -38,9 +41,10 @@ void ResidualSeries::add(std::span<const Epoch> epochs) {
             const double dAlpha = dMeasured - (f - prevF_);
             const double c = (std::sin(a1) - std::sin(a0)) / dAlpha, s = (std::cos(a1) - std::cos(a0)) / dAlpha;
             const double tMid = 0.5 * (e.time_s + prev_.time_s);
-            const double y = static_cast<double>(e.pulses) * instrument_.scale_factor_rad - dAlpha * sinTheta_ -
-                             verticalEarth_ * dt;
-            const double model = dt * (fit.x[0] * c + fit.x[1] * s + fit.bias_rad_s + fit.drift_rad_s2 * (tMid - origin_));
+            const double y =
+                static_cast<double>(e.pulses) * instrument_.scale_factor_rad - dAlpha * sinTheta_ - verticalEarth_ * dt;
+            const double model =
+                dt * (fit.x[0] * c + fit.x[1] * s + fit.bias_rad_s + fit.drift_rad_s2 * (tMid - origin_));
             if (count_ > 0 && (direction != direction_ || count_ >= blockIncrements_)) {
                 closeBlock(points_);
                 sumResidual_ = sumDt_ = sumTime_ = 0.0;

@@ -17,8 +17,7 @@ std::string format(const char* pattern, double a, double b) {
 }  // namespace
 
 std::string validate(const QualityLimits& l) {
-    if (!(l.earthRateTolerance > 0 && l.earthRateTolerance < 1))
-        return "Earth-rate tolerance must be in (0, 1)";
+    if (!(l.earthRateTolerance > 0 && l.earthRateTolerance < 1)) return "Earth-rate tolerance must be in (0, 1)";
     if (!(l.residualFactor > 1 && l.residualFactor <= 1000)) return "residual factor must be in (1, 1000]";
     if (!(l.sigmaFactor > 1 && l.sigmaFactor <= 1000)) return "sigma factor must be in (1, 1000]";
     return {};
@@ -35,7 +34,8 @@ double residualFloor(const Instrument& instrument, double arw, double encoderNoi
 }
 
 double plannedSigma(const FindResult& r, const Site& site, const Instrument& instrument) {
-    const double duration = (r.positive.valid ? r.positive.duration_s : 0.0) + (r.negative.valid ? r.negative.duration_s : 0.0);
+    const double duration =
+        (r.positive.valid ? r.positive.duration_s : 0.0) + (r.negative.valid ? r.negative.duration_s : 0.0);
     if (!(instrument.arw_rad_sqrt_s > 0) || !(duration > 0) || !(std::abs(site.latitude_rad) < 1.5)) return NAN;
     return cramerRaoSigma(instrument.arw_rad_sqrt_s, site.latitude_rad, instrument.tilt_rad, duration);
 }
@@ -59,7 +59,8 @@ QualityVerdict judgeQuality(const FindResult& r, const Site& site, const Instrum
         v.reason = format("Earth-rate ratio %.3f is outside 1 +/- %.3f", r.earthRateRatio, limits.earthRateTolerance);
     } else if (std::isfinite(floor) && !(v.residualFactor <= limits.residualFactor)) {
         v.valid = false;
-        v.reason = format("residual RMS is %.1f times the instrument's (limit %.1f)", v.residualFactor, limits.residualFactor);
+        v.reason =
+            format("residual RMS is %.1f times the instrument's (limit %.1f)", v.residualFactor, limits.residualFactor);
     } else if (std::isfinite(planned) && !(v.sigmaFactor <= limits.sigmaFactor)) {
         v.valid = false;
         v.reason = format("sigma is %.1f times the planned sigma (limit %.1f)", v.sigmaFactor, limits.sigmaFactor);

@@ -22,7 +22,7 @@ struct QualityLimits {
     double earthRateWarning = 0.05;    ///< ... above this: a warning
     double residualFactor = 3.0;       ///< residual RMS / floor above this: invalid
     double residualWarning = 1.5;
-    double sigmaFactor = 3.0;          ///< sigma / planned sigma above this: invalid
+    double sigmaFactor = 3.0;  ///< sigma / planned sigma above this: invalid
     double sigmaWarning = 1.5;
 };
 
@@ -39,10 +39,10 @@ double plannedSigma(const FindResult& result, const Site& site, const Instrument
 
 struct QualityVerdict {
     bool valid = true;
-    std::string reason;            ///< why not valid ("" when valid)
-    double earthRateOff = NAN;     ///< |ratio - 1|
-    double residualFactor = NAN;   ///< residual RMS / floor
-    double sigmaFactor = NAN;      ///< sigma / planned sigma (NaN: no plan)
+    std::string reason;           ///< why not valid ("" when valid)
+    double earthRateOff = NAN;    ///< |ratio - 1|
+    double residualFactor = NAN;  ///< residual RMS / floor
+    double sigmaFactor = NAN;     ///< sigma / planned sigma (NaN: no plan)
 };
 
 /// The verdict on a valid estimate (an invalid one is returned as not valid, its problem as

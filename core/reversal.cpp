@@ -39,10 +39,11 @@ FindResult combineDirections(const DirectionFit& a, const DirectionFit& b) {
     r.samples = a.samples + b.samples;
     r.turns = a.turns + b.turns;
     if (r.samples > 0)
-        r.residualRms_rad = std::sqrt((a.residualRms_rad * a.residualRms_rad * a.samples +
-                                       b.residualRms_rad * b.residualRms_rad * b.samples) / r.samples);
-    r.noiseArw_rad_sqrt_s = std::sqrt(0.5 * (a.noiseArw_rad_sqrt_s * a.noiseArw_rad_sqrt_s +
-                                             b.noiseArw_rad_sqrt_s * b.noiseArw_rad_sqrt_s));
+        r.residualRms_rad = std::sqrt(
+            (a.residualRms_rad * a.residualRms_rad * a.samples + b.residualRms_rad * b.residualRms_rad * b.samples) /
+            r.samples);
+    r.noiseArw_rad_sqrt_s = std::sqrt(
+        0.5 * (a.noiseArw_rad_sqrt_s * a.noiseArw_rad_sqrt_s + b.noiseArw_rad_sqrt_s * b.noiseArw_rad_sqrt_s));
     r.valid = true;
     return r;
 }

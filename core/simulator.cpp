@@ -112,9 +112,7 @@ double Simulator::earthTerm(double alpha) const {
     return cosTheta_ * (gx_ * c + gy_ * s) + sinTheta_ * gz_;
 }
 
-double Simulator::gyroInputRate(double alpha, double omega) const {
-    return earthTerm(alpha) + omega * sinTheta_;
-}
+double Simulator::gyroInputRate(double alpha, double omega) const { return earthTerm(alpha) + omega * sinTheta_; }
 
 Sample Simulator::makeSample(double alphaEncoder) {
     const TableErrors& te = cfg_.table;
@@ -131,7 +129,8 @@ Sample Simulator::makeSample(double alphaEncoder) {
 
     Sample s;
     s.sequence = cfg_.sequence_start + static_cast<std::uint32_t>(index_);
-    s.time_us = static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround((cfg_.board_time_start_s + t_) * 1e6)));
+    s.time_us =
+        static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround((cfg_.board_time_start_s + t_) * 1e6)));
     s.gyro_count = static_cast<std::uint32_t>(gyroCount_);
     s.encoder_count = static_cast<std::uint32_t>(encoder);
     if (index_ > 0 && turn != prevTurn_) s.flags |= kFlagIndex;

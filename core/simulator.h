@@ -70,7 +70,7 @@ private:
     Random rng_;
     std::uint64_t total_ = 0;
     std::uint64_t index_ = 0;
-    double h_ = 0.0;          // sample interval
+    double h_ = 0.0;  // sample interval
     // Earth-rate projections of the base frame axes (after the level tilt): earthTerm(a) =
     // cos(theta)*(gx*cos a + gy*sin a) + sin(theta)*gz.
     double gx_ = 0.0, gy_ = 0.0, gz_ = 0.0;
@@ -80,11 +80,11 @@ private:
     std::vector<std::array<double, 2>> profile_;
     // State at the last sample.
     double t_ = 0.0;
-    double alpha_ = 0.0;      // true table angle
+    double alpha_ = 0.0;  // true table angle
     double rate_ = 0.0;
-    double earthPrev_ = 0.0;  // earthTerm at alpha_
-    double gyroFraction_ = 0.0;       // fractional pulses not yet counted, [0, 1)
-    std::int64_t gyroCount_ = 0;      // cumulative pulses
+    double earthPrev_ = 0.0;      // earthTerm at alpha_
+    double gyroFraction_ = 0.0;   // fractional pulses not yet counted, [0, 1)
+    std::int64_t gyroCount_ = 0;  // cumulative pulses
     double biasMarkov_ = 0.0;
     double biasWalk_ = 0.0;
     double markovDecay_ = 0.0, markovDrive_ = 0.0;

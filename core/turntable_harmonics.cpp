@@ -11,12 +11,12 @@ namespace {
 // The standard normal quantile exceeded with probability p (Acklam's rational approximation,
 // relative error below 1.2e-9), for p < 0.5.
 double normalUpperQuantile(double p) {
-    const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                        1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
-    const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                        6.680131188771972e+01, -1.328068155288572e+01};
+    const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                        1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+    const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02, 6.680131188771972e+01,
+                        -1.328068155288572e+01};
     const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                        -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+                        -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
     const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00, 3.754408661907416e+00};
     if (p < 0.02425) {
         const double q = std::sqrt(-2.0 * std::log(p));
@@ -134,7 +134,8 @@ TurntableHarmonicsVerdict TurntableHarmonicsTest::result(double falseAlarm) cons
     const Matrix full = xx_.selfadjointView<Eigen::Upper>();
     for (int i = 0; i < n; ++i) {
         b(i) = xy_(used[static_cast<std::size_t>(i)]);
-        for (int j = 0; j < n; ++j) a(i, j) = full(used[static_cast<std::size_t>(i)], used[static_cast<std::size_t>(j)]);
+        for (int j = 0; j < n; ++j)
+            a(i, j) = full(used[static_cast<std::size_t>(i)], used[static_cast<std::size_t>(j)]);
     }
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(a);
     if (ldlt.info() != Eigen::Success) return v;

@@ -26,12 +26,12 @@
 namespace nf {
 
 struct TurntableHarmonicsVerdict {
-    bool tested = false;         ///< enough blocks for the test
-    bool significant = false;    ///< harmonics k >= 2 detected: an uncalibrated turntable
-    double statistic = 0.0;      ///< Wald chi-square of the harmonic coefficients
-    double threshold = 0.0;      ///< chi-square quantile at the false-alarm rate
+    bool tested = false;       ///< enough blocks for the test
+    bool significant = false;  ///< harmonics k >= 2 detected: an uncalibrated turntable
+    double statistic = 0.0;    ///< Wald chi-square of the harmonic coefficients
+    double threshold = 0.0;    ///< chi-square quantile at the false-alarm rate
     double falseAlarm = 0.0;
-    int strongestOrder = 0;      ///< k of the largest fitted harmonic
+    int strongestOrder = 0;               ///< k of the largest fitted harmonic
     double strongestAmplitude_rad = 0.0;  ///< its amplitude in the encoder error f
     double blocks = 0.0;
 };

@@ -30,10 +30,10 @@ double wrapPi(double rad) {
 
 namespace {
 
-constexpr std::string_view kDegreeSign = "\xC2\xB0";        // U+00B0
-constexpr std::string_view kOrdinalSign = "\xC2\xBA";       // U+00BA, often typed for the degree
-constexpr std::string_view kPrime = "\xE2\x80\xB2";         // U+2032, minutes
-constexpr std::string_view kDoublePrime = "\xE2\x80\xB3";   // U+2033, seconds
+constexpr std::string_view kDegreeSign = "\xC2\xB0";       // U+00B0
+constexpr std::string_view kOrdinalSign = "\xC2\xBA";      // U+00BA, often typed for the degree
+constexpr std::string_view kPrime = "\xE2\x80\xB2";        // U+2032, minutes
+constexpr std::string_view kDoublePrime = "\xE2\x80\xB3";  // U+2033, seconds
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
@@ -107,16 +107,20 @@ public:
 private:
     struct Component {
         double value = 0.0;
-        bool whole = false;   // no fraction digits: needed when a smaller unit follows
+        bool whole = false;  // no fraction digits: needed when a smaller unit follows
     };
 
     bool atEnd() const { return pos_ >= s_.size(); }
     char peek() const { return atEnd() ? '\0' : s_[pos_]; }
     std::string_view rest() const { return s_.substr(pos_); }
-    void skipSpaces() { while (!atEnd() && isSpace(s_[pos_])) ++pos_; }
+    void skipSpaces() {
+        while (!atEnd() && isSpace(s_[pos_])) ++pos_;
+    }
     bool take(std::string_view token);
     bool takeHemisphere(char& hemi);
-    bool startsNumber() const { return isDigit(peek()) || (peek() == '.' && pos_ + 1 < s_.size() && isDigit(s_[pos_ + 1])); }
+    bool startsNumber() const {
+        return isDigit(peek()) || (peek() == '.' && pos_ + 1 < s_.size() && isDigit(s_[pos_ + 1]));
+    }
 
     std::string readLead();
     std::string readComponents();
@@ -205,8 +209,8 @@ std::string DegreeParser::whyTrailing() const {
     std::string_view r = rest();
     if (r.front() == ',') return "unexpected ',' (use '.' as the decimal point)";
     if (r.front() == '+' || r.front() == '-') return "a sign is only allowed in front of the degrees";
-    bool singleLetter = trim(r.substr(1)).empty() && ((r.front() >= 'a' && r.front() <= 'z') ||
-                                                     (r.front() >= 'A' && r.front() <= 'Z'));
+    bool singleLetter =
+        trim(r.substr(1)).empty() && ((r.front() >= 'a' && r.front() <= 'z') || (r.front() >= 'A' && r.front() <= 'Z'));
     if (singleLetter) {
         if (r.front() == 'N' || r.front() == 'S' || r.front() == 'E' || r.front() == 'W')
             return "two hemisphere letters";
@@ -247,8 +251,7 @@ std::string DegreeParser::readComponents() {
 
         std::size_t beforeNext = pos_;
         skipSpaces();
-        if ((peek() == '+' || peek() == '-') && pos_ + 1 < s_.size() &&
-            (isDigit(s_[pos_ + 1]) || s_[pos_ + 1] == '.'))
+        if ((peek() == '+' || peek() == '-') && pos_ + 1 < s_.size() && (isDigit(s_[pos_ + 1]) || s_[pos_ + 1] == '.'))
             return std::string("a sign is not allowed on the ") + kNames[i + 1] + " (put it in front of the degrees)";
         // Without a marker or a space, "30.5.2" is one malformed number, not 30.5° and .2'.
         bool separated = marked || pos_ > beforeNext;
@@ -279,9 +282,11 @@ ParseResult DegreeParser::run() {
     char hemi = leadHemi_ ? leadHemi_ : trailHemi_;
     const bool eastWest = hemi == 'E' || hemi == 'W';
     if (axis_ == AngleAxis::Latitude && eastWest)
-        return fail(std::string("'") + hemi + "' is not a latitude hemisphere (use N or S; E and W are for longitudes)");
+        return fail(std::string("'") + hemi +
+                    "' is not a latitude hemisphere (use N or S; E and W are for longitudes)");
     if (axis_ == AngleAxis::Longitude && (hemi == 'N' || hemi == 'S'))
-        return fail(std::string("'") + hemi + "' is not a longitude hemisphere (use E or W; N and S are for latitudes)");
+        return fail(std::string("'") + hemi +
+                    "' is not a longitude hemisphere (use E or W; N and S are for latitudes)");
     double deg = parts_[0].value + parts_[1].value / 60.0 + parts_[2].value / 3600.0;
     if (sign_ == '-' || hemi == 'S' || hemi == 'W') deg = -deg;
     double rad = degToRad(deg);
@@ -291,24 +296,24 @@ ParseResult DegreeParser::run() {
 
 double toRad(double v, AngleUnit unit) {
     switch (unit) {
-        case AngleUnit::Degrees:
-        case AngleUnit::Dms: return degToRad(v);
-        case AngleUnit::Mil: return milToRad(v);
-        case AngleUnit::Gon: return gonToRad(v);
-        case AngleUnit::Arcsec: return arcsecToRad(v);
-        case AngleUnit::Radians: return v;
+    case AngleUnit::Degrees:
+    case AngleUnit::Dms: return degToRad(v);
+    case AngleUnit::Mil: return milToRad(v);
+    case AngleUnit::Gon: return gonToRad(v);
+    case AngleUnit::Arcsec: return arcsecToRad(v);
+    case AngleUnit::Radians: return v;
     }
     return v;
 }
 
 double fromRad(double rad, AngleUnit unit) {
     switch (unit) {
-        case AngleUnit::Degrees:
-        case AngleUnit::Dms: return radToDeg(rad);
-        case AngleUnit::Mil: return radToMil(rad);
-        case AngleUnit::Gon: return radToGon(rad);
-        case AngleUnit::Arcsec: return radToArcsec(rad);
-        case AngleUnit::Radians: return rad;
+    case AngleUnit::Degrees:
+    case AngleUnit::Dms: return radToDeg(rad);
+    case AngleUnit::Mil: return radToMil(rad);
+    case AngleUnit::Gon: return radToGon(rad);
+    case AngleUnit::Arcsec: return radToArcsec(rad);
+    case AngleUnit::Radians: return rad;
     }
     return rad;
 }
@@ -409,12 +414,12 @@ DmsText dmsMagnitude(double absDeg, int decimals) {
 
 std::string_view suffixFor(AngleUnit unit) {
     switch (unit) {
-        case AngleUnit::Degrees:
-        case AngleUnit::Dms: return kDegreeSign;
-        case AngleUnit::Mil: return " mil";
-        case AngleUnit::Gon: return " gon";
-        case AngleUnit::Arcsec: return "\"";
-        case AngleUnit::Radians: return " rad";
+    case AngleUnit::Degrees:
+    case AngleUnit::Dms: return kDegreeSign;
+    case AngleUnit::Mil: return " mil";
+    case AngleUnit::Gon: return " gon";
+    case AngleUnit::Arcsec: return "\"";
+    case AngleUnit::Radians: return " rad";
     }
     return {};
 }
@@ -427,20 +432,15 @@ std::optional<AngleUnit> parseAngleUnit(std::string_view text) {
         AngleUnit unit;
     };
     static constexpr std::array<Alias, 25> kAliases = {{
-        {"deg", AngleUnit::Degrees},     {"degs", AngleUnit::Degrees},
-        {"degree", AngleUnit::Degrees},  {"degrees", AngleUnit::Degrees},
-        {kDegreeSign, AngleUnit::Degrees},
-        {"dms", AngleUnit::Dms},
-        {"mil", AngleUnit::Mil},         {"mils", AngleUnit::Mil},
-        {"gon", AngleUnit::Gon},         {"gons", AngleUnit::Gon},
-        {"grad", AngleUnit::Gon},        {"grads", AngleUnit::Gon},
-        {"gradian", AngleUnit::Gon},     {"gradians", AngleUnit::Gon},
-        {"arcsec", AngleUnit::Arcsec},   {"arcsecs", AngleUnit::Arcsec},
-        {"arcsecond", AngleUnit::Arcsec}, {"arcseconds", AngleUnit::Arcsec},
-        {"as", AngleUnit::Arcsec},       {"\"", AngleUnit::Arcsec},
-        {kDoublePrime, AngleUnit::Arcsec},
-        {"rad", AngleUnit::Radians},     {"rads", AngleUnit::Radians},
-        {"radian", AngleUnit::Radians},  {"radians", AngleUnit::Radians},
+        {"deg", AngleUnit::Degrees},     {"degs", AngleUnit::Degrees},      {"degree", AngleUnit::Degrees},
+        {"degrees", AngleUnit::Degrees}, {kDegreeSign, AngleUnit::Degrees}, {"dms", AngleUnit::Dms},
+        {"mil", AngleUnit::Mil},         {"mils", AngleUnit::Mil},          {"gon", AngleUnit::Gon},
+        {"gons", AngleUnit::Gon},        {"grad", AngleUnit::Gon},          {"grads", AngleUnit::Gon},
+        {"gradian", AngleUnit::Gon},     {"gradians", AngleUnit::Gon},      {"arcsec", AngleUnit::Arcsec},
+        {"arcsecs", AngleUnit::Arcsec},  {"arcsecond", AngleUnit::Arcsec},  {"arcseconds", AngleUnit::Arcsec},
+        {"as", AngleUnit::Arcsec},       {"\"", AngleUnit::Arcsec},         {kDoublePrime, AngleUnit::Arcsec},
+        {"rad", AngleUnit::Radians},     {"rads", AngleUnit::Radians},      {"radian", AngleUnit::Radians},
+        {"radians", AngleUnit::Radians},
     }};
     std::string key = lowerAscii(trim(text));
     for (const Alias& a : kAliases)
@@ -450,12 +450,12 @@ std::optional<AngleUnit> parseAngleUnit(std::string_view text) {
 
 std::string_view angleUnitName(AngleUnit unit) {
     switch (unit) {
-        case AngleUnit::Degrees: return "deg";
-        case AngleUnit::Dms: return "dms";
-        case AngleUnit::Mil: return "mil";
-        case AngleUnit::Gon: return "gon";
-        case AngleUnit::Arcsec: return "arcsec";
-        case AngleUnit::Radians: return "rad";
+    case AngleUnit::Degrees: return "deg";
+    case AngleUnit::Dms: return "dms";
+    case AngleUnit::Mil: return "mil";
+    case AngleUnit::Gon: return "gon";
+    case AngleUnit::Arcsec: return "arcsec";
+    case AngleUnit::Radians: return "rad";
     }
     return "?";
 }

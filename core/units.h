@@ -44,8 +44,8 @@ std::optional<AngleUnit> parseAngleUnit(std::string_view text);
 std::string_view angleUnitName(AngleUnit unit);
 
 struct ParseResult {
-    double value = 0.0;   ///< rad on success
-    std::string error;    ///< empty on success, otherwise why the text was refused
+    double value = 0.0;  ///< rad on success
+    std::string error;   ///< empty on success, otherwise why the text was refused
     bool ok() const { return error.empty(); }
 };
 

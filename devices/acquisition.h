@@ -13,18 +13,18 @@ namespace nf::devices {
 struct BoardInfo {
     QString identity;
     quint32 countsPerTurn = 0;
-    double scaleFactor_rad = 0.0;   ///< rad per pulse
+    double scaleFactor_rad = 0.0;  ///< rad per pulse
     double sampleRate_hz = 0.0;
 };
 
 struct LinkStatistics {
     quint64 bytes = 0;
-    quint64 frames = 0;          ///< sample frames decoded
+    quint64 frames = 0;  ///< sample frames decoded
     quint64 crcErrors = 0;
     quint64 resyncs = 0;
     quint64 discardedBytes = 0;
-    quint64 sequenceGaps = 0;    ///< separate gaps in the sequence counter
-    quint64 lostFrames = 0;      ///< frames missing according to the sequence counter
+    quint64 sequenceGaps = 0;  ///< separate gaps in the sequence counter
+    quint64 lostFrames = 0;    ///< frames missing according to the sequence counter
 };
 
 class Acquisition : public QObject {

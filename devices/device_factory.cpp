@@ -22,7 +22,8 @@ QString createDevices(const DeviceSettings& s, Devices& out) {
     if (s.backend == DeviceSettings::Backend::Serial) {
         if (s.turntablePort.isEmpty()) return QStringLiteral("no turntable port chosen");
         if (s.gyroPort.isEmpty()) return QStringLiteral("no acquisition board port chosen");
-        if (s.turntablePort == s.gyroPort) return QStringLiteral("the turntable and the board cannot share %1").arg(s.gyroPort);
+        if (s.turntablePort == s.gyroPort)
+            return QStringLiteral("the turntable and the board cannot share %1").arg(s.gyroPort);
         if (s.turntableBaud <= 0 || s.gyroBaud <= 0) return QStringLiteral("baud rates must be positive");
         out.turntable = std::make_unique<ProtocolTurntable>(new SerialLink(s.turntablePort, s.turntableBaud));
         out.acquisition = std::make_unique<ProtocolAcquisition>(new SerialLink(s.gyroPort, s.gyroBaud));

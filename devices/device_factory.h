@@ -22,8 +22,8 @@ struct DeviceSettings {
     qint32 turntableBaud = 115200;
     QString gyroPort;
     qint32 gyroBaud = 921600;
-    SimulationConfig simulation;   ///< the simulated instrument (truth, errors)
-    double timeScale = 1.0;        ///< simulated seconds per wall second
+    SimulationConfig simulation;  ///< the simulated instrument (truth, errors)
+    double timeScale = 1.0;       ///< simulated seconds per wall second
 };
 
 struct Devices {

@@ -11,9 +11,9 @@ namespace nf::devices {
 struct TurntableStatus {
     enum class State { Unknown, Idle, Accelerating, Running, Decelerating, Homing, Moving, Fault };
     State state = State::Unknown;
-    double rate_rad_s = 0.0;   ///< signed, positive = encoder count increasing
-    double angle_rad = 0.0;    ///< [0, 2pi)
-    quint32 faults = 0;        ///< controller fault bits
+    double rate_rad_s = 0.0;  ///< signed, positive = encoder count increasing
+    double angle_rad = 0.0;   ///< [0, 2pi)
+    quint32 faults = 0;       ///< controller fault bits
 };
 
 QString stateName(TurntableStatus::State state);

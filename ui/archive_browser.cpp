@@ -133,10 +133,8 @@ void ArchiveBrowser::retranslate() {
     residualPlot_->setSeriesName(residualSeries_, tr("residual"));
     // The details and the axis titles are texts built from the session: build them again.
     setAngleUnit(unit_);
-    if (loadingId_ > 0)
-        showLoading();
-    else if (shownId_ <= 0)
-        details_->setHtml(tr("<p>Select a session to see its details.</p>"));
+    if (loadingId_ > 0) showLoading();
+    else if (shownId_ <= 0) details_->setHtml(tr("<p>Select a session to see its details.</p>"));
 }
 
 void ArchiveBrowser::changeEvent(QEvent* event) {
@@ -166,7 +164,8 @@ void ArchiveBrowser::buildLayout() {
     exportButton->setObjectName(QStringLiteral("archiveExport"));
     exportButton->setPopupMode(QToolButton::InstantPopup);
     auto* menu = new QMenu(exportButton);
-    for (Action a : {Action::ExportPdf, Action::ExportCsv, Action::ExportJson, Action::ExportSamples, Action::ExportRecording})
+    for (Action a :
+         {Action::ExportPdf, Action::ExportCsv, Action::ExportJson, Action::ExportSamples, Action::ExportRecording})
         menu->addAction(action(a));
     menu->setToolTipsVisible(true);
     exportButton->setMenu(menu);
@@ -244,8 +243,7 @@ void ArchiveBrowser::buildLayout() {
 void ArchiveBrowser::setAngleUnit(units::AngleUnit unit) {
     unit_ = unit;
     model_->setAngleUnit(unit);
-    convergencePlot_->setAxisTitles(tr("time (s)"),
-                                    tr("Δ azimuth (%1)").arg(op::unitSymbol(op::smallAngleUnit(unit))));
+    convergencePlot_->setAxisTitles(tr("time (s)"), tr("Δ azimuth (%1)").arg(op::unitSymbol(op::smallAngleUnit(unit))));
     if (shownId_ > 0) {
         showSessionText(shown_, shownPlotProblem_);
         showPlots(shown_);
@@ -351,7 +349,8 @@ void ArchiveBrowser::showDetails() {
 }
 
 void ArchiveBrowser::showLoading() {
-    details_->setHtml(QStringLiteral("<p><i>%1</i></p>").arg(tr("Loading session %1…").arg(loadingId_).toHtmlEscaped()));
+    details_->setHtml(
+        QStringLiteral("<p><i>%1</i></p>").arg(tr("Loading session %1…").arg(loadingId_).toHtmlEscaped()));
 }
 
 void ArchiveBrowser::detailsLoaded(const op::SessionDetail& detail) {
@@ -361,8 +360,9 @@ void ArchiveBrowser::detailsLoaded(const op::SessionDetail& detail) {
     if (!detail.error.isEmpty()) {
         shownId_ = -1;
         clearPlots();
-        details_->setHtml(QStringLiteral("<p>%1</p>")
-                              .arg(tr("Session %1 cannot be shown: %2").arg(detail.sessionId).arg(detail.error).toHtmlEscaped()));
+        details_->setHtml(
+            QStringLiteral("<p>%1</p>")
+                .arg(tr("Session %1 cannot be shown: %2").arg(detail.sessionId).arg(detail.error).toHtmlEscaped()));
         emit detailsShown(detail.sessionId);
         return;
     }
@@ -377,8 +377,7 @@ void ArchiveBrowser::detailsLoaded(const op::SessionDetail& detail) {
 void ArchiveBrowser::showSessionText(const report::ReportSession& rs, const QString& plotProblem) {
     const archive::SessionRecord& s = rs.session;
     const auto small = [this](double rad) { return op::smallAngleText(rad, unit_); };
-    QString h = QStringLiteral("<h3>%1</h3><table cellspacing='2'>")
-                    .arg(tr("Session %1").arg(s.id).toHtmlEscaped());
+    QString h = QStringLiteral("<h3>%1</h3><table cellspacing='2'>").arg(tr("Session %1").arg(s.id).toHtmlEscaped());
     h += row(tr("Site"), s.siteName);
     if (!s.stationId.isEmpty()) h += row(tr("Station"), s.stationId);
     h += row(tr("Latitude"), QString::fromStdString(units::formatLatitude(s.latitude_rad)));
@@ -390,17 +389,17 @@ void ArchiveBrowser::showSessionText(const report::ReportSession& rs, const QStr
     h += row(tr("State"), state);
     h += row(tr("Source"), s.source);
     h += row(tr("Raw samples"), QString::number(s.sampleCount));
-    QString plan = tr("%1 s at %2 °/s")
-                       .arg(s.plan.duration_s, 0, 'f', 0)
-                       .arg(units::radToDeg(s.plan.tableRate_rad_s), 0, 'f', 1);
+    QString plan =
+        tr("%1 s at %2 °/s").arg(s.plan.duration_s, 0, 'f', 0).arg(units::radToDeg(s.plan.tableRate_rad_s), 0, 'f', 1);
     if (s.plan.reversal) plan += tr(", reversal");
     if (s.plan.wholeTurns) plan += tr(", whole turns");
     if (s.plan.compensation) plan += tr(", compensated");
     h += row(tr("Plan"), plan);
-    h += row(tr("Gyro tilt θ"), QString::fromStdString(units::formatAngle(s.instrument.tilt_rad, units::AngleUnit::Degrees, 4)));
-    h += row(tr("Calibration"), s.calibration.name.isEmpty() ? tr("none")
-                                                             : tr("%1 (SHA-256 %2…)").arg(s.calibration.name,
-                                                                                          s.calibration.sha256.left(12)));
+    h += row(tr("Gyro tilt θ"),
+             QString::fromStdString(units::formatAngle(s.instrument.tilt_rad, units::AngleUnit::Degrees, 4)));
+    h += row(tr("Calibration"), s.calibration.name.isEmpty()
+                                    ? tr("none")
+                                    : tr("%1 (SHA-256 %2…)").arg(s.calibration.name, s.calibration.sha256.left(12)));
     if (!s.turntableIdentity.isEmpty()) h += row(tr("Turntable"), s.turntableIdentity);
     if (!s.boardIdentity.isEmpty()) h += row(tr("Acquisition board"), s.boardIdentity);
     if (!s.notes.isEmpty()) h += row(tr("Notes"), s.notes);
@@ -409,33 +408,38 @@ void ArchiveBrowser::showSessionText(const report::ReportSession& rs, const QStr
     if (rs.results.isEmpty()) {
         h += QStringLiteral("<p>%1</p>").arg(tr("No result.").toHtmlEscaped());
     } else {
-        h += QStringLiteral("<h4>%1</h4><table border='1' cellspacing='0' cellpadding='3'><tr>").arg(tr("Results").toHtmlEscaped());
+        h += QStringLiteral("<h4>%1</h4><table border='1' cellspacing='0' cellpadding='3'><tr>")
+                 .arg(tr("Results").toHtmlEscaped());
         for (const QString& c : {tr("Result"), tr("Azimuth"), tr("σ"), tr("Compensated"), tr("Earth-rate ratio"),
                                  tr("Turns"), tr("Options")})
             h += QStringLiteral("<th>%1</th>").arg(c.toHtmlEscaped());
         h += QStringLiteral("</tr>");
-        const auto cell = [](const QString& text) { return QStringLiteral("<td nowrap>%1</td>").arg(text.toHtmlEscaped()); };
+        const auto cell = [](const QString& text) {
+            return QStringLiteral("<td nowrap>%1</td>").arg(text.toHtmlEscaped());
+        };
         for (int i = static_cast<int>(rs.results.size()) - 1; i >= 0; --i) {  // newest first
             const archive::ResultRecord& r = rs.results[i];
             const QJsonObject o = QJsonDocument::fromJson(r.optionsJson.toUtf8()).object();
             QStringList parts;
             if (o.value(QLatin1String("whole_turns")).toBool()) parts << tr("whole turns");
             if (o.value(QLatin1String("drift_term")).toBool()) parts << tr("drift");
-            if (o.contains(QLatin1String("bias_term")) && !o.value(QLatin1String("bias_term")).toBool()) parts << tr("no bias term");
+            if (o.contains(QLatin1String("bias_term")) && !o.value(QLatin1String("bias_term")).toBool())
+                parts << tr("no bias term");
             if (!o.value(QLatin1String("calibration")).toString().isEmpty())
                 parts << o.value(QLatin1String("calibration")).toString();
             h += QStringLiteral("<tr>");
             // Id and label, the time below them in small print.
             h += QStringLiteral("<td nowrap>%1<br><small>%2</small></td>")
-                     .arg(QStringLiteral("%1 %2").arg(r.id).arg(r.label).toHtmlEscaped(), localTime(r.createdUtc).toHtmlEscaped());
+                     .arg(QStringLiteral("%1 %2").arg(r.id).arg(r.label).toHtmlEscaped(),
+                          localTime(r.createdUtc).toHtmlEscaped());
             h += cell(op::azimuthText(r.azimuth_rad, unit_));
             h += cell(small(r.sigma_rad));
             if (r.uncompensatedAzimuth_rad)
                 h += QStringLiteral("<td nowrap>%1<br><small>%2</small></td>")
-                         .arg(tr("yes").toHtmlEscaped(),
-                              tr("uncompensated %1").arg(op::azimuthText(*r.uncompensatedAzimuth_rad, unit_)).toHtmlEscaped());
-            else
-                h += cell(r.compensated ? tr("yes") : tr("no"));
+                         .arg(tr("yes").toHtmlEscaped(), tr("uncompensated %1")
+                                                             .arg(op::azimuthText(*r.uncompensatedAzimuth_rad, unit_))
+                                                             .toHtmlEscaped());
+            else h += cell(r.compensated ? tr("yes") : tr("no"));
             h += cell(QString::number(r.earthRateRatio, 'f', 4));
             h += cell(QString::number(r.turns, 'f', 2));
             h += QStringLiteral("<td>%1</td>").arg(parts.join(QStringLiteral(", ")).toHtmlEscaped());
@@ -514,10 +518,10 @@ void ArchiveBrowser::showRepeatability() {
     if (r.sessions < 2) {
         summary_->setText(error);
     } else {
-        summary_->setText(tr("<b>Repeatability</b> of %n sessions: mean %1, standard deviation %2, spread %3", nullptr,
-                             r.sessions)
-                              .arg(op::azimuthText(r.mean_rad, unit_), op::smallAngleText(r.std_rad, unit_),
-                                   op::smallAngleText(r.spread_rad, unit_)));
+        summary_->setText(
+            tr("<b>Repeatability</b> of %n sessions: mean %1, standard deviation %2, spread %3", nullptr, r.sessions)
+                .arg(op::azimuthText(r.mean_rad, unit_), op::smallAngleText(r.std_rad, unit_),
+                     op::smallAngleText(r.spread_rad, unit_)));
     }
     summary_->show();
 }
@@ -585,10 +589,8 @@ bool ArchiveBrowser::deleteSelected() {
     QStringList errors;
     int deleted = 0;
     for (qint64 id : ids) {
-        if (QString e = archive_->deleteSession(id); !e.isEmpty())
-            errors << e;
-        else
-            ++deleted;
+        if (QString e = archive_->deleteSession(id); !e.isEmpty()) errors << e;
+        else ++deleted;
     }
     table_->clearSelection();
     refresh();

@@ -32,7 +32,7 @@ namespace nf::op {
 class SessionTableModel;
 class SessionDetailLoader;
 struct SessionDetail;
-}
+}  // namespace nf::op
 
 namespace nf::ui {
 
@@ -67,7 +67,17 @@ public:
     report::Repeatability selectionRepeatability(QString* error = nullptr) const;
 
     /// The actions behind the buttons (all with tooltips), e.g. for the lead's menus.
-    enum class Action { Refresh, Reprocess, Delete, ExportPdf, ExportCsv, ExportJson, ExportSamples, ExportRecording, Repeatability };
+    enum class Action {
+        Refresh,
+        Reprocess,
+        Delete,
+        ExportPdf,
+        ExportCsv,
+        ExportJson,
+        ExportSamples,
+        ExportRecording,
+        Repeatability
+    };
     QAction* action(Action which) const;
 
     /// Reprocess the selected session with these options (compensation: the current

@@ -187,7 +187,8 @@ void CalibrationDialog::showError(const QString& message) {
                                     : tr("No calibration is loaded.");
     error_->setText(tr("Not loaded: %1").arg(message) + QLatin1Char('\n') + kept);
     error_->show();
-    if (messageBoxes_) QMessageBox::warning(this, tr("Calibration not loaded"), message + QStringLiteral("\n\n") + kept);
+    if (messageBoxes_)
+        QMessageBox::warning(this, tr("Calibration not loaded"), message + QStringLiteral("\n\n") + kept);
 }
 
 QString CalibrationDialog::siteText() const {
@@ -225,8 +226,8 @@ void CalibrationDialog::showCandidate() {
         x.push_back(p.x());
         y.push_back(p.y());
     }
-    curvePlot_->setPoints(pointsSeries_,
-                          decimateMinMax(x.data(), y.data(), x.size(), 0.0, 360.0, std::max(1, curvePlot_->plotWidth())));
+    curvePlot_->setPoints(
+        pointsSeries_, decimateMinMax(x.data(), y.data(), x.size(), 0.0, 360.0, std::max(1, curvePlot_->plotWidth())));
 
     // Fig. 2: the bias at this site if the calibration were not applied.
     QStringList lines;
@@ -240,20 +241,23 @@ void CalibrationDialog::showCandidate() {
                      .arg(number(nf::units::radToArcsec(c.fit->rmsResidual_rad), 4),
                           number(nf::units::radToArcsec(c.fit->maxResidual_rad), 4));
         lines << tr("<b>a0:</b> %1\u2033")
-                     .arg(withSigma(nf::units::radToArcsec(c.cal.series.a0()), nf::units::radToArcsec(c.fit->a0StdError_rad)));
+                     .arg(withSigma(nf::units::radToArcsec(c.cal.series.a0()),
+                                    nf::units::radToArcsec(c.fit->a0StdError_rad)));
     } else {
         lines << tr("<b>Source:</b> JSON calibration file");
         lines << tr("<b>a0:</b> %1\u2033").arg(number(nf::units::radToArcsec(c.cal.series.a0()), 4));
     }
     nf::op::BiasPrediction bias;
-    const QString why = nf::op::predictBias(c.cal.series, latitude_rad_, tilt_rad_, tableRate_rad_s_,
-                                            nf::op::BiasUnit::Degrees, bias);
+    const QString why =
+        nf::op::predictBias(c.cal.series, latitude_rad_, tilt_rad_, tableRate_rad_s_, nf::op::BiasUnit::Degrees, bias);
     if (why.isEmpty()) {
         const double maxBias = bias.maxBias_rad;
         const bool arcsec = maxBias < kArcsecPlotBelow_rad;
         if (arcsec)
-            nf::op::predictBias(c.cal.series, latitude_rad_, tilt_rad_, tableRate_rad_s_, nf::op::BiasUnit::Arcsec, bias);
-        biasPlot_->setAxisTitles(tr("Azimuth (\u00b0)"), arcsec ? tr("Predicted bias (\u2033)") : tr("Predicted bias (\u00b0)"));
+            nf::op::predictBias(c.cal.series, latitude_rad_, tilt_rad_, tableRate_rad_s_, nf::op::BiasUnit::Arcsec,
+                                bias);
+        biasPlot_->setAxisTitles(tr("Azimuth (\u00b0)"),
+                                 arcsec ? tr("Predicted bias (\u2033)") : tr("Predicted bias (\u00b0)"));
         biasPlot_->setPoints(biasSeries_, bias.curve);
         lines << tr("<b>Largest predicted azimuth bias without compensation:</b> %1 (%2\u2033) at %3")
                      .arg(fromStd(nf::units::formatAngle(maxBias, nf::units::AngleUnit::Degrees, 3)),
@@ -284,16 +288,17 @@ void CalibrationDialog::retranslate() {
     fileLabel_->setText(tr("&File:"));
     path_->setPlaceholderText(tr("No file chosen"));
     browse_->setText(tr("&Browse\u2026"));
-    browse_->setToolTip(tr("Choose a calibration file (JSON) or a measured error curve (CSV: angle in degrees, "
-                           "error in arcsec)"));
+    browse_->setToolTip(
+        tr("Choose a calibration file (JSON) or a measured error curve (CSV: angle in degrees, "
+           "error in arcsec)"));
     orderLabel_->setText(tr("CSV fit &order:"));
     order_->setToolTip(tr("Number of harmonics fitted to a CSV error curve (the paper's turntable needs 5)"));
     curvePlot_->setTitle(tr("Angle-measurement error f(\u03b1)"));
     curvePlot_->setAxisTitles(tr("Table angle \u03b1 (\u00b0)"), tr("Error (\u2033)"));
     biasPlot_->setTitle(tr("Predicted azimuth bias at this site"));
     biasPlot_->setAxisTitles(tr("Azimuth (\u00b0)"), tr("Predicted bias (\u00b0)"));
-    harmonics_->setHorizontalHeaderLabels({tr("k"), tr("sin (\u2033)"), tr("cos (\u2033)"), tr("Amplitude (\u2033)"),
-                                           tr("Phase (\u00b0)")});
+    harmonics_->setHorizontalHeaderLabels(
+        {tr("k"), tr("sin (\u2033)"), tr("cos (\u2033)"), tr("Amplitude (\u2033)"), tr("Phase (\u00b0)")});
     okButton()->setText(tr("Use this calibration"));
     buttons_->button(QDialogButtonBox::Cancel)->setText(tr("Cancel"));
     showCandidate();

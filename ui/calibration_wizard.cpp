@@ -84,8 +84,9 @@ CalibrationWizard::~CalibrationWizard() = default;
 QWizardPage* CalibrationWizard::buildParameters() {
     auto* page = new QWizardPage(this);
     page->setTitle(tr("Calibration parameters"));
-    page->setSubTitle(tr("The table turns whole turns clockwise, then counter-clockwise; the gyro measures the "
-                         "encoder's periodic error. Keep the instrument still and level."));
+    page->setSubTitle(
+        tr("The table turns whole turns clockwise, then counter-clockwise; the gyro measures the "
+           "encoder's periodic error. Keep the instrument still and level."));
     // Starting the procedure commits: there is no going back to change it mid-run.
     page->setCommitPage(true);
     auto* form = new QFormLayout(page);
@@ -113,8 +114,9 @@ QWizardPage* CalibrationWizard::buildParameters() {
     biasLimit_->setDecimals(1);
     biasLimit_->setValue(defaultBiasLimitArcsec());
     biasLimit_->setSuffix(tr(" ″"));
-    biasLimit_->setToolTip(tr("Warn when the first harmonic's standard error would leave more azimuth bias than this "
-                              "(1σ) on a north-finding session"));
+    biasLimit_->setToolTip(
+        tr("Warn when the first harmonic's standard error would leave more azimuth bias than this "
+           "(1σ) on a north-finding session"));
     form->addRow(tr("Bias limit:"), biasLimit_);
     turntableName_ = new QLineEdit(station_.turntableIdentity(), page);
     form->addRow(tr("Turntable name:"), turntableName_);
@@ -124,7 +126,8 @@ QWizardPage* CalibrationWizard::buildParameters() {
     useRecommendation_ = new QPushButton(tr("Use the recommendation"), page);
     connect(useRecommendation_, &QPushButton::clicked, this, [this] {
         if (recommended_s_ > 0)
-            turns_->setValue(static_cast<int>(std::ceil(recommended_s_ * units::degToRad(rate_->value()) / kTwoPi - 1e-9)));
+            turns_->setValue(
+                static_cast<int>(std::ceil(recommended_s_ * units::degToRad(rate_->value()) / kTwoPi - 1e-9)));
     });
     form->addRow(recommendation_);
     form->addRow(QString(), useRecommendation_);
@@ -224,8 +227,9 @@ QWizardPage* CalibrationWizard::buildSave() {
     page->setParent(this);
     page->complete = [this] { return !path_->text().trimmed().isEmpty(); };
     page->setTitle(tr("Save the calibration"));
-    page->setSubTitle(tr("The file carries the harmonics with their standard errors, the procedure and the archive "
-                         "sessions of both runs."));
+    page->setSubTitle(
+        tr("The file carries the harmonics with their standard errors, the procedure and the archive "
+           "sessions of both runs."));
     page->setFinalPage(true);
     auto* layout = new QVBoxLayout(page);
     auto* row = new QHBoxLayout;
@@ -258,8 +262,8 @@ double CalibrationWizard::defaultBiasLimitArcsec() const {
     // adds 12 % to that sigma in quadrature, and the run lasts twice that session per
     // direction (20 min for 10-min sessions with the default 0.003 deg/sqrt(h) gyro). A fixed
     // 10" asked that gyro for 30 hours per direction.
-    const double sigma = op::expectedSigma(station_.instrumentProfile(), context_.site.latitude_rad,
-                                           context_.sessionDuration_s);
+    const double sigma =
+        op::expectedSigma(station_.instrumentProfile(), context_.site.latitude_rad, context_.sessionDuration_s);
     constexpr double kFallbackArcsec = 10.0;  // a profile without a noise figure
     return std::isfinite(sigma) && sigma > 0 ? std::clamp(0.5 * units::radToArcsec(sigma), 0.1, 3600.0)
                                              : kFallbackArcsec;
@@ -340,7 +344,11 @@ void CalibrationWizard::onState(session::CalibrationState state, const QString& 
 
 void CalibrationWizard::onProgress(int run, double done, double planned) {
     const QString direction = run == 0 ? tr("first direction") : tr("second direction");
-    runProgress_->setText(tr("Run %1 of 2 (%2): %3 of %4 turns").arg(run + 1).arg(direction).arg(done, 0, 'f', 2).arg(planned, 0, 'f', 0));
+    runProgress_->setText(tr("Run %1 of 2 (%2): %3 of %4 turns")
+                              .arg(run + 1)
+                              .arg(direction)
+                              .arg(done, 0, 'f', 2)
+                              .arg(planned, 0, 'f', 0));
     if (planned > 0) progress_->setValue(static_cast<int>(std::lround(500.0 * (run + std::min(1.0, done / planned)))));
 }
 
@@ -355,8 +363,8 @@ void CalibrationWizard::onFinished(const op::CalibrationRunResult& r) {
     } else if (r.outcome.state == S::Done) {
         state_->setText(tr("No calibration: %1").arg(QString::fromStdString(r.outcome.fit.problem)));
     } else {
-        state_->setText(tr("%1: %2. The recorded runs are kept in the archive.")
-                            .arg(stateText(r.outcome.state), r.outcome.reason));
+        state_->setText(
+            tr("%1: %2. The recorded runs are kept in the archive.").arg(stateText(r.outcome.state), r.outcome.reason));
     }
     if (QWizardPage* p = page(RunningPage)) emit p->completeChanged();
 }
@@ -384,7 +392,8 @@ void CalibrationWizard::showResult() {
         for (std::size_t i = 0; i < r.comparison->angle_rad.size(); ++i)
             difference << QPointF(units::radToDeg(r.comparison->angle_rad[i]), arcsec(r.comparison->difference_rad[i]));
     residualPlot_->setPoints(1, difference);
-    residualPlot_->setTitle(r.comparison ? tr("Residuals, and the difference from the loaded calibration") : tr("Residuals"));
+    residualPlot_->setTitle(r.comparison ? tr("Residuals, and the difference from the loaded calibration")
+                                         : tr("Residuals"));
 
     harmonics_->setRowCount(static_cast<int>(fit.harmonics.size()));
     for (int row = 0; row < static_cast<int>(fit.harmonics.size()); ++row) {
@@ -448,9 +457,11 @@ QString CalibrationWizard::saveTo(const QString& path) {
 }
 
 void CalibrationWizard::browse() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save calibration"), path_->text(),
-                                                      tr("Calibration files (*.json)"));
-    if (!path.isEmpty()) path_->setText(path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive) ? path : path + QStringLiteral(".json"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save calibration"), path_->text(), tr("Calibration files (*.json)"));
+    if (!path.isEmpty())
+        path_->setText(path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive) ? path
+                                                                                   : path + QStringLiteral(".json"));
 }
 
 void CalibrationWizard::accept() {

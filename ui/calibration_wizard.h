@@ -31,8 +31,8 @@ namespace nf::ui {
 class TimePlot;
 
 struct CalibrationWizardContext {
-    Site site;                                 ///< the session panel's site and latitude
-    std::optional<HarmonicSeries> loaded;      ///< the calibration loaded now (for the comparison)
+    Site site;                             ///< the session panel's site and latitude
+    std::optional<HarmonicSeries> loaded;  ///< the calibration loaded now (for the comparison)
     QString loadedName;
     /// The north-finding session the calibration serves (the session panel's duration): the
     /// default bias limit is half that session's expected sigma.

@@ -27,9 +27,7 @@ QComboBox* baudBox(QWidget* parent) {
     return c;
 }
 
-void setPortText(QComboBox* box, const QString& text) {
-    box->setCurrentText(text);
-}
+void setPortText(QComboBox* box, const QString& text) { box->setCurrentText(text); }
 
 }  // namespace
 
@@ -80,7 +78,9 @@ ConnectionDialog::ConnectionDialog(QWidget* parent) : QDialog(parent) {
     arw_->setDecimals(5);
     arw_->setSingleStep(0.0001);
     arw_->setSuffix(QStringLiteral(" °/√h"));
-    encoderError_ = new QCheckBox(tr("The paper's turntable (eq. 12 angle error, up to about 1° of azimuth bias uncompensated); loads its calibration and compensates"), simBox_);
+    encoderError_ = new QCheckBox(tr("The paper's turntable (eq. 12 angle error, up to about 1° of azimuth bias "
+                                     "uncompensated); loads its calibration and compensates"),
+                                  simBox_);
     encoderError_->setObjectName(QStringLiteral("simEncoderError"));
     timeScale_ = new QComboBox(simBox_);
     timeScale_->setObjectName(QStringLiteral("simTimeScale"));

@@ -92,19 +92,17 @@ void rememberExportFolder(const QString& filePath) {
 
 QString suggestedExportName(ExportKind kind, const QList<qint64>& ids) {
     QString stem;
-    if (kind == ExportKind::SamplesCsv && ids.size() == 1)
-        stem = QStringLiteral("session-%1-samples").arg(ids.first());
-    else if (ids.size() == 1)
-        stem = QStringLiteral("session-%1").arg(ids.first());
-    else
-        stem = QStringLiteral("sessions-%1").arg(ids.size());
+    if (kind == ExportKind::SamplesCsv && ids.size() == 1) stem = QStringLiteral("session-%1-samples").arg(ids.first());
+    else if (ids.size() == 1) stem = QStringLiteral("session-%1").arg(ids.first());
+    else stem = QStringLiteral("sessions-%1").arg(ids.size());
     return stem + QLatin1Char('.') + suffixOf(kind);
 }
 
 QString exportProblem(ExportKind kind, const QList<qint64>& ids) {
     if (ids.isEmpty()) return ExportText::tr("Select the sessions to export first.");
     if (oneSessionOnly(kind) && ids.size() != 1)
-        return ExportText::tr("This export takes one session, but %n are selected.", nullptr, static_cast<int>(ids.size()));
+        return ExportText::tr("This export takes one session, but %n are selected.", nullptr,
+                              static_cast<int>(ids.size()));
     return {};
 }
 

@@ -36,7 +36,8 @@ QString suggestedExportName(ExportKind kind, const QList<qint64>& ids);
 
 /// Write the export to `path` without asking. "" or an error naming the file or session.
 /// A PDF is made with its plots recomputed from the raw samples.
-[[nodiscard]] QString writeExport(archive::Archive& archive, const QList<qint64>& ids, ExportKind kind, const QString& path);
+[[nodiscard]] QString writeExport(archive::Archive& archive, const QList<qint64>& ids, ExportKind kind,
+                                  const QString& path);
 
 /// Ask for the file (unless `path` is given), write it, show any error in a message box.
 /// Returns the path written, or "" when cancelled or failed.

@@ -36,7 +36,8 @@ void collect(const QList<QAction*>& actions, QStringList& out) {
 }  // namespace
 
 QStringList manualCandidates() {
-    return {QDir(QCoreApplication::applicationDirPath()).absoluteFilePath(QStringLiteral("../share/doc/northfinder/manual.md")),
+    return {QDir(QCoreApplication::applicationDirPath())
+                .absoluteFilePath(QStringLiteral("../share/doc/northfinder/manual.md")),
             QStringLiteral(NF_SOURCE_DIR "/docs/manual.md")};
 }
 

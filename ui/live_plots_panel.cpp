@@ -54,10 +54,8 @@ LivePlotsPanel::LivePlotsPanel(QWidget* parent) : QWidget(parent) {
         QColor color;
     };
     const Spec specs[kPlotCount] = {
-        {tr("gyro"), QColor(31, 119, 180)},
-        {tr("encoder"), QColor(44, 160, 44)},
-        {tr("encoder"), QColor(255, 127, 14)},
-        {tr("residual"), QColor(148, 103, 189)},
+        {tr("gyro"), QColor(31, 119, 180)},    {tr("encoder"), QColor(44, 160, 44)},
+        {tr("encoder"), QColor(255, 127, 14)}, {tr("residual"), QColor(148, 103, 189)},
         {tr("azimuth"), QColor(214, 39, 40)},
     };
     for (int i = 0; i < kPlotCount; ++i) {
@@ -110,8 +108,11 @@ LivePlotsPanel::~LivePlotsPanel() = default;
 // Titles, legends and buttons, again on a language change (live switching).
 void LivePlotsPanel::retranslate() {
     const std::pair<QString, QString> titles[kPlotCount] = {
-        {tr("Gyro rate"), tr("°/s")},  {tr("Table angle"), tr("°")}, {tr("Table rate"), tr("°/s")},
-        {tr("Residual"), tr("°/h")}, {tr("Azimuth convergence"), convergenceUnitText()},
+        {tr("Gyro rate"), tr("°/s")},
+        {tr("Table angle"), tr("°")},
+        {tr("Table rate"), tr("°/s")},
+        {tr("Residual"), tr("°/h")},
+        {tr("Azimuth convergence"), convergenceUnitText()},
     };
     const QString names[kPlotCount] = {tr("gyro"), tr("encoder"), tr("encoder"), tr("residual"), tr("azimuth")};
     for (int i = 0; i < kPlotCount; ++i) {
@@ -166,10 +167,8 @@ void LivePlotsPanel::setSource(const op::LiveSignals* source) {
         pauseButton_->setChecked(false);
         emit pausedChanged(false);
     }
-    if (source_)
-        refreshNow();
-    else
-        showFrame(op::LiveFrame{});  // nothing to show: empty plots, not the last session's
+    if (source_) refreshNow();
+    else showFrame(op::LiveFrame{});  // nothing to show: empty plots, not the last session's
 }
 
 void LivePlotsPanel::start() { timer_.start(); }
@@ -275,7 +274,8 @@ void LivePlotsPanel::showConvergence(const op::ConvergenceView& view) {
     const double half = std::max(4.0 * view.sigma.back() * f, kMinConvergenceHalf_deg / kRadToDeg * f);
     const double shownHalf = 0.5 * (convYMax_ - convYMin_);
     const double shownMid = 0.5 * (convYMax_ + convYMin_);
-    if (!(shownHalf > 0.0) || std::abs(latest - shownMid) > 0.5 * shownHalf || std::abs(half / shownHalf - 1.0) > 0.25) {
+    if (!(shownHalf > 0.0) || std::abs(latest - shownMid) > 0.5 * shownHalf ||
+        std::abs(half / shownHalf - 1.0) > 0.25) {
         convYMin_ = latest - half;
         convYMax_ = latest + half;
         p->setYRange(convYMin_, convYMax_);

@@ -44,11 +44,13 @@ namespace nf::ui {
 namespace {
 
 QString findButtonStyle(bool running) {
-    return running ? QStringLiteral("QPushButton { background: #c62828; color: white; font-size: 20px; font-weight: bold;"
-                                    " padding: 14px; border-radius: 6px; }")
-                   : QStringLiteral("QPushButton { background: #1565c0; color: white; font-size: 20px; font-weight: bold;"
-                                    " padding: 14px; border-radius: 6px; }"
-                                    " QPushButton:disabled { background: #90a4ae; }");
+    return running ? QStringLiteral(
+                         "QPushButton { background: #c62828; color: white; font-size: 20px; font-weight: bold;"
+                         " padding: 14px; border-radius: 6px; }")
+                   : QStringLiteral(
+                         "QPushButton { background: #1565c0; color: white; font-size: 20px; font-weight: bold;"
+                         " padding: 14px; border-radius: 6px; }"
+                         " QPushButton:disabled { background: #90a4ae; }");
 }
 
 }  // namespace
@@ -265,7 +267,8 @@ void MainWindow::retranslate() {
     abortAction_->setToolTip(tr("Stop the table and end the session; its data are kept (Esc)"));
     viewMenu_->setTitle(tr("&View"));
     unitMenu_->setTitle(tr("Azimuth &unit"));
-    for (QAction* a : unitGroup_->actions()) a->setText(angleUnitLabel(static_cast<units::AngleUnit>(a->data().toInt())));
+    for (QAction* a : unitGroup_->actions())
+        a->setText(angleUnitLabel(static_cast<units::AngleUnit>(a->data().toInt())));
     archiveAction_->setText(tr("&Archive"));
     archiveAction_->setToolTip(tr("Show or hide the archive of sessions (Ctrl+Shift+A)"));
     pauseAction_->setText(tr("&Pause plots"));
@@ -284,7 +287,8 @@ void MainWindow::retranslate() {
     // Texts made from the last session in the language of that time: made again.
     if (const std::optional<session::SessionOutcome>& o = station_->lastOutcome(); o && !station_->isRunning()) {
         const session::SessionPlan& plan = station_->currentPlan();
-        resultPanel_->showOutcome(*o, op::qualityChecks(*o, station_->meanTilt(), plan.site.latitude_rad, plan.quality, plan.calibration));
+        resultPanel_->showOutcome(
+            *o, op::qualityChecks(*o, station_->meanTilt(), plan.site.latitude_rad, plan.quality, plan.calibration));
         progress_->setFormat(stateLabel(o->state));
         onSessionState(sessionState_, stateDetail_);
     }
@@ -446,9 +450,7 @@ void MainWindow::onLinkState(op::LinkState state, const QString& detail) {
     QString text;
     const char* color = "#9e9e9e";
     switch (state) {
-    case op::LinkState::Disconnected:
-        text = tr("Disconnected");
-        break;
+    case op::LinkState::Disconnected: text = tr("Disconnected"); break;
     case op::LinkState::Connecting:
         text = tr("Connecting…");
         color = "#f9a825";
@@ -492,10 +494,8 @@ void MainWindow::onProgress(double acquired, double remaining) {
     const double total = acquired + remaining;
     progress_->setValue(total > 0 ? static_cast<int>(1000.0 * acquired / total) : 0);
     const int left = static_cast<int>(std::ceil(remaining));
-    progress_->setFormat(tr("%1 — %2:%3 left")
-                             .arg(stateLabel(sessionState_))
-                             .arg(left / 60)
-                             .arg(left % 60, 2, 10, QLatin1Char('0')));
+    progress_->setFormat(
+        tr("%1 — %2:%3 left").arg(stateLabel(sessionState_)).arg(left / 60).arg(left % 60, 2, 10, QLatin1Char('0')));
 }
 
 void MainWindow::onFinished(const session::SessionOutcome& o, qint64 archiveId) {
@@ -503,7 +503,8 @@ void MainWindow::onFinished(const session::SessionOutcome& o, qint64 archiveId) 
     plots_->refreshNow();
     plots_->stop();
     const session::SessionPlan& plan = station_->currentPlan();
-    resultPanel_->showOutcome(o, op::qualityChecks(o, station_->meanTilt(), plan.site.latitude_rad, plan.quality, plan.calibration));
+    resultPanel_->showOutcome(
+        o, op::qualityChecks(o, station_->meanTilt(), plan.site.latitude_rad, plan.quality, plan.calibration));
     QTimer::singleShot(0, this, &MainWindow::showResultBox);  // once the panel has its new size
     progress_->setValue(o.state == session::SessionState::Done ? 1000 : progress_->value());
     progress_->setFormat(stateLabel(o.state));
@@ -592,8 +593,8 @@ void MainWindow::openErrorBudget() {
     const std::optional<Calibration> cal = op::calibrationOf(calibrationIdentity_);
     const Calibration* loaded = cal && sessionPanel_->compensation() ? &*cal : nullptr;
     const SimulationConfig* sim = station_->simulated() ? &station_->deviceSettings().simulation : nullptr;
-    const ErrorBudgetInputs in = op::budgetInputsFor(site, profile, loaded, sim, sessionPanel_->duration(),
-                                                     sessionPanel_->reversal());
+    const ErrorBudgetInputs in =
+        op::budgetInputsFor(site, profile, loaded, sim, sessionPanel_->duration(), sessionPanel_->reversal());
     QStringList notes;
     notes << (loaded ? tr("Compensated with %1.").arg(calibrationIdentity_.name)
                      : tr("Uncompensated: the encoder's periodic error is %1.")
@@ -641,7 +642,8 @@ void MainWindow::exportLastSession(int kind) {
         showError(tr("Export"), tr("There is no session to export yet: run one, or select sessions in the archive."));
         return;
     }
-    static const ExportKind kinds[] = {ExportKind::Pdf, ExportKind::SessionsCsv, ExportKind::Json, ExportKind::SamplesCsv};
+    static const ExportKind kinds[] = {ExportKind::Pdf, ExportKind::SessionsCsv, ExportKind::Json,
+                                       ExportKind::SamplesCsv};
     if (kind < 0 || kind > 3) return;
     exportSessions(this, *station_->archive(), ids, kinds[kind]);
 }
@@ -678,7 +680,8 @@ void MainWindow::loadSettings() {
 
 void MainWindow::saveSettings() {
     op::DeviceChoice d = settings_->devices();
-    d.backend = connection_.simulator ? devices::DeviceSettings::Backend::Simulated : devices::DeviceSettings::Backend::Serial;
+    d.backend =
+        connection_.simulator ? devices::DeviceSettings::Backend::Simulated : devices::DeviceSettings::Backend::Serial;
     d.turntablePort = connection_.turntablePort;
     d.turntableBaud = connection_.turntableBaud;
     d.gyroPort = connection_.gyroPort;

@@ -27,7 +27,7 @@ class QMessageBox;
 namespace nf::op {
 class AppSettings;
 struct LoadedCalibration;
-}
+}  // namespace nf::op
 
 namespace nf::ui {
 
@@ -144,8 +144,8 @@ private:
           *helpMenu_ = nullptr, *exportMenu_ = nullptr;
     QAction *connectAction_ = nullptr, *disconnectAction_ = nullptr, *calibrationAction_ = nullptr,
             *settingsAction_ = nullptr, *quitAction_ = nullptr, *findAction_ = nullptr, *abortAction_ = nullptr,
-            *archiveAction_ = nullptr, *aboutAction_ = nullptr, *pauseAction_ = nullptr,
-            *manualAction_ = nullptr, *shortcutsAction_ = nullptr;
+            *archiveAction_ = nullptr, *aboutAction_ = nullptr, *pauseAction_ = nullptr, *manualAction_ = nullptr,
+            *shortcutsAction_ = nullptr;
     QMenu* toolsMenu_ = nullptr;
     QAction *calibrateAction_ = nullptr, *budgetAction_ = nullptr;
     QList<QAction*> exportActions_;

@@ -21,9 +21,10 @@ ReprocessDialog::ReprocessDialog(const QString& sessionLabel, const QString& cal
     layout->addWidget(intro);
 
     const bool haveCalibration = !calibrationName.isEmpty();
-    compensate_ = new QCheckBox(haveCalibration ? tr("Compensate the encoder with the current calibration (%1)").arg(calibrationName)
-                                                : tr("Compensate the encoder (no calibration is loaded)"),
-                                this);
+    compensate_ = new QCheckBox(
+        haveCalibration ? tr("Compensate the encoder with the current calibration (%1)").arg(calibrationName)
+                        : tr("Compensate the encoder (no calibration is loaded)"),
+        this);
     compensate_->setObjectName(QStringLiteral("reprocessCompensation"));
     compensate_->setEnabled(haveCalibration);
     compensate_->setChecked(haveCalibration && initialCompensation);
@@ -36,13 +37,15 @@ ReprocessDialog::ReprocessDialog(const QString& sessionLabel, const QString& cal
     drift_ = new QCheckBox(tr("Fit a linear gyro drift"), this);
     drift_->setObjectName(QStringLiteral("reprocessDrift"));
     drift_->setChecked(initial.driftTerm);
-    drift_->setToolTip(tr("Add a bias-drift column to the fit (for long sessions with a drifting gyro); "
-                          "costs some precision."));
+    drift_->setToolTip(
+        tr("Add a bias-drift column to the fit (for long sessions with a drifting gyro); "
+           "costs some precision."));
     bias_ = new QCheckBox(tr("Fit a constant gyro bias"), this);
     bias_->setObjectName(QStringLiteral("reprocessBias"));
     bias_->setChecked(initial.biasTerm);
-    bias_->setToolTip(tr("The constant column absorbs gyro bias, scale-factor and tilt errors. Leave it on unless "
-                         "you know why not."));
+    bias_->setToolTip(
+        tr("The constant column absorbs gyro bias, scale-factor and tilt errors. Leave it on unless "
+           "you know why not."));
     layout->addWidget(compensate_);
     layout->addWidget(wholeTurns_);
     layout->addWidget(drift_);

@@ -19,8 +19,9 @@ QString lightStyle(op::QaLevel level) {
     if (level == op::QaLevel::Good) color = "#2e7d32";
     if (level == op::QaLevel::Warning) color = "#f9a825";
     if (level == op::QaLevel::Bad) color = "#c62828";
-    return QStringLiteral("background-color: %1; border-radius: 7px; min-width: 14px; max-width: 14px; "
-                          "min-height: 14px; max-height: 14px;")
+    return QStringLiteral(
+               "background-color: %1; border-radius: 7px; min-width: 14px; max-width: 14px; "
+               "min-height: 14px; max-height: 14px;")
         .arg(QLatin1String(color));
 }
 
@@ -127,9 +128,10 @@ void ResultPanel::render() {
     azimuth_->setStyleSheet(partial || (live_ && !outcome_) ? QStringLiteral("color: #757575;") : QString());
     if (r && r->valid) {
         azimuth_->setText(op::azimuthText(r->azimuth_rad, unit_));
-        sigma_->setText(partial ? tr("± %1 (1σ) — incomplete session, not a valid result")
-                                      .arg(op::smallAngleText(r->sigma_rad, unit_))
-                                : tr("± %1 (1σ)").arg(op::smallAngleText(r->sigma_rad, unit_)));
+        sigma_->setText(
+            partial
+                ? tr("± %1 (1σ) — incomplete session, not a valid result").arg(op::smallAngleText(r->sigma_rad, unit_))
+                : tr("± %1 (1σ)").arg(op::smallAngleText(r->sigma_rad, unit_)));
     } else {
         azimuth_->setText(QStringLiteral("—"));
         sigma_->setText(QString());
@@ -149,11 +151,10 @@ void ResultPanel::render() {
                                  .arg(outcome_->result.turns, 0, 'f', 1)
                                  .arg(outcome_->acquired_s, 0, 'f', 0)
                                  .arg(outcome_->compensated ? tr(", compensated") : QString()));
-        else
-            status_->setText(tr("%1: %2").arg(state, outcome_->reason));
+        else status_->setText(tr("%1: %2").arg(state, outcome_->reason));
         // A result the quality gate refused, or a failed session, is red: not to be used.
         status_->setStyleSheet(outcome_->state == session::SessionState::Failed ? QStringLiteral("color: #c62828;")
-                                                                                 : QString());
+                                                                                : QString());
     } else if (live_) {
         status_->setStyleSheet(QString());
         status_->setText(tr("Provisional (still acquiring): %1 turns so far").arg(live_->turns, 0, 'f', 1));
@@ -165,11 +166,10 @@ void ResultPanel::render() {
     for (int i = 0; i < kChecks; ++i) {
         const bool have = i < checks_.size();
         const op::QaCheck c = have ? checks_[i] : op::QaCheck{};
-        static const char* defaults[kChecks] = {QT_TR_NOOP("Earth rate"),      QT_TR_NOOP("Residuals"),
-                                                QT_TR_NOOP("Sigma"),           QT_TR_NOOP("Implausible data"),
-                                                QT_TR_NOOP("Dropped samples"), QT_TR_NOOP("Table rate"),
-                                                QT_TR_NOOP("Level tilt"),      QT_TR_NOOP("Turntable error"),
-                                                QT_TR_NOOP("Encoder harmonics")};
+        static const char* defaults[kChecks] = {
+            QT_TR_NOOP("Earth rate"),       QT_TR_NOOP("Residuals"),       QT_TR_NOOP("Sigma"),
+            QT_TR_NOOP("Implausible data"), QT_TR_NOOP("Dropped samples"), QT_TR_NOOP("Table rate"),
+            QT_TR_NOOP("Level tilt"),       QT_TR_NOOP("Turntable error"), QT_TR_NOOP("Encoder harmonics")};
         lights_[i]->setStyleSheet(lightStyle(have ? c.level : op::QaLevel::Unknown));
         qaNames_[i]->setText(have ? c.title : tr(defaults[i]));
         qaValues_[i]->setText(have ? c.value : QString());

@@ -128,13 +128,14 @@ SessionPanel::SessionPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void SessionPanel::retranslate() {
-    const QStringList names = {tr("Site:"), tr("Latitude:"), tr("Duration:"), tr("Expected 1σ:"), tr("Table rate:"),
-                               tr("Station:"), tr("Operator:"), tr("Notes:")};
+    const QStringList names = {tr("Site:"),       tr("Latitude:"), tr("Duration:"), tr("Expected 1σ:"),
+                               tr("Table rate:"), tr("Station:"),  tr("Operator:"), tr("Notes:")};
     for (int i = 0; i < labels_.size() && i < names.size(); ++i) labels_[i]->setText(names[i]);
     site_->setPlaceholderText(tr("site name"));
     latitude_->setPlaceholderText(tr("e.g. 30.5 or 30°30'00\"N"));
-    latitude_->setToolTip(tr("Geodetic latitude of the site: decimal degrees or degrees, minutes, seconds; "
-                             "N/S or a sign."));
+    latitude_->setToolTip(
+        tr("Geodetic latitude of the site: decimal degrees or degrees, minutes, seconds; "
+           "N/S or a sign."));
     const QList<double> presets = op::durationPresets();
     for (int i = 0; i < presets.size(); ++i)
         durationPreset_->setItemText(i, tr("%1 min").arg(presets[i] / 60.0, 0, 'f', 0));
@@ -143,11 +144,13 @@ void SessionPanel::retranslate() {
     customMinutes_->setSuffix(tr(" min"));
     rate_->setToolTip(tr("Turntable rate during acquisition (the paper uses 10 °/s)."));
     reversal_->setText(tr("Reversal (half the time each way, combined)"));
-    reversal_->setToolTip(tr("Turn one way, then the other, and combine: cancels the encoder's first harmonic "
-                             "and a gyro/encoder latency without any calibration."));
+    reversal_->setToolTip(
+        tr("Turn one way, then the other, and combine: cancels the encoder's first harmonic "
+           "and a gyro/encoder latency without any calibration."));
     compensation_->setText(tr("Compensate the turntable angle error"));
-    compensation_->setToolTip(tr("Remove the loaded calibration's periodic angle error f(α) from the encoder "
-                                 "angles. Both results are shown."));
+    compensation_->setToolTip(
+        tr("Remove the loaded calibration's periodic angle error f(α) from the encoder "
+           "angles. Both results are shown."));
     station_->setPlaceholderText(tr("station or mark id (optional)"));
     operator_->setPlaceholderText(tr("your name (optional)"));
     calibrationLabel_->setText(calibrationName_.isEmpty() ? tr("No calibration loaded (File ▸ Load calibration)")
@@ -193,8 +196,8 @@ void SessionPanel::setReversal(bool on) { reversal_->setChecked(on); }
 void SessionPanel::setCompensation(bool on) { compensation_->setChecked(on && !calibration_.empty()); }
 
 void SessionPanel::setRunning(bool running) {
-    for (QWidget* w : std::initializer_list<QWidget*>{site_, latitude_, durationPreset_, customMinutes_, rate_, reversal_,
-                                                      station_, operator_, notes_})
+    for (QWidget* w : std::initializer_list<QWidget*>{site_, latitude_, durationPreset_, customMinutes_, rate_,
+                                                      reversal_, station_, operator_, notes_})
         w->setEnabled(!running);
     compensation_->setEnabled(!running && !calibration_.empty());
 }
@@ -238,8 +241,7 @@ void SessionPanel::updateExpected() {
                                .arg(units::radPerSqrtSecToDegPerSqrtHour(instrument_.arw_rad_sqrt_s), 0, 'g', 3));
     else if (!(instrument_.arw_rad_sqrt_s > 0))
         expected_->setText(tr("unknown: set the gyro's ARW in Settings ▸ Instrument"));
-    else
-        expected_->setText(tr("enter the latitude"));
+    else expected_->setText(tr("enter the latitude"));
 }
 
 QString SessionPanel::buildPlan(session::SessionPlan& out) const {
@@ -250,7 +252,8 @@ QString SessionPanel::buildPlan(session::SessionPlan& out) const {
     const units::ParseResult lat = units::parseLatitude(latText);
     if (!lat.ok()) return tr("Latitude: %1").arg(QString::fromStdString(lat.error));
     if (std::abs(lat.value) >= units::degToRad(89.0))
-        return tr("Latitude: north finding needs |latitude| below 89° (the horizontal Earth rate vanishes at the poles)");
+        return tr(
+            "Latitude: north finding needs |latitude| below 89° (the horizontal Earth rate vanishes at the poles)");
     p.site.latitude_rad = lat.value;
     p.duration_s = duration();
     p.tableRate_rad_s = tableRate();

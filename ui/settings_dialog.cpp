@@ -317,7 +317,8 @@ void SettingsDialog::revalidate() {
         all = false;
     }
     bool fieldsOk = all;
-    for (Field f : {Field::Tilt, Field::ScaleFactor, Field::Arw, Field::CountsPerTurn, Field::SampleRate, Field::TableRate})
+    for (Field f :
+         {Field::Tilt, Field::ScaleFactor, Field::Arw, Field::CountsPerTurn, Field::SampleRate, Field::TableRate})
         fieldsOk = fieldsOk && errors_.value(f)->text().isEmpty();
     // Only a combination of valid fields can contradict itself (rate / sample rate).
     setError(Field::Instrument, fieldsOk ? fromStd(nf::validate(in)) : QString());
@@ -333,10 +334,10 @@ QString SettingsDialog::firstError() const {
 }
 
 void SettingsDialog::browseArchive() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Archive location"), archive_->text(),
-                                                      tr("Session archive (*.sqlite)") + QStringLiteral(";;") +
-                                                          tr("All files (*)"),
-                                                      nullptr, QFileDialog::DontConfirmOverwrite);
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Archive location"), archive_->text(),
+                                     tr("Session archive (*.sqlite)") + QStringLiteral(";;") + tr("All files (*)"),
+                                     nullptr, QFileDialog::DontConfirmOverwrite);
     if (!path.isEmpty()) archive_->setText(path);
 }
 
@@ -355,8 +356,9 @@ void SettingsDialog::accept() {
     const QString language = language_->currentData().toString();
     // Every value was checked above; a refusal here would be a disagreement between the
     // dialog's checks and the store's, shown rather than swallowed.
-    for (const QString& e : {settings_.setAngleUnit(unit), settings_.setLanguage(language), settings_.setDefaultSite(site),
-                             settings_.setInstrument(in), settings_.setArchivePath(archive_->text().trimmed())}) {
+    for (const QString& e :
+         {settings_.setAngleUnit(unit), settings_.setLanguage(language), settings_.setDefaultSite(site),
+          settings_.setInstrument(in), settings_.setArchivePath(archive_->text().trimmed())}) {
         if (!e.isEmpty()) {
             setError(Field::Instrument, e);
             okButton()->setEnabled(false);
@@ -372,9 +374,10 @@ void SettingsDialog::accept() {
     changes_.language = settings_.language() != oldLanguage;
     changes_.angleUnit = settings_.angleUnit() != oldUnit;
     changes_.site = !(settings_.defaultSite() == oldSite);
-    changes_.instrument = newIn.tilt_rad != oldIn.tilt_rad || newIn.scale_factor_rad != oldIn.scale_factor_rad ||
-                          newIn.arw_rad_sqrt_s != oldIn.arw_rad_sqrt_s || newIn.counts_per_turn != oldIn.counts_per_turn ||
-                          newIn.sample_rate_hz != oldIn.sample_rate_hz || newIn.table_rate_rad_s != oldIn.table_rate_rad_s;
+    changes_.instrument =
+        newIn.tilt_rad != oldIn.tilt_rad || newIn.scale_factor_rad != oldIn.scale_factor_rad ||
+        newIn.arw_rad_sqrt_s != oldIn.arw_rad_sqrt_s || newIn.counts_per_turn != oldIn.counts_per_turn ||
+        newIn.sample_rate_hz != oldIn.sample_rate_hz || newIn.table_rate_rad_s != oldIn.table_rate_rad_s;
     changes_.archivePath = settings_.archivePath() != oldArchive;
     changes_.openGlPlots = settings_.openGlPlots() != oldOpenGl;
     if (changes_.language) emit languageChanged(settings_.language());
@@ -399,16 +402,18 @@ void SettingsDialog::retranslate() {
         language_->setItemText(i, nf::op::languageDisplayName(language_->itemData(i).toString()));
     language_->setToolTip(tr("Applied as soon as you press OK"));
     openGl_->setText(tr("Draw the plots with &OpenGL (after a restart)"));
-    openGl_->setToolTip(tr("Only with a hardware OpenGL driver: a software one (virtual machines, remote "
-                           "desktops) costs far more CPU than the default drawing"));
+    openGl_->setToolTip(
+        tr("Only with a hardware OpenGL driver: a software one (virtual machines, remote "
+           "desktops) costs far more CPU than the default drawing"));
     siteNameLabel_->setText(tr("Site &name:"));
     latitudeLabel_->setText(tr("&Latitude:"));
     longitudeLabel_->setText(tr("L&ongitude:"));
     heightLabel_->setText(tr("&Height:"));
     latitude_->setPlaceholderText(tr("e.g. 30.5, 30°30'00\"N or 30 30 0"));
     longitude_->setPlaceholderText(tr("e.g. 114.3, 114°18'E or -0.5"));
-    siteNote_->setText(tr("Angles accept decimal degrees or degrees, minutes and seconds; N/S and E/W may follow. "
-                          "This site is preselected for new sessions."));
+    siteNote_->setText(
+        tr("Angles accept decimal degrees or degrees, minutes and seconds; N/S and E/W may follow. "
+           "This site is preselected for new sessions."));
     tiltLabel_->setText(tr("Gyro &tilt \u03b8 (\u00b0):"));
     scaleLabel_->setText(tr("&Scale factor (\u2033/pulse):"));
     arwLabel_->setText(tr("&ARW (\u00b0/\u221ah):"));
@@ -420,8 +425,9 @@ void SettingsDialog::retranslate() {
     archiveBrowse_->setText(tr("&Browse\u2026"));
     archiveDefault_->setText(tr("&Default"));
     archiveDefault_->setToolTip(nf::op::AppSettings::defaultArchivePath());
-    archiveNote_->setText(tr("Sessions are recorded in this file. Sessions already recorded stay in the previous "
-                             "file; a new file is created when it does not exist."));
+    archiveNote_->setText(
+        tr("Sessions are recorded in this file. Sessions already recorded stay in the previous "
+           "file; a new file is created when it does not exist."));
     okButton()->setText(tr("OK"));
     buttons_->button(QDialogButtonBox::Cancel)->setText(tr("Cancel"));
     if (latitude_) revalidate();  // the hints and messages are texts too

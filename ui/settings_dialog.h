@@ -60,7 +60,18 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
-    enum class Field { Latitude, Longitude, Tilt, ScaleFactor, Arw, CountsPerTurn, SampleRate, TableRate, Archive, Instrument };
+    enum class Field {
+        Latitude,
+        Longitude,
+        Tilt,
+        ScaleFactor,
+        Arw,
+        CountsPerTurn,
+        SampleRate,
+        TableRate,
+        Archive,
+        Instrument
+    };
 
     QLineEdit* addLine(QFormLayout* form, Field field, const char* objectName, QLabel*& label);
     void load();

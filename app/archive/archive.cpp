@@ -91,7 +91,8 @@ void Archive::setFlushInterval(std::chrono::milliseconds interval) {
 QString Archive::open(const QString& path, const OpenOptions& options) {
     close();
     qCDebug(lcArchive).noquote() << "opening" << path << (options.readOnly ? "read-only" : "read-write")
-                                 << (options.check == OpenOptions::Check::Full ? "(full integrity check)" : "(quick check)");
+                                 << (options.check == OpenOptions::Check::Full ? "(full integrity check)"
+                                                                               : "(quick check)");
     if (!QCoreApplication::instance())
         return fail(QStringLiteral("the archive needs a QCoreApplication (the SQLite driver is a Qt plugin)"));
     if (!QSqlDatabase::isDriverAvailable(kSqlDriver))
@@ -117,8 +118,9 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
         QVariant version;
         if (error.isEmpty()) error = scalar(db, QStringLiteral("PRAGMA user_version"), version);
         if (error.isEmpty() && version.toInt() != migrations_.back().version)
-            error = QStringLiteral("archive %1 has schema version %2, older than this program's %3: store a session in it "
-                                   "once to upgrade it (reading does not change it)")
+            error = QStringLiteral(
+                        "archive %1 has schema version %2, older than this program's %3: store a session in it "
+                        "once to upgrade it (reading does not change it)")
                         .arg(path)
                         .arg(version.toInt())
                         .arg(migrations_.back().version);
@@ -161,9 +163,6 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
     qCDebug(lcArchive).noquote() << "opened" << path << "as connection" << connection_;
     return succeed();
 }
-
-
-
 
 void Archive::close() {
     if (!open_) return;
@@ -305,7 +304,8 @@ QString Archive::finishSession(qint64 id, SessionState state, const QString& rea
                         .arg(current ? stateName(current->state) : QStringLiteral("finished")));
     }
     recordings_.erase(id);
-    qCDebug(lcArchive).noquote() << "session" << id << "finished:" << stateName(state) + (reason.isEmpty() ? QString() : QStringLiteral(", ") + reason);
+    qCDebug(lcArchive).noquote() << "session" << id << "finished:"
+                                 << stateName(state) + (reason.isEmpty() ? QString() : QStringLiteral(", ") + reason);
     return succeed();
 }
 
@@ -474,13 +474,14 @@ QList<qint64> Archive::recoverInterrupted() {
             const qint64 id = q.value(0).toLongLong();
             if (recordings_.count(id)) continue;
             if (ownerAlive(q.value(1).toString(), q.value(2).toLongLong(), q.value(3).toString())) {
-                qCDebug(lcArchive).noquote() << "session" << id << "is Running and its owner (pid"
-                                             << q.value(2).toLongLong() << "on" << q.value(1).toString()
-                                             << ") is alive: left as it is";
+                qCDebug(lcArchive).noquote()
+                    << "session" << id << "is Running and its owner (pid" << q.value(2).toLongLong() << "on"
+                    << q.value(1).toString() << ") is alive: left as it is";
                 continue;
             }
-            qCDebug(lcArchive).noquote() << "session" << id << "is Running but its owner (pid" << q.value(2).toLongLong()
-                                         << "on" << q.value(1).toString() << ") is gone: it becomes Interrupted";
+            qCDebug(lcArchive).noquote() << "session" << id << "is Running but its owner (pid"
+                                         << q.value(2).toLongLong() << "on" << q.value(1).toString()
+                                         << ") is gone: it becomes Interrupted";
             orphans.push_back({id, q.value(1).toString(), q.value(2).toLongLong()});
         }
     }

@@ -57,7 +57,7 @@ Instrument instrumentFromColumn(const QString& text) {
     // the session stays listable and its samples exportable.
     if (const std::string e = instrumentFromJson(text.toStdString(), in); !e.empty())
         qCWarning(lcArchive).noquote() << "the instrument_json column is damaged, the default instrument is shown:"
-                             << QString::fromStdString(e);
+                                       << QString::fromStdString(e);
     return in;
 }
 

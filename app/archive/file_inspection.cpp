@@ -120,15 +120,14 @@ QString Archive::inspect(const QString& path, const OpenOptions& options) {
 
 QString Archive::inspectOnce(const QString& path, const OpenOptions& options) {
     const int known = migrations_.back().version;
-    return withConnection(
-        connection_ + QStringLiteral("-inspect"), inspectionName(path), connectOptions(true),
-        [&](QSqlDatabase& db) -> QString {
-            // One read transaction: every check sees the same snapshot, whatever writers do.
-            if (!db.transaction()) return readFailure(path, db.lastError());
-            const QString verdict = inspectSnapshot(db, path, options, known);
-            db.rollback();
-            return verdict;
-        });
+    return withConnection(connection_ + QStringLiteral("-inspect"), inspectionName(path), connectOptions(true),
+                          [&](QSqlDatabase& db) -> QString {
+                              // One read transaction: every check sees the same snapshot, whatever writers do.
+                              if (!db.transaction()) return readFailure(path, db.lastError());
+                              const QString verdict = inspectSnapshot(db, path, options, known);
+                              db.rollback();
+                              return verdict;
+                          });
 }
 
 QString Archive::inspectSnapshot(QSqlDatabase& db, const QString& path, const OpenOptions& options, int known) {
@@ -139,9 +138,8 @@ QString Archive::inspectSnapshot(QSqlDatabase& db, const QString& path, const Op
     if (appId != kApplicationId)
         return foreign(path, QStringLiteral("its SQLite application id is %1, an archive's is %2")
                                  .arg(hex32(static_cast<std::uint32_t>(appId)), hex32(kApplicationId)));
-    if (!scalar(db,
-                QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'nf_meta'"),
-                v, &err)
+    if (!scalar(db, QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'nf_meta'"), v,
+                &err)
              .isEmpty())
         return readFailure(path, err);
     if (v.toInt() != 1) return foreign(path, QStringLiteral("it has no northfinder meta table"));
@@ -167,9 +165,8 @@ QString Archive::inspectSnapshot(QSqlDatabase& db, const QString& path, const Op
 
     QSqlQuery q(db);
     q.setForwardOnly(true);
-    const QString check = options.check == OpenOptions::Check::Full
-                              ? QStringLiteral("PRAGMA integrity_check(5)")
-                              : QStringLiteral("PRAGMA quick_check(5)");
+    const QString check = options.check == OpenOptions::Check::Full ? QStringLiteral("PRAGMA integrity_check(5)")
+                                                                    : QStringLiteral("PRAGMA quick_check(5)");
     if (!q.exec(check)) return readFailure(path, q.lastError());
     QStringList rows;
     while (q.next()) rows << q.value(0).toString();
@@ -182,8 +179,9 @@ QString Archive::inspectSnapshot(QSqlDatabase& db, const QString& path, const Op
         for (const QString& line : row.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
             if (!line.startsWith(QLatin1String("*** in database"))) problems << line;
     if (problems.isEmpty()) problems = rows.isEmpty() ? QStringList{QStringLiteral("no answer")} : rows;
-    return corrupt(path, QStringLiteral("the SQLite integrity check failed: %1")
-                             .arg(problems.mid(0, 3).join(QLatin1String("; "))));
+    return corrupt(
+        path,
+        QStringLiteral("the SQLite integrity check failed: %1").arg(problems.mid(0, 3).join(QLatin1String("; "))));
 }
 
 }  // namespace nf::archive

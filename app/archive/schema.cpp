@@ -193,13 +193,12 @@ QString Archive::migrate(QSqlDatabase& db, const QString& path) {
                 .arg(version)
                 .arg(known);
         const Migration& step = migrations_[static_cast<std::size_t>(version)];
-        qCDebug(lcArchive).noquote() << "migrating" << path << "from schema version" << version << "to"
-                                     << step.version << "(" + step.description + ")";
+        qCDebug(lcArchive).noquote() << "migrating" << path << "from schema version" << version << "to" << step.version
+                                     << "(" + step.description + ")";
         QString e = step.apply(db);
         if (e.isEmpty()) {
             QSqlQuery fk(db);
-            if (!fk.exec(QStringLiteral("PRAGMA foreign_key_check")))
-                e = sqlMessage(fk.lastError());
+            if (!fk.exec(QStringLiteral("PRAGMA foreign_key_check"))) e = sqlMessage(fk.lastError());
             else if (fk.next())
                 e = QStringLiteral("the step leaves rows of table %1 without their parent").arg(fk.value(0).toString());
         }

@@ -58,10 +58,8 @@ template <class Body>
         QSqlDatabase db = QSqlDatabase::addDatabase(kSqlDriver, name);
         db.setDatabaseName(path);
         db.setConnectOptions(options);
-        if (!db.open())
-            result = QStringLiteral("cannot open %1: %2").arg(path, sqlMessage(db.lastError()));
-        else
-            result = body(db);
+        if (!db.open()) result = QStringLiteral("cannot open %1: %2").arg(path, sqlMessage(db.lastError()));
+        else result = body(db);
         db.close();
     }
     QSqlDatabase::removeDatabase(name);

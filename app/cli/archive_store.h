@@ -16,7 +16,7 @@
 namespace nf::cli {
 
 struct StoredRun {
-    archive::SessionRecord session;   ///< operator fields, plan, instrument, calibration
+    archive::SessionRecord session;  ///< operator fields, plan, instrument, calibration
     archive::SessionState state = archive::SessionState::Done;
     QString reason;
     FindResult result;

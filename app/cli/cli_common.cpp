@@ -57,7 +57,8 @@ bool parseOrHelp(QCommandLineParser& parser, const QString& command, const QStri
         // Qt names the executable's path; name the subcommand instead.
         QString text = parser.helpText();
         const int end = text.indexOf(" [options]");
-        if (text.startsWith("Usage: ") && end > 0) text.replace(7, end - 7, QStringLiteral("northfinder-cli ") + command);
+        if (text.startsWith("Usage: ") && end > 0)
+            text.replace(7, end - 7, QStringLiteral("northfinder-cli ") + command);
         std::fputs(text.toUtf8().constData(), stdout);
         return false;
     }
@@ -76,9 +77,7 @@ CalibrationFileIdentity calibrationIdentity(const QCommandLineParser& p) {
     return id;
 }
 
-double readNumber(const QCommandLineParser& p, const QString& name) {
-    return parseNumberText(name, p.value(name));
-}
+double readNumber(const QCommandLineParser& p, const QString& name) { return parseNumberText(name, p.value(name)); }
 
 namespace {
 
@@ -107,7 +106,8 @@ void addDeviceOptions(QCommandLineParser& p, const QString& what) {
     p.addOption(opt("turntable-baud", "Turntable baud rate (default 115200).", "N"));
     p.addOption(opt("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
     p.addOption(opt("turntable-watchdog",
-                    what + ": the controller stops the table after this long without a command (default 3; 0: off).", "s"));
+                    what + ": the controller stops the table after this long without a command (default 3; 0: off).",
+                    "s"));
 }
 
 void addOperatorOptions(QCommandLineParser& p, const QString& purpose) {
@@ -172,24 +172,26 @@ void addEstimatorOptions(QCommandLineParser& p) {
     p.addOption(opt("drift-term", "Add a linear bias-drift column."));
     p.addOption(opt("whole-turns", "Use whole turns of each direction only."));
     p.addOption(opt("calibration", "Compensate the encoder error with this calibration file (JSON).", "file"));
-    p.addOption(opt("nominal-arw", "Instrument ARW, used for sigma when the data cannot resolve the noise.",
-                    "deg/sqrt(h)"));
+    p.addOption(
+        opt("nominal-arw", "Instrument ARW, used for sigma when the data cannot resolve the noise.", "deg/sqrt(h)"));
 }
 
 void addQualityOptions(QCommandLineParser& p) {
     const QualityLimits d;
-    p.addOption(opt("max-earth-rate-error",
-                    QStringLiteral("Largest |Earth-rate ratio - 1| of a valid result (default %1).").arg(d.earthRateTolerance),
-                    "fraction"));
+    p.addOption(
+        opt("max-earth-rate-error",
+            QStringLiteral("Largest |Earth-rate ratio - 1| of a valid result (default %1).").arg(d.earthRateTolerance),
+            "fraction"));
     p.addOption(opt("max-residual-factor",
                     QStringLiteral("Largest residual RMS of a valid result, in units of the instrument's (default %1).")
                         .arg(d.residualFactor),
                     "factor"));
-    p.addOption(opt("max-sigma-factor",
-                    QStringLiteral("Largest sigma of a valid result, in units of the planned (Cramer-Rao) sigma for the "
-                                   "instrument's ARW (default %1).")
-                        .arg(d.sigmaFactor),
-                    "factor"));
+    p.addOption(
+        opt("max-sigma-factor",
+            QStringLiteral("Largest sigma of a valid result, in units of the planned (Cramer-Rao) sigma for the "
+                           "instrument's ARW (default %1).")
+                .arg(d.sigmaFactor),
+            "factor"));
 }
 
 QualityLimits readQualityLimits(const QCommandLineParser& p) {
@@ -239,10 +241,12 @@ std::optional<HarmonicSeries> readHarmonics(const QCommandLineParser& p, bool in
     for (const QString& term : p.values("encoder-harmonic")) {
         const QStringList parts = term.split(':');
         if (parts.size() != 3)
-            throw UsageError{QStringLiteral("--encoder-harmonic: '%1' is not K:A:B (order:sin:cos in arcsec)").arg(term)};
+            throw UsageError{
+                QStringLiteral("--encoder-harmonic: '%1' is not K:A:B (order:sin:cos in arcsec)").arg(term)};
         const double k = parseNumberText("encoder-harmonic", parts[0]);
         if (k != std::floor(k) || k < 1 || k > 64)
-            throw UsageError{QStringLiteral("--encoder-harmonic: order '%1' must be a whole number from 1 to 64").arg(parts[0])};
+            throw UsageError{
+                QStringLiteral("--encoder-harmonic: order '%1' must be a whole number from 1 to 64").arg(parts[0])};
         harmonics.push_back({static_cast<int>(k), units::arcsecToRad(parseNumberText("encoder-harmonic", parts[1])),
                              units::arcsecToRad(parseNumberText("encoder-harmonic", parts[2]))});
         any = true;
@@ -477,24 +481,28 @@ QString resultText(const PipelineRun& run, bool compensated, const QString& cali
              .arg(static_cast<qulonglong>(run.link.dropped))
              .arg(run.truncated ? QStringLiteral(", recording truncated") : QString())
              .arg(static_cast<qulonglong>(run.link.implausible));
-    s += QStringLiteral("QA          Earth-rate ratio %1, residual RMS %2\"/sample, white noise %3 °/√h (%4), "
-                        "encoder noise %5\"\n")
+    s += QStringLiteral(
+             "QA          Earth-rate ratio %1, residual RMS %2\"/sample, white noise %3 °/√h (%4), "
+             "encoder noise %5\"\n")
              .arg(r.earthRateRatio, 0, 'f', 4)
              .arg(units::radToArcsec(r.residualRms_rad), 0, 'f', 3)
              .arg(units::radPerSqrtSecToDegPerSqrtHour(r.noiseArw_rad_sqrt_s), 0, 'f', 5)
              .arg(QString::fromLatin1(noiseSourceName(dominant(r).noiseSource)))
              .arg(units::radToArcsec(r.encoderNoise_rad), 0, 'f', 2);
     if (run.harmonics.significant)
-        s += QStringLiteral("Turntable   harmonic k = %1 of %2\" in the residuals: an uncalibrated turntable "
-                            "(sigma does not include it)\n")
+        s += QStringLiteral(
+                 "Turntable   harmonic k = %1 of %2\" in the residuals: an uncalibrated turntable "
+                 "(sigma does not include it)\n")
                  .arg(run.harmonics.strongestOrder)
                  .arg(units::radToArcsec(run.harmonics.strongestAmplitude_rad), 0, 'f', 2);
     if (compensated) {
         s += QStringLiteral("Compensated with %1").arg(calibrationName);
         if (run.uncompensated && run.uncompensated->valid)
             s += QStringLiteral("; uncompensated %1 ± %2")
-                     .arg(QString::fromStdString(units::formatAngle(run.uncompensated->azimuth_rad, AngleUnit::Degrees, 6)),
-                          QString::fromStdString(units::formatAngle(run.uncompensated->sigma_rad, AngleUnit::Degrees, 6)));
+                     .arg(QString::fromStdString(
+                              units::formatAngle(run.uncompensated->azimuth_rad, AngleUnit::Degrees, 6)),
+                          QString::fromStdString(
+                              units::formatAngle(run.uncompensated->sigma_rad, AngleUnit::Degrees, 6)));
         s += '\n';
     } else {
         s += QStringLiteral("Compensated no\n");

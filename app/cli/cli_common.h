@@ -30,7 +30,7 @@ bool parseOrHelp(QCommandLineParser& parser, const QString& command, const QStri
 
 void addSiteOptions(QCommandLineParser& p);
 void addInstrumentOptions(QCommandLineParser& p);
-void addSimulationOptions(QCommandLineParser& p);   // gyro, table, truth (not site/instrument)
+void addSimulationOptions(QCommandLineParser& p);  // gyro, table, truth (not site/instrument)
 void addEstimatorOptions(QCommandLineParser& p);
 /// --max-earth-rate-error, --max-residual-factor, --max-sigma-factor: the quality gate.
 void addQualityOptions(QCommandLineParser& p);
@@ -81,7 +81,7 @@ QJsonObject resultJson(const PipelineRun& run, bool compensated, const std::opti
 QString resultText(const PipelineRun& run, bool compensated, const QString& calibrationName,
                    const std::optional<double>& truth);
 
-void printLine(const QString& text);          // stdout
-void printJson(const QJsonObject& object);    // stdout, indented
+void printLine(const QString& text);        // stdout
+void printJson(const QJsonObject& object);  // stdout, indented
 
 }  // namespace nf::cli

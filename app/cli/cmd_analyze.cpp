@@ -31,7 +31,8 @@ int analyzeBias(const QStringList& args) {
     addGeometry(p);
     p.addOption(QCommandLineOption("rate", "Signed table rate (default 10).", "deg/s"));
     p.addOption(QCommandLineOption("calibration", "Encoder error from a calibration file (JSON).", "file"));
-    p.addOption(QCommandLineOption("encoder-harmonic", "Encoder error term k:sin:cos in arcsec (repeatable).", "K:A:B"));
+    p.addOption(
+        QCommandLineOption("encoder-harmonic", "Encoder error term k:sin:cos in arcsec (repeatable).", "K:A:B"));
     p.addOption(QCommandLineOption("encoder-a0", "Constant term (no effect on the bias).", "arcsec"));
     p.addOption(QCommandLineOption("points", "Azimuths in the curve (default 36).", "N"));
     p.addOption(QCommandLineOption("simulate", "Also simulate each point (noise-free sessions)."));
@@ -52,7 +53,8 @@ int analyzeBias(const QStringList& args) {
     int points = 36;
     if (p.isSet("points")) {
         const double n = readNumber(p, "points");
-        if (n < 1 || n > 3600 || n != std::floor(n)) throw UsageError{"--points: must be a whole number from 1 to 3600"};
+        if (n < 1 || n > 3600 || n != std::floor(n))
+            throw UsageError{"--points: must be a whole number from 1 to 3600"};
         points = static_cast<int>(n);
     }
     std::vector<BiasPoint> curve = biasCurve(*series, site.latitude_rad, in.tilt_rad, omega, points);
@@ -118,7 +120,8 @@ int analyzeCrlb(const QStringList& args) {
         o["sigma_arcsec"] = units::radToArcsec(sigma);
         o["sigma_deg"] = units::radToDeg(sigma);
         if (!p.isSet("json")) {
-            std::printf("Cramer-Rao 1σ for %.1f s: %.2f\" (%.5f°)\n", t, units::radToArcsec(sigma), units::radToDeg(sigma));
+            std::printf("Cramer-Rao 1σ for %.1f s: %.2f\" (%.5f°)\n", t, units::radToArcsec(sigma),
+                        units::radToDeg(sigma));
             return 0;
         }
     } else {

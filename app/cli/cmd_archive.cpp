@@ -76,7 +76,8 @@ int reprocess(archive::Archive& a, qint64 id, const QCommandLineParser& p) {
     }
     op::ReprocessOutcome out;
     if (QString e = op::reprocess(a, id, o, &out); !e.isEmpty()) return failure("archive", e);
-    std::printf("session %lld, result %lld: %s ± %s%s\n", static_cast<long long>(id), static_cast<long long>(out.resultId),
+    std::printf("session %lld, result %lld: %s ± %s%s\n", static_cast<long long>(id),
+                static_cast<long long>(out.resultId),
                 units::formatAngle(out.result.azimuth_rad, AngleUnit::Degrees, 6).c_str(),
                 units::formatAngle(out.result.sigma_rad, AngleUnit::Arcsec, 1).c_str(),
                 out.record.compensated ? " (compensated)" : "");
@@ -115,8 +116,9 @@ int exportSession(archive::Archive& a, const QList<qint64>& ids, const QCommandL
 
 int runArchive(const QStringList& args) {
     if (args.isEmpty() || args[0] == "--help" || args[0] == "-h") {
-        std::fputs("Usage: northfinder-cli archive list|show ID|reprocess ID|export ID... [options]  (--help of each)\n",
-                   args.isEmpty() ? stderr : stdout);
+        std::fputs(
+            "Usage: northfinder-cli archive list|show ID|reprocess ID|export ID... [options]  (--help of each)\n",
+            args.isEmpty() ? stderr : stdout);
         return args.isEmpty() ? 2 : 0;
     }
     QStringList rest = args;

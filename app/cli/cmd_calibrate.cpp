@@ -41,7 +41,6 @@ namespace {
 
 const QString kCommand = QStringLiteral("calibrate");
 
-
 struct Source {
     Site site;
     Instrument instrument;
@@ -74,18 +73,28 @@ Source prepare(const QCommandLineParser& p, const QString& option, const QString
 QString mismatch(const Source& a, const Source& b) {
     auto differs = [](double x, double y, double tol) { return std::abs(x - y) > tol; };
     if (differs(a.site.latitude_rad, b.site.latitude_rad, units::arcsecToRad(1.0)))
-        return QStringLiteral("latitude %1 against %2").arg(units::radToDeg(a.site.latitude_rad)).arg(units::radToDeg(b.site.latitude_rad));
+        return QStringLiteral("latitude %1 against %2")
+            .arg(units::radToDeg(a.site.latitude_rad))
+            .arg(units::radToDeg(b.site.latitude_rad));
     if (differs(a.instrument.tilt_rad, b.instrument.tilt_rad, units::arcsecToRad(1.0)))
-        return QStringLiteral("gyro tilt %1 deg against %2 deg").arg(units::radToDeg(a.instrument.tilt_rad)).arg(units::radToDeg(b.instrument.tilt_rad));
+        return QStringLiteral("gyro tilt %1 deg against %2 deg")
+            .arg(units::radToDeg(a.instrument.tilt_rad))
+            .arg(units::radToDeg(b.instrument.tilt_rad));
     if (differs(a.instrument.scale_factor_rad / b.instrument.scale_factor_rad, 1.0, 1e-6))
         return QStringLiteral("scale factor %1\"/pulse against %2\"/pulse")
-            .arg(units::radToArcsec(a.instrument.scale_factor_rad)).arg(units::radToArcsec(b.instrument.scale_factor_rad));
+            .arg(units::radToArcsec(a.instrument.scale_factor_rad))
+            .arg(units::radToArcsec(b.instrument.scale_factor_rad));
     if (a.instrument.counts_per_turn != b.instrument.counts_per_turn)
-        return QStringLiteral("encoder counts per turn %1 against %2").arg(a.instrument.counts_per_turn).arg(b.instrument.counts_per_turn);
+        return QStringLiteral("encoder counts per turn %1 against %2")
+            .arg(a.instrument.counts_per_turn)
+            .arg(b.instrument.counts_per_turn);
     if (differs(a.instrument.sample_rate_hz / b.instrument.sample_rate_hz, 1.0, 0.01))
-        return QStringLiteral("sample rate %1 Hz against %2 Hz").arg(a.instrument.sample_rate_hz).arg(b.instrument.sample_rate_hz);
+        return QStringLiteral("sample rate %1 Hz against %2 Hz")
+            .arg(a.instrument.sample_rate_hz)
+            .arg(b.instrument.sample_rate_hz);
     if (!a.identity.empty() && !b.identity.empty() && a.identity != b.identity)
-        return QStringLiteral("device '%1' against '%2'").arg(QString::fromStdString(a.identity), QString::fromStdString(b.identity));
+        return QStringLiteral("device '%1' against '%2'")
+            .arg(QString::fromStdString(a.identity), QString::fromStdString(b.identity));
     return {};
 }
 
@@ -139,7 +148,8 @@ void checkDirection(const CalibrationAccumulator& acc, std::size_t from, const Q
     // Nothing to say a direction from: say what is missing instead of "turns in the no direction".
     if (d == 0) {
         const std::size_t rows = acc.rows().size() - from;
-        const QString cut = truncated ? QStringLiteral(" (the file is truncated: it ends in the middle of a block)") : QString();
+        const QString cut =
+            truncated ? QStringLiteral(" (the file is truncated: it ends in the middle of a block)") : QString();
         if (rows == 0)
             throw UsageError{QStringLiteral("--%1: '%2' holds no table motion: not one sample increment to fit%3")
                                  .arg(option, path, cut)};
@@ -245,9 +255,10 @@ int conclude(const QCommandLineParser& p, const CalibrationFit& fit, const std::
     if (p.isSet("json")) {
         json = fitJson(fit);
         if (comparison)
-            json["comparison"] = QJsonObject{{"rms_difference_arcsec", units::radToArcsec(comparison->rmsDifference_rad)},
-                                             {"max_difference_arcsec", units::radToArcsec(comparison->maxDifference_rad)},
-                                             {"max_bias_change_deg", units::radToDeg(comparison->maxBiasChange_rad)}};
+            json["comparison"] =
+                QJsonObject{{"rms_difference_arcsec", units::radToArcsec(comparison->rmsDifference_rad)},
+                            {"max_difference_arcsec", units::radToArcsec(comparison->maxDifference_rad)},
+                            {"max_bias_change_deg", units::radToDeg(comparison->maxBiasChange_rad)}};
         QJsonArray ids;
         for (const std::string& s : sessions) ids.append(QString::fromStdString(s));
         json["source_sessions"] = ids;
@@ -257,21 +268,26 @@ int conclude(const QCommandLineParser& p, const CalibrationFit& fit, const std::
         if (comparison)
             std::printf("against %s: rms difference %.4f\", largest %.4f\", bias change up to %.4f deg\n",
                         p.value("compare").toUtf8().constData(), units::radToArcsec(comparison->rmsDifference_rad),
-                        units::radToArcsec(comparison->maxDifference_rad), units::radToDeg(comparison->maxBiasChange_rad));
+                        units::radToArcsec(comparison->maxDifference_rad),
+                        units::radToDeg(comparison->maxBiasChange_rad));
     }
-    if (!fit.valid) return failure(kCommand, QStringLiteral("no calibration: %1").arg(QString::fromStdString(fit.problem)));
+    if (!fit.valid)
+        return failure(kCommand, QStringLiteral("no calibration: %1").arg(QString::fromStdString(fit.problem)));
     for (const std::string& w : fit.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    const QString date = p.isSet("date") ? p.value("date") : QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
-    const Calibration cal = calibrationFromFit(fit, p.value("turntable-name").toStdString(), date.toStdString(), sessions);
+    const QString date =
+        p.isSet("date") ? p.value("date") : QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
+    const Calibration cal =
+        calibrationFromFit(fit, p.value("turntable-name").toStdString(), date.toStdString(), sessions);
     if (std::string e = writeCalibrationFile(p.value("out").toStdString(), cal); !e.empty())
         return failure(kCommand, QString::fromStdString(e));
     if (p.isSet("curve")) {
         std::string text = "angle_deg,fitted_arcsec,sigma_arcsec,observed_arcsec,residual_arcsec,count\n";
         for (const CalibrationCurvePoint& c : fit.curve) {
             char line[192];
-            const int n = std::snprintf(line, sizeof line, "%.4f,%.6f,%.6f,%.6f,%.6f,%d\n", units::radToDeg(c.angle_rad),
-                                        units::radToArcsec(c.fitted_rad), units::radToArcsec(c.sigma_rad),
-                                        units::radToArcsec(c.observed_rad), units::radToArcsec(c.residual_rad), c.count);
+            const int n =
+                std::snprintf(line, sizeof line, "%.4f,%.6f,%.6f,%.6f,%.6f,%d\n", units::radToDeg(c.angle_rad),
+                              units::radToArcsec(c.fitted_rad), units::radToArcsec(c.sigma_rad),
+                              units::radToArcsec(c.observed_rad), units::radToArcsec(c.residual_rad), c.count);
             text.append(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
         }
         if (std::string e = writeFileAtomically(QFile::encodeName(p.value("curve")).toStdString(), text); !e.empty())
@@ -294,16 +310,19 @@ archive::SessionRecord calibrationSession(const QCommandLineParser& p, const Sit
 
 int runFiles(const QCommandLineParser& p) {
     if (!p.isSet("cw") || !p.isSet("ccw"))
-        throw UsageError{QStringLiteral("the calibration needs one run in each direction: give both --cw FILE and --ccw FILE")};
+        throw UsageError{
+            QStringLiteral("the calibration needs one run in each direction: give both --cw FILE and --ccw FILE")};
     const Source cw = prepare(p, "cw", p.value("cw")), ccw = prepare(p, "ccw", p.value("ccw"));
     if (QString m = mismatch(cw, ccw); !m.isEmpty())
-        return failure(kCommand, QStringLiteral("the --cw and --ccw recordings are not from one instrument and site: %1").arg(m));
+        return failure(kCommand,
+                       QStringLiteral("the --cw and --ccw recordings are not from one instrument and site: %1").arg(m));
     CalibrationAccumulator acc(cw.site, cw.instrument);
-    for (const auto& [option, path, expected] : {std::tuple{QStringLiteral("cw"), p.value("cw"), 1},
-                                                std::tuple{QStringLiteral("ccw"), p.value("ccw"), -1}}) {
+    for (const auto& [option, path, expected] :
+         {std::tuple{QStringLiteral("cw"), p.value("cw"), 1}, std::tuple{QStringLiteral("ccw"), p.value("ccw"), -1}}) {
         const std::size_t from = acc.rows().size();
         bool truncated = false;
-        if (std::string e = readInto(path, acc, &truncated); !e.empty()) return failure(kCommand, QString::fromStdString(e));
+        if (std::string e = readInto(path, acc, &truncated); !e.empty())
+            return failure(kCommand, QString::fromStdString(e));
         checkDirection(acc, from, option, path, expected, truncated);
     }
     return conclude(p, fitCalibration(acc, fitOptions(p)), {});
@@ -391,8 +410,14 @@ int runLive(const QCommandLineParser& p) {
             QCoreApplication::quit();
         }
     };
-    QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString&) { turntableUp = true; tryStart(); });
-    QObject::connect(d.acquisition.get(), &devices::Acquisition::connected, [&](const devices::BoardInfo&) { boardUp = true; tryStart(); });
+    QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString&) {
+        turntableUp = true;
+        tryStart();
+    });
+    QObject::connect(d.acquisition.get(), &devices::Acquisition::connected, [&](const devices::BoardInfo&) {
+        boardUp = true;
+        tryStart();
+    });
     auto onConnectError = [&](const QString& m) {
         if (started) return;
         std::fprintf(stderr, "northfinder-cli calibrate: %s\n", m.toUtf8().constData());
@@ -410,16 +435,18 @@ int runLive(const QCommandLineParser& p) {
     });
     // Each run is an archive session of its own, its samples stored as they arrive.
     QObject::connect(&controller, &session::CalibrationController::runStarted, [&](int run, int direction) {
-        archive::SessionRecord rec = calibrationSession(p, plan.site, controller.outcome().instrument,
-                                                        runs::calibrationRunPlan(plan, direction), QStringLiteral("device"));
+        archive::SessionRecord rec =
+            calibrationSession(p, plan.site, controller.outcome().instrument, runs::calibrationRunPlan(plan, direction),
+                               QStringLiteral("device"));
         rec.turntableIdentity = d.turntable->identity();
         rec.boardIdentity = d.acquisition->info().identity;
         reportArchiveError(recorders[run == 0 ? 0 : 1].begin(rec));
     });
-    QObject::connect(&controller, &session::CalibrationController::samplesRecorded, [&](int run, const QVector<Sample>& v) {
-        reportArchiveError(recorders[run == 0 ? 0 : 1].append(
-            std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size()))));
-    });
+    QObject::connect(&controller, &session::CalibrationController::samplesRecorded,
+                     [&](int run, const QVector<Sample>& v) {
+                         reportArchiveError(recorders[run == 0 ? 0 : 1].append(
+                             std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size()))));
+                     });
     QObject::connect(&controller, &session::CalibrationController::finished, [&](const session::CalibrationOutcome& o) {
         std::vector<std::string> sessions;
         for (runs::SessionRecorder& r : recorders) {
@@ -429,7 +456,8 @@ int runLive(const QCommandLineParser& p) {
         if (o.state == session::CalibrationState::Done) {
             exitCode = conclude(p, o.fit, sessions);
         } else {
-            exitCode = failure(kCommand, QStringLiteral("calibration %1: %2").arg(session::stateName(o.state), o.reason));
+            exitCode =
+                failure(kCommand, QStringLiteral("calibration %1: %2").arg(session::stateName(o.state), o.reason));
         }
         // Runs the archive did not keep whole are not a success (as find does).
         if (exitCode == 0 && !archiveErrors.isEmpty()) exitCode = 1;
@@ -448,15 +476,19 @@ int runCalibrate(const QStringList& args) {
     addSiteOptions(p);
     addInstrumentOptions(p);
     addSimulationOptions(p);
-    p.addOption(QCommandLineOption("calibration", "With --simulate: the simulated encoder error (a calibration file).", "file"));
-    p.addOption(QCommandLineOption("cw", "Recording of the positive (CW, encoder-increasing) run (.nfr or .csv).", "file"));
+    p.addOption(QCommandLineOption("calibration", "With --simulate: the simulated encoder error (a calibration file).",
+                                   "file"));
+    p.addOption(
+        QCommandLineOption("cw", "Recording of the positive (CW, encoder-increasing) run (.nfr or .csv).", "file"));
     p.addOption(QCommandLineOption("ccw", "Recording of the negative (CCW) run (.nfr or .csv).", "file"));
     p.addOption(QCommandLineOption("simulate", "Simulate both runs (the simulation options give the truth)."));
     p.addOption(QCommandLineOption("turns", "Whole turns per direction (--simulate, live).", "N"));
     p.addOption(QCommandLineOption("order", "Highest harmonic fitted (default 8).", "N"));
     p.addOption(QCommandLineOption("min-turns", "Whole turns each direction must have (default 1).", "N"));
-    p.addOption(QCommandLineOption("max-bias", "Warn when the first harmonic's uncertainty leaves more azimuth bias.", "arcsec"));
-    p.addOption(QCommandLineOption("compare", "Compare the new calibration with this file (difference, bias change).", "file"));
+    p.addOption(QCommandLineOption("max-bias", "Warn when the first harmonic's uncertainty leaves more azimuth bias.",
+                                   "arcsec"));
+    p.addOption(
+        QCommandLineOption("compare", "Compare the new calibration with this file (difference, bias change).", "file"));
     p.addOption(QCommandLineOption("out", "The calibration file to write (JSON).", "file"));
     p.addOption(QCommandLineOption("curve", "Also write the fitted curve and binned residuals (CSV).", "file"));
     p.addOption(QCommandLineOption("turntable-name", "Turntable name or serial number for the file.", "text"));

@@ -81,11 +81,13 @@ std::vector<Line> plotLines(const std::vector<AllanPoint>& pts, const AllanFit& 
         }
         if (l.points.size() > 1) lines.push_back(l);
     };
-    if (fit.arw.value > 0) term([](double t, const AllanFit& f) { return f.arw.value / std::sqrt(t); }, QColor(200, 60, 40));
+    if (fit.arw.value > 0)
+        term([](double t, const AllanFit& f) { return f.arw.value / std::sqrt(t); }, QColor(200, 60, 40));
     if (fit.biasInstability.value > 0)
         term([](double, const AllanFit& f) { return 0.664 * f.biasInstability.value; }, QColor(40, 150, 60));
     if (fit.rateRandomWalk.value > 0)
-        term([](double t, const AllanFit& f) { return f.rateRandomWalk.value * std::sqrt(t / 3.0); }, QColor(150, 60, 160));
+        term([](double t, const AllanFit& f) { return f.rateRandomWalk.value * std::sqrt(t / 3.0); },
+             QColor(150, 60, 160));
     return lines;
 }
 
@@ -105,13 +107,13 @@ QString writePlot(const QString& path, const std::vector<AllanPoint>& pts, const
               << "\" y=\"" << g.height - g.bottom + 18 << "\" font-size=\"12\">1e" << e << "</text>\n";
         for (double e = g.ly0; e <= g.ly1; ++e)
             s << "<line x1=\"" << g.left << "\" y1=\"" << g.y(std::pow(10, e)) << "\" x2=\"" << g.width - g.right
-              << "\" y2=\"" << g.y(std::pow(10, e)) << "\" stroke=\"#ddd\"/><text x=\"10\" y=\"" << g.y(std::pow(10, e)) + 4
-              << "\" font-size=\"12\">1e" << e << "</text>\n";
+              << "\" y2=\"" << g.y(std::pow(10, e)) << "\" stroke=\"#ddd\"/><text x=\"10\" y=\""
+              << g.y(std::pow(10, e)) + 4 << "\" font-size=\"12\">1e" << e << "</text>\n";
         s << "<text x=\"" << g.width / 2 - 40 << "\" y=\"" << g.height - 15 << "\" font-size=\"13\">tau (s)</text>\n";
         s << "<text x=\"10\" y=\"14\" font-size=\"13\">Allan deviation (deg/h)</text>\n";
         for (const Line& l : lines) {
-            s << "<polyline fill=\"none\" stroke=\"" << l.color.name() << "\" stroke-width=\"" << (l.dashed ? 1 : 2) << "\""
-              << (l.dashed ? " stroke-dasharray=\"5,4\"" : "") << " points=\"";
+            s << "<polyline fill=\"none\" stroke=\"" << l.color.name() << "\" stroke-width=\"" << (l.dashed ? 1 : 2)
+              << "\"" << (l.dashed ? " stroke-dasharray=\"5,4\"" : "") << " points=\"";
             for (const QPointF& p : l.points) s << p.x() << ',' << p.y() << ' ';
             s << "\"/>\n";
         }
@@ -123,11 +125,15 @@ QString writePlot(const QString& path, const std::vector<AllanPoint>& pts, const
     QPainter painter(&image);
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setPen(QColor(220, 220, 220));
-    for (double e = g.lx0; e <= g.lx1; ++e) painter.drawLine(QPointF(g.x(std::pow(10, e)), g.top), QPointF(g.x(std::pow(10, e)), g.height - g.bottom));
-    for (double e = g.ly0; e <= g.ly1; ++e) painter.drawLine(QPointF(g.left, g.y(std::pow(10, e))), QPointF(g.width - g.right, g.y(std::pow(10, e))));
+    for (double e = g.lx0; e <= g.lx1; ++e)
+        painter.drawLine(QPointF(g.x(std::pow(10, e)), g.top), QPointF(g.x(std::pow(10, e)), g.height - g.bottom));
+    for (double e = g.ly0; e <= g.ly1; ++e)
+        painter.drawLine(QPointF(g.left, g.y(std::pow(10, e))), QPointF(g.width - g.right, g.y(std::pow(10, e))));
     painter.setPen(Qt::black);
-    for (double e = g.lx0; e <= g.lx1; ++e) painter.drawText(QPointF(g.x(std::pow(10, e)) - 10, g.height - g.bottom + 18), QStringLiteral("1e%1").arg(e));
-    for (double e = g.ly0; e <= g.ly1; ++e) painter.drawText(QPointF(10, g.y(std::pow(10, e)) + 4), QStringLiteral("1e%1").arg(e));
+    for (double e = g.lx0; e <= g.lx1; ++e)
+        painter.drawText(QPointF(g.x(std::pow(10, e)) - 10, g.height - g.bottom + 18), QStringLiteral("1e%1").arg(e));
+    for (double e = g.ly0; e <= g.ly1; ++e)
+        painter.drawText(QPointF(10, g.y(std::pow(10, e)) + 4), QStringLiteral("1e%1").arg(e));
     painter.drawText(QPointF(g.width / 2 - 40, g.height - 15), QStringLiteral("tau (s)"));
     painter.drawText(QPointF(10, 14), QStringLiteral("Allan deviation (deg/h)"));
     for (const Line& l : lines) {
@@ -147,7 +153,8 @@ int runCharacterize(const QStringList& args) {
     QCommandLineParser p;
     addSiteOptions(p);
     p.addOption(QCommandLineOption(QStringLiteral("json"), QStringLiteral("Print the result as JSON.")));
-    p.addOption(QCommandLineOption(QStringLiteral("plot"), QStringLiteral("Write the log-log Allan plot (.png or .svg)."),
+    p.addOption(QCommandLineOption(QStringLiteral("plot"),
+                                   QStringLiteral("Write the log-log Allan plot (.png or .svg)."),
                                    QStringLiteral("FILE")));
     p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Binary recordings (.nfr), static or turning."),
                             QStringLiteral("FILE..."));
@@ -175,9 +182,12 @@ int runCharacterize(const QStringList& args) {
         applySiteOptions(p, site);
         EpochBuilder builder(header.instrument.counts_per_turn);
         const GyroRecord rec = gyroRecord(builder.convert(samples), site, header.instrument);
-        if (!rec.problem.empty()) return failure(QStringLiteral("characterize"), QStringLiteral("'%1': %2").arg(file, QString::fromStdString(rec.problem)));
+        if (!rec.problem.empty())
+            return failure(QStringLiteral("characterize"),
+                           QStringLiteral("'%1': %2").arg(file, QString::fromStdString(rec.problem)));
         if (tau0 > 0 && std::abs(rec.tau0 / tau0 - 1.0) > 1e-6)
-            return failure(QStringLiteral("characterize"), QStringLiteral("'%1' has another sample rate than the first recording").arg(file));
+            return failure(QStringLiteral("characterize"),
+                           QStringLiteral("'%1' has another sample rate than the first recording").arg(file));
         tau0 = rec.tau0;
         const double offset = angle.empty() ? 0.0 : angle.back() - rec.angle.front();
         for (double a : rec.angle) angle.push_back(a + offset);
@@ -185,12 +195,15 @@ int runCharacterize(const QStringList& args) {
         if (f.open(QIODevice::ReadOnly)) hash.addData(&f);
     }
     const std::vector<AllanPoint> points = overlappingAllanDeviation(angle, tau0);
-    if (points.size() < 4) return failure(QStringLiteral("characterize"), QStringLiteral("the recordings are too short for an Allan deviation"));
+    if (points.size() < 4)
+        return failure(QStringLiteral("characterize"),
+                       QStringLiteral("the recordings are too short for an Allan deviation"));
     const AllanFit fit = fitAllan(points);
     const double arwUnit = kDegPerHour * 60.0;  // deg/sqrt(h) in rad/sqrt(s)
     const QString sha = QString::fromLatin1(hash.result().toHex());
     if (p.isSet("plot"))
-        if (QString e = writePlot(p.value("plot"), points, fit); !e.isEmpty()) return failure(QStringLiteral("characterize"), e);
+        if (QString e = writePlot(p.value("plot"), points, fit); !e.isEmpty())
+            return failure(QStringLiteral("characterize"), e);
     if (p.isSet("json")) {
         QJsonObject o;
         QJsonArray arr;
@@ -226,7 +239,9 @@ int runCharacterize(const QStringList& args) {
     printLine(line("ARW               ", fit.arw, arwUnit, "°/√h"));
     printLine(line("Bias instability  ", fit.biasInstability, kDegPerHour, "°/h"));
     printLine(line("Rate random walk  ", fit.rateRandomWalk, kDegPerHour, "°/h/√s"));
-    printLine(QStringLiteral("Recording         %1 s, SHA-256 %2").arg(static_cast<double>(angle.size() - 1) * tau0, 0, 'f', 0).arg(sha));
+    printLine(QStringLiteral("Recording         %1 s, SHA-256 %2")
+                  .arg(static_cast<double>(angle.size() - 1) * tau0, 0, 'f', 0)
+                  .arg(sha));
     return 0;
 }
 

@@ -15,7 +15,6 @@
 namespace nf::cli {
 namespace {
 
-
 double optionalNumber(const QCommandLineParser& p, const char* name, double fallback) {
     return p.isSet(name) ? readNumber(p, name) : fallback;
 }
@@ -41,11 +40,12 @@ int runEmulate(const QStringList& args) {
     addSiteOptions(p);
     addInstrumentOptions(p);
     addSimulationOptions(p);
-    if (!parseOrHelp(p, "emulate", args, "Serve both instruments on pseudo-terminals from the simulator."))
-        return 0;
-    if (!p.isSet("turntable-link") || !p.isSet("gyro-link")) throw UsageError{"--turntable-link and --gyro-link are required"};
+    if (!parseOrHelp(p, "emulate", args, "Serve both instruments on pseudo-terminals from the simulator.")) return 0;
+    if (!p.isSet("turntable-link") || !p.isSet("gyro-link"))
+        throw UsageError{"--turntable-link and --gyro-link are required"};
     for (const char* o : {"duration", "reverse", "start-at-rest"})
-        if (p.isSet(o)) throw UsageError{QStringLiteral("--%1 does not apply: the table does what the controller is told").arg(o)};
+        if (p.isSet(o))
+            throw UsageError{QStringLiteral("--%1 does not apply: the table does what the controller is told").arg(o)};
 
     const SimulationConfig config = readSimulationConfig(p, /*calibrationIsTruth=*/false);
     const double timeScale = optionalNumber(p, "time-scale", 1.0);

@@ -48,10 +48,13 @@ Prepared prepare(const QCommandLineParser& p, const QString& path) {
             const double rate = readNumber(p, "sample-rate");
             if (std::abs(rate / header.instrument.sample_rate_hz - 1.0) > 0.01)
                 throw UsageError{QStringLiteral("--sample-rate %1 Hz disagrees with the header of '%2' (%3 Hz)")
-                                     .arg(rate).arg(path).arg(header.instrument.sample_rate_hz)};
+                                     .arg(rate)
+                                     .arg(path)
+                                     .arg(header.instrument.sample_rate_hz)};
         }
     } else if (!p.isSet("latitude")) {
-        throw UsageError{QStringLiteral("'%1' is a CSV recording, which does not carry the site: give --latitude").arg(path)};
+        throw UsageError{
+            QStringLiteral("'%1' is a CSV recording, which does not carry the site: give --latitude").arg(path)};
     }
     applySiteOptions(p, out.site);
     applyInstrumentOptions(p, out.instrument);
@@ -65,7 +68,9 @@ void checkSampleRate(const QCommandLineParser& p, const PipelineRun& run, const 
     const double rate = readNumber(p, "sample-rate");
     if (std::abs(run.csv.min_dt_s * rate - 1.0) > 0.01)
         throw UsageError{QStringLiteral("--sample-rate %1 Hz disagrees with the time column of '%2' (%3 Hz)")
-                             .arg(rate).arg(path).arg(1.0 / run.csv.min_dt_s, 0, 'f', 3)};
+                             .arg(rate)
+                             .arg(path)
+                             .arg(1.0 / run.csv.min_dt_s, 0, 'f', 3)};
 }
 
 // Increments per residual point. Per-sample residuals are pulse quantisation; over a second
@@ -73,7 +78,8 @@ void checkSampleRate(const QCommandLineParser& p, const PipelineRun& run, const 
 }  // namespace
 
 archive::SessionRecord sessionRecordFor(const QCommandLineParser& p, const Site& site, const Instrument& instrument,
-                                        double duration, bool reversal, int direction, const EstimatorOptions& options) {
+                                        double duration, bool reversal, int direction,
+                                        const EstimatorOptions& options) {
     session::AcquisitionPlan plan;
     plan.duration_s = duration;
     plan.tableRate_rad_s = instrument.table_rate_rad_s;
@@ -121,7 +127,8 @@ int runFind(const QStringList& args) {
     QCommandLineParser p;
     p.addPositionalArgument("recording", "A .nfr or .csv recording; give two (CW and CCW) to combine them.",
                             "FILE [FILE2]");
-    p.addOption(QCommandLineOption("simulate", "Simulate the session instead of reading a file (simulate's options apply)."));
+    p.addOption(
+        QCommandLineOption("simulate", "Simulate the session instead of reading a file (simulate's options apply)."));
     addSiteOptions(p);
     addInstrumentOptions(p);
     addSimulationOptions(p);
@@ -137,12 +144,14 @@ int runFind(const QStringList& args) {
 
     const QStringList files = p.positionalArguments();
     if (isLive(p)) {
-        if (!files.isEmpty() || p.isSet("simulate")) throw UsageError{"a live session takes no recording and no --simulate"};
+        if (!files.isEmpty() || p.isSet("simulate"))
+            throw UsageError{"a live session takes no recording and no --simulate"};
         return runLiveFind(p);
     }
     const bool simulated = p.isSet("simulate");
     if (simulated == !files.isEmpty())
-        throw UsageError{simulated ? "give either --simulate or a recording, not both" : "give a recording FILE or --simulate"};
+        throw UsageError{simulated ? "give either --simulate or a recording, not both"
+                                   : "give a recording FILE or --simulate"};
     if (files.size() > 2) throw UsageError{"at most two recordings (CW and CCW)"};
     if (!simulated) {
         // Simulation options make no sense for a file; refuse rather than ignore them.

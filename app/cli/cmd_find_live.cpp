@@ -46,7 +46,8 @@ int runLiveFind(const QCommandLineParser& p) {
     applySiteOptions(p, plan.site);
     Instrument instrument;
     applyInstrumentOptions(p, instrument);
-    if (p.isSet("nominal-arw")) instrument.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(readNumber(p, "nominal-arw"));
+    if (p.isSet("nominal-arw"))
+        instrument.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(readNumber(p, "nominal-arw"));
     plan.duration_s = p.isSet("duration") ? readNumber(p, "duration") : 600.0;
     if (p.isSet("rate")) {
         const double r = readNumber(p, "rate");
@@ -106,8 +107,9 @@ int runLiveFind(const QCommandLineParser& p) {
         labels.notes = plan.notes;
         labels.turntableIdentity = d.turntable->identity();
         labels.boardIdentity = d.acquisition->info().identity;
-        reportArchiveError(recorder.begin(runs::sessionRecordOf(plan.site, plan, controller.outcome().instrument, labels)),
-                           archiveErrors);
+        reportArchiveError(
+            recorder.begin(runs::sessionRecordOf(plan.site, plan, controller.outcome().instrument, labels)),
+            archiveErrors);
     };
     QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString& id) {
         std::fprintf(stderr, "turntable: %s\n", id.toUtf8().constData());
@@ -137,7 +139,8 @@ int runLiveFind(const QCommandLineParser& p) {
     QObject::connect(&controller, &session::SessionController::progress, [&](double done, double left) {
         std::fprintf(stderr, "  %7.1f s acquired, %7.1f s to go", done, left);
         if (live.valid)
-            std::fprintf(stderr, "   %s ± %s", units::formatAngle(live.azimuth_rad, units::AngleUnit::Degrees, 4).c_str(),
+            std::fprintf(stderr, "   %s ± %s",
+                         units::formatAngle(live.azimuth_rad, units::AngleUnit::Degrees, 4).c_str(),
                          units::formatAngle(live.sigma_rad, units::AngleUnit::Arcsec, 1).c_str());
         std::fputc('\n', stderr);
     });
@@ -170,8 +173,8 @@ int runLiveFind(const QCommandLineParser& p) {
             printLine(resultText(run, o.compensated, calibrationName, std::nullopt));
         }
         if (o.state != session::SessionState::Done)
-            std::fprintf(stderr, "northfinder-cli find: session %s: %s\n", session::stateName(o.state).toUtf8().constData(),
-                         o.reason.toUtf8().constData());
+            std::fprintf(stderr, "northfinder-cli find: session %s: %s\n",
+                         session::stateName(o.state).toUtf8().constData(), o.reason.toUtf8().constData());
         // A session the archive did not keep whole is not a success (as find --simulate).
         exitCode = o.state == session::SessionState::Done && archiveErrors.isEmpty() ? 0 : 1;
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });

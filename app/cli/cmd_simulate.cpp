@@ -21,8 +21,7 @@ int runSimulate(const QStringList& args) {
     addSimulationOptions(p);
     p.addOption(QCommandLineOption("calibration", "Simulate this encoder error (a calibration file, JSON).", "file"));
     p.addOption(QCommandLineOption("out", "Recording to write: .nfr (binary) or .csv.", "file"));
-    if (!parseOrHelp(p, "simulate", args, "Simulate a north-finding session and write the recording."))
-        return 0;
+    if (!parseOrHelp(p, "simulate", args, "Simulate a north-finding session and write the recording.")) return 0;
     if (!p.positionalArguments().isEmpty())
         throw UsageError{QStringLiteral("unexpected argument '%1'").arg(p.positionalArguments().first())};
     if (!p.isSet("out")) throw UsageError{"--out FILE is required"};
@@ -63,9 +62,8 @@ int runSimulate(const QStringList& args) {
         error = writeCsvRecording(out.toStdString(), epochs);
     }
     if (!error.empty()) return failure("simulate", QString::fromStdString(error));
-    std::printf("wrote %llu samples (%.1f s, azimuth %s) to %s\n",
-                static_cast<unsigned long long>(sim.totalSamples()), config.duration_s,
-                units::formatAngle(config.azimuth_rad, units::AngleUnit::Degrees, 6).c_str(),
+    std::printf("wrote %llu samples (%.1f s, azimuth %s) to %s\n", static_cast<unsigned long long>(sim.totalSamples()),
+                config.duration_s, units::formatAngle(config.azimuth_rad, units::AngleUnit::Degrees, 6).c_str(),
                 out.toUtf8().constData());
     return 0;
 }

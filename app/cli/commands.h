@@ -17,7 +17,7 @@ int runAnalyze(const QStringList& args);
 int runEmulate(const QStringList& args);
 int runMonitor(const QStringList& args);
 int runArchive(const QStringList& args);
-int runCalibrate(const QStringList& args);  ///< the in-situ turntable calibration (cmd_calibrate.cpp)
+int runCalibrate(const QStringList& args);     ///< the in-situ turntable calibration (cmd_calibrate.cpp)
 int runCharacterize(const QStringList& args);  ///< gyro Allan deviation and noise figures (cmd_characterize.cpp)
 
 /// Report a runtime failure (file unreadable, no usable data) as one line; returns 1.

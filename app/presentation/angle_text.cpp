@@ -44,10 +44,10 @@ namespace {
 // Decimals giving about the same resolution (0.01-0.04") in every unit.
 int azimuthDecimals(AngleUnit unit) {
     switch (unit) {
-    case AngleUnit::Degrees: return 5;   // 0.036"
-    case AngleUnit::Dms: return 2;       // on the seconds
-    case AngleUnit::Mil: return 3;       // 0.2"
-    case AngleUnit::Gon: return 5;       // 0.03"
+    case AngleUnit::Degrees: return 5;  // 0.036"
+    case AngleUnit::Dms: return 2;      // on the seconds
+    case AngleUnit::Mil: return 3;      // 0.2"
+    case AngleUnit::Gon: return 5;      // 0.03"
     case AngleUnit::Arcsec: return 2;
     case AngleUnit::Radians: break;
     }

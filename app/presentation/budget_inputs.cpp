@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace nf::op {
 
 double firstHarmonicSigma(const Calibration& cal) {

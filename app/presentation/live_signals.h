@@ -66,8 +66,7 @@ struct LiveFrame {
 
 /// Owned copies of a frame: what a paused plot keeps showing while new data arrives.
 struct LiveSnapshot {
-    std::vector<double> rateT, gyroRate, tableRate, angleT, angle, residualT, residual, convT, convAzimuth,
-        convSigma;
+    std::vector<double> rateT, gyroRate, tableRate, angleT, angle, residualT, residual, convT, convAzimuth, convSigma;
     double latest_s = 0.0, window_s = 0.0;
     LiveFrame frame() const;
 };
@@ -127,8 +126,14 @@ public:
 private:
     struct Buffer {  // one time series in a window
         SlidingBuffer<double> t, y;
-        void reset(std::size_t capacity) { t.reset(capacity); y.reset(capacity); }
-        void push(double time, double value) { t.push_back(time); y.push_back(value); }
+        void reset(std::size_t capacity) {
+            t.reset(capacity);
+            y.reset(capacity);
+        }
+        void push(double time, double value) {
+            t.push_back(time);
+            y.push_back(value);
+        }
         void trimBefore(double time);
         SeriesView view() const { return {t.view(), y.view()}; }
         std::size_t memoryBytes() const { return t.memoryBytes() + y.memoryBytes(); }
@@ -153,7 +158,7 @@ private:
     double blockStart_ = 0.0, blockDt_ = 0.0, blockAngle_ = 0.0;
     std::int64_t blockPulses_ = 0;
 
-    Buffer gyro_, angle_;       // gyro_: t shared with tableRateY_
+    Buffer gyro_, angle_;  // gyro_: t shared with tableRateY_
     SlidingBuffer<double> tableRateY_;
 
     // Residuals: the window's epochs, the series of the latest fit, its points in the window.

@@ -38,13 +38,15 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         const double off = std::abs(r.earthRateRatio - 1.0);
         earth.value = QString::number(r.earthRateRatio, 'f', 3);
         earth.level = judge(off, limits.earthRateWarning, limits.earthRateTolerance);
-        earth.advice = earth.level == QaLevel::Good
-                           ? Quality::tr("The measured horizontal Earth rate is %1 % of the expected value: the model fits.")
-                                 .arg(r.earthRateRatio * 100.0, 0, 'f', 1)
-                           : Quality::tr("The measured horizontal Earth rate is %1 % of the expected value. Check the site "
-                                "latitude and the instrument profile (tilt, scale factor); make sure the base did "
-                                "not move (vehicle, wind, people) during the session, then repeat it.")
-                                 .arg(r.earthRateRatio * 100.0, 0, 'f', 1);
+        earth.advice =
+            earth.level == QaLevel::Good
+                ? Quality::tr("The measured horizontal Earth rate is %1 % of the expected value: the model fits.")
+                      .arg(r.earthRateRatio * 100.0, 0, 'f', 1)
+                : Quality::tr(
+                      "The measured horizontal Earth rate is %1 % of the expected value. Check the site "
+                      "latitude and the instrument profile (tilt, scale factor); make sure the base did "
+                      "not move (vehicle, wind, people) during the session, then repeat it.")
+                      .arg(r.earthRateRatio * 100.0, 0, 'f', 1);
     } else {
         earth.advice = Quality::tr("No result yet.");
     }
@@ -60,14 +62,16 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         const double ratio = expected > 0 ? r.residualRms_rad / expected : NAN;
         res.value = QString::fromStdString(units::formatAngle(r.residualRms_rad, units::AngleUnit::Arcsec, 3));
         res.level = judge(ratio, limits.residualWarning, limits.residualFactor);
-        res.advice = res.level == QaLevel::Good
-                         ? Quality::tr("Residual RMS %1 per sample, as expected from the pulse quantisation and the gyro noise.")
-                               .arg(res.value)
-                         : Quality::tr("Residual RMS %1 per sample is %2 times what quantisation and gyro noise explain: "
-                              "vibration, a table-rate ripple or a disturbed base. Look at the residual plot, "
-                              "remove the disturbance and repeat the session.")
-                               .arg(res.value)
-                               .arg(ratio, 0, 'f', 1);
+        res.advice =
+            res.level == QaLevel::Good
+                ? Quality::tr("Residual RMS %1 per sample, as expected from the pulse quantisation and the gyro noise.")
+                      .arg(res.value)
+                : Quality::tr(
+                      "Residual RMS %1 per sample is %2 times what quantisation and gyro noise explain: "
+                      "vibration, a table-rate ripple or a disturbed base. Look at the residual plot, "
+                      "remove the disturbance and repeat the session.")
+                      .arg(res.value)
+                      .arg(ratio, 0, 'f', 1);
     } else {
         res.advice = Quality::tr("No result yet.");
     }
@@ -84,9 +88,10 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         enc.advice = enc.level == QaLevel::Good
                          ? Quality::tr("The table angle reads with %1 of noise per sample; the result allows for it.")
                                .arg(enc.value)
-                         : Quality::tr("The table angle reads with %1 of noise per sample: a coarse or noisy encoder, "
-                              "or electrical noise on its signal. The result and its sigma allow for it, but a "
-                              "longer session or a better encoder reading would shrink it.")
+                         : Quality::tr(
+                               "The table angle reads with %1 of noise per sample: a coarse or noisy encoder, "
+                               "or electrical noise on its signal. The result and its sigma allow for it, but a "
+                               "longer session or a better encoder reading would shrink it.")
                                .arg(enc.value);
     } else {
         enc.advice = Quality::tr("No result yet.");
@@ -106,15 +111,17 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
                          ? Quality::tr("Sigma is %1 times the planned %2, as the instrument profile predicts.")
                                .arg(ratio, 0, 'f', 2)
                                .arg(QString::fromStdString(units::formatAngle(planned, units::AngleUnit::Arcsec, 1)))
-                         : Quality::tr("Sigma is %1 times the planned %2 (red above %3 times): the gyro is noisier than "
-                                       "its profile says, or the session was disturbed. Check the instrument profile's "
-                                       "ARW and the base, then repeat the session.")
+                         : Quality::tr(
+                               "Sigma is %1 times the planned %2 (red above %3 times): the gyro is noisier than "
+                               "its profile says, or the session was disturbed. Check the instrument profile's "
+                               "ARW and the base, then repeat the session.")
                                .arg(ratio, 0, 'f', 2)
                                .arg(QString::fromStdString(units::formatAngle(planned, units::AngleUnit::Arcsec, 1)))
                                .arg(limits.sigmaFactor, 0, 'f', 1);
     } else {
-        sig.advice = r.valid ? Quality::tr("The instrument profile gives no ARW, so there is no planned sigma to compare with.")
-                             : Quality::tr("No result yet.");
+        sig.advice =
+            r.valid ? Quality::tr("The instrument profile gives no ARW, so there is no planned sigma to compare with.")
+                    : Quality::tr("No result yet.");
     }
     out << sig;
 
@@ -127,9 +134,10 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         spikes.level = o.link.implausible == 0 ? QaLevel::Good : QaLevel::Warning;
         spikes.advice = o.link.implausible == 0
                             ? Quality::tr("Every gyro increment was physically possible.")
-                            : Quality::tr("%1 gyro increments were physically impossible (a corrupt value) and were left "
-                                          "out as gaps. Check the cable and the board; if it recurs, the board's "
-                                          "counter or link is faulty.")
+                            : Quality::tr(
+                                  "%1 gyro increments were physically impossible (a corrupt value) and were left "
+                                  "out as gaps. Check the cable and the board; if it recurs, the board's "
+                                  "counter or link is faulty.")
                                   .arg(o.link.implausible);
     } else {
         spikes.advice = Quality::tr("No samples yet.");
@@ -157,15 +165,17 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
                 const double bound = predictedMaxBias(calibration, latitude_rad, o.instrument.tilt_rad, omega);
                 table.value = Quality::tr("up to %1")
                                   .arg(QString::fromStdString(units::formatAngle(bound, units::AngleUnit::Arcsec, 0)));
-                table.advice = Quality::tr("Not compensated and no reversal: sigma does not include the turntable's "
-                                           "periodic error, which the loaded calibration predicts biases this azimuth "
-                                           "by up to %1. Tick Compensate, or run a reversal.")
+                table.advice = Quality::tr(
+                                   "Not compensated and no reversal: sigma does not include the turntable's "
+                                   "periodic error, which the loaded calibration predicts biases this azimuth "
+                                   "by up to %1. Tick Compensate, or run a reversal.")
                                    .arg(QString::fromStdString(units::formatAngle(bound, units::AngleUnit::Arcsec, 0)));
             } else {
                 table.value = Quality::tr("not included");
-                table.advice = Quality::tr("Not compensated and no reversal: sigma does not include the turntable's "
-                                           "periodic error, and without a calibration its bias is unknown. Load the "
-                                           "turntable's calibration and compensate, or run a reversal.");
+                table.advice = Quality::tr(
+                    "Not compensated and no reversal: sigma does not include the turntable's "
+                    "periodic error, and without a calibration its bias is unknown. Load the "
+                    "turntable's calibration and compensate, or run a reversal.");
             }
         }
     } else {
@@ -185,13 +195,15 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
             harm.value = Quality::tr("none");
             harm.advice = Quality::tr("No turntable angle-error harmonic stands out of the residual noise.");
         } else {
-            const QString amp = QString::fromStdString(units::formatAngle(h.strongestAmplitude_rad, units::AngleUnit::Arcsec, 2));
+            const QString amp =
+                QString::fromStdString(units::formatAngle(h.strongestAmplitude_rad, units::AngleUnit::Arcsec, 2));
             harm.level = !o.compensated && !r.reversal ? QaLevel::Bad : QaLevel::Warning;
             harm.value = Quality::tr("k = %1: %2").arg(h.strongestOrder).arg(amp);
-            harm.advice = Quality::tr("The residuals carry the turntable's angle error at %1 times the table rate "
-                                      "(%2, far above the noise): the turntable is not calibrated, or the loaded "
-                                      "calibration is not its own. Sigma does not include this error. Calibrate "
-                                      "the turntable (Tools ▸ Calibrate) and compensate, or run a reversal.")
+            harm.advice = Quality::tr(
+                              "The residuals carry the turntable's angle error at %1 times the table rate "
+                              "(%2, far above the noise): the turntable is not calibrated, or the loaded "
+                              "calibration is not its own. Sigma does not include this error. Calibrate "
+                              "the turntable (Tools ▸ Calibrate) and compensate, or run a reversal.")
                               .arg(h.strongestOrder)
                               .arg(amp);
         }
@@ -211,9 +223,10 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         drop.level = o.link.dropped == 0 ? QaLevel::Good : judge(fraction, 0.0, 0.01);
         drop.advice = o.link.dropped == 0
                           ? Quality::tr("No sample was lost on the link.")
-                          : Quality::tr("%1 samples were lost in %2 gaps. The result accounts for them, but a link that "
-                               "drops data is unreliable: use a shorter cable or a better USB adapter, set the "
-                               "adapter's latency timer to 1 ms, and close other programs using the port.")
+                          : Quality::tr(
+                                "%1 samples were lost in %2 gaps. The result accounts for them, but a link that "
+                                "drops data is unreliable: use a shorter cable or a better USB adapter, set the "
+                                "adapter's latency timer to 1 ms, and close other programs using the port.")
                                 .arg(o.link.dropped)
                                 .arg(o.link.gaps);
     } else {
@@ -229,8 +242,9 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         rate.level = judge(o.rateStability, 0.002, 0.01);
         rate.advice = rate.level == QaLevel::Good
                           ? Quality::tr("The table turned at a steady rate.")
-                          : Quality::tr("The table rate varied by %1 % rms. Check the turntable drive and its load, "
-                               "and that nothing rubs against the rotating part.")
+                          : Quality::tr(
+                                "The table rate varied by %1 % rms. Check the turntable drive and its load, "
+                                "and that nothing rubs against the rotating part.")
                                 .arg(o.rateStability * 100.0, 0, 'f', 2);
     } else {
         rate.advice = Quality::tr("No samples yet.");
@@ -244,11 +258,13 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
         const double effect = meanTilt_rad * std::abs(std::tan(latitude_rad));
         tilt.value = QString::fromStdString(units::formatAngle(meanTilt_rad, units::AngleUnit::Arcsec, 1));
         tilt.level = judge(meanTilt_rad, units::arcsecToRad(20.0), units::arcsecToRad(120.0));
-        tilt.advice = tilt.level == QaLevel::Good
-                          ? Quality::tr("The base is level (tilt %1).").arg(tilt.value)
-                          : Quality::tr("The rotation axis is tilted by %1, which can move the azimuth by about %2 at this "
-                               "latitude. Level the base with its footscrews and repeat the session.")
-                                .arg(tilt.value, QString::fromStdString(units::formatAngle(effect, units::AngleUnit::Arcsec, 0)));
+        tilt.advice =
+            tilt.level == QaLevel::Good
+                ? Quality::tr("The base is level (tilt %1).").arg(tilt.value)
+                : Quality::tr(
+                      "The rotation axis is tilted by %1, which can move the azimuth by about %2 at this "
+                      "latitude. Level the base with its footscrews and repeat the session.")
+                      .arg(tilt.value, QString::fromStdString(units::formatAngle(effect, units::AngleUnit::Arcsec, 0)));
     } else {
         tilt.advice = Quality::tr("No samples yet.");
     }
@@ -258,7 +274,9 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
 
 QaLevel worstLevel(const QList<QaCheck>& checks) {
     QaLevel worst = QaLevel::Unknown;
-    auto rank = [](QaLevel l) { return l == QaLevel::Unknown ? 0 : l == QaLevel::Good ? 1 : l == QaLevel::Warning ? 2 : 3; };
+    auto rank = [](QaLevel l) {
+        return l == QaLevel::Unknown ? 0 : l == QaLevel::Good ? 1 : l == QaLevel::Warning ? 2 : 3;
+    };
     for (const QaCheck& c : checks)
         if (rank(c.level) > rank(worst)) worst = c.level;
     return worst;

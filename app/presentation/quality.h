@@ -14,11 +14,11 @@ namespace nf::op {
 enum class QaLevel { Good, Warning, Bad, Unknown };
 
 struct QaCheck {
-    QString key;      ///< stable id: "earth_rate", "residual", "dropped", "rate_stability", "tilt"
-    QString title;    ///< short label
-    QString value;    ///< the figure as shown
+    QString key;    ///< stable id: "earth_rate", "residual", "dropped", "rate_stability", "tilt"
+    QString title;  ///< short label
+    QString value;  ///< the figure as shown
     QaLevel level = QaLevel::Unknown;
-    QString advice;   ///< what it means and what to do (the tooltip)
+    QString advice;  ///< what it means and what to do (the tooltip)
 };
 
 /// The checks of a session outcome: Earth-rate ratio, residual RMS, sigma against the plan,

@@ -30,9 +30,7 @@ void SessionTableModel::setAngleUnit(units::AngleUnit unit) {
     emit headerDataChanged(Qt::Horizontal, Azimuth, Sigma);
 }
 
-qint64 SessionTableModel::sessionId(int row) const {
-    return row >= 0 && row < rows_.size() ? rows_.at(row).id : -1;
-}
+qint64 SessionTableModel::sessionId(int row) const { return row >= 0 && row < rows_.size() ? rows_.at(row).id : -1; }
 
 int SessionTableModel::rowOf(qint64 id) const {
     for (int i = 0; i < rows_.size(); ++i)
@@ -117,7 +115,8 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
 }
 
 QVariant SessionTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return QAbstractTableModel::headerData(section, orientation, role);
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return QAbstractTableModel::headerData(section, orientation, role);
     switch (section) {
     case Date: return tr("Date / time");
     case Site: return tr("Station / site");

@@ -35,11 +35,11 @@ struct Pdf {
 // The session state as shown in the report; the archive keeps the English name as data.
 QString stateText(archive::SessionState state) {
     switch (state) {
-        case archive::SessionState::Running: return Pdf::tr("Running");
-        case archive::SessionState::Done: return Pdf::tr("Done");
-        case archive::SessionState::Failed: return Pdf::tr("Failed");
-        case archive::SessionState::Aborted: return Pdf::tr("Aborted");
-        case archive::SessionState::Interrupted: return Pdf::tr("Interrupted");
+    case archive::SessionState::Running: return Pdf::tr("Running");
+    case archive::SessionState::Done: return Pdf::tr("Done");
+    case archive::SessionState::Failed: return Pdf::tr("Failed");
+    case archive::SessionState::Aborted: return Pdf::tr("Aborted");
+    case archive::SessionState::Interrupted: return Pdf::tr("Interrupted");
     }
     return archive::stateName(state);
 }
@@ -99,7 +99,8 @@ QImage plot(const QString& title, const QString& yUnit, const std::vector<double
     p.drawText(QRectF(0, area.bottom() - 12, area.left() - 8, 24), Qt::AlignRight, QString::number(y0, 'f', 1));
     p.drawText(QRectF(0, area.center().y() - 12, area.left() - 8, 24), Qt::AlignRight, yUnit);
     p.drawText(QRectF(area.left(), area.bottom() + 6, 300, 30), Qt::AlignLeft, QString::number(x0, 'f', 0) + " s");
-    p.drawText(QRectF(area.right() - 300, area.bottom() + 6, 300, 30), Qt::AlignRight, QString::number(x1, 'f', 0) + " s");
+    p.drawText(QRectF(area.right() - 300, area.bottom() + 6, 300, 30), Qt::AlignRight,
+               QString::number(x1, 'f', 0) + " s");
     return img;
 }
 
@@ -110,17 +111,18 @@ QString imageTag(QTextDocument& doc, const QImage& img, const QString& name) {
 
 QString resultRows(const archive::ResultRecord& r) {
     QString h;
-    h += row(Pdf::tr("Azimuth"), QStringLiteral("<b>%1 ± %2</b>").arg(angle(r.azimuth_rad, AngleUnit::Degrees, 5),
-                                                                     angle(r.sigma_rad, AngleUnit::Arcsec, 1)));
+    h += row(Pdf::tr("Azimuth"),
+             QStringLiteral("<b>%1 ± %2</b>")
+                 .arg(angle(r.azimuth_rad, AngleUnit::Degrees, 5), angle(r.sigma_rad, AngleUnit::Arcsec, 1)));
     h += row(QString(), QStringLiteral("%1 &nbsp; %2 mil &nbsp; %3 gon")
                             .arg(angle(r.azimuth_rad, AngleUnit::Dms, 1))
                             .arg(units::radToMil(r.azimuth_rad), 0, 'f', 2)
                             .arg(units::radToGon(r.azimuth_rad), 0, 'f', 4));
     h += row(Pdf::tr("Compensated"), r.compensated ? Pdf::tr("yes") : Pdf::tr("no"));
     if (r.uncompensatedAzimuth_rad)
-        h += row(Pdf::tr("Uncompensated"), QStringLiteral("%1 ± %2")
-                                                   .arg(angle(*r.uncompensatedAzimuth_rad, AngleUnit::Degrees, 5),
-                                                        angle(r.uncompensatedSigma_rad.value_or(0), AngleUnit::Arcsec, 1)));
+        h += row(Pdf::tr("Uncompensated"),
+                 QStringLiteral("%1 ± %2").arg(angle(*r.uncompensatedAzimuth_rad, AngleUnit::Degrees, 5),
+                                               angle(r.uncompensatedSigma_rad.value_or(0), AngleUnit::Arcsec, 1)));
     h += row(Pdf::tr("Earth-rate ratio"), QString::number(r.earthRateRatio, 'f', 4));
     h += row(Pdf::tr("Residual RMS"), Pdf::tr("%1″ per sample").arg(units::radToArcsec(r.residualRms_rad), 0, 'f', 3));
     h += row(Pdf::tr("Samples / turns"), QStringLiteral("%1 / %2").arg(r.samples).arg(r.turns, 0, 'f', 2));
@@ -139,9 +141,18 @@ QString qualityRows(const QList<QaMark>& marks) {
         QString mark;
         const char* colour = "#444444";
         switch (m.level) {
-        case QaMark::Level::Pass: mark = Pdf::tr("✓ pass"); colour = "#2e7d32"; break;
-        case QaMark::Level::Warning: mark = Pdf::tr("⚠ warning"); colour = "#b26a00"; break;
-        case QaMark::Level::Fail: mark = Pdf::tr("✗ fail"); colour = "#b00020"; break;
+        case QaMark::Level::Pass:
+            mark = Pdf::tr("✓ pass");
+            colour = "#2e7d32";
+            break;
+        case QaMark::Level::Warning:
+            mark = Pdf::tr("⚠ warning");
+            colour = "#b26a00";
+            break;
+        case QaMark::Level::Fail:
+            mark = Pdf::tr("✗ fail");
+            colour = "#b00020";
+            break;
         case QaMark::Level::Unknown: mark = Pdf::tr("not judged"); break;
         }
         h += row(m.title, QStringLiteral("%1 &nbsp; <span style='color:%2'><b>%3</b></span>")
@@ -154,7 +165,8 @@ QString qualityRows(const QList<QaMark>& marks) {
 // ("calibration", "calibration_file"); a live result used the session's.
 QString calibrationText(const archive::SessionRecord& s, const QList<archive::ResultRecord>& results) {
     const auto fromSession = [&s] {
-        return esc(s.calibration.name) + QStringLiteral(" (SHA-256 ") + s.calibration.sha256.left(12) + QStringLiteral("…)");
+        return esc(s.calibration.name) + QStringLiteral(" (SHA-256 ") + s.calibration.sha256.left(12) +
+               QStringLiteral("…)");
     };
     if (!results.isEmpty() && results.last().compensated) {
         const QJsonObject opts = QJsonDocument::fromJson(results.last().optionsJson.toUtf8()).object();
@@ -174,25 +186,27 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
     // An empty site name leaves no dangling dash.
     QString h = s.siteName.trimmed().isEmpty()
                     ? QStringLiteral("<h2>%1 %2</h2><table>").arg(Pdf::tr("Session"), QString::number(s.id))
-                    : QStringLiteral("<h2>%1 %2 — %3</h2><table>").arg(Pdf::tr("Session"), QString::number(s.id), esc(s.siteName));
+                    : QStringLiteral("<h2>%1 %2 — %3</h2><table>")
+                          .arg(Pdf::tr("Session"), QString::number(s.id), esc(s.siteName));
     h += row(Pdf::tr("Date (UTC)"), esc(s.createdUtc.toString("yyyy-MM-dd HH:mm:ss")));
-    h += row(Pdf::tr("State"), esc(stateText(s.state)) + (s.failureReason.isEmpty() ? QString() : " — " + esc(s.failureReason)));
+    h += row(Pdf::tr("State"),
+             esc(stateText(s.state)) + (s.failureReason.isEmpty() ? QString() : " — " + esc(s.failureReason)));
     h += row(Pdf::tr("Station"), esc(s.stationId));
     h += row(Pdf::tr("Operator"), esc(s.operatorName));
     h += row(Pdf::tr("Latitude"), QString::fromStdString(units::formatLatitude(s.latitude_rad, 1)));
     h += row(Pdf::tr("Instrument"), Pdf::tr("θ = %1, Q = %2″/pulse, %3 Hz, %4 counts/turn")
-                                           .arg(angle(s.instrument.tilt_rad, AngleUnit::Degrees, 3))
-                                           .arg(units::radToArcsec(s.instrument.scale_factor_rad), 0, 'f', 4)
-                                           .arg(s.instrument.sample_rate_hz, 0, 'f', 0)
-                                           .arg(s.instrument.counts_per_turn));
+                                        .arg(angle(s.instrument.tilt_rad, AngleUnit::Degrees, 3))
+                                        .arg(units::radToArcsec(s.instrument.scale_factor_rad), 0, 'f', 4)
+                                        .arg(s.instrument.sample_rate_hz, 0, 'f', 0)
+                                        .arg(s.instrument.counts_per_turn));
     h += row(Pdf::tr("Devices"), esc(s.turntableIdentity) + " / " + esc(s.boardIdentity));
     h += row(Pdf::tr("Calibration"), calibrationText(s, rs.results));
     h += row(Pdf::tr("Plan"), Pdf::tr("%1 s at %2 °/s%3%4%5")
-                                     .arg(s.plan.duration_s, 0, 'f', 0)
-                                     .arg(units::radToDeg(s.plan.tableRate_rad_s) * s.plan.direction, 0, 'f', 2)
-                                     .arg(s.plan.reversal ? Pdf::tr(", reversal") : QString())
-                                     .arg(s.plan.wholeTurns ? Pdf::tr(", whole turns") : QString())
-                                     .arg(s.plan.compensation ? Pdf::tr(", compensated") : QString()));
+                                  .arg(s.plan.duration_s, 0, 'f', 0)
+                                  .arg(units::radToDeg(s.plan.tableRate_rad_s) * s.plan.direction, 0, 'f', 2)
+                                  .arg(s.plan.reversal ? Pdf::tr(", reversal") : QString())
+                                  .arg(s.plan.wholeTurns ? Pdf::tr(", whole turns") : QString())
+                                  .arg(s.plan.compensation ? Pdf::tr(", compensated") : QString()));
     if (!s.notes.isEmpty()) h += row(Pdf::tr("Notes"), esc(s.notes));
     if (!rs.results.isEmpty()) h += resultRows(rs.results.last());
     if (rs.harmonics && rs.harmonics->tested)
@@ -247,15 +261,18 @@ QString writePdf(const QString& path, const QList<ReportSession>& sessions) {
         font.setFamilies(families);
         doc.setDefaultFont(font);
     }
-    doc.setDefaultStyleSheet("td.k { color: #444; padding-right: 12px; } h1 { font-size: 18pt; } h2 { font-size: 13pt; }");
+    doc.setDefaultStyleSheet(
+        "td.k { color: #444; padding-right: 12px; } h1 { font-size: 18pt; } h2 { font-size: 13pt; }");
     QString html = QStringLiteral("<h1>%1</h1><p>%2 %3</p>")
                        .arg(Pdf::tr("North-finding report"), Pdf::tr("Generated"),
                             QDateTime::currentDateTimeUtc().toString("yyyy-MM-dd HH:mm 'UTC'"));
     if (sessions.size() > 1) {
         const Repeatability r = repeatability(sessions);
-        html += QStringLiteral("<h2>%1</h2><table border='1' cellpadding='3' cellspacing='0'><tr><th>%2</th><th>%3</th><th>%4</th><th>%5</th></tr>")
-                    .arg(Pdf::tr("Repeatability"), Pdf::tr("Session"), Pdf::tr("Date"), Pdf::tr("Azimuth"),
-                         Pdf::tr("1σ"));
+        html +=
+            QStringLiteral(
+                "<h2>%1</h2><table border='1' cellpadding='3' "
+                "cellspacing='0'><tr><th>%2</th><th>%3</th><th>%4</th><th>%5</th></tr>")
+                .arg(Pdf::tr("Repeatability"), Pdf::tr("Session"), Pdf::tr("Date"), Pdf::tr("Azimuth"), Pdf::tr("1σ"));
         for (const ReportSession& s : sessions) {
             if (s.results.isEmpty()) continue;
             html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td></tr>")
@@ -266,7 +283,8 @@ QString writePdf(const QString& path, const QList<ReportSession>& sessions) {
         }
         html += QStringLiteral("</table><p>%1: %2 &nbsp; %3: %4 &nbsp; %5: %6 &nbsp; (n = %7)</p>")
                     .arg(Pdf::tr("Mean"), angle(r.mean_rad, AngleUnit::Degrees, 5), Pdf::tr("Std"),
-                         angle(r.std_rad, AngleUnit::Arcsec, 1), Pdf::tr("Spread"), angle(r.spread_rad, AngleUnit::Arcsec, 1))
+                         angle(r.std_rad, AngleUnit::Arcsec, 1), Pdf::tr("Spread"),
+                         angle(r.spread_rad, AngleUnit::Arcsec, 1))
                     .arg(r.sessions);
     }
     for (int i = 0; i < sessions.size(); ++i) html += sessionSection(doc, sessions[i], i);

@@ -146,8 +146,9 @@ QByteArray sessionJson(const ReportSession& rs) {
 }
 
 QByteArray sessionsCsv(const QList<ReportSession>& sessions) {
-    QByteArray out = "id,created_utc,site,station,operator,state,latitude_deg,compensated,azimuth_deg,sigma_arcsec,"
-                     "earth_rate_ratio,samples,dropped_samples\r\n";
+    QByteArray out =
+        "id,created_utc,site,station,operator,state,latitude_deg,compensated,azimuth_deg,sigma_arcsec,"
+        "earth_rate_ratio,samples,dropped_samples\r\n";
     for (const ReportSession& rs : sessions) {
         const archive::SessionRecord& s = rs.session;
         out += QByteArray::number(s.id) + ',' + csvField(s.createdUtc.toString(Qt::ISODateWithMs)) + ',' +
@@ -159,8 +160,8 @@ QByteArray sessionsCsv(const QList<ReportSession>& sessions) {
         }
         const archive::ResultRecord& r = rs.results.last();
         out += QByteArray(r.compensated ? "true" : "false") + ',' + fixed(units::radToDeg(r.azimuth_rad), 9) + ',' +
-               fixed(units::radToArcsec(r.sigma_rad), 3) + ',' + fixed(r.earthRateRatio, 6) + ',' + QByteArray::number(r.samples) +
-               ',' + QByteArray::number(r.droppedSamples) + "\r\n";
+               fixed(units::radToArcsec(r.sigma_rad), 3) + ',' + fixed(r.earthRateRatio, 6) + ',' +
+               QByteArray::number(r.samples) + ',' + QByteArray::number(r.droppedSamples) + "\r\n";
     }
     return out;
 }
@@ -169,17 +170,18 @@ QByteArray samplesCsv(std::span<const Sample> samples) {
     QByteArray out = "sequence,time_us,gyro_count,encoder_count,flags,temperature_c,tilt_x_rad,tilt_y_rad\r\n";
     out.reserve(static_cast<qsizetype>(samples.size() * 64 + 100));
     for (const Sample& s : samples) {
-        out += QByteArray::number(s.sequence) + ',' + QByteArray::number(s.time_us) + ',' + QByteArray::number(s.gyro_count) +
-               ',' + QByteArray::number(s.encoder_count) + ',' + QByteArray::number(s.flags) + ',' +
-               num(static_cast<double>(s.temperature_c)) + ',' + num(static_cast<double>(s.tilt_x_rad)) + ',' +
-               num(static_cast<double>(s.tilt_y_rad)) + "\r\n";
+        out += QByteArray::number(s.sequence) + ',' + QByteArray::number(s.time_us) + ',' +
+               QByteArray::number(s.gyro_count) + ',' + QByteArray::number(s.encoder_count) + ',' +
+               QByteArray::number(s.flags) + ',' + num(static_cast<double>(s.temperature_c)) + ',' +
+               num(static_cast<double>(s.tilt_x_rad)) + ',' + num(static_cast<double>(s.tilt_y_rad)) + "\r\n";
     }
     return out;
 }
 
 QString writeFile(const QString& path, const QByteArray& bytes) {
-    const std::string e = writeFileAtomically(QFile::encodeName(path).toStdString(),
-                                              std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+    const std::string e =
+        writeFileAtomically(QFile::encodeName(path).toStdString(),
+                            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
     return QString::fromLocal8Bit(e.c_str());
 }
 

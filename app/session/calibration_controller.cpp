@@ -37,9 +37,12 @@ QString validate(const CalibrationPlan& p) {
     if (std::string e = nf::validate(p.site); !e.empty()) return QString::fromStdString(e);
     if (!(p.tableRate_rad_s > 0.01 * kDegToRad && p.tableRate_rad_s <= 60.0 * kDegToRad))
         return QStringLiteral("table rate: must be in (0.01, 60] deg/s");
-    if (p.turns < 1 || p.turns > 100000) return QStringLiteral("turns: must be a whole number from 1 to 100000 per direction");
+    if (p.turns < 1 || p.turns > 100000)
+        return QStringLiteral("turns: must be a whole number from 1 to 100000 per direction");
     if (p.turns < p.fit.minTurns)
-        return QStringLiteral("turns: %1 per direction is fewer than the fit needs (%2)").arg(p.turns).arg(p.fit.minTurns);
+        return QStringLiteral("turns: %1 per direction is fewer than the fit needs (%2)")
+            .arg(p.turns)
+            .arg(p.fit.minTurns);
     if (p.firstDirection != 1 && p.firstDirection != -1) return QStringLiteral("first direction: +1 or -1");
     if (p.fit.order < 1 || p.fit.order > 64) return QStringLiteral("order: must be from 1 to 64");
     return validate(static_cast<const TableRunSettings&>(p));
@@ -47,7 +50,10 @@ QString validate(const CalibrationPlan& p) {
 
 CalibrationController::CalibrationController(devices::Turntable* turntable, devices::Acquisition* acquisition,
                                              const Instrument& instrument, QObject* parent)
-    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument),
+    : QObject(parent),
+      turntable_(turntable),
+      acquisition_(acquisition),
+      instrument_(instrument),
       table_(turntable, acquisition) {
     connect(&table_, &TableRun::samplesArrived, this, &CalibrationController::onSamples);
     connect(&table_, &TableRun::errorOccurred, this, &CalibrationController::errorOccurred);
@@ -73,7 +79,8 @@ QString CalibrationController::start(const CalibrationPlan& plan) {
     data_ = std::make_unique<CalibrationAccumulator>(plan.site, instrument_);
 
     qCDebug(lcCalibration) << "calibration: start," << plan.turns << "turns each way at"
-                          << plan.firstDirection * plan.tableRate_rad_s * kRadToDeg << "deg/s, order" << plan.fit.order;
+                           << plan.firstDirection * plan.tableRate_rad_s * kRadToDeg << "deg/s, order"
+                           << plan.fit.order;
     setState(CalibrationState::Preparing);
     setState(CalibrationState::SpinningUp);
     table_.start(plan, instrument_.counts_per_turn, plan.firstDirection * plan.tableRate_rad_s, /*stopFirst=*/false);
@@ -93,7 +100,8 @@ void CalibrationController::beginRun(double t, qint64 encoder) {
     epochs_ = std::make_unique<EpochBuilder>(instrument_.counts_per_turn);
     data_->beginRecording();  // no increment spans the reversal
     qCDebug(lcCalibration) << "calibration: run" << run_ + 1 << "records from board time" << t << "s";
-    setState(CalibrationState::Acquiring, run_ == 0 ? QStringLiteral("first direction") : QStringLiteral("second direction"));
+    setState(CalibrationState::Acquiring,
+             run_ == 0 ? QStringLiteral("first direction") : QStringLiteral("second direction"));
     emit runStarted(run_, run_ == 0 ? plan_.firstDirection : -plan_.firstDirection);
 }
 
@@ -154,7 +162,7 @@ void CalibrationController::onEnded(RunEnd end, const QString& reason, bool atRe
 }
 
 void CalibrationController::finish(RunEnd end) {
-    CalibrationState final = end == RunEnd::Done ? CalibrationState::Done
+    CalibrationState final = end == RunEnd::Done      ? CalibrationState::Done
                              : end == RunEnd::Aborted ? CalibrationState::Aborted
                                                       : CalibrationState::Failed;
     if (final == CalibrationState::Done) {
@@ -162,7 +170,8 @@ void CalibrationController::finish(RunEnd end) {
         outcome_.fit = fitCalibration(*data_, plan_.fit);
         if (!outcome_.fit.valid) {
             final = CalibrationState::Failed;
-            outcome_.reason = QStringLiteral("the fit was refused: %1").arg(QString::fromStdString(outcome_.fit.problem));
+            outcome_.reason =
+                QStringLiteral("the fit was refused: %1").arg(QString::fromStdString(outcome_.fit.problem));
         }
     }
     outcome_.state = final;

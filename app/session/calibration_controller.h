@@ -21,7 +21,19 @@
 
 namespace nf::session {
 
-enum class CalibrationState { Idle, Preparing, SpinningUp, Settling, Acquiring, Reversing, SpinningDown, Fitting, Done, Failed, Aborted };
+enum class CalibrationState {
+    Idle,
+    Preparing,
+    SpinningUp,
+    Settling,
+    Acquiring,
+    Reversing,
+    SpinningDown,
+    Fitting,
+    Done,
+    Failed,
+    Aborted
+};
 QString stateName(CalibrationState state);
 bool isFinal(CalibrationState state);
 
@@ -30,9 +42,9 @@ bool isFinal(CalibrationState state);
 struct CalibrationPlan : TableRunSettings {
     Site site;
     double tableRate_rad_s = 10.0 * kDegToRad;
-    int turns = 10;                  ///< whole turns in each direction
-    int firstDirection = +1;         ///< +1: encoder-increasing (CW) first
-    CalibrationFitOptions fit;       ///< order, minimum turns, bias warning
+    int turns = 10;             ///< whole turns in each direction
+    int firstDirection = +1;    ///< +1: encoder-increasing (CW) first
+    CalibrationFitOptions fit;  ///< order, minimum turns, bias warning
 };
 
 /// "" or what is wrong with the plan, naming the field.
@@ -40,10 +52,10 @@ struct CalibrationPlan : TableRunSettings {
 
 struct CalibrationOutcome {
     CalibrationState state = CalibrationState::Idle;
-    QString reason;                  ///< why it failed or was aborted
-    CalibrationFit fit;              ///< valid only when state is Done
-    Instrument instrument;           ///< as used (board configuration merged in)
-    double turnsDone[2] = {0, 0};    ///< [0]: first direction, [1]: second
+    QString reason;                ///< why it failed or was aborted
+    CalibrationFit fit;            ///< valid only when state is Done
+    Instrument instrument;         ///< as used (board configuration merged in)
+    double turnsDone[2] = {0, 0};  ///< [0]: first direction, [1]: second
     quint64 samples[2] = {0, 0};
     LinkGapStats link[2];
     /// The controller reported the table at rest after the final STOP (see SessionOutcome).
@@ -54,8 +66,8 @@ class CalibrationController : public QObject {
     Q_OBJECT
 public:
     /// The devices must outlive the controller and be connected before start().
-    CalibrationController(devices::Turntable* turntable, devices::Acquisition* acquisition, const Instrument& instrument,
-                          QObject* parent = nullptr);
+    CalibrationController(devices::Turntable* turntable, devices::Acquisition* acquisition,
+                          const Instrument& instrument, QObject* parent = nullptr);
     ~CalibrationController() override;
 
     /// "" or why it cannot start (a bad plan, devices not connected, already running).

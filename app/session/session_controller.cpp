@@ -47,7 +47,10 @@ QString validate(const SessionPlan& p) {
 
 SessionController::SessionController(devices::Turntable* turntable, devices::Acquisition* acquisition,
                                      const Instrument& instrument, QObject* parent)
-    : QObject(parent), turntable_(turntable), acquisition_(acquisition), instrument_(instrument),
+    : QObject(parent),
+      turntable_(turntable),
+      acquisition_(acquisition),
+      instrument_(instrument),
       run_(turntable, acquisition) {
     connect(&run_, &TableRun::samplesArrived, this, &SessionController::onSamples);
     connect(&run_, &TableRun::errorOccurred, this, &SessionController::errorOccurred);
@@ -91,9 +94,10 @@ QString SessionController::start(const SessionPlan& plan) {
         alternate_ = std::make_unique<Estimator>(plan.site, instrument_, options);
     }
 
-    qCDebug(lcSession) << "session: start," << plan.duration_s << "s" << (plan.reversal ? "with reversal" : "one direction")
-                      << "at" << plan.direction * plan.tableRate_rad_s * kRadToDeg << "deg/s"
-                      << (plan.compensation ? "compensated" : "");
+    qCDebug(lcSession) << "session: start," << plan.duration_s << "s"
+                       << (plan.reversal ? "with reversal" : "one direction") << "at"
+                       << plan.direction * plan.tableRate_rad_s * kRadToDeg << "deg/s"
+                       << (plan.compensation ? "compensated" : "");
     setState(SessionState::Preparing);
     setState(SessionState::SpinningUp);
     // A STOP at rest first clears a fault the controller latched in an earlier session.
@@ -208,7 +212,7 @@ void SessionController::compute(RunEnd end) {
     if (rateDevN_ > 0) outcome_.rateStability = std::sqrt(rateDev2_ / static_cast<double>(rateDevN_));
     if (estimator_) outcome_.result = estimator_->result();
     if (alternate_) outcome_.alternate = alternate_->result();
-    SessionState final = end == RunEnd::Done ? SessionState::Done
+    SessionState final = end == RunEnd::Done      ? SessionState::Done
                          : end == RunEnd::Aborted ? SessionState::Aborted
                                                   : SessionState::Failed;
     outcome_.quality = judgeQuality(outcome_.result, plan_.site, instrument_, plan_.quality);

@@ -23,24 +23,36 @@
 
 namespace nf::session {
 
-enum class SessionState { Idle, Preparing, SpinningUp, Settling, Acquiring, Reversing, SpinningDown, Computing, Done, Failed, Aborted };
+enum class SessionState {
+    Idle,
+    Preparing,
+    SpinningUp,
+    Settling,
+    Acquiring,
+    Reversing,
+    SpinningDown,
+    Computing,
+    Done,
+    Failed,
+    Aborted
+};
 QString stateName(SessionState state);
 bool isFinal(SessionState state);
 
 struct SessionOutcome {
     SessionState state = SessionState::Idle;
-    QString reason;                        ///< why it failed or was aborted
-    FindResult result;                     ///< the chosen one: compensated if the plan asks for it
-    bool compensated = false;              ///< `result` is compensated
+    QString reason;            ///< why it failed or was aborted
+    FindResult result;         ///< the chosen one: compensated if the plan asks for it
+    bool compensated = false;  ///< `result` is compensated
     /// With a calibration loaded, the other one (uncompensated when `result` is compensated,
     /// and vice versa), as the paper's Table 1 shows both.
     std::optional<FindResult> alternate;
-    Instrument instrument;                 ///< as used (board configuration merged in)
-    quint64 samples = 0;                   ///< samples recorded
+    Instrument instrument;  ///< as used (board configuration merged in)
+    quint64 samples = 0;    ///< samples recorded
     LinkGapStats link;
     double acquired_s = 0.0;
-    double rateStability = 0.0;            ///< rms relative rate deviation while acquiring
-    QualityVerdict quality;                ///< the quality gate's verdict on the estimate
+    double rateStability = 0.0;  ///< rms relative rate deviation while acquiring
+    QualityVerdict quality;      ///< the quality gate's verdict on the estimate
     /// The estimate the quality gate refused (its figures, for the lights); `result` is then
     /// invalid and `reason` says why.
     std::optional<FindResult> rejected;

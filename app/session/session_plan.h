@@ -25,10 +25,10 @@ struct SessionPlan : AcquisitionPlan, TableRunSettings {
         settleTimeout_s = 60.0;
     }
     Site site;
-    QString station;            ///< station / mark id
+    QString station;  ///< station / mark id
     QString operatorName;
     QString notes;
-    HarmonicSeries calibration; ///< the loaded turntable calibration (may be empty); used when `compensation`
+    HarmonicSeries calibration;  ///< the loaded turntable calibration (may be empty); used when `compensation`
     QString calibrationName;
     /// The quality gate: a result outside these limits ends the session as Failed.
     QualityLimits quality;

@@ -76,8 +76,9 @@ void TableRun::start(const TableRunSettings& settings, std::int64_t countsPerTur
     connections_ << connect(turntable_, &devices::Turntable::statusChanged, this, &TableRun::onTurntableStatus);
 
     phase_ = Phase::Moving;
-    qCDebug(lcSession) << "table run: start at" << rate * kRadToDeg << "deg/s, settle tolerance" << settings.settleTolerance
-                       << "for" << settings.settleTime_s << "s, timeout" << settings.settleTimeout_s << "s";
+    qCDebug(lcSession) << "table run: start at" << rate * kRadToDeg << "deg/s, settle tolerance"
+                       << settings.settleTolerance << "for" << settings.settleTime_s << "s, timeout"
+                       << settings.settleTimeout_s << "s";
     // A table still coasting down refuses this STOP, and the run fails with that reason
     // instead of starting on a moving table; at rest without a fault it changes nothing.
     if (stopFirst) turntable_->stop();
@@ -191,7 +192,7 @@ void TableRun::spinDown(RunEnd end, const QString& reason) {
     phase_ = Phase::SpinningDown;
     qCDebug(lcSession) << "table run: spinning down, end" << runEndName(end) << reason;
     emit spinningDown(end, reason);
-    statusPoll_.stop();  // the stopper polls now
+    statusPoll_.stop();                                              // the stopper polls now
     if (acquisition_->isConnected()) acquisition_->stopStreaming();  // also a START not yet acknowledged
     stopper_.begin();
 }

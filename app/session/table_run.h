@@ -31,12 +31,12 @@ class TableRun : public QObject {
 public:
     /// What one frame did to the run.
     struct Step {
-        double t = 0.0;              ///< board time since the run's first frame, s
-        std::int64_t encoder = 0;    ///< unwrapped encoder count
-        bool accepted = false;       ///< false: the EpochBuilder refused the frame (t and encoder unchanged)
-        bool nearRate = false;       ///< a rate window within 10 % of the commanded rate, same sign
-        bool settled = false;        ///< the table has just become steady
-        bool unsettled = false;      ///< the settle timeout has passed (unsettledReason())
+        double t = 0.0;                         ///< board time since the run's first frame, s
+        std::int64_t encoder = 0;               ///< unwrapped encoder count
+        bool accepted = false;                  ///< false: the EpochBuilder refused the frame (t and encoder unchanged)
+        bool nearRate = false;                  ///< a rate window within 10 % of the commanded rate, same sign
+        bool settled = false;                   ///< the table has just become steady
+        bool unsettled = false;                 ///< the settle timeout has passed (unsettledReason())
         std::optional<double> steadyDeviation;  ///< a rate window closed while steady: |rate - target| / target
     };
 

@@ -14,9 +14,10 @@ TableStopper::TableStopper(devices::Turntable* turntable, QObject* parent) : QOb
     connect(&poll_, &QTimer::timeout, this, [this] { turntable_->queryStatus(); });
     timeout_.setSingleShot(true);
     connect(&timeout_, &QTimer::timeout, this, [this] {
-        end(false, lastProblem_.isEmpty()
-                       ? QStringLiteral("the turntable did not report rest within %1 s").arg(timeoutMs_ / 1000.0)
-                       : QStringLiteral("no rest reported within %1 s; last: %2").arg(timeoutMs_ / 1000.0).arg(lastProblem_));
+        end(false,
+            lastProblem_.isEmpty()
+                ? QStringLiteral("the turntable did not report rest within %1 s").arg(timeoutMs_ / 1000.0)
+                : QStringLiteral("no rest reported within %1 s; last: %2").arg(timeoutMs_ / 1000.0).arg(lastProblem_));
     });
 }
 

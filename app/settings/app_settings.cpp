@@ -129,7 +129,8 @@ QString validate(const SiteSettings& site) {
     s.latitude_rad = site.latitude_rad;
     if (std::string e = nf::validate(s); !e.empty()) return fromStd(e);
     const double lonDeg = nf::units::radToDeg(site.longitude_rad);
-    if (!within(lonDeg, -180.0, 180.0)) return outOfRange(QStringLiteral("longitude"), lonDeg, -180, 180, QStringLiteral("deg"));
+    if (!within(lonDeg, -180.0, 180.0))
+        return outOfRange(QStringLiteral("longitude"), lonDeg, -180, 180, QStringLiteral("deg"));
     if (!within(site.height_m, -1000.0, 10000.0))
         return outOfRange(QStringLiteral("height"), site.height_m, -1000, 10000, QStringLiteral("m"));
     return {};
@@ -142,24 +143,28 @@ QString validate(const DeviceChoice& d) {
         return outOfRange(QStringLiteral("gyro baud rate"), d.gyroBaud, 1, kMaxBaud, QStringLiteral("Bd"));
     const double azDeg = nf::units::radToDeg(d.simAzimuth_rad);
     if (!(std::isfinite(azDeg) && azDeg >= 0.0 && azDeg < 360.0))
-        return std::isfinite(azDeg) ? QStringLiteral("simulator true azimuth: %1 deg is outside [0, 360) deg").arg(azDeg)
-                                    : QStringLiteral("simulator true azimuth: not a finite number");
+        return std::isfinite(azDeg)
+                   ? QStringLiteral("simulator true azimuth: %1 deg is outside [0, 360) deg").arg(azDeg)
+                   : QStringLiteral("simulator true azimuth: not a finite number");
     const double arw = nf::units::radPerSqrtSecToDegPerSqrtHour(d.simArw_rad_sqrt_s);
-    if (!within(arw, 0.0, 10.0)) return outOfRange(QStringLiteral("simulator ARW"), arw, 0, 10, QStringLiteral("deg/sqrt(h)"));
+    if (!within(arw, 0.0, 10.0))
+        return outOfRange(QStringLiteral("simulator ARW"), arw, 0, 10, QStringLiteral("deg/sqrt(h)"));
     if (!within(d.simTimeScale, 0.1, 1000.0))
         return outOfRange(QStringLiteral("simulator speed"), d.simTimeScale, 0.1, 1000, QStringLiteral("x real time"));
     return {};
 }
 
 QString validate(const SessionDefaults& d) {
-    if (!within(d.duration_s, 1.0, 86400.0)) return outOfRange(QStringLiteral("duration"), d.duration_s, 1, 86400, QStringLiteral("s"));
+    if (!within(d.duration_s, 1.0, 86400.0))
+        return outOfRange(QStringLiteral("duration"), d.duration_s, 1, 86400, QStringLiteral("s"));
     return {};
 }
 
 AppSettings::AppSettings()
     : settings_(std::make_unique<QSettings>(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication))) {}
 
-AppSettings::AppSettings(const QString& iniPath) : settings_(std::make_unique<QSettings>(iniPath, QSettings::IniFormat)) {}
+AppSettings::AppSettings(const QString& iniPath)
+    : settings_(std::make_unique<QSettings>(iniPath, QSettings::IniFormat)) {}
 
 AppSettings::~AppSettings() = default;
 
@@ -254,7 +259,8 @@ nf::Instrument AppSettings::instrument() const {
     nf::Instrument in;
     in.tilt_rad = degToRad(number(kTilt, radToDeg(d.tilt_rad), 0.0, 89.0));
     in.scale_factor_rad = arcsecToRad(number(kScaleFactor, radToArcsec(d.scale_factor_rad), 1e-6, 1e3));
-    in.arw_rad_sqrt_s = degPerSqrtHourToRadPerSqrtSec(number(kArw, radPerSqrtSecToDegPerSqrtHour(d.arw_rad_sqrt_s), 0.0, 10.0));
+    in.arw_rad_sqrt_s =
+        degPerSqrtHourToRadPerSqrtSec(number(kArw, radPerSqrtSecToDegPerSqrtHour(d.arw_rad_sqrt_s), 0.0, 10.0));
     in.counts_per_turn = integer(*settings_, kCounts, d.counts_per_turn, 360, qint64{1} << 31);
     in.sample_rate_hz = number(kSampleRate, d.sample_rate_hz, 1.0, 100000.0);
     in.table_rate_rad_s = degPerSecToRadPerSec(number(kTableRate, radToDeg(d.table_rate_rad_s), 0.01, 360.0));
@@ -294,10 +300,16 @@ QString AppSettings::setArchivePath(const QString& path) {
     return {};
 }
 
-QString AppSettings::lastCalibrationPath() const { return settings_->value(QLatin1String(kLastCalibration)).toString(); }
-void AppSettings::setLastCalibrationPath(const QString& path) { settings_->setValue(QLatin1String(kLastCalibration), path); }
+QString AppSettings::lastCalibrationPath() const {
+    return settings_->value(QLatin1String(kLastCalibration)).toString();
+}
+void AppSettings::setLastCalibrationPath(const QString& path) {
+    settings_->setValue(QLatin1String(kLastCalibration), path);
+}
 QString AppSettings::lastExportFolder() const { return settings_->value(QLatin1String(kLastExport)).toString(); }
-void AppSettings::setLastExportFolder(const QString& folder) { settings_->setValue(QLatin1String(kLastExport), folder); }
+void AppSettings::setLastExportFolder(const QString& folder) {
+    settings_->setValue(QLatin1String(kLastExport), folder);
+}
 
 DeviceChoice AppSettings::devices() const {
     using namespace nf::units;
@@ -311,7 +323,8 @@ DeviceChoice AppSettings::devices() const {
     c.gyroBaud = static_cast<qint32>(integer(*settings_, kGyroBaud, d.gyroBaud, 1, kMaxBaud));
     const double az = number(kSimAzimuth, radToDeg(d.simAzimuth_rad), 0.0, 360.0);
     c.simAzimuth_rad = az < 360.0 ? degToRad(az) : d.simAzimuth_rad;
-    c.simArw_rad_sqrt_s = degPerSqrtHourToRadPerSqrtSec(number(kSimArw, radPerSqrtSecToDegPerSqrtHour(d.simArw_rad_sqrt_s), 0.0, 10.0));
+    c.simArw_rad_sqrt_s =
+        degPerSqrtHourToRadPerSqrtSec(number(kSimArw, radPerSqrtSecToDegPerSqrtHour(d.simArw_rad_sqrt_s), 0.0, 10.0));
     c.simEncoderError = flag(*settings_, kSimEncoderError, d.simEncoderError);
     c.simTimeScale = number(kSimTimeScale, d.simTimeScale, 0.1, 1000.0);
     return c;

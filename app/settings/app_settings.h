@@ -35,10 +35,10 @@ struct DeviceChoice {
     QString gyroPort;
     qint32 gyroBaud = 921600;  ///< 1 kHz frames need >= 460800 baud
     // The simulator's truth (what a demonstration session should find).
-    double simAzimuth_rad = 226.540 * nf::kDegToRad;  ///< the paper's reference azimuth
+    double simAzimuth_rad = 226.540 * nf::kDegToRad;          ///< the paper's reference azimuth
     double simArw_rad_sqrt_s = 0.003 * nf::kDegToRad / 60.0;  ///< 0.003 deg/sqrt(h)
     bool simEncoderError = false;  ///< the paper's eq. 12 encoder error (and its calibration) on the simulated table
-    double simTimeScale = 1.0;    ///< simulated seconds per wall second, [0.1, 1000]
+    double simTimeScale = 1.0;     ///< simulated seconds per wall second, [0.1, 1000]
     bool operator==(const DeviceChoice&) const = default;
 };
 

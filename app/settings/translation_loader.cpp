@@ -33,7 +33,8 @@ LoaderState& state() {
 std::optional<QLocale> localeFor(const QString& code) {
     if (code == QLatin1String("system")) return QLocale::system();
     if (code == QLatin1String("en")) return QLocale(QLocale::English, QLocale::UnitedStates);
-    if (code == QLatin1String("zh_CN")) return QLocale(QLocale::Chinese, QLocale::SimplifiedChineseScript, QLocale::China);
+    if (code == QLatin1String("zh_CN"))
+        return QLocale(QLocale::Chinese, QLocale::SimplifiedChineseScript, QLocale::China);
     return std::nullopt;
 }
 
@@ -50,13 +51,10 @@ void removeInstalled() {
 
 }  // namespace
 
-QStringList supportedLanguages() {
-    return {QStringLiteral("system"), QStringLiteral("en"), QStringLiteral("zh_CN")};
-}
+QStringList supportedLanguages() { return {QStringLiteral("system"), QStringLiteral("en"), QStringLiteral("zh_CN")}; }
 
 QString languageDisplayName(const QString& code) {
-    if (code == QLatin1String("system"))
-        return QCoreApplication::translate("nf::op::Language", "System language");
+    if (code == QLatin1String("system")) return QCoreApplication::translate("nf::op::Language", "System language");
     if (code == QLatin1String("en")) return QStringLiteral("English");
     if (code == QLatin1String("zh_CN")) return QStringLiteral("简体中文");
     return {};
@@ -69,8 +67,8 @@ bool applyLanguage(const QString& code, QString* error) {
     };
     QCoreApplication* application = QCoreApplication::instance();
     if (!application)
-        return fail(QCoreApplication::translate(
-                        "nf::op::Language", "cannot set the language '%1' before the application object exists")
+        return fail(QCoreApplication::translate("nf::op::Language",
+                                                "cannot set the language '%1' before the application object exists")
                         .arg(code));
     const std::optional<QLocale> locale = localeFor(code);
     if (!locale)
@@ -85,9 +83,9 @@ bool applyLanguage(const QString& code, QString* error) {
         // English is the source language: its catalogue only carries plural forms, and a
         // system locale without a catalogue of ours (fr_FR, say) falls back to English too.
         if (!english && code != QLatin1String("system"))
-            return fail(QCoreApplication::translate("nf::op::Language",
-                                                    "no catalogue for '%1' in %2 (expected %3_%1.qm)")
-                            .arg(code, QDir::toNativeSeparators(s.directory), QString::fromLatin1(kBaseName)));
+            return fail(
+                QCoreApplication::translate("nf::op::Language", "no catalogue for '%1' in %2 (expected %3_%1.qm)")
+                    .arg(code, QDir::toNativeSeparators(s.directory), QString::fromLatin1(kBaseName)));
         appTranslator.reset();
     }
     // Qt's own strings (standard buttons, file dialogs) come with the system's Qt when its

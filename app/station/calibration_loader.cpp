@@ -29,8 +29,7 @@ QString readBytes(const QString& path, const QString& what, qint64 limit, QByteA
     if (!file.open(QIODevice::ReadOnly)) return QStringLiteral("cannot read %1: %2").arg(what, file.errorString());
     bytes = file.read(limit + 1);
     if (file.error() != QFileDevice::NoError) return QStringLiteral("cannot read %1: %2").arg(what, file.errorString());
-    if (bytes.size() > limit)
-        return QStringLiteral("cannot read %1: larger than %2 MiB").arg(what).arg(limit >> 20);
+    if (bytes.size() > limit) return QStringLiteral("cannot read %1: larger than %2 MiB").arg(what).arg(limit >> 20);
     return {};
 }
 
@@ -48,9 +47,7 @@ QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
 }  // namespace
 
-nf::archive::CalibrationIdentity LoadedCalibration::identity() const {
-    return {name, sha256, json};
-}
+nf::archive::CalibrationIdentity LoadedCalibration::identity() const { return {name, sha256, json}; }
 
 QString loadCalibration(const QString& path, int csvOrder, LoadedCalibration& out) {
     LoadedCalibration loaded;
@@ -98,7 +95,8 @@ QList<QPointF> measuredPoints(const LoadedCalibration& loaded) {
     QList<QPointF> pts;
     pts.reserve(static_cast<qsizetype>(loaded.points.size()));
     for (const nf::CurvePoint& p : loaded.points)
-        pts.append(QPointF(nf::units::radToDeg(nf::units::wrapTwoPi(p.angle_rad)), nf::units::radToArcsec(p.error_rad)));
+        pts.append(
+            QPointF(nf::units::radToDeg(nf::units::wrapTwoPi(p.angle_rad)), nf::units::radToArcsec(p.error_rad)));
     return pts;
 }
 
@@ -145,7 +143,8 @@ QString predictBias(const nf::HarmonicSeries& series, double latitude, double ti
     const auto y = [unit](double rad) {
         return unit == BiasUnit::Degrees ? nf::units::radToDeg(rad) : nf::units::radToArcsec(rad);
     };
-    for (const nf::BiasPoint& p : curve) prediction.curve.append(QPointF(nf::units::radToDeg(p.azimuth_rad), y(p.analytic_rad)));
+    for (const nf::BiasPoint& p : curve)
+        prediction.curve.append(QPointF(nf::units::radToDeg(p.azimuth_rad), y(p.analytic_rad)));
     prediction.curve.append(QPointF(360.0, prediction.curve.front().y()));
     prediction.maxBias_rad = nf::predictedMaxBias(series, latitude, tilt, rate);
     out = std::move(prediction);

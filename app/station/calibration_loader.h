@@ -65,7 +65,7 @@ struct BiasPrediction {
 /// The azimuth bias the series would cause if left uncompensated (core/analysis.h
 /// predictedBias, paper eq. 11) at a site latitude, gyro tilt and table rate. Returns "" or
 /// why the conditions are not usable (naming the field); `out` is untouched then.
-[[nodiscard]] QString predictBias(const nf::HarmonicSeries& series, double latitude_rad, double tilt_rad, double tableRate_rad_s,
-                    BiasUnit unit, BiasPrediction& out, int points = 361);
+[[nodiscard]] QString predictBias(const nf::HarmonicSeries& series, double latitude_rad, double tilt_rad,
+                                  double tableRate_rad_s, BiasUnit unit, BiasPrediction& out, int points = 361);
 
 }  // namespace nf::op

@@ -29,7 +29,8 @@ CalibrationRun::~CalibrationRun() {
         session::abortAndWait(*controller_);  // the STOP goes out, and rest is confirmed
         // Nobody is left to show an archive error to: the log has it.
         for (runs::SessionRecorder& r : recorders_)
-            if (QString e = r.finish(archive::SessionState::Aborted, tr("the calibration window was closed")); !e.isEmpty())
+            if (QString e = r.finish(archive::SessionState::Aborted, tr("the calibration window was closed"));
+                !e.isEmpty())
                 qCWarning(runs::lcStation) << "calibration run: the archive did not end a run cleanly:" << e;
         station_.setBusy(false);
     }
@@ -44,7 +45,7 @@ QString CalibrationRun::start(const CalibrationRunRequest& request) {
         return tr("the instrument is not connected");
     if (QString e = session::validate(request.plan); !e.isEmpty()) return e;
     controller_ = std::make_unique<session::CalibrationController>(station_.turntable(), station_.acquisition(),
-                                                                    station_.effectiveInstrument());
+                                                                   station_.effectiveInstrument());
     controller_->setKeepRecorded(false);  // the recorders store the samples as they arrive
     session::CalibrationController* c = controller_.get();
     connect(c, &session::CalibrationController::stateChanged, this, &CalibrationRun::stateChanged);
@@ -87,8 +88,9 @@ void CalibrationRun::onRunStarted(int run, int direction) {
     labels.boardIdentity = station_.boardIdentity();
     labels.source = station_.simulated() ? QStringLiteral("simulator") : QStringLiteral("device");
     const int i = run == 0 ? 0 : 1;
-    const archive::SessionRecord rec = runs::sessionRecordOf(
-        request_.plan.site, runs::calibrationRunPlan(request_.plan, direction), controller_->outcome().instrument, labels);
+    const archive::SessionRecord rec =
+        runs::sessionRecordOf(request_.plan.site, runs::calibrationRunPlan(request_.plan, direction),
+                              controller_->outcome().instrument, labels);
     if (QString e = recorders_[i].begin(rec); !e.isEmpty()) {
         emit archiveError(tr("the calibration run is not archived: %1").arg(e));
         return;

@@ -26,7 +26,7 @@ class Station;
 
 struct CalibrationRunRequest {
     session::CalibrationPlan plan;
-    QString turntableName;  ///< written into the calibration file ("" : the turntable's identity)
+    QString turntableName;                   ///< written into the calibration file ("" : the turntable's identity)
     QString operatorName, stationId, notes;  ///< archive fields
     /// The calibration loaded now, to compare the new one against (none: no comparison).
     std::optional<HarmonicSeries> reference;
@@ -46,7 +46,7 @@ struct CalibrationRunResult {
     /// would cause uncompensated, and the bias (1 sigma) its first-harmonic error leaves.
     double predictedMaxBias_rad = 0.0;
     double firstHarmonicBiasSigma_rad = 0.0;
-    bool biasAboveLimit = false;    ///< firstHarmonicBiasSigma above request.biasLimit_rad (> 0)
+    bool biasAboveLimit = false;  ///< firstHarmonicBiasSigma above request.biasLimit_rad (> 0)
 };
 
 class CalibrationRun : public QObject {

@@ -141,9 +141,9 @@ QString reprocess(archive::Archive& archive, qint64 sessionId, const ReprocessOp
     const QList<archive::ResultRecord> earlier = archive.results(sessionId);
     const double rateStability = earlier.isEmpty() ? 0.0 : earlier.last().rateStability;
     const bool compensated = !o.compensation.empty();
-    archive::ResultRecord record =
-        archive::toResult(run.result, compensated, run.uncompensated, dropped, rateStability,
-                          QStringLiteral("reprocess"), QString::fromUtf8(QJsonDocument(opts).toJson(QJsonDocument::Compact)));
+    archive::ResultRecord record = archive::toResult(
+        run.result, compensated, run.uncompensated, dropped, rateStability, QStringLiteral("reprocess"),
+        QString::fromUtf8(QJsonDocument(opts).toJson(QJsonDocument::Compact)));
     record.tilt_rad = archive::meanTilt(samples);
     const qint64 rid = archive.addResult(sessionId, record);
     if (rid <= 0) return archive.lastError();

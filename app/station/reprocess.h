@@ -44,7 +44,8 @@ struct ResultSetup {
     EstimatorOptions options;
 };
 /// "" or why the result cannot be reproduced (e.g. compensated, but no calibration stored).
-[[nodiscard]] QString setupOf(const archive::SessionRecord& session, const archive::ResultRecord& result, ResultSetup& out);
+[[nodiscard]] QString setupOf(const archive::SessionRecord& session, const archive::ResultRecord& result,
+                              ResultSetup& out);
 
 struct ReprocessOutcome {
     qint64 resultId = 0;
@@ -56,18 +57,18 @@ struct ReprocessOutcome {
 /// (label "reprocess") to the archive. "" or an error naming the session; on an error
 /// nothing is stored.
 [[nodiscard]] QString reprocess(archive::Archive& archive, qint64 sessionId, const ReprocessOptions& options,
-                  ReprocessOutcome* outcome = nullptr);
+                                ReprocessOutcome* outcome = nullptr);
 
 /// The session's convergence (every ~1/200 of the span: time s, azimuth rad, sigma rad) and
 /// residuals (1 s block means: time s, rad/s), recomputed from `samples` with the setup of
 /// `result`. "" or why there are no plots (out's plots are then empty).
 [[nodiscard]] QString computePlots(const archive::SessionRecord& session, const archive::ResultRecord& result,
-                     std::span<const Sample> samples, report::ReportSession& out);
+                                   std::span<const Sample> samples, report::ReportSession& out);
 
 /// A session with its results and, when `withPlots` and it has a result, the plots of its
 /// latest result. Returns "" or an error (no such session, unreadable archive). A session
 /// whose plots cannot be made is still loaded; *plotProblem then says why.
-[[nodiscard]] QString loadReportSession(archive::Archive& archive, qint64 sessionId, bool withPlots, report::ReportSession& out,
-                          QString* plotProblem = nullptr);
+[[nodiscard]] QString loadReportSession(archive::Archive& archive, qint64 sessionId, bool withPlots,
+                                        report::ReportSession& out, QString* plotProblem = nullptr);
 
 }  // namespace nf::op

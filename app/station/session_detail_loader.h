@@ -21,7 +21,7 @@ namespace nf::op {
 
 struct SessionDetail {
     qint64 sessionId = -1;
-    QString error;        ///< "" or why the session could not be read (archive locked or gone, no such session)
+    QString error;  ///< "" or why the session could not be read (archive locked or gone, no such session)
     report::ReportSession session;
     QString plotProblem;  ///< "" or why the session has no plots (it is still shown)
 };

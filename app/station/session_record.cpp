@@ -11,8 +11,8 @@ QString field(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
 
 }  // namespace
 
-archive::SessionRecord sessionRecordOf(const Site& site, const session::AcquisitionPlan& plan, const Instrument& instrument,
-                                       const RecordLabels& labels) {
+archive::SessionRecord sessionRecordOf(const Site& site, const session::AcquisitionPlan& plan,
+                                       const Instrument& instrument, const RecordLabels& labels) {
     archive::SessionRecord rec;
     rec.siteName = field(QString::fromStdString(site.name));
     rec.latitude_rad = site.latitude_rad;

@@ -22,8 +22,8 @@ struct RecordLabels {
 
 /// The session record of a run: site, plan, instrument (as used) and labels. Empty fields
 /// are stored as "", never SQL NULL.
-archive::SessionRecord sessionRecordOf(const Site& site, const session::AcquisitionPlan& plan, const Instrument& instrument,
-                                       const RecordLabels& labels);
+archive::SessionRecord sessionRecordOf(const Site& site, const session::AcquisitionPlan& plan,
+                                       const Instrument& instrument, const RecordLabels& labels);
 
 /// The acquisition of one calibration run: N whole turns in `direction` at the plan's rate
 /// (its duration is that direction's time).

@@ -22,7 +22,7 @@ struct SimulatorChoice {
     /// paperTurntableCalibration). Off by default, so that the out-of-the-box instrument is
     /// consistent: an ideal encoder and no calibration.
     bool paperEncoderError = false;
-    double timeScale = 1.0;         ///< simulated seconds per wall second
+    double timeScale = 1.0;  ///< simulated seconds per wall second
     std::uint64_t seed = 1;
 };
 

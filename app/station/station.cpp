@@ -101,8 +101,9 @@ QString Station::connectDevices(const devices::DeviceSettings& settings) {
     connectErrors_.clear();
     ++attempt_;
     qCDebug(runs::lcStation) << "station: connecting, attempt" << attempt_ << "turntable" << settings.turntablePort
-                       << "board" << settings.gyroPort << (settings.backend == devices::DeviceSettings::Backend::Serial
-                                                              ? "(serial)" : "(simulated)");
+                             << "board" << settings.gyroPort
+                             << (settings.backend == devices::DeviceSettings::Backend::Serial ? "(serial)"
+                                                                                              : "(simulated)");
     setLinkState(LinkState::Connecting);
     // Both ports are opened before any failure is reported, so that one message names both.
     openingDevices_ = true;
@@ -196,7 +197,8 @@ QString Station::boardIdentity() const {
 bool Station::isRunning() const { return busy_ || sessionRunning(); }
 
 bool Station::sessionRunning() const {
-    return controller_ && controller_->state() != session::SessionState::Idle && !session::isFinal(controller_->state());
+    return controller_ && controller_->state() != session::SessionState::Idle &&
+           !session::isFinal(controller_->state());
 }
 
 session::SessionState Station::sessionState() const {
@@ -255,7 +257,8 @@ QString Station::startSession(const session::SessionPlan& plan, const SessionLab
         rl.turntableIdentity = turntableIdentity();
         rl.boardIdentity = boardIdentity();
         rl.source = devices_.simulated ? QStringLiteral("simulator") : QStringLiteral("device");
-        if (QString e = recorder_.begin(runs::sessionRecordOf(plan.site, plan, c->outcome().instrument, rl)); !e.isEmpty())
+        if (QString e = recorder_.begin(runs::sessionRecordOf(plan.site, plan, c->outcome().instrument, rl));
+            !e.isEmpty())
             emit archiveError(tr("the session is not archived: %1").arg(e));
     }
     return {};

@@ -120,9 +120,9 @@ private:
     LinkState linkState_ = LinkState::Disconnected;
     bool turntableUp_ = false, boardUp_ = false;
     bool busy_ = false;
-    bool openingDevices_ = false;  // inside connectDevices(): errors are collected
+    bool openingDevices_ = false;       // inside connectDevices(): errors are collected
     QMap<int, QString> connectErrors_;  // of the attempt under way: 0 turntable, 1 board
-    quint64 attempt_ = 0;          // connection attempts made (a late teardown checks it)
+    quint64 attempt_ = 0;               // connection attempts made (a late teardown checks it)
     std::unique_ptr<session::SessionController> controller_;
     session::SessionPlan plan_;
     runs::SessionRecorder recorder_;  // the running (or last) session's archive recording

@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     std::signal(SIGXFSZ, SIG_IGN);
     // A PDF report needs fonts and a paint engine, i.e. a QGuiApplication; headless is fine.
     bool needsGui = false;
-    for (int i = 1; i < argc; ++i) needsGui = needsGui || std::strcmp(argv[i], "--pdf") == 0 || std::strcmp(argv[i], "--plot") == 0;
+    for (int i = 1; i < argc; ++i)
+        needsGui = needsGui || std::strcmp(argv[i], "--pdf") == 0 || std::strcmp(argv[i], "--plot") == 0;
     if (needsGui && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     std::unique_ptr<QCoreApplication> appHolder(needsGui ? new QGuiApplication(argc, argv)

@@ -30,11 +30,12 @@ int main(int argc, char** argv) {
     p.addVersionOption();
     p.addOption({QStringLiteral("archive"), QStringLiteral("Session archive file (default: the one in Settings)."),
                  QStringLiteral("file")});
-    p.addOption({QStringLiteral("settings"), QStringLiteral("Use this INI file for the settings."), QStringLiteral("file")});
-    p.addOption({QStringLiteral("time-scale"), QStringLiteral("Run the simulator this many times faster than real time."),
-                 QStringLiteral("x")});
-    p.addOption({QStringLiteral("language"), QStringLiteral("User-interface language: en or zh_CN (default: Settings)."),
-                 QStringLiteral("code")});
+    p.addOption(
+        {QStringLiteral("settings"), QStringLiteral("Use this INI file for the settings."), QStringLiteral("file")});
+    p.addOption({QStringLiteral("time-scale"),
+                 QStringLiteral("Run the simulator this many times faster than real time."), QStringLiteral("x")});
+    p.addOption({QStringLiteral("language"),
+                 QStringLiteral("User-interface language: en or zh_CN (default: Settings)."), QStringLiteral("code")});
     p.process(app);
 
     nf::ui::MainWindowOptions options;
@@ -56,7 +57,8 @@ int main(int argc, char** argv) {
     nf::ui::ChartsTimePlot::setOpenGlRequested(settings->openGlPlots());
     QString error;
     if (!nf::op::applyLanguage(language, &error))
-        std::fprintf(stderr, "northfinder: language %s: %s\n", language.toUtf8().constData(), error.toUtf8().constData());
+        std::fprintf(stderr, "northfinder: language %s: %s\n", language.toUtf8().constData(),
+                     error.toUtf8().constData());
 
     nf::op::Station station;
     nf::ui::MainWindow window(station, *settings, options);

@@ -187,8 +187,8 @@ std::string BinaryRecordingReader::open(const std::string& path) {
     // Compare only what is there, so that a short file with the right start is reported as
     // truncated rather than as foreign.
     const std::size_t magicSeen = std::min(got, kFileMagic.size());
-    if (got == 0 || !std::equal(kFileMagic.begin(), kFileMagic.begin() + static_cast<std::ptrdiff_t>(magicSeen),
-                                fixed.begin()))
+    if (got == 0 ||
+        !std::equal(kFileMagic.begin(), kFileMagic.begin() + static_cast<std::ptrdiff_t>(magicSeen), fixed.begin()))
         return fail("not a northfinder recording (bad magic)");
     if (got < fixed.size()) return fail("file ends inside the file header");
 

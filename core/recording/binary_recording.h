@@ -93,9 +93,9 @@ private:
 
 /// Convenience: read a whole .nfr file. Returns "" or the error message.
 [[nodiscard]] std::string readBinaryRecording(const std::string& path, RecordingHeader& header,
-                                std::vector<Sample>& samples, bool* truncated = nullptr);
+                                              std::vector<Sample>& samples, bool* truncated = nullptr);
 /// Convenience: write a whole .nfr file.
 [[nodiscard]] std::string writeBinaryRecording(const std::string& path, const RecordingHeader& header,
-                                 std::span<const Sample> samples);
+                                               std::span<const Sample> samples);
 
 }  // namespace nf

@@ -327,7 +327,8 @@ std::vector<std::uint64_t> chunkBounds(int fd, std::uint64_t dataBegin, std::uin
     std::vector<std::uint64_t> bounds{dataBegin};
     std::vector<char> probe(kMaxLineBytes + 3);
     for (int i = 1; i < wanted; ++i) {
-        const std::uint64_t nominal = dataBegin + bytes * static_cast<std::uint64_t>(i) / static_cast<std::uint64_t>(wanted);
+        const std::uint64_t nominal =
+            dataBegin + bytes * static_cast<std::uint64_t>(i) / static_cast<std::uint64_t>(wanted);
         // Start one byte early so that a nominal point that already is a line start stays put.
         const std::size_t got = readAt(fd, probe.data(), probe.size(), nominal - 1);
         const void* nl = std::memchr(probe.data(), '\n', got);
@@ -358,15 +359,15 @@ bool seedBefore(int fd, std::uint64_t floor, std::uint64_t start, Epoch& seed) {
 // ---- parsing one chunk ---------------------------------------------------------------------
 
 struct ChunkResult {
-    Problem problem;                ///< line numbers local to the chunk
-    std::uint64_t lines = 0;        ///< lines scanned (all of them unless stopped early)
+    Problem problem;          ///< line numbers local to the chunk
+    std::uint64_t lines = 0;  ///< lines scanned (all of them unless stopped early)
     std::uint64_t rows = 0;
     std::uint64_t firstRowLine = 0;
     double firstTime = 0.0, lastTime = 0.0;
     double firstAngle = 0.0, lastAngle = 0.0;  ///< rad, for the step across the seam
     double minDt = std::numeric_limits<double>::infinity();
     double maxDt = -std::numeric_limits<double>::infinity();
-    bool content = false;               ///< any non-blank line
+    bool content = false;                 ///< any non-blank line
     std::uint64_t trailingBlankLine = 0;  ///< first line of the blank run ending the chunk, 0 if none
 };
 

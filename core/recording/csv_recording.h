@@ -38,11 +38,11 @@ public:
 };
 
 struct CsvReadResult {
-    std::string error;          ///< "" on success; else "file.csv:LINE: what is wrong"
-    std::uint64_t rows = 0;     ///< data rows parsed
+    std::string error;       ///< "" on success; else "file.csv:LINE: what is wrong"
+    std::uint64_t rows = 0;  ///< data rows parsed
     double first_time_s = 0.0;
     double last_time_s = 0.0;
-    double min_dt_s = 0.0;      ///< smallest and largest time step between consecutive rows
+    double min_dt_s = 0.0;  ///< smallest and largest time step between consecutive rows
     double max_dt_s = 0.0;
     bool ok() const { return error.empty(); }
 };
@@ -58,8 +58,7 @@ struct CsvReadResult {
 /// On any error the first error in file order is returned, and the caller must discard
 /// what the sinks received.
 CsvReadResult readCsvRecording(const std::string& path, int threads,
-                               const std::function<EpochSink*(int chunk)>& makeSink,
-                               int* chunksUsed = nullptr);
+                               const std::function<EpochSink*(int chunk)>& makeSink, int* chunksUsed = nullptr);
 
 /// The first data row of a CSV recording (the line after the comments and the header), as
 /// readCsvRecording() reads it; nothing when the file has no valid first row (readCsvRecording

@@ -11,8 +11,8 @@
 namespace nf {
 
 struct RecordingHeader {
-    std::string created_utc;   ///< ISO 8601, e.g. 2026-12-13T10:00:00Z
-    std::string source;        ///< "simulator", "device", "csv-import", ...
+    std::string created_utc;      ///< ISO 8601, e.g. 2026-12-13T10:00:00Z
+    std::string source;           ///< "simulator", "device", "csv-import", ...
     std::string device_identity;  ///< board / turntable identity strings, if any
     Site site;
     Instrument instrument;

@@ -115,9 +115,9 @@ void ProtocolAcquisition::logChunk(const protocol::GyroDecoderStats& before) con
     if (!samples_.empty())
         qCDebug(lcBoard) << "received" << samples_.size() << "sample frames, sequence" << samples_.front().sequence
                          << "to" << samples_.back().sequence;
-    if (now.crcErrors != before.crcErrors || now.badVersion != before.badVersion ||
-        now.badLength != before.badLength || now.resyncs != before.resyncs ||
-        now.sequenceGaps != before.sequenceGaps || now.sequenceRegressions != before.sequenceRegressions)
+    if (now.crcErrors != before.crcErrors || now.badVersion != before.badVersion || now.badLength != before.badLength ||
+        now.resyncs != before.resyncs || now.sequenceGaps != before.sequenceGaps ||
+        now.sequenceRegressions != before.sequenceRegressions)
         qCDebug(lcBoard) << "decoder faults in this chunk: CRC errors" << now.crcErrors - before.crcErrors
                          << ", bad version" << now.badVersion - before.badVersion << ", bad length"
                          << now.badLength - before.badLength << ", resyncs" << now.resyncs - before.resyncs
@@ -127,8 +127,8 @@ void ProtocolAcquisition::logChunk(const protocol::GyroDecoderStats& before) con
 }
 
 void ProtocolAcquisition::onControl(const protocol::ControlFrame& f) {
-    qCDebug(lcBoard).nospace() << "received control frame type 0x" << Qt::hex << static_cast<int>(f.type)
-                               << Qt::dec << ", " << f.payload.size() << " payload bytes";
+    qCDebug(lcBoard).nospace() << "received control frame type 0x" << Qt::hex << static_cast<int>(f.type) << Qt::dec
+                               << ", " << f.payload.size() << " payload bytes";
     switch (f.type) {
     case FrameType::Identity:
         info_.identity = QString::fromUtf8(reinterpret_cast<const char*>(f.payload.data()),
@@ -147,16 +147,15 @@ void ProtocolAcquisition::onControl(const protocol::ControlFrame& f) {
             emit errorOccurred(QStringLiteral("acquisition board: malformed configuration reply"));
         }
         break;
-    case FrameType::Ack:
-        complete(Expect::Ack);
-        break;
+    case FrameType::Ack: complete(Expect::Ack); break;
     case FrameType::Error: {
         const auto e = protocol::decodeErrorPayload(f.payload);
         const QString command = commands_.inFlight() ? QString::fromLatin1(commands_.current().text) : QString();
-        emit errorOccurred(QStringLiteral("acquisition board refused '%1': error %2 %3")
-                               .arg(command)
-                               .arg(e ? e->code : 0)
-                               .arg(e ? QString::fromUtf8(e->text.data(), static_cast<qsizetype>(e->text.size())) : QString()));
+        emit errorOccurred(
+            QStringLiteral("acquisition board refused '%1': error %2 %3")
+                .arg(command)
+                .arg(e ? e->code : 0)
+                .arg(e ? QString::fromUtf8(e->text.data(), static_cast<qsizetype>(e->text.size())) : QString()));
         if (commands_.inFlight()) {
             commands_.complete();
             commands_.sendNext();

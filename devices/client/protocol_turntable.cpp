@@ -124,8 +124,8 @@ void ProtocolTurntable::onReadyRead() {
     // parser refuses it as a whole (and it still counts as the reply it is).
     lines_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
                 [this](std::string_view line) {
-        handleLine(QByteArray(line.data(), static_cast<qsizetype>(line.size())).trimmed());
-    });
+                    handleLine(QByteArray(line.data(), static_cast<qsizetype>(line.size())).trimmed());
+                });
 }
 
 void ProtocolTurntable::handleLine(const QByteArray& line) {
@@ -146,9 +146,7 @@ void ProtocolTurntable::handleLine(const QByteArray& line) {
     const protocol::TurntableReply reply = protocol::parseTurntableReply(line.toStdString(), c.command.kind);
     switch (reply.kind) {
     case TurntableReplyKind::Ok:
-    case TurntableReplyKind::LastError:
-        emit commandCompleted(command);
-        break;
+    case TurntableReplyKind::LastError: emit commandCompleted(command); break;
     case TurntableReplyKind::Identity:
         identity_ = QString::fromStdString(reply.identity);
         if (connecting_) {
@@ -172,8 +170,8 @@ void ProtocolTurntable::handleLine(const QByteArray& line) {
                                .arg(QString::fromStdString(reply.errorText)));
         break;
     case TurntableReplyKind::Unknown:
-        emit errorOccurred(QStringLiteral("turntable: unknown reply to '%1': %2")
-                               .arg(command, QString::fromStdString(reply.problem)));
+        emit errorOccurred(
+            QStringLiteral("turntable: unknown reply to '%1': %2").arg(command, QString::fromStdString(reply.problem)));
         break;
     }
     commands_.sendNext();

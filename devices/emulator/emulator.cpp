@@ -35,8 +35,8 @@ QString Emulator::start() {
         turntablePty_.close();
         return e;
     }
-    qCInfo(lcSim) << "emulator serving: turntable" << options_.turntableLink << "->" << turntablePty()
-                  << ", gyro" << options_.gyroLink << "->" << gyroPty();
+    qCInfo(lcSim) << "emulator serving: turntable" << options_.turntableLink << "->" << turntablePty() << ", gyro"
+                  << options_.gyroLink << "->" << gyroPty();
     wall_.start();
     lastWallNs_ = 0;
     tick_.start();
@@ -81,10 +81,11 @@ void Emulator::replugBoard() {
 void Emulator::onTurntableBytes(const QByteArray& bytes) {
     responder_.receive(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
                        [this](const devicesim::TurntableResponder::Reply& r) {
-        const QByteArray reply = QByteArray::fromStdString(r.line);
-        qCDebug(lcSim) << "emulator: turntable reply" << reply.trimmed() << "in" << r.delay.count() << "ms";
-        QTimer::singleShot(r.delay, this, [this, reply] { turntablePty_.write(reply); });
-    });
+                           const QByteArray reply = QByteArray::fromStdString(r.line);
+                           qCDebug(lcSim)
+                               << "emulator: turntable reply" << reply.trimmed() << "in" << r.delay.count() << "ms";
+                           QTimer::singleShot(r.delay, this, [this, reply] { turntablePty_.write(reply); });
+                       });
 }
 
 void Emulator::onBoardBytes(const QByteArray& bytes) {

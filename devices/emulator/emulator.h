@@ -21,8 +21,8 @@
 namespace nf::devices {
 
 struct EmulatorOptions {
-    QString turntableLink;  ///< symlink to create for the turntable's pty
-    QString gyroLink;       ///< symlink to create for the acquisition board's pty
+    QString turntableLink;   ///< symlink to create for the turntable's pty
+    QString gyroLink;        ///< symlink to create for the acquisition board's pty
     double timeScale = 1.0;  ///< simulated seconds per wall-clock second
     devicesim::BoardFaults boardFaults;
     double replyDelay_s = 0.0;  ///< turntable reply delay, simulated seconds

@@ -8,8 +8,7 @@
 
 namespace nf::devices {
 
-SerialLink::SerialLink(const QString& port, qint32 baud, QObject* parent)
-    : Link(parent), name_(port), baud_(baud) {
+SerialLink::SerialLink(const QString& port, qint32 baud, QObject* parent) : Link(parent), name_(port), baud_(baud) {
     // A symlink (the emulator's --gyro-link PATH) is resolved so that QSerialPort opens the
     // pty itself; a bare name like "ttyUSB0" is left for QSerialPort to complete.
     const QFileInfo info(port);

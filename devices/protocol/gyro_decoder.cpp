@@ -157,11 +157,11 @@ void GyroFrameDecoder::noteSequenceJump(std::uint32_t sequence) {
 void GyroFrameDecoder::acceptControl(const std::uint8_t* frame, std::size_t length, const std::vector<Sample>& out) {
     const auto type = static_cast<FrameType>(frame[3]);
     switch (type) {
-        case FrameType::Identity: ++stats_.identityFrames; break;
-        case FrameType::Config: ++stats_.configFrames; break;
-        case FrameType::Ack: ++stats_.ackFrames; break;
-        case FrameType::Error: ++stats_.errorFrames; break;
-        default: ++stats_.unknownTypeFrames; break;
+    case FrameType::Identity: ++stats_.identityFrames; break;
+    case FrameType::Config: ++stats_.configFrames; break;
+    case FrameType::Ack: ++stats_.ackFrames; break;
+    case FrameType::Error: ++stats_.errorFrames; break;
+    default: ++stats_.unknownTypeFrames; break;
     }
     locked_ = true;
     ++stats_.frames;

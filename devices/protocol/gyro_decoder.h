@@ -36,9 +36,9 @@ struct GyroDecoderStats {
     std::uint64_t ackFrames = 0;
     std::uint64_t errorFrames = 0;
     std::uint64_t unknownTypeFrames = 0;  ///< good CRC, type not in §1.1 (handed on all the same)
-    std::uint64_t crcErrors = 0;       ///< candidate frames refused for their CRC
-    std::uint64_t badVersion = 0;      ///< candidate frames refused for their version byte
-    std::uint64_t badLength = 0;       ///< candidate frames refused for an impossible length
+    std::uint64_t crcErrors = 0;          ///< candidate frames refused for their CRC
+    std::uint64_t badVersion = 0;         ///< candidate frames refused for their version byte
+    std::uint64_t badLength = 0;          ///< candidate frames refused for an impossible length
     /// Times the decoder lost frame alignment and had to hunt for a sync word (garbage, or a
     /// refused candidate, where a frame should have started). Leading garbage counts once.
     std::uint64_t resyncs = 0;

@@ -23,8 +23,7 @@ constexpr Crc16Tables makeCrc16Tables() {
     Crc16Tables t{};
     for (std::uint32_t b = 0; b < 256; ++b) {
         auto c = static_cast<std::uint16_t>(b << 8);
-        for (int bit = 0; bit < 8; ++bit)
-            c = static_cast<std::uint16_t>((c & 0x8000u) ? (c << 1) ^ 0x1021u : c << 1);
+        for (int bit = 0; bit < 8; ++bit) c = static_cast<std::uint16_t>((c & 0x8000u) ? (c << 1) ^ 0x1021u : c << 1);
         t[0][b] = c;
     }
     for (std::size_t j = 1; j < t.size(); ++j)
@@ -98,9 +97,9 @@ BoardCommandParse parseRateArgument(std::string_view argument) {
 
 std::uint16_t frameCrcUpdate(std::uint16_t crc, const std::uint8_t* p, std::size_t n) {
     while (n >= 8) {
-        crc = static_cast<std::uint16_t>(
-            kCrc16[7][(crc >> 8) ^ p[0]] ^ kCrc16[6][(crc & 0xFFu) ^ p[1]] ^ kCrc16[5][p[2]] ^
-            kCrc16[4][p[3]] ^ kCrc16[3][p[4]] ^ kCrc16[2][p[5]] ^ kCrc16[1][p[6]] ^ kCrc16[0][p[7]]);
+        crc = static_cast<std::uint16_t>(kCrc16[7][(crc >> 8) ^ p[0]] ^ kCrc16[6][(crc & 0xFFu) ^ p[1]] ^
+                                         kCrc16[5][p[2]] ^ kCrc16[4][p[3]] ^ kCrc16[3][p[4]] ^ kCrc16[2][p[5]] ^
+                                         kCrc16[1][p[6]] ^ kCrc16[0][p[7]]);
         p += 8;
         n -= 8;
     }
@@ -115,7 +114,6 @@ std::uint16_t frameCrc(const std::uint8_t* frame, std::size_t payloadLength) {
 std::int16_t temperatureToWire(float celsius) { return roundClamped<std::int16_t>(double{celsius} * 100.0); }
 
 std::int32_t tiltToWire(float radians) { return roundClamped<std::int32_t>(double{radians} * 1e9); }
-
 
 std::size_t encodeFrame(FrameType type, std::span<const std::uint8_t> payload, std::uint8_t* out) {
     if (payload.size() > kMaxPayloadBytes) return 0;
@@ -208,19 +206,18 @@ std::string_view payloadText(std::span<const std::uint8_t> p) {
 
 std::string formatBoardCommand(const BoardCommand& command) {
     switch (command.kind) {
-        case BoardCommandKind::Identify: return "ID?";
-        case BoardCommandKind::QueryConfig: return "CONFIG?";
-        case BoardCommandKind::Start: return "START";
-        case BoardCommandKind::Stop: return "STOP";
-        case BoardCommandKind::SetRate: return "RATE " + formatRate(command.rateHz);
+    case BoardCommandKind::Identify: return "ID?";
+    case BoardCommandKind::QueryConfig: return "CONFIG?";
+    case BoardCommandKind::Start: return "START";
+    case BoardCommandKind::Stop: return "STOP";
+    case BoardCommandKind::SetRate: return "RATE " + formatRate(command.rateHz);
     }
     return {};
 }
 
 BoardCommandParse parseBoardCommand(std::string_view rawLine) {
     const std::string_view line = stripLineTerminator(rawLine);
-    if (line.size() > kMaxCommandLineBytes)
-        return commandError(BoardError::BadArgument, lineTooLongText());
+    if (line.size() > kMaxCommandLineBytes) return commandError(BoardError::BadArgument, lineTooLongText());
     const CommandWords words = splitCommandWord(line);
     if (words.word.empty()) return commandError(BoardError::UnknownCommand, "unknown command: (empty line)");
 

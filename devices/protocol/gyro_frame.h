@@ -50,10 +50,10 @@ enum class FrameType : std::uint8_t {
 /// Unknown types are held only to the 1024 limit.
 constexpr bool isPlausibleLength(std::uint8_t type, std::size_t length) {
     switch (static_cast<FrameType>(type)) {
-        case FrameType::Sample: return length == kSamplePayloadBytes;
-        case FrameType::Config: return length == kConfigPayloadBytes;
-        case FrameType::Error: return length >= kErrorCodeBytes && length <= kMaxPayloadBytes;
-        default: return length <= kMaxPayloadBytes;
+    case FrameType::Sample: return length == kSamplePayloadBytes;
+    case FrameType::Config: return length == kConfigPayloadBytes;
+    case FrameType::Error: return length >= kErrorCodeBytes && length <= kMaxPayloadBytes;
+    default: return length <= kMaxPayloadBytes;
     }
 }
 
@@ -108,8 +108,8 @@ inline Sample decodeSamplePayload(const std::uint8_t* p) {
 
 /// Board configuration, the config frame's payload.
 struct BoardConfig {
-    std::uint32_t countsPerTurn = 0;           ///< encoder counts per table turn
-    double scaleFactorArcsecPerPulse = 0.0;    ///< gyro scale factor
+    std::uint32_t countsPerTurn = 0;         ///< encoder counts per table turn
+    double scaleFactorArcsecPerPulse = 0.0;  ///< gyro scale factor
     double sampleRateHz = 0.0;
     bool operator==(const BoardConfig&) const = default;
 };

@@ -156,8 +156,7 @@ TurntableReply parseErrorReply(std::string_view line, std::string_view rest, Tur
     const std::optional<int> code = parseErrorCode(w.word);
     if (!code) return unknownReply("malformed ERR reply", line);
     const bool lastError = answering == TurntableCommandKind::QueryError;
-    if (!lastError && *code == 0)
-        return unknownReply("ERR 0 in reply to " + std::string(specOf(answering).word), line);
+    if (!lastError && *code == 0) return unknownReply("ERR 0 in reply to " + std::string(specOf(answering).word), line);
     TurntableReply r;
     r.kind = lastError ? TurntableReplyKind::LastError : TurntableReplyKind::Error;
     r.errorCode = *code;
@@ -184,20 +183,19 @@ TurntableReply parseStatusReply(std::string_view line, std::string_view rest) {
 TurntableReply parseValueReply(std::string_view line, const CommandWords& w, TurntableCommandKind answering) {
     TurntableReply r;
     switch (answering) {
-        case TurntableCommandKind::Identify:
-            if (w.word != "ID") break;
-            r.kind = TurntableReplyKind::Identity;
-            r.identity = std::string(w.rest);
-            return r;
-        case TurntableCommandKind::QueryStatus:
-            if (w.word != "STAT") break;
-            return parseStatusReply(line, w.rest);
-        case TurntableCommandKind::QueryError:
-            break;
-        default:
-            if (w.word != "OK" || !w.rest.empty()) break;
-            r.kind = TurntableReplyKind::Ok;
-            return r;
+    case TurntableCommandKind::Identify:
+        if (w.word != "ID") break;
+        r.kind = TurntableReplyKind::Identity;
+        r.identity = std::string(w.rest);
+        return r;
+    case TurntableCommandKind::QueryStatus:
+        if (w.word != "STAT") break;
+        return parseStatusReply(line, w.rest);
+    case TurntableCommandKind::QueryError: break;
+    default:
+        if (w.word != "OK" || !w.rest.empty()) break;
+        r.kind = TurntableReplyKind::Ok;
+        return r;
     }
     return unknownReply("unexpected reply to " + std::string(specOf(answering).word), line);
 }
@@ -220,9 +218,7 @@ std::optional<double> parseFiniteNumber(std::string_view token) { return nf::par
 
 std::string printableText(std::string_view bytes, std::size_t limit) { return printableExcerpt(bytes, limit); }
 
-std::string lineTooLongText() {
-    return "bad argument: line longer than " + std::to_string(kMaxLineBytes) + " bytes";
-}
+std::string lineTooLongText() { return "bad argument: line longer than " + std::to_string(kMaxLineBytes) + " bytes"; }
 
 std::string formatFixed3(double v) {
     std::array<char, 400> buf;  // the widest double in fixed notation is 309 digits
@@ -266,8 +262,8 @@ std::string formatTurntableCommand(const TurntableCommand& command) {
     std::string line(spec.word);
     if (!spec.takesValue) return line;
     line += ' ';
-    line += command.kind == TurntableCommandKind::MoveTo ? formatDegrees360(command.value)
-                                                         : formatFixed3(command.value);
+    line +=
+        command.kind == TurntableCommandKind::MoveTo ? formatDegrees360(command.value) : formatFixed3(command.value);
     return line;
 }
 

@@ -89,7 +89,17 @@ private:
 
 // ---- turntable commands ------------------------------------------------------------------
 
-enum class TurntableCommandKind { Identify, SetRate, SetAcceleration, Stop, Home, MoveTo, QueryStatus, QueryError, Watchdog };
+enum class TurntableCommandKind {
+    Identify,
+    SetRate,
+    SetAcceleration,
+    Stop,
+    Home,
+    MoveTo,
+    QueryStatus,
+    QueryError,
+    Watchdog
+};
 
 struct TurntableCommand {
     TurntableCommandKind kind = TurntableCommandKind::Identify;
@@ -123,7 +133,7 @@ std::string echoText(std::string_view bytes);
 
 /// The ERR 2 texts of values outside the ranges of docs/protocol.md §2.1, written once for the
 /// command parser and the simulated controller's typed commands.
-std::string accelerationRangeText(double degPerS2);  ///< "bad argument: acceleration 0 outside [0.001, 100000]"
+std::string accelerationRangeText(double degPerS2);   ///< "bad argument: acceleration 0 outside [0.001, 100000]"
 std::string positionRangeText(std::string_view deg);  ///< "bad argument: position 360 outside [0, 360)"
 std::string watchdogRangeText(double seconds);        ///< "bad argument: watchdog 3601 s outside [0, 3600]"
 
@@ -157,13 +167,13 @@ std::optional<TurntableState> parseTurntableState(std::string_view name);
 struct TurntableStatus {
     TurntableState state = TurntableState::Idle;
     double rateDegPerS = 0.0;
-    double angleDeg = 0.0;       ///< [0, 360)
-    std::uint32_t faults = 0;    ///< fault bits, hexadecimal on the wire
+    double angleDeg = 0.0;     ///< [0, 360)
+    std::uint32_t faults = 0;  ///< fault bits, hexadecimal on the wire
     bool operator==(const TurntableStatus&) const = default;
 };
 
-std::string formatOkReply();                                  ///< "OK"
-std::string formatIdentityReply(std::string_view identity);   ///< "ID NF-TT-1 ..."
+std::string formatOkReply();                                 ///< "OK"
+std::string formatIdentityReply(std::string_view identity);  ///< "ID NF-TT-1 ..."
 /// "STAT RUN 10.000 123.456 0": 3 decimals, the angle wrapped into [0, 360) after rounding,
 /// faults in upper-case hexadecimal without prefix.
 std::string formatStatusReply(const TurntableStatus& status);
@@ -182,11 +192,11 @@ enum class TurntableReplyKind {
 
 struct TurntableReply {
     TurntableReplyKind kind = TurntableReplyKind::Unknown;
-    std::string identity;        ///< Identity
-    TurntableStatus status;      ///< Status
-    int errorCode = 0;           ///< LastError, Error
-    std::string errorText;       ///< LastError, Error
-    std::string problem;         ///< Unknown: what was wrong, quoting the line (printable)
+    std::string identity;    ///< Identity
+    TurntableStatus status;  ///< Status
+    int errorCode = 0;       ///< LastError, Error
+    std::string errorText;   ///< LastError, Error
+    std::string problem;     ///< Unknown: what was wrong, quoting the line (printable)
 };
 
 /// Parse the reply line to `answering`. A reply is never ignored: whatever is not an

@@ -19,7 +19,8 @@ void BoardEngine::receive(std::span<const std::uint8_t> bytes, std::vector<std::
 
 void BoardEngine::handleCommand(const std::string& line, std::vector<std::uint8_t>& out) {
     if (line.size() > protocol::kMaxCommandLineBytes) {
-        protocol::appendErrorFrame(out, static_cast<std::uint16_t>(protocol::BoardError::BadArgument), "command line too long");
+        protocol::appendErrorFrame(out, static_cast<std::uint16_t>(protocol::BoardError::BadArgument),
+                                   "command line too long");
         return;
     }
     const protocol::BoardCommandParse parsed = protocol::parseBoardCommand(line);
@@ -29,13 +30,11 @@ void BoardEngine::handleCommand(const std::string& line, std::vector<std::uint8_
     }
     const protocol::BoardCommand& c = *parsed.command;
     switch (c.kind) {
-    case BoardCommandKind::Identify:
-        protocol::appendIdentityFrame(out, identity_);
-        break;
+    case BoardCommandKind::Identify: protocol::appendIdentityFrame(out, identity_); break;
     case BoardCommandKind::QueryConfig:
-        protocol::appendConfigFrame(out, {static_cast<std::uint32_t>(config_.instrument.counts_per_turn),
-                                          config_.instrument.scale_factor_rad * kRadToArcsec,
-                                          config_.instrument.sample_rate_hz});
+        protocol::appendConfigFrame(
+            out, {static_cast<std::uint32_t>(config_.instrument.counts_per_turn),
+                  config_.instrument.scale_factor_rad * kRadToArcsec, config_.instrument.sample_rate_hz});
         break;
     case BoardCommandKind::Start:
         protocol::appendAckFrame(out, line);

@@ -26,7 +26,9 @@ TurntableModel::Config modelConfig(const SimulationConfig& c) {
 }  // namespace
 
 SimulatedWorld::SimulatedWorld(const SimulationConfig& config)
-    : config_(config), turntable_(modelConfig(config)), motion_(turntable_),
+    : config_(config),
+      turntable_(modelConfig(config)),
+      motion_(turntable_),
       board_(std::make_unique<BoardEngine>(config, &motion_, "NF-ACQ-1 sn 0001 fw 1.0 sim")) {}
 
 void SimulatedWorld::advance(double dt, std::vector<std::uint8_t>& boardOut) {

@@ -27,15 +27,14 @@ double signOf(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 std::string_view faultText(TurntableFault f) {
     switch (f) {
-        case TurntableFault::Drive: return "drive fault";
-        case TurntableFault::OverSpeed: return "over-speed";
-        case TurntableFault::Encoder: return "encoder fault";
+    case TurntableFault::Drive: return "drive fault";
+    case TurntableFault::OverSpeed: return "over-speed";
+    case TurntableFault::Encoder: return "encoder fault";
     }
     return "fault";
 }
 
 }  // namespace
-
 
 // ---- StepProfile -----------------------------------------------------------------------
 
@@ -76,10 +75,8 @@ TurntableModel::TurntableModel(Config config) : cfg_(std::move(config)) {
         throw std::invalid_argument("TurntableModel: rates and decelerations must be finite and > 0");
     if (!(cfg_.acceleration >= kMinAccel && cfg_.acceleration <= kMaxAccel))
         throw std::invalid_argument("TurntableModel: acceleration outside the ACC range");
-    if (!std::isfinite(cfg_.start_angle))
-        throw std::invalid_argument("TurntableModel: start angle must be finite");
-    if (cfg_.max_rate > kMaxRateLimit)
-        throw std::invalid_argument("TurntableModel: rate limit above kMaxRateLimit");
+    if (!std::isfinite(cfg_.start_angle)) throw std::invalid_argument("TurntableModel: start angle must be finite");
+    if (cfg_.max_rate > kMaxRateLimit) throw std::invalid_argument("TurntableModel: rate limit above kMaxRateLimit");
     // The identity goes on the wire verbatim: it must keep the reply a single ASCII line.
     if (cfg_.identity.empty() || std::any_of(cfg_.identity.begin(), cfg_.identity.end(), [](char c) {
             return static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F;
@@ -151,8 +148,7 @@ void TurntableModel::planMove(double target_angle_rad, Mode mode) {
         // Keep turning the way we go: the first occurrence of the target beyond the braking
         // distance, so the table never has to overshoot and come back.
         const double braking = s * s / (2.0 * a);
-        distance = dir > 0.0 ? units::wrapTwoPi(target_angle_rad - theta)
-                             : units::wrapTwoPi(theta - target_angle_rad);
+        distance = dir > 0.0 ? units::wrapTwoPi(target_angle_rad - theta) : units::wrapTwoPi(theta - target_angle_rad);
         if (distance < braking - kAngleTolerance)
             distance += kTwoPi * std::ceil((braking - kAngleTolerance - distance) / kTwoPi);
     }
@@ -175,8 +171,7 @@ void TurntableModel::planMove(double target_angle_rad, Mode mode) {
 double TurntableModel::planPeakSpeed() const {
     // Rate is linear inside a phase, so its extremes are at phase boundaries.
     double peak = std::abs(trueRate());
-    for (std::size_t i = cursor_.index + 1; i < planSize_; ++i)
-        peak = std::max(peak, std::abs(plan_[i].rate0));
+    for (std::size_t i = cursor_.index + 1; i < planSize_; ++i) peak = std::max(peak, std::abs(plan_[i].rate0));
     return peak;
 }
 
@@ -258,10 +253,10 @@ TurntableState TurntableModel::state() const {
     const Phase& p = plan_[cursor_.index];
     const bool finished = cursor_.index + 1 == planSize_;
     switch (mode_) {
-        case Mode::Home: return finished ? TurntableState::Idle : TurntableState::Homing;
-        case Mode::Move: return finished ? TurntableState::Idle : TurntableState::Moving;
-        case Mode::Coast: return TurntableState::Idle;  // only reachable with faults cleared
-        case Mode::Rate: break;
+    case Mode::Home: return finished ? TurntableState::Idle : TurntableState::Homing;
+    case Mode::Move: return finished ? TurntableState::Idle : TurntableState::Moving;
+    case Mode::Coast: return TurntableState::Idle;  // only reachable with faults cleared
+    case Mode::Rate: break;
     }
     if (finished) return trueRate() == 0.0 ? TurntableState::Idle : TurntableState::Run;
     // Decided from the exact ends of the ramp, not the sign of the current rate, so that
@@ -270,8 +265,7 @@ TurntableState TurntableModel::state() const {
     if (target == 0.0) return TurntableState::Decel;
     if (p.rate0 * target >= 0.0)
         return std::abs(target) > std::abs(p.rate0) ? TurntableState::Accel : TurntableState::Decel;
-    return std::abs(p.accel) * cursor_.elapsed < std::abs(p.rate0) ? TurntableState::Decel
-                                                                   : TurntableState::Accel;
+    return std::abs(p.accel) * cursor_.elapsed < std::abs(p.rate0) ? TurntableState::Decel : TurntableState::Accel;
 }
 
 // ---- commands --------------------------------------------------------------------------
@@ -291,12 +285,11 @@ TurntableResult TurntableModel::motionAllowed() const {
 }
 
 TurntableResult TurntableModel::setRate(double rad_per_s) {
-    if (!std::isfinite(rad_per_s))
-        return fail(TurntableError::BadArgument, "bad argument: rate not finite");
+    if (!std::isfinite(rad_per_s)) return fail(TurntableError::BadArgument, "bad argument: rate not finite");
     if (std::abs(rad_per_s) > maxRate_ * (1.0 + kLimitSlack))
         return fail(TurntableError::BadArgument,
-                    "bad argument: rate " + protocol::formatShortNumber(rad_per_s * kRadToDeg) +
-                        " exceeds the limit " + protocol::formatFixed3(maxRate_ * kRadToDeg));
+                    "bad argument: rate " + protocol::formatShortNumber(rad_per_s * kRadToDeg) + " exceeds the limit " +
+                        protocol::formatFixed3(maxRate_ * kRadToDeg));
     if (auto r = motionAllowed(); !r.ok()) return fail(r.code, std::move(r.text));
     mode_ = Mode::Rate;
     commanded_ = rad_per_s;
@@ -310,12 +303,12 @@ TurntableResult TurntableModel::setAcceleration(double rad_per_s2) {
     accel_ = rad_per_s2;
     // A ramp or move under way continues under the new limit; coasting is friction, not drive.
     switch (mode_) {
-        case Mode::Rate: planRamp(commanded_, accel_); break;
-        case Mode::Home:
-        case Mode::Move:
-            if (cursor_.index + 1 != planSize_) planMove(moveTarget_, mode_);
-            break;
-        case Mode::Coast: break;
+    case Mode::Rate: planRamp(commanded_, accel_); break;
+    case Mode::Home:
+    case Mode::Move:
+        if (cursor_.index + 1 != planSize_) planMove(moveTarget_, mode_);
+        break;
+    case Mode::Coast: break;
     }
     return {};
 }
@@ -323,8 +316,7 @@ TurntableResult TurntableModel::setAcceleration(double rad_per_s2) {
 TurntableResult TurntableModel::stop() {
     if (refuse_) return fail(TurntableError::NotAllowed, "not allowed in this state: remote control refused");
     if (faults_ != 0) {
-        if (!atRest())
-            return fail(TurntableError::NotAllowed, "not allowed in this state: coasting down");
+        if (!atRest()) return fail(TurntableError::NotAllowed, "not allowed in this state: coasting down");
         faults_ = 0;
         mode_ = Mode::Rate;
         commanded_ = 0.0;
@@ -430,21 +422,21 @@ std::string TurntableModel::handleLine(std::string_view line) {
 
     const double value = parsed.command->value;
     switch (parsed.command->kind) {
-        case Kind::Identify: return protocol::formatIdentityReply(cfg_.identity);
-        case Kind::QueryStatus:
-            return protocol::formatStatusReply({state(), trueRate() * kRadToDeg, trueAngle() * kRadToDeg, faults_});
-        case Kind::QueryError: {
-            const TurntableResult last = takeLastError();
-            return protocol::formatErrorReply(last.code, last.text);
-        }
-        case Kind::SetRate: return reply(setRate(value * kDegToRad));
-        case Kind::SetAcceleration: return reply(setAcceleration(value * kDegToRad));
-        case Kind::Stop: return reply(stop());
-        case Kind::Home: return reply(home());
-        case Kind::Watchdog: return reply(setWatchdog(value));
-        // The parser checked [0, 360) in degrees, where the contract states it; the conversion
-        // of a value just below 360 may round to 2*pi, which is the same angle as 0.
-        case Kind::MoveTo: return reply(moveTo(units::wrapTwoPi(value * kDegToRad)));
+    case Kind::Identify: return protocol::formatIdentityReply(cfg_.identity);
+    case Kind::QueryStatus:
+        return protocol::formatStatusReply({state(), trueRate() * kRadToDeg, trueAngle() * kRadToDeg, faults_});
+    case Kind::QueryError: {
+        const TurntableResult last = takeLastError();
+        return protocol::formatErrorReply(last.code, last.text);
+    }
+    case Kind::SetRate: return reply(setRate(value * kDegToRad));
+    case Kind::SetAcceleration: return reply(setAcceleration(value * kDegToRad));
+    case Kind::Stop: return reply(stop());
+    case Kind::Home: return reply(home());
+    case Kind::Watchdog: return reply(setWatchdog(value));
+    // The parser checked [0, 360) in degrees, where the contract states it; the conversion
+    // of a value just below 360 may round to 2*pi, which is the same angle as 0.
+    case Kind::MoveTo: return reply(moveTo(units::wrapTwoPi(value * kDegToRad)));
     }
     return reply(fail(TurntableError::UnknownCommand, "unknown command"));  // not reached: every kind is served
 }

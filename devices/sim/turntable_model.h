@@ -84,10 +84,10 @@ struct StepProfile {
     static constexpr std::size_t kMaxSegments = 4;
 
     double dt = 0.0;
-    double angleStart = 0.0;  ///< unwrapped (cumulative) true angle at the start, rad
-    double rateStart = 0.0;   ///< rad/s
-    double rateEnd = 0.0;     ///< rad/s
-    double angleIncrement = 0.0;  ///< rad over the step (summed per segment, not differenced)
+    double angleStart = 0.0;           ///< unwrapped (cumulative) true angle at the start, rad
+    double rateStart = 0.0;            ///< rad/s
+    double rateEnd = 0.0;              ///< rad/s
+    double angleIncrement = 0.0;       ///< rad over the step (summed per segment, not differenced)
     bool constantAcceleration = true;  ///< a single segment: rate is linear in time over the step
     std::array<MotionSegment, kMaxSegments> segments{};
     std::size_t count = 0;
@@ -153,9 +153,9 @@ public:
 
     // ---- state ---------------------------------------------------------------------------
     TurntableState state() const;
-    double trueAngle() const;       ///< rad in [0, 2*pi)
-    double unwrappedAngle() const;  ///< rad, cumulative from the start (encoder count sense)
-    double trueRate() const;        ///< rad/s
+    double trueAngle() const;                            ///< rad in [0, 2*pi)
+    double unwrappedAngle() const;                       ///< rad, cumulative from the start (encoder count sense)
+    double trueRate() const;                             ///< rad/s
     double commandedRate() const { return commanded_; }  ///< rad/s of the last RATE (0 after STOP)
     double acceleration() const { return accel_; }       ///< rad/s^2
     double maxRate() const { return maxRate_; }          ///< rad/s
@@ -187,7 +187,7 @@ private:
         double duration = 0.0;  // s; infinite for the last phase of every plan
         double accel = 0.0;
         double rate0 = 0.0;
-        double angle0 = 0.0;    // unwrapped
+        double angle0 = 0.0;  // unwrapped
     };
     static constexpr std::size_t kMaxPhases = StepProfile::kMaxSegments;
 

@@ -59,14 +59,15 @@ void SimulatedTurntableLink::write(const QByteArray& bytes) {
     if (!isOpen()) return;
     responder_.receive(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
                        [this](const devicesim::TurntableResponder::Reply& r) {
-        const QByteArray reply = QByteArray::fromStdString(r.line);
-        qCDebug(lcSim) << "simulated turntable replies" << reply.trimmed() << "in" << r.delay.count() << "ms";
-        // Always from the event loop (as a serial port's readyRead would), after the delay.
-        QPointer<SimulatedTurntableLink> self(this);
-        QTimer::singleShot(r.delay, this, [self, reply] {
-            if (self) self->deliver(reply);
-        });
-    });
+                           const QByteArray reply = QByteArray::fromStdString(r.line);
+                           qCDebug(lcSim)
+                               << "simulated turntable replies" << reply.trimmed() << "in" << r.delay.count() << "ms";
+                           // Always from the event loop (as a serial port's readyRead would), after the delay.
+                           QPointer<SimulatedTurntableLink> self(this);
+                           QTimer::singleShot(r.delay, this, [self, reply] {
+                               if (self) self->deliver(reply);
+                           });
+                       });
 }
 
 // ---- board link --------------------------------------------------------------------------
@@ -92,8 +93,11 @@ void SimulatedBoardLink::write(const QByteArray& bytes) {
 // ---- instrument --------------------------------------------------------------------------
 
 SimulatedInstrument::SimulatedInstrument(const SimulationConfig& config, double timeScale, QObject* parent)
-    : QObject(parent), world_(config), timeScale_(timeScale > 0 ? timeScale : 1.0),
-      turntableLink_(new SimulatedTurntableLink(this)), boardLink_(new SimulatedBoardLink(this)) {
+    : QObject(parent),
+      world_(config),
+      timeScale_(timeScale > 0 ? timeScale : 1.0),
+      turntableLink_(new SimulatedTurntableLink(this)),
+      boardLink_(new SimulatedBoardLink(this)) {
     // 5 ms ticks: like a USB serial adapter's batching, and fine enough for 20 Hz plots.
     timer_.setInterval(5);
     timer_.setTimerType(Qt::PreciseTimer);
@@ -151,7 +155,8 @@ void SimulatedInstrument::tick() {
 
 void SimulatedInstrument::sendBoardFrames() {
     if (scratch_.empty()) return;
-    boardLink_->deliver(QByteArray(reinterpret_cast<const char*>(scratch_.data()), static_cast<qsizetype>(scratch_.size())));
+    boardLink_->deliver(
+        QByteArray(reinterpret_cast<const char*>(scratch_.data()), static_cast<qsizetype>(scratch_.size())));
 }
 
 }  // namespace nf::devices

@@ -188,7 +188,8 @@ TEST_F(ArchiveRefusalTest, DirectoryAndMissingFile) {
     Archive a;
     EXPECT_TRUE(a.open(dir_.path()).contains(QStringLiteral("is a directory")));
     const QString missing = dir_.filePath(QStringLiteral("missing.sqlite"));
-    EXPECT_EQ(a.open(missing, OpenOptions{.createIfMissing = false}), QStringLiteral("no archive at ") + missing + QStringLiteral(": the file does not exist"));
+    EXPECT_EQ(a.open(missing, OpenOptions{.createIfMissing = false}),
+              QStringLiteral("no archive at ") + missing + QStringLiteral(": the file does not exist"));
     EXPECT_FALSE(QFileInfo::exists(missing));
     EXPECT_NE(a.open(QString()), "");
     // A new archive in a directory that does not exist yet (the first start of the program).

@@ -24,8 +24,8 @@ constexpr std::int64_t kRows = 3'600'000;
 class BenchFile {
 public:
     BenchFile() {
-        path_ = (std::filesystem::temp_directory_path() / ("nf_csv_bench_" + std::to_string(::getpid()) + ".csv"))
-                    .string();
+        path_ =
+            (std::filesystem::temp_directory_path() / ("nf_csv_bench_" + std::to_string(::getpid()) + ".csv")).string();
         std::FILE* f = std::fopen(path_.c_str(), "wb");
         if (!f) return;
         std::fputs("# 1 h at 1 kHz, 10 deg/s\ntime_s,angle_deg,pulses\n", f);
@@ -85,7 +85,9 @@ double peakRssMiB() {
 double processCpuSeconds() {
     rusage u{};
     ::getrusage(RUSAGE_SELF, &u);
-    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    const auto seconds = [](const timeval& t) {
+        return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+    };
     return seconds(u.ru_utime) + seconds(u.ru_stime);
 }
 
@@ -110,9 +112,10 @@ void BM_ReadCsv(benchmark::State& state) {
         }
         benchmark::DoNotOptimize(sinks.front()->pulses_);
     }
-    state.counters["rows/s"] = benchmark::Counter(static_cast<double>(kRows), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["MB/s"] = benchmark::Counter(static_cast<double>(file.bytes()) / 1e6,
-                                                benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["rows/s"] =
+        benchmark::Counter(static_cast<double>(kRows), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["MB/s"] =
+        benchmark::Counter(static_cast<double>(file.bytes()) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
     // Throughput per core-second over all threads: on a shared machine, where another
     // process can hold the second core, this still shows what each parsing thread does.
     const double cpu = processCpuSeconds() - cpuBefore;

@@ -31,10 +31,11 @@ TEST(ArchiveCli, StoreListShowReprocessExport) {
     QTemporaryDir dir;
     const QString db = dir.filePath("a.sqlite");
     CliRun r = cli({"find", "--simulate", "--duration", "60", "--arw", "0.003", "--site", "Hill 7", "--operator", "Li",
-                 "--archive", db});
+                    "--archive", db});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("stored as session 1"));
-    r = cli({"find", "--simulate", "--duration", "60", "--arw", "0.003", "--site", "Hill 7", "--seed", "2", "--archive", db});
+    r = cli({"find", "--simulate", "--duration", "60", "--arw", "0.003", "--site", "Hill 7", "--seed", "2", "--archive",
+             db});
     ASSERT_EQ(r.code, 0);
 
     r = cli({"archive", "list", "--archive", db});

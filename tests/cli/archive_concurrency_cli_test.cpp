@@ -31,7 +31,8 @@ TEST(ArchiveConcurrency, WritersAndReadersTogetherGetNoFalseRefusals) {
     std::vector<std::unique_ptr<QProcess>> writers;
     for (int i = 0; i < kWriters; ++i) {
         auto w = std::make_unique<QProcess>();
-        w->start(cliPath(), {"find", "--simulate", "--duration", "120", "--seed", QString::number(10 + i), "--archive", db});
+        w->start(cliPath(),
+                 {"find", "--simulate", "--duration", "120", "--seed", QString::number(10 + i), "--archive", db});
         ASSERT_TRUE(w->waitForStarted(5000));
         writers.push_back(std::move(w));
     }
@@ -46,8 +47,8 @@ TEST(ArchiveConcurrency, WritersAndReadersTogetherGetNoFalseRefusals) {
         return false;
     };
     while (writing() && t.elapsed() < 30000) {
-        for (const QStringList& args : {QStringList{"archive", "list", "--archive", db},
-                                        QStringList{"archive", "show", "1", "--archive", db}}) {
+        for (const QStringList& args :
+             {QStringList{"archive", "list", "--archive", db}, QStringList{"archive", "show", "1", "--archive", db}}) {
             QProcess r;
             r.start(cliPath(), args);
             if (!r.waitForFinished(30000) || r.exitCode() != 0)

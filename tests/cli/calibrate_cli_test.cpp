@@ -60,14 +60,16 @@ protected:
     }
     // A run of `seconds` in the direction of `rate` (deg/s).
     void simulateRun(const std::string& file, double rate, double seconds, int seed, const std::string& extra = "") {
-        const Result r = run("simulate " + kTruth + " --rate " + std::to_string(rate) + " --duration " +
-                             std::to_string(seconds) + " --seed " + std::to_string(seed) + " " + extra + " --out " + file);
+        const Result r =
+            run("simulate " + kTruth + " --rate " + std::to_string(rate) + " --duration " + std::to_string(seconds) +
+                " --seed " + std::to_string(seed) + " " + extra + " --out " + file);
         ASSERT_EQ(r.code, 0) << r.err;
     }
     void expectEq12(const std::string& calFile, double tolerance) {
         nf::Calibration cal;
         ASSERT_EQ(nf::readCalibrationFile(path(calFile).string(), cal), "");
-        const double truth[5][2] = {{-2.2607, -0.8042}, {0.0953, -1.6863}, {-0.2602, 0.9975}, {0.0083, 0.0769}, {0.0693, -0.0006}};
+        const double truth[5][2] = {
+            {-2.2607, -0.8042}, {0.0953, -1.6863}, {-0.2602, 0.9975}, {0.0083, 0.0769}, {0.0693, -0.0006}};
         ASSERT_EQ(cal.series.harmonics().size(), 8u);
         for (int k = 1; k <= 5; ++k) {
             const nf::Harmonic& h = cal.series.harmonics()[static_cast<std::size_t>(k - 1)];
@@ -95,7 +97,8 @@ TEST_F(CalibrateCli, FitsBinaryRecordingsIntoAFileThatLoadsBack) {
     EXPECT_EQ(std::count(curve.begin(), curve.end(), '\n'), 361);
 
     // Validation against the paper's own file: the difference is tiny.
-    const Result c = run("calibrate --cw cw.nfr --ccw ccw.nfr --compare '" NF_TEST_DATA_DIR "/paper_eq12.json' --out cal2.json");
+    const Result c =
+        run("calibrate --cw cw.nfr --ccw ccw.nfr --compare '" NF_TEST_DATA_DIR "/paper_eq12.json' --out cal2.json");
     ASSERT_EQ(c.code, 0) << c.err;
     const std::string key = "bias change up to ";
     const std::size_t at = c.out.find(key);

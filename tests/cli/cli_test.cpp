@@ -43,10 +43,10 @@ bool contains(const std::string& haystack, const std::string& needle) {
 }
 
 // The CLI promises that every error is one clear line on stderr.
-#define EXPECT_ONE_LINE(text)                                                                 \
-    do {                                                                                      \
-        EXPECT_EQ(lineCount(text), 1u) << "stderr:\n" << (text);                              \
-        EXPECT_FALSE((text).empty() || (text).back() != '\n') << "stderr:\n" << (text);       \
+#define EXPECT_ONE_LINE(text)                                                           \
+    do {                                                                                \
+        EXPECT_EQ(lineCount(text), 1u) << "stderr:\n" << (text);                        \
+        EXPECT_FALSE((text).empty() || (text).back() != '\n') << "stderr:\n" << (text); \
     } while (0)
 
 class Cli : public ::testing::Test {
@@ -139,10 +139,12 @@ TEST_F(Cli, UnknownCommandIsOneLineAndExitCode2) {
 
 TEST_F(Cli, EachSubcommandHasHelp) {
     const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
-        {"simulate", {"--azimuth", "--duration", "--latitude", "--rate", "--encoder-harmonic", "--calibration",
-                      "--reverse", "--seed", "--arw", "--out"}},
-        {"find", {"--simulate", "--calibration", "--no-bias-term", "--whole-turns", "--latitude", "--tilt",
-                  "--scale-factor", "--sample-rate", "--json"}},
+        {"simulate",
+         {"--azimuth", "--duration", "--latitude", "--rate", "--encoder-harmonic", "--calibration", "--reverse",
+          "--seed", "--arw", "--out"}},
+        {"find",
+         {"--simulate", "--calibration", "--no-bias-term", "--whole-turns", "--latitude", "--tilt", "--scale-factor",
+          "--sample-rate", "--json"}},
         {"analyze bias", {"--calibration", "--encoder-harmonic", "--latitude", "--tilt", "--rate", "--json"}},
         {"analyze crlb", {"--arw", "--duration", "--latitude", "--tilt", "--json"}},
     };
@@ -186,9 +188,9 @@ TEST_F(Cli, HumanReadableResultShowsDegreesDmsAndMils) {
     const Result r = run("find rec.nfr");
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
-    EXPECT_TRUE(contains(r.out, "100.000")) << r.out;     // degrees
-    EXPECT_TRUE(contains(r.out, "100°00'")) << r.out;     // DMS
-    EXPECT_TRUE(contains(r.out, "1777.7")) << r.out;      // 100 deg = 1777.78 mil
+    EXPECT_TRUE(contains(r.out, "100.000")) << r.out;  // degrees
+    EXPECT_TRUE(contains(r.out, "100°00'")) << r.out;  // DMS
+    EXPECT_TRUE(contains(r.out, "1777.7")) << r.out;   // 100 deg = 1777.78 mil
     EXPECT_TRUE(contains(r.out, "mil")) << r.out;
     EXPECT_TRUE(contains(r.out, "σ")) << r.out;
 }
@@ -489,9 +491,10 @@ namespace {
 // Issue 11: harmonics k >= 2 of the encoder error in the residuals flag an uncalibrated
 // turntable in the JSON; the same error compensated with its calibration is not flagged.
 TEST_F(Cli, EncoderHarmonicsInTheResidualsAreFlagged) {
-    const std::string eq12 = "--encoder-harmonic 1:-2.2607:-0.8042 --encoder-harmonic 2:0.0953:-1.6863 "
-                             "--encoder-harmonic 3:-0.2602:0.9975 --encoder-harmonic 4:0.0083:0.0769 "
-                             "--encoder-harmonic 5:0.0693:-0.0006";
+    const std::string eq12 =
+        "--encoder-harmonic 1:-2.2607:-0.8042 --encoder-harmonic 2:0.0953:-1.6863 "
+        "--encoder-harmonic 3:-0.2602:0.9975 --encoder-harmonic 4:0.0083:0.0769 "
+        "--encoder-harmonic 5:0.0693:-0.0006";
     const json raw = runJson("find --simulate --duration 300 --arw 0.003 " + eq12);
     EXPECT_TRUE(raw["turntable_harmonics"].value("significant", false)) << raw["turntable_harmonics"].dump();
     EXPECT_EQ(raw["turntable_harmonics"].value("strongest_order", 0), 2);

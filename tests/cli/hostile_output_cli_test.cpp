@@ -137,7 +137,8 @@ TEST(HostileInput, EastOrWestOnALatitudeIsRefused) {
     for (const char* lat : {"30W", "30E"}) {
         const CliRun r = cli({"find", "--simulate", "--duration", "10", "--latitude", lat});
         EXPECT_EQ(r.code, 2) << lat;
-        EXPECT_TRUE(r.err.contains("--latitude:") && r.err.contains("not a latitude hemisphere")) << r.err.toStdString();
+        EXPECT_TRUE(r.err.contains("--latitude:") && r.err.contains("not a latitude hemisphere"))
+            << r.err.toStdString();
     }
     EXPECT_EQ(cli({"find", "--simulate", "--duration", "10", "--latitude", "30S"}).code, 0);
 }

@@ -25,21 +25,23 @@ TEST(Analysis, PredictedBiasIsPointFourFourThreeDegreesPerArcsecond) {
     const double lat = 30 * kDegToRad, tilt = 30 * kDegToRad, omega = 10 * kDegToRad;
     EXPECT_NEAR(predictedMaxBias(oneArcsec, lat, tilt, omega) * kRadToDeg, 0.443, 0.0005);
     // Independent of anything but the first harmonic and the geometry.
-    const HarmonicSeries withHigher(5.0 * kArcsecToRad, {{1, 1.0 * kArcsecToRad, 0.0}, {2, 3.0 * kArcsecToRad, 1.0 * kArcsecToRad}});
+    const HarmonicSeries withHigher(5.0 * kArcsecToRad,
+                                    {{1, 1.0 * kArcsecToRad, 0.0}, {2, 3.0 * kArcsecToRad, 1.0 * kArcsecToRad}});
     EXPECT_DOUBLE_EQ(predictedMaxBias(withHigher, lat, tilt, omega), predictedMaxBias(oneArcsec, lat, tilt, omega));
     // Flips with the direction of rotation.
-    EXPECT_NEAR(predictedBias(oneArcsec, 1.0, lat, tilt, -omega), -predictedBias(oneArcsec, 1.0, lat, tilt, omega), 1e-15);
+    EXPECT_NEAR(predictedBias(oneArcsec, 1.0, lat, tilt, -omega), -predictedBias(oneArcsec, 1.0, lat, tilt, omega),
+                1e-15);
 }
 
 TEST(Analysis, SimulatedFig2CurveFollowsTheAnalyticCurve) {
     SimulationConfig base = test::paperSession(0.0, 108);  // 3 whole turns
     const HarmonicSeries series(0.0, {{1, -2.2607 * kArcsecToRad, -0.8042 * kArcsecToRad}});
-    std::vector<BiasPoint> curve = biasCurve(series, base.site.latitude_rad, base.instrument.tilt_rad,
-                                             base.instrument.table_rate_rad_s, 8);
+    std::vector<BiasPoint> curve =
+        biasCurve(series, base.site.latitude_rad, base.instrument.tilt_rad, base.instrument.table_rate_rad_s, 8);
     ASSERT_EQ(curve.size(), 8u);
     simulateBiasCurve(curve, series, base);
-    const double maxBias = predictedMaxBias(series, base.site.latitude_rad, base.instrument.tilt_rad,
-                                            base.instrument.table_rate_rad_s);
+    const double maxBias =
+        predictedMaxBias(series, base.site.latitude_rad, base.instrument.tilt_rad, base.instrument.table_rate_rad_s);
     for (const BiasPoint& p : curve) {
         ASSERT_FALSE(std::isnan(p.simulated_rad));
         EXPECT_NEAR(p.simulated_rad, p.analytic_rad, 0.03 * maxBias) << p.azimuth_rad * kRadToDeg;

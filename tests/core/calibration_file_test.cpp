@@ -179,15 +179,15 @@ TEST(CalibrationFile, CalendarDates) {
         EXPECT_EQ(nf::parseCalibration(replaced(kValid, "2016-01-01", good), cal), "") << good;
         EXPECT_EQ(cal.date, good);
     }
-    for (const char* bad : {"2015-02-29", "1900-02-29", "2016-04-31", "2016-13-01", "2016-00-10", "2016-01-00",
-                            "2016-01-32"}) {
+    for (const char* bad :
+         {"2015-02-29", "1900-02-29", "2016-04-31", "2016-13-01", "2016-00-10", "2016-01-00", "2016-01-32"}) {
         Calibration cal;
         std::string e = nf::parseCalibration(replaced(kValid, "2016-01-01", bad), cal);
         EXPECT_NE(e.find("date: "), std::string::npos) << bad;
         EXPECT_NE(e.find("not a calendar date"), std::string::npos) << e;
     }
-    for (const char* bad : {"2016-1-1", "16-01-01", "2016/01/01", "2016-01-01T00:00", " 2016-01-01", "", "yyyy-mm-dd",
-                            "+016-01-01"}) {
+    for (const char* bad :
+         {"2016-1-1", "16-01-01", "2016/01/01", "2016-01-01T00:00", " 2016-01-01", "", "yyyy-mm-dd", "+016-01-01"}) {
         Calibration cal;
         std::string e = nf::parseCalibration(replaced(kValid, "2016-01-01", bad), cal);
         EXPECT_EQ(e.rfind("date: expected YYYY-MM-DD", 0), 0u) << bad << " -> " << e;
@@ -227,7 +227,8 @@ std::vector<BadCase> badCases() {
         {replaced(kValid, R"("a0": 2.0549)", R"("a0": -3600.5)"), "a0: |value| must be below 3600 arcsec"},
         {replaced(kValid, R"("turntable": "T1")", R"("turntable": 5)"), "turntable: expected a string"},
         {replaced(kValid, R"("date": "2016-01-01")", R"("date": 20160101)"), "date: expected a string"},
-        {replaced(kValid, R"("date": "2016-01-01")", R"("date": "2016-02-30")"), "date: 2016-02-30 is not a calendar date"},
+        {replaced(kValid, R"("date": "2016-01-01")", R"("date": "2016-02-30")"),
+         "date: 2016-02-30 is not a calendar date"},
         {R"({"format":"northfinder-calibration","version":1,"units":"arcsec"})", "harmonics: missing"},
         {R"({"format":"northfinder-calibration","version":1,"units":"arcsec","harmonics":{}})",
          "harmonics: expected an array"},
@@ -473,8 +474,8 @@ TEST(CalibrationFile, WriteRefusesWhatCouldNotBeReadBack) {
 
 // ---- randomised corruption ---------------------------------------------------------------------
 
-const std::vector<std::string> kPrefixes = {"not valid JSON", "top level", "format", "version",      "units",
-                                            "a0",             "turntable", "date",   "harmonics", "duplicate key"};
+const std::vector<std::string> kPrefixes = {"not valid JSON", "top level", "format",    "version",      "units", "a0",
+                                            "turntable",      "date",      "harmonics", "duplicate key"};
 
 bool startsWithKnownField(const std::string& e) {
     for (const std::string& p : kPrefixes)
@@ -489,8 +490,8 @@ bool isNumberChar(char c) { return (c >= '0' && c <= '9') || c == '.' || c == 'e
 std::vector<std::pair<std::size_t, std::size_t>> numberSpans(const std::string& t) {
     std::vector<std::pair<std::size_t, std::size_t>> spans;
     for (std::size_t i = 0; i < t.size();) {
-        bool digitAhead = (t[i] >= '0' && t[i] <= '9') ||
-                          (t[i] == '-' && i + 1 < t.size() && t[i + 1] >= '0' && t[i + 1] <= '9');
+        bool digitAhead =
+            (t[i] >= '0' && t[i] <= '9') || (t[i] == '-' && i + 1 < t.size() && t[i + 1] >= '0' && t[i + 1] <= '9');
         if (!digitAhead) {
             ++i;
             continue;
@@ -508,13 +509,13 @@ public:
 
     std::string mutate(const std::string& text) {
         switch (pick(7)) {
-            case 0: return flipByte(text);
-            case 1: return text.substr(0, pick(text.size()));
-            case 2: return replaceNumber(text);
-            case 3: return eraseSpan(text);
-            case 4: return insertByte(text);
-            case 5: return duplicateSpan(text);
-            default: return mutate(mutate(text));
+        case 0: return flipByte(text);
+        case 1: return text.substr(0, pick(text.size()));
+        case 2: return replaceNumber(text);
+        case 3: return eraseSpan(text);
+        case 4: return insertByte(text);
+        case 5: return duplicateSpan(text);
+        default: return mutate(mutate(text));
         }
     }
 
@@ -540,10 +541,32 @@ private:
         return t.insert(pick(t.size() + 1), span);
     }
     std::string replaceNumber(const std::string& t) {
-        static const std::vector<std::string> kReplacements = {
-            "\"1\"", "\"NaN\"", "NaN", "Infinity", "-Infinity", "1e999", "-1e999", "1e308", "-1e308",
-            "3599.9999", "3600", "-3600", "18446744073709551616", "-9223372036854775809", "0", "-0", "64", "65",
-            "null", "true", "[]", "{}", "1.5", "\"\"", "4.9e-324", "99999999999999999999999999999"};
+        static const std::vector<std::string> kReplacements = {"\"1\"",
+                                                               "\"NaN\"",
+                                                               "NaN",
+                                                               "Infinity",
+                                                               "-Infinity",
+                                                               "1e999",
+                                                               "-1e999",
+                                                               "1e308",
+                                                               "-1e308",
+                                                               "3599.9999",
+                                                               "3600",
+                                                               "-3600",
+                                                               "18446744073709551616",
+                                                               "-9223372036854775809",
+                                                               "0",
+                                                               "-0",
+                                                               "64",
+                                                               "65",
+                                                               "null",
+                                                               "true",
+                                                               "[]",
+                                                               "{}",
+                                                               "1.5",
+                                                               "\"\"",
+                                                               "4.9e-324",
+                                                               "99999999999999999999999999999"};
         std::vector<std::pair<std::size_t, std::size_t>> spans = numberSpans(t);
         if (spans.empty()) return t;
         auto [at, len] = spans[pick(spans.size())];

@@ -17,8 +17,8 @@ namespace {
 
 using test::arcsec;
 
-constexpr double kTurn_s = 36.0;  // one turn at 10 deg/s
-const double kPaperArw = 0.003 * kDegToRad / 60.0;            // 0.003 deg/sqrt(h)
+constexpr double kTurn_s = 36.0;                                  // one turn at 10 deg/s
+const double kPaperArw = 0.003 * kDegToRad / 60.0;                // 0.003 deg/sqrt(h)
 const double kPaperBiasInstability = 0.005 * kDegToRad / 3600.0;  // 0.005 deg/h
 
 // One run of whole turns in one direction, at speed from the first sample.
@@ -71,7 +71,6 @@ TEST(CalibrationFit, QuietGyroRecoversEq12HarmonicsWithin002Arcsec) {
         EXPECT_NEAR(arcsec(p.fitted_rad), arcsec(test::paperEq12()(p.angle_rad) - test::paperEq12().a0()), 0.05);
     }
 }
-
 
 // The standard error a white-noise gyro allows, computed here from the Fisher information of
 // the rate-domain model: sigma(A_k) = sqrt(2)*N / (k*sin(theta)*Omega*sqrt(T)), T both runs
@@ -192,8 +191,8 @@ TEST(CalibrationFit, OneRecordingWithSpinUpAndReversalServesAsBothRuns) {
 // simulated calibration of that length (190" is the Cramer-Rao sigma of 10 minutes).
 TEST(CalibrationFit, RecommendedDurationDeliversTheTargetBias) {
     const double target = 190.0 * kArcsecToRad;
-    const double perDirection = recommendedDurationPerDirection(kPaperArw, 30 * kDegToRad, 30 * kDegToRad,
-                                                                10 * kDegToRad, target);
+    const double perDirection =
+        recommendedDurationPerDirection(kPaperArw, 30 * kDegToRad, 30 * kDegToRad, 10 * kDegToRad, target);
     EXPECT_DOUBLE_EQ(perDirection, 9 * kTurn_s);  // 300 s rounded up to whole turns
     SimulationConfig cw = runConfig(+1, 9, 51), ccw = runConfig(-1, 9, 52);
     for (SimulationConfig* c : {&cw, &ccw}) {
@@ -215,7 +214,8 @@ TEST(CalibrationFit, RecommendedDurationDeliversTheTargetBias) {
 TEST(CalibrationFit, ComparisonGivesTheDifferenceCurveAndTheBiasChange) {
     const HarmonicSeries older = test::paperEq12();
     const double k = kArcsecToRad;
-    const HarmonicSeries newer(0.0, {{1, -2.2607 * k + 0.01 * k, -0.8042 * k}, {2, 0.0953 * k, -1.6863 * k},
+    const HarmonicSeries newer(0.0, {{1, -2.2607 * k + 0.01 * k, -0.8042 * k},
+                                     {2, 0.0953 * k, -1.6863 * k},
                                      {3, -0.2602 * k, 0.9975 * k + 0.2 * k}});
     const CalibrationComparison c = compareCalibrations(newer, older, 30 * kDegToRad, 30 * kDegToRad, 10 * kDegToRad);
     ASSERT_EQ(c.angle_rad.size(), 360u);
@@ -245,7 +245,8 @@ TEST(CalibrationFit, FileAdditionsAreValidatedAndOldFilesStillRead) {
         {R"("harmonics": [{"k": 1, "sin": 1, "cos": 2, "sin_sigma": 0.1, "cos_sigma": "x"}]})",
          "harmonics[0].cos_sigma: not a finite number (found \"x\")"},
         {R"("harmonics": [], "procedure": [1]})", "procedure: expected an object (found [1])"},
-        {R"("harmonics": [], "procedure": {"order": 0}})", "procedure.order: must be an integer from 1 to 64 (found 0)"},
+        {R"("harmonics": [], "procedure": {"order": 0}})",
+         "procedure.order: must be an integer from 1 to 64 (found 0)"},
         {R"("harmonics": [], "procedure": {"latitude_deg": 91}})", "procedure.latitude_deg: out of range (found 91)"},
         {R"("harmonics": [], "procedure": {"method": 3}})", "procedure.method: expected a string (found 3)"},
         {R"("harmonics": [], "source_sessions": ["1", 2]})", "source_sessions[1]: expected a string (found 2)"},
@@ -257,17 +258,19 @@ TEST(CalibrationFit, FileAdditionsAreValidatedAndOldFilesStillRead) {
         EXPECT_EQ(untouched.turntable, "keep");
     }
     // Unknown members of the procedure survive a round trip like any other extra key.
-    ASSERT_EQ(parseCalibration(head + R"("harmonics": [{"k": 1, "sin": 1, "cos": 2, "sin_sigma": 0.1, "cos_sigma": 0.2}],
+    ASSERT_EQ(
+        parseCalibration(head + R"("harmonics": [{"k": 1, "sin": 1, "cos": 2, "sin_sigma": 0.1, "cos_sigma": 0.2}],
                                          "procedure": {"method": "gyro-reversal", "order": 8, "operator_note": "ok"}})",
-                               cal),
-              "");
+                         cal),
+        "");
     ASSERT_TRUE(cal.procedure.has_value());
     EXPECT_EQ(cal.procedure->order, 8);
     ASSERT_EQ(cal.sigmas.size(), 1u);
     EXPECT_NEAR(arcsec(cal.sigmas[0].cos), 0.2, 1e-12);
     Calibration again;
     ASSERT_EQ(parseCalibration(calibrationToJson(cal), again), "");
-    EXPECT_NE(calibrationToJson(again).find("\"operator_note\": \"ok\""), std::string::npos) << calibrationToJson(again);
+    EXPECT_NE(calibrationToJson(again).find("\"operator_note\": \"ok\""), std::string::npos)
+        << calibrationToJson(again);
 }
 
 }  // namespace

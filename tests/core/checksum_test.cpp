@@ -26,8 +26,7 @@ std::uint16_t crc16Reference(const std::vector<unsigned char>& data) {
     std::uint16_t c = 0xFFFFu;
     for (unsigned char b : data) {
         c = static_cast<std::uint16_t>(c ^ (b << 8));
-        for (int i = 0; i < 8; ++i)
-            c = static_cast<std::uint16_t>((c & 0x8000u) ? (c << 1) ^ 0x1021u : c << 1);
+        for (int i = 0; i < 8; ++i) c = static_cast<std::uint16_t>((c & 0x8000u) ? (c << 1) ^ 0x1021u : c << 1);
     }
     return c;
 }
@@ -41,9 +40,7 @@ std::vector<unsigned char> randomBytes(std::mt19937& rng, std::size_t n) {
 
 }  // namespace
 
-TEST(Crc32, CheckValue) {
-    EXPECT_EQ(nf::crc32(kCheck.data(), kCheck.size()), 0xCBF43926u);
-}
+TEST(Crc32, CheckValue) { EXPECT_EQ(nf::crc32(kCheck.data(), kCheck.size()), 0xCBF43926u); }
 
 TEST(Crc32, EmptyInputIsZero) {
     EXPECT_EQ(nf::crc32(nullptr, 0), 0u);
@@ -106,9 +103,7 @@ TEST(Crc16Ccitt, CheckValue) {
     EXPECT_EQ(nf::crc16Ccitt(bytes), 0x29B1u);
 }
 
-TEST(Crc16Ccitt, EmptyInputIsInit) {
-    EXPECT_EQ(nf::crc16Ccitt(nullptr, 0), 0xFFFFu);
-}
+TEST(Crc16Ccitt, EmptyInputIsInit) { EXPECT_EQ(nf::crc16Ccitt(nullptr, 0), 0xFFFFu); }
 
 TEST(Crc16Ccitt, KnownVectors) {
     const std::string a = "A";

@@ -30,8 +30,8 @@ TEST(CsvFields, SplitsAtEveryCommaAndKeepsEmptyFields) {
 class CsvFirstRow : public ::testing::Test {
 protected:
     std::string write(const std::string& text) {
-        const fs::path p = fs::temp_directory_path() / ("nf_first_row_" + std::to_string(::getpid()) + "_" +
-                                                        std::to_string(counter_++) + ".csv");
+        const fs::path p = fs::temp_directory_path() /
+                           ("nf_first_row_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) + ".csv");
         std::ofstream(p, std::ios::binary) << text;
         paths_.push_back(p);
         return p.string();

@@ -235,9 +235,7 @@ void expectRejectedWithoutEffect(const Sample& bad) {
     EXPECT_EQ(b.stats().samples, statsBefore.samples + 1);
 }
 
-TEST(EpochBuilder, DuplicateSequenceRejected) {
-    expectRejectedWithoutEffect(sample(101, 101500, 9999, 9999));
-}
+TEST(EpochBuilder, DuplicateSequenceRejected) { expectRejectedWithoutEffect(sample(101, 101500, 9999, 9999)); }
 
 TEST(EpochBuilder, BackwardsSequenceRejected) {
     expectRejectedWithoutEffect(sample(99, 101500, 9999, 9999));

@@ -92,14 +92,16 @@ TEST_P(EncoderMonteCarlo, RmsNearCramerRaoAndSigmaHonest) {
     // its sigma rests on the characterised figure (the instrument profile).
     const bool quiet = k.arwDegSqrtH < 0.001;
     if (quiet) options.fallbackArw_rad_sqrt_s = arw;
-    const std::uint64_t seedBase = 100000 * static_cast<std::uint64_t>(k.duration_s) + 1000 * static_cast<std::uint64_t>(k.bits) +
+    const std::uint64_t seedBase = 100000 * static_cast<std::uint64_t>(k.duration_s) +
+                                   1000 * static_cast<std::uint64_t>(k.bits) +
                                    static_cast<std::uint64_t>(10 * k.noiseArcsec) * 7919 + (quiet ? 0 : 500);
     const Outcome o = monteCarlo(k, options, seedBase);
     const double bound = crlb(arw, k.duration_s);
-    std::printf("%s: rms %.1f\" (%.2f x CRLB %.1f\"), sigma rms %.1f\" (%.2f of rms), encoder noise %.2f\", "
-                "N from residuals %d/%d, excluded %.0f\n",
-                caseName(k).c_str(), arcsec(o.rms), o.rms / bound, arcsec(bound), arcsec(o.sigmaRms),
-                o.sigmaRms / o.rms, arcsec(o.encoderNoise), o.fromResiduals, seedsFor(k.duration_s), o.excluded);
+    std::printf(
+        "%s: rms %.1f\" (%.2f x CRLB %.1f\"), sigma rms %.1f\" (%.2f of rms), encoder noise %.2f\", "
+        "N from residuals %d/%d, excluded %.0f\n",
+        caseName(k).c_str(), arcsec(o.rms), o.rms / bound, arcsec(bound), arcsec(o.sigmaRms), o.sigmaRms / o.rms,
+        arcsec(o.encoderNoise), o.fromResiduals, seedsFor(k.duration_s), o.excluded);
     EXPECT_LE(o.rms, k.rmsLimit * bound);
     // Known open case (issue 13 stays open for it): a paper-grade gyro for 600 s on a 2^16
     // encoder, whose rounding is not white at a steady rate, so the reading-noise estimate
@@ -153,7 +155,8 @@ TEST(EncoderNoise, ASteadyTableIsNeverTakenForAnAcceleratingOne) {
         int bits;
         double expectedArcsec;  // white noise, or one count / sqrt(12)
     };
-    for (const Encoder e : {Encoder{2.0, 24, 2.0}, Encoder{5.0, 24, 5.0}, Encoder{0.0, 16, 1296000.0 / 65536 / std::sqrt(12.0)}}) {
+    for (const Encoder e :
+         {Encoder{2.0, 24, 2.0}, Encoder{5.0, 24, 5.0}, Encoder{0.0, 16, 1296000.0 / 65536 / std::sqrt(12.0)}}) {
         SimulationConfig c = paperSession(75.0, 120);
         c.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
         c.table.encoder_noise_rad = e.noiseArcsec * kArcsecToRad;

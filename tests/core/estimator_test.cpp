@@ -111,9 +111,10 @@ TEST(Estimator, MonteCarloArwOnlyReachesCramerRaoAndReportsHonestSigma) {
     const double observed = std::sqrt(var / (kRuns - 1));
     const double reported = std::sqrt(sigma2 / kRuns);
     // Cramer-Rao, computed here from docs/design.md §4.
-    const double crlb = std::sqrt(2.0) * arw / (7.2921150e-5 * std::cos(kPi / 6) * std::cos(kPi / 6) * std::sqrt(kDuration));
-    std::printf("Monte Carlo: observed std %.1f\", Cramer-Rao %.1f\", reported sigma (rms) %.1f\"\n",
-                arcsec(observed), arcsec(crlb), arcsec(reported));
+    const double crlb =
+        std::sqrt(2.0) * arw / (7.2921150e-5 * std::cos(kPi / 6) * std::cos(kPi / 6) * std::sqrt(kDuration));
+    std::printf("Monte Carlo: observed std %.1f\", Cramer-Rao %.1f\", reported sigma (rms) %.1f\"\n", arcsec(observed),
+                arcsec(crlb), arcsec(reported));
     EXPECT_NEAR(observed / crlb, 1.0, 0.12);
     EXPECT_NEAR(reported / observed, 1.0, 0.15);
     EXPECT_LT(std::abs(mean), 4.0 * observed / std::sqrt(kRuns));  // unbiased

@@ -56,8 +56,7 @@ TEST(FastTrig, LargeArguments) {
     }
     EXPECT_LE(worst, 1e-14) << "at x = " << at;
     // Ten minutes at 10 deg/s with a 12th harmonic is ~1300 rad; the edges of the range too.
-    for (double x : {1e4, -1e4, 9999.999, 1300.0, 4.0 * 1024 * kPi})
-        EXPECT_LE(sinCosError(x), 1e-14) << x;
+    for (double x : {1e4, -1e4, 9999.999, 1300.0, 4.0 * 1024 * kPi}) EXPECT_LE(sinCosError(x), 1e-14) << x;
 }
 
 TEST(FastTrig, SignsAtQuadrantBoundaries) {

@@ -219,10 +219,11 @@ TEST(HarmonicCurveFit, ZeroAndFullTurnCountAsOneAngle) {
 // ---- the CSV curve file -------------------------------------------------------------------
 
 std::string paperCsv(int n) {
-    std::string text = "# encoder error measured against a 36-face polygon\n"
-                       "# turntable: lab table SN 0042\n"
-                       "# date: 2016-02-29\n"
-                       "angle_deg,error_arcsec\r\n";
+    std::string text =
+        "# encoder error measured against a 36-face polygon\n"
+        "# turntable: lab table SN 0042\n"
+        "# date: 2016-02-29\n"
+        "angle_deg,error_arcsec\r\n";
     for (const CurvePoint& c : samplePaper(n))
         text += shortest(nf::units::radToDeg(c.angle_rad)) + " , " + shortest(radToArcsec(c.error_rad)) + "\r\n";
     return text;
@@ -257,7 +258,8 @@ TEST(HarmonicCurveCsv, FitsThePaperCurveFromAFile) {
 TEST(HarmonicCurveCsv, HeaderIsOptionalAndSignsBlanksAndBomAreAccepted) {
     std::string text = "\xEF\xBB\xBF";
     for (const CurvePoint& c : samplePaper(36, -180.0))
-        text += "\t+" + shortest(nf::units::radToDeg(c.angle_rad)) + ",\t" + shortest(radToArcsec(c.error_rad)) + "\n\n";
+        text +=
+            "\t+" + shortest(nf::units::radToDeg(c.angle_rad)) + ",\t" + shortest(radToArcsec(c.error_rad)) + "\n\n";
     nf::CurveCalibration out;
     ASSERT_EQ(nf::curveCsvToCalibration(text, 5, "table.csv", out), "");
     EXPECT_EQ(out.calibration.turntable, "table.csv");
@@ -281,8 +283,10 @@ TEST(HarmonicCurveCsv, BadFilesAreRefusedNamingLineAndColumn) {
     EXPECT_EQ(refusal(head + "20,\n"), "line 4, column 2 (error_arcsec): not a number (found \"\")");
     EXPECT_EQ(refusal(head + "20,nan\n"), "line 4, column 2 (error_arcsec): not a finite number (found \"nan\")");
     EXPECT_EQ(refusal(head + "1e999,1\n"), "line 4, column 1 (angle_deg): not a finite number (found \"1e999\")");
-    EXPECT_EQ(refusal(head + "400,1\n"), "line 4, column 1 (angle_deg): must be between -360 and 360 degrees (found 400)");
-    EXPECT_EQ(refusal(head + "20,3600\n"), "line 4, column 2 (error_arcsec): |value| must be below 3600 arcsec (found 3600)");
+    EXPECT_EQ(refusal(head + "400,1\n"),
+              "line 4, column 1 (angle_deg): must be between -360 and 360 degrees (found 400)");
+    EXPECT_EQ(refusal(head + "20,3600\n"),
+              "line 4, column 2 (error_arcsec): |value| must be below 3600 arcsec (found 3600)");
     EXPECT_EQ(refusal(head + "20,1,5\n"),
               "line 4: expected 2 comma-separated columns (angle_deg, error_arcsec), found 3");  // decimal comma
     // A second header, or one after the data, is a bad line.

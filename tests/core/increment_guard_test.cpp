@@ -54,7 +54,10 @@ TEST(IncrementGuard, RefusesNoCleanIncrement) {
 // The guard learns the noise from the angle's second differences instead, and still refuses a
 // corrupt gyro counter there.
 TEST(IncrementGuard, ANoisyOrCoarseEncoderIsLearntNotRefused) {
-    struct Case { double noise_arcsec; std::int64_t countsPerTurn; };
+    struct Case {
+        double noise_arcsec;
+        std::int64_t countsPerTurn;
+    };
     for (const Case k : {Case{2.0, 1 << 24}, Case{5.0, 1 << 24}, Case{0.0, 1 << 16}}) {
         SimulationConfig c = noisySession(7);
         c.table.periodic = {};

@@ -60,8 +60,8 @@ TEST(Params, TypicalSessionIsValid) {
     c.gyro.bias_rad_s = units::degPerHourToRadPerSec(0.5);
     c.gyro.bias_instability_rad_s = units::degPerHourToRadPerSec(0.01);
     c.gyro.scale_factor_error = -20e-6;
-    c.table.periodic = HarmonicSeries(arcsecToRad(2.05), {{1, arcsecToRad(-2.26), arcsecToRad(-0.80)},
-                                                          {2, arcsecToRad(0.095), arcsecToRad(-1.69)}});
+    c.table.periodic = HarmonicSeries(
+        arcsecToRad(2.05), {{1, arcsecToRad(-2.26), arcsecToRad(-0.80)}, {2, arcsecToRad(0.095), arcsecToRad(-1.69)}});
     c.table.encoder_noise_rad = arcsecToRad(0.3);
     c.table.latency_s = -2e-3;
     c.table.level_tilt_x_rad = arcsecToRad(30);
@@ -140,13 +140,21 @@ const Case kCases[] = {
      [](SimulationConfig& c) { c.gyro.rate_random_walk_rad_s_sqrt_s = -1e-12; }},
     {"scale-factor error 100 %", "scale-factor error", [](SimulationConfig& c) { c.gyro.scale_factor_error = 1.0; }},
     {"harmonic k = 0", "encoder periodic error",
-     [](SimulationConfig& c) { c.table.periodic = HarmonicSeries(0.0, {{0, arcsecToRad(1), 0.0}}); }},
+     [](SimulationConfig& c) {
+         c.table.periodic = HarmonicSeries(0.0, {{0, arcsecToRad(1), 0.0}});
+     }},
     {"harmonic k = 65", "encoder periodic error",
-     [](SimulationConfig& c) { c.table.periodic = HarmonicSeries(0.0, {{65, arcsecToRad(1), 0.0}}); }},
+     [](SimulationConfig& c) {
+         c.table.periodic = HarmonicSeries(0.0, {{65, arcsecToRad(1), 0.0}});
+     }},
     {"harmonic NaN", "encoder periodic error",
-     [](SimulationConfig& c) { c.table.periodic = HarmonicSeries(0.0, {{1, kNaN, 0.0}}); }},
+     [](SimulationConfig& c) {
+         c.table.periodic = HarmonicSeries(0.0, {{1, kNaN, 0.0}});
+     }},
     {"harmonic amplitude 1 deg+", "encoder periodic error",
-     [](SimulationConfig& c) { c.table.periodic = HarmonicSeries(0.0, {{1, arcsecToRad(3000), arcsecToRad(3000)}}); }},
+     [](SimulationConfig& c) {
+         c.table.periodic = HarmonicSeries(0.0, {{1, arcsecToRad(3000), arcsecToRad(3000)}});
+     }},
     {"encoder noise negative", "encoder noise", [](SimulationConfig& c) { c.table.encoder_noise_rad = -1e-6; }},
     {"rate ripple 60 %", "rate ripple", [](SimulationConfig& c) { c.table.rate_ripple_relative = 0.6; }},
     {"ripple frequency negative", "rate ripple frequency", [](SimulationConfig& c) { c.table.rate_ripple_hz = -1.0; }},

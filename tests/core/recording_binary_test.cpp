@@ -442,7 +442,7 @@ TEST_F(BinaryTest, ImpossibleBlockHeadersAreErrors) {
         const char* what;
     };
     const Case cases[] = {
-        {starts[1], 0x4B42464Du, "bad block magic"},       // "MFBK"
+        {starts[1], 0x4B42464Du, "bad block magic"},  // "MFBK"
         {starts[1] + 4, 0u, "sample count 0 outside 1..4096"},
         {starts[1] + 4, 4097u, "sample count 4097 outside 1..4096"},
         {starts[1] + 4, 0xFFFFFFFFu, "sample count 4294967295"},
@@ -575,9 +575,11 @@ TEST(HeaderJson, ErrorsNameTheField) {
         nf::RecordingHeader out;
         return nf::headerFromJson(text, out);
     };
-    EXPECT_EQ(errorAfter("\"k\": 2", "\"k\": 0"), "truth.table.periodic.harmonics[1].k: must be an integer from 1 to 64");
+    EXPECT_EQ(errorAfter("\"k\": 2", "\"k\": 0"),
+              "truth.table.periodic.harmonics[1].k: must be an integer from 1 to 64");
     EXPECT_EQ(errorAfter("\"k\": 2", "\"k\": 1"), "truth.table.periodic.harmonics[1].k: order 1 appears twice");
-    EXPECT_EQ(errorAfter("\"k\": 2", "\"k\": 2.5"), "truth.table.periodic.harmonics[1].k: must be an integer from 1 to 64");
+    EXPECT_EQ(errorAfter("\"k\": 2", "\"k\": 2.5"),
+              "truth.table.periodic.harmonics[1].k: must be an integer from 1 to 64");
     EXPECT_EQ(errorAfter("\"latitude_rad\"", "\"latitude\""), "site.latitude_rad: missing");
     EXPECT_EQ(errorAfter("\"seed\": ", "\"seed\": -"), "truth.seed: must be an integer from 0 to 18446744073709551615");
     EXPECT_EQ(errorAfter("\"reverse\": true", "\"reverse\": 1"), "truth.reverse: expected true or false");
@@ -622,11 +624,17 @@ Bytes mutate(Bytes b, std::size_t protectedPrefix, std::mt19937& rng) {
     for (std::size_t k = 0; k < edits; ++k) {
         const std::size_t at = from + pick(b.size() - from + 1);
         switch (pick(5)) {
-            case 0: if (at < b.size()) b[at] ^= static_cast<unsigned char>(1u << pick(8)); break;
-            case 1: b.insert(b.begin() + static_cast<long>(at), static_cast<unsigned char>(pick(256))); break;
-            case 2: if (at < b.size()) b.erase(b.begin() + static_cast<long>(at)); break;
-            case 3: b.resize(at); break;
-            default: if (at < b.size()) b[at] = static_cast<unsigned char>(pick(256)); break;
+        case 0:
+            if (at < b.size()) b[at] ^= static_cast<unsigned char>(1u << pick(8));
+            break;
+        case 1: b.insert(b.begin() + static_cast<long>(at), static_cast<unsigned char>(pick(256))); break;
+        case 2:
+            if (at < b.size()) b.erase(b.begin() + static_cast<long>(at));
+            break;
+        case 3: b.resize(at); break;
+        default:
+            if (at < b.size()) b[at] = static_cast<unsigned char>(pick(256));
+            break;
         }
     }
     return b;
@@ -636,7 +644,7 @@ Bytes garbage(std::mt19937& rng, const Bytes& good) {
     Bytes b(std::uniform_int_distribution<std::size_t>(0, 200)(rng));
     for (auto& c : b) c = static_cast<unsigned char>(rng());
     const int kind = static_cast<int>(rng() % 3);
-    if (kind >= 1) b.insert(b.begin(), good.begin(), good.begin() + 8);        // right magic
+    if (kind >= 1) b.insert(b.begin(), good.begin(), good.begin() + 8);           // right magic
     if (kind == 2) b.insert(b.begin() + 8, good.begin() + 8, good.begin() + 16);  // and fixed fields
     return b;
 }

@@ -181,7 +181,8 @@ TEST_F(CsvTest, WriteThenReadRoundTripsWithinPrintingPrecision) {
 }
 
 TEST_F(CsvTest, WriterUsesTheDocumentedFormat) {
-    const std::vector<nf::Epoch> epochs = {{0.0, 0.0, 0}, {0.001, 90.0 * nf::kDegToRad, -38}, {1234.567, -1.0 * nf::kDegToRad, 38}};
+    const std::vector<nf::Epoch> epochs = {
+        {0.0, 0.0, 0}, {0.001, 90.0 * nf::kDegToRad, -38}, {1234.567, -1.0 * nf::kDegToRad, 38}};
     const std::string path = (dir_ / "fmt.csv").string();
     ASSERT_EQ(nf::writeCsvRecording(path, epochs), "");
     std::ifstream in(path, std::ios::binary);
@@ -341,7 +342,8 @@ TEST_F(CsvTest, ErrorsNearAndAfterTheChunkBoundaryReportGlobalLines) {
             ASSERT_FALSE(one.result.ok()) << plant.name;
             EXPECT_EQ(two.chunks, 2);
             EXPECT_EQ(two.result.error, one.result.error) << plant.name << " at row " << r;
-            EXPECT_EQ(errorLine(one.result.error, path), kHeaderLines + r + 1 + static_cast<std::size_t>(plant.lineShift))
+            EXPECT_EQ(errorLine(one.result.error, path),
+                      kHeaderLines + r + 1 + static_cast<std::size_t>(plant.lineShift))
                 << one.result.error;
             EXPECT_NE(one.result.error.find(plant.what), std::string::npos) << one.result.error;
         }
@@ -507,8 +509,8 @@ TEST_F(CsvTest, JumpSpikeAndGapAtTheChunkSeamNameTheirRowWithTwoThreads) {
     };
     for (const Case& c : cases) {
         const std::string path = file("seam.csv", turningCsv(kRows, [&](std::size_t i, double& t, double& a) {
-            if (i >= c.from && i < c.to) t += c.dt, a += c.dAngle;
-        }));
+                                          if (i >= c.from && i < c.to) t += c.dt, a += c.dAngle;
+                                      }));
         const Parsed two = parse(path, 2);
         ASSERT_EQ(two.chunks, 2) << c.name;
         EXPECT_EQ(errorLine(two.result.error, path), c.from + 2) << c.name << ": " << two.result.error;
@@ -670,12 +672,18 @@ std::string mutate(std::string text, std::mt19937& rng) {
         const std::size_t at = text.empty() ? 0 : pick(text.size() + 1);
         const char c = pick(4) == 0 ? static_cast<char>(pick(256)) : alphabet[pick(alphabet.size())];
         switch (pick(6)) {
-            case 0: if (at < text.size()) text[at] = c; break;
-            case 1: text.insert(at, 1, c); break;
-            case 2: if (at < text.size()) text.erase(at, 1 + pick(3)); break;
-            case 3: text.resize(std::min(text.size(), at)); break;  // truncation
-            case 4: if (at < text.size()) text[at] = static_cast<char>(text[at] ^ (1 << pick(8))); break;
-            default: text.insert(at, "\n"); break;
+        case 0:
+            if (at < text.size()) text[at] = c;
+            break;
+        case 1: text.insert(at, 1, c); break;
+        case 2:
+            if (at < text.size()) text.erase(at, 1 + pick(3));
+            break;
+        case 3: text.resize(std::min(text.size(), at)); break;  // truncation
+        case 4:
+            if (at < text.size()) text[at] = static_cast<char>(text[at] ^ (1 << pick(8)));
+            break;
+        default: text.insert(at, "\n"); break;
         }
     }
     return text;
@@ -704,7 +712,8 @@ TEST_F(CsvTest, RandomisedInputsNeverCrashAndAgreeWithTheReference) {
             ASSERT_TRUE(sameEpochs(p.joined(), ref.epochs)) << "iteration " << iteration;
             ASSERT_EQ(p.result.rows, ref.epochs.size());
         } else {
-            ASSERT_EQ(errorLine(p.result.error, path), ref.errorLine) << "iteration " << iteration << ": " << p.result.error;
+            ASSERT_EQ(errorLine(p.result.error, path), ref.errorLine)
+                << "iteration " << iteration << ": " << p.result.error;
         }
     }
     EXPECT_GT(accepted, 100);  // the mutations must also produce valid files sometimes

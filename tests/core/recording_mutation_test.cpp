@@ -133,7 +133,8 @@ TEST(RecordingMutation, CsvIsNeverConfidentlyWrong) {
         case 1: {  // one pulses value replaced by a random count (up to 10^(1..7))
             const std::string& r = rows[row];
             const std::size_t comma = r.rfind(',');
-            const long long v = static_cast<long long>(rng.uniform() * std::pow(10.0, 1 + static_cast<int>(rng.uniform() * 7)));
+            const long long v =
+                static_cast<long long>(rng.uniform() * std::pow(10.0, 1 + static_cast<int>(rng.uniform() * 7)));
             rows[row] = r.substr(0, comma + 1) + std::to_string(rng.uniform() < 0.5 ? v : -v) + "\n";
             bytes = joinLines(rows);
             what = "pulses of row " + std::to_string(row);
@@ -152,7 +153,8 @@ TEST(RecordingMutation, CsvIsNeverConfidentlyWrong) {
         }
         case 3:  // rows deleted
             rows.erase(rows.begin() + static_cast<std::ptrdiff_t>(row),
-                       rows.begin() + static_cast<std::ptrdiff_t>(std::min(rows.size(), row + 1 + static_cast<std::size_t>(rng.uniform() * 3))));
+                       rows.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                          rows.size(), row + 1 + static_cast<std::size_t>(rng.uniform() * 3))));
             bytes = joinLines(rows);
             what = "rows deleted at " + std::to_string(row);
             break;
@@ -175,7 +177,8 @@ TEST(RecordingMutation, CsvIsNeverConfidentlyWrong) {
         judge(path, c, clean, what, t);
     }
     std::filesystem::remove(path);
-    std::printf("CSV: %d refused, %d invalid, %d valid (%d confidently wrong)\n", t.refused, t.invalid, t.valid, t.wrong);
+    std::printf("CSV: %d refused, %d invalid, %d valid (%d confidently wrong)\n", t.refused, t.invalid, t.valid,
+                t.wrong);
     for (const std::string& e : t.examples) ADD_FAILURE() << e;
     EXPECT_EQ(t.wrong, 0);
     EXPECT_GT(t.valid, 0);  // the test can fail: most small mutations still give a result
@@ -224,7 +227,8 @@ TEST(RecordingMutation, NfrIsNeverConfidentlyWrong) {
             break;
         case 4:  // samples deleted (a gap the sequence counter shows)
             s.erase(s.begin() + static_cast<std::ptrdiff_t>(at),
-                    s.begin() + static_cast<std::ptrdiff_t>(std::min(s.size(), at + 1 + static_cast<std::size_t>(rng.uniform() * 50))));
+                    s.begin() + static_cast<std::ptrdiff_t>(
+                                    std::min(s.size(), at + 1 + static_cast<std::size_t>(rng.uniform() * 50))));
             what = "samples deleted at " + std::to_string(at);
             break;
         default:  // a raw byte of the file (the block checksums should catch it)
@@ -244,7 +248,8 @@ TEST(RecordingMutation, NfrIsNeverConfidentlyWrong) {
         judge(path, c, clean, what, t);
     }
     std::filesystem::remove(path);
-    std::printf(".nfr: %d refused, %d invalid, %d valid (%d confidently wrong)\n", t.refused, t.invalid, t.valid, t.wrong);
+    std::printf(".nfr: %d refused, %d invalid, %d valid (%d confidently wrong)\n", t.refused, t.invalid, t.valid,
+                t.wrong);
     for (const std::string& e : t.examples) ADD_FAILURE() << e;
     EXPECT_EQ(t.wrong, 0);
     EXPECT_GT(t.valid, 0);

@@ -28,7 +28,8 @@ TEST(Simulator, GyroInputRateIsEquationOneWhenLevel) {
         c.azimuth_rad = u(rng) * kTwoPi;
         const Simulator sim(c);
         const double alpha = u(rng) * 40 - 20, omega = u(rng) - 0.5;
-        EXPECT_NEAR(sim.gyroInputRate(alpha, omega), eq1(omega, c.instrument.tilt_rad, c.site.latitude_rad, alpha, c.azimuth_rad),
+        EXPECT_NEAR(sim.gyroInputRate(alpha, omega),
+                    eq1(omega, c.instrument.tilt_rad, c.site.latitude_rad, alpha, c.azimuth_rad),
                     1e-18 + 1e-15 * std::abs(omega));
     }
 }
@@ -41,11 +42,12 @@ TEST(Simulator, LevelTiltPerturbsTheEarthTermBySmallAngles) {
     double maxDiff = 0.0;
     for (int i = 0; i < 360; ++i) {
         const double a = i * kDegToRad;
-        const double d = tilted.gyroInputRate(a, 0.0) - eq1(0.0, c.instrument.tilt_rad, c.site.latitude_rad, a, c.azimuth_rad);
+        const double d =
+            tilted.gyroInputRate(a, 0.0) - eq1(0.0, c.instrument.tilt_rad, c.site.latitude_rad, a, c.azimuth_rad);
         maxDiff = std::max(maxDiff, std::abs(d));
     }
     const double tilt = std::hypot(30.0, 20.0) * kArcsecToRad;
-    EXPECT_GT(maxDiff, 0.1 * kEarthRate * tilt);  // the tilt is felt...
+    EXPECT_GT(maxDiff, 0.1 * kEarthRate * tilt);   // the tilt is felt...
     EXPECT_LT(maxDiff, 1.01 * kEarthRate * tilt);  // ...but only to first order in the tilt
 }
 
@@ -56,10 +58,12 @@ TEST(Simulator, PulseCounterIntegratesTheClosedFormWithinOnePulse) {
     c.start_angle_rad = 0.7;
     const std::vector<Sample> s = simulate(c);
     std::int64_t pulses = 0;
-    for (std::size_t i = 1; i < s.size(); ++i) pulses += static_cast<std::int32_t>(s[i].gyro_count - s[i - 1].gyro_count);
+    for (std::size_t i = 1; i < s.size(); ++i)
+        pulses += static_cast<std::int32_t>(s[i].gyro_count - s[i - 1].gyro_count);
     const double w = 10.0 * kDegToRad, t = 300.0, th = kPi / 6, lat = kPi / 6, a0 = 0.7, phi = c.azimuth_rad;
-    const double angle = std::sin(th) * w * t + kEarthRate * std::sin(lat) * std::sin(th) * t +
-                         kEarthRate * std::cos(lat) * std::cos(th) * (std::sin(w * t + a0 + phi) - std::sin(a0 + phi)) / w;
+    const double angle =
+        std::sin(th) * w * t + kEarthRate * std::sin(lat) * std::sin(th) * t +
+        kEarthRate * std::cos(lat) * std::cos(th) * (std::sin(w * t + a0 + phi) - std::sin(a0 + phi)) / w;
     EXPECT_NEAR(static_cast<double>(pulses) * c.instrument.scale_factor_rad, angle, c.instrument.scale_factor_rad);
 }
 

@@ -9,9 +9,15 @@ namespace nf {
 namespace {
 
 TEST(StrictNumber, AcceptsOneWholeDecimal) {
-    for (const auto& [text, value] : std::initializer_list<std::pair<const char*, double>>{
-             {"0", 0.0}, {"1.5", 1.5}, {"-2.25", -2.25}, {"+3", 3.0}, {".5", 0.5}, {"-.5", -0.5},
-             {"1e3", 1000.0}, {"2.5E-2", 0.025}, {"+1e+2", 100.0}}) {
+    for (const auto& [text, value] : std::initializer_list<std::pair<const char*, double>>{{"0", 0.0},
+                                                                                           {"1.5", 1.5},
+                                                                                           {"-2.25", -2.25},
+                                                                                           {"+3", 3.0},
+                                                                                           {".5", 0.5},
+                                                                                           {"-.5", -0.5},
+                                                                                           {"1e3", 1000.0},
+                                                                                           {"2.5E-2", 0.025},
+                                                                                           {"+1e+2", 100.0}}) {
         const StrictNumber r = parseStrictNumber(text);
         EXPECT_TRUE(r.ok()) << text;
         EXPECT_EQ(r.value, value) << text;
@@ -20,8 +26,8 @@ TEST(StrictNumber, AcceptsOneWholeDecimal) {
 }
 
 TEST(StrictNumber, RefusesAnythingElse) {
-    for (const char* text : {"", "+", "-", "++1", "+-1", "--1", " 1", "1 ", "1,5", "1.5x", "0x10", "abc", "1e",
-                             "1..2", "\t2"}) {
+    for (const char* text :
+         {"", "+", "-", "++1", "+-1", "--1", " 1", "1 ", "1,5", "1.5x", "0x10", "abc", "1e", "1..2", "\t2"}) {
         EXPECT_EQ(parseStrictNumber(text).error, NumberError::NotANumber) << '"' << text << '"';
         EXPECT_FALSE(parseFiniteNumber(text)) << text;
     }
@@ -30,7 +36,8 @@ TEST(StrictNumber, RefusesAnythingElse) {
 TEST(StrictNumber, TellsNonFiniteAndOutOfRangeApart) {
     for (const char* text : {"inf", "-inf", "+inf", "nan", "NaN", "infinity"})
         EXPECT_EQ(parseStrictNumber(text).error, NumberError::NotFinite) << text;
-    for (const char* text : {"1e999", "-1e999"}) EXPECT_EQ(parseStrictNumber(text).error, NumberError::OutOfRange) << text;
+    for (const char* text : {"1e999", "-1e999"})
+        EXPECT_EQ(parseStrictNumber(text).error, NumberError::OutOfRange) << text;
     EXPECT_FALSE(parseFiniteNumber("inf"));
     EXPECT_FALSE(parseFiniteNumber("1e999"));
 }

@@ -176,34 +176,68 @@ TEST(UnitsParse, DecimalDegrees) {
 
 TEST(UnitsParse, DegreesMinutesSeconds) {
     const double v = 30.0 + 30.0 / 60.0 + 15.2 / 3600.0;
-    expectParses("30\xC2\xB0" "30'15.2\"", v);
+    expectParses(
+        "30\xC2\xB0"
+        "30'15.2\"",
+        v);
     expectParses("30 30 15.2", v);
     expectParses("30:30:15.2", v);
     expectParses("-30d30m15.2s", -v);
     expectParses("30\xC2\xB0 30' 15.2\"", v);
-    expectParses("30\xC2\xBA" "30'15.2\"", v);                        // ordinal sign for degree
-    expectParses("30\xC2\xB0" "30\xE2\x80\xB2" "15.2\xE2\x80\xB3", v);  // prime / double prime
-    expectParses("30\xC2\xB0" "30'15.2''", v);                        // two apostrophes
+    expectParses(
+        "30\xC2\xBA"
+        "30'15.2\"",
+        v);  // ordinal sign for degree
+    expectParses(
+        "30\xC2\xB0"
+        "30\xE2\x80\xB2"
+        "15.2\xE2\x80\xB3",
+        v);  // prime / double prime
+    expectParses(
+        "30\xC2\xB0"
+        "30'15.2''",
+        v);  // two apostrophes
     expectParses("30 deg 30 m 15.2 s", v);
-    expectParses("30\xC2\xB0" "30'", 30.5);
+    expectParses(
+        "30\xC2\xB0"
+        "30'",
+        30.5);
     expectParses("30 30", 30.5);
     expectParses("30:30", 30.5);
-    expectParses("30\xC2\xB0" "30.5'", 30.0 + 30.5 / 60.0);
-    expectParses("-0\xC2\xB0" "30'", -0.5);  // the sign belongs to the whole angle
+    expectParses(
+        "30\xC2\xB0"
+        "30.5'",
+        30.0 + 30.5 / 60.0);
+    expectParses(
+        "-0\xC2\xB0"
+        "30'",
+        -0.5);  // the sign belongs to the whole angle
     expectParses("0 0 59.999", 59.999 / 3600.0);
-    expectParses("226\xC2\xB0" "32'24.00\"", 226.54);
+    expectParses(
+        "226\xC2\xB0"
+        "32'24.00\"",
+        226.54);
 }
 
 TEST(UnitsParse, Hemispheres) {
     expectParses("30.5N", 30.5);
     expectParses("30.5S", -30.5);
-    expectParses("30\xC2\xB0" "30'S", -30.5);
+    expectParses(
+        "30\xC2\xB0"
+        "30'S",
+        -30.5);
     expectParses("120E", 120.0);
     expectParses("120W", -120.0);
     expectParses("120 W", -120.0);
     expectParses("N 30 15 0", 30.25);
-    expectParses("S30\xC2\xB0" "15'", -30.25);
-    expectParses("30\xC2\xB0" "15'00.0\"N", 30.25);
+    expectParses(
+        "S30\xC2\xB0"
+        "15'",
+        -30.25);
+    expectParses(
+        "30\xC2\xB0"
+        "15'00.0\"N",
+        30.25);
     expectParses("30d15m0sS", -30.25);  // seconds marker, then South
 }
 
@@ -235,7 +269,10 @@ TEST(UnitsParse, RefusesBadText) {
 
 TEST(UnitsParse, RefusesMinutesAndSecondsOutOfRange) {
     expectRefused("30 60", "minutes must be below 60");
-    expectRefused("30\xC2\xB0" "75'", "minutes must be below 60 (got 75)");
+    expectRefused(
+        "30\xC2\xB0"
+        "75'",
+        "minutes must be below 60 (got 75)");
     expectRefused("30 30 60", "seconds must be below 60");
     expectRefused("30 30 60.0001", "seconds must be below 60");
     expectRefused("30 59.9 10", "minutes must be a whole number");
@@ -253,7 +290,10 @@ TEST(UnitsParse, RefusesSignsInTheWrongPlace) {
 
 // A latitude takes N or S only: "30W" used to be taken silently as 30 deg south.
 TEST(UnitsParse, LatitudeRefusesEastWestAndLongitudeRefusesNorthSouth) {
-    for (const char* text : {"30W", "30E", "W 30", "30\xC2\xB0" "30'E", "30 15 0 W"}) {
+    for (const char* text : {"30W", "30E", "W 30",
+                             "30\xC2\xB0"
+                             "30'E",
+                             "30 15 0 W"}) {
         const ParseResult r = parseLatitude(text);
         ASSERT_FALSE(r.ok()) << text << " parsed as " << r.value;
         EXPECT_NE(r.error.find("not a latitude hemisphere (use N or S"), std::string::npos) << r.error;
@@ -313,7 +353,9 @@ TEST(UnitsParse, InOtherUnits) {
     ok("3.5 arcsec", AngleUnit::Arcsec, arcsecToRad(3.5));
     ok("1e-6", AngleUnit::Radians, 1e-6);
     ok(" 3.954 rad ", AngleUnit::Radians, 3.954);
-    ok("30\xC2\xB0" "30'", AngleUnit::Dms, 30.5 * kDeg);
+    ok("30\xC2\xB0"
+       "30'",
+       AngleUnit::Dms, 30.5 * kDeg);
     ok("30.5", AngleUnit::Degrees, 30.5 * kDeg);
     ok("30.5 deg", AngleUnit::Degrees, 30.5 * kDeg);
 
@@ -339,28 +381,49 @@ TEST(UnitsParse, InOtherUnits) {
 TEST(UnitsFormat, HeaderExamples) {
     const double phi = 226.54 * kDeg;
     EXPECT_EQ(formatAngle(phi, AngleUnit::Degrees, 6), "226.540000\xC2\xB0");
-    EXPECT_EQ(formatAngle(phi, AngleUnit::Dms, 2), "226\xC2\xB0" "32'24.00\"");
+    EXPECT_EQ(formatAngle(phi, AngleUnit::Dms, 2),
+              "226\xC2\xB0"
+              "32'24.00\"");
     EXPECT_EQ(formatAngle(phi, AngleUnit::Mil, 1), "4027.4 mil");
     EXPECT_EQ(formatAngle(phi, AngleUnit::Gon, 4), "251.7111 gon");
     EXPECT_EQ(formatAngle(arcsecToRad(12.3), AngleUnit::Arcsec, 1), "12.3\"");
     EXPECT_EQ(formatAngle(3.954, AngleUnit::Radians, 3), "3.954 rad");
-    EXPECT_EQ(formatLatitude(30.25 * kDeg), "30\xC2\xB0" "15'00.0\"N");
+    EXPECT_EQ(formatLatitude(30.25 * kDeg),
+              "30\xC2\xB0"
+              "15'00.0\"N");
 }
 
 TEST(UnitsFormat, DmsCarry) {
-    EXPECT_EQ(formatAngle(29.99999999 * kDeg, AngleUnit::Dms, 2), "30\xC2\xB0" "00'00.00\"");
-    EXPECT_EQ(formatAngle(-29.99999999 * kDeg, AngleUnit::Dms, 2), "-30\xC2\xB0" "00'00.00\"");
+    EXPECT_EQ(formatAngle(29.99999999 * kDeg, AngleUnit::Dms, 2),
+              "30\xC2\xB0"
+              "00'00.00\"");
+    EXPECT_EQ(formatAngle(-29.99999999 * kDeg, AngleUnit::Dms, 2),
+              "-30\xC2\xB0"
+              "00'00.00\"");
     EXPECT_EQ(formatAngle((10.0 + 59.0 / 60.0 + 59.9999 / 3600.0) * kDeg, AngleUnit::Dms, 2),
-              "11\xC2\xB0" "00'00.00\"");
+              "11\xC2\xB0"
+              "00'00.00\"");
     EXPECT_EQ(formatAngle((10.0 + 14.0 / 60.0 + 59.996 / 3600.0) * kDeg, AngleUnit::Dms, 2),
-              "10\xC2\xB0" "15'00.00\"");
+              "10\xC2\xB0"
+              "15'00.00\"");
     EXPECT_EQ(formatAngle((10.0 + 14.0 / 60.0 + 59.994 / 3600.0) * kDeg, AngleUnit::Dms, 2),
-              "10\xC2\xB0" "14'59.99\"");
-    EXPECT_EQ(formatAngle(359.9999999 * kDeg, AngleUnit::Dms, 3), "360\xC2\xB0" "00'00.000\"");
-    EXPECT_EQ(formatAngle((59.7 / 3600.0) * kDeg, AngleUnit::Dms, 0), "0\xC2\xB0" "01'00\"");
-    EXPECT_EQ(formatAngle(1.0 * kDeg, AngleUnit::Dms, 2), "1\xC2\xB0" "00'00.00\"");
-    EXPECT_EQ(formatLatitude(-29.99999999 * kDeg, 2), "30\xC2\xB0" "00'00.00\"S");
-    EXPECT_EQ(formatLatitude((45.0 + 59.0 / 60.0 + 59.96 / 3600.0) * kDeg, 1), "46\xC2\xB0" "00'00.0\"N");
+              "10\xC2\xB0"
+              "14'59.99\"");
+    EXPECT_EQ(formatAngle(359.9999999 * kDeg, AngleUnit::Dms, 3),
+              "360\xC2\xB0"
+              "00'00.000\"");
+    EXPECT_EQ(formatAngle((59.7 / 3600.0) * kDeg, AngleUnit::Dms, 0),
+              "0\xC2\xB0"
+              "01'00\"");
+    EXPECT_EQ(formatAngle(1.0 * kDeg, AngleUnit::Dms, 2),
+              "1\xC2\xB0"
+              "00'00.00\"");
+    EXPECT_EQ(formatLatitude(-29.99999999 * kDeg, 2),
+              "30\xC2\xB0"
+              "00'00.00\"S");
+    EXPECT_EQ(formatLatitude((45.0 + 59.0 / 60.0 + 59.96 / 3600.0) * kDeg, 1),
+              "46\xC2\xB0"
+              "00'00.0\"N");
 }
 
 TEST(UnitsFormat, DecimalRounding) {
@@ -374,12 +437,20 @@ TEST(UnitsFormat, DecimalRounding) {
 
 TEST(UnitsFormat, NegativeAnglesAndNegativeZero) {
     EXPECT_EQ(formatAngle(-12.25 * kDeg, AngleUnit::Degrees, 2), "-12.25\xC2\xB0");
-    EXPECT_EQ(formatAngle(-0.5 * kDeg, AngleUnit::Dms, 0), "-0\xC2\xB0" "30'00\"");
+    EXPECT_EQ(formatAngle(-0.5 * kDeg, AngleUnit::Dms, 0),
+              "-0\xC2\xB0"
+              "30'00\"");
     EXPECT_EQ(formatAngle(-1e-12, AngleUnit::Degrees, 2), "0.00\xC2\xB0");
-    EXPECT_EQ(formatAngle(-1e-12, AngleUnit::Dms, 2), "0\xC2\xB0" "00'00.00\"");
+    EXPECT_EQ(formatAngle(-1e-12, AngleUnit::Dms, 2),
+              "0\xC2\xB0"
+              "00'00.00\"");
     EXPECT_EQ(formatAngle(-0.0, AngleUnit::Mil, 1), "0.0 mil");
-    EXPECT_EQ(formatLatitude(-1e-12, 1), "0\xC2\xB0" "00'00.0\"N");
-    EXPECT_EQ(formatLatitude(-30.25 * kDeg, 1), "30\xC2\xB0" "15'00.0\"S");
+    EXPECT_EQ(formatLatitude(-1e-12, 1),
+              "0\xC2\xB0"
+              "00'00.0\"N");
+    EXPECT_EQ(formatLatitude(-30.25 * kDeg, 1),
+              "30\xC2\xB0"
+              "15'00.0\"S");
 }
 
 TEST(UnitsFormat, DecimalsClampedAndNonFinite) {
@@ -406,7 +477,7 @@ TEST(UnitsFormat, ExtremeMagnitudesDoNotBreak) {
 // Half a unit of the last printed digit, in the unit's own scale, plus double noise.
 double tolerance(AngleUnit unit, int decimals, double rad) {
     double lastDigit = std::pow(10.0, -decimals);
-    double unitRad = unit == AngleUnit::Dms      ? arcsecToRad(1.0)
+    double unitRad = unit == AngleUnit::Dms       ? arcsecToRad(1.0)
                      : unit == AngleUnit::Degrees ? kDeg
                      : unit == AngleUnit::Mil     ? milToRad(1.0)
                      : unit == AngleUnit::Gon     ? gonToRad(1.0)

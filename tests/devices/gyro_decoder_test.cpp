@@ -57,8 +57,8 @@ bool sameSample(const Sample& a, const Sample& b) { return std::memcmp(&a, &b, s
         return ::testing::AssertionFailure() << got.size() << " samples, expected " << want.size();
     for (std::size_t i = 0; i < got.size(); ++i)
         if (!sameSample(got[i], want[i]))
-            return ::testing::AssertionFailure() << "sample " << i << " differs (sequence " << got[i].sequence
-                                                 << " vs " << want[i].sequence << ")";
+            return ::testing::AssertionFailure()
+                   << "sample " << i << " differs (sequence " << got[i].sequence << " vs " << want[i].sequence << ")";
     return ::testing::AssertionSuccess();
 }
 
@@ -85,7 +85,7 @@ Sample quantised(const Sample& s) {
 // What a handler saw, reduced to something cheap to compare.
 struct ControlLog {
     std::size_t count = 0;
-    std::uint32_t digest = 0;  // CRC-32 over the type and payload of every frame
+    std::uint32_t digest = 0;                               // CRC-32 over the type and payload of every frame
     std::vector<std::pair<FrameType, std::string>> frames;  // filled only when keep is set
     bool keep = false;
 
@@ -114,8 +114,8 @@ Decoded decodeInChunks(const Bytes& bytes, NextChunk&& nextChunk, bool keepContr
     GyroFrameDecoder decoder([&](const ControlFrame& c) { d.controls.add(c); });
     std::size_t at = 0;
     while (at < bytes.size()) {
-        const std::size_t n = std::min<std::size_t>(std::max<std::size_t>(nextChunk(bytes.size() - at), 1),
-                                                    bytes.size() - at);
+        const std::size_t n =
+            std::min<std::size_t>(std::max<std::size_t>(nextChunk(bytes.size() - at), 1), bytes.size() - at);
         decoder.feed(bytes.data() + at, n, d.samples);
         at += n;
     }
@@ -125,7 +125,8 @@ Decoded decodeInChunks(const Bytes& bytes, NextChunk&& nextChunk, bool keepContr
 }
 
 Decoded decodeWhole(const Bytes& bytes, bool keepControls = false) {
-    return decodeInChunks(bytes, [](std::size_t n) { return n; }, keepControls);
+    return decodeInChunks(
+        bytes, [](std::size_t n) { return n; }, keepControls);
 }
 
 // A stream under construction, with the samples it should decode to.
@@ -180,21 +181,41 @@ Reference referenceDecode(const Bytes& b) {
     std::size_t i = 0;
     while (i < b.size()) {
         const std::size_t avail = b.size() - i;
-        if (b[i] != 0xA5) { drop(nullptr); ++i; continue; }
+        if (b[i] != 0xA5) {
+            drop(nullptr);
+            ++i;
+            continue;
+        }
         if (avail < 2) break;
-        if (b[i + 1] != 0x5A) { drop(nullptr); ++i; continue; }
+        if (b[i + 1] != 0x5A) {
+            drop(nullptr);
+            ++i;
+            continue;
+        }
         if (avail < 6) break;
-        if (b[i + 2] != 1) { drop(&st.badVersion); ++i; continue; }
+        if (b[i + 2] != 1) {
+            drop(&st.badVersion);
+            ++i;
+            continue;
+        }
         const std::uint8_t type = b[i + 3];
         const std::size_t len = b[i + 4] | b[i + 5] << 8;
         const bool plausible = type == 0x01   ? len == 28
                                : type == 0x11 ? len == 24
                                : type == 0x7F ? len >= 2 && len <= 1024
                                               : len <= 1024;
-        if (!plausible) { drop(&st.badLength); ++i; continue; }
+        if (!plausible) {
+            drop(&st.badLength);
+            ++i;
+            continue;
+        }
         if (avail < len + 8) break;
         const std::uint16_t crc = nf::crc16Ccitt(&b[i + 2], len + 4);
-        if (crc != (b[i + 6 + len] | b[i + 7 + len] << 8)) { drop(&st.crcErrors); ++i; continue; }
+        if (crc != (b[i + 6 + len] | b[i + 7 + len] << 8)) {
+            drop(&st.crcErrors);
+            ++i;
+            continue;
+        }
         locked = true;
         ++st.frames;
         st.frameBytes += len + 8;
@@ -203,8 +224,10 @@ Reference referenceDecode(const Bytes& b) {
             const Sample s = decodeSamplePayload(&b[i + 6]);
             if (haveSequence && s.sequence != last + 1) {
                 const std::uint32_t missing = s.sequence - last - 1;
-                if (missing < 0x80000000u) { ++st.sequenceGaps; st.lostFrames += missing; }
-                else ++st.sequenceRegressions;
+                if (missing < 0x80000000u) {
+                    ++st.sequenceGaps;
+                    st.lostFrames += missing;
+                } else ++st.sequenceRegressions;
             }
             haveSequence = true;
             last = s.sequence;
@@ -243,8 +266,8 @@ bool acceptedAcross(const Reference& r, std::size_t boundary) {
 ::testing::AssertionResult consistent(const Stats& s, std::size_t buffered, std::size_t samplesOut) {
     auto fail = [](const char* what) { return ::testing::AssertionFailure() << what; };
     if (s.bytes != s.frameBytes + s.discardedBytes + buffered) return fail("bytes != frame + discarded + buffered");
-    if (s.frames != s.sampleFrames + s.identityFrames + s.configFrames + s.ackFrames + s.errorFrames +
-                        s.unknownTypeFrames)
+    if (s.frames !=
+        s.sampleFrames + s.identityFrames + s.configFrames + s.ackFrames + s.errorFrames + s.unknownTypeFrames)
         return fail("frames != sum by type");
     if (s.sampleFrames != samplesOut) return fail("sampleFrames != samples delivered");
     if (s.sampleFrames > s.bytes / kSampleFrameBytes || s.frames > s.bytes / kFrameOverheadBytes)
@@ -371,7 +394,7 @@ Bytes mixedStream(std::uint64_t seed) {
         }
     }
     for (int i = 0; i < 30; ++i) b.sample(randomSample(rng, seq++));  // decides any pending claim
-    b.garbage({0xA5, 0x5A, 0x01});  // a frame begun, never finished
+    b.garbage({0xA5, 0x5A, 0x01});                                    // a frame begun, never finished
     return b.bytes;
 }
 
@@ -521,9 +544,8 @@ TEST(GyroDecoder, AFrameHiddenInsideABogusFramesExtentIsFound) {
     EXPECT_EQ(intact.stats.discardedBytes, 0u);
 
     // Broken: sync word, version, length (1060, impossible), the inner frame, the outer CRC.
-    const std::vector<std::pair<std::size_t, std::uint8_t>> breaks = {{0, 0x01}, {1, 0x01}, {2, 0x01},
-                                                                      {5, 0x04}, {6, 0x01}, {7, 0x01},
-                                                                      {20, 0x01}, {43, 0x01}};
+    const std::vector<std::pair<std::size_t, std::uint8_t>> breaks = {{0, 0x01}, {1, 0x01}, {2, 0x01},  {5, 0x04},
+                                                                      {6, 0x01}, {7, 0x01}, {20, 0x01}, {43, 0x01}};
     for (const auto& [broken, mask] : breaks) {
         Bytes bytes = outer;
         bytes[broken] ^= mask;
@@ -565,11 +587,11 @@ TEST(GyroDecoder, FakeSyncWordsInsidePayloadsAreHarmless) {
 TEST(GyroDecoder, ImpossibleLengthsAreRefusedAtOnce) {
     std::vector<Sample> want;
     const Bytes good = cleanStream(5, 0, &want, 7);
-    for (const Bytes& header : std::vector<Bytes>{{0xA5, 0x5A, 0x01, 0x10, 0xFF, 0xFF},    // 65535 > 1024
-                                                  {0xA5, 0x5A, 0x01, 0x10, 0x01, 0x04},    // 1025
-                                                  {0xA5, 0x5A, 0x01, 0x01, 0x1D, 0x00},    // sample of 29
-                                                  {0xA5, 0x5A, 0x01, 0x11, 0x1C, 0x00},    // config of 28
-                                                  {0xA5, 0x5A, 0x01, 0x7F, 0x01, 0x00}}) { // error of 1
+    for (const Bytes& header : std::vector<Bytes>{{0xA5, 0x5A, 0x01, 0x10, 0xFF, 0xFF},     // 65535 > 1024
+                                                  {0xA5, 0x5A, 0x01, 0x10, 0x01, 0x04},     // 1025
+                                                  {0xA5, 0x5A, 0x01, 0x01, 0x1D, 0x00},     // sample of 29
+                                                  {0xA5, 0x5A, 0x01, 0x11, 0x1C, 0x00},     // config of 28
+                                                  {0xA5, 0x5A, 0x01, 0x7F, 0x01, 0x00}}) {  // error of 1
         Bytes bytes = header;
         bytes.insert(bytes.end(), good.begin(), good.end());
         GyroFrameDecoder decoder;
@@ -606,7 +628,8 @@ TEST(GyroDecoder, MaximumLengthFrameIsAccepted) {
     Bytes bytes;
     appendIdentityFrame(bytes, text);
     appendSampleFrame(bytes, Sample{});
-    const Decoded d = decodeInChunks(bytes, [](std::size_t) { return 100; }, true);
+    const Decoded d = decodeInChunks(
+        bytes, [](std::size_t) { return 100; }, true);
     ASSERT_EQ(d.controls.frames.size(), 1u);
     EXPECT_EQ(d.controls.frames[0].second, text);
     EXPECT_EQ(d.samples.size(), 1u);
@@ -758,8 +781,8 @@ TEST(GyroDecoder, NoAllocationPerFrame) {
     std::size_t controls = 0;
     GyroFrameDecoder decoder([&](const ControlFrame& c) { controls += c.payload.size() > 0; });
     std::vector<Sample> out;
-    for (const std::size_t chunk : {std::size_t{1}, std::size_t{7}, std::size_t{35}, std::size_t{576},
-                                    std::size_t{4096}, bytes.size()}) {
+    for (const std::size_t chunk :
+         {std::size_t{1}, std::size_t{7}, std::size_t{35}, std::size_t{576}, std::size_t{4096}, bytes.size()}) {
         decoder.reset();
         out.clear();
         out.reserve(decoder.maxSamples(bytes.size()));
@@ -808,44 +831,44 @@ void mutate(Bytes& b, nf::Random& rng) {
     const auto pick = [&](std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(rng.next() % n); };
     const auto at = static_cast<std::ptrdiff_t>(pick(b.size() + 1));
     switch (rng.next() % 8) {
-        case 0:  // bit flip
-            if (!b.empty()) b[pick(b.size())] ^= static_cast<std::uint8_t>(1u << pick(8));
-            break;
-        case 1:  // byte replaced
-            if (!b.empty()) b[pick(b.size())] = static_cast<std::uint8_t>(rng.next());
-            break;
-        case 2: {  // random garbage inserted
-            const Bytes g = randomBytes(rng, 1 + pick(64));
-            b.insert(b.begin() + at, g.begin(), g.end());
-            break;
-        }
-        case 3: {  // bytes deleted
-            const auto n = static_cast<std::ptrdiff_t>(std::min(pick(48) + 1, b.size() - static_cast<std::size_t>(at)));
-            b.erase(b.begin() + at, b.begin() + at + n);
-            break;
-        }
-        case 4:  // truncated
-            b.resize(static_cast<std::size_t>(at));
-            break;
-        case 5: {  // a stretch repeated
-            const auto n = static_cast<std::ptrdiff_t>(std::min(pick(40) + 1, b.size() - static_cast<std::size_t>(at)));
-            const Bytes copy(b.begin() + at, b.begin() + at + n);
-            b.insert(b.begin() + at, copy.begin(), copy.end());
-            break;
-        }
-        case 6: {  // a plausible header that is not a frame, possibly claiming up to 1024 bytes
-            const std::uint8_t types[] = {0x01, 0x10, 0x11, 0x12, 0x7F, 0x33};
-            const std::uint8_t type = types[pick(6)];
-            const std::size_t len = type == 0x01 ? 28 : type == 0x11 ? 24 : pick(1025);
-            const Bytes h = {0xA5, 0x5A, 0x01, type, static_cast<std::uint8_t>(len), static_cast<std::uint8_t>(len >> 8)};
-            b.insert(b.begin() + at, h.begin(), h.end());
-            break;
-        }
-        default: {  // a lone sync word or sync byte
-            const Bytes s = rng.next() % 2 ? Bytes{0xA5, 0x5A} : Bytes{0xA5};
-            b.insert(b.begin() + at, s.begin(), s.end());
-            break;
-        }
+    case 0:  // bit flip
+        if (!b.empty()) b[pick(b.size())] ^= static_cast<std::uint8_t>(1u << pick(8));
+        break;
+    case 1:  // byte replaced
+        if (!b.empty()) b[pick(b.size())] = static_cast<std::uint8_t>(rng.next());
+        break;
+    case 2: {  // random garbage inserted
+        const Bytes g = randomBytes(rng, 1 + pick(64));
+        b.insert(b.begin() + at, g.begin(), g.end());
+        break;
+    }
+    case 3: {  // bytes deleted
+        const auto n = static_cast<std::ptrdiff_t>(std::min(pick(48) + 1, b.size() - static_cast<std::size_t>(at)));
+        b.erase(b.begin() + at, b.begin() + at + n);
+        break;
+    }
+    case 4:  // truncated
+        b.resize(static_cast<std::size_t>(at));
+        break;
+    case 5: {  // a stretch repeated
+        const auto n = static_cast<std::ptrdiff_t>(std::min(pick(40) + 1, b.size() - static_cast<std::size_t>(at)));
+        const Bytes copy(b.begin() + at, b.begin() + at + n);
+        b.insert(b.begin() + at, copy.begin(), copy.end());
+        break;
+    }
+    case 6: {  // a plausible header that is not a frame, possibly claiming up to 1024 bytes
+        const std::uint8_t types[] = {0x01, 0x10, 0x11, 0x12, 0x7F, 0x33};
+        const std::uint8_t type = types[pick(6)];
+        const std::size_t len = type == 0x01 ? 28 : type == 0x11 ? 24 : pick(1025);
+        const Bytes h = {0xA5, 0x5A, 0x01, type, static_cast<std::uint8_t>(len), static_cast<std::uint8_t>(len >> 8)};
+        b.insert(b.begin() + at, h.begin(), h.end());
+        break;
+    }
+    default: {  // a lone sync word or sync byte
+        const Bytes s = rng.next() % 2 ? Bytes{0xA5, 0x5A} : Bytes{0xA5};
+        b.insert(b.begin() + at, s.begin(), s.end());
+        break;
+    }
     }
 }
 
@@ -854,11 +877,11 @@ Bytes randomBaseStream(nf::Random& rng, std::uint32_t& seq) {
     const std::size_t frames = 3 + rng.next() % 6;
     for (std::size_t i = 0; i < frames; ++i) {
         switch (rng.next() % 10) {
-            case 0: appendIdentityFrame(b, std::string(rng.next() % 60, 'i')); break;
-            case 1: appendConfigFrame(b, BoardConfig{4096, 1.0, 1000.0}); break;
-            case 2: appendAckFrame(b, "START"); break;
-            case 3: appendErrorFrame(b, 2, "bad argument: x"); break;
-            default: appendSampleFrame(b, randomSample(rng, seq++)); break;
+        case 0: appendIdentityFrame(b, std::string(rng.next() % 60, 'i')); break;
+        case 1: appendConfigFrame(b, BoardConfig{4096, 1.0, 1000.0}); break;
+        case 2: appendAckFrame(b, "START"); break;
+        case 3: appendErrorFrame(b, 2, "bad argument: x"); break;
+        default: appendSampleFrame(b, randomSample(rng, seq++)); break;
         }
     }
     return b;
@@ -915,10 +938,9 @@ TEST(GyroDecoder, RandomisedMutatedStreamsNeverBreakIt) {
             ASSERT_TRUE(consistent(st, decoder.bufferedBytes(), out.size())) << "input " << inputs;
             ASSERT_EQ(st.bytes, mutated.size() + clean.size());
 
-            const bool recovered =
-                out.size() >= cleanSamples.size() && decoder.bufferedBytes() == 0 &&
-                std::equal(cleanSamples.begin(), cleanSamples.end(), out.end() - static_cast<std::ptrdiff_t>(cleanSamples.size()),
-                           sameSample);
+            const bool recovered = out.size() >= cleanSamples.size() && decoder.bufferedBytes() == 0 &&
+                                   std::equal(cleanSamples.begin(), cleanSamples.end(),
+                                              out.end() - static_cast<std::ptrdiff_t>(cleanSamples.size()), sameSample);
             if (!recovered || inputs % 25 == 0) {
                 Bytes all = mutated;
                 all.insert(all.end(), clean.begin(), clean.end());
@@ -936,8 +958,8 @@ TEST(GyroDecoder, RandomisedMutatedStreamsNeverBreakIt) {
             }
         }
     }
-    std::printf("%zu mutated inputs, %zu checked against the reference, %zu CRC collisions\n", inputs,
-                referenceChecks, collisions);
+    std::printf("%zu mutated inputs, %zu checked against the reference, %zu CRC collisions\n", inputs, referenceChecks,
+                collisions);
     EXPECT_GE(inputs, 1000000u);
     EXPECT_LE(collisions, inputs / 10000);  // observed: 20 per million
 }
@@ -948,11 +970,11 @@ TEST(GyroDecoder, RandomGarbageMatchesTheReference) {
         // Garbage biased towards the bytes that matter: sync bytes, version 1, sample headers.
         Bytes bytes(1 + rng.next() % 3000);
         const std::uint8_t favourites[] = {0xA5, 0x5A, 0x01, 0x1C, 0x00, 0x10, 0x7F};
-        for (auto& b : bytes)
-            b = rng.next() % 4 ? static_cast<std::uint8_t>(rng.next()) : favourites[rng.next() % 7];
+        for (auto& b : bytes) b = rng.next() % 4 ? static_cast<std::uint8_t>(rng.next()) : favourites[rng.next() % 7];
         if (i % 2) {
             const Bytes frames = cleanStream(1 + rng.next() % 20, 0, nullptr, rng.next());
-            bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(rng.next() % bytes.size()), frames.begin(), frames.end());
+            bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(rng.next() % bytes.size()), frames.begin(),
+                         frames.end());
         }
         const Decoded d = decodeInChunks(bytes, [&](std::size_t) { return 1 + rng.next() % 300; });
         ASSERT_TRUE(consistent(d.stats, d.buffered, d.samples.size())) << i;

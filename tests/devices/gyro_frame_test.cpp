@@ -34,8 +34,8 @@ std::uint16_t storedCrc(const Bytes& frame) {
 std::uint16_t expectedCrc(const Bytes& frame) { return nf::crc16Ccitt(frame.data() + 2, frame.size() - 4); }
 
 std::uint32_t le32(const Bytes& b, std::size_t at) {
-    return static_cast<std::uint32_t>(b[at] | b[at + 1] << 8 | b[at + 2] << 16) |
-           static_cast<std::uint32_t>(b[at + 3]) << 24;
+    return static_cast<std::uint32_t>(b[at] | b[at + 1] << 8 | b[at + 2] << 16) | static_cast<std::uint32_t>(b[at + 3])
+                                                                                      << 24;
 }
 
 Sample randomSample(nf::Random& rng) {
@@ -123,7 +123,7 @@ TEST(SampleFrame, EveryFieldAtItsOffsetLittleEndian) {
 
 TEST(SampleFrame, TemperatureRoundsHalfAwayFromZeroAndClamps) {
     EXPECT_EQ(temperatureToWire(25.0f), 2500);
-    EXPECT_EQ(temperatureToWire(0.125f), 13);    // 12.5 centi-degC, exactly representable
+    EXPECT_EQ(temperatureToWire(0.125f), 13);  // 12.5 centi-degC, exactly representable
     EXPECT_EQ(temperatureToWire(-0.125f), -13);
     EXPECT_EQ(temperatureToWire(0.0049f), 0);
     EXPECT_EQ(temperatureToWire(327.67f), 32767);
@@ -138,8 +138,8 @@ TEST(SampleFrame, TiltRoundsToNanoradiansAndClamps) {
     EXPECT_EQ(tiltToWire(1e-6f), 1000);
     EXPECT_EQ(tiltToWire(-1e-6f), -1000);
     EXPECT_EQ(tiltToWire(0.0f), 0);
-    EXPECT_EQ(tiltToWire(0x1p-31f), 0);     // 0.47 nrad
-    EXPECT_EQ(tiltToWire(0x1p-30f), 1);     // 0.93 nrad
+    EXPECT_EQ(tiltToWire(0x1p-31f), 0);  // 0.47 nrad
+    EXPECT_EQ(tiltToWire(0x1p-30f), 1);  // 0.93 nrad
     EXPECT_EQ(tiltToWire(3.0f), std::numeric_limits<std::int32_t>::max());
     EXPECT_EQ(tiltToWire(-3.0f), std::numeric_limits<std::int32_t>::min());
     EXPECT_EQ(tiltToWire(std::numeric_limits<float>::infinity()), std::numeric_limits<std::int32_t>::max());
@@ -172,7 +172,7 @@ TEST(SampleFrame, ExtremeWireValuesDecodeToTheirValues) {
     Bytes f = sampleFrame(Sample{});
     // Patch temperature and tilts to the wire extremes; the CRC is irrelevant here.
     f[24] = 0x00;
-    f[25] = 0x80;  // -32768
+    f[25] = 0x80;                                                  // -32768
     for (int i = 0; i < 4; ++i) f[26 + i] = i == 3 ? 0x7F : 0xFF;  // INT32_MAX
     for (int i = 0; i < 4; ++i) f[30 + i] = i == 3 ? 0x80 : 0x00;  // INT32_MIN
     const Sample d = decodeSamplePayload(f.data() + kHeaderBytes);
@@ -297,9 +297,8 @@ TEST(OtherFrames, PlausibleLengthsByType) {
 
 TEST(BoardCommands, EachFormatsAndParsesBack) {
     const std::vector<BoardCommand> commands = {
-        {BoardCommandKind::Identify, 0.0},   {BoardCommandKind::QueryConfig, 0.0},
-        {BoardCommandKind::Start, 0.0},      {BoardCommandKind::Stop, 0.0},
-        {BoardCommandKind::SetRate, 1000.0}, {BoardCommandKind::SetRate, 1.0},
+        {BoardCommandKind::Identify, 0.0},    {BoardCommandKind::QueryConfig, 0.0},  {BoardCommandKind::Start, 0.0},
+        {BoardCommandKind::Stop, 0.0},        {BoardCommandKind::SetRate, 1000.0},   {BoardCommandKind::SetRate, 1.0},
         {BoardCommandKind::SetRate, 20000.0}, {BoardCommandKind::SetRate, 333.3333},
     };
     for (const BoardCommand& c : commands) {

@@ -57,7 +57,8 @@ TEST(SimulatedBackend, TenMinuteSessionInSecondsGivesTheSimulatedAzimuth) {
     Rig rig(300.0, c);  // 300x: ten simulated minutes in about two seconds
     rig.d.turntable->setAcceleration(20.0 * kDegToRad);
     rig.d.turntable->setRate(10.0 * kDegToRad);
-    ASSERT_TRUE(waitFor([&] { return rig.d.simulated->world().turntable().trueRate() >= 10.0 * kDegToRad - 1e-9; }, 2000));
+    ASSERT_TRUE(
+        waitFor([&] { return rig.d.simulated->world().turntable().trueRate() >= 10.0 * kDegToRad - 1e-9; }, 2000));
     rig.d.acquisition->startStreaming();
     ASSERT_TRUE(waitFor([&] { return rig.samples.size() >= 600000; }, 20000)) << rig.samples.size();
     rig.d.acquisition->stopStreaming();
@@ -111,11 +112,13 @@ TEST(SimulatedBackend, StalledBoardAndSilentTurntableAreReportedNotHung) {
     rig.d.acquisition->startStreaming();
     ASSERT_TRUE(waitFor([&] { return rig.samples.size() >= 1000; }, 5000));
     rig.d.simulated->boardFaults().stalled = true;
-    ASSERT_TRUE(waitFor([&] { return rig.errors.join(" ").contains("stalled"); }, 1500)) << rig.errors.join("; ").toStdString();
+    ASSERT_TRUE(waitFor([&] { return rig.errors.join(" ").contains("stalled"); }, 1500))
+        << rig.errors.join("; ").toStdString();
 
     rig.d.simulated->world().turntable().setStalled(true);
     rig.d.turntable->queryStatus();
-    ASSERT_TRUE(waitFor([&] { return rig.errors.join(" ").contains("not answering"); }, 2000)) << rig.errors.join("; ").toStdString();
+    ASSERT_TRUE(waitFor([&] { return rig.errors.join(" ").contains("not answering"); }, 2000))
+        << rig.errors.join("; ").toStdString();
 }
 
 TEST(SimulatedBackend, RefusalsAndFaultsComeBackAsErrors) {

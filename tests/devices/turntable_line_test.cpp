@@ -15,15 +15,13 @@ using namespace nf::protocol;
 using Kind = TurntableCommandKind;
 using Reply = TurntableReplyKind;
 
-constexpr std::array<Kind, 8> kAllCommands = {Kind::Identify, Kind::SetRate,     Kind::SetAcceleration,
-                                              Kind::Stop,     Kind::Home,        Kind::MoveTo,
-                                              Kind::QueryStatus, Kind::QueryError};
+constexpr std::array<Kind, 8> kAllCommands = {Kind::Identify, Kind::SetRate, Kind::SetAcceleration, Kind::Stop,
+                                              Kind::Home,     Kind::MoveTo,  Kind::QueryStatus,     Kind::QueryError};
 constexpr std::array<Kind, 5> kOkCommands = {Kind::SetRate, Kind::SetAcceleration, Kind::Stop, Kind::Home,
                                              Kind::MoveTo};
-constexpr std::array<TurntableState, 7> kAllStates = {TurntableState::Idle,   TurntableState::Accel,
-                                                      TurntableState::Run,    TurntableState::Decel,
-                                                      TurntableState::Homing, TurntableState::Moving,
-                                                      TurntableState::Fault};
+constexpr std::array<TurntableState, 7> kAllStates = {
+    TurntableState::Idle,   TurntableState::Accel,  TurntableState::Run,  TurntableState::Decel,
+    TurntableState::Homing, TurntableState::Moving, TurntableState::Fault};
 
 bool printableAscii(std::string_view s) {
     for (char c : s)
@@ -55,15 +53,22 @@ TEST(TurntableCommands, FormattedNumbersStayInRangeAndUnsigned) {
     EXPECT_EQ(formatTurntableCommand(command(Kind::MoveTo, 720.5)), "POS 0.500");
     EXPECT_EQ(formatTurntableCommand(command(Kind::MoveTo, -1e-12)), "POS 0.000");
     EXPECT_EQ(formatTurntableCommand(command(Kind::SetRate, -0.0001)), "RATE 0.000");
-    EXPECT_EQ(formatTurntableCommand(command(Kind::SetRate, 0.0005)), "RATE 0.001");  // 0.0005 is a little above in binary
+    EXPECT_EQ(formatTurntableCommand(command(Kind::SetRate, 0.0005)),
+              "RATE 0.001");  // 0.0005 is a little above in binary
 }
 
 TEST(TurntableCommands, EachCommandFormatsAndParsesBack) {
-    const std::vector<TurntableCommand> commands = {
-        command(Kind::Identify),          command(Kind::SetRate, 10.0),  command(Kind::SetRate, -60.125),
-        command(Kind::SetRate, 0.0),      command(Kind::SetAcceleration, 5.0), command(Kind::Stop),
-        command(Kind::Home),              command(Kind::MoveTo, 0.0),    command(Kind::MoveTo, 359.999),
-        command(Kind::QueryStatus),       command(Kind::QueryError)};
+    const std::vector<TurntableCommand> commands = {command(Kind::Identify),
+                                                    command(Kind::SetRate, 10.0),
+                                                    command(Kind::SetRate, -60.125),
+                                                    command(Kind::SetRate, 0.0),
+                                                    command(Kind::SetAcceleration, 5.0),
+                                                    command(Kind::Stop),
+                                                    command(Kind::Home),
+                                                    command(Kind::MoveTo, 0.0),
+                                                    command(Kind::MoveTo, 359.999),
+                                                    command(Kind::QueryStatus),
+                                                    command(Kind::QueryError)};
     for (const TurntableCommand& c : commands) {
         const std::string line = formatTurntableCommand(c) + std::string(kCommandTerminator);
         const TurntableCommandParse p = parseTurntableCommand(line);
@@ -258,8 +263,7 @@ TEST(TurntableReplies, UnexpectedRepliesAreFlaggedUnknown) {
         EXPECT_LE(r.problem.size(), 200u) << r.problem;
     }
     EXPECT_EQ(parseTurntableReply("OK", Kind::Identify).problem, "unexpected reply to ID?: \"OK\"");
-    EXPECT_EQ(parseTurntableReply("OK\xC3\xA9", Kind::Stop).problem,
-              "non-ASCII byte 0xC3 in reply: \"OK\\xC3\\xA9\"");
+    EXPECT_EQ(parseTurntableReply("OK\xC3\xA9", Kind::Stop).problem, "non-ASCII byte 0xC3 in reply: \"OK\\xC3\\xA9\"");
 }
 
 TEST(TurntableReplies, StatusRoundTripsForEveryState) {
@@ -321,8 +325,8 @@ TEST(LineSyntax, NumbersAreFiniteCLocaleDecimals) {
     EXPECT_EQ(parseFiniteNumber("-1e-3"), -1e-3);
     EXPECT_EQ(parseFiniteNumber("+7"), 7.0);
     EXPECT_EQ(parseFiniteNumber(".5"), 0.5);
-    for (const char* bad : {"", "+", "-", "1.5x", " 1", "1 ", "inf", "-inf", "nan", "infinity", "1e309", "0x10",
-                            "1,5", "+-1", "--1", "e5"})
+    for (const char* bad : {"", "+", "-", "1.5x", " 1", "1 ", "inf", "-inf", "nan", "infinity", "1e309", "0x10", "1,5",
+                            "+-1", "--1", "e5"})
         EXPECT_FALSE(parseFiniteNumber(bad).has_value()) << bad;
 }
 
@@ -332,7 +336,8 @@ TEST(LineSyntax, SplitterDeliversLinesWhateverTheChunks) {
         LineSplitter splitter;
         std::vector<std::string> lines;
         for (std::size_t at = 0; at < stream.size(); at += chunk)
-            splitter.feed(std::string_view(stream).substr(at, chunk), [&](std::string_view l) { lines.emplace_back(l); });
+            splitter.feed(std::string_view(stream).substr(at, chunk),
+                          [&](std::string_view l) { lines.emplace_back(l); });
         ASSERT_EQ(lines.size(), 6u) << chunk;
         EXPECT_EQ(lines[0], "OK");
         EXPECT_EQ(lines[1], "STAT RUN 1.000 2.000 0");
@@ -352,16 +357,17 @@ namespace {
 
 std::string randomLine(nf::Random& rng) {
     static const std::vector<std::string> vocabulary = {
-        "ID?", "RATE", "ACC", "STOP", "HOME", "POS", "STAT?", "ERR?", "OK", "ID", "STAT", "ERR", "RUN", "IDLE",
-        "FAULT", "0", "10", "-5.5", "359.9999", "360", "1e999", "nan", "inf", "+", "-", "0x1A", "FFFFFFFF", ".",
-        "e", "\r", "\n", "\t", " ", "  ", "\xC3\xA9", std::string(1, '\0')};
+        "ID?",      "RATE", "ACC",   "STOP", "HOME", "POS",   "STAT?", "ERR?",     "OK",
+        "ID",       "STAT", "ERR",   "RUN",  "IDLE", "FAULT", "0",     "10",       "-5.5",
+        "359.9999", "360",  "1e999", "nan",  "inf",  "+",     "-",     "0x1A",     "FFFFFFFF",
+        ".",        "e",    "\r",    "\n",   "\t",   " ",     "  ",    "\xC3\xA9", std::string(1, '\0')};
     std::string line;
     const std::size_t target = rng.next() % 8 == 0 ? rng.next() % 400 : rng.next() % 40;
     while (line.size() < target) {
         switch (rng.next() % 4) {
-            case 0: line += static_cast<char>(rng.next()); break;
-            case 1: line += ' '; break;
-            default: line += vocabulary[rng.next() % vocabulary.size()]; break;
+        case 0: line += static_cast<char>(rng.next()); break;
+        case 1: line += ' '; break;
+        default: line += vocabulary[rng.next() % vocabulary.size()]; break;
         }
     }
     return line;

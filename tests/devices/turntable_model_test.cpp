@@ -781,11 +781,9 @@ bool isDecimal3(const std::string& s, bool allowSign) {
     if (r.rfind("ID ", 0) == 0 && r.size() > 3) return ::testing::AssertionSuccess();
     if (r.rfind("STAT ", 0) == 0) {
         const auto f = split(r);
-        static const std::vector<std::string> states = {"IDLE", "ACCEL", "RUN", "DECEL",
-                                                        "HOMING", "MOVING", "FAULT"};
-        if (f.size() != 5 || std::find(states.begin(), states.end(), f[1]) == states.end() ||
-            !isDecimal3(f[2], true) || !isDecimal3(f[3], false) || f[4].empty() ||
-            f[4].find_first_not_of("0123456789ABCDEF") != std::string::npos)
+        static const std::vector<std::string> states = {"IDLE", "ACCEL", "RUN", "DECEL", "HOMING", "MOVING", "FAULT"};
+        if (f.size() != 5 || std::find(states.begin(), states.end(), f[1]) == states.end() || !isDecimal3(f[2], true) ||
+            !isDecimal3(f[3], false) || f[4].empty() || f[4].find_first_not_of("0123456789ABCDEF") != std::string::npos)
             return ::testing::AssertionFailure() << "bad STAT: " << r;
         const double angle = std::stod(f[3]);
         if (!(angle >= 0.0 && angle < 360.0)) return ::testing::AssertionFailure() << "angle: " << r;
@@ -794,8 +792,7 @@ bool isDecimal3(const std::string& s, bool allowSign) {
     if (r.rfind("ERR ", 0) == 0) {
         std::size_t i = 4;
         while (i < r.size() && std::isdigit(static_cast<unsigned char>(r[i]))) ++i;
-        if (i == 4 || i + 1 >= r.size() || r[i] != ' ')
-            return ::testing::AssertionFailure() << "bad ERR: " << r;
+        if (i == 4 || i + 1 >= r.size() || r[i] != ' ') return ::testing::AssertionFailure() << "bad ERR: " << r;
         const int code = std::stoi(r.substr(4, i - 4));
         if (code < 0 || code > 6) return ::testing::AssertionFailure() << "bad code: " << r;
         return ::testing::AssertionSuccess();
@@ -807,12 +804,28 @@ TEST(TurntableModel, RandomLinesAlwaysGetOneWellFormedReply) {
     TurntableModel m;
     std::mt19937_64 rng(20240601);
     auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-    const std::vector<std::string> valid = {
-        "ID?", "RATE 10", "RATE -5.5", "ACC 20", "ACC 0.5", "STOP", "HOME", "POS 90",
-        "POS 359.999", "STAT?", "ERR?", "RATE 60", "RATE -60", "POS 0", "ACC 10000"};
-    const std::vector<std::string> numbers = {
-        "0", "-0", "1e308", "-1e308", "1e-320", "nan", "inf", "1e", ".", "-", "+", "5.", ".5",
-        "360", "359.9999999999999", "60.0000000001", "00000000000000000000000000001", "1,5", "0x1p3"};
+    const std::vector<std::string> valid = {"ID?",  "RATE 10", "RATE -5.5", "ACC 20",      "ACC 0.5",
+                                            "STOP", "HOME",    "POS 90",    "POS 359.999", "STAT?",
+                                            "ERR?", "RATE 60", "RATE -60",  "POS 0",       "ACC 10000"};
+    const std::vector<std::string> numbers = {"0",
+                                              "-0",
+                                              "1e308",
+                                              "-1e308",
+                                              "1e-320",
+                                              "nan",
+                                              "inf",
+                                              "1e",
+                                              ".",
+                                              "-",
+                                              "+",
+                                              "5.",
+                                              ".5",
+                                              "360",
+                                              "359.9999999999999",
+                                              "60.0000000001",
+                                              "00000000000000000000000000001",
+                                              "1,5",
+                                              "0x1p3"};
     int counts[4] = {0, 0, 0, 0};  // OK, ID, STAT, ERR
     constexpr int kLines = 100000;
     for (int n = 0; n < kLines; ++n) {
@@ -827,16 +840,23 @@ TEST(TurntableModel, RandomLinesAlwaysGetOneWellFormedReply) {
             for (int k = 0; k < mutations; ++k) {
                 const auto pos = static_cast<std::size_t>(uniform(0, static_cast<int>(line.size())));
                 switch (uniform(0, 7)) {
-                    case 0: line.insert(pos, 1, static_cast<char>(uniform(0, 255))); break;
-                    case 1: if (pos < line.size()) line.erase(pos, 1); break;
-                    case 2: if (pos < line.size()) line[pos] = static_cast<char>(uniform(32, 126)); break;
-                    case 3: if (pos < line.size()) line[pos] = static_cast<char>(std::tolower(line[pos])); break;
-                    case 4: line = line.substr(0, line.find(' ')) + " " +
-                                   numbers[static_cast<std::size_t>(uniform(0, static_cast<int>(numbers.size()) - 1))];
-                        break;
-                    case 5: line.insert(pos, std::string(static_cast<std::size_t>(uniform(1, 300)), ' ')); break;
-                    case 6: line += uniform(0, 1) ? "\r" : "\r\n"; break;
-                    default: line = " \t" + line + " \t"; break;
+                case 0: line.insert(pos, 1, static_cast<char>(uniform(0, 255))); break;
+                case 1:
+                    if (pos < line.size()) line.erase(pos, 1);
+                    break;
+                case 2:
+                    if (pos < line.size()) line[pos] = static_cast<char>(uniform(32, 126));
+                    break;
+                case 3:
+                    if (pos < line.size()) line[pos] = static_cast<char>(std::tolower(line[pos]));
+                    break;
+                case 4:
+                    line = line.substr(0, line.find(' ')) + " " +
+                           numbers[static_cast<std::size_t>(uniform(0, static_cast<int>(numbers.size()) - 1))];
+                    break;
+                case 5: line.insert(pos, std::string(static_cast<std::size_t>(uniform(1, 300)), ' ')); break;
+                case 6: line += uniform(0, 1) ? "\r" : "\r\n"; break;
+                default: line = " \t" + line + " \t"; break;
                 }
             }
         }
@@ -853,8 +873,8 @@ TEST(TurntableModel, RandomLinesAlwaysGetOneWellFormedReply) {
         if (n % 5000 == 2500) m.injectFault(TurntableFault::Drive);
         if (n % 7000 == 0) m.setRefuseCommands(!m.refusesCommands());
     }
-    for (int c : counts) EXPECT_GT(c, 100) << "OK/ID/STAT/ERR " << counts[0] << "/" << counts[1] << "/"
-                                           << counts[2] << "/" << counts[3];
+    for (int c : counts)
+        EXPECT_GT(c, 100) << "OK/ID/STAT/ERR " << counts[0] << "/" << counts[1] << "/" << counts[2] << "/" << counts[3];
 }
 
 }  // namespace

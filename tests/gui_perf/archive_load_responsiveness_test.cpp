@@ -24,9 +24,7 @@ class StallMeter {
 public:
     StallMeter() {
         timer_.setInterval(5);
-        QObject::connect(&timer_, &QTimer::timeout, [this] {
-            longest_ = std::max(longest_, clock_.restart());
-        });
+        QObject::connect(&timer_, &QTimer::timeout, [this] { longest_ = std::max(longest_, clock_.restart()); });
     }
     void start() {
         longest_ = 0;
@@ -80,9 +78,10 @@ TEST(ArchiveLoadResponsiveness, TheGuiThreadKeepsTickingWhileALongSessionLoads) 
     waitFor([] { return false; }, 30);
     const qint64 asyncStall = meter.stopMs();
 
-    std::printf("600 s session (600000 samples): synchronous load stalls the GUI thread %lld ms; "
-                "background load: longest stall %lld ms, details shown after %lld ms\n",
-                static_cast<long long>(syncStall), static_cast<long long>(asyncStall), static_cast<long long>(loadMs));
+    std::printf(
+        "600 s session (600000 samples): synchronous load stalls the GUI thread %lld ms; "
+        "background load: longest stall %lld ms, details shown after %lld ms\n",
+        static_cast<long long>(syncStall), static_cast<long long>(asyncStall), static_cast<long long>(loadMs));
     // Sized so that the old path blocks measurably even on a fast machine.
     EXPECT_GE(syncStall, 100);
     EXPECT_LT(asyncStall, syncStall / 3) << "the GUI thread was blocked while loading";

@@ -60,7 +60,7 @@ std::unique_ptr<MainWindow> makeWindow(QTemporaryDir& dir, double timeScale) {
         EXPECT_EQ(s.setDevices(d), QString());
     }
     MainWindowOptions o;
-        o.archivePath = dir.filePath("archive.sqlite");
+    o.archivePath = dir.filePath("archive.sqlite");
     o.simulatorTimeScale = timeScale;
     auto w = std::make_unique<test::OwningMainWindow>(ini, o);
     w->resize(1400, 900);
@@ -83,10 +83,11 @@ TEST(GuiPerformance, GuiThreadStaysBelow15PercentDuringA60SecondLiveSessionAt1kH
     ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning(); }, 30000));
     ASSERT_TRUE(w->station().lastOutcome().has_value());
     const double percent = 100.0 * cpu / wall;
-    std::printf("GUI thread CPU: %.1f %% of one core over %.1f s of acquisition at 1 kHz "
-                "(%d plot refreshes, %.1f Hz; %llu samples)\n",
-                percent, wall, refreshes, refreshes / wall,
-                static_cast<unsigned long long>(w->station().lastOutcome()->samples));
+    std::printf(
+        "GUI thread CPU: %.1f %% of one core over %.1f s of acquisition at 1 kHz "
+        "(%d plot refreshes, %.1f Hz; %llu samples)\n",
+        percent, wall, refreshes, refreshes / wall,
+        static_cast<unsigned long long>(w->station().lastOutcome()->samples));
     EXPECT_GE(refreshes / wall, 20.0);  // the plots kept up at >= 20 Hz
     EXPECT_NEAR(wall, 60.0, 5.0);
 #ifdef NF_SANITIZED
@@ -112,14 +113,17 @@ TEST(GuiPerformance, MemoryStaysBoundedOverAOneHourSession) {
         }
         if (acquired >= 3590.0) at60 = rss;
     });
-    ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning() && w->station().lastOutcome().has_value(); }, 240000));
-    ASSERT_EQ(w->station().lastOutcome()->state, session::SessionState::Done) << w->station().lastOutcome()->reason.toStdString();
+    ASSERT_TRUE(
+        waitBlocking([&] { return !w->station().isRunning() && w->station().lastOutcome().has_value(); }, 240000));
+    ASSERT_EQ(w->station().lastOutcome()->state, session::SessionState::Done)
+        << w->station().lastOutcome()->reason.toStdString();
     ASSERT_GT(at10, 0.0);
     ASSERT_GT(at60, 0.0);
-    std::printf("resident memory: %.1f MB after 10 min, %.1f MB after 60 min (peak %.1f MB); "
-                "live buffers %.1f MB; %llu samples archived\n",
-                at10, at60, peak, static_cast<double>(w->station().live().memoryBytes()) / 1048576.0,
-                static_cast<unsigned long long>(w->station().lastOutcome()->samples));
+    std::printf(
+        "resident memory: %.1f MB after 10 min, %.1f MB after 60 min (peak %.1f MB); "
+        "live buffers %.1f MB; %llu samples archived\n",
+        at10, at60, peak, static_cast<double>(w->station().live().memoryBytes()) / 1048576.0,
+        static_cast<unsigned long long>(w->station().lastOutcome()->samples));
     // A session that kept its samples would grow by 32 B x 3.0 M = 92 MB over the last 50 min.
     // The live buffers are fixed by the window; a few bytes of small containers (the residual
     // fit's partial block, the convergence thinning) may move, nothing that scales with time.

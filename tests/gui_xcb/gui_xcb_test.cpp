@@ -94,7 +94,9 @@ void settle(int ms) {
 double processCpuSeconds() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
-    const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    const auto s = [](const timeval& t) {
+        return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+    };
     return s(u.ru_utime) + s(u.ru_stime);
 }
 
@@ -108,7 +110,7 @@ std::unique_ptr<MainWindow> makeWindow(QTemporaryDir& dir, double timeScale = 1.
     test::guiApp();
     const QString ini = dir.filePath("settings.ini");
     MainWindowOptions o;
-        o.archivePath = dir.filePath("archive.sqlite");
+    o.archivePath = dir.filePath("archive.sqlite");
     o.simulatorTimeScale = timeScale;
     auto w = std::make_unique<test::OwningMainWindow>(ini, o);
     w->resize(1400, 900);
@@ -164,9 +166,10 @@ TEST(GuiOnXcb, WholeProcessCpuStaysBelow15PercentOfOneCoreDuringA1kHzLiveSession
     ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning(); }, 30000));
     ASSERT_TRUE(w->station().lastOutcome().has_value());
     const double percent = 100.0 * cpu / wall;
-    std::printf("whole process CPU on xcb (Xvfb): %.1f %% of one core over %.1f s of acquisition at 1 kHz "
-                "(%d plot refreshes, %.1f Hz)\n",
-                percent, wall, refreshes, refreshes / wall);
+    std::printf(
+        "whole process CPU on xcb (Xvfb): %.1f %% of one core over %.1f s of acquisition at 1 kHz "
+        "(%d plot refreshes, %.1f Hz)\n",
+        percent, wall, refreshes, refreshes / wall);
     EXPECT_GE(refreshes / wall, 20.0);
     EXPECT_GT(wall, 30.0);
 #ifdef NF_SANITIZED
@@ -187,7 +190,8 @@ TEST(GuiOnXcb, PlotsOnScreenMatchAFreshRenderAfterALiveSession) {
     w->sessionPanel()->setDuration(60.0);
     w->findButton()->click();
     // Long enough for the x axes to scroll and the y axes to rescale a few times.
-    ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning() && w->station().lastOutcome().has_value(); }, 90000));
+    ASSERT_TRUE(
+        waitBlocking([&] { return !w->station().isRunning() && w->station().lastOutcome().has_value(); }, 90000));
     settle(500);
     QScreen* screen = w->screen();
     ASSERT_NE(screen, nullptr);
@@ -196,8 +200,9 @@ TEST(GuiOnXcb, PlotsOnScreenMatchAFreshRenderAfterALiveSession) {
         screen->grabWindow(w->winId()).save(qEnvironmentVariable("NF_XCB_TEST_KEEP") + "/window-on-xcb.png");
     for (ChartsTimePlot* p : livePlots(*w)) {
         const QPoint at = p->mapTo(w.get(), QPoint(0, 0));
-        const QImage onScreen =
-            screen->grabWindow(w->winId(), at.x(), at.y(), p->width(), p->height()).toImage().convertToFormat(QImage::Format_RGB32);
+        const QImage onScreen = screen->grabWindow(w->winId(), at.x(), at.y(), p->width(), p->height())
+                                    .toImage()
+                                    .convertToFormat(QImage::Format_RGB32);
         const QImage fresh = p->grab().toImage().convertToFormat(QImage::Format_RGB32);
         ASSERT_EQ(onScreen.size(), fresh.size()) << p->chart()->title().toStdString();
         const int differ = differingPixels(onScreen, fresh);

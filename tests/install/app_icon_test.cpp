@@ -30,11 +30,14 @@ TEST(AppIcon, LargestSizeShowsTheDrawing) {
     // Outside the dial (corner): transparent.
     EXPECT_EQ(qAlpha(image.pixel(2, 2)), 0);
     // The hub at the centre: #dfe7ef.
-    EXPECT_TRUE(near(image.pixelColor(128, 128), QColor(0xdf, 0xe7, 0xef), 3)) << qPrintable(image.pixelColor(128, 128).name());
+    EXPECT_TRUE(near(image.pixelColor(128, 128), QColor(0xdf, 0xe7, 0xef), 3))
+        << qPrintable(image.pixelColor(128, 128).name());
     // Inside the north (red) half of the needle, above the hub: #ef3b36.
-    EXPECT_TRUE(near(image.pixelColor(128, 90), QColor(0xef, 0x3b, 0x36), 3)) << qPrintable(image.pixelColor(128, 90).name());
+    EXPECT_TRUE(near(image.pixelColor(128, 90), QColor(0xef, 0x3b, 0x36), 3))
+        << qPrintable(image.pixelColor(128, 90).name());
     // Inside the south (light) half: #eef2f6.
-    EXPECT_TRUE(near(image.pixelColor(128, 160), QColor(0xee, 0xf2, 0xf6), 3)) << qPrintable(image.pixelColor(128, 160).name());
+    EXPECT_TRUE(near(image.pixelColor(128, 160), QColor(0xee, 0xf2, 0xf6), 3))
+        << qPrintable(image.pixelColor(128, 160).name());
     // The dial between the needle and the laser path is the dark gradient (blue dominant).
     const QColor dial = image.pixelColor(100, 170);
     EXPECT_GT(dial.blue(), dial.red() + 40) << qPrintable(dial.name());

@@ -31,7 +31,8 @@ TEST(FindCsvProcess, OneHourRecordingIsStreamedWithBoundedMemory) {
     fs::create_directories(dir);
     const std::string cli = std::string(NF_BIN_DIR) + "/northfinder-cli";
     const std::string csv = (dir / "hour.csv").string();
-    ASSERT_EQ(std::system((cli + " simulate --duration 3600 --arw 0.003 --seed 7 --out " + csv + " >/dev/null").c_str()), 0);
+    ASSERT_EQ(
+        std::system((cli + " simulate --duration 3600 --arw 0.003 --seed 7 --out " + csv + " >/dev/null").c_str()), 0);
     ASSERT_GT(fs::file_size(csv), 90u * 1000 * 1000);
 
     double bestSeconds = 1e9;

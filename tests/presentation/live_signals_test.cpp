@@ -33,14 +33,15 @@ LiveSignalsConfig config(double window = 60.0) {
 // just below their 32-bit wrap.
 struct Board {
     Instrument ins;
-    double azimuth = 0.0;  // true phi
-    bool earth = true;     // include the Earth rate
+    double azimuth = 0.0;    // true phi
+    bool earth = true;       // include the Earth rate
     double gyroExtra = 0.0;  // a constant extra input rate (for a plain rate test)
     std::uint32_t seq0 = 0xFFFFFF00u, time0 = 0xFFFFF000u, gyro0 = 0xFFFFFFF0u;
     std::int64_t encoder0 = -100;  // 0xFFFFFF9C: the raw count wraps to 0 at once
     double counts(double t) const { return kRate * t * static_cast<double>(ins.counts_per_turn) / kTwoPi; }
     double alpha(double t) const {  // the encoder's angle (unwrapped), rad
-        return (static_cast<double>(encoder0) + std::round(counts(t))) * kTwoPi / static_cast<double>(ins.counts_per_turn);
+        return (static_cast<double>(encoder0) + std::round(counts(t))) * kTwoPi /
+               static_cast<double>(ins.counts_per_turn);
     }
     double trueAlpha(double t) const {
         return static_cast<double>(encoder0) * kTwoPi / static_cast<double>(ins.counts_per_turn) + kRate * t;
@@ -61,7 +62,8 @@ struct Board {
         s.sequence = seq0 + static_cast<std::uint32_t>(i);
         s.time_us = time0 + static_cast<std::uint32_t>(i * 1000u);
         s.encoder_count = static_cast<std::uint32_t>(encoder0 + static_cast<std::int64_t>(std::round(counts(t))));
-        s.gyro_count = gyro0 + static_cast<std::uint32_t>(static_cast<std::int64_t>(std::floor(gyroAngle(t) / ins.scale_factor_rad)));
+        s.gyro_count = gyro0 + static_cast<std::uint32_t>(
+                                   static_cast<std::int64_t>(std::floor(gyroAngle(t) / ins.scale_factor_rad)));
         return s;
     }
     std::vector<Sample> range(std::uint64_t from, std::uint64_t to) const {
@@ -186,7 +188,8 @@ TEST(LiveSignals, ResidualIsTheSignalTheFitLeavesOut) {
     const auto blockMean = [&](double mid, double phiFit) {
         const double a0 = board.trueAlpha(mid - 0.5), a1 = board.trueAlpha(mid + 0.5);
         return w / kRate *
-               ((std::sin(a1 + board.azimuth) - std::sin(a0 + board.azimuth)) - (std::sin(a1 + phiFit) - std::sin(a0 + phiFit)));
+               ((std::sin(a1 + board.azimuth) - std::sin(a0 + board.azimuth)) -
+                (std::sin(a1 + phiFit) - std::sin(a0 + phiFit)));
     };
     // Quantisation over a 1 s block: under one pulse of the gyro, and one encoder count
     // (times sin(theta) < 1) in the table-rate term taken out.

@@ -25,8 +25,8 @@ session::SessionOutcome healthy() {
     o.instrument.tilt_rad = 30.0 * kDegToRad;
     o.result.positive.valid = true;
     o.result.positive.duration_s = 600.0;
-    o.result.sigma_rad = 1.1 * std::sqrt(2.0) * n / (kEarthRate * std::cos(30.0 * kDegToRad) * std::cos(30.0 * kDegToRad) *
-                                                     std::sqrt(600.0));
+    o.result.sigma_rad = 1.1 * std::sqrt(2.0) * n /
+                         (kEarthRate * std::cos(30.0 * kDegToRad) * std::cos(30.0 * kDegToRad) * std::sqrt(600.0));
     o.link.samples = 600000;
     o.rateStability = 0.0005;
     o.harmonics.tested = true;
@@ -63,12 +63,20 @@ TEST(Quality, EachCheckTurnsAmberThenRed) {
          [](auto& o, double&) { o.result.residualRms_rad *= 4.0; }},
         {"encoder_noise", [](auto& o, double&) { o.result.encoderNoise_rad = 8.0 * kArcsecToRad; },
          [](auto& o, double&) { o.result.encoderNoise_rad = 30.0 * kArcsecToRad; }},
-        {"dropped", [](auto& o, double&) { o.link.dropped = 10; o.link.gaps = 2; },
-         [](auto& o, double&) { o.link.dropped = 10000; o.link.gaps = 9; }},
+        {"dropped",
+         [](auto& o, double&) {
+             o.link.dropped = 10;
+             o.link.gaps = 2;
+         },
+         [](auto& o, double&) {
+             o.link.dropped = 10000;
+             o.link.gaps = 9;
+         }},
         {"rate_stability", [](auto& o, double&) { o.rateStability = 0.005; },
          [](auto& o, double&) { o.rateStability = 0.02; }},
         {"tilt", [](auto&, double& t) { t = 60.0 * kArcsecToRad; }, [](auto&, double& t) { t = 300.0 * kArcsecToRad; }},
-        {"sigma", [](auto& o, double&) { o.result.sigma_rad *= 2.0; }, [](auto& o, double&) { o.result.sigma_rad *= 4.0; }},
+        {"sigma", [](auto& o, double&) { o.result.sigma_rad *= 2.0; },
+         [](auto& o, double&) { o.result.sigma_rad *= 4.0; }},
     };
     for (const Case& c : cases) {
         session::SessionOutcome o = healthy();
@@ -77,7 +85,8 @@ TEST(Quality, EachCheckTurnsAmberThenRed) {
         auto checks = qualityChecks(o, tilt, 30.0 * kDegToRad);
         EXPECT_EQ(level(checks, c.key), QaLevel::Warning) << c.key;
         for (const QaCheck& k : checks)
-            if (k.key != c.key && k.key != "turntable") EXPECT_EQ(k.level, QaLevel::Good) << c.key << " " << k.key.toStdString();
+            if (k.key != c.key && k.key != "turntable")
+                EXPECT_EQ(k.level, QaLevel::Good) << c.key << " " << k.key.toStdString();
         o = healthy();
         tilt = 5.0 * kArcsecToRad;
         c.red(o, tilt);
@@ -125,11 +134,13 @@ TEST(Quality, AnUncompensatedOneDirectionSessionIsAmberWithThePredictedBias) {
     HarmonicSeries paper(0.0, {{1, -2.2607 * kArcsecToRad, -0.8042 * kArcsecToRad}});
     const auto checks = qualityChecks(o, 0.0, 30.0 * kDegToRad, {}, paper);
     const double a = std::hypot(2.2607, 0.8042) * kArcsecToRad;
-    const double bound = std::asin(a * std::tan(30.0 * kDegToRad) * 10.0 * kDegToRad / (kEarthRate * std::cos(30.0 * kDegToRad)));
+    const double bound =
+        std::asin(a * std::tan(30.0 * kDegToRad) * 10.0 * kDegToRad / (kEarthRate * std::cos(30.0 * kDegToRad)));
     for (const QaCheck& c : checks)
         if (c.key == "turntable") {
             EXPECT_EQ(c.level, QaLevel::Warning);
-            EXPECT_TRUE(c.advice.contains(QString::number(std::lround(bound * kRadToArcsec)))) << c.advice.toStdString();
+            EXPECT_TRUE(c.advice.contains(QString::number(std::lround(bound * kRadToArcsec))))
+                << c.advice.toStdString();
         }
     // Compensated, or a reversal: green.
     o.compensated = true;

@@ -57,7 +57,8 @@ protected:
         failed.createdUtc = at(minute++);
         failedId = t.archive.createSession(failed);
         ASSERT_GT(failedId, 0);
-        ASSERT_EQ(t.archive.finishSession(failedId, archive::SessionState::Failed, QStringLiteral("link lost")), QString());
+        ASSERT_EQ(t.archive.finishSession(failedId, archive::SessionState::Failed, QStringLiteral("link lost")),
+                  QString());
     }
 
     QString text(const QAbstractItemModel& m, int row, int column) const {
@@ -187,7 +188,8 @@ TEST_F(SessionTable, RefreshSeesNewSessionsAndKeepsTheTableOnAnError) {
     ASSERT_EQ(m.refresh(), QString());
     EXPECT_EQ(m.rowCount(), 6);
     EXPECT_EQ(m.sessionId(0), sim);
-    EXPECT_EQ(text(m, 0, SessionTableModel::Azimuth), op::azimuthText(*t.archive.listSessions()[0].azimuth_rad, AngleUnit::Degrees));
+    EXPECT_EQ(text(m, 0, SessionTableModel::Azimuth),
+              op::azimuthText(*t.archive.listSessions()[0].azimuth_rad, AngleUnit::Degrees));
 
     t.archive.close();
     const QString e = m.refresh();

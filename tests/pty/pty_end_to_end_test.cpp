@@ -32,8 +32,8 @@ public:
         test::qtApp();
         turntable_ = dir_.filePath("turntable");
         gyro_ = dir_.filePath("gyro");
-        QStringList args{"emulate", "--turntable-link", turntable_, "--gyro-link", gyro_, "--azimuth", "123",
-                         "--arw", "0.003", "--exit-after", "60"};
+        QStringList args{"emulate", "--turntable-link", turntable_, "--gyro-link", gyro_, "--azimuth", "123", "--arw",
+                         "0.003",   "--exit-after",     "60"};
         args += extra;
         process_.setProcessChannelMode(QProcess::SeparateChannels);
         process_.start(QString(NF_BIN_DIR) + "/northfinder-cli", args);
@@ -138,7 +138,8 @@ TEST(PtyEndToEnd, StalledTurntableGivesATimeoutNotAHang) {
     QElapsedTimer t;
     t.start();
     c.turntable.queryStatus();
-    ASSERT_TRUE(waitFor([&] { return c.errors.join(" ").contains("not answering"); }, 3000)) << c.errors.join("; ").toStdString();
+    ASSERT_TRUE(waitFor([&] { return c.errors.join(" ").contains("not answering"); }, 3000))
+        << c.errors.join("; ").toStdString();
     EXPECT_LT(t.elapsed(), 2000);  // 500 ms timeout, one retry
 }
 
@@ -262,8 +263,8 @@ TEST(PtyEndToEnd, BoardUnpluggedAtRandomMomentsOfALiveFindLeavesTheTableIdle) {
         ASSERT_TRUE(waitFor([&] { return find.state() == QProcess::NotRunning; }, 30000));
         const QByteArray err = find.readAllStandardError();
         EXPECT_NE(find.exitCode(), 0) << trial << ": " << err.toStdString();
-        EXPECT_EQ(emulatedTableState(emu.turntable()), "idle") << "trial " << trial << " unplug at " << unplugAt
-                                                               << " s: " << err.toStdString();
+        EXPECT_EQ(emulatedTableState(emu.turntable()), "idle")
+            << "trial " << trial << " unplug at " << unplugAt << " s: " << err.toStdString();
     }
 }
 
@@ -321,7 +322,12 @@ TEST(PtyEndToEnd, KilledProgramIsCaughtByTheControllerWatchdog) {
                 "--turntable-watchdog", "1"});
     ASSERT_TRUE(find.waitForStarted(5000));
     QByteArray err;
-    ASSERT_TRUE(waitFor([&] { err += find.readAllStandardError(); return err.contains("[Acquiring]"); }, 10000));
+    ASSERT_TRUE(waitFor(
+        [&] {
+            err += find.readAllStandardError();
+            return err.contains("[Acquiring]");
+        },
+        10000));
     find.kill();
     ASSERT_TRUE(find.waitForFinished(3000));
     waitFor([] { return false; }, 2500);  // 1 s of silence, then the braking

@@ -118,7 +118,8 @@ TEST(Report, PdfOpensAndContainsTheAzimuth) {
     // Chinese names print (the set-up installs fonts-noto-cjk) and can be extracted again.
     EXPECT_TRUE(body.contains(QStringLiteral("张三"))) << body.left(1500).toStdString();
     // NF_REPORT_PREVIEW=path keeps a copy to look at.
-    if (const QByteArray keep = qgetenv("NF_REPORT_PREVIEW"); !keep.isEmpty()) QFile::copy(pdf, QString::fromLocal8Bit(keep));
+    if (const QByteArray keep = qgetenv("NF_REPORT_PREVIEW"); !keep.isEmpty())
+        QFile::copy(pdf, QString::fromLocal8Bit(keep));
     EXPECT_EQ(writePdf(pdf, {}), QStringLiteral("no session to report"));
 }
 
@@ -143,10 +144,12 @@ TEST(Report, PdfTextLayerHoldsTheLatitudeTheUnitsLineAndTheInstrument) {
     ASSERT_EQ(writePdf(pdf, {s}), QString());
     const QString body = pdfText(pdf);
     const QString latitude = QString::fromStdString(units::formatLatitude(s.session.latitude_rad, 1));
-    const QString dms = QString::fromStdString(units::formatAngle(s.results.last().azimuth_rad, units::AngleUnit::Dms, 1));
+    const QString dms =
+        QString::fromStdString(units::formatAngle(s.results.last().azimuth_rad, units::AngleUnit::Dms, 1));
     for (const QString& expected : {latitude, dms, QStringLiteral("4027.32 mil"), QStringLiteral("251.7078 gon"),
                                     QStringLiteral("0.4660"), QStringLiteral("1000 Hz"), QStringLiteral("65536")})
-        EXPECT_TRUE(body.contains(expected)) << "missing \"" << expected.toStdString() << "\" in:\n" << body.toStdString();
+        EXPECT_TRUE(body.contains(expected)) << "missing \"" << expected.toStdString() << "\" in:\n"
+                                             << body.toStdString();
 }
 
 // An empty site name prints no dangling dash; a compensated reprocess shows its calibration.
@@ -179,7 +182,8 @@ TEST(Report, PdfMarksTheQualityChecks) {
     QTemporaryDir dir;
     const QString pdf = dir.filePath("report.pdf");
     ReportSession s = sample(1, 226.537);
-    s.quality = {{"Earth rate", "1.280", QaMark::Level::Fail}, {"Residuals", "0.224\"", QaMark::Level::Pass},
+    s.quality = {{"Earth rate", "1.280", QaMark::Level::Fail},
+                 {"Residuals", "0.224\"", QaMark::Level::Pass},
                  {"Level tilt", "30.0\"", QaMark::Level::Warning}};
     ASSERT_EQ(writePdf(pdf, {s}), QString());
     const QString body = pdfText(pdf);

@@ -30,7 +30,8 @@ struct Rig {
         QObject::connect(controller.get(), &CalibrationController::stateChanged,
                          [this](CalibrationState st, const QString&) { states << st; });
         QObject::connect(controller.get(), &CalibrationController::runStarted, [this](int, int dir) { runs << dir; });
-        QObject::connect(controller.get(), &CalibrationController::finished, [this](const CalibrationOutcome&) { finished = true; });
+        QObject::connect(controller.get(), &CalibrationController::finished,
+                         [this](const CalibrationOutcome&) { finished = true; });
     }
     double tableRate() { return d.simulated->world().turntable().trueRate(); }
 };
@@ -62,11 +63,10 @@ TEST(CalibrationController, WholeProcedureRecoversTheTurntableError) {
     const CalibrationOutcome& o = rig.controller->outcome();
     ASSERT_EQ(o.state, CalibrationState::Done) << o.reason.toStdString();
     ASSERT_TRUE(o.fit.valid);
-    const QList<CalibrationState> expected{CalibrationState::Preparing, CalibrationState::SpinningUp,
-                                           CalibrationState::Settling,  CalibrationState::Acquiring,
-                                           CalibrationState::Reversing, CalibrationState::Acquiring,
-                                           CalibrationState::SpinningDown, CalibrationState::Fitting,
-                                           CalibrationState::Done};
+    const QList<CalibrationState> expected{
+        CalibrationState::Preparing,    CalibrationState::SpinningUp, CalibrationState::Settling,
+        CalibrationState::Acquiring,    CalibrationState::Reversing,  CalibrationState::Acquiring,
+        CalibrationState::SpinningDown, CalibrationState::Fitting,    CalibrationState::Done};
     EXPECT_EQ(rig.states, expected);
     EXPECT_EQ(rig.runs, (QList<int>{+1, -1}));
     EXPECT_GT(progress, 100);
@@ -80,9 +80,11 @@ TEST(CalibrationController, WholeProcedureRecoversTheTurntableError) {
     const HarmonicSeries eq12 = test::paperEq12();
     for (int k = 1; k <= 5; ++k) {
         EXPECT_NEAR(test::arcsec(o.fit.harmonics[static_cast<std::size_t>(k - 1)].sin),
-                    test::arcsec(eq12.harmonics()[static_cast<std::size_t>(k - 1)].sin), 0.03) << k;
+                    test::arcsec(eq12.harmonics()[static_cast<std::size_t>(k - 1)].sin), 0.03)
+            << k;
         EXPECT_NEAR(test::arcsec(o.fit.harmonics[static_cast<std::size_t>(k - 1)].cos),
-                    test::arcsec(eq12.harmonics()[static_cast<std::size_t>(k - 1)].cos), 0.03) << k;
+                    test::arcsec(eq12.harmonics()[static_cast<std::size_t>(k - 1)].cos), 0.03)
+            << k;
     }
     EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 3000));
 }
@@ -125,9 +127,18 @@ TEST_P(CalibrationFaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     const std::size_t before = rig.controller->recorded(0).size();
     QString expected;
     switch (fault) {
-    case 0: rig.d.simulated->unplugBoard(); expected = "disconnected"; break;
-    case 1: rig.d.simulated->world().turntable().injectFault(devicesim::TurntableFault::Drive); expected = "fault"; break;
-    default: rig.d.simulated->boardFaults().stalled = true; expected = "stalled"; break;
+    case 0:
+        rig.d.simulated->unplugBoard();
+        expected = "disconnected";
+        break;
+    case 1:
+        rig.d.simulated->world().turntable().injectFault(devicesim::TurntableFault::Drive);
+        expected = "fault";
+        break;
+    default:
+        rig.d.simulated->boardFaults().stalled = true;
+        expected = "stalled";
+        break;
     }
     ASSERT_TRUE(waitFor([&] { return rig.finished; }, 10000));
     const CalibrationOutcome& o = rig.controller->outcome();

@@ -30,7 +30,8 @@ struct Rig {
         controller = std::make_unique<SessionController>(d.turntable.get(), d.acquisition.get(), profile);
         QObject::connect(controller.get(), &SessionController::stateChanged,
                          [this](SessionState st, const QString&) { states << st; });
-        QObject::connect(controller.get(), &SessionController::finished, [this](const SessionOutcome&) { finished = true; });
+        QObject::connect(controller.get(), &SessionController::finished,
+                         [this](const SessionOutcome&) { finished = true; });
     }
     double tableRate() { return d.simulated->world().turntable().trueRate(); }
 };
@@ -57,7 +58,7 @@ TEST(SessionController, FullSimulatedSessionReachesDoneWithTheRightAzimuth) {
     EXPECT_NEAR(o.acquired_s, 600.0, 0.5);
     EXPECT_GT(live, 100);
     // The states in order.
-    const QList<SessionState> expected{SessionState::Preparing, SessionState::SpinningUp, SessionState::Settling,
+    const QList<SessionState> expected{SessionState::Preparing, SessionState::SpinningUp,   SessionState::Settling,
                                        SessionState::Acquiring, SessionState::SpinningDown, SessionState::Computing,
                                        SessionState::Done};
     EXPECT_EQ(rig.states, expected);
@@ -180,10 +181,22 @@ TEST_P(FaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     const std::size_t before = rig.controller->recorded().size();
     QString expected;
     switch (fault) {
-    case 0: rig.d.simulated->unplugBoard(); expected = "disconnected"; break;
-    case 1: rig.d.simulated->world().turntable().injectFault(devicesim::TurntableFault::Drive); expected = "fault"; break;
-    case 2: rig.d.simulated->boardFaults().stalled = true; expected = "stalled"; break;
-    default: rig.d.simulated->unplugTurntable(); expected = "disconnected"; break;
+    case 0:
+        rig.d.simulated->unplugBoard();
+        expected = "disconnected";
+        break;
+    case 1:
+        rig.d.simulated->world().turntable().injectFault(devicesim::TurntableFault::Drive);
+        expected = "fault";
+        break;
+    case 2:
+        rig.d.simulated->boardFaults().stalled = true;
+        expected = "stalled";
+        break;
+    default:
+        rig.d.simulated->unplugTurntable();
+        expected = "disconnected";
+        break;
     }
     ASSERT_TRUE(waitFor([&] { return rig.finished; }, 10000));
     const SessionOutcome& o = rig.controller->outcome();

@@ -146,7 +146,8 @@ TEST(TableSafety, CalibrationEndsWithTheTableAtRestWhenTheBoardIsUnplugged) {
         ASSERT_EQ(devices::createDevices(s, d), QString());
         bool tt = false, board = false;
         QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString&) { tt = true; });
-        QObject::connect(d.acquisition.get(), &devices::Acquisition::connected, [&](const devices::BoardInfo&) { board = true; });
+        QObject::connect(d.acquisition.get(), &devices::Acquisition::connected,
+                         [&](const devices::BoardInfo&) { board = true; });
         d.turntable->connectDevice();
         d.acquisition->connectDevice();
         ASSERT_TRUE(waitFor([&] { return tt && board; }, 3000));

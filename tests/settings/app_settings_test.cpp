@@ -73,7 +73,7 @@ TEST_F(AppSettingsTest, EverythingRoundTripsThroughTheFile) {
     dev.simAzimuth_rad = degToRad(12.5);
     dev.simArw_rad_sqrt_s = nf::units::degPerSqrtHourToRadPerSqrtSec(0.0005);
     dev.simEncoderError = true;  // not the default
-    dev.simTimeScale = 60.0;  // the simulator speed is remembered
+    dev.simTimeScale = 60.0;     // the simulator speed is remembered
     const nf::op::SessionDefaults session{1200.0, true, true};
     {
         AppSettings s(ini_);
@@ -192,7 +192,8 @@ TEST_F(AppSettingsTest, SettersRefuseNamingTheFieldAndStoreNothing) {
     EXPECT_EQ(s.setInstrument(in), QStringLiteral("tilt: 95 deg is outside [0, 89] deg"));
     EXPECT_NEAR(s.instrument().tilt_rad, nf::Instrument{}.tilt_rad, 1e-15);
 
-    EXPECT_EQ(s.setLanguage(QStringLiteral("fr")), QStringLiteral("language: expected \"system\", \"en\" or \"zh_CN\" (found \"fr\")"));
+    EXPECT_EQ(s.setLanguage(QStringLiteral("fr")),
+              QStringLiteral("language: expected \"system\", \"en\" or \"zh_CN\" (found \"fr\")"));
     EXPECT_EQ(s.setArchivePath(QStringLiteral("rel/a.sqlite")),
               QStringLiteral("archive location: must be an absolute path (found \"rel/a.sqlite\")"));
     EXPECT_EQ(s.setArchivePath(QStringLiteral("  ")), QStringLiteral("archive location: empty"));
@@ -214,7 +215,9 @@ TEST_F(AppSettingsTest, FieldValidationNamesOnlyThatField) {
     bad.sample_rate_hz = 0.0;
     EXPECT_EQ(nf::op::validateInstrumentField(nf::op::InstrumentField::Tilt, bad),
               QStringLiteral("tilt: -1 deg is outside [0, 89] deg"));
-    EXPECT_NE(nf::op::validateInstrumentField(nf::op::InstrumentField::SampleRate, bad).indexOf(QStringLiteral("sample rate")), -1);
+    EXPECT_NE(nf::op::validateInstrumentField(nf::op::InstrumentField::SampleRate, bad)
+                  .indexOf(QStringLiteral("sample rate")),
+              -1);
     EXPECT_EQ(nf::op::validateInstrumentField(nf::op::InstrumentField::ScaleFactor, bad), QString());
     EXPECT_EQ(nf::op::validateInstrumentField(nf::op::InstrumentField::CountsPerTurn, bad), QString());
 }

@@ -106,7 +106,8 @@ TEST_F(CalibrationLoaderTest, InvalidFilesNameTheFileAndTheProblemAndChangeNothi
     const QString badJson = file("bad.json");
     writeFile(badJson, QByteArray(readAll(kPaperJson)).replace("\"version\": 1", "\"version\": 2"));
     EXPECT_EQ(nf::op::loadCalibration(badJson, 5, out),
-              QStringLiteral("calibration file \"%1\": version: 2 is not supported (this program reads version 1)").arg(badJson));
+              QStringLiteral("calibration file \"%1\": version: 2 is not supported (this program reads version 1)")
+                  .arg(badJson));
     const QString badCsv = file("bad.csv");
     writeFile(badCsv, "angle_deg,error_arcsec\n0,1\n10,1.x\n");
     EXPECT_EQ(nf::op::loadCalibration(badCsv, 5, out),
@@ -175,7 +176,8 @@ TEST_F(CalibrationLoaderTest, HarmonicRowsGiveAmplitudePhaseAndStdErrors) {
     const QString path = file("noisy.csv");
     QByteArray text;
     for (int d = 0; d < 360; d += 10)
-        text += QByteArray::number(d) + "," + QByteArray::number(std::sin(degToRad(d)) + ((d / 10) % 2 ? 0.1 : -0.1), 'g', 17) + "\n";
+        text += QByteArray::number(d) + "," +
+                QByteArray::number(std::sin(degToRad(d)) + ((d / 10) % 2 ? 0.1 : -0.1), 'g', 17) + "\n";
     writeFile(path, text);
     LoadedCalibration csv;
     ASSERT_EQ(nf::op::loadCalibration(path, 2, csv), QString());

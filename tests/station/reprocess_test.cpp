@@ -192,8 +192,8 @@ TEST_F(Reprocess, ALiveCompensatedResultIsPlottedWithTheSessionsCalibration) {
     EstimatorOptions e = defaults(c);
     e.compensation = paperEq12();
     const FindResult comp = direct(samples, c, e);
-    archive::ResultRecord live = archive::toResult(comp, true, std::nullopt, 0, 0.0, QStringLiteral("live"),
-                                                   QStringLiteral("{}"));
+    archive::ResultRecord live =
+        archive::toResult(comp, true, std::nullopt, 0, 0.0, QStringLiteral("live"), QStringLiteral("{}"));
     ASSERT_GT(t.archive.addResult(id, live), 0);
     report::ReportSession rs;
     QString problem;

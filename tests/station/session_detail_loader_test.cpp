@@ -19,7 +19,8 @@ using op::SessionDetailLoader;
 struct Collected {
     std::vector<SessionDetail> details;
     void connectTo(SessionDetailLoader& loader) {
-        QObject::connect(&loader, &SessionDetailLoader::loaded, [this](const SessionDetail& d) { details.push_back(d); });
+        QObject::connect(&loader, &SessionDetailLoader::loaded,
+                         [this](const SessionDetail& d) { details.push_back(d); });
     }
 };
 
@@ -116,7 +117,8 @@ TEST(SessionDetailLoader, AVanishedArchiveOrSessionGivesAMessage) {
 
     loader.load(t.path(QStringLiteral("gone.sqlite")), id);
     ASSERT_TRUE(waitFor([&] { return !got.details.empty(); }, 30000));
-    EXPECT_TRUE(got.details.back().error.contains(QStringLiteral("does not exist"))) << got.details.back().error.toStdString();
+    EXPECT_TRUE(got.details.back().error.contains(QStringLiteral("does not exist")))
+        << got.details.back().error.toStdString();
     EXPECT_TRUE(got.details.back().session.convergence.empty());
 
     got.details.clear();

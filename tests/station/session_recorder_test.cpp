@@ -52,8 +52,9 @@ TEST(SessionRecord, CarriesThePlanAndLabelsAndNeverNullStrings) {
     EXPECT_DOUBLE_EQ(rec.plan.duration_s, 360.0);  // the whole session, not one direction
     EXPECT_EQ(rec.instrument.counts_per_turn, 1 << 20);
     EXPECT_EQ(rec.source, QStringLiteral("simulator"));
-    for (const QString* s : {&rec.stationId, &rec.operatorName, &rec.notes, &rec.calibration.name, &rec.calibration.sha256,
-                             &rec.calibration.json, &rec.turntableIdentity, &rec.boardIdentity}) {
+    for (const QString* s :
+         {&rec.stationId, &rec.operatorName, &rec.notes, &rec.calibration.name, &rec.calibration.sha256,
+          &rec.calibration.json, &rec.turntableIdentity, &rec.boardIdentity}) {
         EXPECT_FALSE(s->isNull());
         EXPECT_TRUE(s->isEmpty());
     }
@@ -69,7 +70,8 @@ TEST(SessionRecord, ACalibrationRunIsNWholeTurnsInOneDirection) {
     EXPECT_TRUE(run.wholeTurns);
     EXPECT_FALSE(run.reversal);
     EXPECT_EQ(calibrationRunNotes(1, {}), QStringLiteral("in-situ calibration run (CW)"));
-    EXPECT_EQ(calibrationRunNotes(-1, QStringLiteral("pier B")), QStringLiteral("in-situ calibration run (CCW): pier B"));
+    EXPECT_EQ(calibrationRunNotes(-1, QStringLiteral("pier B")),
+              QStringLiteral("in-situ calibration run (CCW): pier B"));
 }
 
 class Recorder : public ::testing::Test {

@@ -189,7 +189,8 @@ TEST(Station, ThePapersTurntablePresetWithItsCalibrationIsWithin3Sigma) {
     EXPECT_LT(std::abs(error), 3.0 * f.outcome->result.sigma_rad) << test::arcsec(error);
     // The uncompensated twin shows what the preset's error does (about 0.5 deg here).
     ASSERT_TRUE(f.outcome->alternate && f.outcome->alternate->valid);
-    EXPECT_GT(std::abs(std::remainder(f.outcome->alternate->azimuth_rad - choice.azimuth_rad, kTwoPi)), 0.3 * kDegToRad);
+    EXPECT_GT(std::abs(std::remainder(f.outcome->alternate->azimuth_rad - choice.azimuth_rad, kTwoPi)),
+              0.3 * kDegToRad);
 }
 
 TEST(Station, TheSimulatorFollowsTheSessionsLatitude) {

@@ -28,7 +28,7 @@ struct SimulatedSession {
     double azimuthDeg = 226.54;
     double durationS = 30.0;
     std::uint64_t seed = 1;
-    bool encoderError = false;  ///< the paper's eq. 12 periodic encoder error in the simulation
+    bool encoderError = false;      ///< the paper's eq. 12 periodic encoder error in the simulation
     bool storeCalibration = false;  ///< record the session with eq. 12 as its calibration (uncompensated)
     QDateTime createdUtc;           ///< invalid: now
 };
@@ -53,7 +53,8 @@ inline QString paperCalibrationJson() {
 
 /// Simulate, store session + samples + the live (uncompensated, default options) result.
 /// Returns the session id (> 0), or 0 after a gtest failure.
-inline qint64 storeSimulated(archive::Archive& a, const SimulatedSession& s, std::vector<Sample>* samplesOut = nullptr) {
+inline qint64 storeSimulated(archive::Archive& a, const SimulatedSession& s,
+                             std::vector<Sample>* samplesOut = nullptr) {
     const SimulationConfig c = configOf(s);
     const std::vector<Sample> samples = simulate(c);
     archive::SessionRecord rec;
@@ -80,8 +81,8 @@ inline qint64 storeSimulated(archive::Archive& a, const SimulatedSession& s, std
     o.fallbackArw_rad_sqrt_s = c.instrument.arw_rad_sqrt_s;
     const PipelineRun run = runFinder(epochs, c.site, c.instrument, o);
     EXPECT_TRUE(run.result.valid) << run.result.problem;
-    archive::ResultRecord r = archive::toResult(run.result, false, std::nullopt, 0, 1e-4, QStringLiteral("live"),
-                                                QStringLiteral("{}"));
+    archive::ResultRecord r =
+        archive::toResult(run.result, false, std::nullopt, 0, 1e-4, QStringLiteral("live"), QStringLiteral("{}"));
     r.tilt_rad = archive::meanTilt(samples);
     EXPECT_GT(a.addResult(id, r), 0) << a.lastError().toStdString();
     EXPECT_EQ(a.finishSession(id, archive::SessionState::Done).toStdString(), "");

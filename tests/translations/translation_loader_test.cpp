@@ -36,9 +36,7 @@ QString chineseSystemLanguage() {
                                    "System language");
 }
 
-bool haveQtChinese() {
-    return QFile::exists(QLibraryInfo::path(QLibraryInfo::TranslationsPath) + "/qtbase_zh_CN.qm");
-}
+bool haveQtChinese() { return QFile::exists(QLibraryInfo::path(QLibraryInfo::TranslationsPath) + "/qtbase_zh_CN.qm"); }
 
 // Qt's standard "Cancel" button text (context QPlatformTheme in qtbase_*.qm).
 QString qtCancel() { return QCoreApplication::translate("QPlatformTheme", "Cancel"); }

@@ -58,8 +58,7 @@ QString forEachMessage(const QString& path, QString* language, const std::functi
             onMessage(message);
         }
     }
-    if (xml.hasError())
-        return QStringLiteral("%1:%2: %3").arg(path).arg(xml.lineNumber()).arg(xml.errorString());
+    if (xml.hasError()) return QStringLiteral("%1:%2: %3").arg(path).arg(xml.lineNumber()).arg(xml.errorString());
     return {};
 }
 
@@ -71,8 +70,10 @@ TsAudit auditTs(const QString& path) {
         ++audit.messages;
         const QString where = QStringLiteral("%1 / \"%2\": ").arg(m.context, m.source);
         if (m.type == QLatin1String("unfinished")) audit.problems << where + QStringLiteral("unfinished");
-        else if (m.type == QLatin1String("vanished")) audit.problems << where + QStringLiteral("vanished (no longer in the sources)");
-        else if (m.type == QLatin1String("obsolete")) audit.problems << where + QStringLiteral("obsolete (no longer in the sources)");
+        else if (m.type == QLatin1String("vanished"))
+            audit.problems << where + QStringLiteral("vanished (no longer in the sources)");
+        else if (m.type == QLatin1String("obsolete"))
+            audit.problems << where + QStringLiteral("obsolete (no longer in the sources)");
         else if (m.translations.isEmpty() || std::any_of(m.translations.begin(), m.translations.end(),
                                                          [](const QString& t) { return t.trimmed().isEmpty(); }))
             audit.problems << where + QStringLiteral("empty translation");

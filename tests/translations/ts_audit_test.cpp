@@ -33,12 +33,12 @@ protected:
 };
 
 TEST_F(TsAuditTest, AcceptsACompleteCatalogue) {
-    const QString path = write(
-        "ok.ts", context("nf::ui::Panel", message("Azimuth", "<translation>方位角</translation>") +
-                                              message("Turntable", "<translation>转台</translation>")) +
-                     context("nf::ui::Other",
-                             "<message numerus=\"yes\"><source>%n sample(s)</source>"
-                             "<translation><numerusform>%n 个样本</numerusform></translation></message>\n"));
+    const QString path =
+        write("ok.ts", context("nf::ui::Panel", message("Azimuth", "<translation>方位角</translation>") +
+                                                    message("Turntable", "<translation>转台</translation>")) +
+                           context("nf::ui::Other",
+                                   "<message numerus=\"yes\"><source>%n sample(s)</source>"
+                                   "<translation><numerusform>%n 个样本</numerusform></translation></message>\n"));
     const auto audit = auditTs(path);
     EXPECT_TRUE(audit.complete()) << audit.problems.join('\n').toStdString() << audit.xmlError.toStdString();
     EXPECT_EQ(audit.language, "zh_CN");
@@ -46,18 +46,18 @@ TEST_F(TsAuditTest, AcceptsACompleteCatalogue) {
 }
 
 TEST_F(TsAuditTest, NamesEachIncompleteEntry) {
-    const QString path = write(
-        "bad.ts",
-        context("nf::ui::Panel",
-                message("Azimuth", "<translation>方位角</translation>") +
-                    message("Find North", "<translation type=\"unfinished\"></translation>") +
-                    message("Half done", "<translation type=\"unfinished\">半</translation>") +
-                    message("Removed", "<translation type=\"vanished\">已删除</translation>") +
-                    message("Old", "<translation type=\"obsolete\">旧</translation>") +
-                    message("Blank", "<translation></translation>") +
-                    message("Spaces", "<translation>  </translation>")) +
-            context("nf::ui::Plural", "<message numerus=\"yes\"><source>%n gap(s)</source><translation>"
-                                      "<numerusform></numerusform></translation></message>\n"));
+    const QString path =
+        write("bad.ts",
+              context("nf::ui::Panel", message("Azimuth", "<translation>方位角</translation>") +
+                                           message("Find North", "<translation type=\"unfinished\"></translation>") +
+                                           message("Half done", "<translation type=\"unfinished\">半</translation>") +
+                                           message("Removed", "<translation type=\"vanished\">已删除</translation>") +
+                                           message("Old", "<translation type=\"obsolete\">旧</translation>") +
+                                           message("Blank", "<translation></translation>") +
+                                           message("Spaces", "<translation>  </translation>")) +
+                  context("nf::ui::Plural",
+                          "<message numerus=\"yes\"><source>%n gap(s)</source><translation>"
+                          "<numerusform></numerusform></translation></message>\n"));
     const auto audit = auditTs(path);
     EXPECT_FALSE(audit.complete());
     EXPECT_TRUE(audit.xmlError.isEmpty()) << audit.xmlError.toStdString();

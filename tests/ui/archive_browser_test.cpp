@@ -122,7 +122,8 @@ protected:
     QList<qint64> shownIds() const {
         QList<qint64> out;
         const QAbstractItemModel* m = browser->table()->model();
-        for (int r = 0; r < m->rowCount(); ++r) out << m->data(m->index(r, 0), SessionTableModel::SessionIdRole).toLongLong();
+        for (int r = 0; r < m->rowCount(); ++r)
+            out << m->data(m->index(r, 0), SessionTableModel::SessionIdRole).toLongLong();
         return out;
     }
     QList<report::ReportSession> loaded(const QList<qint64>& which) {
@@ -155,9 +156,9 @@ TEST_F(Browser, ListsSessionsAndTheFilterNarrows) {
     EXPECT_EQ(shownIds().size(), 3);
     // Every action tells what it does.
     for (auto a : {ArchiveBrowser::Action::Refresh, ArchiveBrowser::Action::Reprocess, ArchiveBrowser::Action::Delete,
-                   ArchiveBrowser::Action::ExportPdf, ArchiveBrowser::Action::ExportCsv, ArchiveBrowser::Action::ExportJson,
-                   ArchiveBrowser::Action::ExportSamples, ArchiveBrowser::Action::ExportRecording,
-                   ArchiveBrowser::Action::Repeatability})
+                   ArchiveBrowser::Action::ExportPdf, ArchiveBrowser::Action::ExportCsv,
+                   ArchiveBrowser::Action::ExportJson, ArchiveBrowser::Action::ExportSamples,
+                   ArchiveBrowser::Action::ExportRecording, ArchiveBrowser::Action::Repeatability})
         EXPECT_FALSE(browser->action(a)->toolTip().isEmpty()) << browser->action(a)->text().toStdString();
 }
 
@@ -182,7 +183,8 @@ TEST_F(Browser, DetailsShowTheSessionAndPlotsFromTheRawData) {
     const QString text = browser->details()->toPlainText();
     EXPECT_TRUE(text.contains(QStringLiteral("Session %1").arg(ids[2]))) << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("BM-2")));
-    EXPECT_TRUE(text.contains(op::azimuthText(t.archive.results(ids[2]).last().azimuth_rad, units::AngleUnit::Degrees)));
+    EXPECT_TRUE(
+        text.contains(op::azimuthText(t.archive.results(ids[2]).last().azimuth_rad, units::AngleUnit::Degrees)));
     auto* conv = dynamic_cast<ui::ChartsTimePlot*>(browser->convergencePlot());
     auto* res = dynamic_cast<ui::ChartsTimePlot*>(browser->residualPlot());
     ASSERT_TRUE(conv && res);
@@ -264,10 +266,12 @@ TEST_F(Browser, ReprocessWithTheCurrentCalibration) {
     // Without a calibration, compensation is refused with a message box.
     bool boxShown = false;
     QString boxText;
-    onNextModal<QMessageBox>([&](QMessageBox* box) {
-        boxText = box->text();
-        box->accept();
-    }, &boxShown);
+    onNextModal<QMessageBox>(
+        [&](QMessageBox* box) {
+            boxText = box->text();
+            box->accept();
+        },
+        &boxShown);
     EXPECT_FALSE(browser->reprocessSelected(o, true));
     EXPECT_TRUE(boxShown);
     EXPECT_TRUE(boxText.contains(QStringLiteral("calibration"))) << boxText.toStdString();
@@ -282,7 +286,8 @@ TEST_F(Browser, ReprocessWithTheCurrentCalibration) {
     EXPECT_EQ(results[1].label, QStringLiteral("reprocess"));
     // Compensation moved the azimuth back to the truth by about the predicted encoder bias.
     const double truth = 226.54 * kDegToRad;
-    EXPECT_LT(std::fabs(units::wrapPi(results[1].azimuth_rad - truth)), std::fabs(units::wrapPi(results[0].azimuth_rad - truth)));
+    EXPECT_LT(std::fabs(units::wrapPi(results[1].azimuth_rad - truth)),
+              std::fabs(units::wrapPi(results[0].azimuth_rad - truth)));
     EXPECT_EQ(browser->selectedSessionIds(), QList<qint64>{ids[2]});  // still selected
     const QAbstractItemModel* m = browser->table()->model();
     const int row = static_cast<int>(shownIds().indexOf(ids[2]));
@@ -345,18 +350,21 @@ TEST_F(Browser, ExportsWriteFilesAndRememberTheFolder) {
     ui::rememberExportFolder(other.filePath(QStringLiteral("anything.pdf")));
     QString dialogDir;
     bool dialogShown = false;
-    onNextModal<QFileDialog>([&](QFileDialog* d) {
-        dialogDir = d->directory().absolutePath();
-        // Typed as a person would (selectFile() races with the dialog's directory loading).
-        auto* name = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
-        if (!name) {
-            ADD_FAILURE() << "the save dialog has no file name field";
-            d->reject();
-            return;
-        }
-        name->setText(QStringLiteral("picked"));
-        static_cast<QDialog*>(d)->accept();  // QFileDialog::accept() is protected; the QDialog slot dispatches to it
-    }, &dialogShown);
+    onNextModal<QFileDialog>(
+        [&](QFileDialog* d) {
+            dialogDir = d->directory().absolutePath();
+            // Typed as a person would (selectFile() races with the dialog's directory loading).
+            auto* name = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+            if (!name) {
+                ADD_FAILURE() << "the save dialog has no file name field";
+                d->reject();
+                return;
+            }
+            name->setText(QStringLiteral("picked"));
+            static_cast<QDialog*>(d)
+                ->accept();  // QFileDialog::accept() is protected; the QDialog slot dispatches to it
+        },
+        &dialogShown);
     const QString picked = browser->exportSelected(ExportKind::SessionsCsv);
     EXPECT_TRUE(dialogShown);
     EXPECT_EQ(dialogDir, QFileInfo(other.path()).absoluteFilePath());
@@ -366,10 +374,12 @@ TEST_F(Browser, ExportsWriteFilesAndRememberTheFolder) {
     // A file that cannot be written: the error is shown in a message box, naming it.
     QString boxText;
     bool failed = false;
-    onNextModal<QMessageBox>([&](QMessageBox* box) {
-        boxText = box->text();
-        box->accept();
-    }, &failed);
+    onNextModal<QMessageBox>(
+        [&](QMessageBox* box) {
+            boxText = box->text();
+            box->accept();
+        },
+        &failed);
     const QString bad = out.filePath(QStringLiteral("missing-dir/report.pdf"));
     EXPECT_TRUE(browser->exportSelected(ExportKind::Pdf, bad).isEmpty());
     EXPECT_TRUE(failed);
@@ -389,15 +399,17 @@ TEST_F(Browser, WithoutAnOpenArchiveItIsEmptyAndQuiet) {
 // A session without site and station is named without an empty field: "session 4 (date)",
 // not "session 4 (, date)".
 TEST_F(Browser, SessionLabelHasNoEmptyFieldWithoutSiteAndStation) {
-    const SimulatedSession bare{QString(), QString(), QString(), 50.0, 20.0, 4, false, false,
-                                QDateTime(QDate(2026, 3, 2), QTime(8, 0), Qt::UTC)};
+    const SimulatedSession bare{QString(), QString(), QString(),
+                                50.0,      20.0,      4,
+                                false,     false,     QDateTime(QDate(2026, 3, 2), QTime(8, 0), Qt::UTC)};
     const qint64 id = storeSimulated(t.archive, bare);
     ASSERT_GT(id, 0);
     browser->refresh();
     const QString label = browser->sessionLabel(id);
     EXPECT_FALSE(label.contains(QStringLiteral("(,"))) << label.toStdString();
     EXPECT_TRUE(label.startsWith(QStringLiteral("session %1 (2026-").arg(id))) << label.toStdString();
-    EXPECT_TRUE(browser->sessionLabel(ids[0]).contains(QStringLiteral("(Hill 7, "))) << browser->sessionLabel(ids[0]).toStdString();
+    EXPECT_TRUE(browser->sessionLabel(ids[0]).contains(QStringLiteral("(Hill 7, ")))
+        << browser->sessionLabel(ids[0]).toStdString();
 }
 
 TEST_F(Browser, RenderToPng) {

@@ -52,7 +52,8 @@ QByteArray paperCsv() {
     QByteArray text = "# turntable: bench table 3\n# date: 2024-03-01\nangle_deg,error_arcsec\n";
     for (int d = 0; d < 360; d += 5) {
         double f = 2.0549;
-        for (int k = 1; k <= 5; ++k) f += s[k - 1] * std::sin(k * units::degToRad(d)) + c[k - 1] * std::cos(k * units::degToRad(d));
+        for (int k = 1; k <= 5; ++k)
+            f += s[k - 1] * std::sin(k * units::degToRad(d)) + c[k - 1] * std::cos(k * units::degToRad(d));
         text += QByteArray::number(d) + "," + QByteArray::number(f, 'g', 17) + "\n";
     }
     return text;
@@ -85,7 +86,8 @@ protected:
         csv_ = dir_.filePath(QStringLiteral("table3.csv"));
         writeFile(csv_, paperCsv());
         badJson_ = dir_.filePath(QStringLiteral("broken.json"));
-        writeFile(badJson_, "{\"format\": \"northfinder-calibration\", \"version\": 1, \"units\": \"deg\", \"harmonics\": []}");
+        writeFile(badJson_,
+                  "{\"format\": \"northfinder-calibration\", \"version\": 1, \"units\": \"deg\", \"harmonics\": []}");
     }
     QTemporaryDir dir_;
     QString csv_, badJson_;
@@ -119,7 +121,8 @@ TEST_F(CalibrationDialogTest, ValidJsonShowsCurveBiasAndSummary) {
     const QString summary = dialog.findChild<QLabel*>(QStringLiteral("calibrationSummary"))->text();
     EXPECT_TRUE(summary.contains(QStringLiteral("paper prototype (eq. 12)"))) << summary.toStdString();
     EXPECT_TRUE(summary.contains(QStringLiteral("2016-01-01"))) << summary.toStdString();
-    EXPECT_TRUE(summary.contains(QString::fromStdString(units::formatAngle(expectedMaxBias(), units::AngleUnit::Degrees, 3))))
+    EXPECT_TRUE(
+        summary.contains(QString::fromStdString(units::formatAngle(expectedMaxBias(), units::AngleUnit::Degrees, 3))))
         << summary.toStdString();
     auto* table = dialog.findChild<QTableWidget*>(QStringLiteral("harmonicsTable"));
     ASSERT_EQ(table->rowCount(), 5);
@@ -156,7 +159,8 @@ TEST_F(CalibrationDialogTest, ValidCsvIsFittedAndShowsItsPoints) {
     EXPECT_EQ(charts(dialog.biasPlot())->points(0).size(), 361);
     auto* table = dialog.findChild<QTableWidget*>(QStringLiteral("harmonicsTable"));
     ASSERT_EQ(table->rowCount(), 5);
-    EXPECT_TRUE(table->item(0, 1)->text().startsWith(QStringLiteral("-2.2607 \u00b1 "))) << table->item(0, 1)->text().toStdString();
+    EXPECT_TRUE(table->item(0, 1)->text().startsWith(QStringLiteral("-2.2607 \u00b1 ")))
+        << table->item(0, 1)->text().toStdString();
     const QString summary = dialog.findChild<QLabel*>(QStringLiteral("calibrationSummary"))->text();
     EXPECT_TRUE(summary.contains(QStringLiteral("bench table 3")));
     EXPECT_TRUE(summary.contains(QStringLiteral("72")));
@@ -239,13 +243,14 @@ TEST_F(CalibrationDialogTest, SmallBiasIsPlottedInArcsec) {
     // 0.01" of first harmonic: 4.4" of bias, plotted in arcsec.
     const QString path = dir_.filePath(QStringLiteral("small.csv"));
     QByteArray text;
-    for (int d = 0; d < 360; d += 10) text += QByteArray::number(d) + "," + QByteArray::number(0.01 * std::sin(units::degToRad(d)), 'g', 17) + "\n";
+    for (int d = 0; d < 360; d += 10)
+        text += QByteArray::number(d) + "," + QByteArray::number(0.01 * std::sin(units::degToRad(d)), 'g', 17) + "\n";
     writeFile(path, text);
     CalibrationDialog dialog(kLat, kTilt, kRate);
     dialog.setMessageBoxesEnabled(false);
     ASSERT_TRUE(dialog.loadFile(path));
-    const double expected = units::radToArcsec(std::asin(units::arcsecToRad(0.01) * std::tan(kTilt) * kRate /
-                                                         (kEarthRate * std::cos(kLat))));
+    const double expected = units::radToArcsec(
+        std::asin(units::arcsecToRad(0.01) * std::tan(kTilt) * kRate / (kEarthRate * std::cos(kLat))));
     EXPECT_NEAR(maxAbsY(charts(dialog.biasPlot())->points(0)), expected, 1e-3 * expected);
 }
 

@@ -94,8 +94,8 @@ TEST(CalibrationWizard, CompletesAndWritesAFileThatLoadsBackWithEq12) {
     ASSERT_TRUE(r.comparison.has_value());
     // The only difference from the reference is eq. 12's k = 3 term: its amplitude bounds the
     // largest difference (plus what the fit adds, far below 0.1").
-    const double a3 = units::radToArcsec(std::hypot(op::paperTurntableError().harmonics()[2].sin,
-                                                    op::paperTurntableError().harmonics()[2].cos));
+    const double a3 = units::radToArcsec(
+        std::hypot(op::paperTurntableError().harmonics()[2].sin, op::paperTurntableError().harmonics()[2].cos));
     EXPECT_NEAR(units::radToArcsec(r.comparison->maxDifference_rad), a3, 0.1);
     w.resize(1100, 800);
     QCoreApplication::processEvents();
@@ -156,8 +156,9 @@ TEST(CalibrationWizard, DefaultRecommendationIsTwiceTheSessionPerDirection) {
     CalibrationWizard w(b.station, ctx);
     // Cramer-Rao for 600 s at L = theta = 30 deg, N = 0.003 deg/sqrt(h): 190" (section 4 of
     // docs/algorithm.md); half of it is the limit.
-    const double crlb = std::sqrt(2.0) * units::degPerSqrtHourToRadPerSqrtSec(0.003) /
-                        (kEarthRate * std::cos(units::degToRad(30.0)) * std::cos(units::degToRad(30.0)) * std::sqrt(600.0));
+    const double crlb =
+        std::sqrt(2.0) * units::degPerSqrtHourToRadPerSqrtSec(0.003) /
+        (kEarthRate * std::cos(units::degToRad(30.0)) * std::cos(units::degToRad(30.0)) * std::sqrt(600.0));
     EXPECT_NEAR(w.biasLimit(), 0.5 * crlb, units::arcsecToRad(0.06));  // the spin box keeps 0.1"
     // Half the CRLB needs 4 x 600 s in all: 1200 s per direction, rounded up to whole turns.
     EXPECT_GE(w.recommendedDuration(), 1200.0 - 1e-6);

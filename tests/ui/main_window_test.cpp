@@ -61,7 +61,7 @@ struct Gui {
         }
         truth_rad = azimuthDeg * kDegToRad;
         MainWindowOptions o;
-                o.archivePath = dir.filePath("archive.sqlite");
+        o.archivePath = dir.filePath("archive.sqlite");
         o.simulatorTimeScale = timeScale;
         window = std::make_unique<test::OwningMainWindow>(ini, o);
         window->show();
@@ -99,7 +99,8 @@ TEST(MainWindow, FindNorthReachesDoneWithin3SigmaAndArchivesTheSession) {
     const double error = std::remainder(shown.value - g.truth_rad, kTwoPi);
     EXPECT_LT(std::abs(error), 3.0 * g.outcome->result.sigma_rad)
         << "shown " << g.window->resultPanel()->azimuthText().toStdString();
-    EXPECT_TRUE(g.window->resultPanel()->sigmaText().contains("″") || g.window->resultPanel()->sigmaText().contains("\""));
+    EXPECT_TRUE(g.window->resultPanel()->sigmaText().contains("″") ||
+                g.window->resultPanel()->sigmaText().contains("\""));
 
     ASSERT_GT(g.archivedId, 0);
     const auto sessions = g.window->station().archive()->listSessions();
@@ -232,7 +233,7 @@ TEST(MainWindow, UnitAndSimulatorSpeedSurviveARestart) {
     }
     {
         MainWindowOptions o;
-                o.archivePath = keep.filePath("archive.sqlite");
+        o.archivePath = keep.filePath("archive.sqlite");
         test::OwningMainWindow w(ini, o);
         w.show();
         ConnectionChoice sim;
@@ -248,7 +249,7 @@ TEST(MainWindow, UnitAndSimulatorSpeedSurviveARestart) {
     const QString file = QString::fromUtf8(f.readAll());
     EXPECT_LE(file.count(QStringLiteral("[%General]")), 1) << file.toStdString();
     MainWindowOptions o;
-        o.archivePath = keep.filePath("archive.sqlite");
+    o.archivePath = keep.filePath("archive.sqlite");
     o.autoConnectSimulator = false;
     test::OwningMainWindow w(ini, o);
     EXPECT_EQ(w.angleUnit(), units::AngleUnit::Gon) << file.toStdString();
@@ -266,8 +267,9 @@ TEST(MainWindow, ConvergencePlotFollowsTheUnit) {
     auto* plot = qobject_cast<ChartsTimePlot*>(g.window->plots()->plot(LivePlotsPanel::Plot::Convergence));
     ASSERT_NE(plot, nullptr);
     const double az = units::wrapTwoPi(g.outcome->result.azimuth_rad);
-    for (const auto& [unit, perRad] : {std::pair{units::AngleUnit::Gon, 200.0 / kPi}, std::pair{units::AngleUnit::Mil, 3200.0 / kPi},
-                                       std::pair{units::AngleUnit::Degrees, 180.0 / kPi}}) {
+    for (const auto& [unit, perRad] :
+         {std::pair{units::AngleUnit::Gon, 200.0 / kPi}, std::pair{units::AngleUnit::Mil, 3200.0 / kPi},
+          std::pair{units::AngleUnit::Degrees, 180.0 / kPi}}) {
         g.window->setAngleUnit(unit);
         const QList<QPointF> points = plot->points(0);
         ASSERT_FALSE(points.isEmpty());
@@ -304,7 +306,8 @@ TEST(MainWindow, FitsA1280x720ScreenWithResultSigmaAndEveryLightVisible) {
         // The part of the child the window shows: clipped by every scroll area on the way.
         const QRect inWindow(child->mapTo(&w, QPoint(0, 0)), child->size());
         return child->isVisible() && !child->visibleRegion().isEmpty() &&
-               child->visibleRegion().boundingRect().size() == child->size() && QRect(QPoint(0, 0), w.size()).contains(inWindow);
+               child->visibleRegion().boundingRect().size() == child->size() &&
+               QRect(QPoint(0, 0), w.size()).contains(inWindow);
     };
     const QStringList names = {"azimuth", "sigma"};
     for (const QString& n : names) {
@@ -312,9 +315,11 @@ TEST(MainWindow, FitsA1280x720ScreenWithResultSigmaAndEveryLightVisible) {
         ASSERT_NE(l, nullptr) << n.toStdString();
         EXPECT_TRUE(visibleInWindow(l)) << n.toStdString() << " is not fully on screen at 1280x720";
     }
-    const QList<QLabel*> lights = w.resultPanel()->findChildren<QLabel*>(QRegularExpression(QStringLiteral("^qaLight")));
+    const QList<QLabel*> lights =
+        w.resultPanel()->findChildren<QLabel*>(QRegularExpression(QStringLiteral("^qaLight")));
     ASSERT_GE(lights.size(), 5);
-    for (const QLabel* l : lights) EXPECT_TRUE(visibleInWindow(l)) << l->objectName().toStdString() << " needs scrolling";
+    for (const QLabel* l : lights)
+        EXPECT_TRUE(visibleInWindow(l)) << l->objectName().toStdString() << " needs scrolling";
     const QString dir = qEnvironmentVariable("NF_SCREENSHOT_DIR");
     if (!dir.isEmpty()) w.grab().save(dir + "/main-window-1280x720.png");
 
@@ -351,7 +356,8 @@ TEST(MainWindow, FitsA1280x720ScreenWithResultSigmaAndEveryLightVisible) {
 TEST(MainWindow, AbortedCompensatedSessionRecordsItsCalibration) {
     Gui g(50.0);
     op::LoadedCalibration cal;
-    ASSERT_EQ(op::loadCalibration(QStringLiteral(NF_TEST_DATA_DIR "/paper_eq12.json"), op::kDefaultCsvOrder, cal), QString());
+    ASSERT_EQ(op::loadCalibration(QStringLiteral(NF_TEST_DATA_DIR "/paper_eq12.json"), op::kDefaultCsvOrder, cal),
+              QString());
     g.window->applyCalibration(cal);
     g.window->sessionPanel()->setCompensation(true);
     g.clickFind();

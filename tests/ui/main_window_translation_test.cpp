@@ -66,7 +66,8 @@ void addAction(QList<Text>& out, const QAction* a) {
 QList<Text> visibleTexts(const QMainWindow& w) {
     QList<Text> out;
     out << Text{"window title", w.windowTitle()};
-    for (const QLabel* l : w.findChildren<QLabel*>()) out << Text{describe(l), l->text()} << Text{describe(l), l->toolTip()};
+    for (const QLabel* l : w.findChildren<QLabel*>())
+        out << Text{describe(l), l->text()} << Text{describe(l), l->toolTip()};
     for (const QAbstractButton* b : w.findChildren<QAbstractButton*>())
         out << Text{describe(b), b->text()} << Text{describe(b) + " tooltip", b->toolTip()};
     for (const QGroupBox* g : w.findChildren<QGroupBox*>()) out << Text{describe(g), g->title()};
@@ -102,9 +103,9 @@ QList<Text> visibleTexts(const QMainWindow& w) {
 // field, keys, and the simulator's and devices' names shown as data.
 const QSet<QString>& allowed() {
     static const QSet<QString> words = {
-        "CRC", "JSON", "CSV", "PDF", "DMS", "ARW", "RMS", "rms", "UTC", "SHA", "USB", "mil", "gon", "Hz", "kHz",
-        "min", "ms", "Ctrl", "Shift", "Esc", "nfr", "sqlite", "json", "csv", "pdf", "sin", "cos", "sqrt", "id",
-        "dev", "tty", "ttyUSB", "pts", "rad", "deg", "mrad", "arcsec",
+        "CRC", "JSON", "CSV", "PDF", "DMS",  "ARW",    "RMS", "rms", "UTC",    "SHA",  "USB",    "mil", "gon",
+        "Hz",  "kHz",  "min", "ms",  "Ctrl", "Shift",  "Esc", "nfr", "sqlite", "json", "csv",    "pdf", "sin",
+        "cos", "sqrt", "id",  "dev", "tty",  "ttyUSB", "pts", "rad", "deg",    "mrad", "arcsec",
     };
     return words;
 }
@@ -130,7 +131,7 @@ TEST(MainWindowTranslation, LiveSwitchAfterASessionLeavesNoOldLanguageTextBothWa
     test::guiApp();
     QTemporaryDir dir;
     MainWindowOptions o;
-        o.archivePath = dir.filePath("archive.sqlite");
+    o.archivePath = dir.filePath("archive.sqlite");
     o.simulatorTimeScale = 200.0;
     test::OwningMainWindow window(dir.filePath("settings.ini"), o);
     window.resize(1400, 900);
@@ -138,8 +139,8 @@ TEST(MainWindowTranslation, LiveSwitchAfterASessionLeavesNoOldLanguageTextBothWa
     ASSERT_TRUE(test::waitFor([&] { return window.station().linkState() == op::LinkState::Connected; }, 5000));
     window.sessionPanel()->setDuration(120.0);
     window.findButton()->click();
-    ASSERT_TRUE(test::waitFor([&] { return window.station().lastOutcome().has_value() && !window.station().isRunning(); },
-                              60000));
+    ASSERT_TRUE(test::waitFor(
+        [&] { return window.station().lastOutcome().has_value() && !window.station().isRunning(); }, 60000));
     window.archiveBrowser()->parentWidget()->show();
     window.archiveBrowser()->refresh();
     window.archiveBrowser()->selectSessions({window.station().sessionId()});
@@ -171,7 +172,7 @@ TEST(MainWindowTranslation, EveryVisibleTextIsChineseThenEnglishAgain) {
     test::guiApp();
     QTemporaryDir dir;
     MainWindowOptions o;
-        o.archivePath = dir.filePath("archive.sqlite");
+    o.archivePath = dir.filePath("archive.sqlite");
     o.autoConnectSimulator = false;
     test::OwningMainWindow window(dir.filePath("settings.ini"), o);
     window.show();
@@ -191,8 +192,7 @@ TEST(MainWindowTranslation, EveryVisibleTextIsChineseThenEnglishAgain) {
         const QStringList bad = untranslatedWords(t.text);
         if (!bad.isEmpty()) problems << t.where + ": \"" + t.text + "\" (" + bad.join(", ") + ")";
     }
-    EXPECT_TRUE(problems.isEmpty()) << problems.size() << " untranslated texts:\n"
-                                    << problems.join('\n').toStdString();
+    EXPECT_TRUE(problems.isEmpty()) << problems.size() << " untranslated texts:\n" << problems.join('\n').toStdString();
     EXPECT_GT(chinese, texts.size() / 2) << "few texts are Chinese";
     EXPECT_NE(window.findButton()->text(), "Find North");
     EXPECT_TRUE(window.findButton()->text().contains(QRegularExpression(QStringLiteral("[\\x{4e00}-\\x{9fff}]"))))

@@ -63,7 +63,7 @@ TEST(Decimate, KeepsEveryColumnsMinAndMaxAndFewPoints) {
         v += step(rng);
         y[i] = v;
     }
-    y[31337] += 1e4;   // one-sample spikes must survive
+    y[31337] += 1e4;  // one-sample spikes must survive
     y[77777] -= 1e4;
     y[500] = std::numeric_limits<double>::quiet_NaN();  // left out
     const double xMin = 10.0, xMax = 90.0;
@@ -216,7 +216,9 @@ struct Session {
     double liveMs = 0.0;  // CPU time spent in LiveSignals (the GUI thread's share of ingest)
 
     explicit Session(double seconds)
-        : sim(config(seconds)), samples(simulate(sim)), estimator(sim.site, sim.instrument, {}),
+        : sim(config(seconds)),
+          samples(simulate(sim)),
+          estimator(sim.site, sim.instrument, {}),
           builder(sim.instrument.counts_per_turn) {
         op::LiveSignalsConfig c;
         c.site = sim.site;
@@ -271,7 +273,8 @@ TEST(LivePlotsPanel, RefreshesOnNewDataOnlyPausesAndStaysBounded) {
         const int before = panel.refreshCount();
         QElapsedTimer t;
         t.start();
-        while (panel.refreshCount() == before && t.elapsed() < 2000) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        while (panel.refreshCount() == before && t.elapsed() < 2000)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
         ASSERT_GT(panel.refreshCount(), before) << "no refresh for new data";
     }
     // Nothing new: the timer does no work.
@@ -345,7 +348,7 @@ TEST(LivePlotsPanel, RefreshesOnNewDataOnlyPausesAndStaysBounded) {
         EXPECT_LE(p->points(0).size(), 4 * p->plotWidth() / 2 + 2) << "plot " << i;
     }
     EXPECT_GT(gyro->points(0).size(), gyro->plotWidth() / 2);  // decimated, not thinned to nothing
-    panel.setWindow(-1.0);  // refused
+    panel.setWindow(-1.0);                                     // refused
     EXPECT_DOUBLE_EQ(panel.window(), 60.0);
     panel.setWindow(20.0);
     EXPECT_NEAR(gyro->visibleXMax() - gyro->visibleXMin(), 20.0, 1e-9);
@@ -388,10 +391,11 @@ TEST(LivePlotsPanel, RefreshOfAFullWindowAtOneKilohertzIsCheap) {
     }
     const double perRefresh = (updateMs + paintMs) / n;
     const double perSecondOfData = (s.liveMs - liveBefore) / (n * 0.04);
-    std::printf("live plots: %.2f ms CPU per refresh of all %d plots (%.2f update + %.2f paint, %d paints); "
-                "LiveSignals %.2f ms CPU per second of 1 kHz data; %.1f %% of a core at %d Hz\n",
-                perRefresh, LivePlotsPanel::kPlotCount, updateMs / n, paintMs / n, counter.paints, perSecondOfData,
-                (perRefresh * LivePlotsPanel::kRefreshHz + perSecondOfData) / 10.0, LivePlotsPanel::kRefreshHz);
+    std::printf(
+        "live plots: %.2f ms CPU per refresh of all %d plots (%.2f update + %.2f paint, %d paints); "
+        "LiveSignals %.2f ms CPU per second of 1 kHz data; %.1f %% of a core at %d Hz\n",
+        perRefresh, LivePlotsPanel::kPlotCount, updateMs / n, paintMs / n, counter.paints, perSecondOfData,
+        (perRefresh * LivePlotsPanel::kRefreshHz + perSecondOfData) / 10.0, LivePlotsPanel::kRefreshHz);
     EXPECT_GE(counter.paints, n * LivePlotsPanel::kPlotCount / 2);  // the loop really drew
 #if defined(NDEBUG) && !defined(NF_SANITIZED)
     EXPECT_LT(perRefresh, 6.0) << "the GUI thread budget (15 % at 25 Hz) needs < 6 ms per refresh";

@@ -69,7 +69,8 @@ TEST_F(SettingsDialogTest, ShowsTheStoredValues) {
     EXPECT_TRUE(d.okButton()->isEnabled());
     EXPECT_EQ(d.firstError(), QString());
     // The latitude is read back in DMS so the operator sees how it was understood.
-    EXPECT_EQ(message(d, "latitudeError")->text(), QString::fromStdString(units::formatLatitude(units::degToRad(-33.25))));
+    EXPECT_EQ(message(d, "latitudeError")->text(),
+              QString::fromStdString(units::formatLatitude(units::degToRad(-33.25))));
 }
 
 TEST_F(SettingsDialogTest, BadEntriesShowNextToTheFieldAndDisableOk) {
@@ -87,7 +88,8 @@ TEST_F(SettingsDialogTest, BadEntriesShowNextToTheFieldAndDisableOk) {
     EXPECT_FALSE(message(d, "latitudeError")->text().isEmpty());
     edit(d, "latitude")->setText(QStringLiteral("30\u00b030'00\"N"));
     EXPECT_TRUE(d.okButton()->isEnabled()) << d.firstError().toStdString();
-    EXPECT_EQ(message(d, "latitudeError")->text(), QString::fromStdString(units::formatLatitude(units::degToRad(30.5))));
+    EXPECT_EQ(message(d, "latitudeError")->text(),
+              QString::fromStdString(units::formatLatitude(units::degToRad(30.5))));
 
     edit(d, "tilt")->setText(QStringLiteral("95"));
     EXPECT_EQ(message(d, "tiltError")->text(), QStringLiteral("tilt: 95 deg is outside [0, 89] deg"));
@@ -107,7 +109,8 @@ TEST_F(SettingsDialogTest, BadEntriesShowNextToTheFieldAndDisableOk) {
     // Fields valid alone, impossible together: the combined message, OK disabled.
     edit(d, "tableRate")->setText(QStringLiteral("360"));
     edit(d, "sampleRate")->setText(QStringLiteral("1"));
-    EXPECT_TRUE(message(d, "instrumentError")->text().contains(QStringLiteral("sample rate"))) << message(d, "instrumentError")->text().toStdString();
+    EXPECT_TRUE(message(d, "instrumentError")->text().contains(QStringLiteral("sample rate")))
+        << message(d, "instrumentError")->text().toStdString();
     EXPECT_FALSE(d.okButton()->isEnabled());
     edit(d, "sampleRate")->setText(QStringLiteral("1000"));
     EXPECT_TRUE(message(d, "instrumentError")->text().isEmpty());
@@ -211,7 +214,8 @@ TEST_F(SettingsDialogTest, TabsRender) {
     ASSERT_EQ(tabs->count(), 4);
     for (int i = 0; i < tabs->count(); ++i) {
         tabs->setCurrentIndex(i);
-        const QString png = QString::fromStdString(testing::TempDir()) + QStringLiteral("nf_settings_dialog_tab%1.png").arg(i);
+        const QString png =
+            QString::fromStdString(testing::TempDir()) + QStringLiteral("nf_settings_dialog_tab%1.png").arg(i);
         EXPECT_TRUE(d.grab().save(png));
     }
 }

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "northfinder-screenshots: expected one folder (see --help)\n");
         return 2;
     }
-    const QString language = p.isSet(QStringLiteral("language")) ? p.value(QStringLiteral("language")) : QStringLiteral("en");
+    const QString language =
+        p.isSet(QStringLiteral("language")) ? p.value(QStringLiteral("language")) : QStringLiteral("en");
     QString error;
     if (!nf::op::applyLanguage(language, &error)) {
         std::fprintf(stderr, "northfinder-screenshots: language %s: %s\n", language.toUtf8().constData(),

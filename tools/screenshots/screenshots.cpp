@@ -36,7 +36,9 @@ bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
     return true;
 }
 
-void settle(int ms) { waitUntil([] { return false; }, ms); }
+void settle(int ms) {
+    waitUntil([] { return false; }, ms);
+}
 
 bool save(QWidget* w, const QString& dir, const QString& name) {
     settle(150);  // let layouts and the plots' last refresh land
@@ -187,8 +189,9 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile) 
         Site site;
         site.latitude_rad = 30.0 * std::numbers::pi / 180.0;
         const SimulationConfig& sim = window.station().deviceSettings().simulation;
-        ui::ErrorBudgetView view(op::budgetInputsFor(site, window.station().instrumentProfile(), nullptr, &sim, 600.0, false),
-                                 QString(), &window);
+        ui::ErrorBudgetView view(
+            op::budgetInputsFor(site, window.station().instrumentProfile(), nullptr, &sim, 600.0, false), QString(),
+            &window);
         view.show();
         ok &= save(&view, directory, QStringLiteral("error-budget.png"));
     }

@@ -5,7 +5,6 @@
 
 #include <QString>
 
-
 namespace nf::gui {
 
 /// 0 on success; prints what failed otherwise.

@@ -259,10 +259,8 @@ void ChartsTimePlot::setYRange(double min, double max) {
         return;
     }
     fixedY_ = min < max;
-    if (fixedY_)
-        setAxisY(min, max);
-    else
-        autoscaleY();
+    if (fixedY_) setAxisY(min, max);
+    else autoscaleY();
 }
 
 void ChartsTimePlot::setAxisY(double min, double max) {

@@ -65,7 +65,8 @@ std::vector<std::size_t> decimateMinMaxIndices(const double* x, const double* y,
 QList<QPointF> decimateMinMax(const double* x, const double* y, std::size_t n, double xMin, double xMax, int pixels,
                               double yScale) {
     QList<QPointF> out;
-    out.reserve(static_cast<qsizetype>(std::min<std::size_t>(n, 4 * static_cast<std::size_t>(std::max(pixels, 1)) + 2)));
+    out.reserve(
+        static_cast<qsizetype>(std::min<std::size_t>(n, 4 * static_cast<std::size_t>(std::max(pixels, 1)) + 2)));
     visit(x, y, n, xMin, xMax, pixels, [&](std::size_t i) { out.append(QPointF(x[i], y[i] * yScale)); });
     return out;
 }

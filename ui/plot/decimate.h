@@ -20,7 +20,7 @@ std::vector<std::size_t> decimateMinMaxIndices(const double* x, const double* y,
                                                double xMax, int pixels);
 
 /// The same points as (x, y * yScale): yScale converts units on the way (SI to display).
-QList<QPointF> decimateMinMax(const double* x, const double* y, std::size_t n, double xMin, double xMax,
-                              int pixels, double yScale = 1.0);
+QList<QPointF> decimateMinMax(const double* x, const double* y, std::size_t n, double xMin, double xMax, int pixels,
+                              double yScale = 1.0);
 
 }  // namespace nf::ui
