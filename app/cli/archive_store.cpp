@@ -2,6 +2,9 @@
 
 #include "cli_common.h"
 
+#include <cstdio>
+#include <utility>
+
 namespace nf::cli {
 
 void openArchive(archive::Archive& a, const QString& path) {
@@ -33,6 +36,13 @@ QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Samp
         if (a.addResult(sid, r) <= 0) return a.lastError();
     }
     return a.finishSession(sid, run.state, run.reason);
+}
+
+void ArchiveProblems::report(const QString& error) {
+    if (error.isEmpty() || seen_.contains(error)) return;
+    seen_ << error;
+    std::fprintf(stderr, "northfinder-cli %s: archive: %s\n", command_.toUtf8().constData(),
+                 error.toUtf8().constData());
 }
 
 }  // namespace nf::cli

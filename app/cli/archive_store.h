@@ -4,6 +4,7 @@
 
 #include <QCommandLineParser>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <span>
@@ -36,6 +37,21 @@ void openArchiveForReading(archive::Archive& a, const QString& path);
 /// Store session, samples and result; "" or an error. Sets *id once the session exists
 /// (also when a later step fails, so that the caller can name the failure in it).
 [[nodiscard]] QString storeRun(archive::Archive& a, const StoredRun& run, std::span<const Sample> samples, qint64* id);
+
+/// The archive problems of a live command (find, calibrate), each reported once on stderr as
+/// "northfinder-cli COMMAND: archive: WHY": a full disk refuses every block of samples after the
+/// first. Any problem fails the command, since the archive did not keep the run whole.
+class ArchiveProblems {
+public:
+    explicit ArchiveProblems(QString command) : command_(std::move(command)) {}
+    /// "" (no problem) is ignored.
+    void report(const QString& error);
+    bool any() const { return !seen_.isEmpty(); }
+
+private:
+    QString command_;
+    QStringList seen_;
+};
 
 using archive::meanTilt;
 using archive::toResult;

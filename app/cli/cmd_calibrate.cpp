@@ -395,13 +395,7 @@ int runLive(const QCommandLineParser& p) {
     int exitCode = 1;
     bool turntableUp = false, boardUp = false, started = false;
     runs::SessionRecorder recorders[2] = {runs::SessionRecorder(store.get()), runs::SessionRecorder(store.get())};
-    QStringList archiveErrors;
-    // Each archive problem once: a full disk refuses every block of samples after the first.
-    auto reportArchiveError = [&](const QString& e) {
-        if (e.isEmpty() || archiveErrors.contains(e)) return;
-        archiveErrors << e;
-        std::fprintf(stderr, "northfinder-cli calibrate: archive: %s\n", e.toUtf8().constData());
-    };
+    ArchiveProblems archiveProblems(kCommand);
     auto tryStart = [&] {
         if (started || !turntableUp || !boardUp) return;
         started = true;
@@ -440,18 +434,18 @@ int runLive(const QCommandLineParser& p) {
                                QStringLiteral("device"));
         rec.turntableIdentity = d.turntable->identity();
         rec.boardIdentity = d.acquisition->info().identity;
-        reportArchiveError(recorders[run == 0 ? 0 : 1].begin(rec));
+        archiveProblems.report(recorders[run == 0 ? 0 : 1].begin(rec));
     });
     QObject::connect(&controller, &session::CalibrationController::samplesRecorded,
                      [&](int run, const QVector<Sample>& v) {
-                         reportArchiveError(recorders[run == 0 ? 0 : 1].append(
+                         archiveProblems.report(recorders[run == 0 ? 0 : 1].append(
                              std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size()))));
                      });
     QObject::connect(&controller, &session::CalibrationController::finished, [&](const session::CalibrationOutcome& o) {
         std::vector<std::string> sessions;
         for (runs::SessionRecorder& r : recorders) {
             if (r.id() > 0) sessions.push_back(std::to_string(r.id()));
-            reportArchiveError(r.finish(op::archiveStateOf(o.state), o.reason));
+            archiveProblems.report(r.finish(op::archiveStateOf(o.state), o.reason));
         }
         if (o.state == session::CalibrationState::Done) {
             exitCode = conclude(p, o.fit, sessions);
@@ -460,7 +454,7 @@ int runLive(const QCommandLineParser& p) {
                 failure(kCommand, QStringLiteral("calibration %1: %2").arg(session::stateName(o.state), o.reason));
         }
         // Runs the archive did not keep whole are not a success (as find does).
-        if (exitCode == 0 && !archiveErrors.isEmpty()) exitCode = 1;
+        if (exitCode == 0 && archiveProblems.any()) exitCode = 1;
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });
     });
     d.turntable->connectDevice();

@@ -19,17 +19,6 @@
 #include "devices/device_factory.h"
 
 namespace nf::cli {
-namespace {
-
-// Each archive problem once: a full disk refuses every block of samples after the first.
-void reportArchiveError(const QString& e, QStringList& seen) {
-    if (e.isEmpty() || seen.contains(e)) return;
-    seen << e;
-    std::fprintf(stderr, "northfinder-cli find: archive: %s\n", e.toUtf8().constData());
-}
-
-}  // namespace
-
 void addLiveOptions(QCommandLineParser& p) {
     addDeviceOptions(p, QStringLiteral("Live session"));
     p.addOption(QCommandLineOption("target-sigma", "Live session: stop once sigma reaches this.", "arcsec"));
@@ -85,7 +74,7 @@ int runLiveFind(const QCommandLineParser& p) {
         openArchive(*store, p.value("archive"));
     }
     runs::SessionRecorder recorder(store.get());
-    QStringList archiveErrors;
+    ArchiveProblems archiveProblems(QStringLiteral("find"));
 
     devices::Devices d;
     if (QString e = devices::createDevices(settings, d); !e.isEmpty()) throw UsageError{e};
@@ -107,9 +96,8 @@ int runLiveFind(const QCommandLineParser& p) {
         labels.notes = plan.notes;
         labels.turntableIdentity = d.turntable->identity();
         labels.boardIdentity = d.acquisition->info().identity;
-        reportArchiveError(
-            recorder.begin(runs::sessionRecordOf(plan.site, plan, controller.outcome().instrument, labels)),
-            archiveErrors);
+        archiveProblems.report(
+            recorder.begin(runs::sessionRecordOf(plan.site, plan, controller.outcome().instrument, labels)));
     };
     QObject::connect(d.turntable.get(), &devices::Turntable::connected, [&](const QString& id) {
         std::fprintf(stderr, "turntable: %s\n", id.toUtf8().constData());
@@ -145,12 +133,12 @@ int runLiveFind(const QCommandLineParser& p) {
         std::fputc('\n', stderr);
     });
     QObject::connect(&controller, &session::SessionController::samplesRecorded, [&](const QVector<Sample>& v) {
-        reportArchiveError(recorder.append(std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size()))),
-                           archiveErrors);
+        archiveProblems.report(
+            recorder.append(std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size()))));
     });
     QObject::connect(&controller, &session::SessionController::finished, [&](const session::SessionOutcome& o) {
         if (recorder.recording()) {
-            reportArchiveError(recorder.finish(o, op::archiveStateOf(o.state)), archiveErrors);
+            archiveProblems.report(recorder.finish(o, op::archiveStateOf(o.state)));
             std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(recorder.id()),
                          store->path().toUtf8().constData());
         }
@@ -176,7 +164,7 @@ int runLiveFind(const QCommandLineParser& p) {
             std::fprintf(stderr, "northfinder-cli find: session %s: %s\n",
                          session::stateName(o.state).toUtf8().constData(), o.reason.toUtf8().constData());
         // A session the archive did not keep whole is not a success (as find --simulate).
-        exitCode = o.state == session::SessionState::Done && archiveErrors.isEmpty() ? 0 : 1;
+        exitCode = o.state == session::SessionState::Done && !archiveProblems.any() ? 0 : 1;
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });
     });
     d.turntable->connectDevice();
