@@ -40,7 +40,9 @@ QString SessionRecorder::finish(archive::SessionState state, const QString& reas
                                 const std::optional<archive::ResultRecord>& result) {
     if (!recording()) return {};
     QStringList errors;
-    if (QString e = archive_->flush(); !e.isEmpty()) errors << e;
+    // finishSession() below writes whatever is still pending again and reports it, so a flush
+    // failure here would be the same problem reported twice.
+    (void)archive_->flush();
     if (result && archive_->addResult(id_, *result) <= 0) errors << archive_->lastError();
     if (QString e = archive_->finishSession(id_, state, reason); !e.isEmpty()) errors << e;
     qCDebug(lcStation) << "recording: session" << id_ << "ends" << archive::stateName(state) << reason;

@@ -10,6 +10,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <random>
 
@@ -171,6 +173,30 @@ TEST(PtyEndToEnd, LiveFindThroughTheSessionControllerAgainstTheEmulator) {
     EXPECT_EQ(s["state"].toString(), "Done");
     EXPECT_GE(s["samples"].toInt(), 60000);
     EXPECT_EQ(s["results"].toArray().size(), 1);
+}
+
+// An archive that refuses the samples mid-session (a file-size limit, as a full disk would):
+// the session still ends at rest with its result, the problem is reported once (not once per
+// block of samples), and the command fails, since the archive did not keep the run whole.
+TEST(PtyEndToEnd, LiveFindWhoseArchiveRefusesSamplesReportsItOnceAndFails) {
+    Emulator emu({"--time-scale", "10"});
+    ASSERT_TRUE(emu.ready());
+    QProcess find;
+    QTemporaryDir store;
+    find.setChildProcessModifier([] {
+        const rlimit limit{256 * 1024, 256 * 1024};  // 60 s at 1 kHz is about 1.9 MB of samples
+        setrlimit(RLIMIT_FSIZE, &limit);
+    });
+    find.start(QString(NF_BIN_DIR) + "/northfinder-cli",
+               {"find", "--turntable", emu.turntable(), "--gyro", emu.gyro(), "--latitude", "30", "--duration", "60",
+                "--json", "--archive", store.filePath("a.sqlite")});
+    ASSERT_TRUE(find.waitForStarted(5000));
+    ASSERT_TRUE(waitFor([&] { return find.state() == QProcess::NotRunning; }, 30000));
+    const QString err = QString::fromUtf8(find.readAllStandardError());
+    EXPECT_EQ(find.exitCode(), 1) << err.toStdString();
+    EXPECT_EQ(err.count(QStringLiteral("northfinder-cli find: archive: ")), 1) << err.toStdString();
+    const QJsonObject j = QJsonDocument::fromJson(find.readAllStandardOutput()).object();
+    EXPECT_EQ(j["state"].toString(), "Done");
 }
 
 TEST(PtyEndToEnd, LiveCalibrationAgainstTheEmulatorRecoversTheEncoderErrorAndArchivesBothRuns) {
