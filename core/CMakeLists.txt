@@ -22,6 +22,7 @@ add_library(nf_core STATIC
   result_quality.cpp
   reversal.cpp
   simulator.cpp
+  simulator_flicker.cpp
   strict_number.cpp
   turntable_harmonics.cpp
   units.cpp

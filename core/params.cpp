@@ -87,8 +87,19 @@ std::string validate(const TableErrors& t) {
     return {};
 }
 
+std::string validate(const FlickerBias& f) {
+    const double degH = f.instability_rad_s * kRadToDeg * 3600.0;
+    if (!within(degH, 0.0, 100.0)) return outOfRange("flicker bias instability", degH, 0.0, 100.0, "deg/h");
+    if (!within(f.shortest_s, 1e-3, 1e7))
+        return outOfRange("flicker shortest correlation time", f.shortest_s, 1e-3, 1e7, "s");
+    if (!within(f.longest_s, f.shortest_s, 1e7))
+        return outOfRange("flicker longest correlation time", f.longest_s, f.shortest_s, 1e7, "s");
+    return {};
+}
+
 std::string validate(const SimulationConfig& c) {
-    for (std::string e : {validate(c.site), validate(c.instrument), validate(c.gyro), validate(c.table)})
+    for (std::string e :
+         {validate(c.site), validate(c.instrument), validate(c.gyro), validate(c.flicker), validate(c.table)})
         if (!e.empty()) return e;
     if (!std::isfinite(c.azimuth_rad)) return "azimuth: not a finite number";
     if (!within(c.duration_s, 0.001, 86400.0)) return outOfRange("duration", c.duration_s, 0.001, 86400.0, "s");

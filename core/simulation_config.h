@@ -7,10 +7,19 @@
 
 namespace nf {
 
+/// A flicker (1/f) gyro bias of bias-instability figure B: its Allan deviation is flat at
+/// 0.664*B for averaging times well inside [shortest, longest] (core/simulator_flicker.h).
+struct FlickerBias {
+    double instability_rad_s = 0.0;  ///< B, rad/s (0: none)
+    double shortest_s = 1.0;         ///< correlation time of the fastest octave component
+    double longest_s = 1.0e5;        ///< ... and of the slowest
+};
+
 struct SimulationConfig {
     Site site;
     Instrument instrument;
     GyroErrors gyro;
+    FlickerBias flicker;  ///< in addition to the gyro's Gauss-Markov bias
     TableErrors table;
     double azimuth_rad = 0.0;      ///< true phi (the angle of eq. 1)
     double duration_s = 600.0;     ///< length of the recording
@@ -26,6 +35,7 @@ struct SimulationConfig {
 };
 
 /// Empty string when valid, otherwise one line naming the field.
+[[nodiscard]] std::string validate(const FlickerBias& flicker);
 [[nodiscard]] std::string validate(const SimulationConfig& config);
 
 }  // namespace nf

@@ -79,6 +79,8 @@ Simulator::Simulator(const SimulationConfig& config, TableMotion* motion)
     markovDecay_ = std::exp(-h_ / tau);
     markovDrive_ = cfg_.gyro.bias_instability_rad_s * std::sqrt(1.0 - markovDecay_ * markovDecay_);
     if (cfg_.gyro.bias_instability_rad_s > 0) biasMarkov_ = cfg_.gyro.bias_instability_rad_s * rng_.normal();
+    // Drawn only when configured, so that the sessions without it keep their random sequence.
+    if (cfg_.flicker.instability_rad_s > 0) flicker_ = FlickerBiasProcess(cfg_.flicker, h_, rng_);
 
     alpha_ = motion ? motion->angle() : cfg_.start_angle_rad;
     rate_ = motion ? motion->rate() : rateAt(0.0);
@@ -170,10 +172,11 @@ std::size_t Simulator::generate(std::span<Sample> out) {
             const double earthAngle = (t1 - t0) / 6.0 * (earthPrev_ + 4.0 * earthTerm(alphaMid) + e1);
 
             double gyroAngle = (1.0 + ge.scale_factor_error) * (earthAngle + sinTheta_ * dAlpha) +
-                               (ge.bias_rad_s + biasMarkov_ + biasWalk_) * (t1 - t0);
+                               (ge.bias_rad_s + biasMarkov_ + biasWalk_ + flicker_.value()) * (t1 - t0);
             if (arwStep > 0) gyroAngle += arwStep * rng_.normal();
             if (markovDrive_ > 0) biasMarkov_ = markovDecay_ * biasMarkov_ + markovDrive_ * rng_.normal();
             if (walkStep > 0) biasWalk_ += walkStep * rng_.normal();
+            if (flicker_.active()) flicker_.advance(rng_);
 
             // Cumulative counter: carry the fraction so that quantisation is never lost.
             gyroFraction_ += gyroAngle / q;

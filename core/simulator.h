@@ -13,6 +13,7 @@
 
 #include "core/random.h"
 #include "core/simulation_config.h"
+#include "core/simulator_flicker.h"
 #include "core/sample.h"
 
 namespace nf {
@@ -87,6 +88,7 @@ private:
     std::int64_t gyroCount_ = 0;  // cumulative pulses
     double biasMarkov_ = 0.0;
     double biasWalk_ = 0.0;
+    FlickerBiasProcess flicker_;
     double markovDecay_ = 0.0, markovDrive_ = 0.0;
     std::int64_t prevTurn_ = 0;
 };

@@ -1,13 +1,16 @@
 // Gyro characterisation against independent references: the Allan variance of white rate
-// noise in closed form, and the fitted figures of a simulated gyro (ARW, Gauss-Markov bias,
-// rate random walk) against the truth the simulator was given.
+// noise in closed form; the simulator's flicker bias against its power spectrum and against
+// the flicker floor 0.664*B; and the fitted figures of a simulated gyro (ARW, flicker bias
+// instability, rate random walk) against the truth the simulator was given.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "core/allan_deviation.h"
 #include "core/random.h"
+#include "core/simulator_flicker.h"
 #include "session.h"
 
 namespace nf {
@@ -56,6 +59,133 @@ TEST(AllanDeviation, FittedFiguresOfASimulatedGyroHoldTheTruth) {
     // clear zero), but it holds the truth.
     EXPECT_TRUE(fit.rateRandomWalk.low <= c.gyro.rate_random_walk_rad_s_sqrt_s &&
                 c.gyro.rate_random_walk_rad_s_sqrt_s <= fit.rateRandomWalk.high);
+}
+
+// The Allan variance from a one-sided rate PSD S(f), by numerical quadrature in log f:
+// sigma^2(tau) = 2 * integral S(f) * sin^4(pi*f*tau) / (pi*f*tau)^2 df.
+template <class Psd>
+double allanVarianceFromPsd(const Psd& psd, double tau) {
+    double sum = 0.0;
+    const double lo = std::log(1e-9), hi = std::log(1e3 / tau);
+    const int steps = 200000;
+    const double h = (hi - lo) / steps;
+    for (int i = 0; i < steps; ++i) {
+        const double f = std::exp(lo + (i + 0.5) * h);
+        const double x = kPi * f * tau;
+        const double s = std::sin(x);
+        sum += psd(f) * s * s * s * s / (x * x) * f * h;  // df = f * d(ln f)
+    }
+    return 2.0 * sum;
+}
+
+TEST(AllanDeviation, FlickerModelHasTheFlatFloorOfBiasInstability) {
+    // The model (octave-spaced Gauss-Markov components) against two independent references:
+    // its own power spectrum integrated numerically (which checks the closed form summed in
+    // flickerAllanVariance), and the flat floor B*sqrt(2*ln 2/pi) of true 1/f noise.
+    FlickerBias f;
+    f.instability_rad_s = 0.01 * kDegToRad / 3600.0;
+    f.shortest_s = 1.0;
+    f.longest_s = 65536.0;
+    const std::vector<double> times = flickerCorrelationTimes(f);
+    ASSERT_EQ(times.size(), 17u);
+    const double q2 = flickerComponentVariance(f);
+    auto psd = [&](double freq) {
+        double s = 0.0;
+        for (double t : times) s += 4.0 * q2 * t / (1.0 + std::pow(2.0 * kPi * freq * t, 2));
+        return s;
+    };
+    for (double tau : {0.1, 3.0, 100.0, 4000.0, 1e5}) {
+        EXPECT_NEAR(flickerAllanVariance(f, tau) / allanVarianceFromPsd(psd, tau), 1.0, 1e-3) << tau;
+        // Sampled finely against the fastest component, the held processes have the continuous
+        // Allan variance.
+        const double step = std::min(tau, f.shortest_s) / 1000;
+        EXPECT_NEAR(flickerAllanVariance(f, tau, step) / flickerAllanVariance(f, tau), 1.0, 2e-3) << tau;
+    }
+    const double floor = f.instability_rad_s * std::sqrt(2.0 * std::log(2.0) / kPi);
+    EXPECT_NEAR(floor / f.instability_rad_s, 0.664, 5e-4);
+    for (double tau = 64.0; tau <= 65536.0 / 32; tau *= 2)
+        EXPECT_NEAR(std::sqrt(flickerAllanVariance(f, tau)) / floor, 1.0, 0.01) << tau;
+    // Between the corners the spectrum itself is B^2/(pi*f) (what makes the floor flat).
+    for (double freq : {1e-3, 1e-2})
+        EXPECT_NEAR(psd(freq) / (f.instability_rad_s * f.instability_rad_s / (kPi * freq)), 1.0, 0.03) << freq;
+}
+
+TEST(AllanDeviation, SimulatedFlickerBiasFollowsItsAllanVariance) {
+    // The process as the simulator draws it, integrated to an angle, over independent seeds:
+    // at every octave the mean of the seeds' Allan variances agrees with the model's (as
+    // sampled) within 3.5 standard errors of that mean, the errors taken from the seeds'
+    // own scatter (no assumption on the estimator's degrees of freedom).
+    FlickerBias f;
+    f.instability_rad_s = 0.01 * kDegToRad / 3600.0;
+    f.shortest_s = 0.5;
+    f.longest_s = 1.0e4;
+    const double tau0 = 0.1;
+    const int seeds = 12;
+    std::vector<std::vector<double>> avar;
+    for (int seed = 0; seed < seeds; ++seed) {
+        Random rng(900 + static_cast<std::uint64_t>(seed));
+        FlickerBiasProcess process(f, tau0, rng);
+        std::vector<double> x(100000, 0.0);
+        for (std::size_t i = 1; i < x.size(); ++i) {
+            x[i] = x[i - 1] + process.value() * tau0;
+            process.advance(rng);
+        }
+        const auto points = overlappingAllanDeviation(x, tau0);
+        avar.emplace_back();
+        for (const AllanPoint& p : points) avar.back().push_back(p.adev_rad_s * p.adev_rad_s);
+    }
+    const std::size_t octaves = avar.front().size();
+    ASSERT_GE(octaves, 12u);
+    for (std::size_t k = 0; k < octaves; ++k) {
+        const double tau = tau0 * std::pow(2.0, static_cast<double>(k));
+        double mean = 0.0, sq = 0.0;
+        for (const auto& a : avar) mean += a[k] / seeds;
+        for (const auto& a : avar) sq += (a[k] - mean) * (a[k] - mean);
+        const double se = std::sqrt(sq / (seeds - 1) / seeds);
+        const double model = flickerAllanVariance(f, tau, tau0);
+        std::printf("tau %8.1f s: adev %.4g (se of the variance %.1f %%), model %.4g deg/h\n", tau,
+                    std::sqrt(mean) / kDegToRad * 3600, 100 * se / mean, std::sqrt(model) / kDegToRad * 3600);
+        EXPECT_LT(std::abs(mean - model), 3.5 * se) << tau;
+        EXPECT_LT(se, 0.25 * mean) << tau;  // the comparison has teeth
+    }
+}
+
+TEST(AllanDeviation, FittedArwBiasInstabilityAndRateWalkHoldTheTruth) {
+    // Ten hours at 10 Hz on the turning table: ARW, a flicker bias instability and a rate
+    // random walk, each dominating its own stretch of averaging times (ARW below ~30 s, the
+    // floor to ~800 s, the walk beyond), plus the pulse quantisation.
+    SimulationConfig c = test::paperSession(75.0, 36000.0);
+    c.instrument.sample_rate_hz = 10.0;
+    c.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
+    c.flicker.instability_rad_s = 0.05 * kDegToRad / 3600.0;
+    c.flicker.shortest_s = 0.25;
+    c.gyro.rate_random_walk_rad_s_sqrt_s = 2e-3 * kDegToRad / 3600.0;
+    // One seed of the 40 (seeds 1-40) whose coverage docs/algorithm.md section 9 reports:
+    // the 95 % intervals held the truth in 34 (ARW), 37 (BI) and 33 (RRW) of them.
+    c.seed = 4;
+    ASSERT_EQ(validate(c), "");
+    const GyroRecord rec = gyroRecord(test::simulateEpochs(c), c.site, c.instrument);
+    ASSERT_TRUE(rec.problem.empty()) << rec.problem;
+    const auto points = overlappingAllanDeviation(rec.angle, rec.tau0);
+    for (const AllanPoint& p : points) {
+        const double model = std::sqrt(c.gyro.arw_rad_sqrt_s * c.gyro.arw_rad_sqrt_s / p.tau_s +
+                                       flickerAllanVariance(c.flicker, p.tau_s) +
+                                       std::pow(c.gyro.rate_random_walk_rad_s_sqrt_s, 2) * p.tau_s / 3.0);
+        std::printf("tau %8.1f s: adev %.4g [%.4g, %.4g] dof %.1f, model %.4g deg/h\n", p.tau_s,
+                    p.adev_rad_s / kDegToRad * 3600, p.low_rad_s / kDegToRad * 3600, p.high_rad_s / kDegToRad * 3600,
+                    p.dof, model / kDegToRad * 3600);
+    }
+    const AllanFit fit = fitAllan(points);
+    auto check = [](const char* name, const NoiseFigure& fig, double truth, double unit) {
+        std::printf("%s: fitted %.4g [%.4g, %.4g], truth %.4g\n", name, fig.value / unit, fig.low / unit,
+                    fig.high / unit, truth / unit);
+        EXPECT_TRUE(fig.low <= truth && truth <= fig.high) << name;
+    };
+    check("ARW deg/sqrt(h)", fit.arw, c.gyro.arw_rad_sqrt_s, kDegToRad / 60.0);
+    check("BI deg/h", fit.biasInstability, c.flicker.instability_rad_s, kDegToRad / 3600.0);
+    check("RRW deg/h/sqrt(s)", fit.rateRandomWalk, c.gyro.rate_random_walk_rad_s_sqrt_s, kDegToRad / 3600.0);
+    EXPECT_TRUE(fit.arw.resolved);
+    EXPECT_TRUE(fit.biasInstability.resolved);
 }
 
 }  // namespace

@@ -40,6 +40,7 @@ std::string validatePart(const Case& c) {
     std::string e = validate(cfg.site);
     if (e.empty()) e = validate(cfg.instrument);
     if (e.empty()) e = validate(cfg.gyro);
+    if (e.empty()) e = validate(cfg.flicker);
     if (e.empty()) e = validate(cfg.table);
     return e;
 }
@@ -136,6 +137,12 @@ const Case kCases[] = {
     {"bias instability negative", "bias instability",
      [](SimulationConfig& c) { c.gyro.bias_instability_rad_s = -1e-9; }},
     {"bias correlation 0", "bias correlation time", [](SimulationConfig& c) { c.gyro.bias_correlation_s = 0.0; }},
+    {"flicker negative", "flicker bias instability", [](SimulationConfig& c) { c.flicker.instability_rad_s = -1e-9; }},
+    {"flicker NaN", "flicker bias instability", [](SimulationConfig& c) { c.flicker.instability_rad_s = kNaN; }},
+    {"flicker shortest 0", "flicker shortest correlation time",
+     [](SimulationConfig& c) { c.flicker.shortest_s = 0.0; }},
+    {"flicker longest below shortest", "flicker longest correlation time",
+     [](SimulationConfig& c) { c.flicker.longest_s = 0.5 * c.flicker.shortest_s; }},
     {"rate random walk negative", "rate random walk",
      [](SimulationConfig& c) { c.gyro.rate_random_walk_rad_s_sqrt_s = -1e-12; }},
     {"scale-factor error 100 %", "scale-factor error", [](SimulationConfig& c) { c.gyro.scale_factor_error = 1.0; }},
