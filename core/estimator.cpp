@@ -64,6 +64,15 @@ void applyTaper(NormalSums& n, const std::vector<RawIncrement>& edge, std::size_
     }
 }
 
+// Taper one end of an unbroken run (a ramp of m, when m >= 2) and note it as the fit weights it.
+void taperEnd(NormalSums& n, const std::vector<RawIncrement>& edge, std::size_t m, bool fromEnd,
+              std::vector<TaperedEnd>* ends) {
+    if (edge.empty()) return;
+    const bool ramp = m >= 2;
+    if (ramp) applyTaper(n, edge, m, fromEnd);
+    if (ends) ends->push_back({fromEnd ? edge.back() : edge.front(), ramp ? 1.0 / static_cast<double>(m) : 1.0});
+}
+
 // cos/sin of alpha = alpha' - f from those of alpha': f is arcsec-small, so second order in
 // f is exact to rounding, without another trig call.
 inline void correctForError(double* c, double* s, const double* f, std::size_t n) {
@@ -203,12 +212,39 @@ NoiseSums& NoiseSums::operator+=(const NoiseSums& o) {
 
 void DirectionSums::mergeLater(const DirectionSums& later) {
     const std::size_t cap = static_cast<std::size_t>(taperLength);
+    const bool mine = total.count > 0, theirs = later.total.count > 0;
+    // The later chunk starts with this one's last epoch: its first run continues this one's
+    // last, unless a break came between them (then the join is a seam).
+    const bool continues = mine && theirs && open && later.cleanStart;
+    const std::size_t seamOffset = seams.size() + (mine && theirs && !continues ? 1 : 0);
     // Boundary buffers: an edge buffer left short by the end of this chunk continues with
     // the first increments of the later one; a later buffer left short by the start of its
     // chunk continues backwards into this one's last increments.
     if (cap > 0) {
         const std::vector<RawIncrement> myTrail = trail();
-        fillUpTo(lead, later.lead, cap);
+        if (mine && theirs && !continues) {
+            if (!seams.empty() && seams.back().afterRun < 0) seams.back().afterRun = run;
+            Seam joint;
+            joint.before = lastOf({}, myTrail, std::min(cap, static_cast<std::size_t>(run)));
+            joint.beforeRun = run;
+            joint.after = later.lead;
+            joint.afterRun = later.seams.empty() ? -1.0 : later.seams.front().beforeRun;
+            seams.push_back(std::move(joint));
+        } else if (!mine || seams.empty()) {
+            fillUpTo(lead, later.lead, cap);
+        } else if (seams.back().afterRun < 0) {
+            fillUpTo(seams.back().after, later.lead, cap);
+        }
+        for (std::size_t k = 0; k < later.seams.size() && seams.size() < kMostSeams; ++k) {
+            Seam s = later.seams[k];
+            if (k == 0 && continues) {
+                // The later's first seam ends a run that began in this chunk.
+                s.beforeRun += run;
+                s.before = lastOf(myTrail, s.before, std::min(cap, static_cast<std::size_t>(s.beforeRun)));
+                if (!seams.empty() && seams.back().afterRun < 0) seams.back().afterRun = s.beforeRun;
+            }
+            seams.push_back(std::move(s));
+        }
         if (crossed) fillUpTo(leadCross, later.lead, cap);
         else if (later.crossed) leadCross = later.leadCross;
         if (later.crossed)
@@ -223,11 +259,18 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
         if (!crossed) {
             atFirstCrossing = total;
             atFirstCrossing += later.atFirstCrossing;
+            seamsAtFirstCrossing = seamOffset + later.seamsAtFirstCrossing;
             crossed = true;
         }
         atLastCrossing = total;
         atLastCrossing += later.atLastCrossing;
+        seamsAtLastCrossing = seamOffset + later.seamsAtLastCrossing;
     }
+    // The run now going on: the later's last, which began here if nothing broke it.
+    if (theirs) run = continues && later.seams.empty() ? run + later.run : later.run;
+    if (!mine) cleanStart = later.cleanStart && !broken;
+    open = theirs ? later.open : open && !later.broken;
+    broken = broken || later.broken;
     total += later.total;
     pairs += later.pairs;
     quads += later.quads;
@@ -243,7 +286,8 @@ std::size_t DirectionSums::retract(std::size_t n) {
     const std::size_t cap = static_cast<std::size_t>(taperLength);
     std::vector<RawIncrement> kept = trail();
     std::size_t done = 0;
-    while (done < n && !kept.empty() && total.count > 0) {
+    // Only the current run: what came before its start was not part of the ramp.
+    while (done < n && !kept.empty() && total.count > 0 && run > 0) {
         const RawIncrement r = kept.back();
         kept.pop_back();
         const double u[kColumns] = {r.c, r.s, 1.0, r.tau};
@@ -253,7 +297,10 @@ std::size_t DirectionSums::retract(std::size_t n) {
         total.count -= 1.0;
         total.time -= r.dt;
         // total.angle keeps them: |d alpha| is not stored, and the guard is < 0.005 turn.
-        if (!lead.empty() && lead.size() < cap && static_cast<double>(lead.size()) > total.count) lead.pop_back();
+        run -= 1.0;
+        // The buffer that holds the first increments of the run loses them too.
+        std::vector<RawIncrement>& first = seams.empty() ? lead : seams.back().after;
+        if (static_cast<double>(first.size()) > run) first.pop_back();
         if (crossed && !leadCross.empty() && leadCross.size() < cap) leadCross.pop_back();
         ++done;
     }
@@ -271,13 +318,38 @@ std::vector<RawIncrement> DirectionSums::trail() const {
     return out;
 }
 
+void DirectionSums::startRun() {
+    if (open) return;
+    open = true;
+    if (total.count <= 0) {
+        cleanStart = !broken;
+        run = 0.0;
+        return;
+    }
+    // Data resume after a break: the run that ended is the seam's before side.
+    if (!seams.empty() && seams.back().afterRun < 0) seams.back().afterRun = run;
+    const std::size_t cap = static_cast<std::size_t>(taperLength);
+    if (cap > 0 && seams.size() < kMostSeams) {
+        Seam seam;
+        seam.before = lastOf({}, trail(), std::min(cap, static_cast<std::size_t>(run)));
+        seam.beforeRun = run;
+        seams.push_back(std::move(seam));
+    }
+    run = 0.0;
+}
+
 void DirectionSums::pushIncrements(const IncrementBatch& inc, std::size_t from, std::size_t to) {
     const std::size_t cap = static_cast<std::size_t>(taperLength);
-    if (cap == 0 || from >= to) return;
+    if (from >= to) return;
+    run += static_cast<double>(to - from);
+    if (cap == 0) return;
     auto raw = [&](std::size_t k) { return RawIncrement{inc.c[k], inc.s[k], inc.tau[k], inc.y[k], inc.dt[k]}; };
     // The edge buffers fill once and are then left alone: test their size per run, not per
-    // increment.
-    for (std::size_t k = from; k < to && lead.size() < cap; ++k) lead.push_back(raw(k));
+    // increment. The lead holds the first run's first increments, a seam's after side the
+    // first of the run that follows it.
+    std::vector<RawIncrement>& first = seams.empty() ? lead : seams.back().after;
+    if (seams.empty() || seams.back().afterRun < 0)
+        for (std::size_t k = from; k < to && first.size() < cap; ++k) first.push_back(raw(k));
     if (crossed)
         for (std::size_t k = from; k < to && leadCross.size() < cap; ++k) leadCross.push_back(raw(k));
     // Only the last `ringCap` increments can stay in the ring.
@@ -293,18 +365,30 @@ void DirectionSums::pushIncrements(const IncrementBatch& inc, std::size_t from, 
     }
 }
 
-NormalSums DirectionSums::taperedWindow(bool wholeTurns, std::size_t taper, std::size_t* used) const {
+NormalSums DirectionSums::taperedWindow(bool wholeTurns, std::size_t taper, std::vector<TaperedEnd>* ends) const {
     NormalSums w = window(wholeTurns);
-    if (used) *used = 0;
+    if (ends) ends->clear();
     if (taperLength <= 0) return w;
-    // Short data get a proportionally shorter ramp, leaving at least half untapered.
+    // Short data get a proportionally shorter ramp, leaving at least half untapered; so does
+    // a short run between two boundaries.
     const std::size_t m =
         std::min({taper, static_cast<std::size_t>(taperLength), static_cast<std::size_t>(w.count / 4)});
-    if (m < 2) return w;
-    if (used) *used = m;
-    const std::vector<RawIncrement> end = wholeTurns ? trailCross : trail();
-    applyTaper(w, wholeTurns ? leadCross : lead, m, false);
-    applyTaper(w, end, m, true);
+    auto within = [m](double runLength, std::size_t buffered) {
+        return std::min({m, static_cast<std::size_t>(std::max(0.0, runLength) / 2), buffered});
+    };
+    const std::vector<RawIncrement>& first = wholeTurns ? leadCross : lead;
+    const std::vector<RawIncrement> last = wholeTurns ? trailCross : trail();
+    const double firstRun = wholeTurns || seams.empty() ? w.count : seams.front().beforeRun;
+    const double lastRun = wholeTurns || seams.empty() ? w.count : run;
+    taperEnd(w, first, within(firstRun, first.size()), false, ends);
+    taperEnd(w, last, within(lastRun, last.size()), true, ends);
+    const std::size_t from = wholeTurns ? seamsAtFirstCrossing : 0,
+                      to = wholeTurns ? seamsAtLastCrossing : seams.size();
+    for (std::size_t k = from; k < to && k < seams.size(); ++k) {
+        const Seam& seam = seams[k];
+        taperEnd(w, seam.before, within(seam.beforeRun, seam.before.size()), true, ends);
+        taperEnd(w, seam.after, within(seam.afterRun < 0 ? run : seam.afterRun, seam.after.size()), false, ends);
+    }
     return w;
 }
 
@@ -566,6 +650,8 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                 inc.n = 0;
                 if (blockDirection_ == 0 && !haveFirstBlock_) headOpen_ = false;
                 closeBlocks();
+                pos_.breakRun();
+                neg_.breakRun();
                 classifier_.fastRate = classifier_.slowRate = 0.0;
                 classifier_.rateSamples = 0;
                 classifier_.lastKeptDt = 0.0;
@@ -592,6 +678,11 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                              static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad);
             } else {
                 ++excluded_;  // time must advance; the readers already refuse such files
+                // The increment is lost, so the reading errors no longer telescope across it.
+                accumulate(inc);
+                inc.n = 0;
+                pos_.breakRun();
+                neg_.breakRun();
             }
         }
         prevAngle_ = e[i].angle_rad;
@@ -729,6 +820,8 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::accu
             ++excluded_;
             if (blockDirection_ == 0 && !haveFirstBlock_) headOpen_ = false;  // not a clean start
             closeBlocks();
+            pos_.breakRun();
+            neg_.breakRun();
             ++i;
             continue;
         }
@@ -738,6 +831,8 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::accu
             blockDirection_ = dir;
         }
         DirectionSums& d = dir > 0 ? pos_ : neg_;
+        (dir > 0 ? neg_ : pos_).breakRun();
+        d.startRun();
         // Close blocks whose time is up, and open the ones this increment falls in.
         // Close the block whose time is up, and open the one this increment falls in.
         if (block_.n > 0 && inc.time[i] >= block_.end) addBlock(block_, d);
@@ -774,9 +869,11 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::accu
         if (crossing[j - 1]) {
             if (!d.crossed) {
                 d.atFirstCrossing = d.total;
+                d.seamsAtFirstCrossing = d.seams.size();
                 d.crossed = true;
             }
             d.atLastCrossing = d.total;
+            d.seamsAtLastCrossing = d.seams.size();
             d.trailCross = d.trail();
         }
         i = j;
@@ -914,8 +1011,8 @@ std::size_t Estimator::taperFor(double encoderNoise_rad) const {
 DirectionFit Estimator::solve(const DirectionSums& d) const {
     DirectionFit fit;
     if (d.angleSecondDiffs > 0) fit.encoderNoise_rad = std::sqrt(d.angleSecondDiffSq / (6.0 * d.angleSecondDiffs));
-    std::size_t taperUsed = 0;
-    const NormalSums w = d.taperedWindow(options_.wholeTurns, taperFor(fit.encoderNoise_rad), &taperUsed);
+    std::vector<TaperedEnd> runEnds;
+    const NormalSums w = d.taperedWindow(options_.wholeTurns, taperFor(fit.encoderNoise_rad), &runEnds);
     fit.samples = w.count;
     fit.duration_s = w.time;
     fit.turns = w.angle / kTwoPi;
@@ -988,20 +1085,16 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
                                  ? std::max(0.0, (pairM.meanSquare - n2 * pairM.meanTime) / pairM.meanWhite)
                                  : 0.0;
     // Their share of Cov(X): S*A^-1*B*A^-1 with B = sum of (w*u)_i - (w*u)_i+1 squared: at each
-    // end u*u'/m (a ramp of m; 1 untapered), inside ~ d alpha^2/2 per increment on c and s.
+    // end of a run (the two ends, both sides of each seam) u*u'/m (a ramp of m; 1 untapered),
+    // inside ~ d alpha^2/2 per increment on c and s.
     ActiveMatrix ends = ActiveMatrix::Zero(active.k, active.k);
     const double inner = w.count > 0 ? 0.5 * w.angle * w.angle / w.count : 0.0;
     ends(0, 0) += inner;
     ends(1, 1) += inner;
-    const double endWeight = taperUsed >= 2 ? 1.0 / static_cast<double>(taperUsed) : 1.0;
-    const std::vector<RawIncrement> trailing = options_.wholeTurns ? d.trailCross : d.trail();
-    const std::vector<RawIncrement>& leading = options_.wholeTurns ? d.leadCross : d.lead;
-    for (const RawIncrement* r :
-         {leading.empty() ? nullptr : &leading.front(), trailing.empty() ? nullptr : &trailing.back()}) {
-        if (!r) continue;
-        const double u[kColumns] = {r->c, r->s, 1.0, r->tau};
+    for (const TaperedEnd& e : runEnds) {
+        const double u[kColumns] = {e.edge.c, e.edge.s, 1.0, e.edge.tau};
         for (int i = 0; i < active.k; ++i)
-            for (int j = 0; j < active.k; ++j) ends(i, j) += endWeight * u[active.cols[i]] * u[active.cols[j]];
+            for (int j = 0; j < active.k; ++j) ends(i, j) += e.weight * u[active.cols[i]] * u[active.cols[j]];
     }
     const ActiveMatrix readCov = readLevel * (aInv * ends * aInv);
     const double c00 = n2 * aInv(0, 0) + readCov(0, 0), c01 = n2 * aInv(0, 1) + readCov(0, 1),

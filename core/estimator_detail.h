@@ -54,6 +54,24 @@ struct RawIncrement {
     double y = 0.0, dt = 0.0;
 };
 
+/// An internal boundary of one direction's data: a gap or restart seam, a stretch left out
+/// (dead band, acceleration), the other direction's data in between. The reading errors
+/// telescope into it as into the two ends of the data, so it is tapered like them, at solve
+/// time, from the increments kept on either side.
+struct Seam {
+    std::vector<RawIncrement> before;  ///< up to taperLength increments before it, oldest first
+    std::vector<RawIncrement> after;   ///< up to taperLength increments after it
+    double beforeRun = 0.0;            ///< increments of the unbroken run that ends at it
+    double afterRun = -1.0;            ///< of the run that starts at it (-1: still running)
+};
+
+/// One end of an unbroken run as the fit weights it: its outermost increment and the sum of
+/// the squared weight steps, 1/m for a ramp of m (1 untapered): its share of the reading errors.
+struct TaperedEnd {
+    RawIncrement edge;
+    double weight = 1.0;
+};
+
 /// Increments of one batch of epochs, as arrays (the estimator's working set).
 struct IncrementBatch {
     static constexpr std::size_t kCapacity = 256;
@@ -78,7 +96,8 @@ struct EpochArrays {
 /// Q = 0.466"). Weights that ramp linearly from 0 to 1 over the first and the last
 /// `taperLength` increments turn the end terms into a sum of small differences, shrinking
 /// them ~sqrt(12*taperLength)-fold. The weights are applied at solve time from the
-/// increments kept at the ends, so accumulation stays O(1) and additive.
+/// increments kept at the ends, so accumulation stays O(1) and additive. Every internal
+/// boundary (a Seam) has two such ends, and is tapered the same way.
 struct DirectionSums {
     int taperLength = 0;                   ///< longest taper (edge buffer length); 0: no taper
     int ringCapacity = 0;                  ///< taperLength plus the acceleration guard
@@ -87,6 +106,22 @@ struct DirectionSums {
     std::vector<RawIncrement> trailCross;  ///< taperLength increments up to the last crossing
     std::vector<RawIncrement> ring;        ///< the last ringCapacity increments (circular)
     std::size_t ringNext = 0;
+    /// Internal boundaries, oldest first. Past kMostSeams they are left untapered (each holds
+    /// up to two edge buffers).
+    std::vector<Seam> seams;
+    static constexpr std::size_t kMostSeams = 256;
+    bool open = false;        ///< the stream's last increment went to this direction, with no break since
+    bool broken = false;      ///< a break has been seen
+    bool cleanStart = false;  ///< the first increment came before any break (for joining chunks)
+    double run = 0.0;         ///< increments of the current unbroken run
+    std::size_t seamsAtFirstCrossing = 0, seamsAtLastCrossing = 0;
+    void breakRun() {
+        open = false;
+        broken = true;
+    }
+    /// Called before each run of increments of this direction: after a break, the boundary
+    /// becomes a seam.
+    void startRun();
     std::vector<RawIncrement> trail() const;  ///< the ring, oldest first
     void pushIncrements(const IncrementBatch& inc, std::size_t from, std::size_t to);
     /// Take the newest n increments back out of the total (at most the ring's length);
@@ -104,8 +139,9 @@ struct DirectionSums {
     double angleSecondDiffSq = 0.0, angleSecondDiffs = 0.0;
     void mergeLater(const DirectionSums& later);  ///< append a later chunk's sums
     NormalSums window(bool wholeTurns) const;     ///< untapered sums of the window
-    /// The window with ramps of `taper` increments at its ends (at most taperLength).
-    NormalSums taperedWindow(bool wholeTurns, std::size_t taper, std::size_t* used = nullptr) const;
+    /// The window with ramps of `taper` increments (at most taperLength) at its ends and on
+    /// both sides of each seam inside it; `ends` receives every end as the fit weights it.
+    NormalSums taperedWindow(bool wholeTurns, std::size_t taper, std::vector<TaperedEnd>* ends = nullptr) const;
 };
 
 /// Sums of a run of increments (hh, hy as in NormalSums).

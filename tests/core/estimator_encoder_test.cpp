@@ -172,6 +172,54 @@ TEST(EncoderNoise, ASteadyTableIsNeverTakenForAnAcceleratingOne) {
     }
 }
 
+TEST(EncoderNoise, InternalBoundariesAreTaperedLikeTheEnds) {
+    // Two outages in a 120 s session (the board restarts: 1 s lost at 40 s, 0.5 s at 80 s)
+    // leave four internal boundaries. Each costs a full end term of the reading errors unless
+    // it is tapered like the two ends: with 2" of encoder noise ~150" of azimuth apiece for the
+    // paper-grade gyro, whose ARW-only bound is 42". Tapered, the rms stays within the
+    // issue's 1.25 x that bound, and sigma (its characterised ARW stored) within +/-20 %.
+    const EncoderCase k{0.0003, 120.0, 2.0, 24, 1.25};
+    const double arw = k.arwDegSqrtH * kDegToRad / 60.0;
+    EstimatorOptions options;
+    options.fallbackArw_rad_sqrt_s = arw;
+    std::mt19937_64 azimuths(8080);
+    const int seeds = 192;
+    double e2 = 0.0, s2 = 0.0, used = 0.0;
+    for (int i = 0; i < seeds; ++i) {
+        SimulationConfig c = paperSession(std::uniform_real_distribution<double>(0, 360)(azimuths), k.duration_s);
+        c.gyro.arw_rad_sqrt_s = arw;
+        c.table.encoder_noise_rad = k.noiseArcsec * kArcsecToRad;
+        c.seed = 8080 + static_cast<std::uint64_t>(i);
+        std::vector<Epoch> epochs = test::simulateEpochs(c);
+        std::vector<Epoch> kept;
+        bool lost = false;
+        for (const Epoch& e : epochs) {
+            const bool outage = (e.time_s >= 40.0 && e.time_s < 41.0) || (e.time_s >= 80.0 && e.time_s < 80.5);
+            if (outage) {
+                lost = true;
+                continue;
+            }
+            kept.push_back(e);
+            if (lost) kept.back().restart = true;
+            lost = false;
+        }
+        const FindResult r = estimate(kept, c.site, c.instrument, options);
+        ASSERT_TRUE(r.valid) << r.problem;
+        const double err = azimuthError(r, c);
+        e2 += err * err;
+        s2 += r.sigma_rad * r.sigma_rad;
+        used += r.samples / seeds;
+    }
+    const double rms = std::sqrt(e2 / seeds), sigmaRms = std::sqrt(s2 / seeds);
+    const double bound = crlb(arw, k.duration_s);
+    std::printf(
+        "two outages, 2\" noise: rms %.1f\" (%.2f x CRLB %.1f\"), sigma rms %.1f\" (%.2f of rms), %.0f increments "
+        "used\n",
+        arcsec(rms), rms / bound, arcsec(bound), arcsec(sigmaRms), sigmaRms / rms, used);
+    EXPECT_LE(rms, k.rmsLimit * bound);
+    EXPECT_NEAR(sigmaRms / rms, 1.0, 0.20);
+}
+
 INSTANTIATE_TEST_SUITE_P(Cases, EncoderMonteCarlo, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<EncoderCase>& i) { return caseName(i.param); });
 

@@ -180,6 +180,46 @@ TEST(Estimator, StreamingEqualsBatchAndChunkedMerge) {
     }
 }
 
+TEST(Estimator, SeamsAreTaperedTheSameInChunksAsInOnePass) {
+    // Two outages (board restarts) on a noisy encoder: each leaves a seam that is tapered on
+    // both sides. Cut into chunks as the parallel reader does, once inside a run and once so
+    // that a chunk begins at the restart, the merged estimate must equal the one-pass one.
+    SimulationConfig c = paperSession(140.0, 95);
+    c.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
+    c.table.encoder_noise_rad = 2.0 * kArcsecToRad;
+    std::vector<Epoch> epochs;
+    std::size_t restartAt = 0;
+    bool lost = false;
+    for (const Epoch& e : test::simulateEpochs(c)) {
+        if ((e.time_s >= 30.0 && e.time_s < 30.4) || (e.time_s >= 60.0 && e.time_s < 61.0)) {
+            lost = true;
+            continue;
+        }
+        epochs.push_back(e);
+        epochs.back().restart = lost;
+        if (lost && e.time_s > 60.0) restartAt = epochs.size() - 1;
+        lost = false;
+    }
+    const FindResult batch = estimate(epochs, c.site, c.instrument, {});
+    ASSERT_TRUE(batch.valid) << batch.problem;
+    const std::size_t cut[4] = {0, epochs.size() / 2, restartAt, epochs.size()};
+    std::vector<Estimator> chunks;
+    for (int k = 0; k < 3; ++k) {
+        chunks.emplace_back(c.site, c.instrument, EstimatorOptions{});
+        chunks.back().setReferenceAngle(epochs.front().angle_rad);
+        chunks.back().setTimeOrigin(epochs.front().time_s);
+        const std::size_t from = k == 0 ? 0 : cut[k] - 1;  // each later chunk starts with the previous one's last epoch
+        chunks.back().add(std::span<const Epoch>(epochs.data() + from, cut[k + 1] - from));
+    }
+    chunks[0].mergeLater(chunks[1]);
+    chunks[0].mergeLater(chunks[2]);
+    const FindResult merged = chunks[0].result();
+    ASSERT_TRUE(merged.valid) << merged.problem;
+    EXPECT_NEAR(merged.azimuth_rad, batch.azimuth_rad, 1e-9 * batch.azimuth_rad);
+    EXPECT_EQ(merged.samples, batch.samples);
+    EXPECT_NEAR(merged.sigma_rad, batch.sigma_rad, 1e-6 * batch.sigma_rad);
+}
+
 std::vector<Epoch> dropAtRandom(const std::vector<Sample>& samples, double fraction, std::uint64_t seed,
                                 std::int64_t countsPerTurn, LinkGapStats* stats) {
     std::mt19937_64 rng(seed);
