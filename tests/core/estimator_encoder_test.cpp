@@ -4,6 +4,8 @@
 // One ctest per case (value-parametrised), so that ctest -j spreads them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -172,53 +174,105 @@ TEST(EncoderNoise, ASteadyTableIsNeverTakenForAnAcceleratingOne) {
     }
 }
 
-TEST(EncoderNoise, InternalBoundariesAreTaperedLikeTheEnds) {
-    // Two outages in a 120 s session (the board restarts: 1 s lost at 40 s, 0.5 s at 80 s)
-    // leave four internal boundaries. Each costs a full end term of the reading errors unless
-    // it is tapered like the two ends: with 2" of encoder noise ~150" of azimuth apiece for the
-    // paper-grade gyro, whose ARW-only bound is 42". Tapered, the rms stays within the
-    // issue's 1.25 x that bound, and sigma (its characterised ARW stored) within +/-20 %.
+// A table that stops for a moment in the middle of a session and goes on: 10 deg/s, braking
+// at 20 deg/s^2 from `stopAt` to rest, at rest for 1 s, and back to speed.
+class StopAndGo : public TableMotion {
+public:
+    explicit StopAndGo(double stopAt) {
+        const double cruise = 10.0 * kDegToRad, ramp = 0.5;
+        knots_ = {{0.0, cruise},
+                  {stopAt, cruise},
+                  {stopAt + ramp, 0.0},
+                  {stopAt + ramp + 1.0, 0.0},
+                  {stopAt + 2 * ramp + 1.0, cruise},
+                  {1e9, cruise}};
+    }
+    Step advance(double h) override {
+        t_ += h;
+        return {angleAt(t_ - h / 2), angleAt(t_), rateAt(t_)};
+    }
+    double angle() const override { return angleAt(t_); }
+    double rate() const override { return rateAt(t_); }
+
+private:
+    double rateAt(double t) const {
+        for (std::size_t i = 1; i < knots_.size(); ++i)
+            if (t < knots_[i][0])
+                return knots_[i - 1][1] +
+                       (knots_[i][1] - knots_[i - 1][1]) * (t - knots_[i - 1][0]) / (knots_[i][0] - knots_[i - 1][0]);
+        return knots_.back()[1];
+    }
+    // The exact integral of the piecewise-linear rate (a trapezoid is exact on each piece).
+    double angleAt(double t) const {
+        double a = 0.0;
+        for (std::size_t i = 1; i < knots_.size() && knots_[i - 1][0] < t; ++i) {
+            const double end = std::min(t, knots_[i][0]);
+            a += 0.5 * (knots_[i - 1][1] + rateAt(end)) * (end - knots_[i - 1][0]);
+        }
+        return a;
+    }
+    std::vector<std::array<double, 2>> knots_;
+    double t_ = 0.0;
+};
+
+// One 120 s session with internal boundaries: two board restarts (1 s lost at 40 s, 0.5 s at
+// 80 s), or the table stopping for a moment at 60 s (the dead band and the acceleration test
+// leave out its braking, rest and spin-up).
+std::vector<Epoch> sessionWithBoundaries(const SimulationConfig& c, bool restarts) {
+    if (!restarts) {
+        StopAndGo motion(60.0);
+        Simulator sim(c, &motion);
+        std::vector<Sample> samples(static_cast<std::size_t>(c.duration_s * c.instrument.sample_rate_hz) + 1);
+        sim.generate(samples);
+        return EpochBuilder(c.instrument.counts_per_turn).convert(samples);
+    }
+    return test::withOutages(test::simulateEpochs(c), {{40.0, 41.0}, {80.0, 80.5}});
+}
+
+class InternalBoundaries : public ::testing::TestWithParam<bool> {};
+
+TEST_P(InternalBoundaries, AreTaperedLikeTheEnds) {
+    // Each internal boundary costs a full end term of the reading errors unless it is tapered
+    // like the two ends: with 2" of encoder noise ~150" of azimuth apiece for the paper-grade
+    // gyro, whose ARW-only bound is 42". Tapered, the rms stays within the issue's 1.25 x that
+    // bound, and sigma (the characterised ARW stored) within +/-20 %.
+    const bool restarts = GetParam();
     const EncoderCase k{0.0003, 120.0, 2.0, 24, 1.25};
     const double arw = k.arwDegSqrtH * kDegToRad / 60.0;
     EstimatorOptions options;
     options.fallbackArw_rad_sqrt_s = arw;
     std::mt19937_64 azimuths(8080);
     const int seeds = 192;
-    double e2 = 0.0, s2 = 0.0, used = 0.0;
+    double e2 = 0.0, s2 = 0.0, used = 0.0, excluded = 0.0;
     for (int i = 0; i < seeds; ++i) {
         SimulationConfig c = paperSession(std::uniform_real_distribution<double>(0, 360)(azimuths), k.duration_s);
         c.gyro.arw_rad_sqrt_s = arw;
         c.table.encoder_noise_rad = k.noiseArcsec * kArcsecToRad;
         c.seed = 8080 + static_cast<std::uint64_t>(i);
-        std::vector<Epoch> epochs = test::simulateEpochs(c);
-        std::vector<Epoch> kept;
-        bool lost = false;
-        for (const Epoch& e : epochs) {
-            const bool outage = (e.time_s >= 40.0 && e.time_s < 41.0) || (e.time_s >= 80.0 && e.time_s < 80.5);
-            if (outage) {
-                lost = true;
-                continue;
-            }
-            kept.push_back(e);
-            if (lost) kept.back().restart = true;
-            lost = false;
-        }
-        const FindResult r = estimate(kept, c.site, c.instrument, options);
+        const FindResult r = estimate(sessionWithBoundaries(c, restarts), c.site, c.instrument, options);
         ASSERT_TRUE(r.valid) << r.problem;
         const double err = azimuthError(r, c);
         e2 += err * err;
         s2 += r.sigma_rad * r.sigma_rad;
         used += r.samples / seeds;
+        excluded += static_cast<double>(r.excludedIncrements) / seeds;
     }
     const double rms = std::sqrt(e2 / seeds), sigmaRms = std::sqrt(s2 / seeds);
     const double bound = crlb(arw, k.duration_s);
     std::printf(
-        "two outages, 2\" noise: rms %.1f\" (%.2f x CRLB %.1f\"), sigma rms %.1f\" (%.2f of rms), %.0f increments "
-        "used\n",
-        arcsec(rms), rms / bound, arcsec(bound), arcsec(sigmaRms), sigmaRms / rms, used);
+        "%s, 2\" noise: rms %.1f\" (%.2f x CRLB %.1f\"), sigma rms %.1f\" (%.2f of rms), %.0f increments "
+        "used, %.0f excluded\n",
+        restarts ? "two restarts" : "a stop", arcsec(rms), rms / bound, arcsec(bound), arcsec(sigmaRms), sigmaRms / rms,
+        used, excluded);
+    if (!restarts) EXPECT_GT(excluded, 1000.0);  // the stop is left out: two boundaries
     EXPECT_LE(rms, k.rmsLimit * bound);
     EXPECT_NEAR(sigmaRms / rms, 1.0, 0.20);
 }
+
+INSTANTIATE_TEST_SUITE_P(EncoderNoise, InternalBoundaries, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& i) {
+                             return i.param ? std::string("TwoRestarts") : std::string("AStopAndGo");
+                         });
 
 INSTANTIATE_TEST_SUITE_P(Cases, EncoderMonteCarlo, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<EncoderCase>& i) { return caseName(i.param); });

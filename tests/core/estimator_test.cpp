@@ -187,19 +187,10 @@ TEST(Estimator, SeamsAreTaperedTheSameInChunksAsInOnePass) {
     SimulationConfig c = paperSession(140.0, 95);
     c.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
     c.table.encoder_noise_rad = 2.0 * kArcsecToRad;
-    std::vector<Epoch> epochs;
+    const std::vector<Epoch> epochs = test::withOutages(test::simulateEpochs(c), {{30.0, 30.4}, {60.0, 61.0}});
     std::size_t restartAt = 0;
-    bool lost = false;
-    for (const Epoch& e : test::simulateEpochs(c)) {
-        if ((e.time_s >= 30.0 && e.time_s < 30.4) || (e.time_s >= 60.0 && e.time_s < 61.0)) {
-            lost = true;
-            continue;
-        }
-        epochs.push_back(e);
-        epochs.back().restart = lost;
-        if (lost && e.time_s > 60.0) restartAt = epochs.size() - 1;
-        lost = false;
-    }
+    for (std::size_t i = 0; i < epochs.size(); ++i)
+        if (epochs[i].restart) restartAt = i;  // the second one
     const FindResult batch = estimate(epochs, c.site, c.instrument, {});
     ASSERT_TRUE(batch.valid) << batch.problem;
     const std::size_t cut[4] = {0, epochs.size() / 2, restartAt, epochs.size()};

@@ -2,7 +2,9 @@
 // samples -> epoch builder -> estimator) and compare with the truth.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "core/constants.h"
@@ -33,6 +35,26 @@ inline std::vector<Epoch> simulateEpochs(const SimulationConfig& c) {
 
 inline FindResult run(const SimulationConfig& c, const EstimatorOptions& o = {}) {
     return estimate(simulateEpochs(c), c.site, c.instrument, o);
+}
+
+/// The epochs with the stretches [from, to) of time lost as in a board restart: the epoch
+/// after each is marked as a restart, so that no increment spans it.
+inline std::vector<Epoch> withOutages(const std::vector<Epoch>& epochs,
+                                      std::initializer_list<std::array<double, 2>> outages) {
+    std::vector<Epoch> kept;
+    bool lost = false;
+    for (const Epoch& e : epochs) {
+        bool inside = false;
+        for (const auto& o : outages) inside = inside || (e.time_s >= o[0] && e.time_s < o[1]);
+        if (inside) {
+            lost = true;
+            continue;
+        }
+        kept.push_back(e);
+        kept.back().restart = lost;
+        lost = false;
+    }
+    return kept;
 }
 
 /// Estimated minus true azimuth, wrapped to (-pi, pi], rad.
