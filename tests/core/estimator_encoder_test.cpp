@@ -106,10 +106,11 @@ TEST_P(EncoderMonteCarlo, RmsNearCramerRaoAndSigmaHonest) {
         arcsec(o.encoderNoise), o.fromResiduals, seedsFor(k.duration_s), o.excluded);
     EXPECT_LE(o.rms, k.rmsLimit * bound);
     // Known open case (issue 13 stays open for it): a paper-grade gyro for 600 s on a 2^16
-    // encoder, whose rounding is not white at a steady rate, so the reading-noise estimate
-    // comes out ~8 % low and sigma/rms ~0.80, at the edge of the +/-20 % band
-    // (docs/algorithm.md section 8). Its rms is still asserted above; its sigma is reported, not
-    // passed off as holding.
+    // encoder, whose rounding is quasi-periodic at a steady rate, not white: the windows see
+    // it through the kinks of their weights, which the white model takes for less rate noise,
+    // so N comes out ~9 % low and sigma/rms ~0.80, at the edge of the +/-20 % band
+    // (docs/algorithm.md section 8, with the remedy). Its rms is still asserted above; its
+    // sigma is reported, not passed off as holding.
     if (quiet && k.bits == 16 && k.duration_s > 300 && std::abs(o.sigmaRms / o.rms - 1.0) > 0.20)
         GTEST_SKIP() << "known open: sigma/rms = " << o.sigmaRms / o.rms << " (band 0.80..1.20)";
     EXPECT_NEAR(o.sigmaRms / o.rms, 1.0, 0.20);
