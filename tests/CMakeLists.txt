@@ -47,13 +47,15 @@ nf_add_tests(report LIBS nf_report nf_archive nf_core Qt6::Gui Qt6::Core TESTS r
 nf_add_tests(session LIBS nf_session nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   calibration_controller_test session_controller_test table_safety_test)
 nf_add_tests(presentation LIBS nf_presentation nf_devicesim nf_protocol Qt6::Gui Qt6::Core TESTS
-  live_signals_test quality_of_record_test quality_test session_table_model_test)
-nf_add_tests(station LIBS nf_station nf_settings nf_devicesim nf_protocol Qt6::Gui Qt6::Core TESTS
-  calibration_loader_test reprocess_test session_detail_loader_test session_recorder_test station_test)
-nf_add_tests(settings LIBS nf_settings Qt6::Core TESTS app_settings_test)
+  characterised_budget_test live_signals_test quality_of_record_test quality_test session_table_model_test)
+nf_add_tests(station LIBS nf_station nf_settings nf_devicesim nf_protocol Qt6::Test Qt6::Gui Qt6::Core TESTS
+  calibration_loader_test gyro_characterisation_test reprocess_fallback_test reprocess_test
+  session_detail_loader_test session_recorder_test station_test)
+nf_add_tests(settings LIBS nf_settings Qt6::Core TESTS app_settings_test stored_characterisation_test)
 set(NF_GUI_TEST_LIBS nf_ui nf_station nf_settings nf_devicesim nf_protocol Qt6::Widgets Qt6::Charts)
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} nf_translations Qt6::Test TESTS
-  archive_browser_test calibration_dialog_test calibration_wizard_test error_budget_view_test
+  archive_browser_test calibration_dialog_test calibration_wizard_test characterise_dialog_test
+  error_budget_view_test
   main_window_test main_window_translation_test plot_test result_panel_test settings_dialog_test)
 # What the GUI costs in CPU and memory during a live session (real time): run alone.
 nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS

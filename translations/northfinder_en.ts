@@ -26,6 +26,16 @@
     </message>
 </context>
 <context>
+    <name>nf::ui::CharacteriseDialog</name>
+    <message numerus="yes">
+        <source>%n recording(s), %1 s; SHA-256 %2</source>
+        <translation>
+            <numerusform>%n recording, %1 s; SHA-256 %2</numerusform>
+            <numerusform>%n recordings, %1 s; SHA-256 %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>nf::ui::ExportDialogs</name>
     <message numerus="yes">
         <source>This export takes one session, but %n are selected.</source>

@@ -25,6 +25,48 @@
     </message>
 </context>
 <context>
+    <name>nf::op::Characterisation</name>
+    <message>
+        <source>not a recording (expected a binary .nfr or a .csv file)</source>
+        <translation>不是记录文件（应为二进制 .nfr 或 .csv 文件）</translation>
+    </message>
+    <message>
+        <source>a CSV recording carries no instrument; expected a binary .nfr recording</source>
+        <translation>CSV 记录不含仪器参数；应为二进制 .nfr 记录</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>no recordings given</source>
+        <translation>未给出记录</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has another sample rate than the first recording</source>
+        <translation>“%1”的采样率与第一个记录不同</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos;: cannot be read again for its checksum</source>
+        <translation>“%1”：无法再次读取以计算校验和</translation>
+    </message>
+    <message>
+        <source>the recordings are too short for an Allan deviation (%1 s; at least about %2 s are needed)</source>
+        <translation>记录太短，无法计算 Allan 标准差（%1 s；至少约需 %2 s）</translation>
+    </message>
+</context>
+<context>
+    <name>nf::op::CharacterisationRunner</name>
+    <message>
+        <source>a characterisation is already running</source>
+        <translation>已有一个表征正在运行</translation>
+    </message>
+    <message>
+        <source>no recordings given</source>
+        <translation>未给出记录</translation>
+    </message>
+</context>
+<context>
     <name>nf::op::Language</name>
     <message>
         <source>System language</source>
@@ -1365,6 +1407,159 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     </message>
 </context>
 <context>
+    <name>nf::ui::CharacteriseDialog</name>
+    <message>
+        <source>Cancelled: nothing was changed.</source>
+        <translation>已取消：未作任何更改。</translation>
+    </message>
+    <message>
+        <source>Nothing to store: characterise a recording first.</source>
+        <translation>没有可保存的内容：请先对记录进行表征。</translation>
+    </message>
+    <message>
+        <source>The figures were not stored: %1</source>
+        <translation>指标未保存：%1</translation>
+    </message>
+    <message>
+        <source>Not characterised: the typed ARW counts (Tools ▸ Characterise gyro… measures it).</source>
+        <translation>未表征：采用手动输入的 ARW（“工具 ▸ 陀螺表征…”可测量它）。</translation>
+    </message>
+    <message>
+        <source>Characterised on %1 from %2 (SHA-256): ARW %3 °/√h, bias instability %4 °/h, rate random walk %5 °/h/√s. The measured ARW replaces the typed one.</source>
+        <translation>于 %1 由 %2（SHA-256）表征：ARW %3 °/√h，零偏不稳定性 %4 °/h，速率随机游走 %5 °/h/√s。测得的 ARW 取代手动输入的值。</translation>
+    </message>
+    <message>
+        <source>Recordings to characterise</source>
+        <translation>待表征的记录</translation>
+    </message>
+    <message>
+        <source>Recordings (*.nfr *.csv);;All files (*)</source>
+        <translation>记录 (*.nfr *.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>数值</translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation>95 % 区间</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>说明</translation>
+    </message>
+    <message>
+        <source>Angle random walk</source>
+        <translation>角度随机游走</translation>
+    </message>
+    <message>
+        <source>°/√h</source>
+        <translation>°/√h</translation>
+    </message>
+    <message>
+        <source>Bias instability</source>
+        <translation>零偏不稳定性</translation>
+    </message>
+    <message>
+        <source>°/h</source>
+        <translation>°/h</translation>
+    </message>
+    <message>
+        <source>Rate random walk</source>
+        <translation>速率随机游走</translation>
+    </message>
+    <message>
+        <source>°/h/√s</source>
+        <translation>°/h/√s</translation>
+    </message>
+    <message>
+        <source>resolved</source>
+        <translation>已分辨</translation>
+    </message>
+    <message>
+        <source>not resolved by this recording: the upper bound counts</source>
+        <translation>本记录未能分辨：采用其上限</translation>
+    </message>
+    <message>
+        <source>Add one or more long recordings of the gyro (static, or on the turning table).</source>
+        <translation>添加一个或多个较长的陀螺记录（静止或在转台转动时）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n recording(s), %1 s; SHA-256 %2</source>
+        <translation>
+            <numerusform>%n 个记录，%1 s；SHA-256 %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Stored in the instrument profile.</source>
+        <translation>已保存到仪器配置。</translation>
+    </message>
+    <message>
+        <source>Averaging time τ (s)</source>
+        <translation>平均时间 τ (s)</translation>
+    </message>
+    <message>
+        <source>Allan deviation (°/h)</source>
+        <translation>Allan 标准差 (°/h)</translation>
+    </message>
+    <message>
+        <source>95 % confidence</source>
+        <translation>95 % 置信区间</translation>
+    </message>
+    <message>
+        <source>Allan deviation</source>
+        <translation>Allan 标准差</translation>
+    </message>
+    <message>
+        <source>ARW fit (slope −½)</source>
+        <translation>ARW 拟合（斜率 −½）</translation>
+    </message>
+    <message>
+        <source>Bias instability fit (floor)</source>
+        <translation>零偏不稳定性拟合（平底）</translation>
+    </message>
+    <message>
+        <source>Rate random walk fit (slope +½)</source>
+        <translation>速率随机游走拟合（斜率 +½）</translation>
+    </message>
+    <message>
+        <source>Characterise gyro</source>
+        <translation>陀螺表征</translation>
+    </message>
+    <message>
+        <source>The gyro&apos;s Allan deviation (IEEE Std 952) from long recordings, static or on the turning table (the table and Earth-rate terms are removed). A CSV recording is read with the instrument profile at the default site. The fitted figures can be stored in the instrument profile: the planner, the error budget and the estimator&apos;s fallback then use them.</source>
+        <translation>由较长的记录（静止或在转台转动时；转台项和地球自转项先被去除）计算陀螺的 Allan 标准差（IEEE Std 952）。CSV 记录按仪器配置和默认站点读取。拟合的指标可保存到仪器配置中，之后规划、误差预算和估计器的后备值都将使用它们。</translation>
+    </message>
+    <message>
+        <source>Add recordings…</source>
+        <translation>添加记录…</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <source>Characterise</source>
+        <translation>表征</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Store in instrument profile</source>
+        <translation>保存到仪器配置</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+</context>
+<context>
     <name>nf::ui::ConnectionDialog</name>
     <message>
         <source>Connect the instrument</source>
@@ -2068,6 +2263,18 @@ Its data are kept in the archive.</source>
     <message>
         <source>Keyboard &amp;shortcuts</source>
         <translation>键盘快捷键(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Characterise &amp;gyro…</source>
+        <translation>陀螺表征(&amp;G)…</translation>
+    </message>
+    <message>
+        <source>Allan deviation of the gyro from long recordings; store its noise figures in the instrument profile</source>
+        <translation>由较长的记录计算陀螺的 Allan 标准差；将其噪声指标保存到仪器配置</translation>
+    </message>
+    <message>
+        <source>Gyro figures: the characterisation of %1; turntable figures beyond the calibration count as zero.</source>
+        <translation>陀螺指标：%1 的表征结果；标定以外的转台指标按零计。</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,7 @@ add_library(nf_ui STATIC
   archive_browser.cpp archive_browser.h
   calibration_dialog.cpp calibration_dialog.h
   calibration_wizard.cpp calibration_wizard.h
+  characterise_dialog.cpp characterise_dialog.h
   connection_dialog.cpp connection_dialog.h
   error_budget_view.cpp error_budget_view.h
   export_dialogs.cpp export_dialogs.h

@@ -553,6 +553,7 @@ bool ArchiveBrowser::reprocessSelected(const op::ReprocessOptions& options, bool
     const QList<qint64> ids = selectedSessionIds();
     if (ids.size() != 1 || !archive_) return false;
     op::ReprocessOptions o = options;
+    if (!o.fallbackArw_rad_sqrt_s) o.fallbackArw_rad_sqrt_s = fallbackArw_;
     if (compensate) {
         if (calibration_.empty()) {
             showError(tr("Reprocess"), tr("No calibration is loaded: load one to compensate the encoder."));

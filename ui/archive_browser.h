@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include <functional>
+#include <optional>
 
 #include "app/archive/archive.h"
 #include "app/station/reprocess.h"
@@ -80,8 +81,12 @@ public:
     };
     QAction* action(Action which) const;
 
+    /// The estimator's fallback ARW of reprocessing (the stored gyro characterisation's);
+    /// nullopt: each session's own.
+    void setReprocessFallbackArw(std::optional<double> arw_rad_sqrt_s) { fallbackArw_ = arw_rad_sqrt_s; }
     /// Reprocess the selected session with these options (compensation: the current
-    /// calibration when `compensate`); errors go to a message box. True on success.
+    /// calibration when `compensate`; the fallback ARW above unless `options` has one); errors
+    /// go to a message box. True on success.
     bool reprocessSelected(const op::ReprocessOptions& options, bool compensate);
     /// Delete the selected sessions after the confirmation. True when something was deleted.
     bool deleteSelected();
@@ -145,6 +150,7 @@ private:
     units::AngleUnit unit_ = units::AngleUnit::Degrees;
     HarmonicSeries calibration_;
     QString calibrationName_;
+    std::optional<double> fallbackArw_;
     qint64 shownId_ = -1;
     qint64 loadingId_ = -1;
     report::ReportSession shown_;  ///< the shown session as loaded (for a unit change)

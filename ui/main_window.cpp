@@ -10,6 +10,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -29,6 +30,8 @@
 #include "app/settings/translation_loader.h"
 #include "ui/archive_browser.h"
 #include "app/presentation/budget_inputs.h"
+#include "app/presentation/planning.h"
+#include "ui/characterise_dialog.h"
 #include "ui/calibration_dialog.h"
 #include "ui/calibration_wizard.h"
 #include "ui/error_budget_view.h"
@@ -217,6 +220,8 @@ void MainWindow::buildActions() {
 
     toolsMenu_ = menuBar()->addMenu(QString());
     calibrateAction_ = toolsMenu_->addAction(QString(), this, &MainWindow::openCalibrationWizard);
+    characteriseAction_ = toolsMenu_->addAction(QString(), this, &MainWindow::openCharacteriseDialog);
+    characteriseAction_->setObjectName(QStringLiteral("characteriseAction"));
     budgetAction_ = toolsMenu_->addAction(QString(), this, &MainWindow::openErrorBudget);
 
     helpMenu_ = menuBar()->addMenu(QString());
@@ -275,6 +280,9 @@ void MainWindow::retranslate() {
     toolsMenu_->setTitle(tr("&Tools"));
     calibrateAction_->setText(tr("Calibrate &turntable…"));
     calibrateAction_->setToolTip(tr("Measure the turntable's periodic angle error with the gyro (CW and CCW turns)"));
+    characteriseAction_->setText(tr("Characterise &gyro…"));
+    characteriseAction_->setToolTip(
+        tr("Allan deviation of the gyro from long recordings; store its noise figures in the instrument profile"));
     budgetAction_->setText(tr("&Error budget…"));
     budgetAction_->setToolTip(tr("Predicted contribution of each error source for the current set-up"));
     helpMenu_->setTitle(tr("&Help"));
@@ -584,6 +592,13 @@ void MainWindow::openCalibrationWizard() {
     updateButtons();
 }
 
+void MainWindow::openCharacteriseDialog() {
+    auto* dialog = new CharacteriseDialog(*settings_, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &CharacteriseDialog::stored, this, &MainWindow::applyInstrumentProfile);
+    dialog->open();
+}
+
 void MainWindow::openErrorBudget() {
     const double lat = sessionPanel_->latitude();
     Site site;
@@ -593,14 +608,19 @@ void MainWindow::openErrorBudget() {
     const std::optional<Calibration> cal = op::calibrationOf(calibrationIdentity_);
     const Calibration* loaded = cal && sessionPanel_->compensation() ? &*cal : nullptr;
     const SimulationConfig* sim = station_->simulated() ? &station_->deviceSettings().simulation : nullptr;
+    const std::optional<op::StoredCharacterisation> characterised = settings_->characterisation();
     const ErrorBudgetInputs in =
-        op::budgetInputsFor(site, profile, loaded, sim, sessionPanel_->duration(), sessionPanel_->reversal());
+        op::budgetInputsFor(site, profile, loaded, sim, sessionPanel_->duration(), sessionPanel_->reversal(),
+                            characterised ? &characterised->fit : nullptr);
     QStringList notes;
     notes << (loaded ? tr("Compensated with %1.").arg(calibrationIdentity_.name)
                      : tr("Uncompensated: the encoder's periodic error is %1.")
                            .arg(sim ? tr("the simulator's") : tr("unknown without a calibration and not counted")));
-    notes << (sim ? tr("Gyro and turntable error figures: the simulator's.")
-                  : tr("Gyro and turntable error figures beyond the profile's ARW are not known and count as zero."));
+    if (sim) notes << tr("Gyro and turntable error figures: the simulator's.");
+    else if (characterised)
+        notes << tr("Gyro figures: the characterisation of %1; turntable figures beyond the calibration count as zero.")
+                     .arg(QLocale().toString(characterised->date.toLocalTime(), QLocale::ShortFormat));
+    else notes << tr("Gyro and turntable error figures beyond the profile's ARW are not known and count as zero.");
     auto* view = new ErrorBudgetView(in, notes.join(QLatin1Char(' ')), this);
     view->setAttribute(Qt::WA_DeleteOnClose);
     view->open();
@@ -624,8 +644,7 @@ void MainWindow::applySettingsChanges(const SettingsDialog::Changes& changes) {
         sessionPanel_->setSite(site.name, site.latitude_rad);
     }
     if (changes.instrument) {
-        station_->setInstrumentProfile(settings_->instrument());
-        sessionPanel_->setInstrument(station_->instrumentProfile());
+        applyInstrumentProfile();
         sessionPanel_->setTableRate(station_->instrumentProfile().table_rate_rad_s);
     }
     if (changes.archivePath && options_.archivePath.isEmpty()) {
@@ -648,9 +667,16 @@ void MainWindow::exportLastSession(int kind) {
     exportSessions(this, *station_->archive(), ids, kinds[kind]);
 }
 
-void MainWindow::loadSettings() {
-    station_->setInstrumentProfile(settings_->instrument());
+void MainWindow::applyInstrumentProfile() {
+    const std::optional<op::StoredCharacterisation> c = settings_->characterisation();
+    station_->setInstrumentProfile(op::characterisedProfile(settings_->instrument(), c ? &c->fit : nullptr));
     sessionPanel_->setInstrument(station_->instrumentProfile());
+    browser_->setReprocessFallbackArw(c ? std::optional<double>(station_->instrumentProfile().arw_rad_sqrt_s)
+                                        : std::nullopt);
+}
+
+void MainWindow::loadSettings() {
+    applyInstrumentProfile();
     const op::SiteSettings site = settings_->defaultSite();
     sessionPanel_->setSite(site.name, site.latitude_rad);
     const op::SessionDefaults defaults = settings_->sessionDefaults();

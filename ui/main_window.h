@@ -83,8 +83,10 @@ public slots:
     void openConnectionDialog();
     void openCalibrationDialog();
     void openSettingsDialog();
-    /// Tools: the in-situ turntable calibration wizard and the error-budget view.
+    /// Tools: the in-situ turntable calibration wizard, the gyro characterisation and the
+    /// error-budget view.
     void openCalibrationWizard();
+    void openCharacteriseDialog();
     void openErrorBudget();
     void exportLastSession(int kind);
     void toggleArchive();
@@ -98,6 +100,9 @@ protected:
 
 private:
     void buildActions();
+    /// The settings' instrument profile, with the stored gyro characterisation's ARW, to the
+    /// station (live finds), the planner and the archive's reprocessing.
+    void applyInstrumentProfile();
     void buildLayout();
     void retranslate();
     void loadSettings();
@@ -147,7 +152,7 @@ private:
             *archiveAction_ = nullptr, *aboutAction_ = nullptr, *pauseAction_ = nullptr, *manualAction_ = nullptr,
             *shortcutsAction_ = nullptr;
     QMenu* toolsMenu_ = nullptr;
-    QAction *calibrateAction_ = nullptr, *budgetAction_ = nullptr;
+    QAction *calibrateAction_ = nullptr, *budgetAction_ = nullptr, *characteriseAction_ = nullptr;
     QList<QAction*> exportActions_;
     QActionGroup* unitGroup_ = nullptr;
 };

@@ -18,6 +18,7 @@
 
 #include "app/settings/translation_loader.h"
 #include "core/units.h"
+#include "ui/characterise_dialog.h"
 #include "ui/unit_labels.h"
 
 namespace nf::ui {
@@ -116,6 +117,11 @@ SettingsDialog::SettingsDialog(nf::op::AppSettings& settings, QWidget* parent) :
     combined->hide();
     errors_[Field::Instrument] = combined;
     instrumentForm->addRow(combined);
+    characterisation_ = new QLabel(instrument);
+    characterisation_->setObjectName(QStringLiteral("characterisation"));
+    characterisation_->setWordWrap(true);
+    characterisation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    instrumentForm->addRow(characterisation_);
     tabs_->addTab(instrument, QString());
 
     // Archive
@@ -421,6 +427,7 @@ void SettingsDialog::retranslate() {
     countsLabel_->setText(tr("Encoder &counts per turn:"));
     sampleLabel_->setText(tr("Sa&mple rate (Hz):"));
     rateLabel_->setText(tr("Table &rate (\u00b0/s):"));
+    characterisation_->setText(CharacteriseDialog::profileLine(settings_.characterisation()));
     archiveLabel_->setText(tr("Archive &file:"));
     archiveBrowse_->setText(tr("&Browse\u2026"));
     archiveDefault_->setText(tr("&Default"));

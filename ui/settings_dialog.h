@@ -100,6 +100,7 @@ private:
            *sampleLabel_ = nullptr, *rateLabel_ = nullptr;
     QLineEdit *tilt_ = nullptr, *scale_ = nullptr, *arw_ = nullptr, *counts_ = nullptr, *sampleRate_ = nullptr,
               *tableRate_ = nullptr;
+    QLabel* characterisation_ = nullptr;  // read-only: the stored gyro characterisation
     QLabel* archiveLabel_ = nullptr;
     QLineEdit* archive_ = nullptr;
     QPushButton* archiveBrowse_ = nullptr;

@@ -1,9 +1,8 @@
 // northfinder-cli characterize FILE... : the gyro's Allan deviation and its fitted noise
 // figures (ARW, bias instability, rate random walk) from binary recordings, static or on the
-// turning table. Several files are joined end to end (each one's rate integral continues
-// from the last value of the one before).
+// turning table. Several files are joined end to end (app/station/gyro_characterisation.h,
+// shared with the GUI's Tools > Characterise gyro).
 #include <QCommandLineParser>
-#include <QCryptographicHash>
 #include <QFile>
 #include <QImage>
 #include <QJsonArray>
@@ -15,11 +14,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/station/gyro_characterisation.h"
 #include "cli_common.h"
 #include "commands.h"
 #include "core/allan_deviation.h"
-#include "core/epoch_builder.h"
-#include "core/recording/binary_recording.h"
 #include "core/units.h"
 
 namespace nf::cli {
@@ -72,22 +70,17 @@ std::vector<Line> plotLines(const std::vector<AllanPoint>& pts, const AllanFit& 
     lines.push_back(low);
     lines.push_back(high);
     lines.push_back(adev);
-    // Fitted lines: N/sqrt(tau), 0.664*B, K*sqrt(tau/3).
-    auto term = [&](double (*f)(double, const AllanFit&), QColor c) {
+    auto term = [&](op::AllanTerm t, QColor c) {
         Line l{{}, c, true};
         for (double e = g.lx0; e <= g.lx1 + 1e-9; e += 0.05) {
-            const double tau = std::pow(10.0, e), v = f(tau, fit) / kDegPerHour;
+            const double tau = std::pow(10.0, e), v = op::fittedAllanTerm(t, fit, tau) / kDegPerHour;
             if (v > 0 && std::log10(v) >= g.ly0 && std::log10(v) <= g.ly1) l.points.emplace_back(g.x(tau), g.y(v));
         }
         if (l.points.size() > 1) lines.push_back(l);
     };
-    if (fit.arw.value > 0)
-        term([](double t, const AllanFit& f) { return f.arw.value / std::sqrt(t); }, QColor(200, 60, 40));
-    if (fit.biasInstability.value > 0)
-        term([](double, const AllanFit& f) { return 0.664 * f.biasInstability.value; }, QColor(40, 150, 60));
-    if (fit.rateRandomWalk.value > 0)
-        term([](double t, const AllanFit& f) { return f.rateRandomWalk.value * std::sqrt(t / 3.0); },
-             QColor(150, 60, 160));
+    term(op::AllanTerm::AngleRandomWalk, QColor(200, 60, 40));
+    term(op::AllanTerm::BiasInstability, QColor(40, 150, 60));
+    term(op::AllanTerm::RateRandomWalk, QColor(150, 60, 160));
     return lines;
 }
 
@@ -168,39 +161,21 @@ int runCharacterize(const QStringList& args) {
         if (!plot.endsWith(".png", Qt::CaseInsensitive) && !plot.endsWith(".svg", Qt::CaseInsensitive))
             throw UsageError{QStringLiteral("--plot '%1': the file must end in .png or .svg").arg(plot)};
     }
-    std::vector<double> angle;
-    double tau0 = 0.0;
-    QCryptographicHash hash(QCryptographicHash::Sha256);
-    for (const QString& file : files) {
+    for (const QString& file : files)
         if (!file.endsWith(".nfr", Qt::CaseInsensitive))
             throw UsageError{QStringLiteral("'%1': expected a binary .nfr recording").arg(file)};
-        RecordingHeader header;
-        std::vector<Sample> samples;
-        if (std::string e = readBinaryRecording(file.toStdString(), header, samples); !e.empty())
-            return failure(QStringLiteral("characterize"), QString::fromStdString(e));
-        Site site = header.site;
+    op::CharacterisationSetup setup;
+    if (p.isSet("latitude")) {
+        Site site;
         applySiteOptions(p, site);
-        EpochBuilder builder(header.instrument.counts_per_turn);
-        const GyroRecord rec = gyroRecord(builder.convert(samples), site, header.instrument);
-        if (!rec.problem.empty())
-            return failure(QStringLiteral("characterize"),
-                           QStringLiteral("'%1': %2").arg(file, QString::fromStdString(rec.problem)));
-        if (tau0 > 0 && std::abs(rec.tau0 / tau0 - 1.0) > 1e-6)
-            return failure(QStringLiteral("characterize"),
-                           QStringLiteral("'%1' has another sample rate than the first recording").arg(file));
-        tau0 = rec.tau0;
-        const double offset = angle.empty() ? 0.0 : angle.back() - rec.angle.front();
-        for (double a : rec.angle) angle.push_back(a + offset);
-        QFile f(file);
-        if (f.open(QIODevice::ReadOnly)) hash.addData(&f);
+        setup.latitude_rad = site.latitude_rad;
     }
-    const std::vector<AllanPoint> points = overlappingAllanDeviation(angle, tau0);
-    if (points.size() < 4)
-        return failure(QStringLiteral("characterize"),
-                       QStringLiteral("the recordings are too short for an Allan deviation"));
-    const AllanFit fit = fitAllan(points);
+    op::Characterisation c;
+    if (QString e = op::characterise(files, setup, c); !e.isEmpty()) return failure(QStringLiteral("characterize"), e);
+    const std::vector<AllanPoint>& points = c.points;
+    const AllanFit& fit = c.fit;
     const double arwUnit = kDegPerHour * 60.0;  // deg/sqrt(h) in rad/sqrt(s)
-    const QString sha = QString::fromLatin1(hash.result().toHex());
+    const QString& sha = c.sha256;
     if (p.isSet("plot"))
         if (QString e = writePlot(p.value("plot"), points, fit); !e.isEmpty())
             return failure(QStringLiteral("characterize"), e);
@@ -221,7 +196,7 @@ int runCharacterize(const QStringList& args) {
         o["bias_instability_deg_h"] = figureJson(fit.biasInstability, kDegPerHour);
         o["rate_random_walk_deg_h_sqrt_s"] = figureJson(fit.rateRandomWalk, kDegPerHour);
         o["angle_noise_arcsec"] = units::radToArcsec(fit.angleNoise_rad);
-        o["duration_s"] = static_cast<double>(angle.size() - 1) * tau0;
+        o["duration_s"] = c.duration_s;
         o["sha256"] = sha;
         o["confidence"] = 0.95;
         printJson(o);
@@ -239,9 +214,7 @@ int runCharacterize(const QStringList& args) {
     printLine(line("ARW               ", fit.arw, arwUnit, "°/√h"));
     printLine(line("Bias instability  ", fit.biasInstability, kDegPerHour, "°/h"));
     printLine(line("Rate random walk  ", fit.rateRandomWalk, kDegPerHour, "°/h/√s"));
-    printLine(QStringLiteral("Recording         %1 s, SHA-256 %2")
-                  .arg(static_cast<double>(angle.size() - 1) * tau0, 0, 'f', 0)
-                  .arg(sha));
+    printLine(QStringLiteral("Recording         %1 s, SHA-256 %2").arg(c.duration_s, 0, 'f', 0).arg(sha));
     return 0;
 }
 

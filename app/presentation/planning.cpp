@@ -14,6 +14,14 @@ double expectedSigma(const Instrument& instrument, double latitude_rad, double d
     return cramerRaoSigma(instrument.arw_rad_sqrt_s, latitude_rad, instrument.tilt_rad, duration_s);
 }
 
+double figureInUse(const NoiseFigure& figure) { return figure.resolved ? figure.value : figure.high; }
+
+Instrument characterisedProfile(const Instrument& profile, const AllanFit* characterised) {
+    Instrument in = profile;
+    if (characterised && figureInUse(characterised->arw) > 0) in.arw_rad_sqrt_s = figureInUse(characterised->arw);
+    return in;
+}
+
 QStringList availableSerialPorts() { return devices::SerialLink::availablePorts(); }
 
 }  // namespace nf::op

@@ -11,7 +11,9 @@
 #include <QString>
 
 #include <memory>
+#include <optional>
 
+#include "app/settings/stored_characterisation.h"
 #include "core/params.h"
 #include "core/units.h"
 #include "devices/device_factory.h"
@@ -97,6 +99,12 @@ public:
     static nf::Instrument defaultInstrument();
     nf::Instrument instrument() const;
     [[nodiscard]] QString setInstrument(const nf::Instrument& instrument);
+
+    /// The stored gyro characterisation (app/settings/stored_characterisation.h); nullopt when
+    /// none was stored or the stored one is incomplete or invalid.
+    std::optional<StoredCharacterisation> characterisation() const;
+    [[nodiscard]] QString setCharacterisation(const StoredCharacterisation& characterisation);
+    void clearCharacterisation();
 
     /// The archive file; defaultArchivePath() unless the operator chose another.
     QString archivePath() const;

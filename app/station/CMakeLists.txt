@@ -1,10 +1,12 @@
 # nf_station: stations and runs: the Station (devices, session, archive recording), the
 # calibration run, the one recorder of a run into the archive (SessionRecorder,
 # sessionRecordOf), reprocessing of archived sessions, calibration loading, the simulator's
-# presets and the archive browser's detail loader.
+# presets, the archive browser's detail loader and the gyro characterisation (Allan deviation
+# of recordings, for the CLI and the GUI).
 add_library(nf_station STATIC
   calibration_loader.cpp calibration_loader.h
   calibration_run.cpp calibration_run.h
+  gyro_characterisation.cpp gyro_characterisation.h
   logging.cpp logging.h
   reprocess.cpp reprocess.h
   session_record.cpp session_record.h

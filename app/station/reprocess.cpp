@@ -76,7 +76,10 @@ QString setupOf(const archive::SessionRecord& session, const archive::ResultReco
     s.options.wholeTurns = opts.value(QLatin1String("whole_turns")).toBool(session.plan.wholeTurns);
     s.options.biasTerm = opts.value(QLatin1String("bias_term")).toBool(true);
     s.options.driftTerm = opts.value(QLatin1String("drift_term")).toBool(false);
-    s.options.fallbackArw_rad_sqrt_s = session.instrument.arw_rad_sqrt_s;
+    s.options.fallbackArw_rad_sqrt_s =
+        opts.contains(QLatin1String("fallback_arw_deg_sqrt_h"))
+            ? units::degPerSqrtHourToRadPerSqrtSec(opts.value(QLatin1String("fallback_arw_deg_sqrt_h")).toDouble())
+            : session.instrument.arw_rad_sqrt_s;
     if (result.compensated) {
         if (opts.value(QLatin1String("calibration_file")).isObject()) {
             Calibration cal;
@@ -109,11 +112,16 @@ QString reprocess(archive::Archive& archive, qint64 sessionId, const ReprocessOp
     o.wholeTurns = options.wholeTurns;
     o.biasTerm = options.biasTerm;
     o.driftTerm = options.driftTerm;
-    o.fallbackArw_rad_sqrt_s = session->instrument.arw_rad_sqrt_s;
+    o.fallbackArw_rad_sqrt_s = options.fallbackArw_rad_sqrt_s.value_or(session->instrument.arw_rad_sqrt_s);
+    if (!(o.fallbackArw_rad_sqrt_s >= 0) || !std::isfinite(o.fallbackArw_rad_sqrt_s))
+        return QStringLiteral("reprocess: the fallback ARW must be a non-negative number");
     QJsonObject opts{{QStringLiteral("whole_turns"), o.wholeTurns},
                      {QStringLiteral("bias_term"), o.biasTerm},
                      {QStringLiteral("drift_term"), o.driftTerm},
                      {QStringLiteral("latitude_deg"), units::radToDeg(site.latitude_rad)}};
+    if (options.fallbackArw_rad_sqrt_s)
+        opts[QStringLiteral("fallback_arw_deg_sqrt_h")] =
+            units::radPerSqrtSecToDegPerSqrtHour(o.fallbackArw_rad_sqrt_s);
     if (!options.compensation.empty()) {
         if (std::string e = options.compensation.validate(); !e.empty())
             return QStringLiteral("reprocess: the calibration is invalid: %1").arg(fromStd(e));

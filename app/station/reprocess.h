@@ -5,7 +5,8 @@
 //
 // A result's options_json records everything needed to reproduce it (docs/archive.md):
 // {"whole_turns", "bias_term", "drift_term", "latitude_deg", "calibration" (name),
-//  "calibration_file" (the calibration file's JSON object, when compensated)}. Keys a row
+//  "calibration_file" (the calibration file's JSON object, when compensated),
+//  "fallback_arw_deg_sqrt_h" (when the estimator's fallback ARW was not the session's own)}. Keys a row
 // lacks (a live result stores "{}") come from the session: its plan's whole-turns choice and,
 // when the result is compensated, the calibration recorded with the session.
 #pragma once
@@ -32,6 +33,9 @@ struct ReprocessOptions {
     HarmonicSeries compensation;         ///< encoder compensation with this series; empty: none
     QString calibrationName;             ///< names the series in the result's options
     QualityLimits quality;               ///< the quality gate: a result outside is refused
+    /// The estimator's fallback ARW (a stored gyro characterisation's); nullopt: the ARW of the
+    /// instrument recorded with the session.
+    std::optional<double> fallbackArw_rad_sqrt_s;
 };
 
 /// The calibration recorded with the session (its stored file text). "" with an empty
