@@ -14,9 +14,13 @@
 #include "app/settings/app_settings.h"
 #include "app/presentation/budget_inputs.h"
 #include "app/station/calibration_loader.h"
+#include "core/recording/binary_recording.h"
+#include "core/simulator.h"
+#include "core/units.h"
 #include "ui/archive_browser.h"
 #include "ui/calibration_dialog.h"
 #include "ui/calibration_wizard.h"
+#include "ui/characterise_dialog.h"
 #include "ui/error_budget_view.h"
 #include "ui/main_window.h"
 #include "ui/connection_dialog.h"
@@ -194,6 +198,39 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile) 
             &window);
         view.show();
         ok &= save(&view, directory, QStringLiteral("error-budget.png"));
+    }
+    {
+        // The gyro characterisation of an hour on the turning table: a 0.003 deg/sqrt(h) gyro
+        // with a rate random walk, so that the plot shows both slopes and its band.
+        SimulationConfig c;
+        c.site.latitude_rad = 30.0 * std::numbers::pi / 180.0;
+        c.duration_s = 3600.0;
+        c.gyro.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(0.003);
+        c.gyro.rate_random_walk_rad_s_sqrt_s = units::degPerHourToRadPerSec(2e-3);
+        c.seed = 31;
+        RecordingHeader h;
+        h.source = "simulator";
+        h.site = c.site;
+        h.instrument = c.instrument;
+        const QString recording = scratch.filePath(QStringLiteral("gyro-1h.nfr"));
+        if (std::string e = writeBinaryRecording(recording.toStdString(), h, simulate(c)); !e.empty()) {
+            std::fprintf(stderr, "northfinder-screenshots: %s\n", e.c_str());
+            ok = false;
+        } else {
+            ui::CharacteriseDialog dialog(windowSettings, &window);
+            dialog.resize(1000, 720);
+            dialog.show();
+            dialog.addFiles({recording});
+            bool finished = false;
+            QObject::connect(&dialog, &ui::CharacteriseDialog::finished, [&](bool) { finished = true; });
+            if (QString e = dialog.run(); e.isEmpty() && waitUntil([&] { return finished; }, 120000) && dialog.shown())
+                ok &= save(&dialog, directory, QStringLiteral("characterise-dialog.png"));
+            else {
+                std::fprintf(stderr, "northfinder-screenshots: the characterisation failed: %s\n",
+                             (e.isEmpty() ? dialog.errorText() : e).toUtf8().constData());
+                ok = false;
+            }
+        }
     }
     window.station().disconnectDevices();
     return ok ? 0 : 1;
