@@ -28,12 +28,15 @@ endif()
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+# PROJ (libproj-dev, proj-data): the map grids of geodesy/.
+find_package(PROJ 9.1 REQUIRED CONFIG)
 # Qt is found from the start; core/ never links it (the layering rule).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Sql Test LinguistTools)
 # AUTOMOC and AUTOUIC on every target, and GNUInstallDirs.
 qt_standard_project_setup()
 
 add_subdirectory(core)
+add_subdirectory(geodesy)
 add_subdirectory(devices)
 add_subdirectory(app)
 add_subdirectory(ui)

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The layering of docs/design.md §5, checked on the includes of every source file:
 #   core/     no Qt, nothing above it
+#   geodesy/  no Qt, nothing above it (it stands on core, beside it)
 #   devices/  no widgets, nothing of app/ or ui/
 #   app/      no widgets and nothing of ui/
 #   apps/, tools/  the programs' main()s: they may use every layer
-#   ui/       no serial port, no SQL, no device internals, no physics modules
+#   ui/       no serial port, no SQL, no device internals, no physics modules (nor geodesy/)
 # Prints every offending line and fails if there is one.
 set -u
 root=${1:?usage: check_layering.sh SOURCE_DIR}
@@ -21,11 +22,12 @@ check() {  # check DESCRIPTION PATTERN PATH... (files under PATHs whose include 
     fi
 }
 widgets='QWidget|QtWidgets|QMainWindow|QDialog|QApplication|QPushButton|QLabel|QMessageBox|QtCharts|QChart'
-check "core/ must not include Qt or upper layers" 'Q[A-Za-z]|Qt|devices/|app/|ui/' core
+check "core/ must not include Qt or upper layers" 'Q[A-Za-z]|Qt|geodesy/|devices/|app/|ui/' core
+check "geodesy/ must not include Qt or upper layers" 'Q[A-Za-z]|Qt|devices/|app/|ui/' geodesy
 check "devices/ must not include widgets or upper layers" "$widgets|app/|ui/" devices
 check "app/ must not include widgets or ui/" "$widgets|ui/" app
-check "no library includes the programs (apps/, tools/)" "apps/|tools/" core devices app ui
+check "no library includes the programs (apps/, tools/)" "apps/|tools/" core geodesy devices app ui
 check "ui/ must not do serial, SQL, device internals or physics" \
-      'QSerialPort|QSql|devices/link/|devices/client/|devices/protocol/|devices/sim/|core/simulator\.h|core/estimator\.h|core/analysis\.h|core/residuals\.h|core/epoch_builder\.h|core/find_pipeline\.h|core/recording/' ui
+      'QSerialPort|QSql|geodesy/|devices/link/|devices/client/|devices/protocol/|devices/sim/|core/simulator\.h|core/estimator\.h|core/analysis\.h|core/residuals\.h|core/epoch_builder\.h|core/find_pipeline\.h|core/recording/' ui
 [ $status -eq 0 ] && echo "layering: ok"
 exit $status
