@@ -216,7 +216,7 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
     // The later chunk starts with this one's last epoch: its first run continues this one's
     // last, unless a break came between them (then the join is a seam).
     const bool continues = mine && theirs && open && later.cleanStart;
-    const std::size_t seamOffset = seams.size() + (mine && theirs && !continues ? 1 : 0);
+    const std::size_t seamOffset = seams.size() + (mine && theirs && !continues && seams.size() < kMostSeams ? 1 : 0);
     // Boundary buffers: an edge buffer left short by the end of this chunk continues with
     // the first increments of the later one; a later buffer left short by the start of its
     // chunk continues backwards into this one's last increments.
@@ -224,12 +224,14 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
         const std::vector<RawIncrement> myTrail = trail();
         if (mine && theirs && !continues) {
             if (!seams.empty() && seams.back().afterRun < 0) seams.back().afterRun = run;
-            Seam joint;
-            joint.before = lastOf({}, myTrail, std::min(cap, static_cast<std::size_t>(run)));
-            joint.beforeRun = run;
-            joint.after = later.lead;
-            joint.afterRun = later.seams.empty() ? -1.0 : later.seams.front().beforeRun;
-            seams.push_back(std::move(joint));
+            if (seams.size() < kMostSeams) {
+                Seam joint;
+                joint.before = lastOf({}, myTrail, std::min(cap, static_cast<std::size_t>(run)));
+                joint.beforeRun = run;
+                joint.after = later.lead;
+                joint.afterRun = later.seams.empty() ? -1.0 : later.seams.front().beforeRun;
+                seams.push_back(std::move(joint));
+            }
         } else if (!mine || seams.empty()) {
             fillUpTo(lead, later.lead, cap);
         } else if (seams.back().afterRun < 0) {
@@ -299,8 +301,11 @@ std::size_t DirectionSums::retract(std::size_t n) {
         // total.angle keeps them: |d alpha| is not stored, and the guard is < 0.005 turn.
         run -= 1.0;
         // The buffer that holds the first increments of the run loses them too.
-        std::vector<RawIncrement>& first = seams.empty() ? lead : seams.back().after;
-        if (static_cast<double>(first.size()) > run) first.pop_back();
+        // (None does when the run began past the last seam that could be kept.)
+        if (seams.empty() || seams.back().afterRun < 0) {
+            std::vector<RawIncrement>& first = seams.empty() ? lead : seams.back().after;
+            if (static_cast<double>(first.size()) > run) first.pop_back();
+        }
         if (crossed && !leadCross.empty() && leadCross.size() < cap) leadCross.pop_back();
         ++done;
     }

@@ -265,7 +265,9 @@ TEST_P(InternalBoundaries, AreTaperedLikeTheEnds) {
         "used, %.0f excluded\n",
         restarts ? "two restarts" : "a stop", arcsec(rms), rms / bound, arcsec(bound), arcsec(sigmaRms), sigmaRms / rms,
         used, excluded);
-    if (!restarts) EXPECT_GT(excluded, 1000.0);  // the stop is left out: two boundaries
+    if (!restarts) {
+        EXPECT_GT(excluded, 1000.0);  // the stop is left out: two boundaries
+    }
     EXPECT_LE(rms, k.rmsLimit * bound);
     EXPECT_NEAR(sigmaRms / rms, 1.0, 0.20);
 }
