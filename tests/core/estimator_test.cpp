@@ -211,6 +211,33 @@ TEST(Estimator, SeamsAreTaperedTheSameInChunksAsInOnePass) {
     EXPECT_NEAR(merged.sigma_rad, batch.sigma_rad, 1e-6 * batch.sigma_rad);
 }
 
+TEST(Estimator, MoreBoundariesThanSeamsKeptStayValidAndChunkable) {
+    // A restart every 0.25 s: 380 boundaries, beyond the 256 seams a direction keeps tapered;
+    // the rest stay untapered. The estimate stays valid and honest, and chunks merge to the
+    // one-pass result.
+    SimulationConfig c = paperSession(200.0, 95);
+    c.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
+    std::vector<Epoch> epochs = test::simulateEpochs(c);
+    for (std::size_t i = 250; i < epochs.size(); i += 250) epochs[i].restart = true;
+    const FindResult batch = estimate(epochs, c.site, c.instrument, {});
+    ASSERT_TRUE(batch.valid) << batch.problem;
+    EXPECT_LT(std::abs(azimuthError(batch, c)), 5.0 * batch.sigma_rad);
+    std::vector<Estimator> chunks;
+    const std::size_t cut[3] = {0, epochs.size() / 2 + 3, epochs.size()};
+    for (int k = 0; k < 2; ++k) {
+        chunks.emplace_back(c.site, c.instrument, EstimatorOptions{});
+        chunks.back().setReferenceAngle(epochs.front().angle_rad);
+        chunks.back().setTimeOrigin(epochs.front().time_s);
+        const std::size_t from = k == 0 ? 0 : cut[k] - 1;
+        chunks.back().add(std::span<const Epoch>(epochs.data() + from, cut[k + 1] - from));
+    }
+    chunks[0].mergeLater(chunks[1]);
+    const FindResult merged = chunks[0].result();
+    ASSERT_TRUE(merged.valid) << merged.problem;
+    EXPECT_EQ(merged.samples, batch.samples);
+    EXPECT_NEAR(merged.azimuth_rad, batch.azimuth_rad, 1e-9 * batch.azimuth_rad);
+}
+
 std::vector<Epoch> dropAtRandom(const std::vector<Sample>& samples, double fraction, std::uint64_t seed,
                                 std::int64_t countsPerTurn, LinkGapStats* stats) {
     std::mt19937_64 rng(seed);
