@@ -150,16 +150,23 @@ TEST(AllanDeviation, SimulatedFlickerBiasFollowsItsAllanVariance) {
     }
 }
 
-TEST(AllanDeviation, FittedArwBiasInstabilityAndRateWalkHoldTheTruth) {
-    // Ten hours at 10 Hz on the turning table: ARW, a flicker bias instability and a rate
-    // random walk, each dominating its own stretch of averaging times (ARW below ~30 s, the
-    // floor to ~800 s, the walk beyond), plus the pulse quantisation.
+// Ten hours at 10 Hz on the turning table: ARW, a flicker bias instability and a rate random
+// walk, each dominating its own stretch of averaging times.
+SimulationConfig arwFlickerAndRateWalk() {
     SimulationConfig c = test::paperSession(75.0, 36000.0);
     c.instrument.sample_rate_hz = 10.0;
     c.gyro.arw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
     c.flicker.instability_rad_s = 0.05 * kDegToRad / 3600.0;
     c.flicker.shortest_s = 0.25;
     c.gyro.rate_random_walk_rad_s_sqrt_s = 2e-3 * kDegToRad / 3600.0;
+    return c;
+}
+
+TEST(AllanDeviation, FittedArwBiasInstabilityAndRateWalkHoldTheTruth) {
+    // Ten hours at 10 Hz on the turning table: ARW, a flicker bias instability and a rate
+    // random walk, each dominating its own stretch of averaging times (ARW below ~30 s, the
+    // floor to ~800 s, the walk beyond), plus the pulse quantisation.
+    SimulationConfig c = arwFlickerAndRateWalk();
     // One seed of the 40 (seeds 1-40) whose coverage docs/algorithm.md section 9 reports:
     // the 95 % intervals held the truth in 34 (ARW), 37 (BI) and 33 (RRW) of them.
     c.seed = 4;
@@ -186,6 +193,32 @@ TEST(AllanDeviation, FittedArwBiasInstabilityAndRateWalkHoldTheTruth) {
     check("RRW deg/h/sqrt(s)", fit.rateRandomWalk, c.gyro.rate_random_walk_rad_s_sqrt_s, kDegToRad / 3600.0);
     EXPECT_TRUE(fit.arw.resolved);
     EXPECT_TRUE(fit.biasInstability.resolved);
+}
+
+// How often the 95 % intervals hold the truth, over seeds 1-40 of the case above (about a
+// minute of CPU, so not run by default: --gtest_also_run_disabled_tests
+// --gtest_filter='*Coverage*'). docs/algorithm.md section 9 quotes its counts.
+TEST(AllanDeviation, DISABLED_CoverageOfTheFittedIntervals) {
+    int arw = 0, bi = 0, rrw = 0, biResolved = 0;
+    const int seeds = 40;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        SimulationConfig c = arwFlickerAndRateWalk();
+        c.seed = static_cast<std::uint64_t>(seed);
+        const GyroRecord rec = gyroRecord(test::simulateEpochs(c), c.site, c.instrument);
+        ASSERT_TRUE(rec.problem.empty()) << rec.problem;
+        const AllanFit fit = fitAllan(overlappingAllanDeviation(rec.angle, rec.tau0));
+        auto holds = [](const NoiseFigure& f, double truth) { return f.low <= truth && truth <= f.high ? 1 : 0; };
+        arw += holds(fit.arw, c.gyro.arw_rad_sqrt_s);
+        bi += holds(fit.biasInstability, c.flicker.instability_rad_s);
+        rrw += holds(fit.rateRandomWalk, c.gyro.rate_random_walk_rad_s_sqrt_s);
+        biResolved += fit.biasInstability.resolved ? 1 : 0;
+    }
+    std::printf("95 %% intervals holding the truth: ARW %d, BI %d, RRW %d of %d; BI resolved %d\n", arw, bi, rrw, seeds,
+                biResolved);
+    // Nominal 38 of 40; 30 would be intervals far too narrow to mean 95 %.
+    EXPECT_GE(arw, 30);
+    EXPECT_GE(bi, 30);
+    EXPECT_GE(rrw, 30);
 }
 
 }  // namespace
