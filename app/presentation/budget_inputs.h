@@ -27,6 +27,8 @@ ErrorBudgetInputs budgetInputsFor(const Site& site, const Instrument& profile, c
 /// ARW and rate random walk as they are, and its bias instability B (flicker) as the
 /// Gauss-Markov bias of sigma B and correlation time 1/|Omega|, which has the flicker floor's
 /// power density B^2/|Omega| at the table frequency (the only thing the budget's item uses).
+/// At another rate (the view's what-if slider) the match is approximate: at twice or half the
+/// rate that Gauss-Markov density is 20 % below the flicker one, its sigma item 10 %.
 GyroErrors gyroErrorsOf(const AllanFit& characterised, double tableRate_rad_s);
 
 /// The rms of the k = 1 sin and cos standard errors the file carries, rad; 0 when it has none.
