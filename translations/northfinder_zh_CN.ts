@@ -52,7 +52,7 @@
     </message>
     <message>
         <source>the recordings are too short for an Allan deviation (%1 s; at least about %2 s are needed)</source>
-        <translation>记录太短，无法计算 Allan 标准差（%1 s；至少约需 %2 s）</translation>
+        <translation>记录太短，无法计算阿伦标准差（%1 s；至少约需 %2 s）</translation>
     </message>
 </context>
 <context>
@@ -1504,7 +1504,7 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     </message>
     <message>
         <source>Allan deviation (°/h)</source>
-        <translation>Allan 标准差 (°/h)</translation>
+        <translation>阿伦标准差 (°/h)</translation>
     </message>
     <message>
         <source>95 % confidence</source>
@@ -1512,7 +1512,7 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     </message>
     <message>
         <source>Allan deviation</source>
-        <translation>Allan 标准差</translation>
+        <translation>阿伦标准差</translation>
     </message>
     <message>
         <source>ARW fit (slope −½)</source>
@@ -1532,7 +1532,7 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     </message>
     <message>
         <source>The gyro&apos;s Allan deviation (IEEE Std 952) from long recordings, static or on the turning table (the table and Earth-rate terms are removed). A CSV recording is read with the instrument profile at the default site. The fitted figures can be stored in the instrument profile: the planner, the error budget and the estimator&apos;s fallback then use them.</source>
-        <translation>由较长的记录（静止或在转台转动时；转台项和地球自转项先被去除）计算陀螺的 Allan 标准差（IEEE Std 952）。CSV 记录按仪器配置和默认站点读取。拟合的指标可保存到仪器配置中，之后规划、误差预算和估计器的后备值都将使用它们。</translation>
+        <translation>由较长的记录（静止或在转台转动时；转台项和地球自转项先被去除）计算陀螺的阿伦标准差（IEEE Std 952）。CSV 记录按仪器配置和默认站点读取。拟合的指标可保存到仪器配置中，之后规划、误差预算和估计器的后备值都将使用它们。</translation>
     </message>
     <message>
         <source>Add recordings…</source>
@@ -2270,7 +2270,7 @@ Its data are kept in the archive.</source>
     </message>
     <message>
         <source>Allan deviation of the gyro from long recordings; store its noise figures in the instrument profile</source>
-        <translation>由较长的记录计算陀螺的 Allan 标准差；将其噪声指标保存到仪器配置</translation>
+        <translation>由较长的记录计算陀螺的阿伦标准差；将其噪声指标保存到仪器配置</translation>
     </message>
     <message>
         <source>Gyro figures: the characterisation of %1; turntable figures beyond the calibration count as zero.</source>
