@@ -299,6 +299,7 @@ double toRad(double v, AngleUnit unit) {
     case AngleUnit::Degrees:
     case AngleUnit::Dms: return degToRad(v);
     case AngleUnit::Mil: return milToRad(v);
+    case AngleUnit::Mil6000: return mil6000ToRad(v);
     case AngleUnit::Gon: return gonToRad(v);
     case AngleUnit::Arcsec: return arcsecToRad(v);
     case AngleUnit::Radians: return v;
@@ -311,6 +312,7 @@ double fromRad(double rad, AngleUnit unit) {
     case AngleUnit::Degrees:
     case AngleUnit::Dms: return radToDeg(rad);
     case AngleUnit::Mil: return radToMil(rad);
+    case AngleUnit::Mil6000: return radToMil6000(rad);
     case AngleUnit::Gon: return radToGon(rad);
     case AngleUnit::Arcsec: return radToArcsec(rad);
     case AngleUnit::Radians: return rad;
@@ -417,6 +419,7 @@ std::string_view suffixFor(AngleUnit unit) {
     case AngleUnit::Degrees:
     case AngleUnit::Dms: return kDegreeSign;
     case AngleUnit::Mil: return " mil";
+    case AngleUnit::Mil6000: return " mil6000";
     case AngleUnit::Gon: return " gon";
     case AngleUnit::Arcsec: return "\"";
     case AngleUnit::Radians: return " rad";
@@ -431,16 +434,21 @@ std::optional<AngleUnit> parseAngleUnit(std::string_view text) {
         std::string_view name;
         AngleUnit unit;
     };
-    static constexpr std::array<Alias, 25> kAliases = {{
-        {"deg", AngleUnit::Degrees},     {"degs", AngleUnit::Degrees},      {"degree", AngleUnit::Degrees},
-        {"degrees", AngleUnit::Degrees}, {kDegreeSign, AngleUnit::Degrees}, {"dms", AngleUnit::Dms},
-        {"mil", AngleUnit::Mil},         {"mils", AngleUnit::Mil},          {"gon", AngleUnit::Gon},
-        {"gons", AngleUnit::Gon},        {"grad", AngleUnit::Gon},          {"grads", AngleUnit::Gon},
-        {"gradian", AngleUnit::Gon},     {"gradians", AngleUnit::Gon},      {"arcsec", AngleUnit::Arcsec},
-        {"arcsecs", AngleUnit::Arcsec},  {"arcsecond", AngleUnit::Arcsec},  {"arcseconds", AngleUnit::Arcsec},
-        {"as", AngleUnit::Arcsec},       {"\"", AngleUnit::Arcsec},         {kDoublePrime, AngleUnit::Arcsec},
-        {"rad", AngleUnit::Radians},     {"rads", AngleUnit::Radians},      {"radian", AngleUnit::Radians},
-        {"radians", AngleUnit::Radians},
+    static constexpr std::array<Alias, 28> kAliases = {{
+        {"deg", AngleUnit::Degrees},       {"degs", AngleUnit::Degrees},
+        {"degree", AngleUnit::Degrees},    {"degrees", AngleUnit::Degrees},
+        {kDegreeSign, AngleUnit::Degrees}, {"dms", AngleUnit::Dms},
+        {"mil", AngleUnit::Mil},           {"mils", AngleUnit::Mil},
+        {"gon", AngleUnit::Gon},           {"gons", AngleUnit::Gon},
+        {"grad", AngleUnit::Gon},          {"grads", AngleUnit::Gon},
+        {"gradian", AngleUnit::Gon},       {"gradians", AngleUnit::Gon},
+        {"arcsec", AngleUnit::Arcsec},     {"arcsecs", AngleUnit::Arcsec},
+        {"arcsecond", AngleUnit::Arcsec},  {"arcseconds", AngleUnit::Arcsec},
+        {"as", AngleUnit::Arcsec},         {"\"", AngleUnit::Arcsec},
+        {kDoublePrime, AngleUnit::Arcsec}, {"rad", AngleUnit::Radians},
+        {"rads", AngleUnit::Radians},      {"radian", AngleUnit::Radians},
+        {"radians", AngleUnit::Radians},   {"mil6000", AngleUnit::Mil6000},
+        {"mils6000", AngleUnit::Mil6000},  {"mil (6000)", AngleUnit::Mil6000},
     }};
     std::string key = lowerAscii(trim(text));
     for (const Alias& a : kAliases)
@@ -453,6 +461,7 @@ std::string_view angleUnitName(AngleUnit unit) {
     case AngleUnit::Degrees: return "deg";
     case AngleUnit::Dms: return "dms";
     case AngleUnit::Mil: return "mil";
+    case AngleUnit::Mil6000: return "mil6000";
     case AngleUnit::Gon: return "gon";
     case AngleUnit::Arcsec: return "arcsec";
     case AngleUnit::Radians: return "rad";
@@ -478,11 +487,17 @@ std::string formatAngle(double rad, AngleUnit unit, int decimals) {
     return (v < 0.0 && !dms.zero) ? "-" + dms.text : dms.text;
 }
 
-std::string formatLatitude(double rad, int secondDecimals) {
+namespace {
+std::string withHemisphere(double rad, int secondDecimals, char positive, char negative) {
     double deg = radToDeg(rad);
     if (!std::isfinite(deg)) return nonFinite(deg);
     DmsText dms = dmsMagnitude(std::fabs(deg), clampDecimals(secondDecimals));
-    return dms.text + ((deg < 0.0 && !dms.zero) ? "S" : "N");
+    return dms.text + ((deg < 0.0 && !dms.zero) ? negative : positive);
 }
+}  // namespace
+
+std::string formatLatitude(double rad, int secondDecimals) { return withHemisphere(rad, secondDecimals, 'N', 'S'); }
+
+std::string formatLongitude(double rad, int secondDecimals) { return withHemisphere(rad, secondDecimals, 'E', 'W'); }
 
 }  // namespace nf::units

@@ -1,5 +1,6 @@
 // Unit conversions, parsing and formatting: the only place where degrees, arcseconds,
-// DMS, NATO mils (6400 per turn), gons (400 per turn), deg/h and deg/sqrt(h) exist.
+// DMS, NATO mils (6400 per turn), mils of the 6000 circle, gons (400 per turn), deg/h and
+// deg/sqrt(h) exist.
 // Everything returned to core is SI (rad, rad/s, rad/sqrt(s)).
 #pragma once
 
@@ -18,6 +19,9 @@ constexpr double arcsecToRad(double as) { return as * kArcsecToRad; }
 constexpr double radToArcsec(double rad) { return rad * kRadToArcsec; }
 constexpr double milToRad(double mil) { return mil * kTwoPi / 6400.0; }
 constexpr double radToMil(double rad) { return rad * 6400.0 / kTwoPi; }
+/// The 6000-mil circle (Chinese and former Warsaw Pact artillery and survey), beside NATO's 6400.
+constexpr double mil6000ToRad(double mil) { return mil * kTwoPi / 6000.0; }
+constexpr double radToMil6000(double rad) { return rad * 6000.0 / kTwoPi; }
 constexpr double gonToRad(double gon) { return gon * kTwoPi / 400.0; }
 constexpr double radToGon(double rad) { return rad * 400.0 / kTwoPi; }
 /// deg/h <-> rad/s (gyro bias, Earth rate)
@@ -37,9 +41,10 @@ double wrapTwoPi(double rad);
 double wrapPi(double rad);
 
 // ---- angle units at the edges ---------------------------------------------------------
-enum class AngleUnit { Degrees, Dms, Mil, Gon, Arcsec, Radians };
+/// Mil is NATO's (6400 per turn), Mil6000 the 6000-per-turn circle. New units go at the end.
+enum class AngleUnit { Degrees, Dms, Mil, Gon, Arcsec, Radians, Mil6000 };
 
-/// Parse "deg", "dms", "mil", "gon", "arcsec", "rad" (case-insensitive).
+/// Parse "deg", "dms", "mil", "mil6000", "gon", "arcsec", "rad" (case-insensitive).
 std::optional<AngleUnit> parseAngleUnit(std::string_view text);
 std::string_view angleUnitName(AngleUnit unit);
 
@@ -67,10 +72,12 @@ ParseResult parseAngle(std::string_view text, AngleUnit unit);
 
 /// Format an angle. Degrees: "226.540000°" (decimals digits); Dms: "226°32'24.00\""
 /// (decimals digits on the seconds, carried correctly so that 59.999" never prints as 60");
-/// Mil: "4027.4 mil"; Gon: "251.7111 gon"; Arcsec: "12.3\""; Radians: "3.954 rad".
+/// Mil: "4027.4 mil"; Mil6000: "3775.7 mil6000"; Gon: "251.7111 gon"; Arcsec: "12.3\""; Radians: "3.954 rad".
 std::string formatAngle(double rad, AngleUnit unit, int decimals);
 
 /// Format a latitude as DMS with hemisphere: 30°15'00.0"N.
 std::string formatLatitude(double rad, int secondDecimals = 1);
+/// Format a longitude as DMS with hemisphere: 114°42'00.0"E.
+std::string formatLongitude(double rad, int secondDecimals = 1);
 
 }  // namespace nf::units

@@ -1712,6 +1712,10 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
         <source>gon</source>
         <translation>gon</translation>
     </message>
+    <message>
+        <source>mil (6000)</source>
+        <translation>mil（6000）</translation>
+    </message>
 </context>
 <context>
     <name>nf::ui::MainWindow</name>
@@ -2517,6 +2521,10 @@ Uncompensated: %3 ± %4</source>
     <message>
         <source>Radians</source>
         <translation>弧度</translation>
+    </message>
+    <message>
+        <source>Mils (6000 per turn)</source>
+        <translation>密位（每圈 6000）</translation>
     </message>
 </context>
 </TS>

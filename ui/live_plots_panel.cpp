@@ -132,6 +132,7 @@ void LivePlotsPanel::retranslate() {
 double LivePlotsPanel::convergenceScale() const {
     switch (unit_) {
     case units::AngleUnit::Mil: return units::radToMil(1.0);
+    case units::AngleUnit::Mil6000: return units::radToMil6000(1.0);
     case units::AngleUnit::Gon: return units::radToGon(1.0);
     default: return kRadToDeg;
     }
@@ -140,6 +141,7 @@ double LivePlotsPanel::convergenceScale() const {
 QString LivePlotsPanel::convergenceUnitText() const {
     switch (unit_) {
     case units::AngleUnit::Mil: return tr("mil");
+    case units::AngleUnit::Mil6000: return tr("mil (6000)");
     case units::AngleUnit::Gon: return tr("gon");
     default: return tr("°");
     }

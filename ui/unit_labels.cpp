@@ -10,6 +10,7 @@ QString angleUnitLabel(units::AngleUnit unit) {
     case units::AngleUnit::Degrees: return QCoreApplication::translate("nf::ui::UnitLabels", "Degrees (°)");
     case units::AngleUnit::Dms: return QCoreApplication::translate("nf::ui::UnitLabels", "Degrees, minutes, seconds");
     case units::AngleUnit::Mil: return QCoreApplication::translate("nf::ui::UnitLabels", "Mils (6400 per turn)");
+    case units::AngleUnit::Mil6000: return QCoreApplication::translate("nf::ui::UnitLabels", "Mils (6000 per turn)");
     case units::AngleUnit::Gon: return QCoreApplication::translate("nf::ui::UnitLabels", "Gons (400 per turn)");
     case units::AngleUnit::Arcsec: return QCoreApplication::translate("nf::ui::UnitLabels", "Arcseconds");
     case units::AngleUnit::Radians: return QCoreApplication::translate("nf::ui::UnitLabels", "Radians");
@@ -18,7 +19,9 @@ QString angleUnitLabel(units::AngleUnit unit) {
 }
 
 QList<units::AngleUnit> azimuthUnits() {
-    return {units::AngleUnit::Degrees, units::AngleUnit::Dms, units::AngleUnit::Mil, units::AngleUnit::Gon};
+    // The 6000 circle last: Ctrl+1..4 keep the units they always had.
+    return {units::AngleUnit::Degrees, units::AngleUnit::Dms, units::AngleUnit::Mil, units::AngleUnit::Gon,
+            units::AngleUnit::Mil6000};
 }
 
 }  // namespace nf::ui

@@ -8,7 +8,7 @@
 namespace nf::ui {
 
 QString angleUnitLabel(units::AngleUnit unit);
-/// The units an operator picks from for azimuths: degrees, DMS, mils, gons.
+/// The units an operator picks from for azimuths: degrees, DMS, mils (6400), gons, mils (6000).
 QList<units::AngleUnit> azimuthUnits();
 
 }  // namespace nf::ui

@@ -7,6 +7,7 @@ using units::AngleUnit;
 AngleUnit smallAngleUnit(AngleUnit unit) {
     switch (unit) {
     case AngleUnit::Mil:
+    case AngleUnit::Mil6000:
     case AngleUnit::Gon:
     case AngleUnit::Radians: return unit;
     case AngleUnit::Degrees:
@@ -21,6 +22,7 @@ double inUnit(double rad, AngleUnit unit) {
     case AngleUnit::Degrees:
     case AngleUnit::Dms: return units::radToDeg(rad);
     case AngleUnit::Mil: return units::radToMil(rad);
+    case AngleUnit::Mil6000: return units::radToMil6000(rad);
     case AngleUnit::Gon: return units::radToGon(rad);
     case AngleUnit::Arcsec: return units::radToArcsec(rad);
     case AngleUnit::Radians: break;
@@ -33,6 +35,7 @@ QString unitSymbol(AngleUnit unit) {
     case AngleUnit::Degrees:
     case AngleUnit::Dms: return QStringLiteral("°");
     case AngleUnit::Mil: return QStringLiteral("mil");
+    case AngleUnit::Mil6000: return QStringLiteral("mil6000");
     case AngleUnit::Gon: return QStringLiteral("gon");
     case AngleUnit::Arcsec: return QStringLiteral("\"");  // as core/units.h writes it
     case AngleUnit::Radians: break;
@@ -47,6 +50,7 @@ int azimuthDecimals(AngleUnit unit) {
     case AngleUnit::Degrees: return 5;  // 0.036"
     case AngleUnit::Dms: return 2;      // on the seconds
     case AngleUnit::Mil: return 3;      // 0.2"
+    case AngleUnit::Mil6000: return 3;  // 0.2"
     case AngleUnit::Gon: return 5;      // 0.03"
     case AngleUnit::Arcsec: return 2;
     case AngleUnit::Radians: break;
@@ -56,7 +60,8 @@ int azimuthDecimals(AngleUnit unit) {
 
 int smallDecimals(AngleUnit unit) {
     switch (unit) {
-    case AngleUnit::Mil: return 3;
+    case AngleUnit::Mil:
+    case AngleUnit::Mil6000: return 3;
     case AngleUnit::Gon: return 5;
     case AngleUnit::Radians: return 7;
     default: break;

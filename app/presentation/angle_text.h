@@ -12,9 +12,9 @@ namespace nf::op {
 
 /// The unit small angles are written in for a chosen azimuth unit.
 units::AngleUnit smallAngleUnit(units::AngleUnit unit);
-/// rad -> the unit's number (degrees, mil, gon, arcsec, rad; Dms as decimal degrees).
+/// rad -> the unit's number (degrees, mil, mil6000, gon, arcsec, rad; Dms as decimal degrees).
 double inUnit(double rad, units::AngleUnit unit);
-/// The unit's symbol or name ("°", "mil", "gon", "\"", "rad").
+/// The unit's symbol or name ("°", "mil", "mil6000", "gon", "\"", "rad").
 QString unitSymbol(units::AngleUnit unit);
 /// An azimuth with a resolution of about 0.01-0.04″ (e.g. "226.54000°", "226°32'24.00\"").
 QString azimuthText(double rad, units::AngleUnit unit);

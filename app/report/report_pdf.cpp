@@ -114,10 +114,11 @@ QString resultRows(const archive::ResultRecord& r) {
     h += row(Pdf::tr("Azimuth"),
              QStringLiteral("<b>%1 ± %2</b>")
                  .arg(angle(r.azimuth_rad, AngleUnit::Degrees, 5), angle(r.sigma_rad, AngleUnit::Arcsec, 1)));
-    h += row(QString(), QStringLiteral("%1 &nbsp; %2 mil &nbsp; %3 gon")
+    h += row(QString(), QStringLiteral("%1 &nbsp; %2 mil &nbsp; %3 gon &nbsp; %4")
                             .arg(angle(r.azimuth_rad, AngleUnit::Dms, 1))
                             .arg(units::radToMil(r.azimuth_rad), 0, 'f', 2)
-                            .arg(units::radToGon(r.azimuth_rad), 0, 'f', 4));
+                            .arg(units::radToGon(r.azimuth_rad), 0, 'f', 4)
+                            .arg(angle(r.azimuth_rad, AngleUnit::Mil6000, 2)));
     h += row(Pdf::tr("Compensated"), r.compensated ? Pdf::tr("yes") : Pdf::tr("no"));
     if (r.uncompensatedAzimuth_rad)
         h += row(Pdf::tr("Uncompensated"),

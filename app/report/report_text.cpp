@@ -49,6 +49,7 @@ QJsonObject resultObject(const archive::ResultRecord& r) {
     o["azimuth_deg"] = units::radToDeg(r.azimuth_rad);
     o["azimuth_dms"] = QString::fromStdString(units::formatAngle(r.azimuth_rad, units::AngleUnit::Dms, 2));
     o["azimuth_mil"] = units::radToMil(r.azimuth_rad);
+    o["azimuth_mil6000"] = units::radToMil6000(r.azimuth_rad);
     o["sigma_arcsec"] = units::radToArcsec(r.sigma_rad);
     o["earth_rate_ratio"] = r.earthRateRatio;
     o["residual_rms_arcsec"] = units::radToArcsec(r.residualRms_rad);

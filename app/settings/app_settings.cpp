@@ -102,7 +102,8 @@ qint64 integer(const QSettings& s, const char* key, qint64 fallback, qint64 lo, 
 }
 
 bool displayUnit(AngleUnit u) {
-    return u == AngleUnit::Degrees || u == AngleUnit::Dms || u == AngleUnit::Mil || u == AngleUnit::Gon;
+    return u == AngleUnit::Degrees || u == AngleUnit::Dms || u == AngleUnit::Mil || u == AngleUnit::Mil6000 ||
+           u == AngleUnit::Gon;
 }
 
 bool knownLanguage(const QString& l) {

@@ -74,7 +74,7 @@ public:
     static constexpr const char* kOrganization = "NorthFinder";
     static constexpr const char* kApplication = "northfinder";
 
-    /// The display units offered to the operator: deg, DMS, mil, gon.
+    /// The display units offered to the operator: deg, DMS, mil (6400), mil6000, gon.
     nf::units::AngleUnit angleUnit() const;
     [[nodiscard]] QString setAngleUnit(nf::units::AngleUnit unit);
 

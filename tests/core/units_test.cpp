@@ -16,8 +16,8 @@ using namespace nf::units;
 
 constexpr double kDeg = kPi / 180.0;
 
-const std::vector<AngleUnit> kAllUnits = {AngleUnit::Degrees, AngleUnit::Dms,    AngleUnit::Mil,
-                                          AngleUnit::Gon,     AngleUnit::Arcsec, AngleUnit::Radians};
+const std::vector<AngleUnit> kAllUnits = {AngleUnit::Degrees, AngleUnit::Dms,     AngleUnit::Mil,    AngleUnit::Gon,
+                                          AngleUnit::Arcsec,  AngleUnit::Radians, AngleUnit::Mil6000};
 
 // ---- conversions -----------------------------------------------------------------------
 
@@ -34,6 +34,18 @@ TEST(UnitsConversion, NatoMilIs6400PerTurn) {
     EXPECT_DOUBLE_EQ(milToRad(6400.0), kTwoPi);
     EXPECT_DOUBLE_EQ(radToMil(kPi), 3200.0);
     EXPECT_DOUBLE_EQ(radToMil(milToRad(1234.5)), 1234.5);
+}
+
+// The 6000 circle: 1000 mil6000 = 60°, so 1 mil6000 = 0.06° = 216".
+TEST(UnitsConversion, Mil6000Is6000PerTurn) {
+    EXPECT_DOUBLE_EQ(mil6000ToRad(6000.0), kTwoPi);
+    EXPECT_DOUBLE_EQ(mil6000ToRad(1500.0), kPi / 2);
+    EXPECT_DOUBLE_EQ(radToDeg(mil6000ToRad(1000.0)), 60.0);
+    EXPECT_NEAR(radToArcsec(mil6000ToRad(1.0)), 216.0, 1e-9);
+    EXPECT_DOUBLE_EQ(radToMil6000(kPi), 3000.0);
+    EXPECT_DOUBLE_EQ(radToMil6000(mil6000ToRad(1234.5)), 1234.5);
+    // Not NATO's mil: the same angle is 16/15 as many NATO mils.
+    EXPECT_DOUBLE_EQ(radToMil(mil6000ToRad(1500.0)), 1600.0);
 }
 
 TEST(UnitsConversion, GonIs400PerTurn) {
@@ -130,12 +142,13 @@ TEST(UnitsNames, AliasesAndCase) {
         AngleUnit unit;
     };
     const Case cases[] = {
-        {"deg", AngleUnit::Degrees},    {"DEG", AngleUnit::Degrees},      {"Degrees", AngleUnit::Degrees},
-        {"degree", AngleUnit::Degrees}, {"\xC2\xB0", AngleUnit::Degrees}, {"DMS", AngleUnit::Dms},
-        {"mil", AngleUnit::Mil},        {"Mils", AngleUnit::Mil},         {"gon", AngleUnit::Gon},
-        {"GRAD", AngleUnit::Gon},       {"gradians", AngleUnit::Gon},     {"arcsec", AngleUnit::Arcsec},
-        {"AS", AngleUnit::Arcsec},      {"\"", AngleUnit::Arcsec},        {"ArcSeconds", AngleUnit::Arcsec},
-        {"rad", AngleUnit::Radians},    {"Radians", AngleUnit::Radians},  {"  rad ", AngleUnit::Radians},
+        {"deg", AngleUnit::Degrees},     {"DEG", AngleUnit::Degrees},      {"Degrees", AngleUnit::Degrees},
+        {"degree", AngleUnit::Degrees},  {"\xC2\xB0", AngleUnit::Degrees}, {"DMS", AngleUnit::Dms},
+        {"mil", AngleUnit::Mil},         {"Mils", AngleUnit::Mil},         {"gon", AngleUnit::Gon},
+        {"GRAD", AngleUnit::Gon},        {"gradians", AngleUnit::Gon},     {"arcsec", AngleUnit::Arcsec},
+        {"AS", AngleUnit::Arcsec},       {"\"", AngleUnit::Arcsec},        {"ArcSeconds", AngleUnit::Arcsec},
+        {"rad", AngleUnit::Radians},     {"Radians", AngleUnit::Radians},  {"  rad ", AngleUnit::Radians},
+        {"mil6000", AngleUnit::Mil6000}, {"MILS6000", AngleUnit::Mil6000}, {"mil (6000)", AngleUnit::Mil6000},
     };
     for (const Case& c : cases) {
         auto parsed = parseAngleUnit(c.text);
@@ -347,6 +360,9 @@ TEST(UnitsParse, InOtherUnits) {
     ok("1600 mil", AngleUnit::Mil, kPi / 2);
     ok("-3200mils", AngleUnit::Mil, -kPi);
     ok("100 gon", AngleUnit::Gon, kPi / 2);
+    ok("1500", AngleUnit::Mil6000, kPi / 2);
+    ok("1500 mil6000", AngleUnit::Mil6000, kPi / 2);
+    ok("-3000 mil (6000)", AngleUnit::Mil6000, -kPi);
     ok("50 grad", AngleUnit::Gon, kPi / 4);
     ok("3600\"", AngleUnit::Arcsec, kDeg);
     ok("1.5e3 as", AngleUnit::Arcsec, arcsecToRad(1500.0));
@@ -374,6 +390,9 @@ TEST(UnitsParse, InOtherUnits) {
     bad("1,5", AngleUnit::Gon, "decimal point");
     bad("mil", AngleUnit::Mil, "expected a number");
     bad("12 N", AngleUnit::Mil, "unexpected text");
+    // The two mil circles differ by 6.7 %: a value in one is never taken for the other.
+    bad("1500 mil", AngleUnit::Mil6000, "expected a value in mil6000, not mil");
+    bad("1600 mil6000", AngleUnit::Mil, "expected a value in mil, not mil6000");
 }
 
 // ---- formatting ---------------------------------------------------------------------------
@@ -386,6 +405,7 @@ TEST(UnitsFormat, HeaderExamples) {
               "32'24.00\"");
     EXPECT_EQ(formatAngle(phi, AngleUnit::Mil, 1), "4027.4 mil");
     EXPECT_EQ(formatAngle(phi, AngleUnit::Gon, 4), "251.7111 gon");
+    EXPECT_EQ(formatAngle(phi, AngleUnit::Mil6000, 1), "3775.7 mil6000");  // 226.54 / 360 * 6000
     EXPECT_EQ(formatAngle(arcsecToRad(12.3), AngleUnit::Arcsec, 1), "12.3\"");
     EXPECT_EQ(formatAngle(3.954, AngleUnit::Radians, 3), "3.954 rad");
     EXPECT_EQ(formatLatitude(30.25 * kDeg),
@@ -451,6 +471,15 @@ TEST(UnitsFormat, NegativeAnglesAndNegativeZero) {
     EXPECT_EQ(formatLatitude(-30.25 * kDeg, 1),
               "30\xC2\xB0"
               "15'00.0\"S");
+    EXPECT_EQ(formatLongitude(-120.5 * kDeg, 1),
+              "120\xC2\xB0"
+              "30'00.0\"W");
+    EXPECT_EQ(formatLongitude(114.7 * kDeg, 1),
+              "114\xC2\xB0"
+              "42'00.0\"E");
+    EXPECT_EQ(formatLongitude(-1e-12, 1),
+              "0\xC2\xB0"
+              "00'00.0\"E");
 }
 
 TEST(UnitsFormat, DecimalsClampedAndNonFinite) {
@@ -480,6 +509,7 @@ double tolerance(AngleUnit unit, int decimals, double rad) {
     double unitRad = unit == AngleUnit::Dms       ? arcsecToRad(1.0)
                      : unit == AngleUnit::Degrees ? kDeg
                      : unit == AngleUnit::Mil     ? milToRad(1.0)
+                     : unit == AngleUnit::Mil6000 ? mil6000ToRad(1.0)
                      : unit == AngleUnit::Gon     ? gonToRad(1.0)
                      : unit == AngleUnit::Arcsec  ? arcsecToRad(1.0)
                                                   : 1.0;
@@ -503,7 +533,7 @@ TEST(UnitsRoundTrip, FormatThenParseEveryUnit) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 6 * 3000);
+    EXPECT_EQ(checked, static_cast<int>(kAllUnits.size()) * 3000);
 }
 
 TEST(UnitsRoundTrip, FormatIsStableUnderReparse) {

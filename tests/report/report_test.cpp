@@ -64,6 +64,7 @@ TEST(Report, JsonOfOneSessionParsesBack) {
     EXPECT_EQ(o["operator"].toString(), "张三");
     const QJsonObject r = o["results"].toArray()[0].toObject();
     EXPECT_NEAR(r["azimuth_deg"].toDouble(), 226.537, 1e-9);
+    EXPECT_NEAR(r["azimuth_mil6000"].toDouble(), 226.537 / 360.0 * 6000.0, 1e-9);  // the 6000-mil circle
     EXPECT_NEAR(r["sigma_arcsec"].toDouble(), 19.0, 1e-9);
     EXPECT_NEAR(r["uncompensated_azimuth_deg"].toDouble(), 227.037, 1e-9);
 }
@@ -131,7 +132,7 @@ QString pdfText(const QString& pdf) {
 }
 
 // The text layer holds what the page shows: a copy-paste or a search of the PDF finds the
-// latitude, the DMS / mil / gon line and the instrument line with their digits.
+// latitude, the DMS / mil / gon / mil6000 line and the instrument line with their digits.
 TEST(Report, PdfTextLayerHoldsTheLatitudeTheUnitsLineAndTheInstrument) {
     guiApp();
     QTemporaryDir dir;
@@ -147,7 +148,8 @@ TEST(Report, PdfTextLayerHoldsTheLatitudeTheUnitsLineAndTheInstrument) {
     const QString dms =
         QString::fromStdString(units::formatAngle(s.results.last().azimuth_rad, units::AngleUnit::Dms, 1));
     for (const QString& expected : {latitude, dms, QStringLiteral("4027.32 mil"), QStringLiteral("251.7078 gon"),
-                                    QStringLiteral("0.4660"), QStringLiteral("1000 Hz"), QStringLiteral("65536")})
+                                    QStringLiteral("3775.62 mil6000"), QStringLiteral("0.4660"),
+                                    QStringLiteral("1000 Hz"), QStringLiteral("65536")})
         EXPECT_TRUE(body.contains(expected)) << "missing \"" << expected.toStdString() << "\" in:\n"
                                              << body.toStdString();
 }

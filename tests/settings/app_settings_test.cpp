@@ -239,6 +239,19 @@ TEST_F(AppSettingsTest, DefaultConstructorUsesTheApplicationsOwnStore) {
 
 // A file of an earlier version kept the unit under [%General] (QSettings' spelling of a group
 // "general"): it is still read, and writing moves it to [display] without a second section.
+// The 6000-mil circle is a display unit beside NATO's 6400, stored by its own name.
+TEST_F(AppSettingsTest, SixThousandMilCircleIsADisplayUnit) {
+    {
+        AppSettings s(ini_);
+        EXPECT_EQ(s.setAngleUnit(AngleUnit::Mil6000), QString());
+        s.sync();
+    }
+    EXPECT_EQ(AppSettings(ini_).angleUnit(), AngleUnit::Mil6000);
+    QFile f(ini_);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(QString::fromUtf8(f.readAll()).contains(QStringLiteral("angle_unit=mil6000")));
+}
+
 TEST_F(AppSettingsTest, UnitOfAnEarlierVersionIsReadAndMovedOutOfGeneral) {
     {
         QFile f(ini_);
