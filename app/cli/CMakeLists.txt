@@ -1,5 +1,5 @@
 # nf_cli: the commands of northfinder-cli (simulate, find, analyze, emulate, monitor, archive,
-# calibrate, characterize); apps/northfinder-cli holds its main().
+# calibrate, characterize, convergence); apps/northfinder-cli holds its main().
 add_library(nf_cli STATIC
   archive_store.cpp archive_store.h
   cli_common.cpp cli_common.h
@@ -7,6 +7,7 @@ add_library(nf_cli STATIC
   cmd_archive.cpp
   cmd_calibrate.cpp
   cmd_characterize.cpp
+  cmd_convergence.cpp
   cmd_emulate.cpp
   cmd_find.cpp
   cmd_find_live.cpp
@@ -16,5 +17,5 @@ add_library(nf_cli STATIC
   live_loop.cpp live_loop.h
 )
 target_include_directories(nf_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_cli PUBLIC nf_station nf_settings nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)
+target_link_libraries(nf_cli PUBLIC nf_geodesy nf_station nf_settings nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)
 target_compile_definitions(nf_cli PRIVATE NF_VERSION="${PROJECT_VERSION}")

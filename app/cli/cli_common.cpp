@@ -95,6 +95,10 @@ double readLatitude(const QCommandLineParser& p, const QString& name) {
     return readAngleWith(p, name, units::parseLatitude);
 }
 
+double readLongitude(const QCommandLineParser& p, const QString& name) {
+    return readAngleWith(p, name, units::parseLongitude);
+}
+
 void addSiteOptions(QCommandLineParser& p) {
     p.addOption(opt("latitude", "Site latitude (decimal degrees or DMS, N/S allowed; E/W refused).", "deg"));
     p.addOption(opt("site", "Site name.", "name"));
@@ -383,6 +387,7 @@ QJsonObject estimateJson(const FindResult& r) {
     o["azimuth_deg"] = units::radToDeg(r.azimuth_rad);
     o["azimuth_dms"] = QString::fromStdString(units::formatAngle(r.azimuth_rad, AngleUnit::Dms, 2));
     o["azimuth_mil"] = units::radToMil(r.azimuth_rad);
+    o["azimuth_mil6000"] = units::radToMil6000(r.azimuth_rad);
     o["azimuth_gon"] = units::radToGon(r.azimuth_rad);
     o["sigma_deg"] = units::radToDeg(r.sigma_rad);
     o["sigma_arcsec"] = units::radToArcsec(r.sigma_rad);

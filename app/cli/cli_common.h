@@ -75,6 +75,8 @@ double readNumber(const QCommandLineParser& p, const QString& name);
 double readAngle(const QCommandLineParser& p, const QString& name);
 /// A latitude option: N/S hemisphere letters only (E/W are refused, they name longitudes).
 double readLatitude(const QCommandLineParser& p, const QString& name);
+/// A longitude option: E/W hemisphere letters only (N/S are refused, they name latitudes).
+double readLongitude(const QCommandLineParser& p, const QString& name);
 
 /// Result printing.
 QJsonObject resultJson(const PipelineRun& run, bool compensated, const std::optional<double>& truth);

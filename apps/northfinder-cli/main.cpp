@@ -25,6 +25,7 @@ const char* kUsage =
     "  archive    list, show, reprocess and export archived sessions\n"
     "  calibrate  calibrate the turntable's periodic angle error with the gyro (CW and CCW turns)\n"
     "  characterize  Allan deviation of the gyro and its ARW, bias instability, rate random walk\n"
+    "  convergence  meridian convergence, scale factor and grid coordinates of a point (PROJ)\n"
     "\n"
     "Run 'northfinder-cli COMMAND --help' for the options of a command.\n"
     "Angles accept decimal degrees or DMS (30°15'20\", 30:15:20, 30.25N).\n";
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
         if (command == "archive") return nf::cli::runArchive(args);
         if (command == "calibrate") return nf::cli::runCalibrate(args);
         if (command == "characterize" || command == "characterise") return nf::cli::runCharacterize(args);
+        if (command == "convergence") return nf::cli::runConvergence(args);
         std::fprintf(stderr, "northfinder-cli: unknown command '%s' (try --help)\n", command.toUtf8().constData());
         return 2;
     } catch (const nf::cli::UsageError& e) {

@@ -507,6 +507,113 @@ TEST_F(Cli, EncoderHarmonicsInTheResidualsAreFlagged) {
     EXPECT_TRUE(compensated.value("compensated", false));
 }
 
+// ---- convergence ---------------------------------------------------------------------------
+
+class CliConvergence : public Cli {};
+
+// On the sphere tan(gamma) = tan(lon - lon0) sin(lat): within ~1" of the ellipsoidal value
+// this near the central meridian (the 0.01" check against the series is tests/geodesy's).
+double sphericalConvergenceDeg(double latDeg, double lonDeg, double cmDeg) {
+    const double d = std::numbers::pi / 180.0;
+    return std::atan(std::tan((lonDeg - cmDeg) * d) * std::sin(latDeg * d)) / d;
+}
+
+TEST_F(CliConvergence, JsonOfAGaussKruegerZoneAndItsCustomTwin) {
+    const json j = runJson("convergence --latitude 30 --longitude 114.7 --crs EPSG:4547");
+    for (const char* key : {"meridian_convergence_deg", "easting_m", "northing_m", "scale_factor"})
+        EXPECT_TRUE(j.contains(key) && j[key].is_number()) << key << " in " << j.dump();
+    EXPECT_NEAR(num(j, "meridian_convergence_deg"), sphericalConvergenceDeg(30, 114.7, 114), 1.0 / 3600);
+    EXPECT_GT(num(j, "meridian_convergence_deg"), 0.0);  // east of the CM in the north
+    EXPECT_NEAR(num(j, "easting_m"), 567541.24, 0.5);    // ~67.5 km east of the CM
+    EXPECT_NEAR(num(j, "northing_m"), 3320319.70, 0.5);
+    EXPECT_NEAR(num(j, "scale_factor"), 1.0000563, 1e-6);
+    EXPECT_EQ(j.value("crs", std::string()), "EPSG:4547");
+    // The same grid described by its parameters gives the same numbers.
+    const json custom = runJson("convergence --latitude 30 --longitude 114.7 --central-meridian 114");
+    for (const char* key : {"meridian_convergence_deg", "easting_m", "northing_m", "scale_factor"})
+        EXPECT_NEAR(num(custom, key), num(j, key), 1e-6) << key;
+    // UTM scale and false northing in the south, and the sign there (west of the CM: positive).
+    const json south = runJson("convergence --latitude 33.9S --longitude 115.5E --crs EPSG:32750");
+    EXPECT_NEAR(num(south, "meridian_convergence_deg"), sphericalConvergenceDeg(-33.9, 115.5, 117), 1.0 / 3600);
+    EXPECT_GT(num(south, "meridian_convergence_deg"), 0.0);
+    EXPECT_GT(num(south, "northing_m"), 6e6);
+    EXPECT_LT(num(south, "scale_factor"), 1.0);
+}
+
+TEST_F(CliConvergence, GridCoordinatesInGiveTheSamePoint) {
+    const json j = runJson(
+        "convergence --latitude 36.5 --longitude 115.2 --central-meridian 114 --false-easting 50000 "
+        "--scale 0.9999 --ellipsoid WGS84");
+    const json back = runJson("convergence --easting " + std::to_string(num(j, "easting_m")) + " --northing " +
+                              std::to_string(num(j, "northing_m")) +
+                              " --central-meridian 114 --false-easting 50000 --scale 0.9999 --ellipsoid wgs84");
+    EXPECT_NEAR(num(back, "latitude_deg"), 36.5, 1e-7);
+    EXPECT_NEAR(num(back, "longitude_deg"), 115.2, 1e-7);
+    EXPECT_NEAR(num(back, "meridian_convergence_deg"), num(j, "meridian_convergence_deg"), 1e-8);
+}
+
+TEST_F(CliConvergence, TextInTheChosenUnitOrTheSettingsUnit) {
+    const Result r = run("convergence --latitude 30 --longitude 114.7 --crs EPSG:4547 --unit mil6000");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    // 0.35001° = 5.834 mil6000 (6000 per turn).
+    EXPECT_TRUE(contains(r.out, "5.834 mil6000")) << r.out;
+    EXPECT_TRUE(contains(r.out, "grid north east of true north")) << r.out;
+    EXPECT_TRUE(contains(r.out,
+                         "114\xC2\xB0"
+                         "42'00.0000\"E"))
+        << r.out;
+    const Result dms = run("convergence --latitude 30 --longitude 113.3 --crs EPSG:4547 --unit dms");
+    EXPECT_TRUE(contains(dms.out, "-0\xC2\xB0")) << dms.out;
+    EXPECT_TRUE(contains(dms.out, "grid north west of true north")) << dms.out;
+    // Without --unit, the operator's display unit from the settings.
+    fs::create_directories(path("config/NorthFinder"));
+    write("config/NorthFinder/northfinder.conf", "[display]\nangle_unit=gon\n");
+    ::setenv("XDG_CONFIG_HOME", path("config").c_str(), 1);
+    const Result gon = run("convergence --latitude 30 --longitude 114.7 --crs EPSG:4547");
+    ::unsetenv("XDG_CONFIG_HOME");
+    EXPECT_TRUE(contains(gon.out, "0.38890 gon")) << gon.out;  // 0.35001° * 400/360
+}
+
+TEST_F(CliConvergence, BadOptionsExit2WithOneLine) {
+    struct Bad {
+        const char* args;
+        const char* message;
+    };
+    for (const Bad& b : {
+             Bad{"--latitude 30 --longitude 114.7", "give either --crs EPSG:CODE or --central-meridian DEG"},
+             Bad{"--latitude 30 --longitude 114.7 --crs EPSG:4547 --central-meridian 114", "give either"},
+             Bad{"--latitude 30 --longitude 114.7 --crs EPSG:4547 --scale 0.9996",
+                 "--scale goes with --central-meridian"},
+             Bad{"--latitude 30 --longitude 114.7 --crs EPSG:999999", "PROJ does not know this CRS"},
+             Bad{"--latitude 30 --longitude 114.7 --crs EPSG:4490", "geographic"},
+             Bad{"--latitude 30 --longitude 114.7 --crs UTM50", "expected EPSG:CODE"},
+             Bad{"--latitude 91 --longitude 114.7 --crs EPSG:4547", "outside [-90°, 90°]"},
+             Bad{"--latitude 30 --longitude 181 --crs EPSG:4547", "outside [-180°, 180°]"},
+             Bad{"--latitude 30 --longitude 30N --crs EPSG:4547", "not a longitude hemisphere"},
+             Bad{"--latitude nan --longitude 114 --crs EPSG:4547", "not a finite number"},
+             Bad{"--latitude 30 --longitude 124.7 --crs EPSG:4547", "far outside the zone"},
+             Bad{"--latitude 30 --longitude 124.7 --central-meridian 114", "far outside the zone"},
+             Bad{"--latitude 30 --longitude 114.7 --central-meridian 114 --ellipsoid Clarke", "not GRS80 or WGS84"},
+             Bad{"--latitude 30 --longitude 114.7 --central-meridian 114 --scale 0", "scale factor"},
+             Bad{"--latitude 30 --longitude 114.7 --central-meridian 114 --scale x", "--scale"},
+             Bad{"--latitude 30 --longitude 114.7 --central-meridian 200", "central meridian"},
+             Bad{"--latitude 30 --longitude 114.7 --crs EPSG:4547 --unit furlong", "not an angle unit"},
+             Bad{"--latitude 30 --crs EPSG:4547", "give both --latitude and --longitude"},
+             Bad{"--crs EPSG:4547", "--latitude and --longitude, or as --easting and --northing"},
+             Bad{"--latitude 30 --longitude 114 --easting 500000 --crs EPSG:4547", "or as --easting"},
+             Bad{"--easting 500000 --crs EPSG:4547", "give both --easting and --northing"},
+             Bad{"--easting 2500000 --northing 3300000 --crs EPSG:4547", "far outside the zone"},
+             Bad{"--latitude 30 --longitude 114.7 --crs EPSG:4547 extra", "unexpected argument"},
+         }) {
+        const Result r = run(std::string("convergence ") + b.args);
+        EXPECT_EQ(r.code, 2) << b.args;
+        EXPECT_EQ(r.out, "") << b.args;
+        EXPECT_TRUE(contains(r.err, b.message)) << b.args << "\n" << r.err;
+        EXPECT_ONE_LINE(r.err);
+    }
+}
+
 }  // namespace
 
 namespace nf {
