@@ -31,11 +31,12 @@ if(NF_DPKG_SHLIBDEPS)
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "${NF_DEB_PLUGIN_DEPENDS}")
 else()
-  # Without dpkg-dev: the Qt 6 runtime libraries the executables link, by hand.
+  # Without dpkg-dev: the Qt 6 and PROJ runtime libraries the executables link, by hand
+  # (libproj25 brings proj-data, the EPSG registry the convergence needs).
   string(JOIN ", " CPACK_DEBIAN_PACKAGE_DEPENDS
          "libqt6core6 (>= 6.4)" "libqt6gui6 (>= 6.4)" "libqt6widgets6 (>= 6.4)"
          "libqt6charts6 (>= 6.4)" "libqt6serialport6 (>= 6.4)" "libqt6sql6 (>= 6.4)"
-         "${NF_DEB_PLUGIN_DEPENDS}")
+         "libproj25 (>= 9.1)" "${NF_DEB_PLUGIN_DEPENDS}")
 endif()
 # CJK glyphs for the Chinese UI and PDF reports; Qt's own Chinese strings (standard buttons).
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-noto-cjk, qt6-translations-l10n")

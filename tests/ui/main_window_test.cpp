@@ -165,6 +165,7 @@ TEST(MainWindow, SwitchingUnitsShowsTheSameAzimuthInEveryUnit) {
                                 {units::AngleUnit::Dms, "'", 0.1 * kArcsecToRad},
                                 {units::AngleUnit::Mil, "mil", 1e-3 * kTwoPi / 6400},
                                 {units::AngleUnit::Gon, "gon", 1e-5 * kTwoPi / 400},
+                                {units::AngleUnit::Mil6000, "mil6000", 1e-3 * kTwoPi / 6000},
                                 {units::AngleUnit::Degrees, "°", 1e-5 * kDegToRad}};
     QStringList texts;
     for (const U& u : all) {
@@ -180,7 +181,7 @@ TEST(MainWindow, SwitchingUnitsShowsTheSameAzimuthInEveryUnit) {
         EXPECT_LE(std::abs(std::remainder(back.value - az, kTwoPi)), u.resolution_rad) << text.toStdString();
     }
     EXPECT_NE(texts[0], texts[1]);
-    EXPECT_EQ(texts[0], texts[4]);  // back to degrees: the same text as before
+    EXPECT_EQ(texts[0], texts[5]);  // back to degrees: the same text as before
 }
 
 // Two serial ports that do not exist: one message naming both; Find North afterwards does not
@@ -269,7 +270,7 @@ TEST(MainWindow, ConvergencePlotFollowsTheUnit) {
     const double az = units::wrapTwoPi(g.outcome->result.azimuth_rad);
     for (const auto& [unit, perRad] :
          {std::pair{units::AngleUnit::Gon, 200.0 / kPi}, std::pair{units::AngleUnit::Mil, 3200.0 / kPi},
-          std::pair{units::AngleUnit::Degrees, 180.0 / kPi}}) {
+          std::pair{units::AngleUnit::Mil6000, 3000.0 / kPi}, std::pair{units::AngleUnit::Degrees, 180.0 / kPi}}) {
         g.window->setAngleUnit(unit);
         const QList<QPointF> points = plot->points(0);
         ASSERT_FALSE(points.isEmpty());
