@@ -34,6 +34,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Sql 
 qt_standard_project_setup()
 
 add_subdirectory(core)
+add_subdirectory(survey)
 add_subdirectory(devices)
 add_subdirectory(app)
 add_subdirectory(ui)

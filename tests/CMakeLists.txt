@@ -35,6 +35,10 @@ nf_add_tests(core LIBS nf_core TESTS
   instrument_json_test params_test printable_excerpt_test recording_binary_test
   recording_csv_test recording_mutation_test residuals_test result_quality_test
   sample_record_test simulator_test strict_number_test turntable_harmonics_test units_test)
+# The orientation job (survey/): formulas, σ, procedure, tolerances, files and exports.
+nf_add_tests(survey LIBS nf_survey nf_core nlohmann_json::nlohmann_json Qt6::Core TESTS
+  azimuth_chain_test instrument_constant_test job_json_test procedure_test report_export_test
+  simulated_job_test tolerance_test)
 nf_add_tests(cli RUNS_CLI LIBS nf_core nlohmann_json::nlohmann_json Qt6::Core TESTS
   archive_cli_test archive_concurrency_cli_test calibrate_cli_test cli_test hostile_output_cli_test)
 nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The layering of docs/design.md §5, checked on the includes of every source file:
 #   core/     no Qt, nothing above it
+#   survey/   the orientation job: like core, no Qt; it may use core only
 #   devices/  no widgets, nothing of app/ or ui/
 #   app/      no widgets and nothing of ui/
 #   apps/, tools/  the programs' main()s: they may use every layer
@@ -22,9 +23,11 @@ check() {  # check DESCRIPTION PATTERN PATH... (files under PATHs whose include 
 }
 widgets='QWidget|QtWidgets|QMainWindow|QDialog|QApplication|QPushButton|QLabel|QMessageBox|QtCharts|QChart'
 check "core/ must not include Qt or upper layers" 'Q[A-Za-z]|Qt|devices/|app/|ui/' core
+check "survey/ must not include Qt or upper layers" 'Q[A-Za-z]|Qt|devices/|app/|ui/' survey
+check "core/ must not include survey/ (survey is built on core)" 'survey/' core
 check "devices/ must not include widgets or upper layers" "$widgets|app/|ui/" devices
 check "app/ must not include widgets or ui/" "$widgets|ui/" app
-check "no library includes the programs (apps/, tools/)" "apps/|tools/" core devices app ui
+check "no library includes the programs (apps/, tools/)" "apps/|tools/" core survey devices app ui
 check "ui/ must not do serial, SQL, device internals or physics" \
       'QSerialPort|QSql|devices/link/|devices/client/|devices/protocol/|devices/sim/|core/simulator\.h|core/estimator\.h|core/analysis\.h|core/residuals\.h|core/epoch_builder\.h|core/find_pipeline\.h|core/recording/' ui
 [ $status -eq 0 ] && echo "layering: ok"

@@ -1,0 +1,40 @@
+#include "survey/project_units.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "core/constants.h"
+#include "core/units.h"
+#include "survey/name_table.h"
+
+namespace nf::survey {
+namespace {
+constexpr std::array<NamedValue<ProjectUnit>, 5> kNames = {{{ProjectUnit::Dms, "dms"},
+                                                            {ProjectUnit::Degrees, "deg"},
+                                                            {ProjectUnit::Gon, "gon"},
+                                                            {ProjectUnit::Mil6400, "mil6400"},
+                                                            {ProjectUnit::Mil6000, "mil6000"}}};
+}  // namespace
+
+std::string_view projectUnitName(ProjectUnit unit) { return nameIn<ProjectUnit>(kNames, unit); }
+
+std::optional<ProjectUnit> parseProjectUnit(std::string_view name) { return valueIn<ProjectUnit>(kNames, name); }
+
+std::string formatProjectAngle(double rad, ProjectUnit unit) {
+    switch (unit) {
+    case ProjectUnit::Dms: return units::formatAngle(rad, units::AngleUnit::Dms, 2);
+    case ProjectUnit::Degrees: return units::formatAngle(rad, units::AngleUnit::Degrees, 6);
+    case ProjectUnit::Gon: return units::formatAngle(rad, units::AngleUnit::Gon, 5);
+    case ProjectUnit::Mil6400: return units::formatAngle(rad, units::AngleUnit::Mil, 3);
+    case ProjectUnit::Mil6000: {
+        // core's units know the NATO circle only; this circle is used for reports alone.
+        char text[48];
+        std::snprintf(text, sizeof text, "%.3f mil6000", rad * 6000.0 / kTwoPi);
+        return text;
+    }
+    }
+    return {};
+}
+
+}  // namespace nf::survey
