@@ -63,27 +63,34 @@ std::string procedureText(const Procedure& p) {
 NextStep nextStep(const Job& job) {
     NextStep step;
     const Line* known = nullptr;
-    for (const Line& l : job.lines)
-        if (l.knownEdge) {
-            known = &l;
-            break;
-        }
+    bool anyToOrient = false;
+    for (const Line& l : job.lines) {
+        if (l.knownEdge && !known) known = &l;
+        anyToOrient = anyToOrient || !l.knownEdge;
+    }
+    if (!known || !anyToOrient) {
+        step.lineMissing = true;
+        step.knownEdge = !known;
+        step.group = known ? RunGroup::Middle : RunGroup::Before;
+        return step;
+    }
     auto ask = [&](const Line& line, RunGroup group, int wanted) {
         const int have = usableRuns(job, line.name, group);
         if (have >= wanted) return false;
-        step = NextStep{false, group, line.name, line.knownEdge, have + 1, wanted};
+        step = NextStep{.group = group, .line = line.name, .knownEdge = line.knownEdge, .run = have + 1, .of = wanted};
         return true;
     };
-    if (known && ask(*known, RunGroup::Before, job.procedure.before)) return step;
+    if (ask(*known, RunGroup::Before, job.procedure.before)) return step;
     for (const Line& l : job.lines)
         if (!l.knownEdge && ask(l, RunGroup::Middle, job.procedure.middle)) return step;
-    if (known && ask(*known, RunGroup::After, job.procedure.after)) return step;
+    if (ask(*known, RunGroup::After, job.procedure.after)) return step;
     step.complete = true;
     return step;
 }
 
 std::string describe(const NextStep& step) {
     if (step.complete) return "complete";
+    if (step.lineMissing) return step.knownEdge ? "add a known edge" : "add an edge to orient";
     const std::string where = step.knownEdge
                                   ? "known edge " + step.line + " (" + std::string(runGroupName(step.group)) + ")"
                                   : "edge to orient " + step.line;

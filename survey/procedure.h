@@ -29,6 +29,7 @@ std::string procedureText(const Procedure& procedure);
 
 struct NextStep {
     bool complete = false;
+    bool lineMissing = false;  ///< the job has no known edge (knownEdge) or no edge to orient (!knownEdge) yet
     RunGroup group = RunGroup::Before;
     std::string line;  ///< the line to measure
     bool knownEdge = true;
@@ -38,10 +39,12 @@ struct NextStep {
 
 /// What the procedure asks next: the first group and line still short of usable runs
 /// (accepted, with a valid measurement). The known edge is the job's first known line; the
-/// edges to orient follow in the job's order.
+/// edges to orient follow in the job's order. A job without a known edge, or without an edge
+/// to orient, asks for that line first.
 NextStep nextStep(const Job& job);
 
-/// "known edge K1-K2 (before): run 2 of 3", "edge to orient P1-P2: run 1 of 2", "complete".
+/// "known edge K1-K2 (before): run 2 of 3", "edge to orient P1-P2: run 1 of 2", "complete",
+/// "add a known edge", "add an edge to orient".
 std::string describe(const NextStep& step);
 
 }  // namespace nf::survey

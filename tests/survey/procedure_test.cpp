@@ -1,6 +1,8 @@
 // The procedure: parsing "3-2-3", the next step of a job as runs come in, and decisions on runs.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "survey/job.h"
 #include "survey/procedure.h"
 #include "survey_sample_job.h"
@@ -66,6 +68,20 @@ TEST(Procedure, NextStepFollowsThreeTwoThree) {
     // Accepting it again restores the step; the reason stays as the note.
     ASSERT_EQ(decideRun(job, 2, false, "bump was elsewhere"), "");
     EXPECT_EQ(next(), "complete");
+}
+
+TEST(Procedure, AJobWithoutItsLinesAsksForThem) {
+    Job job = test::sampleJob();
+    const std::vector<Line> lines = job.lines;
+    job.lines.clear();
+    EXPECT_EQ(describe(nextStep(job)), "add a known edge");
+    EXPECT_FALSE(nextStep(job).complete);
+    job.lines = {lines[1]};
+    EXPECT_EQ(describe(nextStep(job)), "add a known edge");
+    job.lines = {lines[0]};
+    EXPECT_EQ(describe(nextStep(job)), "add an edge to orient");
+    job.lines = lines;
+    EXPECT_EQ(describe(nextStep(job)), "known edge K1-K2 (before): run 1 of 3");
 }
 
 TEST(Procedure, AnInvalidMeasurementDoesNotCount) {
