@@ -37,6 +37,7 @@ qt_standard_project_setup()
 
 add_subdirectory(core)
 add_subdirectory(geodesy)
+add_subdirectory(survey)
 add_subdirectory(devices)
 add_subdirectory(app)
 add_subdirectory(ui)
