@@ -29,7 +29,7 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 # Qt is found from the start; core/ never links it (the layering rule).
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Sql Test LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Positioning Sql Test LinguistTools)
 # AUTOMOC and AUTOUIC on every target, and GNUInstallDirs.
 qt_standard_project_setup()
 

@@ -34,7 +34,7 @@ else()
   # Without dpkg-dev: the Qt 6 runtime libraries the executables link, by hand.
   string(JOIN ", " CPACK_DEBIAN_PACKAGE_DEPENDS
          "libqt6core6 (>= 6.4)" "libqt6gui6 (>= 6.4)" "libqt6widgets6 (>= 6.4)"
-         "libqt6charts6 (>= 6.4)" "libqt6serialport6 (>= 6.4)" "libqt6sql6 (>= 6.4)"
+         "libqt6charts6 (>= 6.4)" "libqt6serialport6 (>= 6.4)" "libqt6positioning6 (>= 6.4)" "libqt6sql6 (>= 6.4)"
          "${NF_DEB_PLUGIN_DEPENDS}")
 endif()
 # CJK glyphs for the Chinese UI and PDF reports; Qt's own Chinese strings (standard buttons).

@@ -6,6 +6,7 @@
 # turntable controller and its responder, acquisition board) that the simulated backend and
 # the pty emulator share.
 add_library(nf_protocol STATIC
+  gnss/nmea.cpp gnss/nmea.h
   protocol/gyro_decoder.cpp protocol/gyro_decoder.h
   protocol/gyro_frame.cpp protocol/gyro_frame.h
   protocol/turntable_line.cpp protocol/turntable_line.h)
@@ -20,9 +21,10 @@ add_library(nf_devicesim STATIC
 target_include_directories(nf_devicesim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_devicesim PUBLIC nf_protocol nf_core)
 
-# nf_devices: the Qt side (QtCore + QtSerialPort, no widgets): the Turntable and Acquisition
-# interfaces, the protocol drivers over a Link, serial and simulated links, the pty endpoint
-# and the emulator that serves a simulated world on two ptys.
+# nf_devices: the Qt side (QtCore + QtSerialPort + QtPositioning, no widgets): the Turntable,
+# Acquisition and GnssReceiver interfaces, the protocol drivers over a Link, serial and
+# simulated links, the NMEA receiver, the pty endpoint and the emulator that serves a
+# simulated world (and a GNSS receiver) on ptys.
 add_library(nf_devices STATIC
   acquisition.h turntable.h
   device_factory.cpp device_factory.h
@@ -31,9 +33,12 @@ add_library(nf_devices STATIC
   client/protocol_acquisition.cpp client/protocol_acquisition.h
   client/protocol_turntable.cpp client/protocol_turntable.h
   emulator/emulator.cpp emulator/emulator.h
+  emulator/gnss_emulator.cpp emulator/gnss_emulator.h
+  gnss/gnss_receiver.h
+  gnss/nmea_gnss_receiver.cpp gnss/nmea_gnss_receiver.h
   link/link.h
   link/serial_link.cpp link/serial_link.h
   pty/pty_endpoint.cpp pty/pty_endpoint.h
   simulated/simulated_instrument.cpp simulated/simulated_instrument.h)
 target_include_directories(nf_devices PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_devices PUBLIC nf_devicesim nf_protocol nf_core Qt6::Core Qt6::SerialPort util)
+target_link_libraries(nf_devices PUBLIC nf_devicesim nf_protocol nf_core Qt6::Core Qt6::SerialPort Qt6::Positioning util)

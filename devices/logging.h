@@ -10,5 +10,6 @@ Q_DECLARE_LOGGING_CATEGORY(lcTurntable)  ///< "nf.devices.turntable": lines to a
 Q_DECLARE_LOGGING_CATEGORY(lcBoard)      ///< "nf.devices.board": acquisition-board commands, frames, decoder faults
 Q_DECLARE_LOGGING_CATEGORY(lcLink)       ///< "nf.devices.link": serial links opened, closed, lost
 Q_DECLARE_LOGGING_CATEGORY(lcSim)        ///< "nf.devices.sim": the simulated instrument and the pty emulator
+Q_DECLARE_LOGGING_CATEGORY(lcGnss)       ///< "nf.devices.gnss": NMEA sentences, fixes gained and lost, refused bytes
 
 }  // namespace nf::devices

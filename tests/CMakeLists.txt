@@ -40,9 +40,11 @@ nf_add_tests(cli RUNS_CLI LIBS nf_core nlohmann_json::nlohmann_json Qt6::Core TE
 nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   gyro_decoder_test gyro_frame_test protocol_drivers_test simulated_backend_test
   turntable_line_test turntable_model_test turntable_responder_test)
+nf_add_tests(devices LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS nmea_test nmea_gnss_receiver_test)
 # Real pseudo-terminals against `northfinder-cli emulate`, in real time: run alone.
 nf_add_tests(pty RUNS_CLI LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core
   TESTS emulator_test pty_end_to_end_test PROPERTIES RUN_SERIAL TRUE)
+nf_add_tests(pty RUNS_CLI LIBS Qt6::Core TESTS gnss_position_pty_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(report LIBS nf_report nf_archive nf_core Qt6::Gui Qt6::Core TESTS report_test)
 nf_add_tests(session LIBS nf_session nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   calibration_controller_test session_controller_test table_safety_test)

@@ -1,5 +1,5 @@
 # nf_cli: the commands of northfinder-cli (simulate, find, analyze, emulate, monitor, archive,
-# calibrate, characterize); apps/northfinder-cli holds its main().
+# calibrate, characterize, position); apps/northfinder-cli holds its main().
 add_library(nf_cli STATIC
   archive_store.cpp archive_store.h
   cli_common.cpp cli_common.h
@@ -11,6 +11,7 @@ add_library(nf_cli STATIC
   cmd_find.cpp
   cmd_find_live.cpp
   cmd_monitor.cpp
+  cmd_position.cpp
   cmd_simulate.cpp
   commands.h
   live_loop.cpp live_loop.h

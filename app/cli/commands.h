@@ -19,6 +19,7 @@ int runMonitor(const QStringList& args);
 int runArchive(const QStringList& args);
 int runCalibrate(const QStringList& args);     ///< the in-situ turntable calibration (cmd_calibrate.cpp)
 int runCharacterize(const QStringList& args);  ///< gyro Allan deviation and noise figures (cmd_characterize.cpp)
+int runPosition(const QStringList& args);      ///< a GNSS receiver's fix (cmd_position.cpp)
 
 /// Report a runtime failure (file unreadable, no usable data) as one line; returns 1.
 int failure(const QString& command, const QString& message);

@@ -20,11 +20,12 @@ const char* kUsage =
     "  simulate   simulate a north-finding session and write a recording (.nfr or .csv)\n"
     "  find       find north from a recording (or two, CW and CCW), or from --simulate\n"
     "  analyze    predicted azimuth bias of an encoder error (bias), Cramer-Rao sigma (crlb)\n"
-    "  emulate    serve a simulated turntable and acquisition board on pseudo-terminals\n"
+    "  emulate    serve a simulated turntable, acquisition board and GNSS receiver on pseudo-terminals\n"
     "  monitor    print decoded frames and link statistics of an acquisition board\n"
     "  archive    list, show, reprocess and export archived sessions\n"
     "  calibrate  calibrate the turntable's periodic angle error with the gyro (CW and CCW turns)\n"
     "  characterize  Allan deviation of the gyro and its ARW, bias instability, rate random walk\n"
+    "  position   wait for a fix from a GNSS receiver (NMEA) and print its position\n"
     "\n"
     "Run 'northfinder-cli COMMAND --help' for the options of a command.\n"
     "Angles accept decimal degrees or DMS (30°15'20\", 30:15:20, 30.25N).\n";
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
         if (command == "archive") return nf::cli::runArchive(args);
         if (command == "calibrate") return nf::cli::runCalibrate(args);
         if (command == "characterize" || command == "characterise") return nf::cli::runCharacterize(args);
+        if (command == "position") return nf::cli::runPosition(args);
         std::fprintf(stderr, "northfinder-cli: unknown command '%s' (try --help)\n", command.toUtf8().constData());
         return 2;
     } catch (const nf::cli::UsageError& e) {

@@ -30,7 +30,7 @@ description=$(field Description)
 # a comma or the end.
 has() { grep -Eq "(^|, )$2( \(|,|$)" <<<"$1"; }
 depends=$(field Depends)
-for p in libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6serialport6 libqt6sql6 libqt6sql6-sqlite; do
+for p in libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6serialport6 libqt6positioning6 libqt6sql6 libqt6sql6-sqlite; do
     has "$depends" "$p" || fail "Depends lacks $p: $depends"
 done
 has "$(field Recommends)" fonts-noto-cjk || fail "Recommends lacks fonts-noto-cjk: $(field Recommends)"
