@@ -1604,6 +1604,157 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     </message>
 </context>
 <context>
+    <name>nf::ui::GnssPositionDialog</name>
+    <message>
+        <source>Position from GNSS</source>
+        <translation>GNSS 定位</translation>
+    </message>
+    <message>
+        <source>/dev/ttyUSB0, or a path such as /dev/pts/3</source>
+        <translation>/dev/ttyUSB0，或 /dev/pts/3 之类的路径</translation>
+    </message>
+    <message>
+        <source>&amp;Open</source>
+        <translation>打开(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Receiver &amp;port:</source>
+        <translation>接收机端口(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>&amp;Baud rate:</source>
+        <translation>波特率(&amp;B)：</translation>
+    </message>
+    <message>
+        <source>Fix quality:</source>
+        <translation>定位质量：</translation>
+    </message>
+    <message>
+        <source>Satellites in use:</source>
+        <translation>使用卫星数：</translation>
+    </message>
+    <message>
+        <source>HDOP:</source>
+        <translation>HDOP：</translation>
+    </message>
+    <message>
+        <source>Latitude:</source>
+        <translation>纬度：</translation>
+    </message>
+    <message>
+        <source>Longitude:</source>
+        <translation>经度：</translation>
+    </message>
+    <message>
+        <source>Height:</source>
+        <translation>高程：</translation>
+    </message>
+    <message>
+        <source>Fix age:</source>
+        <translation>定位时延：</translation>
+    </message>
+    <message>
+        <source>Refused:</source>
+        <translation>已拒收：</translation>
+    </message>
+    <message>
+        <source>&amp;Accept position</source>
+        <translation>采用此位置(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Enter the receiver&apos;s serial port.</source>
+        <translation>请输入接收机的串口。</translation>
+    </message>
+    <message>
+        <source>Baud rate: &apos;%1&apos; is not a positive whole number.</source>
+        <translation>波特率：“%1”不是正整数。</translation>
+    </message>
+    <message>
+        <source>Cannot open the receiver: %1</source>
+        <translation>无法打开接收机：%1</translation>
+    </message>
+    <message>
+        <source>The receiver was lost: %1</source>
+        <translation>接收机连接已断开：%1</translation>
+    </message>
+    <message>
+        <source>Reading %1 …</source>
+        <translation>正在读取 %1 …</translation>
+    </message>
+    <message>
+        <source>no fix</source>
+        <translation>未定位</translation>
+    </message>
+    <message>
+        <source>GPS fix</source>
+        <translation>GPS 定位</translation>
+    </message>
+    <message>
+        <source>differential GPS fix</source>
+        <translation>差分 GPS 定位</translation>
+    </message>
+    <message>
+        <source>PPS fix</source>
+        <translation>PPS 定位</translation>
+    </message>
+    <message>
+        <source>RTK fixed</source>
+        <translation>RTK 固定解</translation>
+    </message>
+    <message>
+        <source>RTK float</source>
+        <translation>RTK 浮点解</translation>
+    </message>
+    <message>
+        <source>estimated (dead reckoning): not a fix</source>
+        <translation>估算（航位推算）：不是定位解</translation>
+    </message>
+    <message>
+        <source>manual input: not a fix</source>
+        <translation>手动输入：不是定位解</translation>
+    </message>
+    <message>
+        <source>simulation mode: not a fix</source>
+        <translation>模拟模式：不是定位解</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>waiting for GGA sentences</source>
+        <translation>正在等待 GGA 语句</translation>
+    </message>
+    <message>
+        <source>%1 m ellipsoidal (%2 m above sea level, geoid separation %3 m)</source>
+        <translation>椭球高 %1 m（海拔 %2 m，大地水准面差距 %3 m）</translation>
+    </message>
+    <message>
+        <source>%1 m above mean sea level (the receiver sends no geoid separation: the site takes this height)</source>
+        <translation>海拔 %1 m（接收机未给出大地水准面差距：站点将采用此高程）</translation>
+    </message>
+    <message>
+        <source>not sent (the site&apos;s height is kept)</source>
+        <translation>未给出（保留站点原高程）</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>%1 bad checksums, %2 without checksum, %3 over-long, %4 malformed, %5 garbage bytes; last: %6</source>
+        <translation>校验和错误 %1 条，无校验和 %2 条，超长 %3 条，格式错误 %4 条，无效字节 %5 个；最近一次：%6</translation>
+    </message>
+    <message>
+        <source>Re&amp;open</source>
+        <translation>重新打开(&amp;O)</translation>
+    </message>
+</context>
+<context>
     <name>nf::ui::Help</name>
     <message>
         <source>Manual</source>
@@ -2490,6 +2641,10 @@ Uncompensated: %3 ± %4</source>
     <message>
         <source>Only with a hardware OpenGL driver: a software one (virtual machines, remote desktops) costs far more CPU than the default drawing</source>
         <translation>仅适用于硬件 OpenGL 驱动：软件驱动（虚拟机、远程桌面）比默认绘制方式占用多得多的 CPU</translation>
+    </message>
+    <message>
+        <source>Position from &amp;GNSS…</source>
+        <translation>从 GNSS 获取位置(&amp;G)…</translation>
     </message>
 </context>
 <context>

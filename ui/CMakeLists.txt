@@ -7,6 +7,7 @@ add_library(nf_ui STATIC
   connection_dialog.cpp connection_dialog.h
   error_budget_view.cpp error_budget_view.h
   export_dialogs.cpp export_dialogs.h
+  gnss_position_dialog.cpp gnss_position_dialog.h
   help_actions.cpp help_actions.h
   live_plots_panel.cpp live_plots_panel.h
   main_window.cpp main_window.h

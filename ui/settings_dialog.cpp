@@ -18,6 +18,7 @@
 
 #include "app/settings/translation_loader.h"
 #include "core/units.h"
+#include "ui/gnss_position_dialog.h"
 #include "ui/unit_labels.h"
 
 namespace nf::ui {
@@ -95,6 +96,10 @@ SettingsDialog::SettingsDialog(nf::op::AppSettings& settings, QWidget* parent) :
     height_->setSuffix(QStringLiteral(" m"));
     heightLabel_->setBuddy(height_);
     siteForm->addRow(heightLabel_, height_);
+    gnssButton_ = new QPushButton(site);
+    gnssButton_->setObjectName(QStringLiteral("positionFromGnss"));
+    connect(gnssButton_, &QPushButton::clicked, this, &SettingsDialog::positionFromGnss);
+    siteForm->addRow(QString(), gnssButton_);
     siteNote_ = new QLabel(site);
     siteNote_->setWordWrap(true);
     siteForm->addRow(siteNote_);
@@ -409,6 +414,7 @@ void SettingsDialog::retranslate() {
     latitudeLabel_->setText(tr("&Latitude:"));
     longitudeLabel_->setText(tr("L&ongitude:"));
     heightLabel_->setText(tr("&Height:"));
+    gnssButton_->setText(tr("Position from &GNSS…"));
     latitude_->setPlaceholderText(tr("e.g. 30.5, 30°30'00\"N or 30 30 0"));
     longitude_->setPlaceholderText(tr("e.g. 114.3, 114°18'E or -0.5"));
     siteNote_->setText(
@@ -431,6 +437,20 @@ void SettingsDialog::retranslate() {
     okButton()->setText(tr("OK"));
     buttons_->button(QDialogButtonBox::Cancel)->setText(tr("Cancel"));
     if (latitude_) revalidate();  // the hints and messages are texts too
+}
+
+void SettingsDialog::positionFromGnss() {
+    auto* dialog = new GnssPositionDialog(settings_, gnssFactory_, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+        const std::optional<nf::devices::GnssPosition> p = dialog->acceptedPosition();
+        if (!p) return;
+        latitude_->setText(numberText(nf::units::radToDeg(p->latitude_rad)));
+        longitude_->setText(numberText(nf::units::radToDeg(p->longitude_rad)));
+        if (const std::optional<double> h = GnssPositionDialog::siteHeight(*p)) height_->setValue(*h);
+        revalidate();
+    });
+    dialog->open();
 }
 
 void SettingsDialog::changeEvent(QEvent* event) {

@@ -9,6 +9,7 @@
 #include <QMap>
 
 #include "app/settings/app_settings.h"
+#include "devices/gnss/gnss_receiver.h"
 
 class QComboBox;
 class QDialogButtonBox;
@@ -46,6 +47,10 @@ public:
     /// Where "Browse" starts and what it proposes (tests set the path directly instead).
     void setArchivePathText(const QString& path);
 
+    /// Where "Position from GNSS…" gets its receiver (the NMEA one by default; tests set a fake).
+    void setGnssReceiverFactory(nf::devices::GnssReceiverFactory factory) { gnssFactory_ = std::move(factory); }
+    QPushButton* gnssButton() const { return gnssButton_; }
+
     /// Writes the settings, records the changes and emits the signals below, then closes.
     void accept() override;
 
@@ -79,6 +84,7 @@ private:
     void setError(Field field, const QString& message);
     void setHint(Field field, const QString& hint);
     void browseArchive();
+    void positionFromGnss();
     void retranslate();
     bool readSite(nf::op::SiteSettings& site) const;
     bool readInstrument(nf::Instrument& instrument) const;
@@ -96,6 +102,8 @@ private:
     QLineEdit* latitude_ = nullptr;
     QLineEdit* longitude_ = nullptr;
     QDoubleSpinBox* height_ = nullptr;
+    QPushButton* gnssButton_ = nullptr;
+    nf::devices::GnssReceiverFactory gnssFactory_ = nf::devices::makeNmeaGnssReceiver;
     QLabel *tiltLabel_ = nullptr, *scaleLabel_ = nullptr, *arwLabel_ = nullptr, *countsLabel_ = nullptr,
            *sampleLabel_ = nullptr, *rateLabel_ = nullptr;
     QLineEdit *tilt_ = nullptr, *scale_ = nullptr, *arw_ = nullptr, *counts_ = nullptr, *sampleRate_ = nullptr,

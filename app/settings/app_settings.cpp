@@ -60,6 +60,8 @@ constexpr const char* kTurntablePort = "devices/turntable_port";
 constexpr const char* kTurntableBaud = "devices/turntable_baud";
 constexpr const char* kGyroPort = "devices/gyro_port";
 constexpr const char* kGyroBaud = "devices/gyro_baud";
+constexpr const char* kGnssPort = "gnss/port";
+constexpr const char* kGnssBaud = "gnss/baud";
 constexpr const char* kSimAzimuth = "simulator/true_azimuth_deg";
 constexpr const char* kSimArw = "simulator/arw_deg_per_sqrt_h";
 constexpr const char* kMaxEarthRateError = "quality/max_earth_rate_error";
@@ -343,6 +345,20 @@ QString AppSettings::setDevices(const DeviceChoice& c) {
     settings_->setValue(QLatin1String(kSimArw), radPerSqrtSecToDegPerSqrtHour(c.simArw_rad_sqrt_s));
     settings_->setValue(QLatin1String(kSimEncoderError), c.simEncoderError);
     settings_->setValue(QLatin1String(kSimTimeScale), c.simTimeScale);
+    return {};
+}
+
+GnssPortChoice AppSettings::gnssPort() const {
+    const GnssPortChoice d;
+    return {settings_->value(QLatin1String(kGnssPort)).toString(),
+            static_cast<qint32>(integer(*settings_, kGnssBaud, d.baud, 1, kMaxBaud))};
+}
+
+QString AppSettings::setGnssPort(const GnssPortChoice& g) {
+    if (g.baud <= 0 || g.baud > kMaxBaud)
+        return outOfRange(QStringLiteral("GNSS baud rate"), g.baud, 1, kMaxBaud, QStringLiteral("Bd"));
+    settings_->setValue(QLatin1String(kGnssPort), g.port);
+    settings_->setValue(QLatin1String(kGnssBaud), g.baud);
     return {};
 }
 

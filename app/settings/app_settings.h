@@ -42,6 +42,13 @@ struct DeviceChoice {
     bool operator==(const DeviceChoice&) const = default;
 };
 
+/// The GNSS receiver's port of the "Position from GNSS" dialog, remembered between uses.
+struct GnssPortChoice {
+    QString port;
+    qint32 baud = 9600;
+    bool operator==(const GnssPortChoice&) const = default;
+};
+
 struct SessionDefaults {
     double duration_s = 600.0;
     bool reversal = false;
@@ -111,6 +118,9 @@ public:
 
     DeviceChoice devices() const;
     [[nodiscard]] QString setDevices(const DeviceChoice& devices);
+
+    GnssPortChoice gnssPort() const;
+    [[nodiscard]] QString setGnssPort(const GnssPortChoice& gnss);
 
     /// The quality gate's limits (quality/...): what makes a result invalid and a light red.
     nf::QualityLimits qualityLimits() const;

@@ -14,10 +14,12 @@
 #include "app/settings/app_settings.h"
 #include "app/presentation/budget_inputs.h"
 #include "app/station/calibration_loader.h"
+#include "devices/emulator/gnss_emulator.h"
 #include "ui/archive_browser.h"
 #include "ui/calibration_dialog.h"
 #include "ui/calibration_wizard.h"
 #include "ui/error_budget_view.h"
+#include "ui/gnss_position_dialog.h"
 #include "ui/main_window.h"
 #include "ui/connection_dialog.h"
 #include "ui/session_panel.h"
@@ -165,6 +167,25 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile) 
         ui::SettingsDialog dialog(windowSettings, &window);
         dialog.show();
         ok &= save(&dialog, directory, QStringLiteral("settings-dialog.png"));
+    }
+    {
+        // Position from GNSS: the real NMEA receiver on the emulator's GNSS pty, with an RTK fix.
+        devices::GnssEmulatorOptions gnss;
+        gnss.link = scratch.filePath(QStringLiteral("gnss"));
+        gnss.receiver.latitude_deg = 30.51;
+        gnss.receiver.longitude_deg = 114.305;
+        gnss.receiver.mslHeight_m = 23.5;
+        gnss.receiver.geoidSeparation_m = -11.2;
+        gnss.receiver.quality = gnss::FixQuality::RtkFixed;
+        gnss.receiver.satellites = 14;
+        gnss.receiver.hdop = 0.7;
+        devices::GnssEmulator emulator(gnss);
+        ok &= emulator.start().isEmpty() && windowSettings.setGnssPort({gnss.link, 9600}).isEmpty();
+        ui::GnssPositionDialog dialog(windowSettings, devices::makeNmeaGnssReceiver, &window);
+        dialog.show();
+        dialog.openReceiver();
+        ok &= waitUntil([&] { return dialog.acceptButton()->isEnabled(); }, 5000);
+        ok &= save(&dialog, directory, QStringLiteral("gnss-position-dialog.png"));
     }
     {
         // The calibration wizard's result page after a short run (2 turns each way) on the

@@ -1,6 +1,7 @@
 // northfinder-screenshots DIR: drives the real main window on the simulator (accelerated,
 // in a temporary archive and settings file) and saves what a person sees at each step as PNG:
-// idle, running, done, the archive browser, the calibration, connection and settings dialogs.
+// idle, running, done, the archive browser, the calibration, connection, settings and GNSS
+// position dialogs.
 #pragma once
 
 #include <QString>
