@@ -27,6 +27,27 @@ struct Reader {
                                 }};
 };
 
+// The emulator on its pty, and a reader at the other end collecting what it writes.
+struct Bench {
+    GnssEmulator emulator;
+    SerialLink link;
+    Reader reader;
+    explicit Bench(const GnssEmulatorOptions& o) : emulator(o), link(o.link, 9600) {
+        EXPECT_EQ(emulator.start(), QString());
+        QString error;
+        EXPECT_TRUE(link.open(&error)) << error.toStdString();
+        QObject::connect(&link, &Link::readyRead, [this] { reader.framer.feed(link.readAll().toStdString()); });
+    }
+};
+
+GnssEmulatorOptions optionsIn(const QTemporaryDir& dir) {
+    test::qtApp();
+    GnssEmulatorOptions o;
+    o.link = dir.filePath("gnss");
+    o.timeScale = 20.0;
+    return o;
+}
+
 std::vector<std::string> ggaOf(const std::vector<std::string>& sentences) {
     std::vector<std::string> out;
     for (const std::string& s : sentences)
@@ -35,20 +56,12 @@ std::vector<std::string> ggaOf(const std::vector<std::string>& sentences) {
 }
 
 TEST(GnssEmulator, WritesOneEpochPerSimulatedSecondAtTheTimeScale) {
-    test::qtApp();
     QTemporaryDir dir;
-    GnssEmulatorOptions o;
-    o.link = dir.filePath("gnss");
+    GnssEmulatorOptions o = optionsIn(dir);
     o.receiver.latitude_deg = 30.51;
     o.receiver.longitude_deg = 114.305;
-    o.timeScale = 20.0;
-    GnssEmulator emulator(o);
-    ASSERT_EQ(emulator.start(), QString());
-    SerialLink link(o.link, 9600);
-    QString error;
-    ASSERT_TRUE(link.open(&error)) << error.toStdString();
-    Reader r;
-    QObject::connect(&link, &Link::readyRead, [&] { r.framer.feed(link.readAll().toStdString()); });
+    Bench bench(o);
+    const Reader& r = bench.reader;
     QElapsedTimer wall;
     wall.start();
     waitFor([] { return false; }, 1000);
@@ -70,20 +83,12 @@ TEST(GnssEmulator, WritesOneEpochPerSimulatedSecondAtTheTimeScale) {
 }
 
 TEST(GnssEmulator, GarbageModeAddsOnlyWhatAReaderMustRefuse) {
-    test::qtApp();
     QTemporaryDir dir;
-    GnssEmulatorOptions o;
-    o.link = dir.filePath("gnss");
+    GnssEmulatorOptions o = optionsIn(dir);
     o.receiver.quality = gnss::FixQuality::None;
     o.garbage = true;
-    o.timeScale = 20.0;
-    GnssEmulator emulator(o);
-    ASSERT_EQ(emulator.start(), QString());
-    SerialLink link(o.link, 9600);
-    QString error;
-    ASSERT_TRUE(link.open(&error)) << error.toStdString();
-    Reader r;
-    QObject::connect(&link, &Link::readyRead, [&] { r.framer.feed(link.readAll().toStdString()); });
+    Bench bench(o);
+    const Reader& r = bench.reader;
     ASSERT_TRUE(waitFor([&] { return r.overlong >= 3; }, 3000));
     long bad = 0, missing = 0;
     for (const std::string& s : r.sentences) {
