@@ -31,7 +31,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # PROJ (libproj-dev, proj-data): the map grids of geodesy/.
 find_package(PROJ 9.1 REQUIRED CONFIG)
 # Qt is found from the start; core/ never links it (the layering rule).
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Sql Test LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Positioning Sql Test LinguistTools)
 # AUTOMOC and AUTOUIC on every target, and GNUInstallDirs.
 qt_standard_project_setup()
 

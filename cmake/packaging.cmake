@@ -35,7 +35,7 @@ else()
   # (libproj25 brings proj-data, the EPSG registry the convergence needs).
   string(JOIN ", " CPACK_DEBIAN_PACKAGE_DEPENDS
          "libqt6core6 (>= 6.4)" "libqt6gui6 (>= 6.4)" "libqt6widgets6 (>= 6.4)"
-         "libqt6charts6 (>= 6.4)" "libqt6serialport6 (>= 6.4)" "libqt6sql6 (>= 6.4)"
+         "libqt6charts6 (>= 6.4)" "libqt6serialport6 (>= 6.4)" "libqt6positioning6 (>= 6.4)" "libqt6sql6 (>= 6.4)"
          "libproj25 (>= 9.1)" "${NF_DEB_PLUGIN_DEPENDS}")
 endif()
 # CJK glyphs for the Chinese UI and PDF reports; Qt's own Chinese strings (standard buttons).

@@ -45,9 +45,12 @@ nf_add_tests(cli RUNS_CLI LIBS nf_core nlohmann_json::nlohmann_json Qt6::Core TE
 nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   gyro_decoder_test gyro_frame_test protocol_drivers_test simulated_backend_test
   turntable_line_test turntable_model_test turntable_responder_test)
+nf_add_tests(devices LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS nmea_test nmea_gnss_receiver_test)
 # Real pseudo-terminals against `northfinder-cli emulate`, in real time: run alone.
 nf_add_tests(pty RUNS_CLI LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core
   TESTS emulator_test pty_end_to_end_test PROPERTIES RUN_SERIAL TRUE)
+nf_add_tests(pty RUNS_CLI LIBS Qt6::Core TESTS gnss_position_pty_test PROPERTIES RUN_SERIAL TRUE)
+nf_add_tests(pty LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS gnss_emulator_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(report LIBS nf_report nf_archive nf_core Qt6::Gui Qt6::Core TESTS report_test)
 nf_add_tests(session LIBS nf_session nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   calibration_controller_test session_controller_test table_safety_test)
@@ -62,6 +65,7 @@ nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} nf_translations Qt6::Test TESTS
   archive_browser_test calibration_dialog_test calibration_wizard_test characterise_dialog_test
   error_budget_view_test
   main_window_test main_window_translation_test plot_test result_panel_test settings_dialog_test)
+nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} Qt6::Test TESTS gnss_position_dialog_test)
 # What the GUI costs in CPU and memory during a live session (real time): run alone.
 nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS
   archive_load_responsiveness_test gui_perf_test PROPERTIES RUN_SERIAL TRUE)
