@@ -19,7 +19,6 @@ double chiSquareQuantile(double dof, double z) {
 }
 
 constexpr double kZ95 = 1.959963984540054;
-constexpr double kFlickerFloor = 0.664;  // sqrt(2*ln 2/pi): the flat floor of flicker rate noise
 
 }  // namespace
 
@@ -122,7 +121,7 @@ AllanFit fitAllan(const std::vector<AllanPoint>& points) {
         return f;
     };
     fit.arw = figure(1, 1.0);                                   // sigma(1 s) of the N^2/tau line
-    fit.biasInstability = figure(2, 1.0 / kFlickerFloor);       // floor / 0.664
+    fit.biasInstability = figure(2, 1.0 / kFlickerAllanFloor);  // floor / 0.664
     fit.rateRandomWalk = figure(3, 1.0);                        // sigma(3 s) of the K^2*tau/3 line
     const NoiseFigure angle = figure(0, 1.0 / std::sqrt(3.0));  // overlapping ADEV: 3*s^2/tau^2
     fit.angleNoise_rad = angle.value;

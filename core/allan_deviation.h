@@ -36,6 +36,10 @@ struct AllanFit {
     double angleNoise_rad = 0.0;  ///< white angle (reading) noise, slope -1: quantisation
 };
 
+/// IEEE Std 952: flicker rate noise of bias instability B has the flat Allan floor
+/// sqrt(2 ln 2 / pi) B, written 0.664 B by convention.
+inline constexpr double kFlickerAllanFloor = 0.664;
+
 /// Overlapping Allan deviation of the rate whose integral `angle` is sampled every tau0
 /// seconds, at tau = tau0 * 2^k while at least 4 averaging intervals fit.
 std::vector<AllanPoint> overlappingAllanDeviation(std::span<const double> angle, double tau0);

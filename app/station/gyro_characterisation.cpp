@@ -21,8 +21,6 @@ namespace {
 
 // Reading is nearly all of the time; the Allan deviation and its fit take the rest.
 constexpr double kReadShare = 0.9;
-// IEEE Std 952: the Allan floor of flicker rate noise of coefficient B is sqrt(2 ln 2 / pi) B.
-constexpr double kFlickerFloor = 0.664;
 
 // The messages' translation context (characterise() is a free function).
 struct Text {
@@ -74,7 +72,7 @@ QString readRecording(const QString& path, const CharacterisationSetup& setup, s
 double fittedAllanTerm(AllanTerm term, const AllanFit& fit, double tau_s) {
     switch (term) {
     case AllanTerm::AngleRandomWalk: return fit.arw.value / std::sqrt(tau_s);
-    case AllanTerm::BiasInstability: return kFlickerFloor * fit.biasInstability.value;
+    case AllanTerm::BiasInstability: return kFlickerAllanFloor * fit.biasInstability.value;
     case AllanTerm::RateRandomWalk: return fit.rateRandomWalk.value * std::sqrt(tau_s / 3.0);
     }
     return 0.0;
