@@ -1,10 +1,7 @@
 #include "survey/project_units.h"
 
 #include <array>
-#include <cmath>
-#include <cstdio>
 
-#include "core/constants.h"
 #include "core/units.h"
 #include "survey/name_table.h"
 
@@ -27,12 +24,7 @@ std::string formatProjectAngle(double rad, ProjectUnit unit) {
     case ProjectUnit::Degrees: return units::formatAngle(rad, units::AngleUnit::Degrees, 6);
     case ProjectUnit::Gon: return units::formatAngle(rad, units::AngleUnit::Gon, 5);
     case ProjectUnit::Mil6400: return units::formatAngle(rad, units::AngleUnit::Mil, 3);
-    case ProjectUnit::Mil6000: {
-        // core's units know the NATO circle only; this circle is used for reports alone.
-        char text[48];
-        std::snprintf(text, sizeof text, "%.3f mil6000", rad * 6000.0 / kTwoPi);
-        return text;
-    }
+    case ProjectUnit::Mil6000: return units::formatAngle(rad, units::AngleUnit::Mil6000, 3);
     }
     return {};
 }
