@@ -1,4 +1,4 @@
-// The chain of azimuths of an orientation survey, written once (docs/surveying-jobs.md):
+// The chain of azimuths of an orientation survey, written once (docs/surveying.md):
 //
 //   A   = T + Δ            true (astronomic) azimuth of the instrument's reference direction
 //   A_t = A + β            true azimuth of the station → target line

@@ -1,6 +1,6 @@
 // The job file: a job as JSON and back ("format": "northfinder-job", "version": 1). Angles
 // are decimal degrees (keys ending _deg), small angles arcseconds (_arcsec); the layout is in
-// docs/surveying-jobs.md.
+// docs/surveying.md.
 #pragma once
 
 #include <nlohmann/json.hpp>

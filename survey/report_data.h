@@ -17,7 +17,7 @@ namespace nf::survey {
 std::string reportJson(const Job& job, const JobReduction& reduction);
 
 /// The report as CSV: a header, then one row per line of the job (record "line") and one per
-/// run (record "run"); the columns are named in docs/surveying-jobs.md. Empty cells for what
+/// run (record "run"); the columns are named in docs/surveying.md. Empty cells for what
 /// does not apply or is not available.
 std::string reportCsv(const Job& job, const JobReduction& reduction);
 
