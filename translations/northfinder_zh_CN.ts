@@ -1481,6 +1481,10 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
         <translation>已分辨</translation>
     </message>
     <message>
+        <source>not seen in this recording: the fit dropped this term</source>
+        <translation>本记录中未见此项：拟合已舍去该项</translation>
+    </message>
+    <message>
         <source>not resolved by this recording: the upper bound counts</source>
         <translation>本记录未能分辨：采用其上限</translation>
     </message>

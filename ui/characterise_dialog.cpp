@@ -271,9 +271,10 @@ void CharacteriseDialog::fillTable() {
             f ? QStringLiteral("%1 %2").arg(number(f->value * row.scale), row.unit) : QStringLiteral("–"),
             f ? QStringLiteral("%1 … %2 %3").arg(number(f->low * row.scale), number(f->high * row.scale), row.unit)
               : QStringLiteral("–"),
-            !f            ? QString()
-            : f->resolved ? tr("resolved")
-                          : tr("not resolved by this recording: the upper bound counts"),
+            !f               ? QString()
+            : f->resolved    ? tr("resolved")
+            : !(f->high > 0) ? tr("not seen in this recording: the fit dropped this term")
+                             : tr("not resolved by this recording: the upper bound counts"),
         };
         for (int c = 0; c < 4; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);

@@ -68,6 +68,18 @@ TEST_F(CharacteriseDialogTest, FiguresAppearAndStoreWritesTheProfileWithDateAndH
     EXPECT_LE(interval[0].toDouble(), 0.003);
     EXPECT_GE(interval[2].toDouble(), 0.003);
     EXPECT_EQ(d.table()->item(0, 3)->text(), QStringLiteral("resolved"));
+    // A term the fit dropped (an upper bound of zero) is said to be unseen, never "the upper
+    // bound counts" beside "0 ... 0".
+    for (int row = 1; row < 3; ++row) {
+        const QStringList range = d.table()->item(row, 2)->text().split(QLatin1Char(' '));
+        ASSERT_GE(range.size(), 3);
+        if (range[2].toDouble() == 0.0)
+            EXPECT_EQ(d.table()->item(row, 3)->text(),
+                      QStringLiteral("not seen in this recording: the fit dropped this term"));
+        else
+            EXPECT_NE(d.table()->item(row, 3)->text(),
+                      QStringLiteral("not seen in this recording: the fit dropped this term"));
+    }
 
     // The plot: log axes, the band, the points and at least the ARW line.
     QChart* chart = d.chart();
