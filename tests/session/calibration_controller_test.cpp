@@ -116,7 +116,7 @@ INSTANTIATE_TEST_SUITE_P(EveryState, CalibrationAbortIn,
                                            CalibrationState::Acquiring, CalibrationState::Reversing),
                          [](const auto& info) { return stateName(info.param).toStdString(); });
 
-class CalibrationFaultIn : public ::testing::TestWithParam<std::tuple<CalibrationState, int>> {};
+class CalibrationFaultIn : public ::testing::TestWithParam<std::tuple<CalibrationState, test::DeviceFault>> {};
 
 TEST_P(CalibrationFaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     const auto [when, fault] = GetParam();
@@ -125,21 +125,7 @@ TEST_P(CalibrationFaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     ASSERT_EQ(rig.controller->start(planFor(truth, 2)), QString());
     ASSERT_TRUE(waitFor([&] { return rig.controller->state() == when; }, 20000));
     const std::size_t before = rig.controller->recorded(0).size();
-    QString expected;
-    switch (fault) {
-    case 0:
-        rig.d.simulated->unplugBoard();
-        expected = "disconnected";
-        break;
-    case 1:
-        rig.d.simulated->world().turntable().injectFault(devicesim::TurntableFault::Drive);
-        expected = "fault";
-        break;
-    default:
-        rig.d.simulated->boardFaults().stalled = true;
-        expected = "stalled";
-        break;
-    }
+    const QString expected = test::injectDeviceFault(*rig.d.simulated, fault);
     ASSERT_TRUE(waitFor([&] { return rig.finished; }, 10000));
     const CalibrationOutcome& o = rig.controller->outcome();
     EXPECT_EQ(o.state, CalibrationState::Failed);
@@ -148,14 +134,15 @@ TEST_P(CalibrationFaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 5000));
 }
 
-std::string faultName(const ::testing::TestParamInfo<std::tuple<CalibrationState, int>>& info) {
-    static const char* names[] = {"BoardUnplugged", "DriveFault", "BoardStalled"};
-    return stateName(std::get<0>(info.param)).toStdString() + names[std::get<1>(info.param)];
+std::string faultName(const ::testing::TestParamInfo<std::tuple<CalibrationState, test::DeviceFault>>& info) {
+    return stateName(std::get<0>(info.param)).toStdString() + test::deviceFaultName(std::get<1>(info.param));
 }
 
 INSTANTIATE_TEST_SUITE_P(SomeStates, CalibrationFaultIn,
                          ::testing::Combine(::testing::Values(CalibrationState::Acquiring, CalibrationState::Reversing),
-                                            ::testing::Values(0, 1, 2)),
+                                            ::testing::Values(test::DeviceFault::BoardUnplugged,
+                                                              test::DeviceFault::DriveFault,
+                                                              test::DeviceFault::BoardStalled)),
                          faultName);
 
 TEST(CalibrationController, RefusesBadPlansAndMissingDevices) {

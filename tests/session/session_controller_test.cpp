@@ -167,7 +167,7 @@ INSTANTIATE_TEST_SUITE_P(EveryState, AbortIn,
                                            SessionState::Reversing),
                          [](const auto& info) { return stateName(info.param).toStdString(); });
 
-class FaultIn : public ::testing::TestWithParam<std::tuple<SessionState, int>> {};
+class FaultIn : public ::testing::TestWithParam<std::tuple<SessionState, test::DeviceFault>> {};
 
 TEST_P(FaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     const auto [when, fault] = GetParam();
@@ -179,25 +179,7 @@ TEST_P(FaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     ASSERT_TRUE(waitFor([&] { return rig.controller->state() == when; }, 20000));
     if (when == SessionState::Acquiring) waitFor([] { return false; }, 200);
     const std::size_t before = rig.controller->recorded().size();
-    QString expected;
-    switch (fault) {
-    case 0:
-        rig.d.simulated->unplugBoard();
-        expected = "disconnected";
-        break;
-    case 1:
-        rig.d.simulated->world().turntable().injectFault(devicesim::TurntableFault::Drive);
-        expected = "fault";
-        break;
-    case 2:
-        rig.d.simulated->boardFaults().stalled = true;
-        expected = "stalled";
-        break;
-    default:
-        rig.d.simulated->unplugTurntable();
-        expected = "disconnected";
-        break;
-    }
+    const QString expected = test::injectDeviceFault(*rig.d.simulated, fault);
     ASSERT_TRUE(waitFor([&] { return rig.finished; }, 10000));
     const SessionOutcome& o = rig.controller->outcome();
     EXPECT_EQ(o.state, SessionState::Failed);
@@ -205,21 +187,22 @@ TEST_P(FaultIn, EndsAsFailedWithTheReasonAndKeepsTheData) {
     EXPECT_GE(rig.controller->recorded().size(), before);
     // The table is left at rest: stopped by the controller, or coasting down after a drive
     // fault. (An unplugged controller cannot be told; the simulated one keeps turning.)
-    if (fault != 3) {
+    if (fault != test::DeviceFault::TurntableUnplugged) {
         EXPECT_TRUE(waitFor([&] { return rig.tableRate() == 0.0; }, 5000));
     }
 }
 
-std::string faultName(const ::testing::TestParamInfo<std::tuple<SessionState, int>>& info) {
-    static const char* names[] = {"BoardUnplugged", "DriveFault", "BoardStalled", "TurntableUnplugged"};
-    return stateName(std::get<0>(info.param)).toStdString() + names[std::get<1>(info.param)];
+std::string faultName(const ::testing::TestParamInfo<std::tuple<SessionState, test::DeviceFault>>& info) {
+    return stateName(std::get<0>(info.param)).toStdString() + test::deviceFaultName(std::get<1>(info.param));
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryState, FaultIn,
-                         ::testing::Combine(::testing::Values(SessionState::SpinningUp, SessionState::Settling,
-                                                              SessionState::Acquiring, SessionState::Reversing),
-                                            ::testing::Values(0, 1, 2, 3)),
-                         faultName);
+INSTANTIATE_TEST_SUITE_P(
+    EveryState, FaultIn,
+    ::testing::Combine(::testing::Values(SessionState::SpinningUp, SessionState::Settling, SessionState::Acquiring,
+                                         SessionState::Reversing),
+                       ::testing::Values(test::DeviceFault::BoardUnplugged, test::DeviceFault::DriveFault,
+                                         test::DeviceFault::BoardStalled, test::DeviceFault::TurntableUnplugged)),
+    faultName);
 
 TEST(SessionController, ATableThatNeverSettlesFailsAfterTheSettleTimeout) {
     SimulationConfig truth = test::paperSession(80.0, 1);

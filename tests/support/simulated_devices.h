@@ -37,4 +37,24 @@ inline bool connectSimulated(const SimulationConfig& truth, double timeScale, de
     return ok;
 }
 
+/// The device faults the controller tests inject, in the order of their ctest names.
+enum class DeviceFault { BoardUnplugged, DriveFault, BoardStalled, TurntableUnplugged };
+
+inline const char* deviceFaultName(DeviceFault fault) {
+    static const char* names[] = {"BoardUnplugged", "DriveFault", "BoardStalled", "TurntableUnplugged"};
+    return names[static_cast<int>(fault)];
+}
+
+/// Inject `fault` into the simulated instrument; returns the word the failed session's or
+/// calibration's reason must contain.
+inline QString injectDeviceFault(devices::SimulatedInstrument& sim, DeviceFault fault) {
+    switch (fault) {
+    case DeviceFault::BoardUnplugged: sim.unplugBoard(); return "disconnected";
+    case DeviceFault::DriveFault: sim.world().turntable().injectFault(devicesim::TurntableFault::Drive); return "fault";
+    case DeviceFault::BoardStalled: sim.boardFaults().stalled = true; return "stalled";
+    case DeviceFault::TurntableUnplugged: sim.unplugTurntable(); return "disconnected";
+    }
+    return {};
+}
+
 }  // namespace nf::test
