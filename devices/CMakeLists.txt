@@ -38,6 +38,7 @@ add_library(nf_devices STATIC
   gnss/nmea_gnss_receiver.cpp gnss/nmea_gnss_receiver.h
   link/link.h
   link/serial_link.cpp link/serial_link.h
+  modbus/turntable_profile.cpp modbus/turntable_profile.h
   pty/pty_endpoint.cpp pty/pty_endpoint.h
   simulated/simulated_instrument.cpp simulated/simulated_instrument.h)
 target_include_directories(nf_devices PUBLIC ${PROJECT_SOURCE_DIR})

@@ -36,3 +36,6 @@ install(FILES northfinder.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applicati
 install(FILES ${NF_ICON_SVG} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(DIRECTORY ${NF_ICON_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor
         FILES_MATCHING PATTERN "northfinder.png")
+# The turntable profiles shipped as examples (docs/devices.md, "Writing a turntable profile").
+install(FILES profiles/turntable-nf-servo.json profiles/turntable-float-rpm.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/northfinder/profiles)
