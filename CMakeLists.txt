@@ -32,6 +32,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PROJ 9.1 REQUIRED CONFIG)
 # Qt is found from the start; core/ never links it (the layering rule).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Positioning Sql Test LinguistTools)
+# Qt SerialBus (qt6-serialbus-dev): the Modbus RTU turntable driver and its simulated drive.
+find_package(Qt6 6.4 REQUIRED COMPONENTS SerialBus)
 # AUTOMOC and AUTOUIC on every target, and GNUInstallDirs.
 qt_standard_project_setup()
 

@@ -21,8 +21,9 @@ add_library(nf_devicesim STATIC
 target_include_directories(nf_devicesim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_devicesim PUBLIC nf_protocol nf_core)
 
-# nf_devices: the Qt side (QtCore + QtSerialPort + QtPositioning, no widgets): the Turntable,
-# Acquisition and GnssReceiver interfaces, the protocol drivers over a Link, serial and
+# nf_devices: the Qt side (QtCore + QtSerialPort + QtSerialBus + QtPositioning, no widgets): the
+# Turntable, Acquisition and GnssReceiver interfaces, the protocol drivers over a Link, the
+# Modbus RTU turntable driver and its turntable profiles, serial and
 # simulated links, the NMEA receiver, the pty endpoint and the emulator that serves a
 # simulated world (and a GNSS receiver) on ptys.
 add_library(nf_devices STATIC
@@ -34,12 +35,14 @@ add_library(nf_devices STATIC
   client/protocol_turntable.cpp client/protocol_turntable.h
   emulator/emulator.cpp emulator/emulator.h
   emulator/gnss_emulator.cpp emulator/gnss_emulator.h
+  emulator/modbus_turntable_server.cpp emulator/modbus_turntable_server.h
   gnss/gnss_receiver.h
   gnss/nmea_gnss_receiver.cpp gnss/nmea_gnss_receiver.h
   link/link.h
   link/serial_link.cpp link/serial_link.h
+  modbus/modbus_turntable.cpp modbus/modbus_turntable.h
   modbus/turntable_profile.cpp modbus/turntable_profile.h
   pty/pty_endpoint.cpp pty/pty_endpoint.h
   simulated/simulated_instrument.cpp simulated/simulated_instrument.h)
 target_include_directories(nf_devices PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_devices PUBLIC nf_devicesim nf_protocol nf_core Qt6::Core Qt6::SerialPort Qt6::Positioning util)
+target_link_libraries(nf_devices PUBLIC nf_devicesim nf_protocol nf_core Qt6::Core Qt6::SerialPort Qt6::SerialBus Qt6::Positioning util)

@@ -3,6 +3,7 @@
 #include "devices/client/protocol_acquisition.h"
 #include "devices/client/protocol_turntable.h"
 #include "devices/link/serial_link.h"
+#include "devices/modbus/modbus_turntable.h"
 #include "devices/simulated/simulated_instrument.h"
 
 namespace nf::devices {
@@ -25,7 +26,14 @@ QString createDevices(const DeviceSettings& s, Devices& out) {
         if (s.turntablePort == s.gyroPort)
             return QStringLiteral("the turntable and the board cannot share %1").arg(s.gyroPort);
         if (s.turntableBaud <= 0 || s.gyroBaud <= 0) return QStringLiteral("baud rates must be positive");
-        out.turntable = std::make_unique<ProtocolTurntable>(new SerialLink(s.turntablePort, s.turntableBaud));
+        if (!s.turntableProfile.isEmpty()) {
+            TurntableProfile profile;
+            if (QString e = loadTurntableProfile(s.turntableProfile, profile); !e.isEmpty())
+                return QStringLiteral("turntable profile %1").arg(e);
+            out.turntable = std::make_unique<ModbusTurntable>(s.turntablePort, profile);
+        } else {
+            out.turntable = std::make_unique<ProtocolTurntable>(new SerialLink(s.turntablePort, s.turntableBaud));
+        }
         out.acquisition = std::make_unique<ProtocolAcquisition>(new SerialLink(s.gyroPort, s.gyroBaud));
         return {};
     }

@@ -20,6 +20,10 @@ struct DeviceSettings {
     Backend backend = Backend::Simulated;
     QString turntablePort;
     qint32 turntableBaud = 115200;
+    /// Path of a turntable profile (JSON, devices/modbus/turntable_profile.h): the turntable is
+    /// then a Modbus RTU drive on turntablePort, with the profile's baud rate and framing
+    /// (turntableBaud does not apply). Empty: the built-in line protocol. Serial backend only.
+    QString turntableProfile;
     QString gyroPort;
     qint32 gyroBaud = 921600;
     SimulationConfig simulation;  ///< the simulated instrument (truth, errors)

@@ -11,5 +11,7 @@ Q_DECLARE_LOGGING_CATEGORY(lcBoard)      ///< "nf.devices.board": acquisition-bo
 Q_DECLARE_LOGGING_CATEGORY(lcLink)       ///< "nf.devices.link": serial links opened, closed, lost
 Q_DECLARE_LOGGING_CATEGORY(lcSim)        ///< "nf.devices.sim": the simulated instrument and the pty emulator
 Q_DECLARE_LOGGING_CATEGORY(lcGnss)       ///< "nf.devices.gnss": NMEA sentences, fixes gained and lost, refused bytes
+Q_DECLARE_LOGGING_CATEGORY(
+    lcModbus)  ///< "nf.devices.modbus": Modbus RTU turntable requests, replies, exceptions, timeouts
 
 }  // namespace nf::devices

@@ -45,8 +45,11 @@ nf_add_tests(cli RUNS_CLI LIBS nf_core nlohmann_json::nlohmann_json Qt6::Core TE
 nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   gyro_decoder_test gyro_frame_test protocol_drivers_test simulated_backend_test
   turntable_line_test turntable_model_test turntable_responder_test)
-# Turntable profiles: the parser and the register encoding.
+# Turntable profiles (parser, register encoding) and the Modbus RTU turntable against Qt's
+# Modbus server on real ptys (`northfinder-cli emulate --turntable-modbus`): run alone.
 nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS modbus_profile_test)
+nf_add_tests(devices RUNS_CLI LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
+  modbus_pty_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(devices LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS nmea_test nmea_gnss_receiver_test)
 # Real pseudo-terminals against `northfinder-cli emulate`, in real time: run alone.
 nf_add_tests(pty RUNS_CLI LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core

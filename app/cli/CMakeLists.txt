@@ -16,6 +16,7 @@ add_library(nf_cli STATIC
   cmd_simulate.cpp
   commands.h
   live_loop.cpp live_loop.h
+  turntable_monitor.cpp turntable_monitor.h
 )
 target_include_directories(nf_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_cli PUBLIC nf_geodesy nf_station nf_settings nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)

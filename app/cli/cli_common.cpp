@@ -108,6 +108,10 @@ void addDeviceOptions(QCommandLineParser& p, const QString& what) {
     p.addOption(opt("turntable", what + ": the turntable controller's serial port.", "port"));
     p.addOption(opt("gyro", what + ": the acquisition board's serial port.", "port"));
     p.addOption(opt("turntable-baud", "Turntable baud rate (default 115200).", "N"));
+    p.addOption(opt("turntable-profile",
+                    what + ": the turntable is a Modbus RTU drive with this register map (JSON profile, "
+                           "docs/devices.md); default: the built-in line protocol.",
+                    "file"));
     p.addOption(opt("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
     p.addOption(opt("turntable-watchdog",
                     what + ": the controller stops the table after this long without a command (default 3; 0: off).",
@@ -127,6 +131,13 @@ qint32 readBaud(const QCommandLineParser& p, const QString& name, qint32 fallbac
     return static_cast<qint32>(b);
 }
 
+QString readTurntableProfileOption(const QCommandLineParser& p) {
+    if (!p.isSet("turntable-profile")) return {};
+    if (p.isSet("turntable-baud"))
+        throw UsageError{"--turntable-baud does not apply with --turntable-profile: the profile gives the baud rate"};
+    return p.value("turntable-profile");
+}
+
 devices::DeviceSettings readSerialDevices(const QCommandLineParser& p, const QString& what) {
     if (!p.isSet("turntable") || !p.isSet("gyro"))
         throw UsageError{QStringLiteral("a %1 needs both --turntable and --gyro").arg(what)};
@@ -135,6 +146,7 @@ devices::DeviceSettings readSerialDevices(const QCommandLineParser& p, const QSt
     settings.turntablePort = p.value("turntable");
     settings.gyroPort = p.value("gyro");
     settings.turntableBaud = readBaud(p, "turntable-baud", 115200);
+    settings.turntableProfile = readTurntableProfileOption(p);
     settings.gyroBaud = readBaud(p, "gyro-baud", 921600);
     return settings;
 }

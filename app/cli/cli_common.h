@@ -61,12 +61,16 @@ struct CalibrationFileIdentity {
 CalibrationFileIdentity calibrationIdentity(const QCommandLineParser& p);
 
 /// The options of a run on live devices: --turntable PORT, --gyro PORT, --turntable-baud,
-/// --gyro-baud, --turntable-watchdog (`what` names the run in the help: "Live session").
+/// --turntable-profile, --gyro-baud, --turntable-watchdog (`what` names the run in the help:
+/// "Live session").
 void addDeviceOptions(QCommandLineParser& p, const QString& what);
 /// --station, --operator, --notes (`purpose` ends each help line, e.g. " (archive)").
 void addOperatorOptions(QCommandLineParser& p, const QString& purpose = {});
 /// A baud-rate option, 50 to 20e6; `fallback` when it is not given.
 qint32 readBaud(const QCommandLineParser& p, const QString& name, qint32 fallback);
+/// --turntable-profile FILE: the file, or "" for the built-in line protocol; refuses
+/// --turntable-baud beside it (the profile gives the baud rate).
+QString readTurntableProfileOption(const QCommandLineParser& p);
 /// The serial devices of a live run: --turntable and --gyro (both required; `what` names the
 /// run in the message) and their baud rates.
 devices::DeviceSettings readSerialDevices(const QCommandLineParser& p, const QString& what);

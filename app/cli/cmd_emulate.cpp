@@ -83,6 +83,10 @@ int runEmulate(const QStringList& args) {
     p.addOption(QCommandLineOption("stall-turntable-after", "The turntable stops answering after this long.", "s"));
     p.addOption(QCommandLineOption("turntable-fault-after", "A drive fault after this long.", "s"));
     p.addOption(QCommandLineOption("turntable-refuse", "The controller refuses motion commands (local mode)."));
+    p.addOption(QCommandLineOption("turntable-modbus",
+                                   "Serve the turntable as a Modbus RTU drive with this register map "
+                                   "(turntable profile, JSON) instead of the line protocol.",
+                                   "profile"));
     p.addOption(QCommandLineOption("exit-after", "Stop after this long (default: until interrupted).", "s"));
     p.addOption(QCommandLineOption("gnss-link", "Symlink to create for a GNSS receiver's pty (NMEA 0183).", "path"));
     p.addOption(QCommandLineOption("position",
@@ -135,6 +139,15 @@ int runEmulate(const QStringList& args) {
         if (!(f >= 0 && f <= 1)) throw UsageError{"--drop, --corrupt, --garbage: fractions in [0, 1]"};
     o.replyDelay_s = optionalNumber(p, "reply-delay", 0.0) * 1e-3;
     o.turntableRefuses = p.isSet("turntable-refuse");
+    if (p.isSet("turntable-modbus")) {
+        if (!instruments) throw UsageError{"--turntable-modbus needs --turntable-link and --gyro-link"};
+        if (p.isSet("reply-delay"))
+            throw UsageError{"--reply-delay applies to the line protocol only, not with --turntable-modbus"};
+        devices::TurntableProfile profile;
+        if (QString e = devices::loadTurntableProfile(p.value("turntable-modbus"), profile); !e.isEmpty())
+            throw UsageError{"--turntable-modbus: " + e};
+        o.turntableModbus = profile;
+    }
     // Scheduled faults, in wall-clock seconds from the start (read before the event loop runs:
     // nothing may throw from inside it).
     o.replugAfter_s = optionalNumber(p, "replug-after", -1.0);
@@ -159,6 +172,11 @@ int runEmulate(const QStringList& args) {
         emulator = std::make_unique<devices::Emulator>(config, o);
         if (QString e = emulator->start(); !e.isEmpty()) return failure("emulate", e);
         print(QStringLiteral("turntable: %1 -> %2").arg(o.turntableLink, emulator->turntablePty()));
+        if (o.turntableModbus)
+            print(QStringLiteral("turntable: Modbus RTU slave %1, %2 baud (%3)")
+                      .arg(o.turntableModbus->slaveId)
+                      .arg(o.turntableModbus->baud)
+                      .arg(o.turntableModbus->name));
         print(QStringLiteral("gyro: %1 -> %2").arg(o.gyroLink, emulator->gyroPty()));
         QObject::connect(emulator.get(), &devices::Emulator::status, print);
         QObject::connect(emulator.get(), &devices::Emulator::problem,
@@ -175,7 +193,15 @@ int runEmulate(const QStringList& args) {
     }
 
     runUntilFinishedOrInterrupted();
-    if (emulator) emulator->stop();
+    if (emulator) {
+        // What the table was doing when the emulator ended: tests read it to see a session
+        // leave the table at rest even when the controller had stopped answering.
+        const devicesim::TurntableModel& table = emulator->world().turntable();
+        print(QStringLiteral("turntable at exit: %1, %2 deg/s")
+                  .arg(QString::fromStdString(std::string(devicesim::turntableStateName(table.state()))))
+                  .arg(units::radToDeg(table.trueRate()), 0, 'f', 3));
+        emulator->stop();
+    }
     if (gnss) gnss->stop();
     return 0;
 }

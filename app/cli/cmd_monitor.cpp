@@ -8,6 +8,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "live_loop.h"
+#include "turntable_monitor.h"
 #include "devices/client/protocol_acquisition.h"
 #include "devices/link/serial_link.h"
 
@@ -18,6 +19,7 @@ int runMonitor(const QStringList& args) {
     p.addOption(QCommandLineOption("baud", "Baud rate (default 921600).", "N"));
     p.addOption(QCommandLineOption("every", "Print every Nth sample (default 1000).", "N"));
     p.addOption(QCommandLineOption("duration", "Stop after this long (default: until interrupted).", "s"));
+    addTurntableMonitorOptions(p);
     if (!parseOrHelp(p, "monitor", args, "Print decoded frames and link statistics of an acquisition board.")) return 0;
     if (!p.isSet("gyro")) throw UsageError{"--gyro PORT is required"};
     const qint32 baud = readBaud(p, "baud", 921600);
@@ -63,6 +65,7 @@ int runMonitor(const QStringList& args) {
     stats.start(1000);
     if (duration > 0) QTimer::singleShot(static_cast<int>(duration * 1000), [] { QCoreApplication::quit(); });
     QTimer::singleShot(0, &board, [&] { board.connectDevice(); });
+    const std::unique_ptr<devices::Turntable> turntable = startTurntableMonitor(p, exitCode);
     runUntilFinishedOrInterrupted();
     if (board.isStreaming()) board.stopStreaming();
     return exitCode;

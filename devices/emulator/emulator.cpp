@@ -3,6 +3,7 @@
 #include <span>
 #include <utility>
 
+#include "devices/emulator/modbus_turntable_server.h"
 #include "devices/logging.h"
 
 namespace nf::devices {
@@ -29,11 +30,32 @@ Emulator::Emulator(const SimulationConfig& config, const EmulatorOptions& option
 
 Emulator::~Emulator() { stop(); }
 
+QString Emulator::startModbus() {
+    if (QString e = modbusPty_.open({}); !e.isEmpty()) return e;
+    connect(&modbusPty_, &PtyEndpoint::received, &turntablePty_, &PtyEndpoint::write, Qt::UniqueConnection);
+    modbusServer_ = std::make_unique<ModbusTurntableServer>(world_.turntable(), *options_.turntableModbus);
+    if (QString e = modbusServer_->start(modbusPty_.slavePath()); !e.isEmpty()) {
+        modbusServer_.reset();
+        modbusPty_.close();
+        return e;
+    }
+    qCInfo(lcSim) << "emulator: turntable is Modbus slave" << options_.turntableModbus->slaveId << "of profile"
+                  << options_.turntableModbus->name;
+    return {};
+}
+
 QString Emulator::start() {
     if (QString e = turntablePty_.open(options_.turntableLink); !e.isEmpty()) return e;
     if (QString e = boardPty_.open(options_.gyroLink); !e.isEmpty()) {
         turntablePty_.close();
         return e;
+    }
+    if (options_.turntableModbus) {
+        if (QString e = startModbus(); !e.isEmpty()) {
+            turntablePty_.close();
+            boardPty_.close();
+            return e;
+        }
     }
     qCInfo(lcSim) << "emulator serving: turntable" << options_.turntableLink << "->" << turntablePty() << ", gyro"
                   << options_.gyroLink << "->" << gyroPty();
@@ -51,6 +73,9 @@ QString Emulator::start() {
 
 void Emulator::stop() {
     tick_.stop();
+    if (modbusServer_) modbusServer_->disconnectDevice();
+    modbusServer_.reset();
+    modbusPty_.close();
     turntablePty_.close();
     boardPty_.close();
 }
@@ -79,6 +104,10 @@ void Emulator::replugBoard() {
 }
 
 void Emulator::onTurntableBytes(const QByteArray& bytes) {
+    if (options_.turntableModbus) {
+        modbusPty_.write(bytes);  // to Qt's Modbus server, which answers through modbusPty_
+        return;
+    }
     responder_.receive(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
                        [this](const devicesim::TurntableResponder::Reply& r) {
                            const QByteArray reply = QByteArray::fromStdString(r.line);

@@ -1,6 +1,7 @@
 // The pty emulator: both instruments of one SimulatedWorld on pseudo-terminals, speaking the
 // real protocols in real time (or accelerated), with scheduled faults. The turntable's pty is
-// answered by the same TurntableResponder as the in-process simulated link; `northfinder-cli
+// answered by the same TurntableResponder as the in-process simulated link, or, with a
+// turntable profile, by a Modbus RTU drive (ModbusTurntableServer); `northfinder-cli
 // emulate` only reads its options into EmulatorOptions and runs one of these.
 #pragma once
 
@@ -11,9 +12,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/simulation_config.h"
+#include "devices/modbus/turntable_profile.h"
 #include "devices/pty/pty_endpoint.h"
 #include "devices/sim/simulated_world.h"
 #include "devices/sim/turntable_responder.h"
@@ -27,6 +31,9 @@ struct EmulatorOptions {
     devicesim::BoardFaults boardFaults;
     double replyDelay_s = 0.0;  ///< turntable reply delay, simulated seconds
     bool turntableRefuses = false;
+    /// Serve the turntable as a Modbus RTU drive with this register map instead of the line
+    /// protocol (emulate --turntable-modbus PROFILE).
+    std::optional<TurntableProfile> turntableModbus;
     // Scheduled faults, wall-clock seconds from start(); negative: never.
     double unplugAfter_s = -1.0;  ///< the board's pty vanishes
     double replugAfter_s = -1.0;  ///< ... and comes back this long after
@@ -35,6 +42,8 @@ struct EmulatorOptions {
     double turntableFaultAfter_s = -1.0;  ///< a drive fault
     double exitAfter_s = -1.0;            ///< finished() is emitted
 };
+
+class ModbusTurntableServer;
 
 class Emulator : public QObject {
     Q_OBJECT
@@ -65,6 +74,7 @@ private:
     void tick();
     void sendBoard(const std::vector<std::uint8_t>& bytes);
     void schedule(double seconds, const char* what, std::function<void()> action);
+    [[nodiscard]] QString startModbus();
     void unplugBoard();
     void replugBoard();
 
@@ -72,6 +82,10 @@ private:
     devicesim::SimulatedWorld world_;
     devicesim::TurntableResponder responder_;
     PtyEndpoint turntablePty_, boardPty_;
+    // Modbus: Qt's server opens a serial port, so it gets a pty of its own and the emulator
+    // relays bytes between the two masters.
+    PtyEndpoint modbusPty_;
+    std::unique_ptr<ModbusTurntableServer> modbusServer_;
     QTimer tick_;
     QElapsedTimer wall_;
     qint64 lastWallNs_ = 0;

@@ -8,11 +8,13 @@
 
 namespace nf::devices {
 
+QString serialPortName(const QString& path) {
+    const QFileInfo info(path);
+    return info.isSymLink() ? info.symLinkTarget() : path;
+}
+
 SerialLink::SerialLink(const QString& port, qint32 baud, QObject* parent) : Link(parent), name_(port), baud_(baud) {
-    // A symlink (the emulator's --gyro-link PATH) is resolved so that QSerialPort opens the
-    // pty itself; a bare name like "ttyUSB0" is left for QSerialPort to complete.
-    const QFileInfo info(port);
-    port_.setPortName(info.isSymLink() ? info.symLinkTarget() : port);
+    port_.setPortName(serialPortName(port));
     port_.setBaudRate(baud);
     port_.setDataBits(QSerialPort::Data8);
     port_.setParity(QSerialPort::NoParity);

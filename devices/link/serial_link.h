@@ -9,6 +9,10 @@
 
 namespace nf::devices {
 
+/// The name QSerialPort opens for a path: a symlink (the emulator's --turntable-link PATH) is
+/// resolved to the pty itself; a bare name like "ttyUSB0" is left for QSerialPort to complete.
+QString serialPortName(const QString& path);
+
 class SerialLink : public Link {
     Q_OBJECT
 public:

@@ -29,17 +29,19 @@ QString PtyEndpoint::open(const QString& linkPath) {
     ::tcsetattr(slave, TCSANOW, &tio);
     ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
 
-    const QFileInfo existing(linkPath);
-    if (existing.exists() && !existing.isSymLink()) {
-        ::close(master);
-        ::close(slave);
-        return QStringLiteral("%1 exists and is not a symlink; not replacing it").arg(linkPath);
-    }
-    QFile::remove(linkPath);
-    if (!QFile::link(QString::fromLocal8Bit(name), linkPath)) {
-        ::close(master);
-        ::close(slave);
-        return QStringLiteral("cannot create the symlink %1").arg(linkPath);
+    if (!linkPath.isEmpty()) {
+        const QFileInfo existing(linkPath);
+        if (existing.exists() && !existing.isSymLink()) {
+            ::close(master);
+            ::close(slave);
+            return QStringLiteral("%1 exists and is not a symlink; not replacing it").arg(linkPath);
+        }
+        QFile::remove(linkPath);
+        if (!QFile::link(QString::fromLocal8Bit(name), linkPath)) {
+            ::close(master);
+            ::close(slave);
+            return QStringLiteral("cannot create the symlink %1").arg(linkPath);
+        }
     }
     master_ = master;
     slaveKeep_ = slave;

@@ -20,7 +20,8 @@ public:
     ~PtyEndpoint() override;
 
     /// Create the pty and the symlink `linkPath` (replacing an old symlink, never a regular
-    /// file). Returns "" or an error naming the path and the reason.
+    /// file); an empty `linkPath` makes no symlink. Returns "" or an error naming the path and
+    /// the reason.
     [[nodiscard]] QString open(const QString& linkPath);
     /// Remove the symlink and close the pty: the application sees the device vanish.
     void close();

@@ -361,6 +361,11 @@ TurntableResult TurntableModel::setWatchdog(double seconds) {
     return {};
 }
 
+void TurntableModel::hearCommand() {
+    silence_s_ = 0.0;
+    watchdogTripped_ = false;
+}
+
 void TurntableModel::hearNothingFor(double wall_s) {
     if (!(wall_s > 0.0) || !std::isfinite(wall_s) || watchdog_s_ <= 0.0 || watchdogTripped_) return;
     silence_s_ += wall_s;
@@ -415,8 +420,7 @@ std::string TurntableModel::handleLine(std::string_view line) {
     };
 
     // Any line, even a bad one, shows the host is alive.
-    silence_s_ = 0.0;
-    watchdogTripped_ = false;
+    hearCommand();
     const protocol::TurntableCommandParse parsed = protocol::parseTurntableCommand(line);
     if (!parsed.ok()) return reply(fail(parsed.error, parsed.errorText));
 

@@ -148,6 +148,8 @@ public:
     /// Wall-clock time passed with no command line heard (handleLine() resets it). When it
     /// reaches the armed watchdog time, the table is stopped and ERR 7 latched, once per silence.
     void hearNothingFor(double wall_s);
+    /// A command was heard (a line, or a Modbus request): the host is alive, the silence ends.
+    void hearCommand();
     /// The watchdog stopped the table during the current silence.
     bool watchdogTripped() const { return watchdogTripped_; }
 

@@ -6,7 +6,8 @@
 #   devices/  no widgets, nothing of app/ or ui/
 #   app/      no widgets and nothing of ui/
 #   apps/, tools/  the programs' main()s: they may use every layer
-#   ui/       no serial port, no SQL, no device internals, no physics modules (nor geodesy/)
+#   ui/       no serial port or Modbus, no SQL, no device internals (the turntable profile
+#             header is the one devices/modbus file it may use), no physics modules (nor geodesy/)
 # Prints every offending line and fails if there is one.
 set -u
 root=${1:?usage: check_layering.sh SOURCE_DIR}
@@ -30,6 +31,6 @@ check "devices/ must not include widgets or upper layers" "$widgets|app/|ui/" de
 check "app/ must not include widgets or ui/" "$widgets|ui/" app
 check "no library includes the programs (apps/, tools/)" "apps/|tools/" core geodesy survey devices app ui
 check "ui/ must not do serial, SQL, device internals or physics" \
-      'QSerialPort|QSql|geodesy/|devices/link/|devices/client/|devices/protocol/|devices/sim/|core/simulator\.h|core/estimator\.h|core/analysis\.h|core/residuals\.h|core/epoch_builder\.h|core/find_pipeline\.h|core/recording/' ui
+      'QSerialPort|QSerialBus|QModbus|QSql|geodesy/|devices/link/|devices/client/|devices/modbus/modbus_turntable|devices/protocol/|devices/sim/|core/simulator\.h|core/estimator\.h|core/analysis\.h|core/residuals\.h|core/epoch_builder\.h|core/find_pipeline\.h|core/recording/' ui
 [ $status -eq 0 ] && echo "layering: ok"
 exit $status
