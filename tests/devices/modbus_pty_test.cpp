@@ -140,6 +140,24 @@ TEST(ModbusPty, FloatRpmDriveRunsAtTheCommandedRateAndStops) {
         << d.completed.join(", ").toStdString();
 }
 
+// With a direction register the set-point is the magnitude and the direction register the
+// sign: a negative rate turns the table backwards (the i32 rate feedback says so), and a
+// drive fault shows as FAULT with the drive's fault code.
+TEST(ModbusPty, DirectionRegisterReversesAndADriveFaultIsReportedWithItsCode) {
+    ModbusEmulator emu(kServo, {"--time-scale", "10", "--turntable-fault-after", "1.5"});
+    ASSERT_TRUE(emu.ready()) << emu.output().toStdString();
+    Driver d(emu.turntable(), loaded(kServo));
+    ASSERT_TRUE(d.connect()) << d.problems().toStdString();
+    d.table.setRate(-10.0 * kDegToRad);
+    ASSERT_TRUE(waitFor([&] { return d.table.status().state == TurntableStatus::State::Running; }, 1400))
+        << stateName(d.table.status().state).toStdString() << " " << d.problems().toStdString();
+    EXPECT_NEAR(d.table.status().rate_rad_s, -10.0 * kDegToRad, 1e-3 * kDegToRad);  // 0.001 deg/s counts
+    ASSERT_TRUE(waitFor([&] { return d.table.status().state == TurntableStatus::State::Fault; }, 3000))
+        << stateName(d.table.status().state).toStdString();
+    EXPECT_EQ(d.table.status().faults, 1u);  // the model's drive-fault bit, read from fault_code
+    EXPECT_TRUE(d.errors.isEmpty()) << d.problems().toStdString();
+}
+
 // Refusals are Modbus exceptions, and the message names the command, the register and the
 // exception: a drive in local mode refuses the start; a value the drive cannot take is an
 // illegal data value.
@@ -263,6 +281,17 @@ TEST(ModbusPty, BadProfileOptionsAreRefusedWithTheFieldNamed) {
     EXPECT_TRUE(emulate.err.contains(bad.fileName() + ": serial.slave_id: 0 is outside 1 to 247"))
         << emulate.err.toStdString();
     EXPECT_FALSE(QFile::exists(dir.filePath("tt")));
+    const QStringList others[] = {
+        {"calibrate", "--turntable", dir.filePath("tt"), "--turntable-profile", bad.fileName(), "--gyro",
+         dir.filePath("gy"), "--latitude", "30", "--turns", "1", "--out", dir.filePath("cal.json")},
+        {"monitor", "--gyro", dir.filePath("gy"), "--turntable", dir.filePath("tt"), "--turntable-profile",
+         bad.fileName()}};
+    for (const QStringList& args : others) {
+        const CliRun r = runCli(args, 10000);
+        EXPECT_EQ(r.exitCode, 2) << args[0].toStdString() << ": " << r.err.toStdString();
+        EXPECT_TRUE(r.err.contains("turntable profile " + bad.fileName() + ": serial.slave_id: 0 is outside 1 to 247"))
+            << args[0].toStdString() << ": " << r.err.toStdString();
+    }
     const CliRun delayed = runCli({"emulate", "--turntable-link", dir.filePath("tt"), "--gyro-link", dir.filePath("gy"),
                                    "--turntable-modbus", kServo, "--reply-delay", "100"},
                                   10000);
