@@ -64,6 +64,9 @@ ModbusTurntable::ModbusTurntable(const QString& port, const TurntableProfile& pr
 ModbusTurntable::~ModbusTurntable() {
     ++generation_;
     client_.disconnect(this);
+    // Replies still pending belong to the client, which outlives the members they would
+    // touch: they go first, so none can finish into a half-destroyed driver.
+    qDeleteAll(client_.findChildren<QModbusReply*>());
     client_.disconnectDevice();
 }
 
