@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 
 #include "core/constants.h"
 #include "devices/modbus/turntable_profile.h"
@@ -215,6 +216,31 @@ TEST(TurntableProfile, EachKindOfBadProfileIsNamedAndLeavesTheOutputAlone) {
     TurntableProfile p;
     EXPECT_TRUE(parseTurntableProfile("{\"format\": ", p).startsWith("not JSON: ")) << "truncated";
     EXPECT_EQ(parseTurntableProfile("[1, 2]", p), "not a JSON object");
+}
+
+// Bytes flipped anywhere in a valid profile: every result is either a profile or a message,
+// and a refused one leaves the output as it was (the parser never half-writes it).
+TEST(TurntableProfile, MutatedProfilesAreParsedOrRefusedWithoutHarm) {
+    const QByteArray valid = text(validProfile());
+    std::mt19937 rng(16);
+    std::uniform_int_distribution<qsizetype> at(0, valid.size() - 1);
+    std::uniform_int_distribution<int> byte(0, 255);
+    int refused = 0;
+    for (int i = 0; i < 3000; ++i) {
+        QByteArray mutated = valid;
+        for (int k = 0; k < 1 + i % 4; ++k) mutated[at(rng)] = static_cast<char>(byte(rng));
+        TurntableProfile p;
+        p.name = "untouched";
+        const QString e = parseTurntableProfile(mutated, p);
+        if (e.isEmpty()) {
+            EXPECT_FALSE(p.name.isEmpty());
+            EXPECT_TRUE(p.slaveId >= 1 && p.slaveId <= 247);
+        } else {
+            ++refused;
+            EXPECT_EQ(p.name, "untouched") << e.toStdString();
+        }
+    }
+    EXPECT_GT(refused, 2000);  // most mutations break it
 }
 
 RegisterSpec spec(RegisterType type, WordOrder order = WordOrder::HighFirst, double scale = 1.0, double offset = 0.0) {

@@ -9,12 +9,16 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QModbusReply>
+#include <QModbusRtuSerialClient>
 #include <QProcess>
+#include <QSerialPort>
 #include <QTemporaryDir>
 
 #include <cmath>
 
 #include "core/constants.h"
+#include "devices/link/serial_link.h"
 #include "devices/modbus/modbus_turntable.h"
 #include "devices/modbus/turntable_profile.h"
 #include "emulator_process.h"
@@ -245,6 +249,42 @@ TEST(ModbusPty, RegisterTheDriveDoesNotHaveIsNamedOnConnect) {
     EXPECT_EQ(d.errors.value(0),
               "turntable refused 'STAT?': reading 'status' (input register 40): "
               "Modbus exception 2 (illegal data address)");
+}
+
+// The simulated drive through a bare Qt client (not our driver): a switch register takes only
+// its two values, a register outside the map is an illegal address, and a write it accepts
+// reads back.
+TEST(ModbusPty, SimulatedDriveAnswersABareClientAsTheProfileSays) {
+    ModbusEmulator emu(kServo, {});
+    ASSERT_TRUE(emu.ready()) << emu.output().toStdString();
+    const TurntableProfile profile = loaded(kServo);
+    QModbusRtuSerialClient client;
+    client.setConnectionParameter(QModbusDevice::SerialPortNameParameter, serialPortName(emu.turntable()));
+    client.setConnectionParameter(QModbusDevice::SerialBaudRateParameter, profile.baud);
+    client.setConnectionParameter(QModbusDevice::SerialParityParameter, QSerialPort::EvenParity);
+    client.setTimeout(300);
+    ASSERT_TRUE(client.connectDevice()) << client.errorString().toStdString();
+    const auto finish = [](QModbusReply* r) {
+        waitFor([r] { return r->isFinished(); }, 3000);
+        r->deleteLater();
+        return r;
+    };
+    // run = 5: neither start (1) nor stop (0).
+    QModbusReply* bad = finish(client.sendWriteRequest(QModbusDataUnit(QModbusDataUnit::HoldingRegisters, 1, {5}), 1));
+    EXPECT_EQ(bad->error(), QModbusDevice::ProtocolError);
+    EXPECT_EQ(bad->rawResult().exceptionCode(), QModbusPdu::IllegalDataValue);
+    QModbusReply* beyond = finish(client.sendReadRequest(QModbusDataUnit(QModbusDataUnit::InputRegisters, 7, 1), 1));
+    EXPECT_EQ(beyond->rawResult().exceptionCode(), QModbusPdu::IllegalDataAddress);
+    // 20 deg/s = 20000 counts of 0.001 deg/s, high word first.
+    QModbusReply* set =
+        finish(client.sendWriteRequest(QModbusDataUnit(QModbusDataUnit::HoldingRegisters, 3, {0x0000, 0x4E20}), 1));
+    EXPECT_EQ(set->error(), QModbusDevice::NoError) << set->errorString().toStdString();
+    QModbusReply* back = finish(client.sendReadRequest(QModbusDataUnit(QModbusDataUnit::HoldingRegisters, 3, 2), 1));
+    ASSERT_EQ(back->error(), QModbusDevice::NoError) << back->errorString().toStdString();
+    EXPECT_EQ(back->result().values(), (QVector<quint16>{0x0000, 0x4E20}));
+    QModbusReply* status = finish(client.sendReadRequest(QModbusDataUnit(QModbusDataUnit::InputRegisters, 0, 1), 1));
+    EXPECT_EQ(status->result().values(), QVector<quint16>{0});  // not enabled, not started: at rest
+    client.disconnectDevice();
 }
 
 // `monitor` brings up a drive on its own: identity, then its status each second.
