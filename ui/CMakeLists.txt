@@ -6,12 +6,21 @@ add_library(nf_ui STATIC
   calibration_wizard.cpp calibration_wizard.h
   characterise_dialog.cpp characterise_dialog.h
   connection_dialog.cpp connection_dialog.h
+  entry_text.cpp entry_text.h
   error_budget_view.cpp error_budget_view.h
   export_dialogs.cpp export_dialogs.h
   gnss_position_dialog.cpp gnss_position_dialog.h
   help_actions.cpp help_actions.h
+  job_angle_field.cpp job_angle_field.h
+  job_beta_dialog.cpp job_beta_dialog.h
+  job_dock.cpp job_dock.h
+  job_entry_dialog.cpp job_entry_dialog.h
+  job_line_dialog.cpp job_line_dialog.h
+  job_new_dialog.cpp job_new_dialog.h
+  job_station_fields.cpp job_station_fields.h
   live_plots_panel.cpp live_plots_panel.h
   main_window.cpp main_window.h
+  qa_light.cpp qa_light.h
   reprocess_dialog.cpp reprocess_dialog.h
   result_panel.cpp result_panel.h
   session_panel.cpp session_panel.h

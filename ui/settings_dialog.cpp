@@ -19,6 +19,7 @@
 #include "app/settings/translation_loader.h"
 #include "core/units.h"
 #include "ui/characterise_dialog.h"
+#include "ui/entry_text.h"
 #include "ui/gnss_position_dialog.h"
 #include "ui/unit_labels.h"
 
@@ -32,24 +33,6 @@ QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 // Numbers in entries are C locale, like everywhere in files and on the command line, so a
 // value typed on one desktop reads the same on another.
 QString numberText(double v) { return QString::number(v, 'g', 12); }
-
-bool parseNumber(const QString& text, double& v) {
-    bool ok = false;
-    // QString::toDouble is C locale and, unlike QLocale::toDouble, takes no group separator:
-    // "0,466" must be refused, not read as 466.
-    v = text.trimmed().toDouble(&ok);
-    return ok && std::isfinite(v);
-}
-
-// An angle typed as decimal degrees or DMS; "" or why it was refused. `parse` is
-// nf::units::parseAngle, or parseLatitude / parseLongitude for the site's coordinates.
-QString parseAngleText(const QString& text, double& rad,
-                       nf::units::ParseResult (*parse)(std::string_view) = nf::units::parseAngle) {
-    const nf::units::ParseResult r = parse(text.trimmed().toStdString());
-    if (!r.ok()) return fromStd(r.error);
-    rad = r.value;
-    return {};
-}
 
 }  // namespace
 

@@ -1,9 +1,10 @@
 # nf_presentation: what the screens show, computed without widgets: the live signals and their
 # sliding buffers (the plots' data), the archive's table model, angle text, quality lights,
-# the session planner and the error budget's inputs.
+# the session planner, the error budget's inputs and the orientation job's view.
 add_library(nf_presentation STATIC
   angle_text.cpp angle_text.h
   budget_inputs.cpp budget_inputs.h
+  job_view.cpp job_view.h
   live_signals.cpp live_signals.h
   planning.cpp planning.h
   quality.cpp quality.h
@@ -12,4 +13,4 @@ add_library(nf_presentation STATIC
   sliding_buffer.h
 )
 target_include_directories(nf_presentation PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_presentation PUBLIC nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)
+target_link_libraries(nf_presentation PUBLIC nf_survey nf_report nf_archive nf_session nf_devices nf_core Qt6::Gui Qt6::Core)

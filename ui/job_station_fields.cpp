@@ -1,0 +1,129 @@
+#include "ui/job_station_fields.h"
+
+#include <QComboBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+
+#include "ui/entry_text.h"
+
+namespace nf::ui {
+namespace {
+
+QLineEdit* edit(QWidget* parent, const char* name, const QString& placeholder) {
+    auto* e = new QLineEdit(parent);
+    e->setObjectName(QLatin1String(name));
+    e->setPlaceholderText(placeholder);
+    return e;
+}
+
+enum Row { RowName, RowMode, RowLat, RowLon, RowHeight, RowEast, RowNorth, RowCrs, RowCm };
+
+}  // namespace
+
+StationFields::StationFields(QWidget* parent) : QGroupBox(parent) {
+    form_ = new QFormLayout(this);
+    name_ = edit(this, "pointName", QStringLiteral("K1"));
+    mode_ = new QComboBox(this);
+    mode_->setObjectName(QStringLiteral("positionMode"));
+    for (int i = 0; i < 4; ++i) mode_->addItem(QString(), i);
+    latitude_ = edit(this, "latitude", QStringLiteral("30°15'00\"N"));
+    longitude_ = edit(this, "longitude", QStringLiteral("114°42'00\"E"));
+    height_ = edit(this, "height", QStringLiteral("25.0"));
+    easting_ = edit(this, "easting", QStringLiteral("567316.108"));
+    northing_ = edit(this, "northing", QStringLiteral("3347853.227"));
+    crs_ = edit(this, "crs", QStringLiteral("EPSG:4547"));
+    centralMeridian_ = edit(this, "centralMeridian", QStringLiteral("114°E"));
+    for (QWidget* w :
+         {static_cast<QWidget*>(name_), static_cast<QWidget*>(mode_), static_cast<QWidget*>(latitude_),
+          static_cast<QWidget*>(longitude_), static_cast<QWidget*>(height_), static_cast<QWidget*>(easting_),
+          static_cast<QWidget*>(northing_), static_cast<QWidget*>(crs_), static_cast<QWidget*>(centralMeridian_)})
+        form_->addRow(labels_.emplace_back(new QLabel(this)), w);
+    connect(mode_, &QComboBox::currentIndexChanged, this, &StationFields::showMode);
+    retranslate();
+    showMode();
+}
+
+void StationFields::setRole(const QString& role) {
+    role_ = role;
+    setTitle(role);
+}
+
+void StationFields::setMode(Mode mode) { mode_->setCurrentIndex(static_cast<int>(mode)); }
+
+void StationFields::retranslate() {
+    const QStringList labels = {tr("Name"),           tr("Position"),   tr("Latitude"),
+                                tr("Longitude"),      tr("Height (m)"), tr("Easting E (m)"),
+                                tr("Northing N (m)"), tr("CRS code"),   tr("Central meridian")};
+    for (int r = 0; r < labels.size(); ++r) labels_[r]->setText(labels[r]);
+    mode_->setItemText(0, tr("no position"));
+    mode_->setItemText(1, tr("latitude, longitude, height"));
+    mode_->setItemText(2, tr("grid E/N in a CRS (EPSG code)"));
+    mode_->setItemText(3, tr("grid E/N on a central meridian"));
+}
+
+void StationFields::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QGroupBox::changeEvent(event);
+}
+
+void StationFields::showMode() {
+    const auto mode = static_cast<Mode>(mode_->currentIndex());
+    const bool geo = mode == Mode::Geodetic, grid = mode == Mode::GridCrs || mode == Mode::GridCentralMeridian;
+    form_->setRowVisible(RowLat, geo);
+    form_->setRowVisible(RowLon, geo);
+    form_->setRowVisible(RowHeight, geo);
+    form_->setRowVisible(RowEast, grid);
+    form_->setRowVisible(RowNorth, grid);
+    form_->setRowVisible(RowCrs, mode == Mode::GridCrs);
+    form_->setRowVisible(RowCm, mode == Mode::GridCentralMeridian);
+}
+
+QString StationFields::read(StationEntry& out) const {
+    StationEntry e;
+    e.name = name_->text().trimmed().toStdString();
+    if (e.name.empty()) return tr("%1 name: enter a name.").arg(role_);
+    const auto field = [this](const QString& what, const QString& why) {
+        return tr("%1 %2: %3").arg(role_, what, why);
+    };
+    const auto number = [&](QLineEdit* edit, const QString& what, double& v) -> QString {
+        if (parseNumber(edit->text(), v)) return {};
+        return field(what, tr("not a number (found \"%1\")").arg(edit->text()));
+    };
+    switch (static_cast<Mode>(mode_->currentIndex())) {
+    case Mode::None: break;
+    case Mode::Geodetic: {
+        survey::GeodeticPosition p;
+        if (QString why = parseAngleText(latitude_->text(), p.latitude_rad, units::parseLatitude); !why.isEmpty())
+            return field(tr("latitude"), why);
+        if (QString why = parseAngleText(longitude_->text(), p.longitude_rad, units::parseLongitude); !why.isEmpty())
+            return field(tr("longitude"), why);
+        if (!height_->text().trimmed().isEmpty())
+            if (QString why = number(height_, tr("height"), p.height_m); !why.isEmpty()) return why;
+        e.geodetic = p;
+        break;
+    }
+    case Mode::GridCrs:
+    case Mode::GridCentralMeridian: {
+        survey::GridPosition g;
+        if (QString why = number(easting_, tr("easting"), g.easting_m); !why.isEmpty()) return why;
+        if (QString why = number(northing_, tr("northing"), g.northing_m); !why.isEmpty()) return why;
+        if (static_cast<Mode>(mode_->currentIndex()) == Mode::GridCrs) {
+            g.crs = crs_->text().trimmed().toStdString();
+            if (g.crs.empty()) return field(tr("CRS code"), tr("enter a code such as EPSG:4547."));
+        } else {
+            double cm = 0.0;
+            if (QString why = parseAngleText(centralMeridian_->text(), cm, units::parseLongitude); !why.isEmpty())
+                return field(tr("central meridian"), why);
+            e.centralMeridian_rad = cm;
+        }
+        e.grid = g;
+        break;
+    }
+    }
+    out = std::move(e);
+    return {};
+}
+
+}  // namespace nf::ui
