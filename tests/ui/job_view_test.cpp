@@ -1,16 +1,10 @@
-// The job dock's view model (app/presentation/job_view): a 3-2-3 job worked by hand, shown in
-// the job's unit. Known edge K1-K2, α₀ = 60° ± 3″, γ₀ = 0.4°; edge to orient P1-P2, γ = 0.5°.
-// Before and after: T = 20°, β = 40° + 10″, 20″, 30″, σ_T = 3″, so Δ_i = α₀ + γ₀ − T − β =
-// 1430″, 1420″, 1410″ and Δ̄ = 1420″ (23′40″). Middle: T = 100°, β = 30° and 30° + 20″, so
-// α_t,i = T + Δ̄ + β − γ = 129°53′40″ and 129°54′00″, α_t = 129°53′50″, back 309°53′50″.
-// σ: each group's scatter s/√3 = 10″/√3 beats its propagated 3″/√3, so σ_Δ̄² = (2·100/3)/4 +
-// 3² (α₀ whole) = 25.67; the edge's scatter s²/n = 14.14²/2 = 100 beats (9 + 9)/4, so
-// σ_α_t = √125.67 = 11.2″: above the 15″ class's 10″, so that check fails and flags P1-P2's runs.
+// The job dock's view model (app/presentation/job_view): the hand-worked 3-2-3 job of
+// ui/job_sample.h, shown in the job's unit.
 #include "app/presentation/job_view.h"
 
 #include <gtest/gtest.h>
 
-#include "survey_sample_job.h"
+#include "ui/job_sample.h"
 
 namespace nf::op {
 namespace {
@@ -19,15 +13,7 @@ using survey::RunGroup;
 using test::deg;
 using test::sec;
 
-survey::Job handWorkedJob() {
-    survey::Job job = test::sampleJob(60.0, 3.0, 0.4, 0.5);
-    for (RunGroup g : {RunGroup::Before, RunGroup::After})
-        for (double b : {10.0, 20.0, 30.0})
-            test::addOrFail(job, test::sampleRun("K1-K2", g, deg(20.0), sec(3.0), deg(40.0) + sec(b)));
-    test::addOrFail(job, test::sampleRun("P1-P2", RunGroup::Middle, deg(100.0), sec(3.0), deg(30.0)));
-    test::addOrFail(job, test::sampleRun("P1-P2", RunGroup::Middle, deg(100.0), sec(3.0), deg(30.0) + sec(20.0)));
-    return job;
-}
+using test::handWorkedJob;
 
 JobView viewOf(const survey::Job& job) {
     survey::JobReduction r;
@@ -46,7 +32,6 @@ TEST(JobView, AHandWorkedJobReadsInDms) {
     EXPECT_TRUE(v.stations[0].contains(QStringLiteral("γ = 0°24'00.00\""))) << v.stations[0].toStdString();
     EXPECT_TRUE(v.stations[1].contains(QStringLiteral("γ not given")));
 
-    // A group's mean carries α₀ whole: √(100/3 + 3²) = 6.5″.
     EXPECT_EQ(v.constant.before, QStringLiteral("1420.0\" ± 6.5\" (n = 3)"));
     EXPECT_EQ(v.constant.after, QStringLiteral("1420.0\" ± 6.5\" (n = 3)"));
     EXPECT_EQ(v.constant.drift, QStringLiteral("0.0\" ± 8.2\""));  // √(2·100/3): α₀ cancels
