@@ -18,7 +18,7 @@ QLineEdit* edit(QWidget* parent, const char* name, const QString& placeholder) {
     return e;
 }
 
-enum Row { RowName, RowMode, RowLat, RowLon, RowHeight, RowEast, RowNorth, RowCrs, RowCm };
+enum Row { RowName, RowMode, RowLat, RowLon, RowHeight, RowEast, RowNorth, RowGridKind, RowCrs, RowCm };
 
 }  // namespace
 
@@ -27,7 +27,10 @@ StationFields::StationFields(QWidget* parent) : QGroupBox(parent) {
     name_ = edit(this, "pointName", QStringLiteral("K1"));
     mode_ = new QComboBox(this);
     mode_->setObjectName(QStringLiteral("positionMode"));
-    for (int i = 0; i < 4; ++i) mode_->addItem(QString(), i);
+    for (int i = 0; i < 3; ++i) mode_->addItem(QString(), i);
+    gridKind_ = new QComboBox(this);
+    gridKind_->setObjectName(QStringLiteral("gridKind"));
+    for (int i = 0; i < 2; ++i) gridKind_->addItem(QString(), i);
     latitude_ = edit(this, "latitude", QStringLiteral("30°15'00\"N"));
     longitude_ = edit(this, "longitude", QStringLiteral("114°42'00\"E"));
     height_ = edit(this, "height", QStringLiteral("25.0"));
@@ -38,9 +41,11 @@ StationFields::StationFields(QWidget* parent) : QGroupBox(parent) {
     for (QWidget* w :
          {static_cast<QWidget*>(name_), static_cast<QWidget*>(mode_), static_cast<QWidget*>(latitude_),
           static_cast<QWidget*>(longitude_), static_cast<QWidget*>(height_), static_cast<QWidget*>(easting_),
-          static_cast<QWidget*>(northing_), static_cast<QWidget*>(crs_), static_cast<QWidget*>(centralMeridian_)})
+          static_cast<QWidget*>(northing_), static_cast<QWidget*>(gridKind_), static_cast<QWidget*>(crs_),
+          static_cast<QWidget*>(centralMeridian_)})
         form_->addRow(labels_.emplace_back(new QLabel(this)), w);
     connect(mode_, &QComboBox::currentIndexChanged, this, &StationFields::showMode);
+    connect(gridKind_, &QComboBox::currentIndexChanged, this, &StationFields::showMode);
     retranslate();
     showMode();
 }
@@ -52,6 +57,8 @@ void StationFields::setRole(const QString& role) {
 
 void StationFields::setMode(Mode mode) { mode_->setCurrentIndex(static_cast<int>(mode)); }
 
+void StationFields::setGridKind(GridKind kind) { gridKind_->setCurrentIndex(static_cast<int>(kind)); }
+
 void StationFields::retranslate() {
     const QStringList labels = {tr("Name"),           tr("Position"),   tr("Latitude"),
                                 tr("Longitude"),      tr("Height (m)"), tr("Easting E (m)"),
@@ -59,8 +66,9 @@ void StationFields::retranslate() {
     for (int r = 0; r < labels.size(); ++r) labels_[r]->setText(labels[r]);
     mode_->setItemText(0, tr("no position"));
     mode_->setItemText(1, tr("latitude, longitude, height"));
-    mode_->setItemText(2, tr("grid E/N in a CRS (EPSG code)"));
-    mode_->setItemText(3, tr("grid E/N on a central meridian"));
+    mode_->setItemText(2, tr("grid easting, northing"));
+    gridKind_->setItemText(0, tr("CRS code (EPSG)"));
+    gridKind_->setItemText(1, tr("custom central meridian"));
 }
 
 void StationFields::changeEvent(QEvent* event) {
@@ -70,14 +78,16 @@ void StationFields::changeEvent(QEvent* event) {
 
 void StationFields::showMode() {
     const auto mode = static_cast<Mode>(mode_->currentIndex());
-    const bool geo = mode == Mode::Geodetic, grid = mode == Mode::GridCrs || mode == Mode::GridCentralMeridian;
+    const bool geo = mode == Mode::Geodetic, grid = mode == Mode::Grid, any = mode != Mode::None;
+    const bool code = static_cast<GridKind>(gridKind_->currentIndex()) == GridKind::CrsCode;
     form_->setRowVisible(RowLat, geo);
     form_->setRowVisible(RowLon, geo);
     form_->setRowVisible(RowHeight, geo);
     form_->setRowVisible(RowEast, grid);
     form_->setRowVisible(RowNorth, grid);
-    form_->setRowVisible(RowCrs, mode == Mode::GridCrs);
-    form_->setRowVisible(RowCm, mode == Mode::GridCentralMeridian);
+    form_->setRowVisible(RowGridKind, any);
+    form_->setRowVisible(RowCrs, any && code);
+    form_->setRowVisible(RowCm, any && !code);
 }
 
 QString StationFields::read(StationEntry& out) const {
@@ -91,9 +101,12 @@ QString StationFields::read(StationEntry& out) const {
         if (parseNumber(edit->text(), v)) return {};
         return field(what, tr("not a number (found \"%1\")").arg(edit->text()));
     };
-    switch (static_cast<Mode>(mode_->currentIndex())) {
-    case Mode::None: break;
-    case Mode::Geodetic: {
+    const auto mode = static_cast<Mode>(mode_->currentIndex());
+    if (mode == Mode::None) {
+        out = std::move(e);
+        return {};
+    }
+    if (mode == Mode::Geodetic) {
         survey::GeodeticPosition p;
         if (QString why = parseAngleText(latitude_->text(), p.latitude_rad, units::parseLatitude); !why.isEmpty())
             return field(tr("latitude"), why);
@@ -102,25 +115,22 @@ QString StationFields::read(StationEntry& out) const {
         if (!height_->text().trimmed().isEmpty())
             if (QString why = number(height_, tr("height"), p.height_m); !why.isEmpty()) return why;
         e.geodetic = p;
-        break;
-    }
-    case Mode::GridCrs:
-    case Mode::GridCentralMeridian: {
+    } else {
         survey::GridPosition g;
         if (QString why = number(easting_, tr("easting"), g.easting_m); !why.isEmpty()) return why;
         if (QString why = number(northing_, tr("northing"), g.northing_m); !why.isEmpty()) return why;
-        if (static_cast<Mode>(mode_->currentIndex()) == Mode::GridCrs) {
-            g.crs = crs_->text().trimmed().toStdString();
-            if (g.crs.empty()) return field(tr("CRS code"), tr("enter a code such as EPSG:4547."));
-        } else {
-            double cm = 0.0;
-            if (QString why = parseAngleText(centralMeridian_->text(), cm, units::parseLongitude); !why.isEmpty())
-                return field(tr("central meridian"), why);
-            e.centralMeridian_rad = cm;
-        }
         e.grid = g;
-        break;
     }
+    // The map grid the position is on, which γ comes from.
+    if (static_cast<GridKind>(gridKind_->currentIndex()) == GridKind::CrsCode) {
+        e.crs = crs_->text().trimmed().toStdString();
+        if (e.crs.empty()) return field(tr("CRS code"), tr("enter a code such as EPSG:4547."));
+        if (e.grid) e.grid->crs = e.crs;
+    } else {
+        double cm = 0.0;
+        if (QString why = parseAngleText(centralMeridian_->text(), cm, units::parseLongitude); !why.isEmpty())
+            return field(tr("central meridian"), why);
+        e.centralMeridian_rad = cm;
     }
     out = std::move(e);
     return {};

@@ -20,19 +20,21 @@ class QFormLayout;
 
 namespace nf::ui {
 
-/// A point as typed: its name and at most one kind of position.
+/// A point as typed: its name and at most one kind of position, with the map grid it is on
+/// (a CRS code or the central meridian of a custom transverse Mercator).
 struct StationEntry {
     std::string name;
     std::optional<survey::GeodeticPosition> geodetic;
-    /// Grid E/N; its `crs` is the code typed ("EPSG:4547") or empty with a central meridian.
-    std::optional<survey::GridPosition> grid;
+    std::optional<survey::GridPosition> grid;   ///< E/N; its `crs` is the code (as `crs` below)
+    std::string crs;                            ///< "EPSG:4547" (empty with a central meridian)
     std::optional<double> centralMeridian_rad;  ///< a custom transverse Mercator's
 };
 
 class StationFields : public QGroupBox {
     Q_OBJECT
 public:
-    enum class Mode { None, Geodetic, GridCrs, GridCentralMeridian };
+    enum class Mode { None, Geodetic, Grid };
+    enum class GridKind { CrsCode, CentralMeridian };
 
     explicit StationFields(QWidget* parent = nullptr);
 
@@ -42,6 +44,7 @@ public:
     QString read(StationEntry& out) const;
 
     void setMode(Mode mode);
+    void setGridKind(GridKind kind);
     QLineEdit* nameEdit() const { return name_; }
     QLineEdit* latitudeEdit() const { return latitude_; }
     QLineEdit* longitudeEdit() const { return longitude_; }
@@ -60,6 +63,7 @@ private:
 
     QString role_;
     QComboBox* mode_;
+    QComboBox* gridKind_;
     QLineEdit *name_, *latitude_, *longitude_, *height_, *easting_, *northing_, *crs_, *centralMeridian_;
     QFormLayout* form_;
     QList<QLabel*> labels_;

@@ -55,9 +55,11 @@ TEST(JobLineDialog, ReadsTheAzimuthInItsUnitAndThePositions) {
     s->latitudeEdit()->setText(QStringLiteral("30°N"));
     s->longitudeEdit()->setText(QStringLiteral("114.7E"));
     s->heightEdit()->setText(QStringLiteral("25"));
+    s->crsEdit()->setText(QStringLiteral("EPSG:4547"));
     StationFields* t = d.targetFields();
     t->nameEdit()->setText(QStringLiteral("K2"));
-    t->setMode(StationFields::Mode::GridCentralMeridian);
+    t->setMode(StationFields::Mode::Grid);
+    t->setGridKind(StationFields::GridKind::CentralMeridian);
     t->eastingEdit()->setText(QStringLiteral("500100"));
     t->northingEdit()->setText(QStringLiteral("3320000"));
     t->centralMeridianEdit()->setText(QStringLiteral("114E"));
@@ -72,6 +74,7 @@ TEST(JobLineDialog, ReadsTheAzimuthInItsUnitAndThePositions) {
     EXPECT_NEAR(got->station.geodetic->latitude_rad, deg(30.0), 1e-12);
     EXPECT_NEAR(got->station.geodetic->longitude_rad, deg(114.7), 1e-12);
     EXPECT_DOUBLE_EQ(got->station.geodetic->height_m, 25.0);
+    EXPECT_EQ(got->station.crs, "EPSG:4547");
     ASSERT_TRUE(got->target.grid);
     EXPECT_DOUBLE_EQ(got->target.grid->easting_m, 500100.0);
     EXPECT_NEAR(*got->target.centralMeridian_rad, deg(114.0), 1e-12);
@@ -95,7 +98,7 @@ TEST(JobLineDialog, UnreadableCoordinatesNameTheirField) {
     d.tryAccept();
     EXPECT_TRUE(d.errorText().startsWith(QStringLiteral("Station latitude: "))) << d.errorText().toStdString();
     s->latitudeEdit()->setText(QStringLiteral("30N"));
-    s->setMode(StationFields::Mode::GridCrs);
+    s->setMode(StationFields::Mode::Grid);
     s->eastingEdit()->setText(QStringLiteral("500,100"));
     d.tryAccept();
     EXPECT_TRUE(d.errorText().startsWith(QStringLiteral("Station easting: not a number")))
