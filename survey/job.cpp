@@ -118,7 +118,14 @@ std::string editValid(Job& job, Edit edit) {
 }  // namespace
 
 Measurement measurementOf(const FindResult& r) {
-    return {r.azimuth_rad, r.sigma_rad, r.valid, r.problem, r.earthRateRatio, r.reversal};
+    // An invalid result may hold NaNs; the job file has no NaN, and nothing counts them.
+    const auto finiteOrZero = [&](double v) { return r.valid || std::isfinite(v) ? v : 0.0; };
+    return {finiteOrZero(r.azimuth_rad),
+            finiteOrZero(r.sigma_rad),
+            r.valid,
+            r.problem,
+            finiteOrZero(r.earthRateRatio),
+            r.reversal};
 }
 
 bool isUsable(const Run& run) { return !run.rejected && run.measured.valid; }

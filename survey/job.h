@@ -63,7 +63,8 @@ struct Run {
     int id = 0;  ///< assigned by addRun, unique in the job
     std::string line;
     RunGroup group = RunGroup::Before;
-    std::string startedUtc;  ///< ISO 8601, as the caller recorded it
+    std::string sessionUuid;  ///< the archived session the run came from ("" when none)
+    std::string startedUtc;   ///< ISO 8601, as the caller recorded it
     double duration_s = 0.0;
     Measurement measured;
     double beta_rad = 0.0;  ///< β in [0, 2π)

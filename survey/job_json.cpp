@@ -55,6 +55,7 @@ Json runJson(const Run& r) {
     return {{"id", r.id},
             {"line", r.line},
             {"group", runGroupName(r.group)},
+            {"session_uuid", r.sessionUuid},
             {"started_utc", r.startedUtc},
             {"duration_s", r.duration_s},
             {"measured",
@@ -219,8 +220,8 @@ std::string readLine(const Json& j, const std::string& path, Line& l) {
 std::string readRun(const Json& j, const std::string& path, Run& r) {
     if (!j.is_object()) return path + ": expected an object" + found(j);
     const Object o(j, path);
-    NF_TRY(o.onlyKeys({"id", "line", "group", "started_utc", "duration_s", "measured", "beta_deg", "beta_sigma_arcsec",
-                       "decision", "reason"}));
+    NF_TRY(o.onlyKeys({"id", "line", "group", "session_uuid", "started_utc", "duration_s", "measured", "beta_deg",
+                       "beta_sigma_arcsec", "decision", "reason"}));
     const Json* id = o.find("id");
     if (!id) return o.at("id") + ": missing";
     if (!id->is_number_integer() || id->get<std::int64_t>() < 1 || id->get<std::int64_t>() > 1000000)
@@ -230,6 +231,8 @@ std::string readRun(const Json& j, const std::string& path, Run& r) {
     std::string group;
     NF_TRY(o.string("group", group));
     if (!parseRunGroup(group, r.group)) return o.at("group") + ": expected \"before\", \"middle\" or \"after\"";
+    // Optional: files written before runs knew their session have none.
+    NF_TRY(o.string("session_uuid", r.sessionUuid, false));
     NF_TRY(o.string("started_utc", r.startedUtc, false));
     NF_TRY(o.number("duration_s", r.duration_s, false));
     const Json* measured = nullptr;

@@ -26,6 +26,7 @@ Job fullJob() {
     job.units = ProjectUnit::Mil6000;
     survey::Run a = test::sampleRun("K1-K2", RunGroup::Before, deg(20.0), sec(5.0), deg(40.4), sec(1.5));
     a.measured.reversal = true;
+    a.sessionUuid = "3f1c2a9e-7b0d-4c55-9a61-0d2f7e8b1c44";
     test::addOrFail(job, a);
     survey::Run b = test::sampleRun("P1-P2", RunGroup::Middle, deg(100.0), sec(6.0), deg(45.0));
     b.rejected = true;
@@ -59,6 +60,21 @@ TEST(JobJson, RoundTrip) {
     EXPECT_TRUE(back.runs[0].measured.reversal);
     EXPECT_NEAR(back.runs[0].betaSigma_rad, sec(1.5), 1e-15);
     EXPECT_EQ(back.runs[2].id, 3);
+    EXPECT_EQ(back.runs[0].sessionUuid, "3f1c2a9e-7b0d-4c55-9a61-0d2f7e8b1c44");
+    EXPECT_EQ(back.runs[1].sessionUuid, "");
+}
+
+// Files written before runs knew their archived session have no "session_uuid": they load.
+TEST(JobJson, AFileWithoutSessionUuidsLoads) {
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(jobToJson(fullJob()));
+    for (auto& run : doc["runs"]) run.erase("session_uuid");
+    Job back;
+    ASSERT_EQ(jobFromJson(doc.dump(), back), "");
+    ASSERT_EQ(back.runs.size(), 3u);
+    EXPECT_EQ(back.runs[0].sessionUuid, "");
+    EXPECT_NEAR(back.runs[0].beta_rad, deg(40.4), 1e-15);
+    doc["runs"][0]["session_uuid"] = 7;
+    EXPECT_EQ(jobFromJson(doc.dump(), back).rfind("runs[0].session_uuid: expected a string", 0), 0u);
 }
 
 // The job's file with one change made by `edit`, then read over a job that must not change.
