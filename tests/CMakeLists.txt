@@ -73,7 +73,7 @@ nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS
 # the screen shows (real time, CPU measured): run alone.
 nf_add_tests(gui_xcb LIBS ${NF_GUI_TEST_LIBS} TESTS gui_xcb_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS
-  archive_bench_test archive_kill_test archive_refusal_test archive_test)
+  archive_bench_test archive_kill_test archive_refusal_test archive_test job_records_test)
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_tests(perf RUNS_CLI LIBS nf_core TESTS find_csv_process_test PROPERTIES RUN_SERIAL TRUE)
 

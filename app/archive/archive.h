@@ -131,6 +131,8 @@ signals:
     void writeFailed(const QString& message);
 
 private:
+    friend class JobRecords;  // the jobs table shares this object's connection
+
     struct Recording {
         qint64 nextChunk = 0;
         qint64 nextSample = 0;

@@ -88,6 +88,19 @@ const QStringList kSchemaV1 = {
         BEGIN SELECT RAISE(ABORT, 'a finished session keeps its state'); END)"),
 };
 
+// Orientation jobs: the payload is the job file of survey/job_json, so a job has one
+// definition; the columns beside it are what the list shows without parsing it.
+const QStringList kSchemaV2 = {
+    QStringLiteral(R"(CREATE TABLE jobs (
+        id INTEGER PRIMARY KEY,
+        uuid TEXT NOT NULL UNIQUE,
+        name TEXT NOT NULL,
+        created_utc TEXT NOT NULL,
+        modified_utc TEXT NOT NULL,
+        job_json TEXT NOT NULL))"),
+    QStringLiteral("CREATE INDEX jobs_by_name ON jobs (name)"),
+};
+
 }  // namespace
 
 const QStringList& bootstrapStatements() { return kBootstrap; }
@@ -119,6 +132,7 @@ Migration sqlMigration(int version, const QString& description, const QStringLis
 const std::vector<Migration>& Archive::schemaMigrations() {
     static const std::vector<Migration> steps = {
         sqlMigration(1, QStringLiteral("sessions, results and raw recording chunks"), kSchemaV1),
+        sqlMigration(2, QStringLiteral("orientation jobs"), kSchemaV2),
     };
     return steps;
 }

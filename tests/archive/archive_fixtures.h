@@ -11,6 +11,7 @@
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QString>
+#include <QTemporaryDir>
 #include <QVariant>
 
 #include <atomic>
@@ -26,6 +27,7 @@
 #include "app/archive/records.h"
 #include "core/random.h"
 #include "core/sample.h"
+#include "qt_wait.h"
 
 namespace nf::archive::test {
 
@@ -151,6 +153,43 @@ inline bool rawExec(QSqlDatabase& db, const QString& sql, QString* error = nullp
 }
 
 inline std::string str(const QString& s) { return s.toStdString(); }
+
+/// A version-1 archive made by hand with the version-1 statements, the way version 1 of the
+/// program made it (the migration tests start from it).
+inline void makeVersionOneArchive(const QString& path) {
+    withRawDb(path, [](QSqlDatabase& db) {
+        ASSERT_EQ(rawScalar(db, QStringLiteral("PRAGMA journal_mode = WAL")).toString(), "wal");
+        ASSERT_TRUE(rawExec(db, QStringLiteral("PRAGMA application_id = %1").arg(Archive::kApplicationId)));
+        ASSERT_TRUE(
+            rawExec(db, QStringLiteral("CREATE TABLE nf_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL)")));
+        ASSERT_TRUE(rawExec(db, QStringLiteral("INSERT INTO nf_meta VALUES ('application', 'northfinder-archive')")));
+        ASSERT_EQ(Archive::schemaMigrations()[0].version, 1);
+        ASSERT_EQ(Archive::schemaMigrations()[0].apply(db), "");
+        ASSERT_TRUE(rawExec(db, QStringLiteral("PRAGMA user_version = 1")));
+    });
+}
+
+/// Session `id` of `a` is still fullSession()'s, with exactly `samples` (after a migration).
+inline void expectFullSessionKept(Archive& a, qint64 id, const std::vector<Sample>& samples) {
+    const auto s = a.session(id);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->notes, fullSession().notes);
+    std::vector<Sample> back;
+    ASSERT_EQ(a.readSamples(id, back), "");
+    EXPECT_TRUE(sameSamples(back, samples));
+}
+
+/// A test with a QCoreApplication and a fresh directory holding `path_` (not created yet).
+class TempArchiveTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        nf::test::qtApp();
+        ASSERT_TRUE(dir_.isValid());
+        path_ = dir_.filePath(QStringLiteral("archive.sqlite"));
+    }
+    QTemporaryDir dir_;
+    QString path_;
+};
 
 }  // namespace nf::archive::test
 

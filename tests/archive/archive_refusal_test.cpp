@@ -21,17 +21,12 @@ namespace {
 using namespace nf::archive::test;
 using namespace std::chrono_literals;
 
-class ArchiveRefusalTest : public ::testing::Test {
+class ArchiveRefusalTest : public TempArchiveTest {
 protected:
-    void SetUp() override {
-        nf::test::qtApp();
-        ASSERT_TRUE(dir_.isValid());
-        path_ = dir_.filePath(QStringLiteral("archive.sqlite"));
-    }
-
     /// A real archive with one finished session of `samples` samples and a result.
-    void makeArchive(const QString& path, std::size_t samples) {
-        Archive a;
+    void makeArchive(const QString& path, std::size_t samples,
+                     std::vector<Migration> history = Archive::schemaMigrations()) {
+        Archive a(std::move(history));
         ASSERT_EQ(a.open(path), "");
         const qint64 id = a.createSession(fullSession());
         ASSERT_GT(id, 0);
@@ -83,9 +78,6 @@ protected:
         ASSERT_TRUE(f.seek(offset));
         ASSERT_EQ(f.write(bytes), bytes.size());
     }
-
-    QTemporaryDir dir_;
-    QString path_;
 };
 
 TEST_F(ArchiveRefusalTest, TextFile) {
@@ -200,10 +192,12 @@ TEST_F(ArchiveRefusalTest, DirectoryAndMissingFile) {
 
 // ---- migrations -------------------------------------------------------------------------------
 
-/// The real schema followed by test-only steps: v2 adds a column, v3 transforms data.
+/// The real schema's first step: the tests below add test-only steps after it.
+std::vector<Migration> versionOne() { return {Archive::schemaMigrations().front()}; }
+
+/// The real schema's first step followed by test-only steps: v2 adds a column, v3 transforms data.
 std::vector<Migration> testHistory() {
-    std::vector<Migration> m = Archive::schemaMigrations();
-    EXPECT_EQ(m.size(), 1u);  // when the real schema grows, this test's steps move up
+    std::vector<Migration> m = versionOne();
     m.push_back(sqlMigration(2, QStringLiteral("weather column"),
                              {QStringLiteral("ALTER TABLE sessions ADD COLUMN weather TEXT NOT NULL DEFAULT ''"),
                               QStringLiteral("CREATE TABLE test_extra (id INTEGER PRIMARY KEY, note TEXT)")}));
@@ -220,25 +214,12 @@ std::vector<Migration> testHistory() {
     return m;
 }
 
-/// A version-1 archive made by hand, the way version 1 of the program made it.
-void makeV1ByHand(const QString& path) {
-    withRawDb(path, [](QSqlDatabase& db) {
-        ASSERT_EQ(rawScalar(db, QStringLiteral("PRAGMA journal_mode = WAL")).toString(), "wal");
-        ASSERT_TRUE(rawExec(db, QStringLiteral("PRAGMA application_id = %1").arg(Archive::kApplicationId)));
-        ASSERT_TRUE(
-            rawExec(db, QStringLiteral("CREATE TABLE nf_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL)")));
-        ASSERT_TRUE(rawExec(db, QStringLiteral("INSERT INTO nf_meta VALUES ('application', 'northfinder-archive')")));
-        ASSERT_EQ(Archive::schemaMigrations()[0].apply(db), "");
-        ASSERT_TRUE(rawExec(db, QStringLiteral("PRAGMA user_version = 1")));
-    });
-}
-
 TEST_F(ArchiveRefusalTest, MigrationFromVersionOneKeepsTheData) {
-    makeV1ByHand(path_);
+    makeVersionOneArchive(path_);
     const std::vector<Sample> samples = randomSamples(9000, 8);
     qint64 id = 0;
     {
-        Archive v1;  // this program's own schema: version 1
+        Archive v1(versionOne());
         ASSERT_EQ(v1.open(path_), "");
         id = v1.createSession(fullSession());
         ASSERT_EQ(v1.appendSamples(id, samples), "");
@@ -247,12 +228,7 @@ TEST_F(ArchiveRefusalTest, MigrationFromVersionOneKeepsTheData) {
     {
         Archive v3(testHistory());
         ASSERT_EQ(v3.open(path_), "");
-        const auto s = v3.session(id);
-        ASSERT_TRUE(s);
-        EXPECT_EQ(s->notes, fullSession().notes);
-        std::vector<Sample> back;
-        ASSERT_EQ(v3.readSamples(id, back), "");
-        EXPECT_TRUE(sameSamples(back, samples));
+        expectFullSessionKept(v3, id, samples);
         // A second open has nothing left to do.
         Archive again(testHistory());
         ASSERT_EQ(again.open(path_), "");
@@ -263,14 +239,15 @@ TEST_F(ArchiveRefusalTest, MigrationFromVersionOneKeepsTheData) {
                   "windy");
         EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT COUNT(*) FROM test_extra")).toInt(), 0);
     });
-    // This program knows only version 1: the migrated archive is now too new for it.
+    // This program knows only versions up to 2: the migrated archive is now too new for it.
+    ASSERT_EQ(Archive::schemaVersion(), 2);
     expectRefused(path_, QStringLiteral("archive ") + path_ + QStringLiteral(" has schema version 3"),
-                  QStringLiteral("knows versions up to 1"));
+                  QStringLiteral("knows versions up to 2"));
 }
 
 TEST_F(ArchiveRefusalTest, AFailedMigrationStepIsRolledBack) {
-    makeArchive(path_, 100);
-    std::vector<Migration> history = Archive::schemaMigrations();
+    makeArchive(path_, 100, versionOne());
+    std::vector<Migration> history = versionOne();
     history.push_back(sqlMigration(2, QStringLiteral("good step"), {QStringLiteral("CREATE TABLE step2 (x)")}));
     history.push_back(sqlMigration(
         3, QStringLiteral("bad step"),
@@ -289,8 +266,8 @@ TEST_F(ArchiveRefusalTest, AFailedMigrationStepIsRolledBack) {
 }
 
 TEST_F(ArchiveRefusalTest, AMigrationThatOrphansRowsIsRolledBack) {
-    makeArchive(path_, 5000);
-    std::vector<Migration> history = Archive::schemaMigrations();
+    makeArchive(path_, 5000, versionOne());
+    std::vector<Migration> history = versionOne();
     Migration orphaning;
     orphaning.version = 2;
     orphaning.description = QStringLiteral("drops sessions, keeps their chunks");
@@ -310,7 +287,7 @@ TEST_F(ArchiveRefusalTest, AMigrationThatOrphansRowsIsRolledBack) {
 }
 
 TEST_F(ArchiveRefusalTest, AnInconsistentHistoryIsAnError) {
-    std::vector<Migration> history = Archive::schemaMigrations();
+    std::vector<Migration> history = versionOne();
     history.push_back(sqlMigration(5, QStringLiteral("gap"), {QStringLiteral("SELECT 1")}));
     Archive a(history);
     EXPECT_TRUE(a.open(path_).contains(QStringLiteral("internal error")));

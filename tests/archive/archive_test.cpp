@@ -23,16 +23,7 @@ namespace {
 using namespace nf::archive::test;
 using namespace std::chrono_literals;
 
-class ArchiveTest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        nf::test::qtApp();
-        ASSERT_TRUE(dir_.isValid());
-        path_ = dir_.filePath(QStringLiteral("archive.sqlite"));
-    }
-    QTemporaryDir dir_;
-    QString path_;
-};
+class ArchiveTest : public TempArchiveTest {};
 
 qint64 rawCount(const QString& path, const QString& sql) {
     qint64 n = -1;
