@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "app/archive/archive.h"
 #include "app/archive/job_records.h"
 #include "app/station/logging.h"
 #include "core/constants.h"
@@ -31,6 +32,9 @@ OrientationJob::OrientationJob(archive::Archive& archive, QObject* parent) : QOb
 
 QString OrientationJob::commit(survey::Job edited) {
     if (!isOpen()) return QStringLiteral("no job is open");
+    // The row id means nothing in another file.
+    if (archive_.path() != archivePath_)
+        return QStringLiteral("the archive changed since job %1 was opened: open the job again").arg(id_);
     qint64 id = id_;
     if (QString e = archive::JobRecords(archive_).save(edited, id); !e.isEmpty()) return e;
     job_ = std::move(edited);
@@ -56,6 +60,7 @@ QString OrientationJob::create(const JobSettings& settings) {
     job_ = std::move(job);
     id_ = id;
     uuid_ = uuid;
+    archivePath_ = archive_.path();
     emit changed();
     return {};
 }
@@ -66,6 +71,7 @@ QString OrientationJob::open(qint64 id) {
     job_ = std::move(record.job);
     id_ = record.id;
     uuid_ = record.uuid;
+    archivePath_ = archive_.path();
     emit changed();
     return {};
 }
@@ -75,6 +81,7 @@ void OrientationJob::close() {
     job_ = {};
     id_ = 0;
     uuid_.clear();
+    archivePath_.clear();
     emit changed();
 }
 

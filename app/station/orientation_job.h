@@ -51,7 +51,8 @@ struct RunEntry {
 class OrientationJob : public QObject {
     Q_OBJECT
 public:
-    /// `archive` must be open (read-write) and outlive this object.
+    /// `archive` must be open (read-write) and outlive this object. If it is reopened on
+    /// another file, edits are refused until a job is opened again.
     explicit OrientationJob(archive::Archive& archive, QObject* parent = nullptr);
 
     /// A new job, saved as a new row; it becomes the current job.
@@ -94,6 +95,7 @@ private:
     survey::Job job_;
     qint64 id_ = 0;
     QString uuid_;
+    QString archivePath_;  ///< the file the job's row is in
 };
 
 }  // namespace nf::runs

@@ -72,16 +72,21 @@ protected:
         return survey::jobToJson(record.job);
     }
 
-    /// `edit` fails with a message containing `expected`, and neither the job, the archive
-    /// nor the signal shows any change.
-    void expectRefused(OrientationJob& job, const std::function<QString()>& edit, const QString& expected) {
+    /// `edit` fails with a message containing `expected`, and neither the job nor the signal
+    /// shows any change.
+    void expectRefusedInMemory(OrientationJob& job, const std::function<QString()>& edit, const QString& expected) {
         const std::string before = survey::jobToJson(job.job());
         QSignalSpy spy(&job, &OrientationJob::changed);
         const QString e = edit();
         EXPECT_TRUE(e.contains(expected)) << "message: " << e.toStdString() << "\nexpected: " << expected.toStdString();
         EXPECT_EQ(survey::jobToJson(job.job()), before);
-        EXPECT_EQ(stored(job.id()), before);
         EXPECT_EQ(spy.count(), 0);
+    }
+    /// ... nor the archive.
+    void expectRefused(OrientationJob& job, const std::function<QString()>& edit, const QString& expected) {
+        const std::string before = survey::jobToJson(job.job());
+        expectRefusedInMemory(job, edit, expected);
+        EXPECT_EQ(stored(job.id()), before);
     }
 
     /// A 3-2-3 job with stations given γ directly: known edge K1 → K2 at 60° ± 3″, γ₀ = 0.4°;
@@ -136,6 +141,12 @@ TEST_F(OrientationJobTest, EveryEditIsSavedAtOnceAndReopens) {
     EXPECT_TRUE(again.job().runs[0].rejected);
     EXPECT_EQ(again.open(999), QStringLiteral("no job 999 in the archive"));
     EXPECT_EQ(again.id(), job.id());  // a failed open keeps the current job
+
+    // The archive reopened on another file: the job's row is not there, edits are refused.
+    ASSERT_EQ(archive_.open(dir_.filePath(QStringLiteral("other.sqlite"))), "");
+    expectRefusedInMemory(
+        job, [&] { return job.decideRun(1, false, {}); }, QStringLiteral("the archive changed"));
+    ASSERT_EQ(archive_.open(path_), "");
 
     job.close();
     EXPECT_FALSE(job.isOpen());
