@@ -58,7 +58,8 @@ nf_add_tests(presentation LIBS nf_presentation nf_devicesim nf_protocol Qt6::Gui
   characterised_budget_test live_signals_test quality_of_record_test quality_test session_table_model_test)
 nf_add_tests(station LIBS nf_station nf_settings nf_devicesim nf_protocol Qt6::Test Qt6::Gui Qt6::Core TESTS
   calibration_loader_test gyro_characterisation_test reprocess_fallback_test reprocess_test
-  session_detail_loader_test session_recorder_test station_test)
+  session_detail_loader_test session_recorder_test station_test orientation_job_test
+  orientation_job_kill_test)
 nf_add_tests(settings LIBS nf_settings Qt6::Core TESTS app_settings_test stored_characterisation_test)
 set(NF_GUI_TEST_LIBS nf_ui nf_station nf_settings nf_devicesim nf_protocol Qt6::Widgets Qt6::Charts)
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} nf_translations Qt6::Test TESTS
@@ -75,7 +76,7 @@ nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS
 # the screen shows (real time, CPU measured): run alone.
 nf_add_tests(gui_xcb LIBS ${NF_GUI_TEST_LIBS} TESTS gui_xcb_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS
-  archive_bench_test archive_kill_test archive_refusal_test archive_test)
+  archive_bench_test archive_kill_test archive_refusal_test archive_test job_records_test)
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_tests(perf RUNS_CLI LIBS nf_core TESTS find_csv_process_test PROPERTIES RUN_SERIAL TRUE)
 
