@@ -16,6 +16,7 @@ add_library(nf_ui STATIC
   job_dock.cpp job_dock.h
   job_entry_dialog.cpp job_entry_dialog.h
   job_line_dialog.cpp job_line_dialog.h
+  job_menu.cpp job_menu.h
   job_new_dialog.cpp job_new_dialog.h
   job_station_fields.cpp job_station_fields.h
   live_plots_panel.cpp live_plots_panel.h

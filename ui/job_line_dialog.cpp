@@ -58,19 +58,22 @@ void JobLineDialog::changeEvent(QEvent* event) {
 
 QString JobLineDialog::submit() {
     LineEntry e;
-    e.name = name_->text().trimmed().toStdString();
-    if (e.name.empty()) return tr("Line name: enter a name.");
-    e.knownEdge = knownEdge_;
+    e.line.name = name_->text().trimmed().toStdString();
+    if (e.line.name.empty()) return tr("Line name: enter a name.");
+    e.line.knownEdge = knownEdge_;
     if (knownEdge_) {
         double alpha = 0.0;
         if (azimuth_->isEmpty()) return tr("Grid azimuth α₀: a known edge needs its grid azimuth.");
         if (QString why = azimuth_->read(alpha); !why.isEmpty()) return tr("Grid azimuth α₀: %1").arg(why);
-        e.gridAzimuth_rad = alpha;
+        e.line.gridAzimuth_rad = alpha;
         if (!sigma_->isEmpty())
-            if (QString why = sigma_->read(e.gridAzimuthSigma_rad); !why.isEmpty()) return tr("σ of α₀: %1").arg(why);
+            if (QString why = sigma_->read(e.line.gridAzimuthSigma_rad); !why.isEmpty())
+                return tr("σ of α₀: %1").arg(why);
     }
     if (QString why = station_->read(e.station); !why.isEmpty()) return why;
     if (QString why = target_->read(e.target); !why.isEmpty()) return why;
+    e.line.station = e.station.name.toStdString();
+    e.line.target = e.target.name.toStdString();
     return apply_(e);
 }
 

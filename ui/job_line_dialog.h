@@ -4,8 +4,6 @@
 #pragma once
 
 #include <functional>
-#include <optional>
-#include <string>
 
 #include "ui/job_entry_dialog.h"
 #include "ui/job_station_fields.h"
@@ -16,13 +14,12 @@ namespace nf::ui {
 
 class AngleField;
 
+/// A line as typed, with its two points (a point without a position may name a station the
+/// job has already).
 struct LineEntry {
-    std::string name;
-    StationEntry station;
-    StationEntry target;
-    bool knownEdge = false;
-    std::optional<double> gridAzimuth_rad;  ///< α₀ (known edge)
-    double gridAzimuthSigma_rad = 0.0;
+    survey::Line line;
+    runs::StationEntry station;
+    runs::StationEntry target;
 };
 
 class JobLineDialog : public JobEntryDialog {

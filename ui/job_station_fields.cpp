@@ -65,7 +65,7 @@ void StationFields::retranslate() {
                                 tr("Northing N (m)"), tr("CRS code"),   tr("Central meridian")};
     for (int r = 0; r < labels.size(); ++r) labels_[r]->setText(labels[r]);
     mode_->setItemText(0, tr("no position"));
-    mode_->setItemText(1, tr("latitude, longitude, height"));
+    mode_->setItemText(1, tr("latitude, longitude"));
     mode_->setItemText(2, tr("grid easting, northing"));
     gridKind_->setItemText(0, tr("CRS code (EPSG)"));
     gridKind_->setItemText(1, tr("custom central meridian"));
@@ -82,7 +82,7 @@ void StationFields::showMode() {
     const bool code = static_cast<GridKind>(gridKind_->currentIndex()) == GridKind::CrsCode;
     form_->setRowVisible(RowLat, geo);
     form_->setRowVisible(RowLon, geo);
-    form_->setRowVisible(RowHeight, geo);
+    form_->setRowVisible(RowHeight, any);
     form_->setRowVisible(RowEast, grid);
     form_->setRowVisible(RowNorth, grid);
     form_->setRowVisible(RowGridKind, any);
@@ -90,10 +90,12 @@ void StationFields::showMode() {
     form_->setRowVisible(RowCm, any && !code);
 }
 
-QString StationFields::read(StationEntry& out) const {
-    StationEntry e;
-    e.name = name_->text().trimmed().toStdString();
-    if (e.name.empty()) return tr("%1 name: enter a name.").arg(role_);
+bool StationFields::hasPosition() const { return static_cast<Mode>(mode_->currentIndex()) != Mode::None; }
+
+QString StationFields::read(runs::StationEntry& out) const {
+    runs::StationEntry e;
+    e.name = name_->text().trimmed();
+    if (e.name.isEmpty()) return tr("%1 name: enter a name.").arg(role_);
     const auto field = [this](const QString& what, const QString& why) {
         return tr("%1 %2: %3").arg(role_, what, why);
     };
@@ -106,32 +108,35 @@ QString StationFields::read(StationEntry& out) const {
         out = std::move(e);
         return {};
     }
+    if (!height_->text().trimmed().isEmpty())
+        if (QString why = number(height_, tr("height"), e.height_m); !why.isEmpty()) return why;
     if (mode == Mode::Geodetic) {
         survey::GeodeticPosition p;
         if (QString why = parseAngleText(latitude_->text(), p.latitude_rad, units::parseLatitude); !why.isEmpty())
             return field(tr("latitude"), why);
         if (QString why = parseAngleText(longitude_->text(), p.longitude_rad, units::parseLongitude); !why.isEmpty())
             return field(tr("longitude"), why);
-        if (!height_->text().trimmed().isEmpty())
-            if (QString why = number(height_, tr("height"), p.height_m); !why.isEmpty()) return why;
+        p.height_m = e.height_m;
         e.geodetic = p;
     } else {
-        survey::GridPosition g;
-        if (QString why = number(easting_, tr("easting"), g.easting_m); !why.isEmpty()) return why;
-        if (QString why = number(northing_, tr("northing"), g.northing_m); !why.isEmpty()) return why;
-        e.grid = g;
+        double east = 0.0, north = 0.0;
+        if (QString why = number(easting_, tr("easting"), east); !why.isEmpty()) return why;
+        if (QString why = number(northing_, tr("northing"), north); !why.isEmpty()) return why;
+        e.easting_m = east;
+        e.northing_m = north;
     }
     // The map grid the position is on, which γ comes from.
+    runs::GridChoice grid;
     if (static_cast<GridKind>(gridKind_->currentIndex()) == GridKind::CrsCode) {
-        e.crs = crs_->text().trimmed().toStdString();
-        if (e.crs.empty()) return field(tr("CRS code"), tr("enter a code such as EPSG:4547."));
-        if (e.grid) e.grid->crs = e.crs;
+        grid.crs = crs_->text().trimmed();
+        if (grid.crs.isEmpty()) return field(tr("CRS code"), tr("enter a code such as EPSG:4547."));
     } else {
         double cm = 0.0;
         if (QString why = parseAngleText(centralMeridian_->text(), cm, units::parseLongitude); !why.isEmpty())
             return field(tr("central meridian"), why);
-        e.centralMeridian_rad = cm;
+        grid.centralMeridian_rad = cm;
     }
+    e.grid = grid;
     out = std::move(e);
     return {};
 }

@@ -1,7 +1,7 @@
 // The fields of one point of a line (the station or the target): its name and, optionally,
 // its position as latitude/longitude/height or as grid E/N with a CRS code or a central
 // meridian. It reads the texts into numbers (naming the field it cannot read); whether the
-// position is possible and the CRS known is the application's check (through geodesy).
+// position is possible and the CRS known is runs::makeStation's check (through geodesy).
 #pragma once
 
 #include <QGroupBox>
@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "survey/job.h"
+#include "app/station/station_position.h"
 
 class QComboBox;
 class QLineEdit;
@@ -19,16 +19,6 @@ class QLabel;
 class QFormLayout;
 
 namespace nf::ui {
-
-/// A point as typed: its name and at most one kind of position, with the map grid it is on
-/// (a CRS code or the central meridian of a custom transverse Mercator).
-struct StationEntry {
-    std::string name;
-    std::optional<survey::GeodeticPosition> geodetic;
-    std::optional<survey::GridPosition> grid;   ///< E/N; its `crs` is the code (as `crs` below)
-    std::string crs;                            ///< "EPSG:4547" (empty with a central meridian)
-    std::optional<double> centralMeridian_rad;  ///< a custom transverse Mercator's
-};
 
 class StationFields : public QGroupBox {
     Q_OBJECT
@@ -41,7 +31,9 @@ public:
     /// The title of the group ("Station", "Target"), used in messages too.
     void setRole(const QString& role);
     /// Read the fields; "" or "Station latitude: …" naming the field.
-    QString read(StationEntry& out) const;
+    QString read(runs::StationEntry& out) const;
+    /// Whether a position is given (a point without one may name a station the job has).
+    bool hasPosition() const;
 
     void setMode(Mode mode);
     void setGridKind(GridKind kind);

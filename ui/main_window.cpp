@@ -40,6 +40,7 @@
 #include "ui/result_panel.h"
 #include "ui/session_panel.h"
 #include "ui/help_actions.h"
+#include "ui/job_menu.h"
 #include "ui/settings_dialog.h"
 #include "ui/unit_labels.h"
 
@@ -87,6 +88,7 @@ MainWindow::MainWindow(op::Station& station, op::AppSettings& settings, const Ma
                   tr("The archive cannot be opened, so sessions will not be stored:\n%1").arg(archiveProblem));
     retranslate();
     updateButtons();
+    jobMenu_->reopenLast();
     if (connection_.simulator && options_.autoConnectSimulator) connectInstrument(connection_);
 }
 
@@ -218,6 +220,11 @@ void MainWindow::buildActions() {
         pauseAction_->setChecked(p);
     });
 
+    // Orientation surveys: the Job menu and its dock.
+    jobMenu_ = new JobMenu(*station_, *settings_, this);
+    menuBar()->addMenu(jobMenu_->menu());
+    connect(jobMenu_, &JobMenu::errorShown, this, &MainWindow::showError);
+
     toolsMenu_ = menuBar()->addMenu(QString());
     calibrateAction_ = toolsMenu_->addAction(QString(), this, &MainWindow::openCalibrationWizard);
     characteriseAction_ = toolsMenu_->addAction(QString(), this, &MainWindow::openCharacteriseDialog);
@@ -289,6 +296,7 @@ void MainWindow::retranslate() {
     manualAction_->setText(tr("&Manual"));
     shortcutsAction_->setText(tr("Keyboard &shortcuts"));
     aboutAction_->setText(tr("&About"));
+    jobMenu_->retranslate();
     updateButtons();
     onLinkState(linkState_, {});
     if (linkState_ == op::LinkState::Connected) onStatistics(station_->statistics());
@@ -340,6 +348,7 @@ void MainWindow::updateButtons() {
     calibrationAction_->setEnabled(!running);
     settingsAction_->setEnabled(!running);
     sessionPanel_->setRunning(running);
+    jobMenu_->setRunning(running);
 }
 
 void MainWindow::showError(const QString& title, const QString& text) {
@@ -520,6 +529,7 @@ void MainWindow::onFinished(const session::SessionOutcome& o, qint64 archiveId) 
         showError(tr("Session failed"), tr("The session failed: %1\nIts data are kept in the archive.").arg(o.reason));
     browser_->refresh();
     updateButtons();
+    jobMenu_->onSessionFinished(o, archiveId);  // inside a job: ask β and file the run
 }
 
 void MainWindow::setAngleUnit(units::AngleUnit unit) {
@@ -648,6 +658,7 @@ void MainWindow::applySettingsChanges(const SettingsDialog::Changes& changes) {
         sessionPanel_->setTableRate(station_->instrumentProfile().table_rate_rad_s);
     }
     if (changes.archivePath && options_.archivePath.isEmpty()) {
+        jobMenu_->closeJob();  // the job lives in the archive being left
         if (QString e = station_->openArchive(settings_->archivePath()); !e.isEmpty())
             showError(tr("Archive"), tr("The archive cannot be opened:\n%1").arg(e));
         browser_->refresh();

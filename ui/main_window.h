@@ -32,6 +32,7 @@ struct LoadedCalibration;
 namespace nf::ui {
 
 class ArchiveBrowser;
+class JobMenu;
 class LivePlotsPanel;
 class ResultPanel;
 class SessionPanel;
@@ -60,6 +61,8 @@ public:
     ResultPanel* resultPanel() const { return resultPanel_; }
     LivePlotsPanel* plots() const { return plots_; }
     ArchiveBrowser* archiveBrowser() const { return browser_; }
+    /// The Job menu, its dock and dialogs (orientation surveys).
+    JobMenu* jobMenu() const { return jobMenu_; }
     QPushButton* findButton() const { return findButton_; }
     QProgressBar* progressBar() const { return progress_; }
     QString stateText() const;
@@ -133,6 +136,7 @@ private:
     ResultPanel* resultPanel_ = nullptr;
     LivePlotsPanel* plots_ = nullptr;
     ArchiveBrowser* browser_ = nullptr;
+    JobMenu* jobMenu_ = nullptr;
     QDockWidget* archiveDock_ = nullptr;
     QPushButton* findButton_ = nullptr;
     QProgressBar* progress_ = nullptr;

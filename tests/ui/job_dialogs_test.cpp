@@ -66,18 +66,22 @@ TEST(JobLineDialog, ReadsTheAzimuthInItsUnitAndThePositions) {
     d.tryAccept();
     EXPECT_EQ(d.errorText(), QString());
     ASSERT_TRUE(got);
-    EXPECT_EQ(got->name, "K1-K2");
-    EXPECT_TRUE(got->knownEdge);
-    EXPECT_NEAR(*got->gridAzimuth_rad, deg(90.0), 1e-12);  // 100 gon
-    EXPECT_NEAR(got->gridAzimuthSigma_rad, sec(3.0), 1e-15);
+    EXPECT_EQ(got->line.name, "K1-K2");
+    EXPECT_EQ(got->line.station, "K1");
+    EXPECT_EQ(got->line.target, "K2");
+    EXPECT_TRUE(got->line.knownEdge);
+    EXPECT_NEAR(*got->line.gridAzimuth_rad, deg(90.0), 1e-12);  // 100 gon
+    EXPECT_NEAR(got->line.gridAzimuthSigma_rad, sec(3.0), 1e-15);
     ASSERT_TRUE(got->station.geodetic);
     EXPECT_NEAR(got->station.geodetic->latitude_rad, deg(30.0), 1e-12);
     EXPECT_NEAR(got->station.geodetic->longitude_rad, deg(114.7), 1e-12);
     EXPECT_DOUBLE_EQ(got->station.geodetic->height_m, 25.0);
-    EXPECT_EQ(got->station.crs, "EPSG:4547");
+    ASSERT_TRUE(got->station.grid);
+    EXPECT_EQ(got->station.grid->crs, QStringLiteral("EPSG:4547"));
+    ASSERT_TRUE(got->target.easting_m);
+    EXPECT_DOUBLE_EQ(*got->target.easting_m, 500100.0);
     ASSERT_TRUE(got->target.grid);
-    EXPECT_DOUBLE_EQ(got->target.grid->easting_m, 500100.0);
-    EXPECT_NEAR(*got->target.centralMeridian_rad, deg(114.0), 1e-12);
+    EXPECT_NEAR(*got->target.grid->centralMeridian_rad, deg(114.0), 1e-12);
     EXPECT_FALSE(d.isVisible());
 }
 

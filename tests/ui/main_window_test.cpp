@@ -25,6 +25,7 @@
 #include "ui/help_actions.h"
 #include "ui/live_plots_panel.h"
 #include "owning_main_window.h"
+#include "simulator_settings.h"
 #include "ui/main_window.h"
 #include "ui/plot/charts_time_plot.h"
 #include "ui/result_panel.h"
@@ -45,20 +46,7 @@ struct Gui {
     explicit Gui(double timeScale, double azimuthDeg = 123.456) {
         test::guiApp();
         const QString ini = dir.filePath("settings.ini");
-        {
-            op::AppSettings s(ini);
-            op::DeviceChoice d;
-            d.simAzimuth_rad = azimuthDeg * kDegToRad;
-            d.simArw_rad_sqrt_s = 0.003 * kDegToRad / 60.0;
-            d.simEncoderError = false;
-            EXPECT_EQ(s.setDevices(d), QString());
-            Instrument profile = s.instrument();
-            profile.arw_rad_sqrt_s = d.simArw_rad_sqrt_s;
-            EXPECT_EQ(s.setInstrument(profile), QString());
-            op::SessionDefaults defaults;
-            defaults.duration_s = 300.0;
-            EXPECT_EQ(s.setSessionDefaults(defaults), QString());
-        }
+        test::writeSimulatorSettings(ini, azimuthDeg * kDegToRad, 0.003 * kDegToRad / 60.0, 300.0);
         truth_rad = azimuthDeg * kDegToRad;
         MainWindowOptions o;
         o.archivePath = dir.filePath("archive.sqlite");
