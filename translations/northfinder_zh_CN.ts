@@ -67,6 +67,129 @@
     </message>
 </context>
 <context>
+    <name>nf::op::JobView</name>
+    <message>
+        <source>%1 ± %2</source>
+        <translation>%1 ± %2</translation>
+    </message>
+    <message>
+        <source>%1 (n = %2)</source>
+        <translation>%1（n = %2）</translation>
+    </message>
+    <message>
+        <source>  E %1 m N %2 m (%3)</source>
+        <translation>  E %1 m N %2 m（%3）</translation>
+    </message>
+    <message>
+        <source>  γ = %1</source>
+        <translation>  γ = %1</translation>
+    </message>
+    <message>
+        <source>  γ not given</source>
+        <translation>  未给出 γ</translation>
+    </message>
+    <message>
+        <source>rejected: %1</source>
+        <translation>已剔除：%1</translation>
+    </message>
+    <message>
+        <source>invalid QA: %1</source>
+        <translation>质量检查未通过：%1</translation>
+    </message>
+    <message>
+        <source>used</source>
+        <translation>已采用</translation>
+    </message>
+    <message>
+        <source>not counted</source>
+        <translation>未计入</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>前</translation>
+    </message>
+    <message>
+        <source>middle</source>
+        <translation>中</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>后</translation>
+    </message>
+    <message>
+        <source>Run-to-run spread</source>
+        <translation>测回间互差</translation>
+    </message>
+    <message>
+        <source>Mean error of the orientation</source>
+        <translation>定向中误差</translation>
+    </message>
+    <message>
+        <source>Constant drift before/after</source>
+        <translation>前后仪器常数变化</translation>
+    </message>
+    <message>
+        <source>Independent orientations</source>
+        <translation>独立定向互差</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>add a known edge</source>
+        <translation>请添加已知边</translation>
+    </message>
+    <message>
+        <source>add an edge to orient</source>
+        <translation>请添加待定边</translation>
+    </message>
+    <message>
+        <source>known edge %1 (%2): run %3 of %4</source>
+        <translation>已知边 %1（%2）：第 %3 测回，共 %4 测回</translation>
+    </message>
+    <message>
+        <source>edge to orient %1: run %2 of %3</source>
+        <translation>待定边 %1：第 %2 测回，共 %3 测回</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>custom limits</source>
+        <translation>自定义限差</translation>
+    </message>
+    <message>
+        <source>%1 class</source>
+        <translation>%1 级</translation>
+    </message>
+    <message>
+        <source>procedure %1 · tolerances %2 · unit %3</source>
+        <translation>程序 %1 · 限差 %2 · 单位 %3</translation>
+    </message>
+    <message>
+        <source>DMS</source>
+        <translation>度分秒</translation>
+    </message>
+    <message>
+        <source>known edge α₀ = %1 ± %2</source>
+        <translation>已知边 α₀ = %1 ± %2</translation>
+    </message>
+    <message>
+        <source>to orient</source>
+        <translation>待定</translation>
+    </message>
+    <message>
+        <source>± %1</source>
+        <translation>± %1</translation>
+    </message>
+    <message>
+        <source>back azimuth %1</source>
+        <translation>反方位角 %1</translation>
+    </message>
+</context>
+<context>
     <name>nf::op::Language</name>
     <message>
         <source>System language</source>
@@ -575,6 +698,13 @@
     <message>
         <source>not judged</source>
         <translation>未判定</translation>
+    </message>
+</context>
+<context>
+    <name>nf::ui::AngleField</name>
+    <message>
+        <source>empty</source>
+        <translation>为空</translation>
     </message>
 </context>
 <context>
@@ -1981,6 +2111,481 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     </message>
 </context>
 <context>
+    <name>nf::ui::JobBetaDialog</name>
+    <message>
+        <source>Angle to the target</source>
+        <translation>至目标的水平角</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>测回</translation>
+    </message>
+    <message>
+        <source>Measured T</source>
+        <translation>实测 T</translation>
+    </message>
+    <message>
+        <source>β (reference direction → target, clockwise)</source>
+        <translation>β（基准方向 → 目标，顺时针）</translation>
+    </message>
+    <message>
+        <source>σ of β</source>
+        <translation>β 的中误差 σ</translation>
+    </message>
+    <message>
+        <source>β: enter the angle to the target.</source>
+        <translation>β：请输入至目标的水平角。</translation>
+    </message>
+    <message>
+        <source>β: %1</source>
+        <translation>β：%1</translation>
+    </message>
+    <message>
+        <source>σ of β: %1</source>
+        <translation>β 的中误差 σ：%1</translation>
+    </message>
+</context>
+<context>
+    <name>nf::ui::JobDock</name>
+    <message>
+        <source>Orientation job</source>
+        <translation>定向任务</translation>
+    </message>
+    <message>
+        <source>Grid azimuth</source>
+        <translation>坐标方位角</translation>
+    </message>
+    <message>
+        <source>Runs (right-click to reject or accept)</source>
+        <translation>测回（右键剔除或恢复）</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Line</source>
+        <translation>边</translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation>组</translation>
+    </message>
+    <message>
+        <source>T</source>
+        <translation>T</translation>
+    </message>
+    <message>
+        <source>β</source>
+        <translation>β</translation>
+    </message>
+    <message>
+        <source>A_t</source>
+        <translation>A_t</translation>
+    </message>
+    <message>
+        <source>α_t</source>
+        <translation>α_t</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Decision</source>
+        <translation>处理</translation>
+    </message>
+    <message>
+        <source>Flags</source>
+        <translation>标记</translation>
+    </message>
+    <message>
+        <source>Instrument constant Δ</source>
+        <translation>仪器常数 Δ</translation>
+    </message>
+    <message>
+        <source>Δ before</source>
+        <translation>测前 Δ</translation>
+    </message>
+    <message>
+        <source>Δ after</source>
+        <translation>测后 Δ</translation>
+    </message>
+    <message>
+        <source>after − before</source>
+        <translation>测后 − 测前</translation>
+    </message>
+    <message>
+        <source>mean applied</source>
+        <translation>采用的平均值</translation>
+    </message>
+    <message>
+        <source>Tolerance checks</source>
+        <translation>限差检核</translation>
+    </message>
+    <message>
+        <source>Stations and lines</source>
+        <translation>测站与边</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>测站</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Next: %1</source>
+        <translation>下一步：%1</translation>
+    </message>
+    <message>
+        <source>No line to orient yet.</source>
+        <translation>尚无待定边。</translation>
+    </message>
+    <message>
+        <source>Line %1</source>
+        <translation>边 %1</translation>
+    </message>
+    <message>
+        <source>No check yet: it needs two runs or more.</source>
+        <translation>尚无检核：至少需要两个测回。</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>超限</translation>
+    </message>
+    <message>
+        <source>%1, %2: %3 (limit %4) %5</source>
+        <translation>%1，%2：%3（限差 %4）%5</translation>
+    </message>
+    <message>
+        <source>No station yet.</source>
+        <translation>尚无测站。</translation>
+    </message>
+    <message>
+        <source>Reject run %1…</source>
+        <translation>剔除测回 %1…</translation>
+    </message>
+    <message>
+        <source>Accept run %1 again</source>
+        <translation>恢复测回 %1</translation>
+    </message>
+    <message>
+        <source>Reject run %1</source>
+        <translation>剔除测回 %1</translation>
+    </message>
+    <message>
+        <source>Why is this run rejected? (required; the report shows it)</source>
+        <translation>剔除此测回的原因？（必填，将写入报告）</translation>
+    </message>
+</context>
+<context>
+    <name>nf::ui::JobLineDialog</name>
+    <message>
+        <source>Add a known edge</source>
+        <translation>添加已知边</translation>
+    </message>
+    <message>
+        <source>Add a line to orient</source>
+        <translation>添加待定边</translation>
+    </message>
+    <message>
+        <source>Line name</source>
+        <translation>边名</translation>
+    </message>
+    <message>
+        <source>Grid azimuth α₀</source>
+        <translation>坐标方位角 α₀</translation>
+    </message>
+    <message>
+        <source>σ of α₀</source>
+        <translation>α₀ 的中误差 σ</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>测站</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <source>Line name: enter a name.</source>
+        <translation>边名：请输入名称。</translation>
+    </message>
+    <message>
+        <source>Grid azimuth α₀: a known edge needs its grid azimuth.</source>
+        <translation>坐标方位角 α₀：已知边需要给出坐标方位角。</translation>
+    </message>
+    <message>
+        <source>Grid azimuth α₀: %1</source>
+        <translation>坐标方位角 α₀：%1</translation>
+    </message>
+    <message>
+        <source>σ of α₀: %1</source>
+        <translation>α₀ 的中误差 σ：%1</translation>
+    </message>
+</context>
+<context>
+    <name>nf::ui::JobMenu</name>
+    <message>
+        <source>Orientation job</source>
+        <translation>定向任务</translation>
+    </message>
+    <message>
+        <source>&amp;Job</source>
+        <translation>任务(&amp;J)</translation>
+    </message>
+    <message>
+        <source>&amp;New job…</source>
+        <translation>新建任务(&amp;N)…</translation>
+    </message>
+    <message>
+        <source>Start an orientation job: known edge, lines to orient, 3-2-3 procedure (Ctrl+Shift+N)</source>
+        <translation>新建定向任务：已知边、待定边、3-2-3 程序（Ctrl+Shift+N）</translation>
+    </message>
+    <message>
+        <source>&amp;Open job…</source>
+        <translation>打开任务(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Open an orientation job from the archive (Ctrl+Shift+O)</source>
+        <translation>从数据库打开定向任务（Ctrl+Shift+O）</translation>
+    </message>
+    <message>
+        <source>Add &amp;known edge…</source>
+        <translation>添加已知边(&amp;K)…</translation>
+    </message>
+    <message>
+        <source>A line of given grid azimuth α₀, for the instrument constant (Ctrl+Shift+K)</source>
+        <translation>已知坐标方位角 α₀ 的边，用于求仪器常数（Ctrl+Shift+K）</translation>
+    </message>
+    <message>
+        <source>Add &amp;line to orient…</source>
+        <translation>添加待定边(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>A line whose grid azimuth the job finds (Ctrl+Shift+L)</source>
+        <translation>由本任务测定坐标方位角的边（Ctrl+Shift+L）</translation>
+    </message>
+    <message>
+        <source>&amp;Export orientation report</source>
+        <translation>导出定向报告(&amp;E)</translation>
+    </message>
+    <message>
+        <source>PDF report…</source>
+        <translation>PDF 报告…</translation>
+    </message>
+    <message>
+        <source>CSV…</source>
+        <translation>CSV…</translation>
+    </message>
+    <message>
+        <source>JSON…</source>
+        <translation>JSON…</translation>
+    </message>
+    <message>
+        <source>GNU Gama XML…</source>
+        <translation>GNU Gama XML…</translation>
+    </message>
+    <message>
+        <source>&amp;Close job</source>
+        <translation>关闭任务(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Close the job (it stays in the archive); Find North then works alone (Ctrl+Shift+W)</source>
+        <translation>关闭任务（任务仍保存在数据库中）；之后寻北独立进行（Ctrl+Shift+W）</translation>
+    </message>
+    <message>
+        <source>The last job cannot be opened again: %1</source>
+        <translation>无法重新打开上次的任务：%1</translation>
+    </message>
+    <message>
+        <source>simulator</source>
+        <translation>模拟器</translation>
+    </message>
+    <message>
+        <source>Open job</source>
+        <translation>打开任务</translation>
+    </message>
+    <message>
+        <source>The archive holds no orientation job yet: make one with Job ▸ New job…</source>
+        <translation>数据库中尚无定向任务：请用“任务 ▸ 新建任务…”创建。</translation>
+    </message>
+    <message>
+        <source>%1 (%2 lines, %3 runs; %4)</source>
+        <translation>%1（%2 条边，%3 个测回；%4）</translation>
+    </message>
+    <message>
+        <source>%1 (cannot be read: %2)</source>
+        <translation>%1（无法读取：%2）</translation>
+    </message>
+    <message>
+        <source>Orientation jobs in the archive, most recent first:</source>
+        <translation>数据库中的定向任务（最近修改的在前）：</translation>
+    </message>
+    <message>
+        <source>Station %1 is in the job already: leave its position empty to use it.</source>
+        <translation>测站 %1 已在任务中：如要使用它，请不要填写位置。</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1 ± %2</source>
+        <translation>%1 ± %2</translation>
+    </message>
+    <message>
+        <source>refused by the quality checks: %1</source>
+        <translation>未通过质量检查：%1</translation>
+    </message>
+    <message>
+        <source>The run was not filed in the job (no β). The session is kept in the archive.</source>
+        <translation>此测回未记入任务（未输入 β）。该测量仍保存在数据库中。</translation>
+    </message>
+    <message>
+        <source>No job is open.</source>
+        <translation>没有打开的任务。</translation>
+    </message>
+    <message>
+        <source>The orientation PDF report is not available in this build.</source>
+        <translation>此版本不提供定向 PDF 报告。</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>Export orientation report</source>
+        <translation>导出定向报告</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+</context>
+<context>
+    <name>nf::ui::JobNewDialog</name>
+    <message>
+        <source>New orientation job</source>
+        <translation>新建定向任务</translation>
+    </message>
+    <message>
+        <source>Runs on the known edge before, on each edge to orient, on the known edge after</source>
+        <translation>已知边测前测回数、每条待定边测回数、已知边测后测回数</translation>
+    </message>
+    <message>
+        <source>15″ class (40″, 10″, 40″, 40″)</source>
+        <translation>15″ 级（40″、10″、40″、40″）</translation>
+    </message>
+    <message>
+        <source>25″ class (70″, 15″, 70″, 60″)</source>
+        <translation>25″ 级（70″、15″、70″、60″）</translation>
+    </message>
+    <message>
+        <source>custom limits</source>
+        <translation>自定义限差</translation>
+    </message>
+    <message>
+        <source>degrees, minutes, seconds</source>
+        <translation>度分秒</translation>
+    </message>
+    <message>
+        <source>decimal degrees</source>
+        <translation>十进制度</translation>
+    </message>
+    <message>
+        <source>gon (400 per turn)</source>
+        <translation>百分度（每周 400）</translation>
+    </message>
+    <message>
+        <source>mil (6400 per turn)</source>
+        <translation>密位（每周 6400）</translation>
+    </message>
+    <message>
+        <source>mil (6000 per turn)</source>
+        <translation>密位（每周 6000）</translation>
+    </message>
+    <message>
+        <source>Job name</source>
+        <translation>任务名称</translation>
+    </message>
+    <message>
+        <source>Instrument</source>
+        <translation>仪器</translation>
+    </message>
+    <message>
+        <source>Procedure (before-middle-after)</source>
+        <translation>程序（测前-待定边-测后）</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>限差</translation>
+    </message>
+    <message>
+        <source>Unit of the report</source>
+        <translation>报告单位</translation>
+    </message>
+    <message>
+        <source>Custom limits</source>
+        <translation>自定义限差</translation>
+    </message>
+    <message>
+        <source>Two runs on one edge differ by at most</source>
+        <translation>同一边两测回互差不超过</translation>
+    </message>
+    <message>
+        <source>Mean error of an orientation at most</source>
+        <translation>一次定向中误差不超过</translation>
+    </message>
+    <message>
+        <source>Constant before/after differs by at most</source>
+        <translation>前后仪器常数互差不超过</translation>
+    </message>
+    <message>
+        <source>Two orientations of a line differ by at most</source>
+        <translation>同一边两次定向互差不超过</translation>
+    </message>
+    <message>
+        <source>Job name: enter a name.</source>
+        <translation>任务名称：请输入名称。</translation>
+    </message>
+    <message>
+        <source>Procedure: %1</source>
+        <translation>程序：%1</translation>
+    </message>
+    <message>
+        <source>Run spread limit</source>
+        <translation>测回互差限差</translation>
+    </message>
+    <message>
+        <source>Mean error limit</source>
+        <translation>中误差限差</translation>
+    </message>
+    <message>
+        <source>Drift limit</source>
+        <translation>常数变化限差</translation>
+    </message>
+    <message>
+        <source>Independent orientations limit</source>
+        <translation>独立定向互差限差</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+</context>
+<context>
     <name>nf::ui::LivePlotsPanel</name>
     <message>
         <source>time (s)</source>
@@ -2860,6 +3465,105 @@ Uncompensated: %3 ± %4</source>
     <message>
         <source>Position from &amp;GNSS…</source>
         <translation>从 GNSS 获取位置(&amp;G)…</translation>
+    </message>
+</context>
+<context>
+    <name>nf::ui::StationFields</name>
+    <message>
+        <source>Name</source>
+        <translation>名称</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>Latitude</source>
+        <translation>纬度</translation>
+    </message>
+    <message>
+        <source>Longitude</source>
+        <translation>经度</translation>
+    </message>
+    <message>
+        <source>Height (m)</source>
+        <translation>高程 (m)</translation>
+    </message>
+    <message>
+        <source>Easting E (m)</source>
+        <translation>东坐标 E (m)</translation>
+    </message>
+    <message>
+        <source>Northing N (m)</source>
+        <translation>北坐标 N (m)</translation>
+    </message>
+    <message>
+        <source>CRS code</source>
+        <translation>坐标系代码</translation>
+    </message>
+    <message>
+        <source>Central meridian</source>
+        <translation>中央子午线</translation>
+    </message>
+    <message>
+        <source>no position</source>
+        <translation>无位置</translation>
+    </message>
+    <message>
+        <source>latitude, longitude</source>
+        <translation>纬度、经度</translation>
+    </message>
+    <message>
+        <source>grid easting, northing</source>
+        <translation>平面坐标 东、北</translation>
+    </message>
+    <message>
+        <source>CRS code (EPSG)</source>
+        <translation>坐标系代码（EPSG）</translation>
+    </message>
+    <message>
+        <source>custom central meridian</source>
+        <translation>自定义中央子午线</translation>
+    </message>
+    <message>
+        <source>%1 name: enter a name.</source>
+        <translation>%1名称：请输入名称。</translation>
+    </message>
+    <message>
+        <source>%1 %2: %3</source>
+        <translation>%1%2：%3</translation>
+    </message>
+    <message>
+        <source>not a number (found &quot;%1&quot;)</source>
+        <translation>不是数字（输入为“%1”）</translation>
+    </message>
+    <message>
+        <source>height</source>
+        <translation>高程</translation>
+    </message>
+    <message>
+        <source>latitude</source>
+        <translation>纬度</translation>
+    </message>
+    <message>
+        <source>longitude</source>
+        <translation>经度</translation>
+    </message>
+    <message>
+        <source>easting</source>
+        <translation>东坐标</translation>
+    </message>
+    <message>
+        <source>northing</source>
+        <translation>北坐标</translation>
+    </message>
+    <message>
+        <source>enter a code such as EPSG:4547.</source>
+        <translation>请输入代码，例如 EPSG:4547。</translation>
+    </message>
+    <message>
+        <source>central meridian</source>
+        <translation>中央子午线</translation>
     </message>
 </context>
 <context>

@@ -96,7 +96,6 @@ JobDock::JobDock(QWidget* parent) : QDockWidget(parent) {
     rb->addWidget(runs_);
     box->addWidget(runsBox_, 1);
 
-    auto* lower = new QHBoxLayout;
     constantBox_ = new QGroupBox(body);
     auto* cf = new QFormLayout(constantBox_);
     auto addRow = [&](QLabel*& name, QLabel*& value, const char* objectName) {
@@ -110,11 +109,10 @@ JobDock::JobDock(QWidget* parent) : QDockWidget(parent) {
     addRow(afterName_, after_, "jobConstantAfter");
     addRow(driftName_, drift_, "jobConstantDrift");
     addRow(appliedName_, applied_, "jobConstantApplied");
-    lower->addWidget(constantBox_, 1);
+    box->addWidget(constantBox_);
     checksBox_ = new QGroupBox(body);
     checksLayout_ = new QVBoxLayout(checksBox_);
-    lower->addWidget(checksBox_, 1);
-    box->addLayout(lower);
+    box->addWidget(checksBox_);
 
     linesBox_ = new QGroupBox(body);
     auto* lb = new QVBoxLayout(linesBox_);
@@ -133,10 +131,13 @@ JobDock::JobDock(QWidget* parent) : QDockWidget(parent) {
     notes_->setStyleSheet(QStringLiteral("color: #757575;"));
     box->addWidget(notes_);
 
+    // Wide enough for the runs' angles in DMS beside the plots; the table scrolls for the rest.
+    body->setMinimumWidth(560);
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(body);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setWidget(scroll);
     retranslate();
 }

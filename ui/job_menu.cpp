@@ -90,6 +90,7 @@ void JobMenu::retranslate() {
     exportMenu_->setTitle(tr("&Export orientation report"));
     const QStringList names = {tr("PDF report…"), tr("CSV…"), tr("JSON…"), tr("GNU Gama XML…")};
     for (int i = 0; i < exportActions_.size(); ++i) exportActions_[i]->setText(names[i]);
+    exportActions_[0]->setToolTip(tr("The orientation PDF report is not available in this build."));
     closeAction_->setText(tr("&Close job"));
     closeAction_->setToolTip(tr("Close the job (it stays in the archive); Find North then works alone (Ctrl+Shift+W)"));
     refresh();
@@ -107,6 +108,8 @@ void JobMenu::refresh() {
     knownAction_->setEnabled(open);
     lineAction_->setEnabled(open);
     exportMenu_->setEnabled(open);
+    // The PDF is app/report's orientation report, which this build does not have yet.
+    exportActions_[0]->setEnabled(false);
     closeAction_->setEnabled(open && !running_);
     if (!open) {
         dock_->hide();
@@ -115,7 +118,10 @@ void JobMenu::refresh() {
     survey::JobReduction reduction;
     if (QString e = job_->reduction(reduction); !e.isEmpty()) reduction.notes.push_back(e.toStdString());
     dock_->showJob(op::jobView(job_->job(), reduction));
-    dock_->show();
+    if (!dock_->isVisible()) {
+        dock_->show();
+        window_->resizeDocks({dock_}, {600}, Qt::Horizontal);
+    }
 }
 
 void JobMenu::rememberJob() {

@@ -1,12 +1,13 @@
 // northfinder-screenshots: renders the documentation's screenshots (docs/screenshots) from the
 // real main window on the simulator, in a scratch archive and settings file.
-//   northfinder-screenshots DIR [--calibration FILE] [--language en|zh_CN]
+//   northfinder-screenshots DIR [--calibration FILE] [--language en|zh_CN] [--job-only]
 #include <QApplication>
 #include <QCommandLineParser>
 
 #include <cstdio>
 
 #include "app/settings/translation_loader.h"
+#include "tools/screenshots/job_screenshot.h"
 #include "tools/screenshots/screenshots.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     p.addPositionalArgument(QStringLiteral("DIR"), QStringLiteral("Folder the PNG files are written to."));
     p.addOption({QStringLiteral("calibration"),
                  QStringLiteral("Calibration file the screenshots load (default: none)."), QStringLiteral("file")});
+    p.addOption({QStringLiteral("job-only"), QStringLiteral("Render only the orientation job's screenshots.")});
     p.addOption({QStringLiteral("language"), QStringLiteral("User-interface language: en or zh_CN (default: en)."),
                  QStringLiteral("code")});
     p.process(app);
@@ -33,5 +35,7 @@ int main(int argc, char** argv) {
                      error.toUtf8().constData());
         return 2;
     }
+    if (p.isSet(QStringLiteral("job-only")))
+        return nf::gui::renderJobScreenshots(p.positionalArguments().front()) ? 0 : 1;
     return nf::gui::renderScreenshots(p.positionalArguments().front(), p.value(QStringLiteral("calibration")));
 }

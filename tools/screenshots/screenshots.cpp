@@ -28,36 +28,10 @@
 #include "ui/connection_dialog.h"
 #include "ui/session_panel.h"
 #include "ui/settings_dialog.h"
+#include "tools/screenshots/job_screenshot.h"
+#include "tools/screenshots/screenshot_steps.h"
 
 namespace nf::gui {
-namespace {
-
-bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
-    QElapsedTimer t;
-    t.start();
-    while (!done()) {
-        if (t.elapsed() > timeoutMs) return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    }
-    return true;
-}
-
-void settle(int ms) {
-    waitUntil([] { return false; }, ms);
-}
-
-bool save(QWidget* w, const QString& dir, const QString& name) {
-    settle(150);  // let layouts and the plots' last refresh land
-    const QString path = QDir(dir).filePath(name);
-    if (!w->grab().save(path)) {
-        std::fprintf(stderr, "northfinder-screenshots: cannot write %s\n", path.toUtf8().constData());
-        return false;
-    }
-    std::fprintf(stderr, "wrote %s\n", path.toUtf8().constData());
-    return true;
-}
-
-}  // namespace
 
 int renderScreenshots(const QString& directory, const QString& calibrationFile) {
     if (!QDir().mkpath(directory)) {
@@ -254,6 +228,7 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile) 
         }
     }
     window.station().disconnectDevices();
+    ok &= renderJobScreenshots(directory);
     return ok ? 0 : 1;
 }
 

@@ -1,7 +1,8 @@
 // northfinder-screenshots DIR: drives the real main window on the simulator (accelerated,
 // in a temporary archive and settings file) and saves what a person sees at each step as PNG:
 // idle, running, done, the archive browser, the calibration, connection, settings and GNSS
-// position dialogs, the calibration wizard, the error budget and the gyro characterisation.
+// position dialogs, the calibration wizard, the error budget, the gyro characterisation and
+// the orientation job's dock.
 #pragma once
 
 #include <QString>
