@@ -2438,10 +2438,6 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
         <translation>测站 %1 已在任务中：如要使用它，请不要填写位置。</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-    <message>
         <source>%1 ± %2</source>
         <translation>%1 ± %2</translation>
     </message>

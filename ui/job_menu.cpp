@@ -204,7 +204,7 @@ QString JobMenu::addLine(const LineEntry& entry) {
             continue;
         }
         survey::Station s;
-        if (QString e = runs::makeStation(*p, s); !e.isEmpty()) return tr("%1: %2").arg(p->name, e);
+        if (QString e = runs::makeStation(*p, s); !e.isEmpty()) return e;  // it names the station
         if (std::string e = survey::addStation(trial, s); !e.empty()) return QString::fromStdString(e);
         fresh << *p;
     }

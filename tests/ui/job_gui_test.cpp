@@ -235,6 +235,7 @@ TEST(JobGui, BadEntriesAreRefusedByTheJobAndChangeNothing) {
     JobLineDialog* d = g.knownEdgeDialog();
     JobGui::placeAtPillar(d->stationFields(), QStringLiteral("91N"));
     d->tryAccept();
+    EXPECT_TRUE(d->errorText().startsWith(QStringLiteral("station K1: "))) << d->errorText().toStdString();
     EXPECT_TRUE(d->errorText().contains(QStringLiteral("91"))) << d->errorText().toStdString();
     EXPECT_TRUE(d->isVisible());
     EXPECT_TRUE(g.job().job().stations.empty());

@@ -100,12 +100,13 @@ QList<Text> visibleTexts(const QMainWindow& w) {
 }
 
 // Latin words a Chinese user reads as such: unit and file-format symbols, abbreviations of the
-// field, keys, and the simulator's and devices' names shown as data.
+// field, keys, and the simulator's and devices' names shown as data; GNU Gama's XML is the
+// input format of the survey-adjustment program (Job ▸ Export).
 const QSet<QString>& allowed() {
     static const QSet<QString> words = {
-        "CRC", "JSON", "CSV", "PDF", "DMS",  "ARW",    "RMS", "rms", "UTC",    "SHA",  "USB",    "mil", "gon",
-        "Hz",  "kHz",  "min", "ms",  "Ctrl", "Shift",  "Esc", "nfr", "sqlite", "json", "csv",    "pdf", "sin",
-        "cos", "sqrt", "id",  "dev", "tty",  "ttyUSB", "pts", "rad", "deg",    "mrad", "arcsec",
+        "CRC", "JSON", "CSV", "PDF",    "DMS",   "ARW", "RMS", "rms",    "UTC",    "SHA", "USB", "mil",  "gon", "Hz",
+        "kHz", "min",  "ms",  "Ctrl",   "Shift", "Esc", "nfr", "sqlite", "json",   "csv", "pdf", "sin",  "cos", "sqrt",
+        "id",  "dev",  "tty", "ttyUSB", "pts",   "rad", "deg", "mrad",   "arcsec", "XML", "GNU", "Gama",
     };
     return words;
 }
