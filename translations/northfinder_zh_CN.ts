@@ -188,6 +188,10 @@
         <source>back azimuth %1</source>
         <translation>反方位角 %1</translation>
     </message>
+    <message>
+        <source>Δ after − Δ before</source>
+        <translation>测后 Δ − 测前 Δ</translation>
+    </message>
 </context>
 <context>
     <name>nf::op::Language</name>

@@ -82,6 +82,16 @@ JobRunRow runRow(const survey::Job& job, const survey::Run& run, const survey::R
     return row;
 }
 
+// What a check is about, in the UI language: the line and group of a run spread (from its runs),
+// the constant's two groups for the drift, else the line the reduction names.
+QString checkSubject(const survey::Job& job, const survey::ToleranceCheck& c) {
+    if (c.kind == survey::CheckKind::ConstantDrift) return JobViewText::tr("Δ after − Δ before");
+    if (c.kind == survey::CheckKind::RunSpread && !c.runs.empty())
+        if (const survey::Run* r = survey::findRun(job, c.runs.front()))
+            return QString::fromStdString(r->line) + QLatin1Char(' ') + runGroupText(r->group);
+    return QString::fromStdString(c.subject);
+}
+
 }  // namespace
 
 units::AngleUnit angleUnitOf(survey::ProjectUnit unit) {
@@ -171,8 +181,8 @@ JobView jobView(const survey::Job& job, const survey::JobReduction& reduction) {
     v.constant.applied = c.applied.available ? withSigma(c.applied.value_rad, c.applied.sigma_rad, u) : kNone;
 
     for (const survey::ToleranceCheck& check : reduction.checks)
-        v.checks << JobCheckLight{checkTitle(check.kind), QString::fromStdString(check.subject),
-                                  small(check.figure_rad, u), small(check.limit_rad, u), check.pass};
+        v.checks << JobCheckLight{checkTitle(check.kind), checkSubject(job, check), small(check.figure_rad, u),
+                                  small(check.limit_rad, u), check.pass};
 
     v.final.line = QString::fromStdString(currentOrientedLine(job, reduction));
     v.final.azimuth = kNone;

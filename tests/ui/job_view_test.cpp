@@ -62,9 +62,15 @@ TEST(JobView, AHandWorkedJobReadsInDms) {
             EXPECT_FALSE(c.pass);
             EXPECT_EQ(c.figure, QStringLiteral("11.2\""));
             EXPECT_EQ(c.limit, QStringLiteral("10.0\""));
+            EXPECT_EQ(c.subject, QStringLiteral("P1-P2"));
         } else {
             EXPECT_TRUE(c.pass) << c.title.toStdString() << " " << c.figure.toStdString();
         }
+        if (c.title == QStringLiteral("Run-to-run spread"))
+            EXPECT_TRUE(c.subject == QStringLiteral("K1-K2 before") || c.subject == QStringLiteral("K1-K2 after"))
+                << c.subject.toStdString();
+        if (c.title == QStringLiteral("Constant drift before/after"))
+            EXPECT_EQ(c.subject, QStringLiteral("Δ after − Δ before"));
     }
     EXPECT_TRUE(sawMeanError);
     // The failing check flags the runs it comes from, and keeps them.
