@@ -43,6 +43,7 @@ Json runJson(const Job& job, const Run& run, const RunReduction& r) {
     return {{"id", run.id},
             {"line", run.line},
             {"group", runGroupName(run.group)},
+            {"session_uuid", run.sessionUuid},
             {"started_utc", run.startedUtc},
             {"duration_s", run.duration_s},
             {"measured_deg", deg(run.measured.azimuth_rad)},

@@ -1,5 +1,5 @@
 # nf_cli: the commands of northfinder-cli (simulate, find, analyze, emulate, monitor, archive,
-# calibrate, characterize, convergence, position); apps/northfinder-cli holds its main().
+# calibrate, characterize, convergence, position, job); apps/northfinder-cli holds its main().
 add_library(nf_cli STATIC
   archive_store.cpp archive_store.h
   cli_common.cpp cli_common.h
@@ -11,10 +11,16 @@ add_library(nf_cli STATIC
   cmd_emulate.cpp
   cmd_find.cpp
   cmd_find_live.cpp
+  cmd_job.cpp
+  cmd_job_common.cpp cmd_job_common.h
+  cmd_job_report.cpp
+  cmd_job_run.cpp
   cmd_monitor.cpp
   cmd_position.cpp
   cmd_simulate.cpp
   commands.h
+  find_run.h
+  gnss_fix.h
   live_loop.cpp live_loop.h
 )
 target_include_directories(nf_cli PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include "cli_common.h"
 #include "core/atomic_file.h"
 #include "commands.h"
+#include "find_run.h"
 #include "core/epoch_builder.h"
 #include "core/find_pipeline.h"
 #include "core/increment_guard.h"
@@ -123,8 +124,7 @@ int writeResiduals(const QString& path, const std::vector<ResidualPoint>& points
 
 }  // namespace
 
-int runFind(const QStringList& args) {
-    QCommandLineParser p;
+void addFindOptions(QCommandLineParser& p) {
     p.addPositionalArgument("recording", "A .nfr or .csv recording; give two (CW and CCW) to combine them.",
                             "FILE [FILE2]");
     p.addOption(
@@ -140,13 +140,21 @@ int runFind(const QStringList& args) {
     p.addOption(QCommandLineOption("residuals", "Write the fit's residuals (block means) to this CSV file.", "file"));
     p.addOption(QCommandLineOption("residual-block", "Averaging time of --residuals (default 1).", "s"));
     p.addOption(QCommandLineOption("threads", "Threads for parsing CSV (default: all cores).", "N"));
-    if (!parseOrHelp(p, "find", args, "Find north from a recording or a simulated session.")) return 0;
+}
 
+int runFind(const QStringList& args) {
+    QCommandLineParser p;
+    addFindOptions(p);
+    if (!parseOrHelp(p, "find", args, "Find north from a recording or a simulated session.")) return 0;
+    return runFindParsed(p, {}, nullptr);
+}
+
+int runFindParsed(const QCommandLineParser& p, const FindRequest& request, FindOutcome* outcome) {
     const QStringList files = p.positionalArguments();
     if (isLive(p)) {
         if (!files.isEmpty() || p.isSet("simulate"))
             throw UsageError{"a live session takes no recording and no --simulate"};
-        return runLiveFind(p);
+        return runLiveFind(p, request, outcome);
     }
     const bool simulated = p.isSet("simulate");
     if (simulated == !files.isEmpty())
@@ -171,10 +179,15 @@ int runFind(const QStringList& args) {
     PipelineRun run;
     std::optional<double> truth;
     EstimatorOptions options;
+    QString sessionUuid;
+    const QDateTime started = QDateTime::currentDateTimeUtc();
+    double duration_s = 0.0;
     if (simulated) {
         // With --simulate, --calibration is the compensation, not the simulated error; the
         // simulated error is given with --encoder-harmonic.
-        const SimulationConfig config = readSimulationConfig(p, /*calibrationIsTruth=*/false);
+        SimulationConfig config = readSimulationConfig(p, /*calibrationIsTruth=*/false);
+        config.azimuth_rad = units::wrapTwoPi(config.azimuth_rad + request.azimuthOffset_rad);
+        duration_s = config.duration_s;
         options = readEstimatorOptions(p, config.instrument, &calibrationName);
         EpochBuilder builder(config.instrument.counts_per_turn);
         const std::vector<Sample> samples = simulate(config);
@@ -186,7 +199,7 @@ int runFind(const QStringList& args) {
         run.link.implausible = guard.refused();
         gateRun(run, config.site, config.instrument, limits);
         truth = config.azimuth_rad;
-        if (p.isSet("archive")) {
+        if (p.isSet("archive") || request.archive) {
             archive::Archive a;
             openArchive(a, p.value("archive"));
             StoredRun stored;
@@ -209,6 +222,7 @@ int runFind(const QStringList& args) {
             } else {
                 std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(id),
                              a.path().toUtf8().constData());
+                if (const auto s = a.session(id)) sessionUuid = s->uuid;
             }
         }
         if (p.isSet("residuals") && run.result.valid) {
@@ -253,7 +267,11 @@ int runFind(const QStringList& args) {
         gateRun(run, used.site, used.instrument, limits);
     }
     const bool compensated = !options.compensation.empty();
-    if (p.isSet("json")) {
+    if (!simulated) duration_s = std::max(0.0, run.lastTime_s - run.firstTime_s);
+    if (outcome) *outcome = {run.result, sessionUuid, started, duration_s};
+    if (request.quiet) {
+        // The caller prints.
+    } else if (p.isSet("json")) {
         printJson(resultJson(run, compensated, truth));
     } else {
         printLine(resultText(run, compensated, calibrationName, truth));

@@ -14,6 +14,7 @@
 #include "cli_common.h"
 #include "live_loop.h"
 #include "commands.h"
+#include "find_run.h"
 #include "core/calibration_file.h"
 #include "core/units.h"
 #include "devices/device_factory.h"
@@ -27,7 +28,7 @@ void addLiveOptions(QCommandLineParser& p) {
 
 bool isLive(const QCommandLineParser& p) { return p.isSet("turntable") || p.isSet("gyro"); }
 
-int runLiveFind(const QCommandLineParser& p) {
+int runLiveFind(const QCommandLineParser& p, const FindRequest& request, FindOutcome* outcome) {
     const devices::DeviceSettings settings = readSerialDevices(p, QStringLiteral("live session"));
     if (!p.isSet("latitude")) throw UsageError{"a live session needs the site's --latitude"};
 
@@ -69,7 +70,7 @@ int runLiveFind(const QCommandLineParser& p) {
     // The archive, when asked for, gets the samples as they arrive: a session killed half way
     // is found as Interrupted by the next start, with its data.
     std::unique_ptr<archive::Archive> store;
-    if (p.isSet("archive")) {
+    if (p.isSet("archive") || request.archive) {
         store = std::make_unique<archive::Archive>();
         openArchive(*store, p.value("archive"));
     }
@@ -83,9 +84,11 @@ int runLiveFind(const QCommandLineParser& p) {
     int exitCode = 1;
     bool turntableUp = false, boardUp = false, started = false;
     QString connectError;
+    QDateTime startedUtc;
     auto tryStart = [&] {
         if (started || !turntableUp || !boardUp) return;
         started = true;
+        startedUtc = QDateTime::currentDateTimeUtc();
         if (QString e = controller.start(plan); !e.isEmpty()) {
             std::fprintf(stderr, "northfinder-cli find: %s\n", e.toUtf8().constData());
             QCoreApplication::quit();
@@ -137,11 +140,14 @@ int runLiveFind(const QCommandLineParser& p) {
             recorder.append(std::span<const Sample>(v.constData(), static_cast<std::size_t>(v.size()))));
     });
     QObject::connect(&controller, &session::SessionController::finished, [&](const session::SessionOutcome& o) {
+        QString sessionUuid;
         if (recorder.recording()) {
             archiveProblems.report(recorder.finish(o, op::archiveStateOf(o.state)));
             std::fprintf(stderr, "stored as session %lld in %s\n", static_cast<long long>(recorder.id()),
                          store->path().toUtf8().constData());
+            if (const auto s = store->session(recorder.id())) sessionUuid = s->uuid;
         }
+        if (outcome) *outcome = {o.result, sessionUuid, startedUtc, o.acquired_s};
         PipelineRun run;
         run.result = o.result;
         if (o.compensated) run.uncompensated = o.alternate;
@@ -150,7 +156,9 @@ int runLiveFind(const QCommandLineParser& p) {
         run.quality = o.quality;
         run.rejected = o.rejected;
         run.harmonics = o.harmonics;
-        if (p.isSet("json")) {
+        if (request.quiet) {
+            // The caller prints.
+        } else if (p.isSet("json")) {
             QJsonObject j = resultJson(run, o.compensated, std::nullopt);
             j["state"] = session::stateName(o.state);
             if (!o.reason.isEmpty()) j["reason"] = o.reason;

@@ -7,6 +7,7 @@
 
 #include "cli_common.h"
 #include "commands.h"
+#include "gnss_fix.h"
 #include "core/units.h"
 #include "devices/gnss/nmea_gnss_receiver.h"
 #include "live_loop.h"
@@ -77,6 +78,36 @@ QString noFixReason(const devices::GnssState& s, const devices::GnssCounters& c)
 
 }  // namespace
 
+QString waitForGnssFix(const QString& port, qint32 baud, double timeout_s, devices::GnssState& state) {
+    std::unique_ptr<devices::GnssReceiver> receiver = devices::makeNmeaGnssReceiver(port, baud);
+    QString error;
+    if (!receiver->open(&error)) return error;
+    bool fixed = false;
+    QString message;
+    QObject::connect(receiver.get(), &devices::GnssReceiver::updated, [&] {
+        if (fixed || !receiver->state().usablePosition()) return;
+        fixed = true;
+        requestInterrupt();
+    });
+    QObject::connect(receiver.get(), &devices::GnssReceiver::disconnected, [&](const QString& reason) {
+        message = QStringLiteral("%1 lost: %2").arg(port, reason);
+        requestInterrupt();
+    });
+    QTimer::singleShot(static_cast<int>(timeout_s * 1000), [] { requestInterrupt(); });
+    runUntilFinishedOrInterrupted();
+    const devices::GnssState last = receiver->state();
+    const devices::GnssCounters counters = receiver->counters();
+    receiver->close();
+    if (!fixed || !last.usablePosition()) {
+        if (message.isEmpty())
+            message = QStringLiteral("no fix from %1 within %2 s: %3")
+                          .arg(port, QString::number(timeout_s), noFixReason(last, counters));
+        return message;
+    }
+    state = last;
+    return {};
+}
+
 int runPosition(const QStringList& args) {
     QCommandLineParser p;
     p.addOption(QCommandLineOption("gnss", "The GNSS receiver's serial port (NMEA 0183).", "port"));
@@ -89,32 +120,9 @@ int runPosition(const QStringList& args) {
     const double timeout_s = p.isSet("timeout") ? readNumber(p, "timeout") : 30.0;
     if (!(timeout_s > 0 && timeout_s <= 3600)) throw UsageError{"--timeout: must be in (0, 3600] s"};
 
-    std::unique_ptr<devices::GnssReceiver> receiver = devices::makeNmeaGnssReceiver(p.value("gnss"), baud);
-    QString error;
-    if (!receiver->open(&error)) return failure("position", error);
-    int code = 1;
-    QString message;
-    QObject::connect(receiver.get(), &devices::GnssReceiver::updated, [&] {
-        if (code == 0 || !receiver->state().usablePosition()) return;
-        code = 0;
-        requestInterrupt();
-    });
-    QObject::connect(receiver.get(), &devices::GnssReceiver::disconnected, [&](const QString& reason) {
-        message = QStringLiteral("%1 lost: %2").arg(p.value("gnss"), reason);
-        requestInterrupt();
-    });
-    QTimer::singleShot(static_cast<int>(timeout_s * 1000), [] { requestInterrupt(); });
-    runUntilFinishedOrInterrupted();
-
-    const devices::GnssState state = receiver->state();
-    const devices::GnssCounters counters = receiver->counters();
-    receiver->close();
-    if (code != 0 || !state.usablePosition()) {
-        if (message.isEmpty())
-            message = QStringLiteral("no fix from %1 within %2 s: %3")
-                          .arg(p.value("gnss"), QString::number(timeout_s), noFixReason(state, counters));
-        return failure("position", message);
-    }
+    devices::GnssState state;
+    if (QString e = waitForGnssFix(p.value("gnss"), baud, timeout_s, state); !e.isEmpty())
+        return failure("position", e);
     if (p.isSet("json")) printJson(positionJson(state, *state.position, p.value("gnss")));
     else printLine(positionText(state, *state.position));
     return 0;

@@ -9,10 +9,9 @@ namespace nf::cli {
 
 int runSimulate(const QStringList& args);
 int runFind(const QStringList& args);
-/// The live form of find (cmd_find_live.cpp).
+/// The live form of find (cmd_find_live.cpp; runLiveFind in find_run.h).
 void addLiveOptions(QCommandLineParser& p);
 bool isLive(const QCommandLineParser& p);
-int runLiveFind(const QCommandLineParser& p);
 int runAnalyze(const QStringList& args);
 int runEmulate(const QStringList& args);
 int runMonitor(const QStringList& args);
@@ -21,6 +20,7 @@ int runCalibrate(const QStringList& args);     ///< the in-situ turntable calibr
 int runCharacterize(const QStringList& args);  ///< gyro Allan deviation and noise figures (cmd_characterize.cpp)
 int runConvergence(const QStringList& args);   ///< meridian convergence and grid coordinates (cmd_convergence.cpp)
 int runPosition(const QStringList& args);      ///< a GNSS receiver's fix (cmd_position.cpp)
+int runJob(const QStringList& args);           ///< orientation jobs (cmd_job*.cpp)
 
 /// Report a runtime failure (file unreadable, no usable data) as one line; returns 1.
 int failure(const QString& command, const QString& message);

@@ -1,21 +1,19 @@
 // The PDF report: QTextDocument (HTML) printed by QPdfWriter, plots drawn with QPainter.
-#include <QBuffer>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QPainter>
 #include <QPainterPath>
-#include <QPdfWriter>
 #include <QTextDocument>
 #include <QUrl>
 
 #include <algorithm>
 #include <cmath>
 
+#include "app/report/pdf_document.h"
 #include "app/report/report.h"
 #include "core/constants.h"
 #include "core/units.h"
@@ -249,19 +247,7 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
 QString writePdf(const QString& path, const QList<ReportSession>& sessions) {
     if (sessions.isEmpty()) return QStringLiteral("no session to report");
     QTextDocument doc;
-    // A Latin font first, then one with CJK glyphs for Chinese names and the zh_CN report.
-    // Latin text set in the CJK font alone lost its digits in the PDF's text layer (pdftotext
-    // read "30°30'00.0"N" as "° ' . "N"): the page showed them, a search or a copy did not.
-    const QStringList installed = QFontDatabase::families();
-    QStringList families;
-    for (const char* f : {"DejaVu Sans", "Liberation Sans", "Noto Sans", "Noto Sans CJK SC", "Noto Sans SC",
-                          "WenQuanYi Micro Hei", "Droid Sans Fallback"})
-        if (installed.contains(QString::fromLatin1(f))) families << QString::fromLatin1(f);
-    if (!families.isEmpty()) {
-        QFont font(families.front(), 10);
-        font.setFamilies(families);
-        doc.setDefaultFont(font);
-    }
+    setReportFonts(doc);
     doc.setDefaultStyleSheet(
         "td.k { color: #444; padding-right: 12px; } h1 { font-size: 18pt; } h2 { font-size: 13pt; }");
     QString html = QStringLiteral("<h1>%1</h1><p>%2 %3</p>")
@@ -291,20 +277,7 @@ QString writePdf(const QString& path, const QList<ReportSession>& sessions) {
     for (int i = 0; i < sessions.size(); ++i) html += sessionSection(doc, sessions[i], i);
     doc.setHtml(html);
 
-    // Rendered in memory and written in one checked step: QPdfWriter on the file itself would
-    // leave a partial PDF on a full disk without saying so.
-    QBuffer pdf;
-    pdf.open(QIODevice::WriteOnly);
-    {
-        QPdfWriter writer(&pdf);
-        writer.setPageSize(QPageSize(QPageSize::A4));
-        writer.setResolution(150);
-        writer.setTitle(Pdf::tr("North-finding report"));
-        writer.setCreator(QStringLiteral("northfinder"));
-        doc.print(&writer);  // paginates
-    }
-    if (pdf.data().isEmpty()) return QStringLiteral("cannot write %1: the PDF could not be rendered").arg(path);
-    return writeFile(path, pdf.data());
+    return printPdf(doc, Pdf::tr("North-finding report"), path);
 }
 
 }  // namespace nf::report

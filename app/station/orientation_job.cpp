@@ -101,7 +101,7 @@ QString OrientationJob::addLine(const survey::Line& line) {
     return commit(std::move(edited));
 }
 
-QString OrientationJob::fileRun(const RunEntry& entry, int* runId) {
+QString OrientationJob::withRun(const RunEntry& entry, survey::Job& edited, int& runId) const {
     if (!isOpen()) return QStringLiteral("no job is open");
     // The entries a user types, named as they know them (the job's own check would name runs[n]).
     if (!std::isfinite(entry.beta_rad) || entry.beta_rad < 0.0 || entry.beta_rad >= kTwoPi)
@@ -131,11 +131,23 @@ QString OrientationJob::fileRun(const RunEntry& entry, int* runId) {
     run.measured = survey::measurementOf(entry.result);
     run.beta_rad = entry.beta_rad;
     run.betaSigma_rad = entry.betaSigma_rad;
-    survey::Job edited = job_;
+    edited = job_;
+    return fromStd(survey::addRun(edited, std::move(run), &runId));
+}
+
+QString OrientationJob::checkRun(const RunEntry& entry) const {
+    survey::Job edited;
     int id = 0;
-    if (std::string e = survey::addRun(edited, std::move(run), &id); !e.empty()) return fromStd(e);
+    return withRun(entry, edited, id);
+}
+
+QString OrientationJob::fileRun(const RunEntry& entry, int* runId) {
+    survey::Job edited;
+    int id = 0;
+    if (QString e = withRun(entry, edited, id); !e.isEmpty()) return e;
     if (QString e = commit(std::move(edited)); !e.isEmpty()) return e;
-    qCDebug(lcStation).noquote() << "job" << id_ << ": run" << id << "filed on" << fromStd(lineName);
+    qCDebug(lcStation).noquote() << "job" << id_ << ": run" << id << "filed on"
+                                 << QString::fromStdString(job_.runs.back().line);
     if (runId) *runId = id;
     return {};
 }

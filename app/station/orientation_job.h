@@ -75,6 +75,9 @@ public:
     /// into the next step's group on that line, else "after" once a middle run is usable and
     /// "before" until then; a run on an edge to orient is "middle". `runId` gets the new id.
     [[nodiscard]] QString fileRun(const RunEntry& entry, int* runId = nullptr);
+    /// What fileRun(entry) would refuse, without filing anything: a caller checks β and the
+    /// line before it spends a session on them (entry.result does not matter here).
+    [[nodiscard]] QString checkRun(const RunEntry& entry) const;
     /// Reject (a reason is required) or accept again (the reason is kept as a note).
     [[nodiscard]] QString decideRun(int runId, bool rejected, const QString& reason);
 
@@ -88,6 +91,8 @@ signals:
     void changed();
 
 private:
+    /// The job with the run of `entry` added (its id in `runId`), or why not.
+    [[nodiscard]] QString withRun(const RunEntry& entry, survey::Job& edited, int& runId) const;
     /// `edited` replaces the job once it is saved.
     [[nodiscard]] QString commit(survey::Job edited);
 

@@ -27,6 +27,7 @@ const char* kUsage =
     "  characterize  Allan deviation of the gyro and its ARW, bias instability, rate random walk\n"
     "  convergence  meridian convergence, scale factor and grid coordinates of a point (PROJ)\n"
     "  position   wait for a fix from a GNSS receiver (NMEA) and print its position\n"
+    "  job        orientation jobs: new, add-station, add-line, run, decide, show, report\n"
     "\n"
     "Run 'northfinder-cli COMMAND --help' for the options of a command.\n"
     "Angles accept decimal degrees or DMS (30°15'20\", 30:15:20, 30.25N).\n";
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
         if (command == "characterize" || command == "characterise") return nf::cli::runCharacterize(args);
         if (command == "convergence") return nf::cli::runConvergence(args);
         if (command == "position") return nf::cli::runPosition(args);
+        if (command == "job") return nf::cli::runJob(args);
         std::fprintf(stderr, "northfinder-cli: unknown command '%s' (try --help)\n", command.toUtf8().constData());
         return 2;
     } catch (const nf::cli::UsageError& e) {
