@@ -40,6 +40,8 @@ nf_add_tests(geodesy LIBS nf_geodesy PROJ::proj TESTS grid_system_test)
 nf_add_tests(survey LIBS nf_survey nf_core nlohmann_json::nlohmann_json Qt6::Core TESTS
   azimuth_chain_test instrument_constant_test job_json_test procedure_test report_export_test
   simulated_job_test tolerance_test)
+# `job` on the simulator: the whole job, its deliverables and every bad entry.
+nf_add_tests(cli RUNS_CLI LIBS Qt6::Core TESTS job_cli_test)
 nf_add_tests(cli RUNS_CLI LIBS nf_core nlohmann_json::nlohmann_json Qt6::Core TESTS
   archive_cli_test archive_concurrency_cli_test calibrate_cli_test cli_test hostile_output_cli_test)
 nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
@@ -50,6 +52,8 @@ nf_add_tests(devices LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS nmea_te
 nf_add_tests(pty RUNS_CLI LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core
   TESTS emulator_test pty_end_to_end_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(pty RUNS_CLI LIBS Qt6::Core TESTS gnss_position_pty_test PROPERTIES RUN_SERIAL TRUE)
+# A whole orientation job over the emulator's serial links and GNSS port.
+nf_add_tests(pty RUNS_CLI LIBS Qt6::Core TESTS job_pty_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(pty LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS gnss_emulator_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(report LIBS nf_report nf_archive nf_core Qt6::Gui Qt6::Core TESTS report_test)
 nf_add_tests(session LIBS nf_session nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS

@@ -20,6 +20,7 @@
 #include "devices/client/protocol_acquisition.h"
 #include "devices/client/protocol_turntable.h"
 #include "devices/link/serial_link.h"
+#include "emulator_process.h"
 #include "qt_wait.h"
 #include "session.h"
 
@@ -28,36 +29,11 @@ namespace {
 
 using test::waitFor;
 
-class Emulator {
+// The emulator with this file's instrument (azimuth 123°, ARW 0.003°/√h) and `extra`.
+class Emulator : public test::EmulatorProcess {
 public:
-    explicit Emulator(const QStringList& extra) {
-        test::qtApp();
-        turntable_ = dir_.filePath("turntable");
-        gyro_ = dir_.filePath("gyro");
-        QStringList args{"emulate", "--turntable-link", turntable_, "--gyro-link", gyro_, "--azimuth", "123", "--arw",
-                         "0.003",   "--exit-after",     "60"};
-        args += extra;
-        process_.setProcessChannelMode(QProcess::SeparateChannels);
-        process_.start(QString(NF_BIN_DIR) + "/northfinder-cli", args);
-        ready_ = process_.waitForStarted(5000) && waitFor([this] { return output().contains("gyro: "); }, 5000);
-    }
-    ~Emulator() {
-        process_.terminate();
-        if (!process_.waitForFinished(3000)) process_.kill();
-    }
-    QString output() {
-        out_ += QString::fromUtf8(process_.readAllStandardOutput());
-        return out_;
-    }
-    bool ready() const { return ready_; }
-    QString turntable() const { return turntable_; }
-    QString gyro() const { return gyro_; }
-
-private:
-    QTemporaryDir dir_;
-    QProcess process_;
-    QString turntable_, gyro_, out_;
-    bool ready_ = false;
+    explicit Emulator(const QStringList& extra)
+        : EmulatorProcess(QStringList{"--azimuth", "123", "--arw", "0.003", "--exit-after", "60"} + extra) {}
 };
 
 struct Client {
