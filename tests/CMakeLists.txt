@@ -56,6 +56,7 @@ nf_add_tests(pty RUNS_CLI LIBS Qt6::Core TESTS gnss_position_pty_test PROPERTIES
 nf_add_tests(pty RUNS_CLI LIBS Qt6::Core TESTS job_pty_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(pty LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS gnss_emulator_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(report LIBS nf_report nf_archive nf_core Qt6::Gui Qt6::Core TESTS report_test)
+nf_add_tests(report LIBS nf_report nf_settings nf_translations nf_survey Qt6::Gui Qt6::Core TESTS orientation_report_test)
 nf_add_tests(session LIBS nf_session nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   calibration_controller_test session_controller_test table_safety_test)
 nf_add_tests(presentation LIBS nf_presentation nf_devicesim nf_protocol Qt6::Gui Qt6::Core TESTS

@@ -355,6 +355,313 @@
     </message>
 </context>
 <context>
+    <name>nf::report::OrientationPdf</name>
+    <message>
+        <source>before</source>
+        <translation>之前</translation>
+    </message>
+    <message>
+        <source>middle</source>
+        <translation>中间</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>之后</translation>
+    </message>
+    <message>
+        <source>Run-to-run spread on one edge</source>
+        <translation>同一边各次测定互差</translation>
+    </message>
+    <message>
+        <source>Mean error of an orientation</source>
+        <translation>一次定向的中误差</translation>
+    </message>
+    <message>
+        <source>Constant drift before/after</source>
+        <translation>仪器常数前后变化</translation>
+    </message>
+    <message>
+        <source>Two independent orientations</source>
+        <translation>两次独立定向互差</translation>
+    </message>
+    <message>
+        <source>degrees, minutes, seconds</source>
+        <translation>度分秒</translation>
+    </message>
+    <message>
+        <source>decimal degrees</source>
+        <translation>十进制度</translation>
+    </message>
+    <message>
+        <source>gon (400 per circle)</source>
+        <translation>百分度（一周 400）</translation>
+    </message>
+    <message>
+        <source>mil (NATO, 6400 per circle)</source>
+        <translation>密位（北约，一周 6400）</translation>
+    </message>
+    <message>
+        <source>mil (6000 per circle)</source>
+        <translation>密位（一周 6000）</translation>
+    </message>
+    <message>
+        <source>15″ class</source>
+        <translation>15″ 级</translation>
+    </message>
+    <message>
+        <source>25″ class</source>
+        <translation>25″ 级</translation>
+    </message>
+    <message>
+        <source>the project&apos;s own limits</source>
+        <translation>项目自定限差</translation>
+    </message>
+    <message>
+        <source>Stations</source>
+        <translation>测站</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>测站</translation>
+    </message>
+    <message>
+        <source>Latitude</source>
+        <translation>纬度</translation>
+    </message>
+    <message>
+        <source>Longitude</source>
+        <translation>经度</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>高程</translation>
+    </message>
+    <message>
+        <source>Easting</source>
+        <translation>东坐标</translation>
+    </message>
+    <message>
+        <source>Northing</source>
+        <translation>北坐标</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>坐标系</translation>
+    </message>
+    <message>
+        <source>Convergence γ</source>
+        <translation>子午线收敛角 γ</translation>
+    </message>
+    <message>
+        <source>Laplace L</source>
+        <translation>拉普拉斯改正 L</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>未给出</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>测回</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>测回</translation>
+    </message>
+    <message>
+        <source>Line</source>
+        <translation>边</translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation>组</translation>
+    </message>
+    <message>
+        <source>Started (UTC)</source>
+        <translation>开始时间（UTC）</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>时长</translation>
+    </message>
+    <message>
+        <source>T</source>
+        <translation>T</translation>
+    </message>
+    <message>
+        <source>σ_T</source>
+        <translation>σ_T</translation>
+    </message>
+    <message>
+        <source>QA</source>
+        <translation>质量</translation>
+    </message>
+    <message>
+        <source>β</source>
+        <translation>β</translation>
+    </message>
+    <message>
+        <source>Δ_i</source>
+        <translation>Δ_i</translation>
+    </message>
+    <message>
+        <source>A_t</source>
+        <translation>A_t</translation>
+    </message>
+    <message>
+        <source>α_t</source>
+        <translation>α_t</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Decision</source>
+        <translation>决定</translation>
+    </message>
+    <message>
+        <source>Flags</source>
+        <translation>标记</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>已剔除</translation>
+    </message>
+    <message>
+        <source>accepted</source>
+        <translation>已采用</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>Known edge and instrument constant</source>
+        <translation>已知边与仪器常数</translation>
+    </message>
+    <message>
+        <source>Known edge</source>
+        <translation>已知边</translation>
+    </message>
+    <message>
+        <source>Grid azimuth α₀</source>
+        <translation>坐标方位角 α₀</translation>
+    </message>
+    <message>
+        <source>Convergence γ₀</source>
+        <translation>子午线收敛角 γ₀</translation>
+    </message>
+    <message>
+        <source>Δ before</source>
+        <translation>测前 Δ</translation>
+    </message>
+    <message>
+        <source>Δ after</source>
+        <translation>测后 Δ</translation>
+    </message>
+    <message>
+        <source>Difference after − before</source>
+        <translation>测后 − 测前 之差</translation>
+    </message>
+    <message>
+        <source>Mean Δ applied</source>
+        <translation>采用的平均 Δ</translation>
+    </message>
+    <message>
+        <source>Oriented lines</source>
+        <translation>定向边</translation>
+    </message>
+    <message>
+        <source>T (mean)</source>
+        <translation>T（平均）</translation>
+    </message>
+    <message>
+        <source>β (mean)</source>
+        <translation>β（平均）</translation>
+    </message>
+    <message>
+        <source>γ</source>
+        <translation>γ</translation>
+    </message>
+    <message>
+        <source>Grid azimuth α_t</source>
+        <translation>坐标方位角 α_t</translation>
+    </message>
+    <message>
+        <source>Back azimuth</source>
+        <translation>反方位角</translation>
+    </message>
+    <message>
+        <source>not available</source>
+        <translation>不可用</translation>
+    </message>
+    <message>
+        <source>Tolerance checks</source>
+        <translation>限差检核</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>检核项</translation>
+    </message>
+    <message>
+        <source>Subject</source>
+        <translation>对象</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>数值</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>限差</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>超限</translation>
+    </message>
+    <message>
+        <source>Not available:</source>
+        <translation>不可用：</translation>
+    </message>
+    <message>
+        <source>Gyro orientation results</source>
+        <translation>陀螺定向成果表</translation>
+    </message>
+    <message>
+        <source>Job</source>
+        <translation>项目</translation>
+    </message>
+    <message>
+        <source>Instrument</source>
+        <translation>仪器</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>观测程序</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>限差</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Generated</source>
+        <translation>生成于</translation>
+    </message>
+    <message>
+        <source>α_t = T + Δ + β − γ (+ L + δ); back azimuth = α_t ± 180°. Δ = (α₀ + γ₀) − T₀ − β₀.</source>
+        <translation>α_t = T + Δ + β − γ（+ L + δ）；反方位角 = α_t ± 180°。Δ = (α₀ + γ₀) − T₀ − β₀。</translation>
+    </message>
+</context>
+<context>
     <name>nf::report::Pdf</name>
     <message>
         <source>Running</source>

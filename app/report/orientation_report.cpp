@@ -37,6 +37,12 @@ QString degrees(double rad, int decimals) {
     return std::isfinite(rad) ? QString::number(units::radToDeg(rad), 'f', decimals) + QStringLiteral("°") : dash();
 }
 
+// "2026-12-17T10:00:00.000Z" → "2026-12-17 10:00:00": the runs table has no room for more.
+QString timeText(const std::string& iso) {
+    const QDateTime t = QDateTime::fromString(QString::fromStdString(iso), Qt::ISODateWithMs);
+    return t.isValid() ? t.toUTC().toString("yyyy-MM-dd HH:mm:ss") : esc(iso);
+}
+
 QString groupText(survey::RunGroup g) {
     switch (g) {
     case survey::RunGroup::Before: return OrientationPdf::tr("before");
@@ -81,7 +87,7 @@ QString row(const QString& key, const QString& value) {
 }
 
 QString header(const QStringList& cells) {
-    QString h = QStringLiteral("<table border='1' cellpadding='3' cellspacing='0'><tr>");
+    QString h = QStringLiteral("<table border='1' cellpadding='3' cellspacing='0' width='100%'><tr>");
     for (const QString& c : cells) h += QStringLiteral("<th>%1</th>").arg(c.toHtmlEscaped());
     return h + QStringLiteral("</tr>");
 }
@@ -126,7 +132,7 @@ QString runsSection(const survey::Job& job, const survey::JobReduction& red) {
         const QString decision =
             (r.rejected ? OrientationPdf::tr("rejected") : OrientationPdf::tr("accepted")) +
             (r.reason.empty() ? QString() : QStringLiteral(": ") + QString::fromStdString(r.reason));
-        h += cells({QString::number(r.id), esc(r.line), groupText(r.group), esc(r.startedUtc),
+        h += cells({QString::number(r.id), esc(r.line), groupText(r.group), timeText(r.startedUtc),
                     QString::number(r.duration_s, 'f', 0) + QStringLiteral(" s"),
                     r.measured.valid ? azimuth(r.measured.azimuth_rad, job.units) : dash(),
                     r.measured.valid ? arcsec(r.measured.sigma_rad) : dash(),
@@ -220,7 +226,8 @@ QString writeOrientationPdf(const QString& path, const survey::Job& job, const s
         "td.k { color: #444; padding-right: 12px; } h1 { font-size: 18pt; } h2 { font-size: 13pt; } "
         "th, td { font-size: 7pt; }");
     doc.setHtml(orientationReportHtml(job, red));
-    return printPdf(doc, OrientationPdf::tr("Gyro orientation results"), path);
+    // Landscape: the runs table has fifteen columns.
+    return printPdf(doc, OrientationPdf::tr("Gyro orientation results"), path, QPageLayout::Landscape);
 }
 
 }  // namespace nf::report

@@ -25,7 +25,7 @@ void setReportFonts(QTextDocument& doc) {
     }
 }
 
-QString printPdf(QTextDocument& doc, const QString& title, const QString& path) {
+QString printPdf(QTextDocument& doc, const QString& title, const QString& path, QPageLayout::Orientation orientation) {
     // Rendered in memory and written in one checked step: QPdfWriter on the file itself would
     // leave a partial PDF on a full disk without saying so.
     QBuffer pdf;
@@ -33,6 +33,7 @@ QString printPdf(QTextDocument& doc, const QString& title, const QString& path) 
     {
         QPdfWriter writer(&pdf);
         writer.setPageSize(QPageSize(QPageSize::A4));
+        writer.setPageOrientation(orientation);
         writer.setResolution(150);
         writer.setTitle(title);
         writer.setCreator(QStringLiteral("northfinder"));

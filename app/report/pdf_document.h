@@ -2,6 +2,7 @@
 // CJK for Chinese names and the zh_CN reports) and the printing to a file in one checked step.
 #pragma once
 
+#include <QPageLayout>
 #include <QString>
 
 class QTextDocument;
@@ -13,6 +14,7 @@ void setReportFonts(QTextDocument& doc);
 
 /// Print `doc` on A4 at 150 dpi to `path` (rendered in memory, then written atomically).
 /// "" or an error naming the file.
-[[nodiscard]] QString printPdf(QTextDocument& doc, const QString& title, const QString& path);
+[[nodiscard]] QString printPdf(QTextDocument& doc, const QString& title, const QString& path,
+                               QPageLayout::Orientation orientation = QPageLayout::Portrait);
 
 }  // namespace nf::report
