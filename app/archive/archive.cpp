@@ -117,7 +117,14 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
         if (!db.open()) error = QStringLiteral("cannot open %1: %2").arg(path, sqlMessage(db.lastError()));
         QVariant version;
         if (error.isEmpty()) error = scalar(db, QStringLiteral("PRAGMA user_version"), version);
-        if (error.isEmpty() && version.toInt() != migrations_.back().version)
+        // Steps that only add tables leave what an older archive holds readable as it is.
+        const auto readableAsIs = [&](int v) {
+            if (v < 1 || v > migrations_.back().version) return false;
+            for (std::size_t i = static_cast<std::size_t>(v); i < migrations_.size(); ++i)
+                if (!migrations_[i].onlyAddsTables) return false;
+            return true;
+        };
+        if (error.isEmpty() && !readableAsIs(version.toInt()))
             error = QStringLiteral(
                         "archive %1 has schema version %2, older than this program's %3: store a session in it "
                         "once to upgrade it (reading does not change it)")

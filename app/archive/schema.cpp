@@ -130,10 +130,14 @@ Migration sqlMigration(int version, const QString& description, const QStringLis
 }
 
 const std::vector<Migration>& Archive::schemaMigrations() {
-    static const std::vector<Migration> steps = {
-        sqlMigration(1, QStringLiteral("sessions, results and raw recording chunks"), kSchemaV1),
-        sqlMigration(2, QStringLiteral("orientation jobs"), kSchemaV2),
-    };
+    static const std::vector<Migration> steps = [] {
+        std::vector<Migration> m = {
+            sqlMigration(1, QStringLiteral("sessions, results and raw recording chunks"), kSchemaV1),
+            sqlMigration(2, QStringLiteral("orientation jobs"), kSchemaV2),
+        };
+        m[1].onlyAddsTables = true;  // a version-1 archive's sessions read as they are
+        return m;
+    }();
     return steps;
 }
 

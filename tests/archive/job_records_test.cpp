@@ -168,6 +168,20 @@ TEST_F(JobRecordsTest, AVersionOneArchiveIsMigratedAndKeepsItsSessions) {
     withRawDb(path_, [](QSqlDatabase& db) {
         EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT COUNT(*) FROM sqlite_master WHERE name = 'jobs'")).toInt(), 0);
     });
+    {
+        // Read only, it is not migrated (nothing is written), and its sessions read as they are.
+        Archive reader;
+        ASSERT_EQ(reader.open(path_, OpenOptions{.createIfMissing = false, .readOnly = true}), "");
+        expectFullSessionKept(reader, session, samples);
+        // A later step that is not only new tables would refuse that.
+        std::vector<Migration> history = Archive::schemaMigrations();
+        history.push_back(sqlMigration(3, QStringLiteral("changes sessions"), {QStringLiteral("SELECT 1")}));
+        Archive strict(history);
+        EXPECT_TRUE(strict.open(path_, OpenOptions{.createIfMissing = false, .readOnly = true})
+                        .contains(QStringLiteral("older than this program's 3")));
+    }
+    withRawDb(path_,
+              [](QSqlDatabase& db) { EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 1); });
     Archive a;
     ASSERT_EQ(a.open(path_), "");
     expectFullSessionKept(a, session, samples);
