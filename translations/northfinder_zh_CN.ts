@@ -885,6 +885,80 @@
     </message>
 </context>
 <context>
+    <name>nf::runs::OrientationJob</name>
+    <message>
+        <source>no job is open</source>
+        <translation>没有打开的定向项目</translation>
+    </message>
+    <message>
+        <source>the archive changed since job %1 was opened: open the job again</source>
+        <translation>项目 %1 打开后存档已更换：请重新打开该项目</translation>
+    </message>
+    <message>
+        <source>the job needs a name</source>
+        <translation>项目需要名称</translation>
+    </message>
+    <message>
+        <source>the job&apos;s name is longer than 64 bytes</source>
+        <translation>项目名称超过 64 字节</translation>
+    </message>
+    <message>
+        <source>β must be an angle in [0°, 360°)</source>
+        <translation>β 必须是 [0°, 360°) 内的角度</translation>
+    </message>
+    <message>
+        <source>β&apos;s σ must be a finite angle from 0 to below 1°</source>
+        <translation>β 的 σ 必须是 0 至小于 1° 的有限角度</translation>
+    </message>
+    <message>
+        <source>the run&apos;s duration must be a finite number of seconds</source>
+        <translation>测回时长必须是有限的秒数</translation>
+    </message>
+    <message>
+        <source>the job has no line to measure: %1</source>
+        <translation>项目中没有可观测的边：%1</translation>
+    </message>
+    <message>
+        <source>the procedure is complete: name the line to file the run on</source>
+        <translation>观测程序已完成：请指定该测回所属的边</translation>
+    </message>
+    <message>
+        <source>the job has no line &quot;%1&quot;</source>
+        <translation>项目中没有边“%1”</translation>
+    </message>
+    <message>
+        <source>rejecting run %1 needs a reason</source>
+        <translation>剔除测回 %1 需要说明理由</translation>
+    </message>
+</context>
+<context>
+    <name>nf::runs::StationPosition</name>
+    <message>
+        <source>station %1: %2</source>
+        <translation>测站 %1：%2</translation>
+    </message>
+    <message>
+        <source>give the position as latitude/longitude or as grid coordinates, not both</source>
+        <translation>位置请给出经纬度或平面坐标，不能同时给出</translation>
+    </message>
+    <message>
+        <source>grid coordinates need both easting and northing</source>
+        <translation>平面坐标需要同时给出东坐标和北坐标</translation>
+    </message>
+    <message>
+        <source>grid coordinates need their CRS or central meridian</source>
+        <translation>平面坐标需要给出其坐标系或中央子午线</translation>
+    </message>
+    <message>
+        <source>the meridian convergence is computed from the grid: do not give it as well</source>
+        <translation>子午线收敛角由坐标系计算：请勿同时给出</translation>
+    </message>
+    <message>
+        <source>a grid without a position gives no convergence</source>
+        <translation>只有坐标系而没有位置，无法计算收敛角</translation>
+    </message>
+</context>
+<context>
     <name>nf::ui::ArchiveBrowser</name>
     <message>
         <source>Refresh</source>

@@ -31,10 +31,10 @@ survey::RunGroup groupFor(const survey::Job& job, const survey::Line& line, cons
 OrientationJob::OrientationJob(archive::Archive& archive, QObject* parent) : QObject(parent), archive_(archive) {}
 
 QString OrientationJob::commit(survey::Job edited) {
-    if (!isOpen()) return QStringLiteral("no job is open");
+    if (!isOpen()) return tr("no job is open");
     // The row id means nothing in another file.
     if (archive_.path() != archivePath_)
-        return QStringLiteral("the archive changed since job %1 was opened: open the job again").arg(id_);
+        return tr("the archive changed since job %1 was opened: open the job again").arg(id_);
     qint64 id = id_;
     if (QString e = archive::JobRecords(archive_).save(edited, id); !e.isEmpty()) return e;
     job_ = std::move(edited);
@@ -43,7 +43,7 @@ QString OrientationJob::commit(survey::Job edited) {
 }
 
 QString OrientationJob::create(const JobSettings& settings) {
-    if (settings.name.trimmed().isEmpty()) return QStringLiteral("the job needs a name");
+    if (settings.name.trimmed().isEmpty()) return tr("the job needs a name");
     survey::Job job;
     job.name = settings.name.toStdString();
     job.instrument = settings.instrument.toStdString();
@@ -51,7 +51,7 @@ QString OrientationJob::create(const JobSettings& settings) {
     job.tolerancePreset = settings.tolerancePreset;
     job.customLimits = settings.customLimits;
     job.units = settings.units;
-    if (job.name.size() > 64) return QStringLiteral("the job's name is longer than 64 bytes");
+    if (job.name.size() > 64) return tr("the job's name is longer than 64 bytes");
     if (std::string e = survey::validate(job); !e.empty()) return fromStd(e);
     qint64 id = 0;
     QString uuid;
@@ -86,7 +86,7 @@ void OrientationJob::close() {
 }
 
 QString OrientationJob::addStation(const StationEntry& entry) {
-    if (!isOpen()) return QStringLiteral("no job is open");
+    if (!isOpen()) return tr("no job is open");
     survey::Station station;
     if (QString e = makeStation(entry, station); !e.isEmpty()) return e;
     survey::Job edited = job_;
@@ -95,31 +95,30 @@ QString OrientationJob::addStation(const StationEntry& entry) {
 }
 
 QString OrientationJob::addLine(const survey::Line& line) {
-    if (!isOpen()) return QStringLiteral("no job is open");
+    if (!isOpen()) return tr("no job is open");
     survey::Job edited = job_;
     if (std::string e = survey::addLine(edited, line); !e.empty()) return fromStd(e);
     return commit(std::move(edited));
 }
 
 QString OrientationJob::withRun(const RunEntry& entry, survey::Job& edited, int& runId) const {
-    if (!isOpen()) return QStringLiteral("no job is open");
+    if (!isOpen()) return tr("no job is open");
     // The entries a user types, named as they know them (the job's own check would name runs[n]).
     if (!std::isfinite(entry.beta_rad) || entry.beta_rad < 0.0 || entry.beta_rad >= kTwoPi)
-        return QStringLiteral("β must be an angle in [0°, 360°)");
+        return tr("β must be an angle in [0°, 360°)");
     if (!std::isfinite(entry.betaSigma_rad) || entry.betaSigma_rad < 0.0 || entry.betaSigma_rad >= kPi / 180.0)
-        return QStringLiteral("β's σ must be a finite angle from 0 to below 1°");
+        return tr("β's σ must be a finite angle from 0 to below 1°");
     if (!std::isfinite(entry.duration_s) || entry.duration_s < 0.0)
-        return QStringLiteral("the run's duration must be a finite number of seconds");
+        return tr("the run's duration must be a finite number of seconds");
     const survey::NextStep next = survey::nextStep(job_);
     std::string lineName = entry.line.toStdString();
     if (lineName.empty()) {
-        if (next.lineMissing)
-            return QStringLiteral("the job has no line to measure: %1").arg(fromStd(survey::describe(next)));
-        if (next.complete) return QStringLiteral("the procedure is complete: name the line to file the run on");
+        if (next.lineMissing) return tr("the job has no line to measure: %1").arg(fromStd(survey::describe(next)));
+        if (next.complete) return tr("the procedure is complete: name the line to file the run on");
         lineName = next.line;
     }
     const survey::Line* line = survey::findLine(job_, lineName);
-    if (!line) return QStringLiteral("the job has no line \"%1\"").arg(entry.line.left(64));
+    if (!line) return tr("the job has no line \"%1\"").arg(entry.line.left(64));
 
     survey::Run run;
     run.line = lineName;
@@ -153,8 +152,8 @@ QString OrientationJob::fileRun(const RunEntry& entry, int* runId) {
 }
 
 QString OrientationJob::decideRun(int runId, bool rejected, const QString& reason) {
-    if (!isOpen()) return QStringLiteral("no job is open");
-    if (rejected && reason.trimmed().isEmpty()) return QStringLiteral("rejecting run %1 needs a reason").arg(runId);
+    if (!isOpen()) return tr("no job is open");
+    if (rejected && reason.trimmed().isEmpty()) return tr("rejecting run %1 needs a reason").arg(runId);
     survey::Job edited = job_;
     if (std::string e = survey::decideRun(edited, runId, rejected, reason.toStdString()); !e.empty()) return fromStd(e);
     return commit(std::move(edited));
@@ -163,7 +162,7 @@ QString OrientationJob::decideRun(int runId, bool rejected, const QString& reaso
 survey::NextStep OrientationJob::nextStep() const { return survey::nextStep(job_); }
 
 QString OrientationJob::reduction(survey::JobReduction& out) const {
-    if (!isOpen()) return QStringLiteral("no job is open");
+    if (!isOpen()) return tr("no job is open");
     return fromStd(survey::reduce(job_, out));
 }
 

@@ -1,11 +1,18 @@
 #include "app/station/station_position.h"
 
+#include <QCoreApplication>
+
 #include "geodesy/grid_system.h"
 
 namespace nf::runs {
 namespace {
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+
+// The messages' translation context ("nf::runs::StationPosition").
+struct StationPosition {
+    Q_DECLARE_TR_FUNCTIONS(nf::runs::StationPosition)
+};
 
 geodesy::Outcome<geodesy::GridSystem> gridSystemOf(const GridChoice& choice) {
     if (!choice.crs.isEmpty()) {
@@ -27,16 +34,19 @@ geodesy::Outcome<geodesy::GridSystem> gridSystemOf(const GridChoice& choice) {
 
 QString makeStation(const StationEntry& entry, survey::Station& out) {
     const QString name = entry.name.left(64);
-    const auto fail = [&](const std::string& why) { return QStringLiteral("station %1: %2").arg(name, fromStd(why)); };
+    // The geodesy's reasons are English; the station's own are translated.
+    const auto fail = [&](const QString& why) { return StationPosition::tr("station %1: %2").arg(name, why); };
+    const auto failWith = [&](const std::string& why) { return fail(fromStd(why)); };
     const bool onGrid = entry.easting_m || entry.northing_m;
     if (onGrid && entry.geodetic)
-        return fail("give the position as latitude/longitude or as grid coordinates, not both");
+        return fail(StationPosition::tr("give the position as latitude/longitude or as grid coordinates, not both"));
     if (onGrid && !(entry.easting_m && entry.northing_m))
-        return fail("grid coordinates need both easting and northing");
-    if (onGrid && !entry.grid) return fail("grid coordinates need their CRS or central meridian");
+        return fail(StationPosition::tr("grid coordinates need both easting and northing"));
+    if (onGrid && !entry.grid) return fail(StationPosition::tr("grid coordinates need their CRS or central meridian"));
     if (entry.grid && entry.convergence_rad)
-        return fail("the meridian convergence is computed from the grid: do not give it as well");
-    if (entry.grid && !onGrid && !entry.geodetic) return fail("a grid without a position gives no convergence");
+        return fail(StationPosition::tr("the meridian convergence is computed from the grid: do not give it as well"));
+    if (entry.grid && !onGrid && !entry.geodetic)
+        return fail(StationPosition::tr("a grid without a position gives no convergence"));
 
     survey::Station s;
     s.name = entry.name.toStdString();
@@ -45,27 +55,27 @@ QString makeStation(const StationEntry& entry, survey::Station& out) {
     s.laplace_rad = entry.laplace_rad;
     if (entry.geodetic) {
         const geodesy::GeographicPoint p{entry.geodetic->latitude_rad, entry.geodetic->longitude_rad};
-        if (std::string why = geodesy::checkGeographic(p); !why.empty()) return fail(why);
+        if (std::string why = geodesy::checkGeographic(p); !why.empty()) return failWith(why);
     }
     if (entry.grid) {
         const geodesy::Outcome<geodesy::GridSystem> grid = gridSystemOf(*entry.grid);
-        if (!grid.ok()) return fail(grid.error);
+        if (!grid.ok()) return failWith(grid.error);
         geodesy::GeographicPoint point;
         geodesy::GridPoint planar;
         if (onGrid) {
             planar = {*entry.easting_m, *entry.northing_m};
             const geodesy::Outcome<geodesy::GeographicPoint> g = grid.value->toGeographic(planar);
-            if (!g.ok()) return fail(g.error);
+            if (!g.ok()) return failWith(g.error);
             point = *g.value;
             s.geodetic = survey::GeodeticPosition{point.latitude_rad, point.longitude_rad, entry.height_m};
         } else {
             point = {entry.geodetic->latitude_rad, entry.geodetic->longitude_rad};
             const geodesy::Outcome<geodesy::GridPoint> e = grid.value->toGrid(point);
-            if (!e.ok()) return fail(e.error);
+            if (!e.ok()) return failWith(e.error);
             planar = *e.value;
         }
         const geodesy::Outcome<geodesy::PointFactors> factors = grid.value->factors(point);
-        if (!factors.ok()) return fail(factors.error);
+        if (!factors.ok()) return failWith(factors.error);
         s.grid = survey::GridPosition{planar.easting_m, planar.northing_m, grid.value->identifier()};
         s.convergence_rad = factors.value->meridianConvergence_rad;
     }
