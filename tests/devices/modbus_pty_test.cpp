@@ -38,7 +38,7 @@ const QString kCli = QStringLiteral(NF_BIN_DIR "/northfinder-cli");
 class ModbusEmulator : public test::EmulatorProcess {
 public:
     ModbusEmulator(const QString& profile, const QStringList& extra)
-        : EmulatorProcess(QStringList{"--turntable-modbus", profile} + extra) {}
+        : EmulatorProcess(protocolTestInstrument() + QStringList{"--turntable-modbus", profile} + extra) {}
 };
 
 TurntableProfile loaded(const QString& path) {

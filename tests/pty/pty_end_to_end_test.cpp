@@ -29,7 +29,12 @@ namespace {
 
 using test::waitFor;
 
-using Emulator = test::EmulatorProcess;
+// The emulator with this file's instrument (azimuth 123°, ARW 0.003°/√h) and `extra`.
+class Emulator : public test::EmulatorProcess {
+public:
+    explicit Emulator(const QStringList& extra)
+        : EmulatorProcess(protocolTestInstrument() + extra) {}
+};
 
 struct Client {
     ProtocolTurntable turntable;

@@ -1,9 +1,10 @@
-// `northfinder-cli emulate` in a process of its own for the pty tests: both instruments on
-// links in a temporary directory (the simulated azimuth 123 deg, ARW 0.003 deg/sqrt(h), exit
-// after 60 s at the latest), extra options appended; ended by SIGTERM.
+// `northfinder-cli emulate` as a child process of a test (RUNS_CLI tests): its turntable,
+// acquisition board and GNSS receiver on pseudo-terminals whose links live in a temporary
+// directory; ready() once the emulator has announced the board's pty.
 #pragma once
 
 #include <QProcess>
+#include <QString>
 #include <QStringList>
 #include <QTemporaryDir>
 
@@ -13,18 +14,24 @@ namespace nf::test {
 
 class EmulatorProcess {
 public:
-    explicit EmulatorProcess(const QStringList& extra) {
+    /// `args` after the links (--turntable-link, --gyro-link, and --gnss-link when `withGnss`).
+    explicit EmulatorProcess(const QStringList& args, bool withGnss = false) {
         qtApp();
         turntable_ = dir_.filePath("turntable");
         gyro_ = dir_.filePath("gyro");
-        QStringList args{"emulate", "--turntable-link", turntable_, "--gyro-link", gyro_, "--azimuth", "123", "--arw",
-                         "0.003",   "--exit-after",     "60"};
-        args += extra;
+        QStringList all{"emulate", "--turntable-link", turntable_, "--gyro-link", gyro_};
+        if (withGnss) {
+            gnss_ = dir_.filePath("gnss");
+            all << "--gnss-link" << gnss_;
+        }
         process_.setProcessChannelMode(QProcess::SeparateChannels);
-        process_.start(QString(NF_BIN_DIR) + "/northfinder-cli", args);
+        process_.start(QString(NF_BIN_DIR) + "/northfinder-cli", all + args);
         ready_ = process_.waitForStarted(5000) && waitFor([this] { return output().contains("gyro: "); }, 5000);
     }
     ~EmulatorProcess() { end(); }
+    EmulatorProcess(const EmulatorProcess&) = delete;
+    EmulatorProcess& operator=(const EmulatorProcess&) = delete;
+
     /// Stop it (SIGTERM) and return everything it printed.
     QString end() {
         if (process_.state() != QProcess::NotRunning) {
@@ -33,7 +40,12 @@ public:
         }
         return output();
     }
-    /// What it printed so far.
+    /// The instrument of the protocol tests: azimuth 123°, ARW 0.003°/√h, exit after 60 s.
+    static QStringList protocolTestInstrument() {
+        return {"--azimuth", "123", "--arw", "0.003", "--exit-after", "60"};
+    }
+
+    /// Everything it printed on stdout so far.
     QString output() {
         out_ += QString::fromUtf8(process_.readAllStandardOutput());
         return out_;
@@ -41,11 +53,12 @@ public:
     bool ready() const { return ready_; }
     QString turntable() const { return turntable_; }
     QString gyro() const { return gyro_; }
+    QString gnss() const { return gnss_; }
 
 private:
     QTemporaryDir dir_;
     QProcess process_;
-    QString turntable_, gyro_, out_;
+    QString turntable_, gyro_, gnss_, out_;
     bool ready_ = false;
 };
 
