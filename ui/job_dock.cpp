@@ -131,8 +131,9 @@ JobDock::JobDock(QWidget* parent) : QDockWidget(parent) {
     notes_->setStyleSheet(QStringLiteral("color: #757575;"));
     box->addWidget(notes_);
 
-    // Wide enough for the runs' angles in DMS beside the plots; the table scrolls for the rest.
-    body->setMinimumWidth(560);
+    // Wide enough for the large DMS azimuth and the lights; the runs table scrolls for the rest,
+    // so that the live plots keep a readable width beside it on a 1280-pixel screen.
+    body->setMinimumWidth(440);
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(body);
     scroll->setWidgetResizable(true);

@@ -1,12 +1,13 @@
 #include "ui/job_menu.h"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QDir>
 #include <QFileDialog>
 #include <QInputDialog>
 #include <QMainWindow>
 #include <QMenu>
-#include <QSaveFile>
 #include <QSettings>
 
 #include "app/archive/job_records.h"
@@ -15,8 +16,6 @@
 #include "app/settings/app_settings.h"
 #include "app/station/orientation_job.h"
 #include "app/station/station.h"
-#include "survey/gama_xml.h"
-#include "survey/report_data.h"
 #include "ui/export_dialogs.h"
 #include "ui/job_beta_dialog.h"
 #include "ui/job_dock.h"
@@ -28,14 +27,6 @@ namespace {
 
 // The settings key of the job open when the program last ran (its archive id).
 constexpr const char* kLastJobKey = "job/lastOpen";
-
-// "" or why `path` could not be written (an older file of that name is then kept as it was).
-QString writeText(const QString& path, const std::string& text) {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit())
-        return f.errorString().isEmpty() ? QStringLiteral("?") : f.errorString();
-    return {};
-}
 
 }  // namespace
 
@@ -59,7 +50,8 @@ JobMenu::JobMenu(op::Station& station, op::AppSettings& settings, QMainWindow* w
     lineAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
     menu_->addSeparator();
     exportMenu_ = menu_->addMenu(QString());
-    for (JobReportKind k : {JobReportKind::Pdf, JobReportKind::Csv, JobReportKind::Json, JobReportKind::GamaXml})
+    for (report::OrientationFormat k : {report::OrientationFormat::Pdf, report::OrientationFormat::Csv,
+                                        report::OrientationFormat::Json, report::OrientationFormat::GamaXml})
         exportActions_ << exportMenu_->addAction(QString(), this, [this, k] { exportReport(k); });
     exportActions_[0]->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
     menu_->addSeparator();
@@ -90,7 +82,7 @@ void JobMenu::retranslate() {
     exportMenu_->setTitle(tr("&Export orientation report"));
     const QStringList names = {tr("PDF report…"), tr("CSV…"), tr("JSON…"), tr("GNU Gama XML…")};
     for (int i = 0; i < exportActions_.size(); ++i) exportActions_[i]->setText(names[i]);
-    exportActions_[0]->setToolTip(tr("The orientation PDF report is not available in this build."));
+    exportActions_[0]->setToolTip(tr("The orientation report as PDF, in the program's language (Ctrl+Shift+E)"));
     closeAction_->setText(tr("&Close job"));
     closeAction_->setToolTip(tr("Close the job (it stays in the archive); Find North then works alone (Ctrl+Shift+W)"));
     refresh();
@@ -108,8 +100,6 @@ void JobMenu::refresh() {
     knownAction_->setEnabled(open);
     lineAction_->setEnabled(open);
     exportMenu_->setEnabled(open);
-    // The PDF is app/report's orientation report, which this build does not have yet.
-    exportActions_[0]->setEnabled(false);
     closeAction_->setEnabled(open && !running_);
     if (!open) {
         dock_->hide();
@@ -120,7 +110,8 @@ void JobMenu::refresh() {
     dock_->showJob(op::jobView(job_->job(), reduction));
     if (!dock_->isVisible()) {
         dock_->show();
-        window_->resizeDocks({dock_}, {600}, Qt::Horizontal);
+        // About a third of the window: the plots beside it stay readable at 1280 pixels.
+        window_->resizeDocks({dock_}, {std::max(440, window_->width() * 35 / 100)}, Qt::Horizontal);
     }
 }
 
@@ -272,27 +263,18 @@ void JobMenu::onSessionFinished(const session::SessionOutcome& outcome, qint64 a
 
 JobBetaDialog* JobMenu::betaDialog() const { return beta_.data(); }
 
-QString JobMenu::writeReport(JobReportKind kind, const QString& path) const {
+QString JobMenu::writeReport(report::OrientationFormat kind, const QString& path) const {
     if (!job_->isOpen()) return tr("No job is open.");
     survey::JobReduction reduction;
     if (QString e = job_->reduction(reduction); !e.isEmpty()) return e;
     const survey::Job& job = job_->job();
     // Gama takes gon or sexagesimal degrees: the one nearer the job's unit.
     const bool sexagesimal = job.units == survey::ProjectUnit::Dms || job.units == survey::ProjectUnit::Degrees;
-    std::string text;
-    switch (kind) {
-    case JobReportKind::Csv: text = survey::reportCsv(job, reduction); break;
-    case JobReportKind::Json: text = survey::reportJson(job, reduction); break;
-    case JobReportKind::GamaXml:
-        text = survey::gamaLocalXml(job, reduction, sexagesimal ? survey::GamaAngles::Dms : survey::GamaAngles::Gon);
-        break;
-    case JobReportKind::Pdf: return tr("The orientation PDF report is not available in this build.");
-    }
-    if (QString e = writeText(path, text); !e.isEmpty()) return tr("cannot write %1: %2").arg(path, e);
-    return {};
+    return report::writeOrientationDeliverable(kind, path, job, reduction,
+                                               sexagesimal ? survey::GamaAngles::Dms : survey::GamaAngles::Gon);
 }
 
-void JobMenu::exportReport(JobReportKind kind) {
+void JobMenu::exportReport(report::OrientationFormat kind) {
     if (!job_->isOpen()) return;
     static const char* suffixes[] = {"pdf", "csv", "json", "xml"};
     const QString suffix = QLatin1String(suffixes[static_cast<int>(kind)]);

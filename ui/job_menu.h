@@ -9,6 +9,7 @@
 #include <QObject>
 #include <QPointer>
 
+#include "app/report/orientation_report.h"
 #include "app/session/session_controller.h"
 
 class QAction;
@@ -28,8 +29,6 @@ namespace nf::ui {
 class JobDock;
 class JobBetaDialog;
 struct LineEntry;
-
-enum class JobReportKind { Pdf, Csv, Json, GamaXml };
 
 class JobMenu : public QObject {
     Q_OBJECT
@@ -52,7 +51,7 @@ public:
     JobBetaDialog* betaDialog() const;
 
     /// Write the orientation report of the open job to `path` without asking: "" or the error.
-    [[nodiscard]] QString writeReport(JobReportKind kind, const QString& path) const;
+    [[nodiscard]] QString writeReport(report::OrientationFormat kind, const QString& path) const;
 
 public slots:
     void newJob();
@@ -60,7 +59,7 @@ public slots:
     void addKnownEdge();
     void addLineToOrient();
     void closeJob();
-    void exportReport(JobReportKind kind);
+    void exportReport(report::OrientationFormat kind);
 
 signals:
     /// An error for the window to show (title, text).

@@ -10,8 +10,6 @@
 #include "cli_common.h"
 #include "cmd_job_common.h"
 #include "commands.h"
-#include "survey/gama_xml.h"
-#include "survey/report_data.h"
 
 namespace nf::cli {
 
@@ -49,14 +47,14 @@ int runJobReport(const QStringList& args) {
     const auto put = [&](const QString& option, const QString& error) {
         if (!error.isEmpty()) errors << QStringLiteral("--%1: %2").arg(option, error);
     };
-    if (p.isSet("pdf")) put("pdf", report::writeOrientationPdf(p.value("pdf"), job, red));
-    if (p.isSet("csv"))
-        put("csv", report::writeFile(p.value("csv"), QByteArray::fromStdString(survey::reportCsv(job, red))));
-    if (p.isSet("json"))
-        put("json", report::writeFile(p.value("json"), QByteArray::fromStdString(survey::reportJson(job, red))));
-    if (p.isSet("gama"))
-        put("gama",
-            report::writeFile(p.value("gama"), QByteArray::fromStdString(survey::gamaLocalXml(job, red, angles))));
+    using report::OrientationFormat;
+    const std::pair<const char*, OrientationFormat> outputs[] = {{"pdf", OrientationFormat::Pdf},
+                                                                 {"csv", OrientationFormat::Csv},
+                                                                 {"json", OrientationFormat::Json},
+                                                                 {"gama", OrientationFormat::GamaXml}};
+    for (const auto& [option, format] : outputs)
+        if (p.isSet(option))
+            put(option, report::writeOrientationDeliverable(format, p.value(option), job, red, angles));
     if (!errors.isEmpty()) return failure("job report", errors.join("; "));
     return 0;
 }

@@ -7,8 +7,10 @@
 #include <cmath>
 
 #include "app/report/pdf_document.h"
+#include "app/report/report.h"
 #include "core/units.h"
 #include "survey/procedure.h"
+#include "survey/report_data.h"
 #include "survey/project_units.h"
 #include "survey/tolerances.h"
 
@@ -228,6 +230,18 @@ QString writeOrientationPdf(const QString& path, const survey::Job& job, const s
     doc.setHtml(orientationReportHtml(job, red));
     // Landscape: the runs table has fifteen columns.
     return printPdf(doc, OrientationPdf::tr("Gyro orientation results"), path, QPageLayout::Landscape);
+}
+
+QString writeOrientationDeliverable(OrientationFormat format, const QString& path, const survey::Job& job,
+                                    const survey::JobReduction& red, survey::GamaAngles gamaAngles) {
+    std::string text;
+    switch (format) {
+    case OrientationFormat::Pdf: return writeOrientationPdf(path, job, red);
+    case OrientationFormat::Csv: text = survey::reportCsv(job, red); break;
+    case OrientationFormat::Json: text = survey::reportJson(job, red); break;
+    case OrientationFormat::GamaXml: text = survey::gamaLocalXml(job, red, gamaAngles); break;
+    }
+    return writeFile(path, QByteArray::fromStdString(text));
 }
 
 }  // namespace nf::report

@@ -8,6 +8,7 @@
 
 #include <QString>
 
+#include "survey/gama_xml.h"
 #include "survey/job.h"
 #include "survey/reduction.h"
 
@@ -19,5 +20,15 @@ QString orientationReportHtml(const survey::Job& job, const survey::JobReduction
 /// The PDF. Needs a QGuiApplication (offscreen is fine). "" or an error naming the file.
 [[nodiscard]] QString writeOrientationPdf(const QString& path, const survey::Job& job,
                                           const survey::JobReduction& reduction);
+
+/// The deliverables of a job, one home for the CLI and the GUI.
+enum class OrientationFormat { Pdf, Csv, Json, GamaXml };
+
+/// Write one deliverable to `path`: the PDF above, the CSV and JSON of survey/report_data, the
+/// GNU Gama XML of survey/gama_xml with its angles in `gamaAngles`. Written atomically (an older
+/// file of that name stays as it was on failure). "" or an error naming the file.
+[[nodiscard]] QString writeOrientationDeliverable(OrientationFormat format, const QString& path, const survey::Job& job,
+                                                  const survey::JobReduction& reduction,
+                                                  survey::GamaAngles gamaAngles = survey::GamaAngles::Gon);
 
 }  // namespace nf::report

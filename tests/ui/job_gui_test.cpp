@@ -214,15 +214,20 @@ TEST(JobGui, ASimulated323JobRecoversTheConstantAndOrientsTheLine) {
     // Each run knows its archived session.
     for (const survey::Run& run : g.job().job().runs) EXPECT_FALSE(run.sessionUuid.empty()) << run.id;
 
-    // Exports: CSV, JSON and Gama XML from the open job (Gama names the line by its points).
-    for (JobReportKind k : {JobReportKind::Csv, JobReportKind::Json, JobReportKind::GamaXml}) {
+    // Exports: the PDF, CSV, JSON and Gama XML from the open job (Gama names the line by its
+    // points; the PDF's text is the report test's, here it must be a PDF at all).
+    using report::OrientationFormat;
+    for (OrientationFormat k :
+         {OrientationFormat::Pdf, OrientationFormat::Csv, OrientationFormat::Json, OrientationFormat::GamaXml}) {
         const QString path = g.dir.filePath(QStringLiteral("report-%1").arg(static_cast<int>(k)));
         EXPECT_EQ(g.menu()->writeReport(k, path), QString());
         QFile f(path);
         ASSERT_TRUE(f.open(QIODevice::ReadOnly));
         const QByteArray text = f.readAll();
-        EXPECT_TRUE(k == JobReportKind::GamaXml ? text.contains("to=\"P2\"") : text.contains("P1-P2"))
-            << static_cast<int>(k) << text.left(400).toStdString();
+        const bool expected = k == OrientationFormat::Pdf       ? text.startsWith("%PDF-") && text.size() > 4000
+                              : k == OrientationFormat::GamaXml ? text.contains("to=\"P2\"")
+                                                                : text.contains("P1-P2");
+        EXPECT_TRUE(expected) << static_cast<int>(k) << text.left(400).toStdString();
     }
 }
 
