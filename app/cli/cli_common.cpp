@@ -156,6 +156,9 @@ void addSimulationOptions(QCommandLineParser& p) {
     p.addOption(opt("bias-correlation", "Gauss-Markov correlation time (default 100).", "s"));
     p.addOption(opt("rate-random-walk", "Rate random walk (default 0).", "deg/h/sqrt(h)"));
     p.addOption(opt("scale-factor-error", "Gyro scale-factor error (default 0).", "ppm"));
+    p.addOption(opt("flicker", "Flicker (1/f) bias instability B; its Allan floor is 0.664 B (default 0).", "deg/h"));
+    p.addOption(opt("flicker-shortest", "Shortest correlation time of the flicker bias (default 1).", "s"));
+    p.addOption(opt("flicker-longest", "Longest correlation time of the flicker bias (default 100000).", "s"));
     p.addOption(opt("encoder-harmonic", "Encoder periodic error term k:sin:cos in arcsec (repeatable).", "K:A:B"));
     p.addOption(opt("encoder-a0", "Constant term of the encoder error (default 0).", "arcsec"));
     p.addOption(opt("encoder-noise", "Random encoder error per reading, 1 sigma (default 0).", "arcsec"));
@@ -267,6 +270,28 @@ std::optional<HarmonicSeries> readHarmonics(const QCommandLineParser& p, bool in
     return series;
 }
 
+namespace {
+
+// The message names the option that broke the bias: validate() checks B, then the shortest
+// time, then the longest against the shortest.
+void applyFlickerOptions(const QCommandLineParser& p, FlickerBias& flicker) {
+    FlickerBias f = flicker;
+    if (p.isSet("flicker")) f.instability_rad_s = units::degPerHourToRadPerSec(readNumber(p, "flicker"));
+    if (p.isSet("flicker-shortest")) f.shortest_s = readNumber(p, "flicker-shortest");
+    if (p.isSet("flicker-longest")) f.longest_s = readNumber(p, "flicker-longest");
+    if (std::string e = validate(f); !e.empty()) {
+        FlickerBias shortestOnly = f;
+        shortestOnly.longest_s = f.shortest_s;
+        const char* option = !validate(FlickerBias{f.instability_rad_s}).empty() ? "flicker"
+                             : !validate(shortestOnly).empty()                   ? "flicker-shortest"
+                                                                                 : "flicker-longest";
+        throw UsageError{QStringLiteral("--%1: %2").arg(option, QString::fromStdString(e))};
+    }
+    flicker = f;
+}
+
+}  // namespace
+
 void applySimulationOptions(const QCommandLineParser& p, SimulationConfig& c, bool calibrationIsTruth) {
     if (p.isSet("azimuth")) c.azimuth_rad = units::wrapTwoPi(readAngle(p, "azimuth"));
     if (p.isSet("duration")) c.duration_s = readNumber(p, "duration");
@@ -280,6 +305,7 @@ void applySimulationOptions(const QCommandLineParser& p, SimulationConfig& c, bo
     if (p.isSet("rate-random-walk"))
         g.rate_random_walk_rad_s_sqrt_s = units::degPerHourSqrtHourToSi(readNumber(p, "rate-random-walk"));
     if (p.isSet("scale-factor-error")) g.scale_factor_error = readNumber(p, "scale-factor-error") * 1e-6;
+    applyFlickerOptions(p, c.flicker);
     TableErrors& t = c.table;
     if (auto series = readHarmonics(p, calibrationIsTruth)) t.periodic = *series;
     if (p.isSet("encoder-noise")) t.encoder_noise_rad = units::arcsecToRad(readNumber(p, "encoder-noise"));

@@ -40,6 +40,10 @@ json toJson(const GyroErrors& g) {
             {"scale_factor_error_relative", g.scale_factor_error}};
 }
 
+json toJson(const FlickerBias& f) {
+    return {{"instability_rad_s", f.instability_rad_s}, {"shortest_s", f.shortest_s}, {"longest_s", f.longest_s}};
+}
+
 json toJson(const HarmonicSeries& h) {
     json list = json::array();
     for (const Harmonic& term : h.harmonics())
@@ -62,6 +66,7 @@ json toJson(const SimulationConfig& c) {
     return {{"site", toJson(c.site)},
             {"instrument", toJson(c.instrument)},
             {"gyro", toJson(c.gyro)},
+            {"flicker", toJson(c.flicker)},
             {"table", toJson(c.table)},
             {"azimuth_rad", c.azimuth_rad},
             {"duration_s", c.duration_s},
@@ -193,6 +198,13 @@ void readGyro(const json& j, const std::string& path, std::string& error, GyroEr
     f.number("scale_factor_error_relative", out.scale_factor_error);
 }
 
+void readFlicker(const json& j, const std::string& path, std::string& error, FlickerBias& out) {
+    Fields f(j, path, error);
+    f.number("instability_rad_s", out.instability_rad_s);
+    f.number("shortest_s", out.shortest_s);
+    f.number("longest_s", out.longest_s);
+}
+
 void readHarmonic(const json& j, const std::string& path, std::string& error, Harmonic& out) {
     Fields f(j, path, error);
     f.integer<int>("k", out.k, 1, kMaxHarmonicOrder);
@@ -240,6 +252,9 @@ void readTruth(const json& j, const std::string& path, std::string& error, Simul
     if (const json* v = f.child("site")) readSite(*v, f.path("site"), error, out.site);
     if (const json* v = f.child("instrument")) readInstrument(*v, f.path("instrument"), error, out.instrument);
     if (const json* v = f.child("gyro")) readGyro(*v, f.path("gyro"), error, out.gyro);
+    // Written since the simulator has a flicker bias; a recording from before has none.
+    if (auto v = j.find("flicker"); f.ok() && v != j.end() && !v->is_null())
+        readFlicker(*v, f.path("flicker"), error, out.flicker);
     if (const json* v = f.child("table")) readTable(*v, f.path("table"), error, out.table);
     f.number("azimuth_rad", out.azimuth_rad);
     f.number("duration_s", out.duration_s);

@@ -375,6 +375,44 @@ TEST_F(Cli, BadSimulateOptionsAreRefused) {
     }
 }
 
+// The flicker bias of the simulator reaches the recording's truth, in SI units.
+TEST_F(Cli, SimulateWritesTheFlickerBiasIntoTheHeader) {
+    simulateTo("--duration 5 --flicker 0.05 --flicker-shortest 0.25 --flicker-longest 2000", "f.nfr");
+    const std::string bytes = readFile(path("f.nfr"));
+    const std::size_t key = bytes.find("\"flicker\"");
+    ASSERT_NE(key, std::string::npos);
+    const std::size_t open = bytes.find('{', key), close = bytes.find('}', key);
+    ASSERT_LT(open, close);
+    const json f = json::parse(bytes.substr(open, close - open + 1));
+    EXPECT_NEAR(f.at("instability_rad_s").get<double>(), 0.05 * kPi / 180.0 / 3600.0, 1e-18);
+    EXPECT_EQ(f.at("shortest_s").get<double>(), 0.25);
+    EXPECT_EQ(f.at("longest_s").get<double>(), 2000.0);
+}
+
+TEST_F(Cli, BadFlickerOptionsNameTheOption) {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"--flicker abc", "--flicker:"},
+        {"--flicker -0.01", "--flicker: flicker bias instability"},
+        {"--flicker 0.01 --flicker-shortest 0", "--flicker-shortest: flicker shortest correlation time"},
+        {"--flicker 0.01 --flicker-shortest 10 --flicker-longest 5",
+         "--flicker-longest: flicker longest correlation time"},
+        {"--flicker-longest nan", "--flicker-longest:"},
+    };
+    for (const auto& [args, message] : cases) {
+        SCOPED_TRACE(args);
+        for (const std::string command : {"simulate --out x.nfr ", "emulate --turntable-link t --gyro-link g "}) {
+            const Result r = run(command + args);
+            EXPECT_EQ(r.code, 2) << command;
+            EXPECT_ONE_LINE(r.err);
+            EXPECT_TRUE(contains(r.err, message)) << r.err;
+        }
+        EXPECT_FALSE(fs::exists(path("x.nfr")));
+        EXPECT_FALSE(fs::exists(path("t")));
+    }
+    // A short shortest time with a long longest one is a valid pair, in either order.
+    simulateTo("--duration 1 --flicker-longest 0.5 --flicker-shortest 0.1", "ok.nfr");
+}
+
 TEST_F(Cli, MalformedCalibrationFileNamesTheField) {
     const std::string head = R"({"format": "northfinder-calibration", "version": 1, "units": "arcsec", )";
     const std::vector<std::pair<std::string, std::string>> cases = {

@@ -1,6 +1,7 @@
 #include "core/recording/binary_recording.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <cmath>
@@ -51,6 +52,9 @@ nf::RecordingHeader makeHeader(bool withTruth) {
     t.gyro.bias_correlation_s = 123.0;
     t.gyro.rate_random_walk_rad_s_sqrt_s = 4.4e-10;
     t.gyro.scale_factor_error = 5e-6;
+    t.flicker.instability_rad_s = 6.6e-8;
+    t.flicker.shortest_s = 0.25;
+    t.flicker.longest_s = 7.5e4;
     const double as = nf::kArcsecToRad;
     t.table.periodic = nf::paperTurntableError();
     t.table.encoder_noise_rad = 0.1 * as;
@@ -97,6 +101,9 @@ void expectSame(const nf::SimulationConfig& a, const nf::SimulationConfig& b) {
     EXPECT_EQ(a.gyro.bias_correlation_s, b.gyro.bias_correlation_s);
     EXPECT_EQ(a.gyro.rate_random_walk_rad_s_sqrt_s, b.gyro.rate_random_walk_rad_s_sqrt_s);
     EXPECT_EQ(a.gyro.scale_factor_error, b.gyro.scale_factor_error);
+    EXPECT_EQ(a.flicker.instability_rad_s, b.flicker.instability_rad_s);
+    EXPECT_EQ(a.flicker.shortest_s, b.flicker.shortest_s);
+    EXPECT_EQ(a.flicker.longest_s, b.flicker.longest_s);
     EXPECT_EQ(a.table.periodic.a0(), b.table.periodic.a0());
     ASSERT_EQ(a.table.periodic.harmonics().size(), b.table.periodic.harmonics().size());
     for (std::size_t i = 0; i < a.table.periodic.harmonics().size(); ++i) {
@@ -586,6 +593,9 @@ TEST(HeaderJson, ErrorsNameTheField) {
     EXPECT_EQ(errorAfter("\"source\": \"simulator\"", "\"source\": 5"), "source: expected a string");
     EXPECT_EQ(errorAfter("\"duration_s\": 1200.0", "\"duration_s\": null"), "truth.duration_s: not a finite number");
     EXPECT_EQ(errorAfter("\"direction\": -1", "\"direction\": 2"), "truth.direction: must be an integer from -1 to 1");
+    EXPECT_EQ(errorAfter("\"shortest_s\": 0.25", "\"shortest_s\": \"fast\""),
+              "truth.flicker.shortest_s: not a finite number");
+    EXPECT_EQ(errorAfter("\"longest_s\"", "\"longest\""), "truth.flicker.longest_s: missing");
     EXPECT_EQ(errorAfter("\"harmonics\": [", "\"harmonics\": {\"x\": [").substr(0, 27), "header JSON: not valid JSON");
     // A duplicated key is refused, named with its place (the last value used to win silently).
     EXPECT_EQ(errorAfter("\"latitude_rad\"", "\"latitude_rad\": 0.1, \"latitude_rad\""),
@@ -604,6 +614,20 @@ TEST(HeaderJson, NullTruthAndUnknownKeysAreAccepted) {
     out.truth = nf::SimulationConfig{};
     ASSERT_EQ(nf::headerFromJson(text, out), "");
     EXPECT_FALSE(out.truth.has_value());
+}
+
+// A recording written before the simulator had a flicker bias has no "flicker" object: its
+// truth reads as it was made, without one.
+TEST(HeaderJson, TruthWithoutFlickerReadsAsNone) {
+    const nf::RecordingHeader h = makeHeader(true);
+    nlohmann::json j = nlohmann::json::parse(nf::headerToJson(h));
+    ASSERT_TRUE(j["truth"].contains("flicker"));
+    j["truth"].erase("flicker");
+    nf::RecordingHeader back;
+    ASSERT_EQ(nf::headerFromJson(j.dump(), back), "");
+    ASSERT_TRUE(back.truth.has_value());
+    EXPECT_EQ(back.truth->flicker.instability_rad_s, 0.0);
+    EXPECT_EQ(back.truth->gyro.arw_rad_sqrt_s, h.truth->gyro.arw_rad_sqrt_s);
 }
 
 TEST(HeaderJson, FailedParseLeavesOutputUntouched) {
