@@ -20,7 +20,116 @@ double chiSquareQuantile(double dof, double z) {
 
 constexpr double kZ95 = 1.959963984540054;
 
+// The model's columns: white angle (tau^-2), white rate (tau^-1), flat floor (1), rate walk
+// (tau/3), in the order of AllanNoise.
+constexpr int kTerms = 4;
+double basis(double tau, int j) {
+    switch (j) {
+    case 0: return 1.0 / (tau * tau);
+    case 1: return 1.0 / tau;
+    case 2: return 1.0;
+    default: return tau / 3.0;
+    }
+}
+
+// A chi-square interval of a variance estimate v with dof degrees of freedom, as deviations.
+void chiSquareInterval(double v, double dof, double& low, double& high) {
+    low = std::sqrt(v * dof / chiSquareQuantile(dof, kZ95));
+    high = std::sqrt(v * dof / std::max(1e-9, chiSquareQuantile(dof, -kZ95)));
+}
+
+struct Pass {
+    std::vector<int> active;  // the terms kept, indices into basis()
+    Eigen::VectorXd coef;
+    Eigen::MatrixXd cov;
+    double model(double tau) const {
+        double v = 0.0;
+        for (std::size_t i = 0; i < active.size(); ++i) v += coef(static_cast<Eigen::Index>(i)) * basis(tau, active[i]);
+        return v;
+    }
+};
+
+// One weighted least-squares pass, in relative terms: the estimate's variance is 2*sigma^4/dof,
+// so each row is divided by its point's sigma^2 (columns scaled to unit norm, as the terms span
+// twelve orders of magnitude). The coefficients come from the rows as observed; with a
+// previous pass, the covariance is the expected one at that pass's model (its sigma^2 and the
+// points' current dof), where the observed sigma^2 would make a low point look precise.
+Pass fitPass(const std::vector<const AllanPoint*>& used, const Pass* previous) {
+    Pass pass;
+    pass.active = {0, 1, 2, 3};
+    while (!pass.active.empty()) {
+        const int k = static_cast<int>(pass.active.size());
+        if (used.size() < static_cast<std::size_t>(k)) break;
+        const auto rows = static_cast<Eigen::Index>(used.size());
+        Eigen::MatrixXd a(rows, k), expected(rows, k);
+        Eigen::VectorXd b(rows);
+        for (std::size_t r = 0; r < used.size(); ++r) {
+            const double observed = used[r]->adev_rad_s * used[r]->adev_rad_s;
+            const double modelled = previous ? previous->model(used[r]->tau_s) : 0.0;
+            const double w = std::sqrt(used[r]->dof / 2.0);
+            const auto row = static_cast<Eigen::Index>(r);
+            b(row) = w;
+            for (int j = 0; j < k; ++j) {
+                const double x = basis(used[r]->tau_s, pass.active[static_cast<std::size_t>(j)]);
+                a(row, j) = w * x / observed;
+                expected(row, j) = w * x / (modelled > 0 ? modelled : observed);
+            }
+        }
+        const Eigen::VectorXd scale = a.colwise().norm().transpose();
+        const Eigen::MatrixXd as = a * scale.cwiseInverse().asDiagonal();
+        const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(as);
+        pass.coef = qr.solve(b).cwiseQuotient(scale);
+        int worst = -1;
+        for (int i = 0; i < k; ++i)
+            if (pass.coef(i) < 0 && (worst < 0 || pass.coef(i) < pass.coef(worst))) worst = i;
+        if (worst < 0) {
+            const Eigen::MatrixXd es = expected * scale.cwiseInverse().asDiagonal();
+            const Eigen::MatrixXd inv = (es.transpose() * es).inverse();
+            // Octave-spaced overlapping estimates share their data: neighbours correlate, so
+            // the points hold about half the information they would if independent. A fit
+            // worse than the points' own scatter widens the intervals further.
+            const double dofFit = static_cast<double>(used.size()) - k;
+            const double chi2 = dofFit > 0 ? (as * qr.solve(b) - b).squaredNorm() / dofFit : 1.0;
+            pass.cov = 2.0 * std::max(1.0, chi2) *
+                       (scale.cwiseInverse().asDiagonal() * inv * scale.cwiseInverse().asDiagonal());
+            return pass;
+        }
+        pass.active.erase(pass.active.begin() + worst);
+    }
+    pass.active.clear();
+    return pass;
+}
+
+// The edf of a point under the fitted mixture: each noise's share w_i of the model variance
+// with its own edf_i, the standard deviations of the shares added (1/sqrt(edf) = sum of
+// w_i/sqrt(edf_i)), i.e. the components' estimates taken as correlated as they can be. The
+// Monte Carlo of AllanDeviation.IntervalsCoverTheTruth... checks the coverage this gives.
+double mixtureEdf(const AllanPoint& p, double tau0, const Pass& pass) {
+    const double total = pass.model(p.tau_s);
+    if (!(total > 0) || p.phase_points == 0) return p.dof;
+    const double n = static_cast<double>(p.phase_points), m = std::round(p.tau_s / tau0);
+    double sd = 0.0;
+    for (std::size_t i = 0; i < pass.active.size(); ++i) {
+        const double share = pass.coef(static_cast<Eigen::Index>(i)) * basis(p.tau_s, pass.active[i]) / total;
+        sd += share / std::sqrt(std::max(1.0, allanEdf(static_cast<AllanNoise>(pass.active[i]), n, m)));
+    }
+    return std::clamp(1.0 / (sd * sd), 1.0, n - 2.0 * m);
+}
+
 }  // namespace
+
+double allanEdf(AllanNoise noise, double n, double m) {
+    switch (noise) {
+    case AllanNoise::WhitePhase: return (n + 1.0) * (n - 2.0 * m) / (2.0 * (n - m));
+    case AllanNoise::WhiteRate:
+        return (3.0 * (n - 1.0) / (2.0 * m) - 2.0 * (n - 2.0) / n) * 4.0 * m * m / (4.0 * m * m + 5.0);
+    case AllanNoise::FlickerRate:
+        return m == 1.0 ? 2.0 * (n - 2.0) * (n - 2.0) / (2.3 * n - 4.9) : 5.0 * n * n / (4.0 * m * (n + 3.0 * m));
+    case AllanNoise::RandomWalkRate:
+        return (n - 2.0) / m * ((n - 1.0) * (n - 1.0) - 3.0 * m * (n - 1.0) + 4.0 * m * m) / ((n - 3.0) * (n - 3.0));
+    }
+    return 1.0;
+}
 
 std::vector<AllanPoint> overlappingAllanDeviation(std::span<const double> x, double tau0) {
     std::vector<AllanPoint> out;
@@ -36,17 +145,14 @@ std::vector<AllanPoint> overlappingAllanDeviation(std::span<const double> x, dou
         }
         const double tau = static_cast<double>(m) * tau0;
         const double avar = sum / (2.0 * tau * tau * static_cast<double>(terms));
-        // Equivalent degrees of freedom of the overlapping estimator for white rate noise
-        // (Howe, Allan and Barnes 1981), clamped to what the data can hold.
-        const double N = static_cast<double>(n), M = static_cast<double>(m);
-        double dof = (3.0 * (N - 1.0) / (2.0 * M) - 2.0 * (N - 2.0) / N) * 4.0 * M * M / (4.0 * M * M + 5.0);
-        dof = std::clamp(dof, 1.0, static_cast<double>(terms));
         AllanPoint p;
         p.tau_s = tau;
         p.adev_rad_s = std::sqrt(avar);
-        p.dof = dof;
-        p.low_rad_s = std::sqrt(avar * dof / chiSquareQuantile(dof, kZ95));
-        p.high_rad_s = std::sqrt(avar * dof / std::max(1e-9, chiSquareQuantile(dof, -kZ95)));
+        p.phase_points = n;
+        // Clamped to what the data can hold.
+        p.dof = std::clamp(allanEdf(AllanNoise::WhiteRate, static_cast<double>(n), static_cast<double>(m)), 1.0,
+                           static_cast<double>(terms));
+        chiSquareInterval(avar, p.dof, p.low_rad_s, p.high_rad_s);
         out.push_back(p);
     }
     return out;
@@ -54,69 +160,42 @@ std::vector<AllanPoint> overlappingAllanDeviation(std::span<const double> x, dou
 
 AllanFit fitAllan(const std::vector<AllanPoint>& points) {
     AllanFit fit;
-    // Columns: white angle (tau^-2), white rate (tau^-1), flat floor (1), rate walk (tau/3).
-    auto basis = [](double tau, int j) {
-        switch (j) {
-        case 0: return 1.0 / (tau * tau);
-        case 1: return 1.0 / tau;
-        case 2: return 1.0;
-        default: return tau / 3.0;
-        }
-    };
-    std::vector<int> active = {0, 1, 2, 3};
-    Eigen::VectorXd coef;
-    Eigen::MatrixXd cov;
-    while (!active.empty()) {
-        // Rows in relative terms (the estimate's variance is 2*sigma^4/dof), columns scaled to
-        // unit norm: the terms span twelve orders of magnitude over the octaves.
-        const int k = static_cast<int>(active.size());
-        std::vector<const AllanPoint*> used;
-        // Below ~100 samples the quantisation is a deterministic pattern, not white angle
-        // noise, and its points (with the most degrees of freedom) would rule the fit.
-        const double shortest = points.empty() ? 0.0 : 100.0 * points.front().tau_s;
-        for (const AllanPoint& p : points)
-            if (p.adev_rad_s > 0 && p.tau_s >= shortest) used.push_back(&p);
-        if (used.size() < static_cast<std::size_t>(k)) return fit;
-        Eigen::MatrixXd a(static_cast<Eigen::Index>(used.size()), k);
-        Eigen::VectorXd b(static_cast<Eigen::Index>(used.size()));
-        for (std::size_t r = 0; r < used.size(); ++r) {
-            const double v = used[r]->adev_rad_s * used[r]->adev_rad_s;
-            const double w = std::sqrt(used[r]->dof / 2.0);
-            b(static_cast<Eigen::Index>(r)) = w;
-            for (int j = 0; j < k; ++j)
-                a(static_cast<Eigen::Index>(r), j) = w * basis(used[r]->tau_s, active[static_cast<std::size_t>(j)]) / v;
-        }
-        const Eigen::VectorXd scale = a.colwise().norm().transpose();
-        const Eigen::MatrixXd as = a * scale.cwiseInverse().asDiagonal();
-        const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(as);
-        coef = qr.solve(b).cwiseQuotient(scale);
-        int worst = -1;
-        for (int i = 0; i < k; ++i)
-            if (coef(i) < 0 && (worst < 0 || coef(i) < coef(worst))) worst = i;
-        if (worst < 0) {
-            const Eigen::MatrixXd inv = (as.transpose() * as).inverse();
-            // Octave-spaced overlapping estimates share their data: neighbours correlate, so
-            // the points hold about half the information they would if independent. A fit
-            // worse than the points' own scatter widens the intervals further.
-            const double dofFit = static_cast<double>(used.size()) - k;
-            const double chi2 = dofFit > 0 ? (as * qr.solve(b) - b).squaredNorm() / dofFit : 1.0;
-            cov = 2.0 * std::max(1.0, chi2) *
-                  (scale.cwiseInverse().asDiagonal() * inv * scale.cwiseInverse().asDiagonal());
-            break;
-        }
-        active.erase(active.begin() + worst);
+    if (points.empty()) return fit;
+    // Below ~100 samples the quantisation is a deterministic pattern, not white angle noise,
+    // and its points (with the most degrees of freedom) would rule the fit.
+    const double tau0 = points.front().tau_s;
+    std::vector<AllanPoint> fitted = points;
+    std::vector<const AllanPoint*> used;
+    for (const AllanPoint& p : fitted)
+        if (p.adev_rad_s > 0 && p.tau_s >= 100.0 * tau0) used.push_back(&p);
+    Pass pass = fitPass(used, nullptr);
+    // Three more passes with the mixture's edf (and the expected covariance) settle it.
+    for (int i = 0; i < 3 && !pass.active.empty(); ++i) {
+        for (AllanPoint& p : fitted) p.dof = mixtureEdf(p, tau0, pass);
+        const Pass next = fitPass(used, &pass);
+        if (next.active.empty()) break;
+        pass = next;
     }
-    if (active.empty()) return fit;
+    if (pass.active.empty()) return fit;
+    for (AllanPoint& p : fitted) {
+        p.dof = mixtureEdf(p, tau0, pass);
+        chiSquareInterval(p.adev_rad_s * p.adev_rad_s, p.dof, p.low_rad_s, p.high_rad_s);
+    }
+    fit.points = std::move(fitted);
     auto figure = [&](int term, double scale) {
         NoiseFigure f;
-        for (std::size_t i = 0; i < active.size(); ++i) {
-            if (active[i] != term) continue;
-            const double c = coef(static_cast<Eigen::Index>(i));
-            const double se = std::sqrt(std::max(0.0, cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))));
+        for (std::size_t i = 0; i < pass.active.size(); ++i) {
+            if (pass.active[i] != term) continue;
+            const auto at = static_cast<Eigen::Index>(i);
+            const double c = pass.coef(at);
+            const double var = std::max(0.0, pass.cov(at, at));
             f.value = std::sqrt(c) * scale;
-            f.low = std::sqrt(std::max(0.0, c - kZ95 * se)) * scale;
-            f.high = std::sqrt(c + kZ95 * se) * scale;
-            f.resolved = c > 2.0 * se;
+            f.resolved = c * c > 4.0 * var;
+            // Satterthwaite: the coefficient as a scaled chi-square of 2c^2/var(c) dof.
+            const double dof = var > 0 ? std::max(1.0, 2.0 * c * c / var) : 1e9;
+            chiSquareInterval(c, dof, f.low, f.high);
+            f.low *= scale;
+            f.high *= scale;
         }
         return f;
     };

@@ -167,8 +167,6 @@ TEST(AllanDeviation, FittedArwBiasInstabilityAndRateWalkHoldTheTruth) {
     // random walk, each dominating its own stretch of averaging times (ARW below ~30 s, the
     // floor to ~800 s, the walk beyond), plus the pulse quantisation.
     SimulationConfig c = arwFlickerAndRateWalk();
-    // One seed of the 40 (seeds 1-40) whose coverage docs/algorithm.md section 9 reports:
-    // the 95 % intervals held the truth in 34 (ARW), 37 (BI) and 33 (RRW) of them.
     c.seed = 4;
     ASSERT_EQ(validate(c), "");
     const GyroRecord rec = gyroRecord(test::simulateEpochs(c), c.site, c.instrument);
@@ -195,30 +193,95 @@ TEST(AllanDeviation, FittedArwBiasInstabilityAndRateWalkHoldTheTruth) {
     EXPECT_TRUE(fit.biasInstability.resolved);
 }
 
-// How often the 95 % intervals hold the truth, over seeds 1-40 of the case above (about a
-// minute of CPU, so not run by default: --gtest_also_run_disabled_tests
-// --gtest_filter='*Coverage*'). docs/algorithm.md section 9 quotes its counts.
-TEST(AllanDeviation, DISABLED_CoverageOfTheFittedIntervals) {
-    int arw = 0, bi = 0, rrw = 0, biResolved = 0;
-    const int seeds = 40;
-    for (int seed = 1; seed <= seeds; ++seed) {
-        SimulationConfig c = arwFlickerAndRateWalk();
-        c.seed = static_cast<std::uint64_t>(seed);
-        const GyroRecord rec = gyroRecord(test::simulateEpochs(c), c.site, c.instrument);
-        ASSERT_TRUE(rec.problem.empty()) << rec.problem;
-        const AllanFit fit = fitAllan(overlappingAllanDeviation(rec.angle, rec.tau0));
-        auto holds = [](const NoiseFigure& f, double truth) { return f.low <= truth && truth <= f.high ? 1 : 0; };
-        arw += holds(fit.arw, c.gyro.arw_rad_sqrt_s);
-        bi += holds(fit.biasInstability, c.flicker.instability_rad_s);
-        rrw += holds(fit.rateRandomWalk, c.gyro.rate_random_walk_rad_s_sqrt_s);
-        biResolved += fit.biasInstability.resolved ? 1 : 0;
+// The gyro of arwFlickerAndRateWalk() drawn directly as its rate processes, integrated and
+// read in whole pulses as the board counts them (the table and Earth terms, which gyroRecord
+// removes, left out): fast enough for a Monte Carlo of many seeds.
+std::vector<double> directGyroAngle(const SimulationConfig& c, std::uint64_t seed) {
+    Random rng(seed);
+    const double tau0 = 1.0 / c.instrument.sample_rate_hz, q = c.instrument.scale_factor_rad;
+    FlickerBiasProcess flicker(c.flicker, tau0, rng);
+    const auto n = static_cast<std::size_t>(c.duration_s / tau0);
+    std::vector<double> x(n, 0.0);
+    double angle = 0.0, walk = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+        angle += (c.gyro.arw_rad_sqrt_s / std::sqrt(tau0) * rng.normal() + flicker.value() + walk) * tau0;
+        flicker.advance(rng);
+        walk += c.gyro.rate_random_walk_rad_s_sqrt_s * std::sqrt(tau0) * rng.normal();
+        x[i] = q * std::floor(angle / q);
     }
-    std::printf("95 %% intervals holding the truth: ARW %d, BI %d, RRW %d of %d; BI resolved %d\n", arw, bi, rrw, seeds,
-                biResolved);
-    // Nominal 38 of 40; 30 would be intervals far too narrow to mean 95 %.
-    EXPECT_GE(arw, 30);
-    EXPECT_GE(bi, 30);
-    EXPECT_GE(rrw, 30);
+    return x;
+}
+
+// P(X <= k) of a binomial(n, p), summed directly.
+double binomialCdf(int k, int n, double p) {
+    double sum = 0.0;
+    for (int i = 0; i <= k; ++i)
+        sum += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) + i * std::log(p) +
+                        (n - i) * std::log1p(-p));
+    return sum;
+}
+
+TEST(AllanDeviation, EdfFormulasMatchTheirClosedFormsAtKnownPoints) {
+    // NIST SP 1065 table 12 values are for these formulas; spot values computed by hand:
+    // white FM, N = 1025, m = 1: (3*1024/2 - 2*1023/1025) * 4/9 = 681.8...
+    EXPECT_NEAR(allanEdf(AllanNoise::WhiteRate, 1025, 1), (1536.0 - 2046.0 / 1025.0) * 4.0 / 9.0, 1e-9);
+    // Flicker FM, N = 1025, m = 1 and m = 8.
+    EXPECT_NEAR(allanEdf(AllanNoise::FlickerRate, 1025, 1), 2.0 * 1023.0 * 1023.0 / (2.3 * 1025.0 - 4.9), 1e-9);
+    EXPECT_NEAR(allanEdf(AllanNoise::FlickerRate, 1025, 8), 5.0 * 1025.0 * 1025.0 / (32.0 * (1025.0 + 24.0)), 1e-9);
+    // Random walk FM at m = (N - 1)/4, the longest tau: few degrees of freedom.
+    const double rw = allanEdf(AllanNoise::RandomWalkRate, 1025, 256);
+    EXPECT_NEAR(rw, 1023.0 / 256.0 * (1024.0 * 1024.0 - 768.0 * 1024.0 + 4.0 * 65536.0) / (1022.0 * 1022.0), 1e-9);
+    EXPECT_LT(rw, 5.0);
+    // At the same tau the slower noises hold fewer degrees of freedom than white rate noise.
+    for (double m : {4.0, 32.0, 128.0}) {
+        EXPECT_LT(allanEdf(AllanNoise::FlickerRate, 1025, m), allanEdf(AllanNoise::WhiteRate, 1025, m)) << m;
+        EXPECT_LT(allanEdf(AllanNoise::RandomWalkRate, 1025, m), allanEdf(AllanNoise::FlickerRate, 1025, m)) << m;
+    }
+}
+
+// How often the 95 % intervals hold the truth over 40 seeds of the ten-hour ARW + flicker +
+// rate walk gyro (about 5 s of CPU). With the white-rate edf at every point, symmetric
+// intervals and the observed variances in the covariance, these seeds held it 36/39/29 times
+// (seeds 1-40 of the full simulation 34/37/33, docs/algorithm.md section 9). Each figure must
+// be at its nominal level within the binomial spread: no count below the 0.5 % quantile of
+// binomial(40, 0.95), which is 34, nor the misses of all three together outside the 0.5 % and
+// 99.5 % quantiles of binomial(120, 0.05), 1 and 13 (intervals neither too narrow nor too wide).
+TEST(AllanDeviation, IntervalsCoverTheTruthAtTheirNominalLevel) {
+    const int seeds = 40;
+    const SimulationConfig c = arwFlickerAndRateWalk();
+    const double truth[3] = {c.gyro.arw_rad_sqrt_s, c.flicker.instability_rad_s, c.gyro.rate_random_walk_rad_s_sqrt_s};
+    int held[3] = {0, 0, 0};
+    for (int seed = 1; seed <= seeds; ++seed) {
+        const std::vector<double> x = directGyroAngle(c, 7000 + static_cast<std::uint64_t>(seed));
+        const AllanFit fit = fitAllan(overlappingAllanDeviation(x, 1.0 / c.instrument.sample_rate_hz));
+        const NoiseFigure* figures[3] = {&fit.arw, &fit.biasInstability, &fit.rateRandomWalk};
+        for (int j = 0; j < 3; ++j) held[j] += figures[j]->low <= truth[j] && truth[j] <= figures[j]->high ? 1 : 0;
+    }
+    std::printf("95 %% intervals holding the truth: ARW %d, BI %d, RRW %d of %d\n", held[0], held[1], held[2], seeds);
+    int lowest = 0;
+    while (binomialCdf(lowest, seeds, 0.95) < 0.005) ++lowest;
+    int missesLow = 0, missesHigh = 0;
+    while (binomialCdf(missesLow, 3 * seeds, 0.05) < 0.005) ++missesLow;
+    while (binomialCdf(missesHigh, 3 * seeds, 0.05) < 0.995) ++missesHigh;
+    for (int j = 0; j < 3; ++j) EXPECT_GE(held[j], lowest) << j;
+    const int misses = 3 * seeds - held[0] - held[1] - held[2];
+    EXPECT_GE(misses, missesLow);
+    EXPECT_LE(misses, missesHigh);
+}
+
+// The fitted points carry the mixture's edf: at long tau, where the rate walk rules, fewer
+// degrees of freedom than white rate noise would give, and intervals wide enough to hold it.
+TEST(AllanDeviation, FittedPointsCarryTheMixturesDegreesOfFreedom) {
+    const SimulationConfig c = arwFlickerAndRateWalk();
+    const std::vector<double> x = directGyroAngle(c, 7001);
+    const auto points = overlappingAllanDeviation(x, 1.0 / c.instrument.sample_rate_hz);
+    const AllanFit fit = fitAllan(points);
+    ASSERT_EQ(fit.points.size(), points.size());
+    const AllanPoint& last = fit.points.back();
+    const double n = static_cast<double>(x.size()), m = std::round(last.tau_s * c.instrument.sample_rate_hz);
+    EXPECT_LT(last.dof, 0.7 * points.back().dof);
+    EXPECT_GE(last.dof, allanEdf(AllanNoise::RandomWalkRate, n, m) * 0.999);
+    EXPECT_GT(last.high_rad_s / last.adev_rad_s, points.back().high_rad_s / points.back().adev_rad_s);
 }
 
 }  // namespace
