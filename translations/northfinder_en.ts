@@ -28,10 +28,10 @@
 <context>
     <name>nf::ui::CharacteriseDialog</name>
     <message numerus="yes">
-        <source>%n recording(s), %1 s; SHA-256 %2</source>
+        <source>%n recording(s)</source>
         <translation>
-            <numerusform>%n recording, %1 s; SHA-256 %2</numerusform>
-            <numerusform>%n recordings, %1 s; SHA-256 %2</numerusform>
+            <numerusform>%n recording</numerusform>
+            <numerusform>%n recordings</numerusform>
         </translation>
     </message>
 </context>

@@ -54,6 +54,22 @@
         <source>the recordings are too short for an Allan deviation (%1 s; at least about %2 s are needed)</source>
         <translation>记录太短，无法计算阿伦标准差（%1 s；至少约需 %2 s）</translation>
     </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>无法读取%1：%2</translation>
+    </message>
+    <message>
+        <source>%1 has no raw samples to characterise</source>
+        <translation>%1 没有可用于特性测定的原始采样</translation>
+    </message>
+    <message>
+        <source>archived session #%1</source>
+        <translation>存档会话 #%1</translation>
+    </message>
+    <message>
+        <source>#%1  %2  %3  (%4 samples)</source>
+        <translation>#%1  %2  %3（%4 个采样）</translation>
+    </message>
 </context>
 <context>
     <name>nf::op::CharacterisationRunner</name>
@@ -64,6 +80,10 @@
     <message>
         <source>no recordings given</source>
         <translation>未给出记录</translation>
+    </message>
+    <message>
+        <source>no archive is set</source>
+        <translation>未设置存档</translation>
     </message>
 </context>
 <context>
@@ -1492,12 +1512,6 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
         <source>Add one or more long recordings of the gyro (static, or on the turning table).</source>
         <translation>添加一个或多个较长的陀螺记录（静止或在转台转动时）。</translation>
     </message>
-    <message numerus="yes">
-        <source>%n recording(s), %1 s; SHA-256 %2</source>
-        <translation>
-            <numerusform>%n 个记录，%1 s；SHA-256 %2</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Stored in the instrument profile.</source>
         <translation>已保存到仪器配置。</translation>
@@ -1535,10 +1549,6 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
         <translation>陀螺表征</translation>
     </message>
     <message>
-        <source>The gyro&apos;s Allan deviation (IEEE Std 952) from long recordings, static or on the turning table (the table and Earth-rate terms are removed). A CSV recording is read with the instrument profile at the default site. The fitted figures can be stored in the instrument profile: the planner, the error budget and the estimator&apos;s fallback then use them.</source>
-        <translation>由较长的记录（静止或在转台转动时；转台项和地球自转项先被去除）计算陀螺的阿伦标准差（IEEE Std 952）。CSV 记录按仪器配置和默认站点读取。拟合的指标可保存到仪器配置中，之后规划、误差预算和估计器的后备值都将使用它们。</translation>
-    </message>
-    <message>
         <source>Add recordings…</source>
         <translation>添加记录…</translation>
     </message>
@@ -1561,6 +1571,40 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     <message>
         <source>Close</source>
         <translation>关闭</translation>
+    </message>
+    <message>
+        <source>The archive cannot be read: %1</source>
+        <translation>无法读取存档：%1</translation>
+    </message>
+    <message>
+        <source>The archive holds no session to characterise.</source>
+        <translation>存档中没有可用于特性测定的会话。</translation>
+    </message>
+    <message>
+        <source>Characterise an archived session</source>
+        <translation>测定存档会话的陀螺特性</translation>
+    </message>
+    <message>
+        <source>The session&apos;s raw samples are read from the archive (%1); the archive is not changed.</source>
+        <translation>从存档（%1）读取该会话的原始采样；存档不会被修改。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n recording(s)</source>
+        <translation>
+            <numerusform>%n 个记录</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1, %2 s; SHA-256 %3</source>
+        <translation>%1，%2 s；SHA-256 %3</translation>
+    </message>
+    <message>
+        <source>The gyro&apos;s Allan deviation (IEEE Std 952) from long recordings, static or on the turning table (the table and Earth-rate terms are removed), or from a session of the archive. A CSV recording is read with the instrument profile at the default site. The fitted figures can be stored in the instrument profile: the planner, the error budget and the estimator&apos;s fallback then use them.</source>
+        <translation>由较长的记录（静止或在转台转动时；转台项和地球自转项先被去除）或存档中的会话计算陀螺的阿伦标准差（IEEE Std 952）。CSV 记录按仪器配置和默认站点读取。拟合的指标可保存到仪器配置中，之后规划、误差预算和估计器的后备值都将使用它们。</translation>
+    </message>
+    <message>
+        <source>From archive…</source>
+        <translation>从存档…</translation>
     </message>
 </context>
 <context>

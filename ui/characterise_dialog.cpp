@@ -5,6 +5,7 @@
 #include <QChartView>
 #include <QColor>
 #include <QDateTime>
+#include <QDialogButtonBox>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -52,6 +53,8 @@ CharacteriseDialog::CharacteriseDialog(op::AppSettings& settings, QWidget* paren
     list_->setMaximumHeight(90);
     add_ = new QPushButton(this);
     add_->setObjectName(QStringLiteral("characteriseAdd"));
+    fromArchive_ = new QPushButton(this);
+    fromArchive_->setObjectName(QStringLiteral("characteriseFromArchive"));
     remove_ = new QPushButton(this);
     run_ = new QPushButton(this);
     run_->setObjectName(QStringLiteral("characteriseRun"));
@@ -93,6 +96,7 @@ CharacteriseDialog::CharacteriseDialog(op::AppSettings& settings, QWidget* paren
 
     auto* fileButtons = new QVBoxLayout;
     fileButtons->addWidget(add_);
+    fileButtons->addWidget(fromArchive_);
     fileButtons->addWidget(remove_);
     fileButtons->addStretch();
     auto* files = new QHBoxLayout;
@@ -116,6 +120,7 @@ CharacteriseDialog::CharacteriseDialog(op::AppSettings& settings, QWidget* paren
     layout->addLayout(bottom);
 
     connect(add_, &QPushButton::clicked, this, &CharacteriseDialog::browse);
+    connect(fromArchive_, &QPushButton::clicked, this, &CharacteriseDialog::chooseArchivedSession);
     connect(remove_, &QPushButton::clicked, this, &CharacteriseDialog::removeSelected);
     connect(list_, &QListWidget::itemSelectionChanged, this, &CharacteriseDialog::updateButtons);
     connect(run_, &QPushButton::clicked, this, [this] {
@@ -169,6 +174,51 @@ QString CharacteriseDialog::run() {
     error_->hide();
     updateButtons();
     return {};
+}
+
+QString CharacteriseDialog::runArchivedSession(qint64 sessionId) {
+    if (QString e = runner_.startArchivedSession(settings_.archivePath(), sessionId); !e.isEmpty()) return e;
+    progress_->setValue(0);
+    error_->hide();
+    updateButtons();
+    return {};
+}
+
+void CharacteriseDialog::chooseArchivedSession() {
+    QList<op::ArchivedSessionChoice> choices;
+    if (QString e = op::archivedSessionChoices(settings_.archivePath(), choices); !e.isEmpty()) {
+        setError(tr("The archive cannot be read: %1").arg(e));
+        return;
+    }
+    if (choices.isEmpty()) {
+        setError(tr("The archive holds no session to characterise."));
+        return;
+    }
+    QDialog picker(this);
+    picker.setWindowTitle(tr("Characterise an archived session"));
+    auto* sessions = new QListWidget(&picker);
+    sessions->setObjectName(QStringLiteral("characteriseArchivedSessions"));
+    for (const op::ArchivedSessionChoice& c : choices) {
+        auto* item = new QListWidgetItem(c.label, sessions);
+        item->setData(Qt::UserRole, c.id);
+    }
+    sessions->setCurrentRow(0);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &picker);
+    buttons->button(QDialogButtonBox::Ok)->setText(tr("Characterise"));
+    connect(buttons, &QDialogButtonBox::accepted, &picker, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &picker, &QDialog::reject);
+    connect(sessions, &QListWidget::itemDoubleClicked, &picker, &QDialog::accept);
+    auto* layout = new QVBoxLayout(&picker);
+    layout->addWidget(new QLabel(tr("The session's raw samples are read from the archive (%1); the archive is "
+                                    "not changed.")
+                                     .arg(settings_.archivePath()),
+                                 &picker));
+    layout->addWidget(sessions);
+    layout->addWidget(buttons);
+    picker.resize(560, 360);
+    if (picker.exec() != QDialog::Accepted || !sessions->currentItem()) return;
+    if (QString e = runArchivedSession(sessions->currentItem()->data(Qt::UserRole).toLongLong()); !e.isEmpty())
+        setError(e);
 }
 
 void CharacteriseDialog::cancel() { runner_.cancel(); }
@@ -243,6 +293,7 @@ void CharacteriseDialog::removeSelected() {
 void CharacteriseDialog::updateButtons() {
     const bool running = runner_.isRunning();
     add_->setEnabled(!running);
+    fromArchive_->setEnabled(!running);
     remove_->setEnabled(!running && !list_->selectedItems().isEmpty());
     list_->setEnabled(!running);
     run_->setEnabled(!running && list_->count() > 0);
@@ -286,7 +337,12 @@ void CharacteriseDialog::fillTable() {
         summary_->setText(tr("Add one or more long recordings of the gyro (static, or on the turning table)."));
         return;
     }
-    QString text = tr("%n recording(s), %1 s; SHA-256 %2", nullptr, static_cast<int>(shown_->files.size()))
+    // One source is named (a file, or an archived session); several are counted.
+    const QString what = shown_->files.size() == 1
+                             ? QFileInfo(shown_->files.front()).fileName()
+                             : tr("%n recording(s)", nullptr, static_cast<int>(shown_->files.size()));
+    QString text = tr("%1, %2 s; SHA-256 %3")
+                       .arg(what)
                        .arg(shown_->duration_s, 0, 'f', 0)
                        .arg(shown_->sha256.left(16) + QStringLiteral("…"));
     if (storedShown_) text += QLatin1Char('\n') + tr("Stored in the instrument profile.");
@@ -388,10 +444,12 @@ void CharacteriseDialog::retranslate() {
     setWindowTitle(tr("Characterise gyro"));
     intro_->setText(
         tr("The gyro's Allan deviation (IEEE Std 952) from long recordings, static or on the turning "
-           "table (the table and Earth-rate terms are removed). A CSV recording is read with the "
-           "instrument profile at the default site. The fitted figures can be stored in the instrument "
+           "table (the table and Earth-rate terms are removed), or from a session of the archive. A CSV "
+           "recording is read with the instrument profile at the default site. The fitted figures can be stored in the "
+           "instrument "
            "profile: the planner, the error budget and the estimator's fallback then use them."));
     add_->setText(tr("Add recordings…"));
+    fromArchive_->setText(tr("From archive…"));
     remove_->setText(tr("Remove"));
     run_->setText(tr("Characterise"));
     cancel_->setText(tr("Cancel"));

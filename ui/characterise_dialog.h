@@ -1,5 +1,6 @@
 // Tools ▸ Characterise gyro: pick recordings (.nfr, or .csv with the instrument profile and the
-// default site), characterise the gyro on a worker thread (app/station/gyro_characterisation.h)
+// default site), or a session of the archive (its raw samples, read on the worker thread through
+// a read-only connection), characterise the gyro on a worker thread (app/station/gyro_characterisation.h)
 // with progress and cancel, and see the log-log Allan deviation with its 95 % confidence band
 // and the fitted ARW, bias instability and rate random walk lines, and a table of the figures
 // with their intervals. "Store in instrument profile" keeps the figures with the date and the
@@ -42,6 +43,9 @@ public:
     /// Characterise the listed recordings (the Characterise button). "" or why it did not
     /// start; the outcome follows as finished().
     [[nodiscard]] QString run();
+    /// Characterise a session of the settings' archive instead of the listed recordings (what
+    /// "From archive…" does once a session is picked). "" or why it did not start.
+    [[nodiscard]] QString runArchivedSession(qint64 sessionId);
     void cancel();
     bool isRunning() const;
     /// Show a characterisation (what a finished run does).
@@ -58,6 +62,7 @@ public:
     QPushButton* storeButton() const { return store_; }
     QPushButton* runButton() const { return run_; }
     QProgressBar* progressBar() const { return progress_; }
+    QPushButton* fromArchiveButton() const { return fromArchive_; }
 
     /// The instrument profile's line about its characterisation ("Characterised on DATE from
     /// HASH: ..." or that there is none), for the settings dialog.
@@ -74,6 +79,7 @@ protected:
 
 private:
     void browse();
+    void chooseArchivedSession();
     void removeSelected();
     void onFailed(const QString& message);
     void setError(const QString& message);
@@ -88,8 +94,8 @@ private:
     bool storedShown_ = false;  // the shown figures are the profile's now
     QLabel* intro_ = nullptr;
     QListWidget* list_ = nullptr;
-    QPushButton *add_ = nullptr, *remove_ = nullptr, *run_ = nullptr, *cancel_ = nullptr, *store_ = nullptr,
-                *close_ = nullptr;
+    QPushButton *add_ = nullptr, *fromArchive_ = nullptr, *remove_ = nullptr, *run_ = nullptr, *cancel_ = nullptr,
+                *store_ = nullptr, *close_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QLabel* error_ = nullptr;
     QLabel* summary_ = nullptr;

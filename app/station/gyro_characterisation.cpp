@@ -4,11 +4,13 @@
 #include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
+#include <QLocale>
 #include <QThread>
 
 #include <algorithm>
 #include <cmath>
 
+#include "app/archive/archive.h"
 #include "app/station/logging.h"
 #include "core/epoch_builder.h"
 #include "core/find_pipeline.h"
@@ -67,6 +69,30 @@ QString readRecording(const QString& path, const CharacterisationSetup& setup, s
     return {};
 }
 
+// The part every source shares: the joined rate integral to its Allan deviation and fit.
+QString finishCharacterisation(const std::vector<double>& angle, double tau0, const QString& sha256,
+                               const QStringList& files, Characterisation& out,
+                               const std::function<bool(double)>& report) {
+    const double duration = angle.empty() ? 0.0 : static_cast<double>(angle.size() - 1) * tau0;
+    std::vector<AllanPoint> points = overlappingAllanDeviation(angle, tau0);
+    if (points.size() < 4)
+        return Text::tr("the recordings are too short for an Allan deviation (%1 s; at least about %2 s are needed)")
+            .arg(duration, 0, 'f', 1)
+            .arg(64.0 * tau0, 0, 'g', 3);
+    if (!report(0.95)) return characterisationCancelled();
+    Characterisation c;
+    c.fit = fitAllan(points);
+    // The fitted points carry the edf of the noise the fit found, hence the plot's band.
+    c.points = c.fit.points.empty() ? std::move(points) : c.fit.points;
+    c.duration_s = duration;
+    c.sha256 = sha256;
+    c.files = files;
+    out = std::move(c);
+    report(1.0);
+    qCDebug(runs::lcStation) << "characterisation of" << files << ":" << out.duration_s << "s, sha256" << out.sha256;
+    return {};
+}
+
 }  // namespace
 
 double fittedAllanTerm(AllanTerm term, const AllanFit& fit, double tau_s) {
@@ -111,22 +137,60 @@ QString characterise(const QStringList& files, const CharacterisationSetup& setu
             return Text::tr("'%1': cannot be read again for its checksum").arg(file);
     }
     if (!report(kReadShare)) return characterisationCancelled();
-    const double duration = angle.empty() ? 0.0 : static_cast<double>(angle.size() - 1) * tau0;
-    std::vector<AllanPoint> points = overlappingAllanDeviation(angle, tau0);
-    if (points.size() < 4)
-        return Text::tr("the recordings are too short for an Allan deviation (%1 s; at least about %2 s are needed)")
-            .arg(duration, 0, 'f', 1)
-            .arg(64.0 * tau0, 0, 'g', 3);
-    if (!report(0.95)) return characterisationCancelled();
-    Characterisation c;
-    c.fit = fitAllan(points);
-    c.points = std::move(points);
-    c.duration_s = duration;
-    c.sha256 = QString::fromLatin1(hash.result().toHex());
-    c.files = files;
-    out = std::move(c);
-    report(1.0);
-    qCDebug(runs::lcStation) << "characterisation of" << files << ":" << out.duration_s << "s, sha256" << out.sha256;
+    return finishCharacterisation(angle, tau0, QString::fromLatin1(hash.result().toHex()), files, out, report);
+}
+
+QString characteriseArchivedSession(const QString& archivePath, qint64 sessionId, Characterisation& out,
+                                    const CharacterisationProgress& progress) {
+    auto report = [&](double f) { return !progress || progress(std::clamp(f, 0.0, 1.0)); };
+    const QString name = archivedSessionName(sessionId);
+    archive::Archive archive;  // made in this thread, so its connection belongs to this thread
+    archive::OpenOptions options;
+    options.createIfMissing = false;
+    options.readOnly = true;  // characterising never writes
+    if (QString e = archive.open(archivePath, options); !e.isEmpty()) return e;
+    const std::optional<archive::SessionRecord> session = archive.session(sessionId);
+    if (!session) return Text::tr("%1 cannot be read: %2").arg(name, archive.lastError());
+    if (session->sampleCount == 0) return Text::tr("%1 has no raw samples to characterise").arg(name);
+    std::vector<Sample> samples;
+    if (QString e = archive.readSamples(sessionId, samples); !e.isEmpty()) return QStringLiteral("%1: %2").arg(name, e);
+    if (!report(0.5 * kReadShare)) return characterisationCancelled();
+    Site site;
+    site.name = session->siteName.toStdString();
+    site.latitude_rad = session->latitude_rad;
+    if (std::string v = validate(site); !v.empty())
+        return QStringLiteral("%1: %2").arg(name, QString::fromStdString(v));
+    EpochBuilder builder(session->instrument.counts_per_turn);
+    const GyroRecord rec = gyroRecord(builder.convert(samples), site, session->instrument);
+    if (!rec.problem.empty()) return QStringLiteral("%1: %2").arg(name, QString::fromStdString(rec.problem));
+    QByteArray bytes(static_cast<qsizetype>(samples.size() * kSampleRecordBytes), Qt::Uninitialized);
+    encodeSampleRecords(samples, reinterpret_cast<unsigned char*>(bytes.data()));
+    const QString sha256 = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+    if (!report(kReadShare)) return characterisationCancelled();
+    return finishCharacterisation(rec.angle, rec.tau0, sha256, {name}, out, report);
+}
+
+QString archivedSessionName(qint64 sessionId) { return Text::tr("archived session #%1").arg(sessionId); }
+
+QString archivedSessionChoices(const QString& archivePath, QList<ArchivedSessionChoice>& out) {
+    archive::Archive archive;
+    archive::OpenOptions options;
+    options.createIfMissing = false;
+    options.readOnly = true;
+    if (QString e = archive.open(archivePath, options); !e.isEmpty()) return e;
+    QList<ArchivedSessionChoice> choices;
+    for (const archive::SessionSummary& s : archive.listSessions()) {
+        ArchivedSessionChoice c;
+        c.id = s.id;
+        c.samples = s.sampleCount;
+        c.label = Text::tr("#%1  %2  %3  (%4 samples)")
+                      .arg(s.id)
+                      .arg(QLocale().toString(s.createdUtc.toLocalTime(), QLocale::ShortFormat), s.siteName)
+                      .arg(s.sampleCount);
+        choices.push_back(c);
+    }
+    if (!archive.lastError().isEmpty()) return archive.lastError();
+    out = std::move(choices);
     return {};
 }
 
@@ -142,13 +206,26 @@ CharacterisationRunner::~CharacterisationRunner() {
 }
 
 QString CharacterisationRunner::start(const QStringList& files, const CharacterisationSetup& setup) {
-    if (worker_) return tr("a characterisation is already running");
     if (files.isEmpty()) return tr("no recordings given");
+    return startJob([files, setup](Characterisation& result, const CharacterisationProgress& progress) {
+        return characterise(files, setup, result, progress);
+    });
+}
+
+QString CharacterisationRunner::startArchivedSession(const QString& archivePath, qint64 sessionId) {
+    if (archivePath.isEmpty()) return tr("no archive is set");
+    return startJob([archivePath, sessionId](Characterisation& result, const CharacterisationProgress& progress) {
+        return characteriseArchivedSession(archivePath, sessionId, result, progress);
+    });
+}
+
+QString CharacterisationRunner::startJob(Job job) {
+    if (worker_) return tr("a characterisation is already running");
     cancel_ = false;
-    worker_ = QThread::create([this, files, setup] {
+    worker_ = QThread::create([this, job = std::move(job)] {
         double shown = -1.0;
         Characterisation result;
-        const QString error = characterise(files, setup, result, [this, &shown](double f) {
+        const QString error = job(result, [this, &shown](double f) {
             // About a hundred steps: more would only flood the window's event queue.
             if (f - shown >= 0.01 || f >= 1.0) {
                 shown = f;

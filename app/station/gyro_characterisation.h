@@ -11,6 +11,7 @@
 
 #include <QMetaType>
 #include <QObject>
+#include <QList>
 #include <QStringList>
 
 #include <atomic>
@@ -59,6 +60,26 @@ using CharacterisationProgress = std::function<bool(double fraction)>;
 [[nodiscard]] QString characterise(const QStringList& files, const CharacterisationSetup& setup, Characterisation& out,
                                    const CharacterisationProgress& progress = {});
 
+/// The same from a session in the archive file at `archivePath`: its raw samples, read with a
+/// read-only connection of the calling thread's own, and its site and instrument. The hash is
+/// of the samples as the archive stores them (32-byte records, in order); `files` names the
+/// session. A session that does not exist, or has no samples, is refused with a message.
+[[nodiscard]] QString characteriseArchivedSession(const QString& archivePath, qint64 sessionId, Characterisation& out,
+                                                  const CharacterisationProgress& progress = {});
+
+/// A session a characterisation can be taken from: one line of the archive's list.
+struct ArchivedSessionChoice {
+    qint64 id = 0;
+    QString label;  ///< "#12  2026-12-17 10:00  Pillar 3  (600 s, 600000 samples)"
+    qint64 samples = 0;
+};
+
+/// The archive's sessions, newest first, through a read-only connection; "" or why not.
+[[nodiscard]] QString archivedSessionChoices(const QString& archivePath, QList<ArchivedSessionChoice>& out);
+
+/// How characteriseArchivedSession() names a session in Characterisation::files.
+QString archivedSessionName(qint64 sessionId);
+
 /// The message characterise() returns when cancelled.
 QString characterisationCancelled();
 
@@ -71,6 +92,8 @@ public:
 
     /// "" or why it did not start (one is running, no files).
     [[nodiscard]] QString start(const QStringList& files, const CharacterisationSetup& setup);
+    /// The same from an archived session (characteriseArchivedSession()).
+    [[nodiscard]] QString startArchivedSession(const QString& archivePath, qint64 sessionId);
     /// The run ends with cancelled() (not succeeded()), however far it had got.
     void cancel();
     bool isRunning() const { return worker_ != nullptr; }
@@ -82,6 +105,8 @@ signals:
     void cancelled();
 
 private:
+    using Job = std::function<QString(Characterisation&, const CharacterisationProgress&)>;
+    [[nodiscard]] QString startJob(Job job);
     void onWorkerDone(const QString& error, const nf::op::Characterisation& result);
 
     QThread* worker_ = nullptr;

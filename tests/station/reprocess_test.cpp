@@ -230,12 +230,8 @@ TEST_F(Reprocess, RefusalsNameTheProblemAndStoreNothing) {
     EXPECT_EQ(t.archive.results(id).size(), 1);
 
     // A session without samples cannot be reprocessed or plotted.
-    archive::SessionRecord empty;
-    empty.siteName = QStringLiteral("empty");
-    empty.latitude_rad = 0.5;
-    const qint64 emptyId = t.archive.createSession(empty);
+    const qint64 emptyId = test::storeEmptySession(t.archive);
     ASSERT_GT(emptyId, 0);
-    ASSERT_EQ(t.archive.finishSession(emptyId, archive::SessionState::Failed, QStringLiteral("no data")), QString());
     e = op::reprocess(t.archive, emptyId, ReprocessOptions{});
     EXPECT_TRUE(e.contains(QStringLiteral("no raw samples"))) << e.toStdString();
     report::ReportSession rs;

@@ -90,6 +90,19 @@ inline qint64 storeSimulated(archive::Archive& a, const SimulatedSession& s,
     return id;
 }
 
+/// A finished session without a single sample (one aborted before its data). Returns its id
+/// (> 0), or 0 after a gtest failure.
+inline qint64 storeEmptySession(archive::Archive& a) {
+    archive::SessionRecord empty;
+    empty.siteName = QStringLiteral("empty");
+    empty.latitude_rad = 0.5;
+    const qint64 id = a.createSession(empty);
+    EXPECT_GT(id, 0) << a.lastError().toStdString();
+    if (id <= 0) return 0;
+    EXPECT_EQ(a.finishSession(id, archive::SessionState::Failed, QStringLiteral("no data")).toStdString(), "");
+    return id;
+}
+
 /// An archive in a temporary directory.
 struct TempArchive {
     QTemporaryDir dir;

@@ -2,7 +2,8 @@
 // table (their interval holding the simulated ARW) and the log-log plot has its confidence band
 // and fitted lines; Store writes the profile with the date and the recording's SHA-256, the
 // settings dialog shows them, and the main window's planner and station use the measured ARW.
-// A bad file shows a message naming it and changes nothing.
+// A bad file shows a message naming it and changes nothing. "From archive…" lists the archive's
+// sessions and characterises the one picked, off the GUI thread; one that does not exist says so.
 #include "ui/characterise_dialog.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,14 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 
+#include <QApplication>
+#include <QDialogButtonBox>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QTimer>
+
 #include "app/settings/app_settings.h"
+#include "archive_sessions.h"
 #include "core/units.h"
 #include "gui_app.h"
 #include "gyro_recording.h"
@@ -141,6 +149,52 @@ TEST_F(CharacteriseDialogTest, ABadFileNamesTheProblemAndChangesNothing) {
     ASSERT_TRUE(d.shown());
     EXPECT_EQ(d.shown()->sha256, shownSha);
     EXPECT_TRUE(d.storeButton()->isEnabled());
+    EXPECT_FALSE(settings.characterisation());
+}
+
+TEST_F(CharacteriseDialogTest, AnArchivedSessionIsPickedAndCharacterised) {
+    test::TempArchive store;
+    test::SimulatedSession session;
+    session.durationS = 60.0;
+    const qint64 id = test::storeSimulated(store.archive, session);
+    ASSERT_GT(id, 0);
+    op::AppSettings settings(ini_);
+    ASSERT_EQ(settings.setArchivePath(store.path(QStringLiteral("archive.sqlite"))), QString());
+    CharacteriseDialog d(settings);
+    d.show();
+    ASSERT_TRUE(d.fromArchiveButton()->isEnabled());
+
+    // The picker lists the session; OK characterises it.
+    int listed = -1;
+    QTimer::singleShot(200, [&] {
+        QWidget* picker = QApplication::activeModalWidget();
+        ASSERT_NE(picker, nullptr);
+        auto* list = picker->findChild<QListWidget*>(QStringLiteral("characteriseArchivedSessions"));
+        ASSERT_NE(list, nullptr);
+        listed = list->count();
+        EXPECT_TRUE(list->item(0)->text().contains(QStringLiteral("#%1").arg(id)));
+        picker->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    QSignalSpy finished(&d, &CharacteriseDialog::finished);
+    d.fromArchiveButton()->click();
+    EXPECT_EQ(listed, 1);
+    ASSERT_TRUE(test::waitFor([&] { return finished.count() == 1; }, 60000));
+    ASSERT_TRUE(finished.at(0).at(0).toBool()) << d.errorText().toStdString();
+    ASSERT_TRUE(d.shown());
+    EXPECT_EQ(d.shown()->files, QStringList{op::archivedSessionName(id)});
+    EXPECT_EQ(d.progressBar()->value(), d.progressBar()->maximum());
+    EXPECT_TRUE(d.storeButton()->isEnabled());
+    auto* summary = d.findChild<QLabel*>(QStringLiteral("characteriseSummary"));
+    ASSERT_NE(summary, nullptr);
+    EXPECT_TRUE(summary->text().contains(op::archivedSessionName(id))) << summary->text().toStdString();
+
+    // A session that is not there: the message names it, the figures shown stay.
+    const QString sha = d.shown()->sha256;
+    ASSERT_EQ(d.runArchivedSession(999), QString());
+    ASSERT_TRUE(test::waitFor([&] { return finished.count() == 2; }, 60000));
+    EXPECT_FALSE(finished.at(1).at(0).toBool());
+    EXPECT_TRUE(d.errorText().contains(QStringLiteral("#999"))) << d.errorText().toStdString();
+    EXPECT_EQ(d.shown()->sha256, sha);
     EXPECT_FALSE(settings.characterisation());
 }
 
