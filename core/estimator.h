@@ -107,7 +107,7 @@ public:
     /// O(1) per epoch. Single epochs are buffered (up to kPending) and processed as a batch,
     /// since setting up the vectorised stages costs more than the work for one sample;
     /// result(), mergeLater() and flush() take the buffered ones into account.
-    static constexpr std::size_t kPending = 256;
+    static constexpr std::size_t kPending = 1024;
     void add(const Epoch& epoch) {
         pending_[pendingCount_++] = epoch;
         if (pendingCount_ == kPending) flush();

@@ -174,6 +174,11 @@ TEST(Estimator, StreamingEqualsBatchAndChunkedMerge) {
             EXPECT_EQ(other->samples, batch.samples);
         }
         EXPECT_NEAR(s.sigma_rad, batch.sigma_rad, 1e-9 * batch.sigma_rad);
+        // One add() per epoch buffers them and processes whole batches: the same batches as
+        // one add() of the span, so the arithmetic and the result are the same to the bit.
+        EXPECT_EQ(s.azimuth_rad, batch.azimuth_rad);
+        EXPECT_EQ(s.sigma_rad, batch.sigma_rad);
+        EXPECT_EQ(s.residualRms_rad, batch.residualRms_rad);
         // The noise block a chunk seam cuts in two is joined again, so the noise level too is
         // the one-pass figure.
         EXPECT_NEAR(merged.sigma_rad, batch.sigma_rad, 1e-6 * batch.sigma_rad);
