@@ -21,6 +21,7 @@
 #include "ui/job_dock.h"
 #include "ui/job_line_dialog.h"
 #include "ui/job_new_dialog.h"
+#include "ui/job_station_fields.h"
 
 namespace nf::ui {
 namespace {
@@ -205,17 +206,16 @@ QString JobMenu::addLine(const LineEntry& entry) {
     return job_->addLine(entry.line);
 }
 
-void JobMenu::addKnownEdge() {
-    auto* d = new JobLineDialog(
-        true, [this](const LineEntry& e) { return addLine(e); }, window_);
-    d->setAttribute(Qt::WA_DeleteOnClose);
-    d->open();
-}
+void JobMenu::addKnownEdge() { openLineDialog(true); }
 
-void JobMenu::addLineToOrient() {
+void JobMenu::addLineToOrient() { openLineDialog(false); }
+
+void JobMenu::openLineDialog(bool knownEdge) {
     auto* d = new JobLineDialog(
-        false, [this](const LineEntry& e) { return addLine(e); }, window_);
+        knownEdge, [this](const LineEntry& e) { return addLine(e); }, window_);
     d->setAttribute(Qt::WA_DeleteOnClose);
+    // The instrument stands on the station: a receiver there gives its position.
+    d->stationFields()->offerGnss(*settings_, gnssFactory_);
     d->open();
 }
 

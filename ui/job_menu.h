@@ -11,6 +11,7 @@
 
 #include "app/report/orientation_report.h"
 #include "app/session/session_controller.h"
+#include "devices/gnss/gnss_receiver.h"
 
 class QAction;
 class QMainWindow;
@@ -50,6 +51,9 @@ public:
     /// The β dialog of the session just finished (nullptr when none is open), for tests.
     JobBetaDialog* betaDialog() const;
 
+    /// Where the line dialogs' "Position from GNSS…" reads a receiver (tests give a fake).
+    void setGnssReceiverFactory(devices::GnssReceiverFactory factory) { gnssFactory_ = std::move(factory); }
+
     /// Write the orientation report of the open job to `path` without asking: "" or the error.
     [[nodiscard]] QString writeReport(report::OrientationFormat kind, const QString& path) const;
 
@@ -71,6 +75,7 @@ private:
     /// Add the line's new points as stations (an existing station is named without a
     /// position), then the line: all of it or, when anything is refused, nothing.
     QString addLine(const LineEntry& entry);
+    void openLineDialog(bool knownEdge);
 
     op::Station* station_;
     op::AppSettings* settings_;
@@ -83,6 +88,7 @@ private:
     bool running_ = false;
     QAction *newAction_, *openAction_, *knownAction_, *lineAction_, *closeAction_;
     QList<QAction*> exportActions_;
+    devices::GnssReceiverFactory gnssFactory_ = devices::makeNmeaGnssReceiver;
 };
 
 }  // namespace nf::ui

@@ -5,8 +5,10 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 
 #include "ui/entry_text.h"
+#include "ui/gnss_position_dialog.h"
 
 namespace nf::ui {
 namespace {
@@ -55,20 +57,49 @@ void StationFields::setRole(const QString& role) {
     setTitle(role);
 }
 
+void StationFields::offerGnss(op::AppSettings& settings, devices::GnssReceiverFactory factory) {
+    settings_ = &settings;
+    gnssFactory_ = std::move(factory);
+    if (gnss_) return;
+    gnss_ = new QPushButton(this);
+    gnss_->setObjectName(QStringLiteral("positionFromGnss"));
+    connect(gnss_, &QPushButton::clicked, this, &StationFields::positionFromGnss);
+    form_->addRow(QString(), gnss_);
+    retranslate();
+}
+
+void StationFields::positionFromGnss() {
+    auto* dialog = new GnssPositionDialog(*settings_, gnssFactory_, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+        const std::optional<devices::GnssPosition> p = dialog->acceptedPosition();
+        if (!p) return;
+        setMode(Mode::Geodetic);
+        // Decimal degrees to 1e-9° (0.1 mm), finer than any fix.
+        latitude_->setText(QString::number(units::radToDeg(p->latitude_rad), 'f', 9));
+        longitude_->setText(QString::number(units::radToDeg(p->longitude_rad), 'f', 9));
+        if (const std::optional<double> h = GnssPositionDialog::siteHeight(*p))
+            height_->setText(QString::number(*h, 'f', 3));
+    });
+    dialog->open();
+}
+
 void StationFields::setMode(Mode mode) { mode_->setCurrentIndex(static_cast<int>(mode)); }
 
 void StationFields::setGridKind(GridKind kind) { gridKind_->setCurrentIndex(static_cast<int>(kind)); }
 
 void StationFields::retranslate() {
-    const QStringList labels = {tr("Name"),           tr("Position"),   tr("Latitude"),
-                                tr("Longitude"),      tr("Height (m)"), tr("Easting E (m)"),
-                                tr("Northing N (m)"), tr("CRS code"),   tr("Central meridian")};
+    // One label per row of the form, in the order of Row.
+    const QStringList labels = {tr("Name"),       tr("Position"),        tr("Latitude"),       tr("Longitude"),
+                                tr("Height (m)"), tr("Easting E (m)"),   tr("Northing N (m)"), tr("Map grid"),
+                                tr("CRS code"),   tr("Central meridian")};
     for (int r = 0; r < labels.size(); ++r) labels_[r]->setText(labels[r]);
     mode_->setItemText(0, tr("no position"));
     mode_->setItemText(1, tr("latitude, longitude"));
     mode_->setItemText(2, tr("grid easting, northing"));
     gridKind_->setItemText(0, tr("CRS code (EPSG)"));
     gridKind_->setItemText(1, tr("custom central meridian"));
+    if (gnss_) gnss_->setText(tr("Position from GNSS…"));
 }
 
 void StationFields::changeEvent(QEvent* event) {

@@ -11,12 +11,18 @@
 #include <string>
 
 #include "app/station/station_position.h"
+#include "devices/gnss/gnss_receiver.h"
 
 class QComboBox;
 class QLineEdit;
 class QStackedWidget;
 class QLabel;
 class QFormLayout;
+class QPushButton;
+
+namespace nf::op {
+class AppSettings;
+}  // namespace nf::op
 
 namespace nf::ui {
 
@@ -35,6 +41,11 @@ public:
     /// Whether a position is given (a point without one may name a station the job has).
     bool hasPosition() const;
 
+    /// Offer "Position from GNSS…": a receiver's accepted fix fills latitude, longitude and
+    /// height (the GNSS dialog accepts only a usable fix). The port is remembered in `settings`.
+    void offerGnss(op::AppSettings& settings, devices::GnssReceiverFactory factory = devices::makeNmeaGnssReceiver);
+    QPushButton* gnssButton() const { return gnss_; }
+
     void setMode(Mode mode);
     void setGridKind(GridKind kind);
     QLineEdit* nameEdit() const { return name_; }
@@ -52,12 +63,16 @@ protected:
 private:
     void retranslate();
     void showMode();
+    void positionFromGnss();
 
     QString role_;
     QComboBox* mode_;
     QComboBox* gridKind_;
     QLineEdit *name_, *latitude_, *longitude_, *height_, *easting_, *northing_, *crs_, *centralMeridian_;
     QFormLayout* form_;
+    QPushButton* gnss_ = nullptr;
+    op::AppSettings* settings_ = nullptr;
+    devices::GnssReceiverFactory gnssFactory_;
     QList<QLabel*> labels_;
 };
 

@@ -14,6 +14,7 @@
 
 #include "core/units.h"
 #include "gui_app.h"
+#include "ui/job_station_fields.h"
 #include "ui/settings_dialog.h"
 
 namespace nf::ui {
@@ -199,6 +200,44 @@ TEST_F(GnssPositionDialogTest, TheSettingsDialogsSiteTakesTheAcceptedPosition) {
     EXPECT_DOUBLE_EQ(child<QLineEdit>(s, "longitude")->text().toDouble(), 151.2153);
     EXPECT_DOUBLE_EQ(child<QDoubleSpinBox>(s, "height")->value(), 27.5);
     EXPECT_TRUE(s.firstError().isEmpty()) << s.firstError().toStdString();
+}
+
+TEST_F(GnssPositionDialogTest, AJobStationTakesTheAcceptedPosition) {
+    StationFields f;
+    f.setRole(QStringLiteral("Station"));
+    f.nameEdit()->setText(QStringLiteral("K1"));
+    f.offerGnss(*settings_, factory());
+    ASSERT_NE(f.gnssButton(), nullptr);
+
+    // Without a fix nothing can be accepted and the station keeps no position.
+    f.gnssButton()->click();
+    auto* d = f.findChild<GnssPositionDialog*>();
+    ASSERT_NE(d, nullptr);
+    openOn(*d, "/dev/ttyFAKE", "9600");
+    GnssState noFix = fixAt(-33.8568, 151.2153);
+    noFix.quality = gnss::FixQuality::None;
+    fake_->say(noFix);
+    EXPECT_FALSE(d->acceptButton()->isEnabled());
+    d->reject();
+    EXPECT_FALSE(f.hasPosition());
+
+    // With a fix: latitude, longitude and the ellipsoidal height (40 m + (−12.5 m) geoid).
+    f.gnssButton()->click();
+    d = f.findChild<GnssPositionDialog*>();
+    ASSERT_NE(d, nullptr);
+    openOn(*d, "/dev/ttyFAKE", "9600");
+    fake_->say(fixAt(-33.8568, 151.2153));
+    d->acceptButton()->click();
+    EXPECT_TRUE(f.hasPosition());
+    runs::StationEntry e;
+    ASSERT_EQ(f.read(e).toStdString(), std::string("Station CRS code: enter a code such as EPSG:4547."))
+        << "a position needs its map grid";
+    f.crsEdit()->setText(QStringLiteral("EPSG:32756"));
+    ASSERT_EQ(f.read(e), QString());
+    ASSERT_TRUE(e.geodetic.has_value());
+    EXPECT_NEAR(units::radToDeg(e.geodetic->latitude_rad), -33.8568, 1e-9);
+    EXPECT_NEAR(units::radToDeg(e.geodetic->longitude_rad), 151.2153, 1e-9);
+    EXPECT_DOUBLE_EQ(e.geodetic->height_m, 27.5);
 }
 
 }  // namespace
