@@ -7,11 +7,16 @@
 # the pty emulator share.
 add_library(nf_protocol STATIC
   gnss/nmea.cpp gnss/nmea.h
+  protocol/decoder_common.h
+  protocol/frame_checksum.cpp protocol/frame_checksum.h
+  protocol/frame_profile.cpp protocol/frame_profile.h
+  protocol/profile_decoder.cpp protocol/profile_decoder.h
+  protocol/profile_encoder.cpp protocol/profile_encoder.h
   protocol/gyro_decoder.cpp protocol/gyro_decoder.h
   protocol/gyro_frame.cpp protocol/gyro_frame.h
   protocol/turntable_line.cpp protocol/turntable_line.h)
 target_include_directories(nf_protocol PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_protocol PUBLIC nf_core)
+target_link_libraries(nf_protocol PUBLIC nf_core PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(nf_devicesim STATIC
   sim/board_engine.cpp sim/board_engine.h
@@ -28,8 +33,10 @@ target_link_libraries(nf_devicesim PUBLIC nf_protocol nf_core)
 add_library(nf_devices STATIC
   acquisition.h turntable.h
   device_factory.cpp device_factory.h
+  gyro_profile.cpp gyro_profile.h
   logging.cpp logging.h
   client/command_queue.h
+  client/profile_acquisition.cpp client/profile_acquisition.h
   client/protocol_acquisition.cpp client/protocol_acquisition.h
   client/protocol_turntable.cpp client/protocol_turntable.h
   emulator/emulator.cpp emulator/emulator.h

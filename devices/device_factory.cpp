@@ -1,6 +1,8 @@
 #include "devices/device_factory.h"
 
+#include "devices/client/profile_acquisition.h"
 #include "devices/client/protocol_acquisition.h"
+#include "devices/gyro_profile.h"
 #include "devices/client/protocol_turntable.h"
 #include "devices/link/serial_link.h"
 #include "devices/simulated/simulated_instrument.h"
@@ -19,6 +21,14 @@ Devices& Devices::operator=(Devices&&) noexcept = default;
 
 QString createDevices(const DeviceSettings& s, Devices& out) {
     out = Devices();
+    GyroProfile profile;
+    if (!s.gyroProfile.isEmpty())
+        if (QString e = loadGyroProfile(s.gyroProfile, profile); !e.isEmpty()) return e;
+    // The board's driver: ours, or one of the profile's kind, over the given link.
+    const auto board = [&](Link* link) -> std::unique_ptr<Acquisition> {
+        if (s.gyroProfile.isEmpty()) return std::make_unique<ProtocolAcquisition>(link);
+        return std::make_unique<ProfileAcquisition>(link, profile);
+    };
     if (s.backend == DeviceSettings::Backend::Serial) {
         if (s.turntablePort.isEmpty()) return QStringLiteral("no turntable port chosen");
         if (s.gyroPort.isEmpty()) return QStringLiteral("no acquisition board port chosen");
@@ -26,14 +36,15 @@ QString createDevices(const DeviceSettings& s, Devices& out) {
             return QStringLiteral("the turntable and the board cannot share %1").arg(s.gyroPort);
         if (s.turntableBaud <= 0 || s.gyroBaud <= 0) return QStringLiteral("baud rates must be positive");
         out.turntable = std::make_unique<ProtocolTurntable>(new SerialLink(s.turntablePort, s.turntableBaud));
-        out.acquisition = std::make_unique<ProtocolAcquisition>(new SerialLink(s.gyroPort, s.gyroBaud));
+        out.acquisition = board(new SerialLink(s.gyroPort, s.gyroBaud));
         return {};
     }
     if (std::string e = validate(s.simulation); !e.empty()) return QString::fromStdString(e);
     if (!(s.timeScale > 0 && s.timeScale <= 1000)) return QStringLiteral("time scale must be in (0, 1000]");
     out.simulated = std::make_unique<SimulatedInstrument>(s.simulation, s.timeScale);
+    if (!s.gyroProfile.isEmpty()) out.simulated->world().board().setFrameProfile(profile.frame);
     out.turntable = std::make_unique<ProtocolTurntable>(out.simulated->takeTurntableLink());
-    out.acquisition = std::make_unique<ProtocolAcquisition>(out.simulated->takeBoardLink());
+    out.acquisition = board(out.simulated->takeBoardLink());
     return {};
 }
 

@@ -22,6 +22,9 @@ struct DeviceSettings {
     qint32 turntableBaud = 115200;
     QString gyroPort;
     qint32 gyroBaud = 921600;
+    /// A frame-profile file for a board that is not ours (docs/devices.md "Writing a frame
+    /// profile"); empty: the built-in frame and protocol.
+    QString gyroProfile;
     SimulationConfig simulation;  ///< the simulated instrument (truth, errors)
     double timeScale = 1.0;       ///< simulated seconds per wall second
 };
@@ -38,7 +41,8 @@ struct Devices {
 };
 
 /// "" and the devices, or an error naming the setting that is wrong (no device is opened yet:
-/// call connectDevice() on each).
+/// call connectDevice() on each). A gyro profile is read here: its errors name the file.
+/// With the simulated backend the simulated board becomes a board of that profile.
 [[nodiscard]] QString createDevices(const DeviceSettings& settings, Devices& out);
 
 }  // namespace nf::devices

@@ -46,6 +46,12 @@ nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core 
   gyro_decoder_test gyro_frame_test protocol_drivers_test simulated_backend_test
   turntable_line_test turntable_model_test turntable_responder_test)
 nf_add_tests(devices LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS nmea_test nmea_gnss_receiver_test)
+# Acquisition-board frame profiles: checksums, validation, the profile-driven decoder, fuzzing.
+nf_add_tests(devices LIBS nf_devicesim nf_protocol nf_core nlohmann_json::nlohmann_json TESTS
+  frame_profile_test frame_decoder_test frame_fuzz_test)
+# Writes tests/data/board-example-be.{bin,csv} from the simulator (run by hand, output committed).
+add_executable(frame_example_recording devices/frame_example_recording.cpp)
+target_link_libraries(frame_example_recording PRIVATE nf_protocol nf_core)
 # Real pseudo-terminals against `northfinder-cli emulate`, in real time: run alone.
 nf_add_tests(pty RUNS_CLI LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core
   TESTS emulator_test pty_end_to_end_test PROPERTIES RUN_SERIAL TRUE)
@@ -64,7 +70,8 @@ set(NF_GUI_TEST_LIBS nf_ui nf_station nf_settings nf_devicesim nf_protocol Qt6::
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} nf_translations Qt6::Test TESTS
   archive_browser_test calibration_dialog_test calibration_wizard_test characterise_dialog_test
   error_budget_view_test
-  main_window_test main_window_translation_test plot_test result_panel_test settings_dialog_test)
+  main_window_test main_window_translation_test plot_test result_panel_test settings_dialog_test
+  connection_dialog_test)
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} Qt6::Test TESTS gnss_position_dialog_test)
 # What the GUI costs in CPU and memory during a live session (real time): run alone.
 nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS

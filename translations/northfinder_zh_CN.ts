@@ -67,6 +67,13 @@
     </message>
 </context>
 <context>
+    <name>nf::op::ConnectionProbe</name>
+    <message>
+        <source>acquisition board: no answer within 3 s</source>
+        <translation>采集板：3 秒内无应答</translation>
+    </message>
+</context>
+<context>
     <name>nf::op::Language</name>
     <message>
         <source>System language</source>
@@ -575,6 +582,18 @@
     <message>
         <source>not judged</source>
         <translation>未判定</translation>
+    </message>
+    <message>
+        <source>Board frame profile</source>
+        <translation>采集板帧配置</translation>
+    </message>
+    <message>
+        <source>built-in</source>
+        <translation>内置</translation>
+    </message>
+    <message>
+        <source>%1 (SHA-256 %2)</source>
+        <translation>%1（SHA-256 %2）</translation>
     </message>
 </context>
 <context>
@@ -1656,6 +1675,94 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
     <message>
         <source>The paper&apos;s turntable (eq. 12 angle error, up to about 1° of azimuth bias uncompensated); loads its calibration and compensates</source>
         <translation>论文中的转台（式 12 角度误差，未补偿时方位角偏差最大约 1°）；加载其标定并补偿</translation>
+    </message>
+    <message>
+        <source>Device profiles</source>
+        <translation>设备配置文件</translation>
+    </message>
+    <message>
+        <source>File…</source>
+        <translation>文件…</translation>
+    </message>
+    <message>
+        <source>Built-in</source>
+        <translation>内置</translation>
+    </message>
+    <message>
+        <source>Gyro board frames:</source>
+        <translation>陀螺采集板帧格式：</translation>
+    </message>
+    <message>
+        <source>Frame profile of the acquisition board</source>
+        <translation>采集板的帧配置文件</translation>
+    </message>
+    <message>
+        <source>Device profile of the turntable controller</source>
+        <translation>转台控制器的设备配置文件</translation>
+    </message>
+    <message>
+        <source>Test connection</source>
+        <translation>测试连接</translation>
+    </message>
+    <message>
+        <source>Open the ports, read the board for two seconds without moving the table, and show what arrived.</source>
+        <translation>打开端口，在不转动转台的情况下读取采集板两秒，并显示收到的内容。</translation>
+    </message>
+    <message>
+        <source>Profiles (*.json);;All files (*)</source>
+        <translation>配置文件 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Built-in frame (docs/protocol.md)</source>
+        <translation>内置帧格式（docs/protocol.md）</translation>
+    </message>
+    <message>
+        <source>%1 — %2 (SHA-256 %3…)</source>
+        <translation>%1 — %2（SHA-256 %3…）</translation>
+    </message>
+    <message>
+        <source>Built-in line protocol (docs/protocol.md)</source>
+        <translation>内置文本行协议（docs/protocol.md）</translation>
+    </message>
+    <message>
+        <source>Reading the devices…</source>
+        <translation>正在读取设备…</translation>
+    </message>
+    <message>
+        <source>Board: %1</source>
+        <translation>采集板：%1</translation>
+    </message>
+    <message>
+        <source>%1 frames in %2 s: %3 frames/s; %4 CRC errors, %5 frames lost, %6 resyncs</source>
+        <translation>%2 秒内 %1 帧：%3 帧/秒；CRC 错误 %4 个，丢失 %5 帧，重新同步 %6 次</translation>
+    </message>
+    <message>
+        <source>No sample frame decoded.</source>
+        <translation>未解码到采样帧。</translation>
+    </message>
+    <message>
+        <source>Last frame: %1</source>
+        <translation>最后一帧：%1</translation>
+    </message>
+    <message>
+        <source>Board: not connected.</source>
+        <translation>采集板：未连接。</translation>
+    </message>
+    <message>
+        <source>Turntable: %1, %2</source>
+        <translation>转台：%1，%2</translation>
+    </message>
+    <message>
+        <source>%1 at %2 °/s</source>
+        <translation>%1，%2 °/s</translation>
+    </message>
+    <message>
+        <source>no status reply</source>
+        <translation>无状态应答</translation>
+    </message>
+    <message>
+        <source>Turntable: not connected.</source>
+        <translation>转台：未连接。</translation>
     </message>
 </context>
 <context>

@@ -4,7 +4,10 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -14,6 +17,7 @@
 
 #include "app/presentation/planning.h"
 #include "core/units.h"
+#include "devices/gyro_profile.h"
 
 namespace nf::ui {
 namespace {
@@ -29,7 +33,38 @@ QComboBox* baudBox(QWidget* parent) {
 
 void setPortText(QComboBox* box, const QString& text) { box->setCurrentText(text); }
 
+QString fieldUnit(protocol::FieldQuantity q) {
+    switch (q) {
+    case protocol::FieldQuantity::Time: return QStringLiteral(" s");
+    case protocol::FieldQuantity::EncoderAngle:
+    case protocol::FieldQuantity::TiltX:
+    case protocol::FieldQuantity::TiltY: return QStringLiteral(" rad");
+    case protocol::FieldQuantity::Temperature: return QStringLiteral(" °C");
+    default: return {};
+    }
+}
+
 }  // namespace
+
+devices::DeviceSettings deviceSettingsFor(const ConnectionChoice& choice, const Site& site,
+                                          const Instrument& instrument) {
+    devices::DeviceSettings s;
+    s.gyroProfile = choice.gyroProfile;
+    // HOOK(issue 16, Modbus turntable): once devices::DeviceSettings has turntableProfile
+    // (branch modbus), add here:  if (!choice.simulator) s.turntableProfile = choice.turntableProfile;
+    if (choice.simulator) {
+        s.backend = devices::DeviceSettings::Backend::Simulated;
+        s.simulation = op::simulationFor(choice.simulation, site, instrument);
+        s.timeScale = choice.simulation.timeScale;
+    } else {
+        s.backend = devices::DeviceSettings::Backend::Serial;
+        s.turntablePort = choice.turntablePort;
+        s.turntableBaud = choice.turntableBaud;
+        s.gyroPort = choice.gyroPort;
+        s.gyroBaud = choice.gyroBaud;
+    }
+    return s;
+}
 
 ConnectionDialog::ConnectionDialog(QWidget* parent) : QDialog(parent) {
     setWindowTitle(tr("Connect the instrument"));
@@ -92,6 +127,52 @@ ConnectionDialog::ConnectionDialog(QWidget* parent) : QDialog(parent) {
     timeScale_->setToolTip(tr("Faster than real time for demonstrations; sessions keep their board-time length."));
     box->addWidget(simBox_);
 
+    auto* profiles = new QGroupBox(tr("Device profiles"), this);
+    auto* pf = new QFormLayout(profiles);
+    const auto profileRow = [&](const QString& label, QLabel*& shown, QString& path, const QString& name,
+                                const QString& title) {
+        auto* row = new QHBoxLayout;
+        shown = new QLabel(profiles);
+        shown->setObjectName(name + QStringLiteral("Label"));
+        shown->setWordWrap(true);
+        shown->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        auto* file = new QPushButton(tr("File…"), profiles);
+        file->setObjectName(name + QStringLiteral("File"));
+        auto* builtin = new QPushButton(tr("Built-in"), profiles);
+        builtin->setObjectName(name + QStringLiteral("Builtin"));
+        row->addWidget(shown, 1);
+        row->addWidget(file);
+        row->addWidget(builtin);
+        pf->addRow(label, row);
+        connect(file, &QPushButton::clicked, this, [this, &path, title] { chooseProfile(path, title); });
+        connect(builtin, &QPushButton::clicked, this, [this, &path] {
+            path.clear();
+            showProfiles();
+        });
+    };
+    profileRow(tr("Gyro board frames:"), gyroProfileLabel_, gyroProfile_, QStringLiteral("gyroProfile"),
+               tr("Frame profile of the acquisition board"));
+    profileRow(tr("Turntable controller:"), turntableProfileLabel_, turntableProfile_,
+               QStringLiteral("turntableProfile"), tr("Device profile of the turntable controller"));
+    box->addWidget(profiles);
+
+    auto* test = new QHBoxLayout;
+    testButton_ = new QPushButton(tr("Test connection"), this);
+    testButton_->setObjectName(QStringLiteral("testConnection"));
+    testButton_->setToolTip(
+        tr("Open the ports, read the board for two seconds without moving the table, and show "
+           "what arrived."));
+    test->addWidget(testButton_);
+    test->addStretch(1);
+    box->addLayout(test);
+    testResult_ = new QLabel(this);
+    testResult_->setObjectName(QStringLiteral("testResult"));
+    testResult_->setWordWrap(true);
+    testResult_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    testResult_->setVisible(false);
+    box->addWidget(testResult_);
+    connect(testButton_, &QPushButton::clicked, this, &ConnectionDialog::testConnection);
+
     error_ = new QLabel(this);
     error_->setStyleSheet(QStringLiteral("color: #b00020;"));
     error_->setWordWrap(true);
@@ -138,8 +219,95 @@ void ConnectionDialog::refreshPorts() {
 
 QStringList ConnectionDialog::listedPorts() const { return ports_; }
 
+void ConnectionDialog::setSimulationContext(const Site& site, const Instrument& instrument) {
+    site_ = site;
+    instrument_ = instrument;
+}
+
+void ConnectionDialog::chooseProfile(QString& path, const QString& title) {
+    const QString start = path.isEmpty() ? QString() : QFileInfo(path).absolutePath();
+    const QString chosen = QFileDialog::getOpenFileName(this, title, start, tr("Profiles (*.json);;All files (*)"));
+    if (chosen.isEmpty()) return;
+    path = chosen;
+    showProfiles();
+}
+
+// A gyro profile is read at once: a bad file is named here, not at connection time.
+void ConnectionDialog::showProfiles() {
+    gyroProfileError_.clear();
+    if (gyroProfile_.isEmpty()) {
+        gyroProfileLabel_->setText(tr("Built-in frame (docs/protocol.md)"));
+    } else {
+        devices::GyroProfile p;
+        if (QString e = devices::loadGyroProfile(gyroProfile_, p); !e.isEmpty()) {
+            gyroProfileError_ = e;
+            gyroProfileLabel_->setText(QFileInfo(gyroProfile_).fileName());
+        } else {
+            gyroProfileLabel_->setText(
+                tr("%1 — %2 (SHA-256 %3…)").arg(p.name, QFileInfo(p.path).fileName(), p.sha256.left(12)));
+        }
+    }
+    // HOOK(issue 16, Modbus turntable): once loadTurntableProfile() is merged (branch modbus),
+    // show its name and SHA-256 here as for the gyro profile; until then only the file.
+    turntableProfileLabel_->setText(turntableProfile_.isEmpty() ? tr("Built-in line protocol (docs/protocol.md)")
+                                                                : QFileInfo(turntableProfile_).fileName());
+    validate();
+}
+
+void ConnectionDialog::testConnection() {
+    if (probe_ && probe_->running()) return;
+    probe_ = std::make_unique<op::ConnectionProbe>();
+    probe_->setDuration(testDuration_ms_);
+    connect(probe_.get(), &op::ConnectionProbe::finished, this, &ConnectionDialog::showTestResult);
+    testButton_->setEnabled(false);
+    testResult_->setVisible(true);
+    testResult_->setText(tr("Reading the devices…"));
+    probe_->start(deviceSettingsFor(choice(), site_, instrument_));
+}
+
+void ConnectionDialog::showTestResult(const op::ConnectionProbeResult& r) {
+    QStringList lines;
+    if (r.boardConnected) {
+        lines << tr("Board: %1").arg(r.boardIdentity.toHtmlEscaped());
+        lines << tr("%1 frames in %2 s: %3 frames/s; %4 CRC errors, %5 frames lost, %6 resyncs")
+                     .arg(r.frames)
+                     .arg(r.seconds, 0, 'f', 1)
+                     .arg(r.framesPerSecond(), 0, 'f', 0)
+                     .arg(r.crcErrors)
+                     .arg(r.lostFrames)
+                     .arg(r.resyncs);
+        QStringList fields;
+        for (const protocol::DecodedField& f : r.lastFrame)
+            fields << QStringLiteral("%1 = %2%3")
+                          .arg(QString::fromLatin1(protocol::quantityName(f.quantity)))
+                          .arg(f.value, 0, 'g', 10)
+                          .arg(fieldUnit(f.quantity));
+        lines << (fields.isEmpty() ? tr("No sample frame decoded.")
+                                   : tr("Last frame: %1").arg(fields.join(QStringLiteral(", "))));
+    } else {
+        lines << tr("Board: not connected.");
+    }
+    if (r.turntableConnected)
+        lines << tr("Turntable: %1, %2")
+                     .arg(r.turntableIdentity.toHtmlEscaped(),
+                          r.haveTurntableStatus ? tr("%1 at %2 °/s")
+                                                      .arg(devices::stateName(r.turntableStatus.state))
+                                                      .arg(units::radToDeg(r.turntableStatus.rate_rad_s), 0, 'f', 3)
+                                                : tr("no status reply"));
+    else lines << tr("Turntable: not connected.");
+    for (const QString& e : r.errors)
+        lines << QStringLiteral("<span style=\"color:#b00020\">%1</span>").arg(e.toHtmlEscaped());
+    testResult_->setText(lines.join(QStringLiteral("<br>")));
+    testButton_->setEnabled(true);
+    emit testFinished();
+}
+
+QString ConnectionDialog::testReport() const { return testResult_->text(); }
+
 void ConnectionDialog::setChoice(const ConnectionChoice& c) {
     (c.simulator ? simulator_ : serial_)->setChecked(true);
+    gyroProfile_ = c.gyroProfile;
+    turntableProfile_ = c.turntableProfile;
     setPortText(turntablePort_, c.turntablePort);
     setPortText(gyroPort_, c.gyroPort);
     turntableBaud_->setCurrentText(QString::number(c.turntableBaud));
@@ -149,6 +317,7 @@ void ConnectionDialog::setChoice(const ConnectionChoice& c) {
     encoderError_->setChecked(c.simulation.paperEncoderError);
     const int i = timeScale_->findData(c.simulation.timeScale);
     timeScale_->setCurrentIndex(i >= 0 ? i : 0);
+    showProfiles();
     updateEnabled();
 }
 
@@ -163,6 +332,8 @@ ConnectionChoice ConnectionDialog::choice() const {
     c.simulation.arw_rad_sqrt_s = units::degPerSqrtHourToRadPerSqrtSec(arw_->value());
     c.simulation.paperEncoderError = encoderError_->isChecked();
     c.simulation.timeScale = timeScale_->currentData().toDouble();
+    c.gyroProfile = gyroProfile_;
+    c.turntableProfile = turntableProfile_;
     return c;
 }
 
@@ -173,8 +344,8 @@ void ConnectionDialog::updateEnabled() {
 }
 
 void ConnectionDialog::validate() {
-    QString problem;
-    if (serial_->isChecked()) {
+    QString problem = gyroProfileError_;
+    if (problem.isEmpty() && serial_->isChecked()) {
         bool ok1 = false, ok2 = false;
         const int b1 = turntableBaud_->currentText().toInt(&ok1), b2 = gyroBaud_->currentText().toInt(&ok2);
         if (turntablePort_->currentText().trimmed().isEmpty()) problem = tr("Choose or type the turntable's port.");
@@ -187,6 +358,7 @@ void ConnectionDialog::validate() {
     error_->setText(problem);
     error_->setVisible(!problem.isEmpty());
     buttons_->button(QDialogButtonBox::Ok)->setEnabled(problem.isEmpty());
+    testButton_->setEnabled(problem.isEmpty() && !(probe_ && probe_->running()));
 }
 
 }  // namespace nf::ui

@@ -355,33 +355,20 @@ void MainWindow::showError(const QString& title, const QString& text) {
 
 void MainWindow::connectInstrument(const ConnectionChoice& choice) {
     connection_ = choice;
-    devices::DeviceSettings s;
+    ConnectionChoice effective = choice;
+    if (options_.simulatorTimeScale) effective.simulation.timeScale = *options_.simulatorTimeScale;
+    const devices::DeviceSettings s = deviceSettingsFor(effective, simulationSite(), station_->instrumentProfile());
     if (choice.simulator) {
-        s.backend = devices::DeviceSettings::Backend::Simulated;
-        Site site;
-        site.name = sessionPanel_->siteName().toStdString();
-        const double lat = sessionPanel_->latitude();
-        site.latitude_rad = std::isfinite(lat) ? lat : settings_->defaultSite().latitude_rad;
-        op::SimulatorChoice sim = choice.simulation;
-        if (options_.simulatorTimeScale) sim.timeScale = *options_.simulatorTimeScale;
-        s.simulation = op::simulationFor(sim, site, station_->instrumentProfile());
-        s.timeScale = sim.timeScale;
         // The paper's turntable comes with its calibration, so that the preset is consistent:
         // its sessions are compensated unless the operator unticks it.
         const op::LoadedCalibration paper = op::paperTurntableCalibration();
-        if (sim.paperEncoderError && calibrationIdentity_.sha256 != paper.sha256) {
+        if (choice.simulation.paperEncoderError && calibrationIdentity_.sha256 != paper.sha256) {
             applyCalibration(paper);
             sessionPanel_->setCompensation(true);
-        } else if (!sim.paperEncoderError && calibrationIdentity_.sha256 == paper.sha256) {
+        } else if (!choice.simulation.paperEncoderError && calibrationIdentity_.sha256 == paper.sha256) {
             // An ideal encoder compensated with the paper's error would gain that error.
             sessionPanel_->setCompensation(false);
         }
-    } else {
-        s.backend = devices::DeviceSettings::Backend::Serial;
-        s.turntablePort = choice.turntablePort;
-        s.turntableBaud = choice.turntableBaud;
-        s.gyroPort = choice.gyroPort;
-        s.gyroBaud = choice.gyroBaud;
     }
     if (QString e = station_->connectDevices(s); !e.isEmpty()) {
         pendingStart_ = false;
@@ -390,9 +377,19 @@ void MainWindow::connectInstrument(const ConnectionChoice& choice) {
     }
 }
 
+// The site a simulated instrument runs at: the session panel's, else the default site's.
+Site MainWindow::simulationSite() const {
+    Site site;
+    site.name = sessionPanel_->siteName().toStdString();
+    const double lat = sessionPanel_->latitude();
+    site.latitude_rad = std::isfinite(lat) ? lat : settings_->defaultSite().latitude_rad;
+    return site;
+}
+
 void MainWindow::openConnectionDialog() {
     auto* dialog = new ConnectionDialog(this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setSimulationContext(simulationSite(), station_->instrumentProfile());
     dialog->setChoice(connection_);
     connect(dialog, &QDialog::accepted, this, [this, dialog] {
         connectInstrument(dialog->choice());
@@ -689,6 +686,8 @@ void MainWindow::loadSettings() {
     connection_.turntableBaud = d.turntableBaud;
     connection_.gyroPort = d.gyroPort;
     connection_.gyroBaud = d.gyroBaud;
+    connection_.gyroProfile = d.gyroProfile;
+    connection_.turntableProfile = d.turntableProfile;
     connection_.simulation.azimuth_rad = d.simAzimuth_rad;
     connection_.simulation.arw_rad_sqrt_s = d.simArw_rad_sqrt_s;
     connection_.simulation.paperEncoderError = d.simEncoderError;
@@ -712,6 +711,8 @@ void MainWindow::saveSettings() {
     d.turntableBaud = connection_.turntableBaud;
     d.gyroPort = connection_.gyroPort;
     d.gyroBaud = connection_.gyroBaud;
+    d.gyroProfile = connection_.gyroProfile;
+    d.turntableProfile = connection_.turntableProfile;
     d.simAzimuth_rad = connection_.simulation.azimuth_rad;
     d.simArw_rad_sqrt_s = connection_.simulation.arw_rad_sqrt_s;
     d.simEncoderError = connection_.simulation.paperEncoderError;

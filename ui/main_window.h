@@ -74,6 +74,7 @@ public:
     void showResultBox();
     /// Connect with this choice (the connection dialog's OK does this).
     void connectInstrument(const ConnectionChoice& choice);
+    Site simulationSite() const;
     /// Take a calibration the calibration dialog accepted (or one loaded at start).
     void applyCalibration(const op::LoadedCalibration& calibration);
 

@@ -242,7 +242,7 @@ qint64 Archive::createSession(const SessionRecord& s) {
     q.addBindValue(text(s.operatorName));
     q.addBindValue(text(s.notes));
     q.addBindValue(planToJson(s.plan));
-    q.addBindValue(QString::fromStdString(instrumentToJson(s.instrument)));
+    q.addBindValue(instrumentColumn(s.instrument, s.gyroProfile));
     q.addBindValue(text(s.calibration.name));
     q.addBindValue(text(sha));
     q.addBindValue(text(s.calibration.json));
@@ -356,7 +356,9 @@ std::optional<SessionRecord> Archive::session(qint64 id) {
     s.operatorName = q.value(c++).toString();
     s.notes = q.value(c++).toString();
     s.plan = planFromJson(q.value(c++).toString());
-    s.instrument = instrumentFromColumn(q.value(c++).toString());
+    const QString instrument = q.value(c++).toString();
+    s.instrument = instrumentFromColumn(instrument);
+    s.gyroProfile = gyroProfileFromColumn(instrument);
     s.calibration.name = q.value(c++).toString();
     s.calibration.sha256 = q.value(c++).toString();
     s.calibration.json = q.value(c++).toString();

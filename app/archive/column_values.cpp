@@ -61,6 +61,20 @@ Instrument instrumentFromColumn(const QString& text) {
     return in;
 }
 
+QString instrumentColumn(const Instrument& instrument, const ProfileIdentity& gyroProfile) {
+    const QString core = QString::fromStdString(instrumentToJson(instrument));
+    if (gyroProfile.isEmpty()) return core;
+    QJsonObject o = parseObject(core);
+    o.insert(QStringLiteral("gyro_profile"),
+             QJsonObject{{QStringLiteral("name"), gyroProfile.name}, {QStringLiteral("sha256"), gyroProfile.sha256}});
+    return jsonText(o);
+}
+
+ProfileIdentity gyroProfileFromColumn(const QString& text) {
+    const QJsonObject p = parseObject(text).value(QLatin1String("gyro_profile")).toObject();
+    return {p.value(QLatin1String("name")).toString(), p.value(QLatin1String("sha256")).toString()};
+}
+
 QVariant optionalReal(const std::optional<double>& v) {
     return v ? QVariant(*v) : QVariant(QMetaType::fromType<double>());
 }

@@ -34,6 +34,11 @@ QString planToJson(const AcquisitionPlan& p);
 AcquisitionPlan planFromJson(const QString& text);
 /// The instrument_json column (core's instrument JSON); a damaged column reads as the default.
 Instrument instrumentFromColumn(const QString& text);
+/// The instrument_json column: core's instrument JSON, with the board's frame profile as
+/// "gyro_profile": {"name", "sha256"} when there is one (core ignores the key).
+QString instrumentColumn(const Instrument& instrument, const ProfileIdentity& gyroProfile);
+/// The frame profile kept in an instrument_json column (empty when there is none).
+ProfileIdentity gyroProfileFromColumn(const QString& text);
 
 /// A real or SQL NULL.
 QVariant optionalReal(const std::optional<double>& v);

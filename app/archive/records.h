@@ -28,6 +28,16 @@ struct CalibrationIdentity {
     bool operator==(const CalibrationIdentity&) const = default;
 };
 
+/// A device profile a session ran with (the board's frame profile): its name and the SHA-256
+/// of its file. Kept in the instrument_json column, so it has no column of its own; empty:
+/// the built-in protocol.
+struct ProfileIdentity {
+    QString name;
+    QString sha256;
+    bool isEmpty() const { return name.isEmpty() && sha256.isEmpty(); }
+    bool operator==(const ProfileIdentity&) const = default;
+};
+
 /// One measurement session. createSession() reads the operator's fields; the archive assigns
 /// id, and uuid / createdUtc unless they are given.
 struct SessionRecord {
@@ -51,6 +61,7 @@ struct SessionRecord {
     CalibrationIdentity calibration;
     QString turntableIdentity;
     QString boardIdentity;
+    ProfileIdentity gyroProfile;                ///< the board's frame profile (empty: the built-in frame)
     QString source = QStringLiteral("device");  ///< "device", "simulator", ...
 };
 

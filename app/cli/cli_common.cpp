@@ -109,6 +109,8 @@ void addDeviceOptions(QCommandLineParser& p, const QString& what) {
     p.addOption(opt("gyro", what + ": the acquisition board's serial port.", "port"));
     p.addOption(opt("turntable-baud", "Turntable baud rate (default 115200).", "N"));
     p.addOption(opt("gyro-baud", "Acquisition board baud rate (default 921600).", "N"));
+    p.addOption(
+        opt("gyro-profile", what + ": the board's frame profile, a JSON file (default: the built-in frame).", "file"));
     p.addOption(opt("turntable-watchdog",
                     what + ": the controller stops the table after this long without a command (default 3; 0: off).",
                     "s"));
@@ -136,7 +138,16 @@ devices::DeviceSettings readSerialDevices(const QCommandLineParser& p, const QSt
     settings.gyroPort = p.value("gyro");
     settings.turntableBaud = readBaud(p, "turntable-baud", 115200);
     settings.gyroBaud = readBaud(p, "gyro-baud", 921600);
+    settings.gyroProfile = readGyroProfileOption(p).path;
     return settings;
+}
+
+devices::GyroProfile readGyroProfileOption(const QCommandLineParser& p) {
+    devices::GyroProfile profile;
+    if (!p.isSet("gyro-profile")) return profile;
+    if (QString e = devices::loadGyroProfile(p.value("gyro-profile"), profile); !e.isEmpty())
+        throw UsageError{QStringLiteral("--gyro-profile: %1").arg(e)};
+    return profile;
 }
 
 void addInstrumentOptions(QCommandLineParser& p) {

@@ -14,6 +14,7 @@
 #include "core/find_pipeline.h"
 #include "core/simulation_config.h"
 #include "devices/device_factory.h"
+#include "devices/gyro_profile.h"
 
 namespace nf::cli {
 
@@ -61,7 +62,7 @@ struct CalibrationFileIdentity {
 CalibrationFileIdentity calibrationIdentity(const QCommandLineParser& p);
 
 /// The options of a run on live devices: --turntable PORT, --gyro PORT, --turntable-baud,
-/// --gyro-baud, --turntable-watchdog (`what` names the run in the help: "Live session").
+/// --gyro-baud, --gyro-profile, --turntable-watchdog (`what` names the run in the help).
 void addDeviceOptions(QCommandLineParser& p, const QString& what);
 /// --station, --operator, --notes (`purpose` ends each help line, e.g. " (archive)").
 void addOperatorOptions(QCommandLineParser& p, const QString& purpose = {});
@@ -70,6 +71,9 @@ qint32 readBaud(const QCommandLineParser& p, const QString& name, qint32 fallbac
 /// The serial devices of a live run: --turntable and --gyro (both required; `what` names the
 /// run in the message) and their baud rates.
 devices::DeviceSettings readSerialDevices(const QCommandLineParser& p, const QString& what);
+/// --gyro-profile read and checked now, so that a bad file is a usage error before any port
+/// opens; an empty profile (no path) without the option.
+devices::GyroProfile readGyroProfileOption(const QCommandLineParser& p);
 
 double readNumber(const QCommandLineParser& p, const QString& name);
 double readAngle(const QCommandLineParser& p, const QString& name);

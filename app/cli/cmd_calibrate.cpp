@@ -434,6 +434,7 @@ int runLive(const QCommandLineParser& p) {
                                QStringLiteral("device"));
         rec.turntableIdentity = d.turntable->identity();
         rec.boardIdentity = d.acquisition->info().identity;
+        rec.gyroProfile = {d.acquisition->info().profileName, d.acquisition->info().profileSha256};
         archiveProblems.report(recorders[run == 0 ? 0 : 1].begin(rec));
     });
     QObject::connect(&controller, &session::CalibrationController::samplesRecorded,

@@ -72,6 +72,7 @@ int runEmulate(const QStringList& args) {
     QCommandLineParser p;
     p.addOption(QCommandLineOption("turntable-link", "Symlink to create for the turntable's pty.", "path"));
     p.addOption(QCommandLineOption("gyro-link", "Symlink to create for the acquisition board's pty.", "path"));
+    p.addOption(QCommandLineOption("gyro-profile", "Serve a board of this frame profile's kind (JSON file).", "file"));
     p.addOption(QCommandLineOption("time-scale", "Simulated seconds per second (default 1: real time).", "x"));
     p.addOption(QCommandLineOption("drop", "Fraction of frames lost (default 0).", "fraction"));
     p.addOption(QCommandLineOption("corrupt", "Fraction of frames with a flipped bit (default 0).", "fraction"));
@@ -127,6 +128,8 @@ int runEmulate(const QStringList& args) {
     devices::EmulatorOptions o;
     o.turntableLink = p.value("turntable-link");
     o.gyroLink = p.value("gyro-link");
+    if (p.isSet("gyro-profile"))
+        o.gyroProfile = std::make_shared<const protocol::FrameProfile>(readGyroProfileOption(p).frame);
     o.timeScale = timeScale;
     o.boardFaults.dropFraction = optionalNumber(p, "drop", 0.0);
     o.boardFaults.corruptFraction = optionalNumber(p, "corrupt", 0.0);

@@ -96,6 +96,7 @@ int runLiveFind(const QCommandLineParser& p) {
         labels.notes = plan.notes;
         labels.turntableIdentity = d.turntable->identity();
         labels.boardIdentity = d.acquisition->info().identity;
+        labels.gyroProfile = {d.acquisition->info().profileName, d.acquisition->info().profileSha256};
         archiveProblems.report(
             recorder.begin(runs::sessionRecordOf(plan.site, plan, controller.outcome().instrument, labels)));
     };

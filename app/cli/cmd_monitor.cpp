@@ -4,18 +4,39 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "live_loop.h"
+#include "devices/client/profile_acquisition.h"
 #include "devices/client/protocol_acquisition.h"
 #include "devices/link/serial_link.h"
+
+namespace {
+
+// One line of a profile board's last frame: each field in its unit, its wire value after it.
+void printFields(const std::vector<nf::protocol::DecodedField>& fields) {
+    for (const nf::protocol::DecodedField& f : fields) {
+        const std::string name(nf::protocol::quantityName(f.quantity));
+        std::printf("%s %.10g", name.c_str(), f.value);
+        if (f.raw != f.value) std::printf(" (raw %.17g)", f.raw);
+        std::printf("  ");
+    }
+    std::printf("\n");
+}
+
+}  // namespace
 
 namespace nf::cli {
 int runMonitor(const QStringList& args) {
     QCommandLineParser p;
     p.addOption(QCommandLineOption("gyro", "Serial port or device path of the acquisition board.", "port"));
     p.addOption(QCommandLineOption("baud", "Baud rate (default 921600).", "N"));
+    p.addOption(QCommandLineOption(
+        "gyro-profile", "The board's frame profile (JSON); prints every field of the frames it describes.", "file"));
     p.addOption(QCommandLineOption("every", "Print every Nth sample (default 1000).", "N"));
     p.addOption(QCommandLineOption("duration", "Stop after this long (default: until interrupted).", "s"));
     if (!parseOrHelp(p, "monitor", args, "Print decoded frames and link statistics of an acquisition board.")) return 0;
@@ -25,7 +46,15 @@ int runMonitor(const QStringList& args) {
     if (!(every >= 1)) throw UsageError{"--every: must be >= 1"};
     const double duration = p.isSet("duration") ? readNumber(p, "duration") : -1.0;
 
-    devices::ProtocolAcquisition board(new devices::SerialLink(p.value("gyro"), baud));
+    const devices::GyroProfile profile = readGyroProfileOption(p);
+    auto* link = new devices::SerialLink(p.value("gyro"), baud);
+    std::unique_ptr<devices::Acquisition> owned;
+    if (profile.path.isEmpty()) owned = std::make_unique<devices::ProtocolAcquisition>(link);
+    else owned = std::make_unique<devices::ProfileAcquisition>(link, profile);
+    devices::Acquisition& board = *owned;
+    if (!profile.path.isEmpty())
+        std::printf("profile: %s (%s), sha256 %s\n", profile.name.toUtf8().constData(),
+                    profile.path.toUtf8().constData(), profile.sha256.toLatin1().constData());
     int exitCode = 0;
     quint64 seen = 0;
     QObject::connect(&board, &devices::Acquisition::errorOccurred, [&](const QString& m) {
@@ -45,6 +74,14 @@ int runMonitor(const QStringList& args) {
         board.startStreaming();
     });
     QObject::connect(&board, &devices::Acquisition::samplesReceived, [&](const QVector<Sample>& samples) {
+        if (!profile.path.isEmpty()) {
+            // A board being brought up: its fields as it sent them (the last frame of the batch).
+            const quint64 before = seen;
+            seen += static_cast<quint64>(samples.size());
+            if (before == 0 || before / static_cast<quint64>(every) != seen / static_cast<quint64>(every))
+                printFields(board.lastFrameFields());
+            return;
+        }
         for (const Sample& s : samples) {
             if (seen++ % static_cast<quint64>(every) != 0) continue;
             std::printf("seq %10u  t %10u us  gyro %10u  enc %10u  flags %04x  %.2f C\n", s.sequence, s.time_us,

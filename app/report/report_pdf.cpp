@@ -201,6 +201,10 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
                                         .arg(s.instrument.sample_rate_hz, 0, 'f', 0)
                                         .arg(s.instrument.counts_per_turn));
     h += row(Pdf::tr("Devices"), esc(s.turntableIdentity) + " / " + esc(s.boardIdentity));
+    h += row(Pdf::tr("Board frame profile"),
+             s.gyroProfile.isEmpty()
+                 ? Pdf::tr("built-in")
+                 : Pdf::tr("%1 (SHA-256 %2)").arg(esc(s.gyroProfile.name), esc(s.gyroProfile.sha256)));
     h += row(Pdf::tr("Calibration"), calibrationText(s, rs.results));
     h += row(Pdf::tr("Plan"), Pdf::tr("%1 s at %2 °/s%3%4%5")
                                   .arg(s.plan.duration_s, 0, 'f', 0)

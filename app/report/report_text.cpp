@@ -134,6 +134,8 @@ QByteArray sessionJson(const ReportSession& rs) {
     inst["counts_per_turn"] = static_cast<double>(s.instrument.counts_per_turn);
     inst["turntable"] = s.turntableIdentity;
     inst["board"] = s.boardIdentity;
+    if (!s.gyroProfile.isEmpty())
+        inst["gyro_profile"] = QJsonObject{{"name", s.gyroProfile.name}, {"sha256", s.gyroProfile.sha256}};
     o["instrument"] = inst;
     QJsonObject cal;
     cal["name"] = s.calibration.name;

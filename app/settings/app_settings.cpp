@@ -60,6 +60,8 @@ constexpr const char* kTurntablePort = "devices/turntable_port";
 constexpr const char* kTurntableBaud = "devices/turntable_baud";
 constexpr const char* kGyroPort = "devices/gyro_port";
 constexpr const char* kGyroBaud = "devices/gyro_baud";
+constexpr const char* kGyroProfile = "devices/gyro_profile";
+constexpr const char* kTurntableProfile = "devices/turntable_profile";
 constexpr const char* kGnssPort = "gnss/port";
 constexpr const char* kGnssBaud = "gnss/baud";
 constexpr const char* kSimAzimuth = "simulator/true_azimuth_deg";
@@ -324,6 +326,8 @@ DeviceChoice AppSettings::devices() const {
     c.gyroPort = settings_->value(QLatin1String(kGyroPort)).toString();
     c.turntableBaud = static_cast<qint32>(integer(*settings_, kTurntableBaud, d.turntableBaud, 1, kMaxBaud));
     c.gyroBaud = static_cast<qint32>(integer(*settings_, kGyroBaud, d.gyroBaud, 1, kMaxBaud));
+    c.gyroProfile = settings_->value(QLatin1String(kGyroProfile)).toString();
+    c.turntableProfile = settings_->value(QLatin1String(kTurntableProfile)).toString();
     const double az = number(kSimAzimuth, radToDeg(d.simAzimuth_rad), 0.0, 360.0);
     c.simAzimuth_rad = az < 360.0 ? degToRad(az) : d.simAzimuth_rad;
     c.simArw_rad_sqrt_s =
@@ -342,6 +346,8 @@ QString AppSettings::setDevices(const DeviceChoice& c) {
     settings_->setValue(QLatin1String(kTurntableBaud), c.turntableBaud);
     settings_->setValue(QLatin1String(kGyroPort), c.gyroPort);
     settings_->setValue(QLatin1String(kGyroBaud), c.gyroBaud);
+    settings_->setValue(QLatin1String(kGyroProfile), c.gyroProfile);
+    settings_->setValue(QLatin1String(kTurntableProfile), c.turntableProfile);
     settings_->setValue(QLatin1String(kSimAzimuth), radToDeg(c.simAzimuth_rad));
     settings_->setValue(QLatin1String(kSimArw), radPerSqrtSecToDegPerSqrtHour(c.simArw_rad_sqrt_s));
     settings_->setValue(QLatin1String(kSimEncoderError), c.simEncoderError);

@@ -36,6 +36,10 @@ struct DeviceChoice {
     qint32 turntableBaud = 115200;
     QString gyroPort;
     qint32 gyroBaud = 921600;  ///< 1 kHz frames need >= 460800 baud
+    /// The board's frame profile and the turntable's device profile (files; "" = built-in).
+    /// Paths only: a file that has gone is reported when the devices are created.
+    QString gyroProfile;
+    QString turntableProfile;
     // The simulator's truth (what a demonstration session should find).
     double simAzimuth_rad = 226.540 * nf::kDegToRad;          ///< the paper's reference azimuth
     double simArw_rad_sqrt_s = 0.003 * nf::kDegToRad / 60.0;  ///< 0.003 deg/sqrt(h)

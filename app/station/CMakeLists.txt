@@ -6,6 +6,7 @@
 add_library(nf_station STATIC
   calibration_loader.cpp calibration_loader.h
   calibration_run.cpp calibration_run.h
+  connection_probe.cpp connection_probe.h
   gyro_characterisation.cpp gyro_characterisation.h
   logging.cpp logging.h
   reprocess.cpp reprocess.h

@@ -86,6 +86,7 @@ void CalibrationRun::onRunStarted(int run, int direction) {
     labels.notes = runs::calibrationRunNotes(direction, request_.notes);
     labels.turntableIdentity = station_.turntableIdentity();
     labels.boardIdentity = station_.boardIdentity();
+    labels.gyroProfile = station_.gyroProfile();
     labels.source = station_.simulated() ? QStringLiteral("simulator") : QStringLiteral("device");
     const int i = run == 0 ? 0 : 1;
     const archive::SessionRecord rec =

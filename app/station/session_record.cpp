@@ -26,6 +26,7 @@ archive::SessionRecord sessionRecordOf(const Site& site, const session::Acquisit
     rec.calibration.json = field(labels.calibration.json);
     rec.turntableIdentity = field(labels.turntableIdentity);
     rec.boardIdentity = field(labels.boardIdentity);
+    rec.gyroProfile = labels.gyroProfile;
     rec.source = labels.source;
     return rec;
 }

@@ -17,6 +17,7 @@ struct RecordLabels {
     QString stationId, operatorName, notes;
     archive::CalibrationIdentity calibration;  ///< of the loaded calibration file (empty: none)
     QString turntableIdentity, boardIdentity;
+    archive::ProfileIdentity gyroProfile;       ///< the board's frame profile (empty: built-in)
     QString source = QStringLiteral("device");  ///< "device", "simulator"
 };
 

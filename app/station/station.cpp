@@ -194,6 +194,12 @@ QString Station::boardIdentity() const {
     return devices_.acquisition ? devices_.acquisition->info().identity : QString();
 }
 
+archive::ProfileIdentity Station::gyroProfile() const {
+    if (!devices_.acquisition) return {};
+    const devices::BoardInfo info = devices_.acquisition->info();
+    return {info.profileName, info.profileSha256};
+}
+
 bool Station::isRunning() const { return busy_ || sessionRunning(); }
 
 bool Station::sessionRunning() const {
@@ -256,6 +262,7 @@ QString Station::startSession(const session::SessionPlan& plan, const SessionLab
         rl.calibration = labels.calibration;
         rl.turntableIdentity = turntableIdentity();
         rl.boardIdentity = boardIdentity();
+        rl.gyroProfile = gyroProfile();
         rl.source = devices_.simulated ? QStringLiteral("simulator") : QStringLiteral("device");
         if (QString e = recorder_.begin(runs::sessionRecordOf(plan.site, plan, c->outcome().instrument, rl));
             !e.isEmpty())

@@ -73,6 +73,8 @@ public:
     /// are refused, and device errors are left to that procedure.
     void setBusy(bool busy) { busy_ = busy; }
     QString boardIdentity() const;
+    /// The frame profile the board is read with (empty: the built-in frame).
+    archive::ProfileIdentity gyroProfile() const;
 
     // ---- sessions -----------------------------------------------------------------------
     /// "" or why the session cannot start (not connected, a bad plan, one already running).

@@ -27,6 +27,7 @@ void ProtocolAcquisition::connectDevice() {
         return;
     }
     decoder_.reset();
+    lastSample_.reset();
     connecting_ = true;
     haveIdentity_ = haveConfig_ = false;
     enqueue("ID?", Expect::Identity);
@@ -51,17 +52,18 @@ void ProtocolAcquisition::disconnectDevice() {
 void ProtocolAcquisition::startStreaming() { enqueue("START", Expect::Ack); }
 void ProtocolAcquisition::stopStreaming() { enqueue("STOP", Expect::Ack); }
 
-LinkStatistics ProtocolAcquisition::statistics() const {
-    const protocol::GyroDecoderStats& s = decoder_.stats();
-    LinkStatistics l;
-    l.bytes = s.bytes;
-    l.frames = s.sampleFrames;
-    l.crcErrors = s.crcErrors;
-    l.resyncs = s.resyncs;
-    l.discardedBytes = s.discardedBytes;
-    l.sequenceGaps = s.sequenceGaps;
-    l.lostFrames = s.lostFrames;
-    return l;
+LinkStatistics ProtocolAcquisition::statistics() const { return linkStatisticsOf(decoder_.stats()); }
+
+// Our frame is the built-in profile: the last sample, encoded again (exactly, the wire form
+// round-trips), is read back field by field as any profile's frame is.
+std::vector<protocol::DecodedField> ProtocolAcquisition::lastFrameFields() const {
+    if (!lastSample_) return {};
+    std::uint8_t frame[protocol::kSampleFrameBytes];
+    protocol::encodeSampleFrame(*lastSample_, frame);
+    protocol::ProfileFrameDecoder decoder(protocol::builtinFrameProfile());
+    std::vector<Sample> one;
+    decoder.feed(frame, sizeof frame, one);
+    return decoder.lastFrameFields();
 }
 
 void ProtocolAcquisition::enqueue(const QByteArray& text, Expect expect) {
@@ -102,6 +104,7 @@ void ProtocolAcquisition::onReadyRead() {
                   samples_);
     if (lcBoard().isDebugEnabled()) logChunk(before);
     if (!samples_.empty()) {
+        lastSample_ = samples_.back();
         if (streaming_) stallTimer_.start();  // data arrived: re-arm the stall watch
         stalled_ = false;
         emit samplesReceived(QVector<Sample>(samples_.begin(), samples_.end()));

@@ -6,6 +6,7 @@
 #include <QQueue>
 #include <QTimer>
 
+#include <optional>
 #include <vector>
 
 #include "devices/acquisition.h"
@@ -29,6 +30,7 @@ public:
     void stopStreaming() override;
     bool isStreaming() const override { return streaming_; }
     LinkStatistics statistics() const override;
+    std::vector<protocol::DecodedField> lastFrameFields() const override;
 
     /// Reply timeout (default 500 ms) and the silence that counts as a stall (default 500 ms).
     void setReplyTimeout(int ms) { commands_.setTimeout(ms); }
@@ -54,6 +56,7 @@ private:
     Link* link_;
     protocol::GyroFrameDecoder decoder_;
     std::vector<Sample> samples_;
+    std::optional<Sample> lastSample_;
     QTimer replyTimer_, stallTimer_;
     CommandQueue<Command> commands_;
     bool connected_ = false, connecting_ = false, streaming_ = false, stalled_ = false;

@@ -18,6 +18,7 @@ QByteArray bytesOf(const std::vector<std::uint8_t>& v) {
 Emulator::Emulator(const SimulationConfig& config, const EmulatorOptions& options, QObject* parent)
     : QObject(parent), options_(options), world_(config), responder_(world_.turntable(), options.timeScale) {
     world_.board().faults() = options_.boardFaults;
+    if (options_.gyroProfile) world_.board().setFrameProfile(*options_.gyroProfile);
     world_.turntable().setReplyDelay(options_.replyDelay_s);
     world_.turntable().setRefuseCommands(options_.turntableRefuses);
     connect(&turntablePty_, &PtyEndpoint::received, this, &Emulator::onTurntableBytes);

@@ -11,10 +11,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/simulation_config.h"
 #include "devices/pty/pty_endpoint.h"
+#include "devices/protocol/frame_profile.h"
 #include "devices/sim/simulated_world.h"
 #include "devices/sim/turntable_responder.h"
 
@@ -34,6 +36,8 @@ struct EmulatorOptions {
     double stallTurntableAfter_s = -1.0;
     double turntableFaultAfter_s = -1.0;  ///< a drive fault
     double exitAfter_s = -1.0;            ///< finished() is emitted
+    /// The board is one of this frame profile's kind (null: ours, the built-in frame).
+    std::shared_ptr<const protocol::FrameProfile> gyroProfile;
 };
 
 class Emulator : public QObject {

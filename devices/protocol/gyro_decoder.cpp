@@ -27,37 +27,16 @@ constexpr std::uint16_t kSampleHeaderCrc = crcBitwise(0xFFFFu, kSampleHeader, si
 
 void GyroFrameDecoder::feed(const std::uint8_t* data, std::size_t n, std::vector<Sample>& out) {
     stats_.bytes += n;
-    // A frame begun in an earlier feed: complete it in the buffer, then go back to decoding
-    // in place as soon as the undecided bytes all lie in the new data.
-    while (buffered_ > 0 && n > 0) {
-        const std::size_t old = buffered_;
-        const std::size_t take = std::min(n, bytesToDecideFront());
-        std::memcpy(buffer_.data() + buffered_, data, take);
-        buffered_ += take;
-        const std::size_t used = decode(buffer_.data(), buffered_, out);
-        if (used >= old) {
-            buffered_ = 0;
-            data += used - old;
-            n -= used - old;
-        } else {
-            std::memmove(buffer_.data(), buffer_.data() + used, buffered_ - used);
-            buffered_ -= used;
-            data += take;
-            n -= take;
-        }
-    }
-    if (n == 0) return;
-    const std::size_t used = decode(data, n, out);
-    buffered_ = n - used;
-    std::memcpy(buffer_.data(), data + used, buffered_);
+    feedThroughTail(
+        buffer_, buffered_, data, n, [this] { return bytesToDecideFront(); },
+        [&](const std::uint8_t* p, std::size_t k) { return decode(p, k, out); });
 }
 
 void GyroFrameDecoder::reset() {
     buffered_ = 0;
     stats_ = {};
-    lastSequence_ = 0;
-    haveSequence_ = false;
-    locked_ = true;
+    track_ = {};
+    hunt_.locked = true;
 }
 
 // The buffer starts with an undecided candidate (decode() consumed everything before it):
@@ -75,7 +54,7 @@ std::size_t GyroFrameDecoder::decode(const std::uint8_t* p, std::size_t n, std::
         const std::uint8_t* f = p + i;
         const std::size_t avail = n - i;
         if (f[0] != kSync0 || (avail >= 2 && f[1] != kSync1)) {
-            i += skipGarbage(f, avail);
+            i += hunt_.skipGarbage(stats_, f, avail, kSync0);
             continue;
         }
         if (avail < kHeaderBytes) break;
@@ -86,22 +65,22 @@ std::size_t GyroFrameDecoder::decode(const std::uint8_t* p, std::size_t n, std::
                 acceptSample(f + kHeaderBytes, out);
                 i += kSampleFrameBytes;
             } else {
-                i += rejectCandidate(stats_.crcErrors);
+                i += hunt_.reject(stats_, stats_.crcErrors);
             }
             continue;
         }
         if (f[2] != kProtocolVersion) {
-            i += rejectCandidate(stats_.badVersion);
+            i += hunt_.reject(stats_, stats_.badVersion);
             continue;
         }
         const std::size_t length = loadLe16(f + 4);
         if (!isPlausibleLength(f[3], length)) {
-            i += rejectCandidate(stats_.badLength);
+            i += hunt_.reject(stats_, stats_.badLength);
             continue;
         }
         if (avail < length + kFrameOverheadBytes) break;
         if (frameCrc(f, length) != loadLe16(f + kHeaderBytes + length)) {
-            i += rejectCandidate(stats_.crcErrors);
+            i += hunt_.reject(stats_, stats_.crcErrors);
             continue;
         }
         acceptControl(f, length, out);
@@ -110,47 +89,19 @@ std::size_t GyroFrameDecoder::decode(const std::uint8_t* p, std::size_t n, std::
     return i;
 }
 
-// Only the failed sync byte is dropped: the candidate's claimed extent may hold a real frame.
-std::size_t GyroFrameDecoder::rejectCandidate(std::uint64_t& reason) {
-    ++reason;
-    loseLock();
-    ++stats_.discardedBytes;
-    return 1;
-}
-
-// Drops bytes up to the next possible sync byte; p[0] is not the start of a frame.
-std::size_t GyroFrameDecoder::skipGarbage(const std::uint8_t* p, std::size_t n) {
-    loseLock();
-    const void* next = n > 1 ? std::memchr(p + 1, kSync0, n - 1) : nullptr;
-    const std::size_t skipped = next ? static_cast<std::size_t>(static_cast<const std::uint8_t*>(next) - p) : n;
-    stats_.discardedBytes += skipped;
-    return skipped;
-}
-
-void GyroFrameDecoder::loseLock() {
-    if (locked_) ++stats_.resyncs;
-    locked_ = false;
-}
-
 void GyroFrameDecoder::acceptSample(const std::uint8_t* payload, std::vector<Sample>& out) {
     const Sample s = decodeSamplePayload(payload);
-    if (haveSequence_ && s.sequence != lastSequence_ + 1) noteSequenceJump(s.sequence);
-    lastSequence_ = s.sequence;
-    haveSequence_ = true;
-    locked_ = true;
-    ++stats_.frames;
-    ++stats_.sampleFrames;
-    stats_.frameBytes += kSampleFrameBytes;
+    track_.accept(stats_, hunt_, s.sequence, kSampleFrameBytes);
     out.push_back(s);
 }
 
-void GyroFrameDecoder::noteSequenceJump(std::uint32_t sequence) {
-    const std::uint32_t missing = sequence - lastSequence_ - 1u;  // modulo 2^32
+void countSequenceJump(GyroDecoderStats& stats, std::uint32_t last, std::uint32_t next) {
+    const std::uint32_t missing = next - last - 1u;  // modulo 2^32
     if (missing < 0x80000000u) {
-        ++stats_.sequenceGaps;
-        stats_.lostFrames += missing;
+        ++stats.sequenceGaps;
+        stats.lostFrames += missing;
     } else {
-        ++stats_.sequenceRegressions;
+        ++stats.sequenceRegressions;
     }
 }
 
@@ -163,7 +114,7 @@ void GyroFrameDecoder::acceptControl(const std::uint8_t* frame, std::size_t leng
     case FrameType::Error: ++stats_.errorFrames; break;
     default: ++stats_.unknownTypeFrames; break;
     }
-    locked_ = true;
+    hunt_.locked = true;
     ++stats_.frames;
     stats_.frameBytes += length + kFrameOverheadBytes;
     if (onControl_) onControl_(ControlFrame{type, std::span(frame + kHeaderBytes, length), out.size()});

@@ -20,35 +20,10 @@
 #include <vector>
 
 #include "core/sample.h"
+#include "devices/protocol/decoder_common.h"
 #include "devices/protocol/gyro_frame.h"
 
 namespace nf::protocol {
-
-/// Link statistics. 64-bit, so they do not wrap in any session; all start at 0.
-struct GyroDecoderStats {
-    std::uint64_t bytes = 0;           ///< bytes fed
-    std::uint64_t frameBytes = 0;      ///< bytes of accepted frames
-    std::uint64_t discardedBytes = 0;  ///< bytes not part of an accepted frame
-    std::uint64_t frames = 0;          ///< accepted frames (good CRC), all types
-    std::uint64_t sampleFrames = 0;
-    std::uint64_t identityFrames = 0;
-    std::uint64_t configFrames = 0;
-    std::uint64_t ackFrames = 0;
-    std::uint64_t errorFrames = 0;
-    std::uint64_t unknownTypeFrames = 0;  ///< good CRC, type not in §1.1 (handed on all the same)
-    std::uint64_t crcErrors = 0;          ///< candidate frames refused for their CRC
-    std::uint64_t badVersion = 0;         ///< candidate frames refused for their version byte
-    std::uint64_t badLength = 0;          ///< candidate frames refused for an impossible length
-    /// Times the decoder lost frame alignment and had to hunt for a sync word (garbage, or a
-    /// refused candidate, where a frame should have started). Leading garbage counts once.
-    std::uint64_t resyncs = 0;
-    /// Sample sequence numbers: a jump forward by d + 1 (modulo 2^32, d < 2^31) is one gap of d
-    /// lost frames; a repeated or backward number is a regression. Either re-anchors the count.
-    std::uint64_t sequenceGaps = 0;
-    std::uint64_t lostFrames = 0;
-    std::uint64_t sequenceRegressions = 0;
-    bool operator==(const GyroDecoderStats&) const = default;
-};
 
 /// A non-sample frame. The payload view is valid only during the handler call.
 struct ControlFrame {
@@ -90,20 +65,15 @@ public:
 private:
     std::size_t decode(const std::uint8_t* p, std::size_t n, std::vector<Sample>& out);
     std::size_t bytesToDecideFront() const;
-    std::size_t rejectCandidate(std::uint64_t& reason);
-    std::size_t skipGarbage(const std::uint8_t* p, std::size_t n);
     void acceptSample(const std::uint8_t* frame, std::vector<Sample>& out);
     void acceptControl(const std::uint8_t* frame, std::size_t length, const std::vector<Sample>& out);
-    void noteSequenceJump(std::uint32_t sequence);
-    void loseLock();
 
     std::array<std::uint8_t, kBufferCapacity> buffer_{};
     std::size_t buffered_ = 0;
     ControlHandler onControl_;
     GyroDecoderStats stats_;
-    std::uint32_t lastSequence_ = 0;
-    bool haveSequence_ = false;
-    bool locked_ = true;  ///< the next byte is expected to start a frame
+    SampleTrack track_;
+    FrameHunt hunt_;
 };
 
 }  // namespace nf::protocol

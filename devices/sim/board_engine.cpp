@@ -12,7 +12,10 @@ BoardEngine::BoardEngine(const SimulationConfig& config, TableMotion* motion, st
 void BoardEngine::receive(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out) {
     const std::size_t before = out.size();
     lines_.feed(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
-                [&](std::string_view line) { handleCommand(std::string(line), out); });
+                [&](std::string_view line) {
+                    if (profileEncoder_) handleProfileCommand(std::string(line));
+                    else handleCommand(std::string(line), out);
+                });
     // A hung board still acts on what it hears but answers nothing.
     if (faults_.stalled) out.resize(before);
 }
@@ -38,18 +41,7 @@ void BoardEngine::handleCommand(const std::string& line, std::vector<std::uint8_
         break;
     case BoardCommandKind::Start:
         protocol::appendAckFrame(out, line);
-        if (!streaming_) {
-            // A fresh simulator from where the board is: its counters and clock continue.
-            SimulationConfig c2 = config_;
-            c2.sequence_start = nextSequence_;
-            c2.gyro_counter_start = gyroCount_;
-            c2.board_time_start_s = time_;
-            c2.seed = config_.seed + generated_ + nextSequence_;
-            simulator_ = std::make_unique<Simulator>(c2, motion_);
-            streaming_ = true;
-            streamStart_ = time_;
-            generated_ = 0;
-        }
+        startStream();
         break;
     case BoardCommandKind::Stop:
         protocol::appendAckFrame(out, line);
@@ -67,6 +59,35 @@ void BoardEngine::handleCommand(const std::string& line, std::vector<std::uint8_
     }
 }
 
+void BoardEngine::setFrameProfile(const protocol::FrameProfile& profile) {
+    profileEncoder_ = std::make_unique<protocol::ProfileFrameEncoder>(profile);
+    config_.instrument.counts_per_turn = profile.countsPerTurn;
+    config_.instrument.scale_factor_rad = profile.scaleFactorArcsecPerPulse * kArcsecToRad;
+    config_.instrument.sample_rate_hz = profile.sampleRateHz;
+    if (profile.startCommand.empty()) startStream();
+}
+
+void BoardEngine::handleProfileCommand(const std::string& line) {
+    const std::string& start = profileEncoder_->profile().startCommand;
+    const std::string& stop = profileEncoder_->profile().stopCommand;
+    if (!start.empty() && line == start) startStream();
+    if (!stop.empty() && line == stop) streaming_ = false;
+}
+
+void BoardEngine::startStream() {
+    if (streaming_) return;
+    // A fresh simulator from where the board is: its counters and clock continue.
+    SimulationConfig c2 = config_;
+    c2.sequence_start = nextSequence_;
+    c2.gyro_counter_start = gyroCount_;
+    c2.board_time_start_s = time_;
+    c2.seed = config_.seed + generated_ + nextSequence_;
+    simulator_ = std::make_unique<Simulator>(c2, motion_);
+    streaming_ = true;
+    streamStart_ = time_;
+    generated_ = 0;
+}
+
 void BoardEngine::emitSample(const Sample& s, std::vector<std::uint8_t>& out) {
     nextSequence_ = s.sequence + 1;
     gyroCount_ = s.gyro_count;
@@ -79,15 +100,12 @@ void BoardEngine::emitSample(const Sample& s, std::vector<std::uint8_t>& out) {
         for (int i = 0; i < n; ++i) out.push_back(static_cast<std::uint8_t>(faultRng_.next()));
     }
     const std::size_t at = out.size();
-    if (faults_.gyroSpikeFraction > 0 && faultRng_.uniform() < faults_.gyroSpikeFraction) {
-        Sample spiked = s;
-        spiked.gyro_count = 0x80000000u;
-        protocol::appendSampleFrame(out, spiked);
-    } else {
-        protocol::appendSampleFrame(out, s);
-    }
+    Sample sent = s;
+    if (faults_.gyroSpikeFraction > 0 && faultRng_.uniform() < faults_.gyroSpikeFraction) sent.gyro_count = 0x80000000u;
+    if (profileEncoder_) profileEncoder_->append(sent, out);
+    else protocol::appendSampleFrame(out, sent);
     if (faults_.corruptFraction > 0 && faultRng_.uniform() < faults_.corruptFraction) {
-        const std::size_t k = at + static_cast<std::size_t>(faultRng_.uniform() * protocol::kSampleFrameBytes);
+        const std::size_t k = at + static_cast<std::size_t>(faultRng_.uniform() * static_cast<double>(out.size() - at));
         out[std::min(k, out.size() - 1)] ^= static_cast<std::uint8_t>(1u << (faultRng_.next() & 7));
     }
     ++framesSent_;

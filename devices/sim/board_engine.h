@@ -11,7 +11,9 @@
 
 #include "core/random.h"
 #include "core/simulator.h"
+#include "devices/protocol/frame_profile.h"
 #include "devices/protocol/gyro_frame.h"
+#include "devices/protocol/profile_encoder.h"
 #include "devices/protocol/turntable_line.h"
 
 namespace nf::devicesim {
@@ -38,6 +40,11 @@ public:
     /// frames due are appended. Returns false when not streaming (the caller moves the table).
     bool advance(double dt, std::vector<std::uint8_t>& out);
 
+    /// Become a board of another kind: frames as `profile` describes, the profile's start and
+    /// stop lines the only commands (nothing is answered), streaming at once when it has no
+    /// start command. The simulated instrument follows the profile's board constants.
+    void setFrameProfile(const protocol::FrameProfile& profile);
+
     bool streaming() const { return streaming_; }
     BoardFaults& faults() { return faults_; }
     const SimulationConfig& config() const { return config_; }
@@ -49,6 +56,8 @@ public:
 
 private:
     void handleCommand(const std::string& line, std::vector<std::uint8_t>& out);
+    void handleProfileCommand(const std::string& line);
+    void startStream();
     void emitSample(const Sample& s, std::vector<std::uint8_t>& out);
 
     SimulationConfig config_;
@@ -65,6 +74,7 @@ private:
     std::uint32_t nextSequence_ = 0;
     std::uint32_t gyroCount_ = 0;
     std::vector<Sample> chunk_;
+    std::unique_ptr<protocol::ProfileFrameEncoder> profileEncoder_;  ///< null: the built-in frame
     std::uint64_t framesSent_ = 0, framesDropped_ = 0;
 };
 

@@ -3,3 +3,5 @@ foreach(name core_bench csv_read_bench decoder_bench)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE nf_core nf_protocol benchmark::benchmark benchmark::benchmark_main)
 endforeach()
+target_compile_definitions(decoder_bench PRIVATE
+  NF_EXAMPLE_PROFILE="${PROJECT_SOURCE_DIR}/resources/profiles/board-example-be.json")

@@ -15,33 +15,8 @@
 #include "core/checksum.h"
 #include "core/random.h"
 
-// Counting replacements of the global allocation functions: the decoder's "no allocation per
-// frame" is checked by counting, not by reading the code.
-namespace {
-std::atomic<std::size_t> gAllocations{0};
-
-void* countedAlloc(std::size_t n) {
-    gAllocations.fetch_add(1, std::memory_order_relaxed);
-    return std::malloc(n == 0 ? 1 : n);
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-    if (void* p = countedAlloc(n)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-    if (void* p = countedAlloc(n)) return p;
-    throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return countedAlloc(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return countedAlloc(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#include "board_samples.h"
+#include "counting_allocator.h"
 
 namespace {
 
@@ -62,18 +37,7 @@ bool sameSample(const Sample& a, const Sample& b) { return std::memcmp(&a, &b, s
     return ::testing::AssertionSuccess();
 }
 
-Sample randomSample(nf::Random& rng, std::uint32_t sequence) {
-    Sample s;
-    s.sequence = sequence;
-    s.time_us = static_cast<std::uint32_t>(rng.next());
-    s.gyro_count = static_cast<std::uint32_t>(rng.next());
-    s.encoder_count = static_cast<std::uint32_t>(rng.next());
-    s.flags = static_cast<std::uint16_t>(rng.next());
-    s.temperature_c = temperatureFromWire(static_cast<std::int16_t>(rng.next()));
-    s.tilt_x_rad = tiltFromWire(static_cast<std::int32_t>(rng.next()));
-    s.tilt_y_rad = tiltFromWire(static_cast<std::int32_t>(rng.next()));
-    return s;
-}
+Sample randomSample(nf::Random& rng, std::uint32_t sequence) { return nf::test::randomWireSample(rng, sequence); }
 
 // A sample exactly as it comes out of the wire, so that decoded samples compare bit-exact.
 Sample quantised(const Sample& s) {
@@ -787,10 +751,10 @@ TEST(GyroDecoder, NoAllocationPerFrame) {
         out.clear();
         out.reserve(decoder.maxSamples(bytes.size()));
         const std::size_t capacity = out.capacity();
-        const std::size_t before = gAllocations.load();
+        const std::size_t before = nf::test::gAllocations.load();
         for (std::size_t at = 0; at < bytes.size(); at += chunk)
             decoder.feed(bytes.data() + at, std::min(chunk, bytes.size() - at), out);
-        EXPECT_EQ(gAllocations.load() - before, 0u) << "chunk " << chunk;
+        EXPECT_EQ(nf::test::gAllocations.load() - before, 0u) << "chunk " << chunk;
         EXPECT_EQ(out.capacity(), capacity);
         EXPECT_GT(out.size(), 6000u);
     }

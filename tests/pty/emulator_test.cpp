@@ -6,6 +6,8 @@
 
 #include <QTemporaryDir>
 
+#include "devices/client/profile_acquisition.h"
+#include "devices/gyro_profile.h"
 #include "devices/link/serial_link.h"
 #include "qt_wait.h"
 #include "session.h"
@@ -42,6 +44,45 @@ TEST(Emulator, OverlongTurntableLineIsRefusedOnceAndTheNextLineIsServed) {
     ASSERT_EQ(got.count('\n'), 2) << got.toStdString();
     EXPECT_EQ(lines[0], "ERR 2 bad argument: line longer than 256 bytes\r");
     EXPECT_TRUE(lines[1].startsWith("STAT IDLE 0.000 ")) << lines[1].toStdString();
+}
+
+// A board of another kind (the example frame profile) on a real pty, read by the profile
+// driver: its start line starts the stream, the frames decode without a CRC error, its stop
+// line stops it.
+TEST(Emulator, ABoardOfAFrameProfileStreamsOverThePty) {
+    test::qtApp();
+    QTemporaryDir dir;
+    EmulatorOptions o = optionsIn(dir);
+    GyroProfile profile;
+    ASSERT_EQ(
+        loadGyroProfile(QStringLiteral(NF_TEST_DATA_DIR "/../../resources/profiles/board-example-be.json"), profile),
+        QString());
+    o.gyroProfile = std::make_shared<const protocol::FrameProfile>(profile.frame);
+    devices::Emulator emulator(test::paperSession(123.0, 1), o);
+    ASSERT_EQ(emulator.start(), QString());
+    ProfileAcquisition board(new SerialLink(o.gyroLink, 921600), profile);
+    bool connected = false;
+    quint64 samples = 0;
+    QObject::connect(&board, &Acquisition::connected, [&](const BoardInfo& info) {
+        connected = true;
+        EXPECT_EQ(info.profileName, QStringLiteral("example big-endian board"));
+        EXPECT_EQ(info.countsPerTurn, 8388608u);
+    });
+    QObject::connect(&board, &Acquisition::samplesReceived, [&](const QVector<Sample>& v) { samples += v.size(); });
+    board.connectDevice();
+    ASSERT_TRUE(waitFor([&] { return connected; }, 2000));
+    waitFor([] { return false; }, 200);
+    EXPECT_EQ(board.statistics().frames, 0u) << "the board waits for its start line";
+    board.startStreaming();
+    ASSERT_TRUE(waitFor([&] { return samples > 2000; }, 5000)) << samples;  // 10x: 10 kHz
+    board.stopStreaming();
+    waitFor([] { return false; }, 300);
+    const quint64 stopped = board.statistics().frames;
+    waitFor([] { return false; }, 300);
+    EXPECT_EQ(board.statistics().frames, stopped) << "the stop line stops the stream";
+    EXPECT_EQ(board.statistics().crcErrors, 0u);
+    EXPECT_EQ(board.statistics().lostFrames, 0u);
+    EXPECT_FALSE(board.lastFrameFields().empty());
 }
 
 TEST(Emulator, RefusesALinkPathThatIsAFileAndChangesNothing) {

@@ -163,8 +163,16 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile) 
         ok &= save(&dialog, directory, QStringLiteral("calibration-dialog.png"));
     }
     {
+        // After "Test connection" on the simulator: what two seconds of reading showed.
         ui::ConnectionDialog dialog(&window);
         dialog.show();
+        bool tested = false;
+        QObject::connect(&dialog, &ui::ConnectionDialog::testFinished, [&] { tested = true; });
+        dialog.testConnection();
+        if (!waitUntil([&] { return tested; }, 15000)) {
+            std::fprintf(stderr, "northfinder-screenshots: the connection test did not finish\n");
+            ok = false;
+        }
         ok &= save(&dialog, directory, QStringLiteral("connection-dialog.png"));
     }
     {
