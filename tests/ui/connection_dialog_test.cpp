@@ -110,6 +110,12 @@ TEST(ConnectionDialog, TestConnectionReadsABoardOfTheChosenProfile) {
         report.mid(report.lastIndexOf(' ', at - 1) + 1, at - report.lastIndexOf(' ', at - 1) - 1).toDouble();
     EXPECT_GT(fps, 500);
     EXPECT_LT(fps, 1500);
+    // NF_SCREENSHOT=FILE.png: the documentation's picture of the dialog after a test.
+    if (const QString shot = qEnvironmentVariable("NF_SCREENSHOT"); !shot.isEmpty()) {
+        d.show();
+        test::waitFor([] { return false; }, 200);
+        EXPECT_TRUE(d.grab().save(shot));
+    }
 }
 
 }  // namespace
