@@ -19,6 +19,7 @@
 #include "core/simulation_config.h"
 #include "devices/modbus/turntable_profile.h"
 #include "devices/pty/pty_endpoint.h"
+#include "devices/protocol/frame_profile.h"
 #include "devices/sim/simulated_world.h"
 #include "devices/sim/turntable_responder.h"
 
@@ -41,6 +42,8 @@ struct EmulatorOptions {
     double stallTurntableAfter_s = -1.0;
     double turntableFaultAfter_s = -1.0;  ///< a drive fault
     double exitAfter_s = -1.0;            ///< finished() is emitted
+    /// The board is one of this frame profile's kind (null: ours, the built-in frame).
+    std::shared_ptr<const protocol::FrameProfile> gyroProfile;
 };
 
 class ModbusTurntableServer;
