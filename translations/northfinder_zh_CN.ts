@@ -87,6 +87,13 @@
     </message>
 </context>
 <context>
+    <name>nf::op::ConnectionProbe</name>
+    <message>
+        <source>acquisition board: no answer within 3 s</source>
+        <translation>采集板：3 秒内无应答</translation>
+    </message>
+</context>
+<context>
     <name>nf::op::JobView</name>
     <message>
         <source>%1 ± %2</source>
@@ -211,13 +218,6 @@
     <message>
         <source>Δ after − Δ before</source>
         <translation>测后 Δ − 测前 Δ</translation>
-    </message>
-</context>
-<context>
-    <name>nf::op::ConnectionProbe</name>
-    <message>
-        <source>acquisition board: no answer within 3 s</source>
-        <translation>采集板：3 秒内无应答</translation>
     </message>
 </context>
 <context>
@@ -2990,20 +2990,16 @@ Earth-rate ratio %6, residual rms %7″, gyro noise found %8 °/√h.</source>
         <translation>没有打开的任务。</translation>
     </message>
     <message>
-        <source>The orientation PDF report is not available in this build.</source>
-        <translation>此版本不提供定向 PDF 报告。</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>无法写入 %1：%2</translation>
-    </message>
-    <message>
         <source>Export orientation report</source>
         <translation>导出定向报告</translation>
     </message>
     <message>
         <source>Export</source>
         <translation>导出</translation>
+    </message>
+    <message>
+        <source>The orientation report as PDF, in the program&apos;s language (Ctrl+Shift+E)</source>
+        <translation>以程序语言导出 PDF 格式的定向报告（Ctrl+Shift+E）</translation>
     </message>
 </context>
 <context>
@@ -4096,6 +4092,14 @@ Uncompensated: %3 ± %4</source>
     <message>
         <source>central meridian</source>
         <translation>中央子午线</translation>
+    </message>
+    <message>
+        <source>Map grid</source>
+        <translation>平面坐标系</translation>
+    </message>
+    <message>
+        <source>Position from GNSS…</source>
+        <translation>从 GNSS 获取位置…</translation>
     </message>
 </context>
 <context>
