@@ -29,4 +29,15 @@ std::string formatProjectAngle(double rad, ProjectUnit unit) {
     return {};
 }
 
+units::AngleUnit angleUnitOf(ProjectUnit unit) {
+    switch (unit) {
+    case ProjectUnit::Dms: return units::AngleUnit::Dms;
+    case ProjectUnit::Degrees: return units::AngleUnit::Degrees;
+    case ProjectUnit::Gon: return units::AngleUnit::Gon;
+    case ProjectUnit::Mil6400: return units::AngleUnit::Mil;
+    case ProjectUnit::Mil6000: return units::AngleUnit::Mil6000;
+    }
+    return units::AngleUnit::Dms;
+}
+
 }  // namespace nf::survey

@@ -243,7 +243,7 @@ void JobMenu::onSessionFinished(const session::SessionOutcome& outcome, qint64 a
     const QString measured =
         run.result.valid
             ? tr("%1 ± %2").arg(QString::fromStdString(survey::formatProjectAngle(run.result.azimuth_rad, unit)),
-                                op::smallAngleText(run.result.sigma_rad, op::angleUnitOf(unit)))
+                                op::smallAngleText(run.result.sigma_rad, survey::angleUnitOf(unit)))
             : tr("refused by the quality checks: %1").arg(outcome.reason);
     beta_ = new JobBetaDialog(
         op::nextStepText(job_->nextStep()), measured,

@@ -247,7 +247,7 @@ int jobAddLine(const QStringList& args) {
     l.name = p.isSet("name") ? p.value("name").toStdString() : l.station + "-" + l.target;
     l.knownEdge = p.isSet("known");
     if (p.isSet("azimuth"))
-        l.gridAzimuth_rad = readAngleIn(p, "azimuth", readJobUnit(p, angleUnitOf(ctx.job().job().units)));
+        l.gridAzimuth_rad = readAngleIn(p, "azimuth", readJobUnit(p, survey::angleUnitOf(ctx.job().job().units)));
     if (p.isSet("azimuth-sigma")) l.gridAzimuthSigma_rad = readArcsec(p, "azimuth-sigma");
     if (p.isSet("arc-to-chord")) l.arcToChord_rad = readArcsec(p, "arc-to-chord");
     refuseIf(ctx.job().addLine(l));

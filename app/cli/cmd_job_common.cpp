@@ -68,17 +68,6 @@ units::AngleUnit readJobUnit(const QCommandLineParser& p, units::AngleUnit fallb
         QStringLiteral("--unit: \"%1\" is not dms, deg, gon, mil or mil6000").arg(p.value("unit").left(40))};
 }
 
-units::AngleUnit angleUnitOf(survey::ProjectUnit unit) {
-    switch (unit) {
-    case survey::ProjectUnit::Dms: return units::AngleUnit::Dms;
-    case survey::ProjectUnit::Degrees: return units::AngleUnit::Degrees;
-    case survey::ProjectUnit::Gon: return units::AngleUnit::Gon;
-    case survey::ProjectUnit::Mil6400: return units::AngleUnit::Mil;
-    case survey::ProjectUnit::Mil6000: return units::AngleUnit::Mil6000;
-    }
-    return units::AngleUnit::Degrees;
-}
-
 double readAngleIn(const QCommandLineParser& p, const QString& name, units::AngleUnit unit) {
     const units::ParseResult r = units::parseAngle(p.value(name).toStdString(), unit);
     if (!r.ok()) throw UsageError{QStringLiteral("--%1: %2").arg(name, fromStd(r.error))};

@@ -48,8 +48,6 @@ private:
 
 /// --unit (dms, deg, gon, mil, mil6000); without it, `fallback`.
 units::AngleUnit readJobUnit(const QCommandLineParser& p, units::AngleUnit fallback);
-/// The project unit as an angle unit (Mil6400 is "mil").
-units::AngleUnit angleUnitOf(survey::ProjectUnit unit);
 /// An angle option in `unit` (DMS forms accepted for deg and dms); UsageError naming the option.
 double readAngleIn(const QCommandLineParser& p, const QString& name, units::AngleUnit unit);
 /// A small angle in arcseconds (σ, corrections): finite, |value| < 3600.

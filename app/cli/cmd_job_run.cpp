@@ -39,7 +39,7 @@ int runJobRun(const QStringList& args) {
     ctx.openJob(p);
     runs::OrientationJob& job = ctx.job();
     runs::RunEntry entry;
-    entry.beta_rad = readAngleIn(p, "beta", readJobUnit(p, angleUnitOf(job.job().units)));
+    entry.beta_rad = readAngleIn(p, "beta", readJobUnit(p, survey::angleUnitOf(job.job().units)));
     const double betaSigma_arcsec = readNumber(p, "beta-sigma");
     entry.betaSigma_rad = units::arcsecToRad(betaSigma_arcsec);
     entry.line = p.value("line");

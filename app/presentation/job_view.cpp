@@ -22,7 +22,7 @@ QString azimuth(double rad, survey::ProjectUnit unit) {
 }
 
 QString small(double rad, survey::ProjectUnit unit) {
-    return std::isfinite(rad) ? smallAngleText(rad, angleUnitOf(unit)) : kNone;
+    return std::isfinite(rad) ? smallAngleText(rad, survey::angleUnitOf(unit)) : kNone;
 }
 
 QString withSigma(double value_rad, double sigma_rad, survey::ProjectUnit unit) {
@@ -94,17 +94,6 @@ QString checkSubject(const survey::Job& job, const survey::ToleranceCheck& c) {
 
 }  // namespace
 
-units::AngleUnit angleUnitOf(survey::ProjectUnit unit) {
-    switch (unit) {
-    case survey::ProjectUnit::Dms: return units::AngleUnit::Dms;
-    case survey::ProjectUnit::Degrees: return units::AngleUnit::Degrees;
-    case survey::ProjectUnit::Gon: return units::AngleUnit::Gon;
-    case survey::ProjectUnit::Mil6400: return units::AngleUnit::Mil;
-    case survey::ProjectUnit::Mil6000: return units::AngleUnit::Mil6000;
-    }
-    return units::AngleUnit::Dms;
-}
-
 QString runGroupText(survey::RunGroup group) {
     switch (group) {
     case survey::RunGroup::Before: return JobViewText::tr("before");
@@ -158,7 +147,7 @@ JobView jobView(const survey::Job& job, const survey::JobReduction& reduction) {
                   .arg(QString::fromStdString(std::string(survey::tolerancePresetName(job.tolerancePreset))));
     v.settings = JobViewText::tr("procedure %1 · tolerances %2 · unit %3")
                      .arg(QString::fromStdString(survey::procedureText(job.procedure)), preset,
-                          u == survey::ProjectUnit::Dms ? JobViewText::tr("DMS") : unitSymbol(angleUnitOf(u)));
+                          u == survey::ProjectUnit::Dms ? JobViewText::tr("DMS") : unitSymbol(survey::angleUnitOf(u)));
     v.nextStep = nextStepText(reduction.next);
     v.complete = reduction.next.complete;
     for (const survey::Station& s : job.stations) v.stations << stationText(s);

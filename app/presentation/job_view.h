@@ -15,9 +15,6 @@
 
 namespace nf::op {
 
-/// The core unit a project unit is written in (its small angles follow smallAngleUnit()).
-units::AngleUnit angleUnitOf(survey::ProjectUnit unit);
-
 struct JobLineRow {
     QString name;
     QString role;  ///< "known edge α₀ = …" or "to orient"

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "core/units.h"
 #include "survey/azimuth_chain.h"
@@ -108,6 +109,20 @@ TEST(ProjectUnits, FormatsEveryUnit) {
          {ProjectUnit::Dms, ProjectUnit::Degrees, ProjectUnit::Gon, ProjectUnit::Mil6400, ProjectUnit::Mil6000})
         EXPECT_EQ(parseProjectUnit(projectUnitName(u)), u);
     EXPECT_FALSE(parseProjectUnit("grad"));
+}
+
+TEST(ProjectUnits, EachIsTheSameCircleAsItsCoreUnit) {
+    // A quarter circle in each project unit's core unit: 90° = 100 gon = 1600 mil = 1500 mil6000.
+    const std::pair<ProjectUnit, const char*> quarter[] = {{ProjectUnit::Dms, "90"},
+                                                           {ProjectUnit::Degrees, "90"},
+                                                           {ProjectUnit::Gon, "100"},
+                                                           {ProjectUnit::Mil6400, "1600"},
+                                                           {ProjectUnit::Mil6000, "1500"}};
+    for (const auto& [u, text] : quarter) {
+        const units::ParseResult r = units::parseAngle(text, angleUnitOf(u));
+        ASSERT_TRUE(r.ok()) << r.error;
+        EXPECT_NEAR(r.value, deg(90.0), 1e-12) << projectUnitName(u);
+    }
 }
 
 }  // namespace
