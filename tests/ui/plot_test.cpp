@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QAreaSeries>
+#include <QLineSeries>
 #include <QChart>
 #include <QChartView>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QWheelEvent>
+#include <QXYSeries>
 
 #include <algorithm>
 #include <cmath>
@@ -165,6 +168,37 @@ TEST(ChartsTimePlot, SetPointsReplacesAndBandsAndBadIdsChangeNothing) {
     pump();
     EXPECT_GT(plot.plotWidth(), 300);
     EXPECT_LE(plot.plotWidth(), 600 * plot.devicePixelRatioF());
+}
+
+// The convergence plot gets the same points 24 times of 25 (it changes once per estimate): an
+// unchanged series or band must not be replaced, since a replace re-maps the series and repaints
+// the whole plot area (it was most of the GUI's CPU on xcb).
+TEST(ChartsTimePlot, TheSamePointsAgainAreNotReplaced) {
+    app();
+    ChartsTimePlot plot;
+    plot.resize(600, 300);
+    plot.show();
+    plot.addSeries("a", Qt::blue);
+    plot.addBand("band", Qt::green);
+    plot.setXRange(0.0, 100.0);
+    auto* line = qobject_cast<QXYSeries*>(plot.chart()->series().at(0));
+    auto* area = qobject_cast<QAreaSeries*>(plot.chart()->series().at(1));
+    ASSERT_NE(line, nullptr);
+    ASSERT_NE(area, nullptr);
+    QSignalSpy lineReplaced(line, &QXYSeries::pointsReplaced);
+    QSignalSpy lowerReplaced(area->lowerSeries(), &QXYSeries::pointsReplaced);
+    plot.setPoints(0, ramp(100, 1.0));
+    plot.setPoints(0, ramp(100, 1.0));
+    EXPECT_EQ(lineReplaced.count(), 1);
+    plot.setPoints(0, ramp(100, 1.5));  // changed: replaced
+    EXPECT_EQ(lineReplaced.count(), 2);
+    EXPECT_EQ(plot.points(0), ramp(100, 1.5));
+    plot.setBand(0, ramp(10, -1.0), ramp(10, 1.0));
+    plot.setBand(0, ramp(10, -1.0), ramp(10, 1.0));
+    EXPECT_EQ(lowerReplaced.count(), 1);
+    plot.setBand(0, ramp(10, -1.0), ramp(10, 2.0));  // one edge changed: both replaced
+    EXPECT_EQ(lowerReplaced.count(), 2);
+    EXPECT_EQ(plot.bandUpper(0), ramp(10, 2.0));
 }
 
 TEST(ChartsTimePlot, ZoomAboutTheCentreHoldsUntilReset) {

@@ -200,6 +200,9 @@ void ChartsTimePlot::setPoints(int series, const QList<QPointF>& points) {
         return;
     }
     Line& line = lines_[series];
+    // The same points again (the convergence plot changes once per estimate, not per refresh):
+    // a replace would still re-map the series and repaint the whole plot area.
+    if (line.series->points() == points) return;
     line.series->replace(points);
     line.extent.of(points);
     autoscaleY();
@@ -216,6 +219,7 @@ void ChartsTimePlot::setBand(int band, const QList<QPointF>& lower, const QList<
         return;
     }
     Band& b = bands_[band];
+    if (b.lower->points() == lower && b.upper->points() == upper) return;  // as for setPoints
     b.lower->replace(lower);
     b.upper->replace(upper);
     Extent lo, hi;
