@@ -3568,6 +3568,10 @@ Its data are kept in the archive.</source>
         <source>Gyro figures: the characterisation of %1; turntable figures beyond the calibration count as zero.</source>
         <translation>陀螺指标：%1 的表征结果；标定以外的转台指标按零计。</translation>
     </message>
+    <message>
+        <source>Settings not saved: %1</source>
+        <translation>设置未保存：%1</translation>
+    </message>
 </context>
 <context>
     <name>nf::ui::ReprocessDialog</name>
@@ -3665,48 +3669,12 @@ Uncompensated: %3 ± %4</source>
         <translation>尚无结果：请连接仪器并按“寻北”。</translation>
     </message>
     <message>
-        <source>Earth rate</source>
-        <translation>地球自转角速度</translation>
-    </message>
-    <message>
-        <source>Residuals</source>
-        <translation>残差</translation>
-    </message>
-    <message>
-        <source>Dropped samples</source>
-        <translation>丢失采样</translation>
-    </message>
-    <message>
-        <source>Table rate</source>
-        <translation>转台转速</translation>
-    </message>
-    <message>
-        <source>Level tilt</source>
-        <translation>水平倾角</translation>
-    </message>
-    <message>
         <source>Shown when the session ends.</source>
         <translation>测量结束时显示。</translation>
     </message>
     <message>
         <source>± %1 (1σ) — incomplete session, not a valid result</source>
         <translation>± %1 (1σ) — 测量不完整，不是有效结果</translation>
-    </message>
-    <message>
-        <source>Sigma</source>
-        <translation>σ</translation>
-    </message>
-    <message>
-        <source>Implausible data</source>
-        <translation>不可能的数据</translation>
-    </message>
-    <message>
-        <source>Turntable error</source>
-        <translation>转台误差</translation>
-    </message>
-    <message>
-        <source>Encoder harmonics</source>
-        <translation>编码器谐波</translation>
     </message>
     <message>
         <source>No result yet: press Find North.</source>
@@ -3812,8 +3780,10 @@ Uncompensated: %3 ± %4</source>
         <translation>标定：%1</translation>
     </message>
     <message>
-        <source>± %1 (Cramér–Rao, ARW %2 °/√h)</source>
-        <translation>± %1（克拉美-罗界，角随机游走 %2 °/√h）</translation>
+        <source>± %1
+(Cramér–Rao, ARW %2 °/√h)</source>
+        <translation>± %1
+（克拉美-罗界，角随机游走 %2 °/√h）</translation>
     </message>
     <message>
         <source>unknown: set the gyro&apos;s ARW in Settings ▸ Instrument</source>

@@ -535,7 +535,7 @@ void MainWindow::setAngleUnit(units::AngleUnit unit) {
     resultPanel_->setAngleUnit(unit);
     plots_->setAngleUnit(unit);
     browser_->setAngleUnit(unit);
-    settings_->setAngleUnit(unit);
+    noteUnsaved(settings_->setAngleUnit(unit));
 }
 
 void MainWindow::toggleArchive() {
@@ -728,21 +728,28 @@ void MainWindow::saveSettings() {
     d.simArw_rad_sqrt_s = connection_.simulation.arw_rad_sqrt_s;
     d.simEncoderError = connection_.simulation.paperEncoderError;
     d.simTimeScale = connection_.simulation.timeScale;
-    settings_->setDevices(d);
+    noteUnsaved(settings_->setDevices(d));
     op::SessionDefaults defaults;
     defaults.duration_s = sessionPanel_->duration();
     defaults.reversal = sessionPanel_->reversal();
     defaults.compensation = sessionPanel_->compensation();
-    settings_->setSessionDefaults(defaults);
+    noteUnsaved(settings_->setSessionDefaults(defaults));
     // The site typed for a session becomes the default for the next one.
     op::SiteSettings site = settings_->defaultSite();
     const double lat = sessionPanel_->latitude();
     if (std::isfinite(lat)) {
         site.name = sessionPanel_->siteName();
         site.latitude_rad = lat;
-        settings_->setDefaultSite(site);
+        noteUnsaved(settings_->setDefaultSite(site));
     }
     settings_->sync();
+}
+
+// A setter refuses a value it cannot store (it names it); the rest of the settings are kept.
+void MainWindow::noteUnsaved(const QString& error) {
+    if (error.isEmpty()) return;
+    qWarning("settings not saved: %s", qPrintable(error));
+    statusBar()->showMessage(tr("Settings not saved: %1").arg(error), 10000);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -112,6 +112,7 @@ private:
     void loadSettings();
     void applySettingsChanges(const SettingsDialog::Changes& changes);
     void saveSettings();
+    void noteUnsaved(const QString& error);
     void showError(const QString& title, const QString& text);
     void updateButtons();
     void onLinkState(op::LinkState state, const QString& detail);

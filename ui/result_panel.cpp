@@ -50,6 +50,7 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
         auto* light = new QLabel(this);
         light->setObjectName(QStringLiteral("qaLight%1").arg(i));
         auto* name = new QLabel(this);
+        name->setObjectName(QStringLiteral("qaName%1").arg(i));
         auto* value = new QLabel(this);
         const int row = i % kCheckRows, column = 3 * (i / kCheckRows);
         qaGrid_->addWidget(light, row, column);
@@ -153,15 +154,12 @@ void ResultPanel::render() {
         status_->setText(connected_ ? tr("No result yet: press Find North.")
                                     : tr("No result yet: connect the instrument and press Find North."));
     }
+    const QList<op::QaCheck> blank = op::blankQualityChecks();  // not static: the language may change
     for (int i = 0; i < kChecks; ++i) {
         const bool have = i < checks_.size();
-        const op::QaCheck c = have ? checks_[i] : op::QaCheck{};
-        static const char* defaults[kChecks] = {
-            QT_TR_NOOP("Earth rate"),       QT_TR_NOOP("Residuals"),       QT_TR_NOOP("Sigma"),
-            QT_TR_NOOP("Implausible data"), QT_TR_NOOP("Dropped samples"), QT_TR_NOOP("Table rate"),
-            QT_TR_NOOP("Level tilt"),       QT_TR_NOOP("Turntable error"), QT_TR_NOOP("Encoder harmonics")};
+        const op::QaCheck c = have ? checks_[i] : i < blank.size() ? blank[i] : op::QaCheck{};
         lights_[i]->setStyleSheet(lightStyle(have ? c.level : op::QaLevel::Unknown));
-        qaNames_[i]->setText(have ? c.title : tr(defaults[i]));
+        qaNames_[i]->setText(c.title);
         qaValues_[i]->setText(have ? c.value : QString());
         const QString tip = have ? c.advice : tr("Shown when the session ends.");
         for (QLabel* l : {lights_[i], qaNames_[i], qaValues_[i]}) l->setToolTip(tip);

@@ -236,7 +236,8 @@ void SessionPanel::updateExpected() {
     }
     const double sigma = lat.ok() ? op::expectedSigma(instrument_, lat.value, duration()) : NAN;
     if (std::isfinite(sigma))
-        expected_->setText(tr("± %1 (Cramér–Rao, ARW %2 °/√h)")
+        // The figure on its own line: wrapped at the label's width, the unit °/√h was split.
+        expected_->setText(tr("± %1\n(Cramér–Rao, ARW %2 °/√h)")
                                .arg(QString::fromStdString(units::formatAngle(sigma, units::AngleUnit::Arcsec, 1)))
                                .arg(units::radPerSqrtSecToDegPerSqrtHour(instrument_.arw_rad_sqrt_s), 0, 'g', 3));
     else if (!(instrument_.arw_rad_sqrt_s > 0))

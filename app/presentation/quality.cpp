@@ -16,12 +16,56 @@ struct Quality {
     Q_DECLARE_TR_FUNCTIONS(nf::op::Quality)
 };
 
+// The checks in the order they are shown; one list, so that a panel can name them before any
+// session has ended (it once showed a light without a name for a check added later).
+enum class Check {
+    EarthRate,
+    Residual,
+    EncoderNoise,
+    Sigma,
+    Implausible,
+    Turntable,
+    Harmonics,
+    Dropped,
+    RateStability,
+    Tilt,
+    Count
+};
+
+QaCheck blankCheck(Check which) {
+    switch (which) {
+    case Check::EarthRate: return {QStringLiteral("earth_rate"), Quality::tr("Earth rate"), {}, QaLevel::Unknown, {}};
+    case Check::Residual: return {QStringLiteral("residual"), Quality::tr("Residuals"), {}, QaLevel::Unknown, {}};
+    case Check::EncoderNoise:
+        return {QStringLiteral("encoder_noise"), Quality::tr("Encoder noise"), {}, QaLevel::Unknown, {}};
+    case Check::Sigma: return {QStringLiteral("sigma"), Quality::tr("Sigma"), {}, QaLevel::Unknown, {}};
+    case Check::Implausible:
+        return {QStringLiteral("implausible"), Quality::tr("Implausible data"), {}, QaLevel::Unknown, {}};
+    case Check::Turntable:
+        return {QStringLiteral("turntable"), Quality::tr("Turntable error"), {}, QaLevel::Unknown, {}};
+    case Check::Harmonics:
+        return {QStringLiteral("harmonics"), Quality::tr("Encoder harmonics"), {}, QaLevel::Unknown, {}};
+    case Check::Dropped: return {QStringLiteral("dropped"), Quality::tr("Dropped samples"), {}, QaLevel::Unknown, {}};
+    case Check::RateStability:
+        return {QStringLiteral("rate_stability"), Quality::tr("Table rate"), {}, QaLevel::Unknown, {}};
+    case Check::Tilt: return {QStringLiteral("tilt"), Quality::tr("Level tilt"), {}, QaLevel::Unknown, {}};
+    case Check::Count: break;
+    }
+    return {};
+}
+
 QaLevel judge(double value, double warnAbove, double badAbove) {
     if (!std::isfinite(value)) return QaLevel::Unknown;
     return value > badAbove ? QaLevel::Bad : value > warnAbove ? QaLevel::Warning : QaLevel::Good;
 }
 
 }  // namespace
+
+QList<QaCheck> blankQualityChecks() {
+    QList<QaCheck> out;
+    for (int i = 0; i < static_cast<int>(Check::Count); ++i) out.append(blankCheck(static_cast<Check>(i)));
+    return out;
+}
 
 QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_rad, double latitude_rad,
                              const QualityLimits& limits, const HarmonicSeries& calibration) {
@@ -33,7 +77,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     // Earth rate: the fitted horizontal Earth-rate vector over w_ie cos L cos theta. Its
     // statistical scatter is about sigma_phi (well under 1 %), so a few percent off means the
     // model is wrong: latitude, tilt or scale factor of the profile, or a base that moved.
-    QaCheck earth{QStringLiteral("earth_rate"), Quality::tr("Earth rate"), {}, QaLevel::Unknown, {}};
+    QaCheck earth = blankCheck(Check::EarthRate);
     if (r.valid) {
         const double off = std::abs(r.earthRateRatio - 1.0);
         earth.value = QString::number(r.earthRateRatio, 'f', 3);
@@ -56,7 +100,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     // of two readings, each uniform over one pulse: Q^2/6), the encoder's reading noise (the
     // difference of two readings seen through sin(theta): 2*(sin(theta)*sigma_e)^2) plus white
     // noise N^2*dt.
-    QaCheck res{QStringLiteral("residual"), Quality::tr("Residuals"), {}, QaLevel::Unknown, {}};
+    QaCheck res = blankCheck(Check::Residual);
     if (r.valid && o.instrument.sample_rate_hz > 0) {
         const double expected = residualFloor(o.instrument, r.noiseArw_rad_sqrt_s, r.encoderNoise_rad);
         const double ratio = expected > 0 ? r.residualRms_rad / expected : NAN;
@@ -80,7 +124,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     // Encoder reading noise, measured from the angle record (the estimator's second
     // differences). The estimator and its sigma account for it; up to 5" per reading (a 2^16
     // encoder's resolution) it costs little against the gyro, beyond that it may dominate.
-    QaCheck enc{QStringLiteral("encoder_noise"), Quality::tr("Encoder noise"), {}, QaLevel::Unknown, {}};
+    QaCheck enc = blankCheck(Check::EncoderNoise);
     if (r.valid) {
         const double arcsec = units::radToArcsec(r.encoderNoise_rad);
         enc.value = QString::fromStdString(units::formatAngle(r.encoderNoise_rad, units::AngleUnit::Arcsec, 2));
@@ -101,7 +145,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     // Sigma against the plan: the Cramer-Rao sigma of the instrument's nominal ARW over the
     // data used. Far above it, the gyro is noisier than its profile says or the data are
     // disturbed, and the sigma itself is not to be trusted.
-    QaCheck sig{QStringLiteral("sigma"), Quality::tr("Sigma"), {}, QaLevel::Unknown, {}};
+    QaCheck sig = blankCheck(Check::Sigma);
     const double planned = plannedSigma(r, site, o.instrument);
     if (r.valid && planned > 0) {
         const double ratio = r.sigma_rad / planned;
@@ -128,7 +172,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     // Implausible increments: gyro counts no instrument can produce (a corrupt value that
     // passed the link's checksum). Each is left out as a gap, so the result does not use them;
     // any at all means a link or a recording to look at.
-    QaCheck spikes{QStringLiteral("implausible"), Quality::tr("Implausible data"), {}, QaLevel::Unknown, {}};
+    QaCheck spikes = blankCheck(Check::Implausible);
     if (o.link.samples > 0) {
         spikes.value = QString::number(o.link.implausible);
         spikes.level = o.link.implausible == 0 ? QaLevel::Good : QaLevel::Warning;
@@ -148,7 +192,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     // up to A*tan(theta)*Omega/(w_ie cos L) (paper eq. 11), which sigma does not include.
     // Compensation removes it, a reversal cancels it; otherwise say so, with the bound the
     // loaded calibration predicts.
-    QaCheck table{QStringLiteral("turntable"), Quality::tr("Turntable error"), {}, QaLevel::Unknown, {}};
+    QaCheck table = blankCheck(Check::Turntable);
     if (r.valid) {
         if (o.compensated) {
             table.level = QaLevel::Good;
@@ -187,7 +231,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
     // times the table rate that the noise cannot explain, at a false-alarm rate of 1e-3. It
     // means the turntable's angle error is not (or wrongly) compensated. One direction without
     // compensation then carries its first harmonic too, up to about 1 degree: red.
-    QaCheck harm{QStringLiteral("harmonics"), Quality::tr("Encoder harmonics"), {}, QaLevel::Unknown, {}};
+    QaCheck harm = blankCheck(Check::Harmonics);
     const TurntableHarmonicsVerdict& h = o.harmonics;
     if (r.valid && h.tested) {
         if (!h.significant) {
@@ -215,7 +259,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
 
     // Dropped samples: the estimator bridges gaps exactly (the counters are cumulative), so a
     // few cost nothing; many mean a link that cannot keep up.
-    QaCheck drop{QStringLiteral("dropped"), Quality::tr("Dropped samples"), {}, QaLevel::Unknown, {}};
+    QaCheck drop = blankCheck(Check::Dropped);
     const double total = static_cast<double>(o.link.samples + o.link.dropped);
     if (total > 0) {
         const double fraction = static_cast<double>(o.link.dropped) / total;
@@ -236,7 +280,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
 
     // Table-rate stability: rms relative deviation over 0.2 s windows. A ripple couples the
     // encoder error into the Earth signal; a few tenths of a percent is a healthy drive.
-    QaCheck rate{QStringLiteral("rate_stability"), Quality::tr("Table rate"), {}, QaLevel::Unknown, {}};
+    QaCheck rate = blankCheck(Check::RateStability);
     if (o.rateStability > 0 || total > 0) {
         rate.value = QStringLiteral("%1 %").arg(o.rateStability * 100.0, 0, 'f', 3);
         rate.level = judge(o.rateStability, 0.002, 0.01);
@@ -253,7 +297,7 @@ QList<QaCheck> qualityChecks(const session::SessionOutcome& o, double meanTilt_r
 
     // Level tilt of the rotation axis: its azimuth error grows with tan(L); 20" of tilt at
     // mid latitudes is already comparable to a good session's sigma.
-    QaCheck tilt{QStringLiteral("tilt"), Quality::tr("Level tilt"), {}, QaLevel::Unknown, {}};
+    QaCheck tilt = blankCheck(Check::Tilt);
     if (std::isfinite(meanTilt_rad) && total > 0) {
         const double effect = meanTilt_rad * std::abs(std::tan(latitude_rad));
         tilt.value = QString::fromStdString(units::formatAngle(meanTilt_rad, units::AngleUnit::Arcsec, 1));

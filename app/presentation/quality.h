@@ -31,6 +31,10 @@ struct QaCheck {
 QList<QaCheck> qualityChecks(const session::SessionOutcome& outcome, double meanTilt_rad, double latitude_rad,
                              const QualityLimits& limits = {}, const HarmonicSeries& calibration = {});
 
+/// Every check qualityChecks() gives, in its order, with its key and title and nothing judged
+/// (what a panel shows before a session has ended).
+QList<QaCheck> blankQualityChecks();
+
 /// The worst level of a list (Unknown counts below Good).
 QaLevel worstLevel(const QList<QaCheck>& checks);
 

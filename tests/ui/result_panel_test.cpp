@@ -39,5 +39,25 @@ TEST(ResultPanel, ARefusedResultIsRedWithItsReasonAndEveryLightIsShown) {
     EXPECT_FALSE(status->styleSheet().contains(QStringLiteral("#c62828")));
 }
 
+// Before any session has ended every light has its check's name (the encoder-noise check, added
+// later than the others, once had a light without a name), in the order a result gives them.
+TEST(ResultPanel, EveryLightIsNamedBeforeAnyResult) {
+    test::guiApp();
+    ResultPanel panel;
+    session::SessionOutcome o;
+    o.state = session::SessionState::Done;
+    const QList<op::QaCheck> judged = op::qualityChecks(o, 0.0, 0.5);
+    const QList<op::QaCheck> blank = op::blankQualityChecks();
+    ASSERT_EQ(blank.size(), judged.size());
+    for (int i = 0; i < judged.size(); ++i) {
+        EXPECT_EQ(blank[i].key, judged[i].key) << i;
+        auto* name = panel.findChild<QLabel*>(QStringLiteral("qaName%1").arg(i));
+        ASSERT_NE(name, nullptr) << i;
+        EXPECT_FALSE(name->text().isEmpty()) << i;
+        EXPECT_EQ(name->text(), judged[i].title) << i;
+    }
+    EXPECT_EQ(panel.findChild<QLabel*>(QStringLiteral("qaName%1").arg(judged.size())), nullptr);
+}
+
 }  // namespace
 }  // namespace nf::ui
