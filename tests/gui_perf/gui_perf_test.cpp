@@ -6,42 +6,20 @@
 // so the CPU figure is an upper bound of what the widgets cost with real hardware.
 #include <gtest/gtest.h>
 
-#include "qt_wait.h"
-
-#include <QPushButton>
-#include <QEventLoop>
 #include <QTemporaryDir>
-#include <QTimer>
 
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <functional>
 
-#include "app/settings/app_settings.h"
-#include "gui_app.h"
-#include "ui/live_plots_panel.h"
-#include "owning_main_window.h"
+#include "live_window.h"
 #include "ui/main_window.h"
 #include "ui/session_panel.h"
 
 namespace nf::ui {
 namespace {
 
-// The event loop proper, not a spinning processEvents(): that would burn the CPU measured here.
 using test::waitBlocking;
-
-double threadCpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double wallSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double residentMegabytes() {
     std::ifstream statm("/proc/self/statm");
@@ -51,49 +29,25 @@ double residentMegabytes() {
 }
 
 std::unique_ptr<MainWindow> makeWindow(QTemporaryDir& dir, double timeScale) {
-    test::guiApp();
-    const QString ini = dir.filePath("settings.ini");
-    {
-        op::AppSettings s(ini);
-        op::DeviceChoice d;
-        d.simEncoderError = true;
-        EXPECT_EQ(s.setDevices(d), QString());
-    }
-    MainWindowOptions o;
-    o.archivePath = dir.filePath("archive.sqlite");
-    o.simulatorTimeScale = timeScale;
-    auto w = std::make_unique<test::OwningMainWindow>(ini, o);
-    w->resize(1400, 900);
-    w->show();
-    EXPECT_TRUE(waitBlocking([&] { return w->station().linkState() == op::LinkState::Connected; }, 5000));
-    return w;
+    return test::openLiveWindow(dir, timeScale, /*simEncoderError=*/true);
 }
 
 TEST(GuiPerformance, GuiThreadStaysBelow15PercentDuringA60SecondLiveSessionAt1kHz) {
     QTemporaryDir dir;
     auto w = makeWindow(dir, 1.0);
-    w->sessionPanel()->setDuration(60.0);
-    w->findButton()->click();
-    ASSERT_TRUE(waitBlocking([&] { return w->station().sessionState() == session::SessionState::Acquiring; }, 30000));
-    const int refreshes0 = w->plots()->refreshCount();
-    const double cpu0 = threadCpuSeconds(), wall0 = wallSeconds();
-    ASSERT_TRUE(waitBlocking([&] { return w->station().sessionState() != session::SessionState::Acquiring; }, 90000));
-    const double cpu = threadCpuSeconds() - cpu0, wall = wallSeconds() - wall0;
-    const int refreshes = w->plots()->refreshCount() - refreshes0;
-    ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning(); }, 30000));
+    const test::LiveMeasure m = test::measureLiveSession(*w, 60.0, 0, &test::threadCpuSeconds);
     ASSERT_TRUE(w->station().lastOutcome().has_value());
-    const double percent = 100.0 * cpu / wall;
     std::printf(
         "GUI thread CPU: %.1f %% of one core over %.1f s of acquisition at 1 kHz "
         "(%d plot refreshes, %.1f Hz; %llu samples)\n",
-        percent, wall, refreshes, refreshes / wall,
+        m.percent(), m.wall_s, m.refreshes, m.refreshHz(),
         static_cast<unsigned long long>(w->station().lastOutcome()->samples));
-    EXPECT_GE(refreshes / wall, 20.0);  // the plots kept up at >= 20 Hz
-    EXPECT_NEAR(wall, 60.0, 5.0);
+    EXPECT_GE(m.refreshHz(), 20.0);  // the plots kept up at >= 20 Hz
+    EXPECT_NEAR(m.wall_s, 60.0, 5.0);
 #ifdef NF_SANITIZED
     std::printf("(sanitizer build: the 15 %% limit applies to the release build only)\n");
 #else
-    EXPECT_LT(percent, 15.0);
+    EXPECT_LT(m.percent(), 15.0);
 #endif
 }
 

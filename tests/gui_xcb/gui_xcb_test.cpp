@@ -28,14 +28,12 @@
 #include <string>
 
 #include <poll.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "app/settings/app_settings.h"
 #include "gui_app.h"
 #include "ui/live_plots_panel.h"
-#include "owning_main_window.h"
+#include "live_window.h"
 #include "ui/main_window.h"
 #include "ui/plot/charts_time_plot.h"
 #include "ui/session_panel.h"
@@ -89,34 +87,8 @@ void settle(int ms) {
     waitBlocking([] { return false; }, ms);
 }
 
-// utime + stime of the whole process, every thread (the simulated instrument, Qt's, any
-// driver's) included.
-double processCpuSeconds() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    const auto s = [](const timeval& t) {
-        return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
-    };
-    return s(u.ru_utime) + s(u.ru_stime);
-}
-
-double wallSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 std::unique_ptr<MainWindow> makeWindow(QTemporaryDir& dir, double timeScale = 1.0) {
-    test::guiApp();
-    const QString ini = dir.filePath("settings.ini");
-    MainWindowOptions o;
-    o.archivePath = dir.filePath("archive.sqlite");
-    o.simulatorTimeScale = timeScale;
-    auto w = std::make_unique<test::OwningMainWindow>(ini, o);
-    w->resize(1400, 900);
-    w->show();
-    EXPECT_TRUE(waitBlocking([&] { return w->station().linkState() == op::LinkState::Connected; }, 5000));
-    return w;
+    return test::openLiveWindow(dir, timeScale);
 }
 
 QList<ChartsTimePlot*> livePlots(const MainWindow& w) {
@@ -154,28 +126,17 @@ TEST(GuiOnXcb, PlotsAreRasterByDefault) {
 TEST(GuiOnXcb, WholeProcessCpuStaysBelow15PercentOfOneCoreDuringA1kHzLiveSession) {
     QTemporaryDir dir;
     auto w = makeWindow(dir);
-    w->sessionPanel()->setDuration(40.0);
-    w->findButton()->click();
-    ASSERT_TRUE(waitBlocking([&] { return w->station().sessionState() == session::SessionState::Acquiring; }, 30000));
-    settle(3000);  // past the first fits and the first layout of every plot
-    const int refreshes0 = w->plots()->refreshCount();
-    const double cpu0 = processCpuSeconds(), wall0 = wallSeconds();
-    ASSERT_TRUE(waitBlocking([&] { return w->station().sessionState() != session::SessionState::Acquiring; }, 90000));
-    const double cpu = processCpuSeconds() - cpu0, wall = wallSeconds() - wall0;
-    const int refreshes = w->plots()->refreshCount() - refreshes0;
-    ASSERT_TRUE(waitBlocking([&] { return !w->station().isRunning(); }, 30000));
-    ASSERT_TRUE(w->station().lastOutcome().has_value());
-    const double percent = 100.0 * cpu / wall;
+    const test::LiveMeasure m = test::measureLiveSession(*w, 40.0, 3000, &test::processCpuSeconds);
     std::printf(
         "whole process CPU on xcb (Xvfb): %.1f %% of one core over %.1f s of acquisition at 1 kHz "
         "(%d plot refreshes, %.1f Hz)\n",
-        percent, wall, refreshes, refreshes / wall);
-    EXPECT_GE(refreshes / wall, 20.0);
-    EXPECT_GT(wall, 30.0);
+        m.percent(), m.wall_s, m.refreshes, m.refreshHz());
+    EXPECT_GE(m.refreshHz(), 20.0);
+    EXPECT_GT(m.wall_s, 30.0);
 #ifdef NF_SANITIZED
     std::printf("(sanitizer build: the 15 %% limit applies to the release build only)\n");
 #else
-    EXPECT_LE(percent, 15.0);
+    EXPECT_LE(m.percent(), 15.0);
 #endif
 }
 
