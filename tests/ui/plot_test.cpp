@@ -10,6 +10,7 @@
 #include <QChartView>
 #include <QElapsedTimer>
 #include <QSignalSpy>
+#include <QValueAxis>
 #include <QWheelEvent>
 #include <QXYSeries>
 
@@ -199,6 +200,36 @@ TEST(ChartsTimePlot, TheSamePointsAgainAreNotReplaced) {
     plot.setBand(0, ramp(10, -1.0), ramp(10, 2.0));  // one edge changed: both replaced
     EXPECT_EQ(lowerReplaced.count(), 2);
     EXPECT_EQ(plot.bandUpper(0), ramp(10, 2.0));
+}
+
+// A narrow plot (the job dock open at 1280x720) gets fewer ticks, not labels run together; the
+// axes are laid out again when the plot is resized.
+TEST(ChartsTimePlot, TickIntervalsFollowThePlotsSize) {
+    app();
+    ChartsTimePlot plot;
+    plot.addSeries("a", Qt::blue);
+    plot.resize(900, 400);
+    plot.show();
+    pump();
+    plot.setXRange(0.0, 100.0);
+    plot.setYRange(0.0, 10.0);
+    auto* x = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Horizontal).value(0));
+    auto* y = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).value(0));
+    ASSERT_NE(x, nullptr);
+    ASSERT_NE(y, nullptr);
+    const auto intervals = [](const QValueAxis* a) { return (a->max() - a->min()) / a->tickInterval(); };
+    EXPECT_GE(intervals(x), 5.0);  // 900 px: 10 s steps
+    EXPECT_GE(intervals(y), 5.0);
+    plot.resize(160, 120);
+    pump();
+    EXPECT_LE(intervals(x), 3.0);  // 160 px: at most three labels across
+    EXPECT_GE(intervals(x), 1.0);
+    EXPECT_LE(intervals(y), 3.0);
+    EXPECT_DOUBLE_EQ(x->min(), 0.0);  // the range itself is unchanged
+    EXPECT_DOUBLE_EQ(x->max(), 100.0);
+    plot.resize(900, 400);
+    pump();
+    EXPECT_GE(intervals(x), 5.0);
 }
 
 TEST(ChartsTimePlot, ZoomAboutTheCentreHoldsUntilReset) {

@@ -8,6 +8,7 @@
 #include <QLineSeries>
 #include <QOpenGLContext>
 #include <QValueAxis>
+#include <QResizeEvent>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <QtDebug>
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <utility>
 
 namespace nf::ui {
@@ -34,6 +36,11 @@ QString labelFormat(double step) {
     const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 9);
     return QStringLiteral("%.%1f").arg(decimals);
 }
+
+// Room per tick label: a narrow plot (the job dock open at 1280×720) gets fewer ticks instead
+// of labels run together ("5060708090").
+constexpr int kPixelsPerXTick = 60;
+constexpr int kPixelsPerYTick = 40;
 
 // The wheel zooms the x axis (QChartView's own handling would scroll the scene).
 class WheelChartView : public QChartView {
@@ -246,7 +253,7 @@ void ChartsTimePlot::setXRange(double min, double max) {
 
 void ChartsTimePlot::applyX(double min, double max) {
     if (min == shownXMin_ && max == shownXMax_) return;
-    const double step = niceStep((max - min) / 6.0);
+    const double step = niceStep((max - min) / xTickTarget());
     if (step != tickInterval_) {
         tickInterval_ = step;
         axisX_->setTickInterval(step);
@@ -269,7 +276,7 @@ void ChartsTimePlot::setYRange(double min, double max) {
 
 void ChartsTimePlot::setAxisY(double min, double max) {
     if (min == shownYMin_ && max == shownYMax_) return;
-    const double step = niceStep((max - min) / 5.0);
+    const double step = niceStep((max - min) / yTickTarget());
     axisY_->setTickInterval(step);
     axisY_->setLabelFormat(labelFormat(step));
     axisY_->setRange(min, max);
@@ -301,6 +308,27 @@ void ChartsTimePlot::autoscaleY() {
     const double lo = std::floor((all.min - 0.1 * span) / step) * step;
     const double hi = std::ceil((all.max + 0.1 * span) / step) * step;
     setAxisY(lo, hi);
+}
+
+int ChartsTimePlot::xTickTarget() const { return std::clamp(width() / kPixelsPerXTick, 2, 6); }
+int ChartsTimePlot::yTickTarget() const { return std::clamp(height() / kPixelsPerYTick, 2, 5); }
+
+void ChartsTimePlot::resizeEvent(QResizeEvent* event) {
+    TimePlot::resizeEvent(event);
+    // The tick intervals follow the size: lay both axes out again when the targets change.
+    if (xTickTarget() != shownXTicks_) {
+        shownXTicks_ = xTickTarget();
+        const double min = shownXMin_, max = shownXMax_;
+        shownXMin_ = shownXMax_ = std::numeric_limits<double>::quiet_NaN();
+        tickInterval_ = 0.0;
+        applyX(min, max);
+    }
+    if (yTickTarget() != shownYTicks_) {
+        shownYTicks_ = yTickTarget();
+        const double min = shownYMin_, max = shownYMax_;
+        shownYMin_ = shownYMax_ = std::numeric_limits<double>::quiet_NaN();
+        setAxisY(min, max);
+    }
 }
 
 int ChartsTimePlot::plotWidth() const {

@@ -63,7 +63,12 @@ public:
     static void setOpenGlRequested(bool requested);
     static bool openGlRequested();
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
+    int xTickTarget() const;  ///< about how many tick intervals the x axis has room for
+    int yTickTarget() const;
     struct Extent {  // y extent of what a series holds
         double min = 0.0, max = 0.0;
         bool valid = false;
@@ -97,6 +102,7 @@ private:
     bool fixedY_ = false;
     double shownXMin_ = 0.0, shownXMax_ = 0.0, shownYMin_ = 0.0, shownYMax_ = 0.0;
     double tickInterval_ = 0.0;
+    int shownXTicks_ = 0, shownYTicks_ = 0;  ///< the targets the axes were laid out for
 };
 
 }  // namespace nf::ui
