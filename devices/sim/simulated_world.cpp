@@ -41,7 +41,7 @@ void SimulatedWorld::advance(double dt, std::vector<std::uint8_t>& boardOut) {
 
 void SimulatedWorld::advanceWall(double wall_s, double timeScale, std::vector<std::uint8_t>& boardOut) {
     const double dt = std::min(kMaxWallStep_s, wall_s);
-    advance(dt * timeScale, boardOut);
+    advance(std::min(dt * timeScale, kMaxSimulatedStep_s), boardOut);
     turntable_.hearNothingFor(dt);
 }
 

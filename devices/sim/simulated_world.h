@@ -40,8 +40,14 @@ public:
     /// Longest wall-clock step advanceWall() takes: a stalled event loop (debugger, suspended
     /// laptop) must not make the simulation leap.
     static constexpr double kMaxWallStep_s = 0.25;
+    /// Longest simulated step advanceWall() takes. In accelerated time a stall of the event loop
+    /// would otherwise leap past what the controller waits for in simulated time (a 0.25 s stall
+    /// at 300× was 75 s, beyond the 60 s a table has to settle, so loaded test machines saw
+    /// "did not settle"). Under load the simulation runs slower than its scale instead.
+    static constexpr double kMaxSimulatedStep_s = 2.0;
     /// Advance by wall_s of wall-clock time (cut to kMaxWallStep_s) at timeScale simulated
-    /// seconds per second; the controller's watchdog counts the wall time, not the simulated.
+    /// seconds per second (the step cut to kMaxSimulatedStep_s); the controller's watchdog
+    /// counts the wall time, not the simulated.
     void advanceWall(double wall_s, double timeScale, std::vector<std::uint8_t>& boardOut);
     double time() const { return time_; }
 

@@ -7,6 +7,7 @@
 #include "core/epoch_builder.h"
 #include "core/estimator.h"
 #include "devices/device_factory.h"
+#include "devices/sim/simulated_world.h"
 #include "devices/simulated/simulated_instrument.h"
 #include "qt_wait.h"
 #include "session.h"
@@ -40,6 +41,21 @@ struct Rig {
         EXPECT_TRUE(waitFor([this] { return turntableUp && boardUp; }, 3000)) << errors.join("; ").toStdString();
     }
 };
+
+// A stalled event loop in accelerated time: the simulation runs slower, it does not leap. A
+// 0.25 s stall at 300x once moved the world by 75 s at once, past the table's 60 s to settle.
+TEST(SimulatedWorld, AStallInAcceleratedTimeIsNotALeap) {
+    devicesim::SimulatedWorld world(test::paperSession(123.0, 1));
+    std::vector<std::uint8_t> frames;
+    world.advanceWall(0.005, 300.0, frames);  // an ordinary 5 ms tick: 1.5 s, as scaled
+    EXPECT_DOUBLE_EQ(world.time(), 1.5);
+    world.advanceWall(0.25, 300.0, frames);  // a stall
+    EXPECT_DOUBLE_EQ(world.time(), 1.5 + devicesim::SimulatedWorld::kMaxSimulatedStep_s);
+    EXPECT_LE(devicesim::SimulatedWorld::kMaxSimulatedStep_s, 5.0);
+    world.advanceWall(10.0, 1.0, frames);  // real time: the wall step is cut as before
+    EXPECT_DOUBLE_EQ(world.time(),
+                     1.5 + devicesim::SimulatedWorld::kMaxSimulatedStep_s + devicesim::SimulatedWorld::kMaxWallStep_s);
+}
 
 TEST(SimulatedBackend, ConnectsAndReportsIdentityAndConfiguration) {
     Rig rig(10.0);

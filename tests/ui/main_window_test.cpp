@@ -142,7 +142,7 @@ TEST(MainWindow, SwitchingUnitsShowsTheSameAzimuthInEveryUnit) {
     Gui g(300.0);
     g.clickFind();
     ASSERT_TRUE(waitFor([&] { return g.outcome.has_value(); }, 60000));
-    ASSERT_TRUE(g.outcome->result.valid);
+    ASSERT_TRUE(g.outcome->result.valid) << g.outcome->reason.toStdString();
     const double az = g.outcome->result.azimuth_rad;
     struct U {
         units::AngleUnit unit;
@@ -252,7 +252,7 @@ TEST(MainWindow, ConvergencePlotFollowsTheUnit) {
     Gui g(300.0);
     g.clickFind();
     ASSERT_TRUE(waitFor([&] { return g.outcome.has_value(); }, 60000));
-    ASSERT_TRUE(g.outcome->result.valid);
+    ASSERT_TRUE(g.outcome->result.valid) << g.outcome->reason.toStdString();
     auto* plot = qobject_cast<ChartsTimePlot*>(g.window->plots()->plot(LivePlotsPanel::Plot::Convergence));
     ASSERT_NE(plot, nullptr);
     const double az = units::wrapTwoPi(g.outcome->result.azimuth_rad);
