@@ -18,6 +18,7 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -202,69 +203,71 @@ TEST(ChartsTimePlot, TheSamePointsAgainAreNotReplaced) {
     EXPECT_EQ(plot.bandUpper(0), ramp(10, 2.0));
 }
 
+// A shown plot with one series.
+std::unique_ptr<ChartsTimePlot> shownPlot(int width, int height) {
+    app();
+    auto plot = std::make_unique<ChartsTimePlot>();
+    plot->addSeries("a", Qt::blue);
+    plot->resize(width, height);
+    plot->show();
+    return plot;
+}
+
 // A narrow plot (the job dock open at 1280x720) gets fewer ticks, not labels run together; the
 // axes are laid out again when the plot is resized.
 TEST(ChartsTimePlot, TickIntervalsFollowThePlotsSize) {
-    app();
-    ChartsTimePlot plot;
-    plot.addSeries("a", Qt::blue);
-    plot.resize(900, 400);
-    plot.show();
+    auto plot = shownPlot(900, 400);
     pump();
-    plot.setXRange(0.0, 100.0);
-    plot.setYRange(0.0, 10.0);
-    auto* x = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Horizontal).value(0));
-    auto* y = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).value(0));
+    plot->setXRange(0.0, 100.0);
+    plot->setYRange(0.0, 10.0);
+    auto* x = qobject_cast<QValueAxis*>(plot->chart()->axes(Qt::Horizontal).value(0));
+    auto* y = qobject_cast<QValueAxis*>(plot->chart()->axes(Qt::Vertical).value(0));
     ASSERT_NE(x, nullptr);
     ASSERT_NE(y, nullptr);
     const auto intervals = [](const QValueAxis* a) { return (a->max() - a->min()) / a->tickInterval(); };
     EXPECT_GE(intervals(x), 5.0);  // 900 px: 10 s steps
     EXPECT_GE(intervals(y), 5.0);
-    plot.resize(160, 120);
+    plot->resize(160, 120);
     pump();
     EXPECT_LE(intervals(x), 3.0);  // 160 px: at most three labels across
     EXPECT_GE(intervals(x), 1.0);
     EXPECT_LE(intervals(y), 3.0);
     EXPECT_DOUBLE_EQ(x->min(), 0.0);  // the range itself is unchanged
     EXPECT_DOUBLE_EQ(x->max(), 100.0);
-    plot.resize(900, 400);
+    plot->resize(900, 400);
     pump();
     EXPECT_GE(intervals(x), 5.0);
 }
 
 TEST(ChartsTimePlot, ZoomAboutTheCentreHoldsUntilReset) {
-    app();
-    ChartsTimePlot plot;
-    plot.addSeries("a", Qt::blue);
-    plot.resize(600, 300);
-    plot.show();
-    QSignalSpy zoomed(&plot, &TimePlot::zoomChanged);
-    plot.setXRange(0.0, 100.0);
-    EXPECT_FALSE(plot.isZoomed());
-    plot.zoomX(2.0);
-    EXPECT_TRUE(plot.isZoomed());
-    EXPECT_DOUBLE_EQ(plot.visibleXMin(), 25.0);
-    EXPECT_DOUBLE_EQ(plot.visibleXMax(), 75.0);
+    auto plot = shownPlot(600, 300);
+    QSignalSpy zoomed(plot.get(), &TimePlot::zoomChanged);
+    plot->setXRange(0.0, 100.0);
+    EXPECT_FALSE(plot->isZoomed());
+    plot->zoomX(2.0);
+    EXPECT_TRUE(plot->isZoomed());
+    EXPECT_DOUBLE_EQ(plot->visibleXMin(), 25.0);
+    EXPECT_DOUBLE_EQ(plot->visibleXMax(), 75.0);
     // Data scrolling on does not move a zoomed axis.
-    plot.setXRange(10.0, 110.0);
-    EXPECT_DOUBLE_EQ(plot.visibleXMin(), 25.0);
-    plot.zoomX(-1.0);  // refused
-    EXPECT_DOUBLE_EQ(plot.visibleXMax(), 75.0);
-    plot.resetZoom();
-    EXPECT_FALSE(plot.isZoomed());
-    EXPECT_DOUBLE_EQ(plot.visibleXMin(), 10.0);
-    EXPECT_DOUBLE_EQ(plot.visibleXMax(), 110.0);
+    plot->setXRange(10.0, 110.0);
+    EXPECT_DOUBLE_EQ(plot->visibleXMin(), 25.0);
+    plot->zoomX(-1.0);  // refused
+    EXPECT_DOUBLE_EQ(plot->visibleXMax(), 75.0);
+    plot->resetZoom();
+    EXPECT_FALSE(plot->isZoomed());
+    EXPECT_DOUBLE_EQ(plot->visibleXMin(), 10.0);
+    EXPECT_DOUBLE_EQ(plot->visibleXMax(), 110.0);
     EXPECT_EQ(zoomed.count(), 2);
 
     // The mouse wheel zooms the time axis the same way (one notch: 1.25x).
-    auto* view = plot.findChild<QChartView*>();
+    auto* view = plot->findChild<QChartView*>();
     ASSERT_NE(view, nullptr);
     const QPointF at(300, 150);
     QWheelEvent wheel(at, view->mapToGlobal(at.toPoint()), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
                       Qt::NoScrollPhase, false);
     QApplication::sendEvent(view->viewport(), &wheel);
-    EXPECT_TRUE(plot.isZoomed());
-    EXPECT_NEAR(plot.visibleXMax() - plot.visibleXMin(), 100.0 / 1.25, 1e-9);
+    EXPECT_TRUE(plot->isZoomed());
+    EXPECT_NEAR(plot->visibleXMax() - plot->visibleXMin(), 100.0 / 1.25, 1e-9);
     EXPECT_EQ(zoomed.count(), 3);
 }
 
