@@ -160,20 +160,90 @@ ActiveVector vec(const std::array<double, kColumns>& v, const ActiveSet& a) {
 
 // Mean squared block residual and mean block duration of one block family.
 struct BlockMoments {
-    double meanSquare = 0.0, meanTime = 0.0, meanWhite = 0.0, blocks = 0.0;
+    double meanSquare = 0.0, meanTime = 0.0, meanWhite = 0.0, meanKink = 0.0, blocks = 0.0;
 };
 
-BlockMoments blockMoments(const NoiseSums& n, const ActiveSet& a, const ActiveVector& x) {
+BlockMoments blockMoments(const NoiseSums& n, const ActiveSet& a, const ActiveVector& x, const ActiveMatrix& aInv) {
     BlockMoments m;
     if (n.blocks <= 0) return m;
     const ActiveMatrix g = symmetric(n.gg, a);
     const ActiveVector gy = vec(n.gy, a);
     const double sumSquares = n.yy - 2.0 * dot(x, gy) + dot(x, g * x);
     m.meanSquare = std::max(0.0, sumSquares) / n.blocks;
-    m.meanTime = n.time / n.blocks;
+    // The windows are sums of residuals about the fitted X, which took up part of the same
+    // rate noise: of N^2*sum(g^2*dt) a window keeps N^2*(sum(g^2*dt) - G'*A^-1*G) (G = sum
+    // g*dt*u, A^-1 = Cov(X)/N^2). Left out, that is 9 % of N^2 in 120 s for the pairs and the
+    // fours, and more for wider windows.
+    m.meanTime = (n.time - (aInv * g).trace()) / n.blocks;
     m.meanWhite = n.white / n.blocks;
+    m.meanKink = n.kink / n.blocks;
     m.blocks = n.blocks;
     return m;
+}
+
+// The noise levels in one direction's residuals: white rate noise N^2 (rad^2/s), a white
+// reading error S of the cumulative angles (rad^2 per reading) and a bounded one R (the
+// variance of a running sum whose differences are the reading errors, rad^2).
+struct NoiseLevels {
+    double rate = -1.0, white = 0.0, bounded = 0.0;
+    bool resolved = false;  ///< the rate level was measured, significantly above zero
+};
+
+// Each family's mean square is m = N^2*t + S*v + R*k (t = sum(g^2*dt), v = sum(dg^2), k =
+// sum(d2g^2), exact per window): three widths give the three levels. A white-only model
+// (two widths) takes the bounded error, which the narrow windows see most (k falls as the
+// width squared, v as the width), for less rate noise: 18 % low for the paper-grade gyro on a
+// 2^16 encoder (docs/algorithm.md, section 8).
+NoiseLevels noiseLevels(const std::array<BlockMoments, kTriangleWidths.size()>& m) {
+    NoiseLevels out;
+    if (m[0].blocks < 8 || m[1].blocks < 6 || m[2].blocks < 4) return out;
+    Eigen::Matrix3d a;
+    Eigen::Vector3d y;
+    for (int f = 0; f < 3; ++f) {
+        const BlockMoments& b = m[static_cast<std::size_t>(f)];
+        a.row(f) << b.meanTime, b.meanWhite, b.meanKink;
+        y(f) = b.meanSquare;
+    }
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(a);
+    if (!lu.isInvertible()) return out;
+    const Eigen::Matrix3d inv = lu.inverse();
+    const Eigen::Vector3d levels = inv * y;
+    out.rate = levels(0);
+    out.white = std::max(0.0, levels(1));
+    out.bounded = std::max(0.0, levels(2));
+    // Standard errors of the mean squares: chi-square, inflated for the overlap of
+    // neighbouring windows (2*sum of the squared correlations of a triangle at whole-block
+    // lags: 2.25, 4.32 and 8.63 for two, four and eight blocks; the families' mutual
+    // correlation is left out, which overstates the error of the difference they form).
+    constexpr std::array<double, 3> overlap = {2.25, 4.32, 8.63};
+    double var = 0.0;
+    for (std::size_t f = 0; f < 3; ++f) {
+        const double se = m[f].meanSquare * std::sqrt(overlap[f] / m[f].blocks);
+        var += inv(0, static_cast<Eigen::Index>(f)) * inv(0, static_cast<Eigen::Index>(f)) * se * se;
+    }
+    out.resolved = out.rate > 2.0 * std::sqrt(var);
+    return out;
+}
+
+// The reading errors' levels when the rate level is given (the instrument's figure or the
+// bound): from the two narrowest families, which see them most.
+NoiseLevels readingLevels(const std::array<BlockMoments, kTriangleWidths.size()>& m, double rate) {
+    NoiseLevels out;
+    out.rate = rate;
+    const BlockMoments &p = m[0], &q = m[1];
+    if (p.blocks <= 0 || p.meanWhite <= 0) return out;
+    const double rp = p.meanSquare - rate * p.meanTime, rq = q.meanSquare - rate * q.meanTime;
+    const double det = p.meanWhite * q.meanKink - q.meanWhite * p.meanKink;
+    if (q.blocks > 0 && det > 0) {
+        out.white = (rp * q.meanKink - rq * p.meanKink) / det;
+        out.bounded = (p.meanWhite * rq - q.meanWhite * rp) / det;
+    }
+    if (!(q.blocks > 0 && det > 0) || out.white < 0 || out.bounded < 0) {
+        // One level only: all of it as white (the costlier at the ends).
+        out.white = std::max(0.0, rp / p.meanWhite);
+        out.bounded = 0.0;
+    }
+    return out;
 }
 
 }  // namespace
@@ -206,6 +276,7 @@ NoiseSums& NoiseSums::operator+=(const NoiseSums& o) {
     yy += o.yy;
     time += o.time;
     white += o.white;
+    kink += o.kink;
     blocks += o.blocks;
     return *this;
 }
@@ -274,8 +345,7 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
     open = theirs ? later.open : open && !later.broken;
     broken = broken || later.broken;
     total += later.total;
-    pairs += later.pairs;
-    quads += later.quads;
+    for (std::size_t f = 0; f < triangles.size(); ++f) triangles[f] += later.triangles[f];
     angleSecondDiffSq += later.angleSecondDiffSq;
     angleSecondDiffs += later.angleSecondDiffs;
 }
@@ -466,7 +536,7 @@ namespace {
 // One weighted window sum d = sum(coef_k * form_k) into (sign +1) or out of (-1) the noise
 // statistics.
 void addWindow(NoiseSums& sums, const double* coefS, const double* coefR, const BlockForm* const* forms, int count,
-               double time, double white, double sign) {
+               double time, double white, double kink, double sign) {
     double z = 0.0;
     double g[4] = {0, 0, 0, 0};
     for (int k = 0; k < count; ++k) {
@@ -478,25 +548,34 @@ void addWindow(NoiseSums& sums, const double* coefS, const double* coefR, const 
     sums.yy += sign * z * z;
     sums.time += sign * time;
     sums.white += sign * white;
+    sums.kink += sign * kink;
     sums.blocks += sign;
 }
 
-// Triangle over two blocks: g rises 0 -> 1 through the first (R) and falls back through the
-// second (S - R). sum(g^2*dt) = (T1 + T2)/3; sum(dg^2) = 1/n1 + 1/n2.
-void addPair(NoiseSums& sums, const BlockForm& a, const BlockForm& b, double sign) {
-    const BlockForm* forms[2] = {&a, &b};
-    const double cs[2] = {0.0, 1.0}, cr[2] = {1.0, -1.0};
-    addWindow(sums, cs, cr, forms, 2, (a.time + b.time) / 3.0, 1.0 / a.count + 1.0 / b.count, sign);
-}
-
-// Triangle over four: g = p/2, (1 + p)/2, 1 - p/2, (1 - p)/2. sum(g^2*dt) = (T1 + 7*T2 +
-// 7*T3 + T4)/12; sum(dg^2) = (1/n1 + ... + 1/n4)/4.
-void addQuad(NoiseSums& sums, const BlockForm* const* forms, double sign) {
-    const double cs[4] = {0.0, 0.5, 1.0, 0.5}, cr[4] = {0.5, 0.5, -0.5, -0.5};
-    const double time = (forms[0]->time + 7.0 * forms[1]->time + 7.0 * forms[2]->time + forms[3]->time) / 12.0;
-    const double white =
-        0.25 * (1.0 / forms[0]->count + 1.0 / forms[1]->count + 1.0 / forms[2]->count + 1.0 / forms[3]->count);
-    addWindow(sums, cs, cr, forms, 4, time, white, sign);
+// Triangle over `width` blocks: g rises linearly from 0 to 1 through the first half of the
+// blocks and falls back through the second, g = a_k + (b_k - a_k)*p in block k (p in [0, 1]
+// through the block), i.e. coefficient a_k on its plain sum S and b_k - a_k on R. What each
+// noise contributes, per block of T_k and n_k increments: white rate noise
+// sum(g^2*dt) = T_k*(a^2 + a*b + b^2)/3; a white reading error sum(dg^2) = (b - a)^2/n_k;
+// a bounded one the squared changes of the slope (b - a)/n_k at the window's ends and between
+// blocks (for two blocks of n: 1/n, 1/n, 1/n^2 * (1 + 4 + 1)).
+void addTriangle(NoiseSums& sums, const BlockForm* const* forms, int width, double sign) {
+    double cs[kWidestTriangle], cr[kWidestTriangle];
+    const double half = 0.5 * width;
+    double time = 0.0, white = 0.0, kink = 0.0, slope = 0.0;
+    for (int k = 0; k < width; ++k) {
+        const bool rising = k < width / 2;
+        cs[k] = rising ? k / half : (width - k) / half;
+        cr[k] = rising ? 1.0 / half : -1.0 / half;
+        const double a = cs[k], b = cs[k] + cr[k];
+        time += forms[k]->time * (a * a + a * b + b * b) / 3.0;
+        white += cr[k] * cr[k] / forms[k]->count;
+        const double next = cr[k] / forms[k]->count;
+        kink += (next - slope) * (next - slope);
+        slope = next;
+    }
+    kink += slope * slope;
+    addWindow(sums, cs, cr, forms, width, time, white, kink, sign);
 }
 
 }  // namespace
@@ -514,16 +593,18 @@ BlockForm Estimator::formOf(const BlockState& block) const {
     return f;
 }
 
-void Estimator::addForm(const BlockForm& f, DirectionSums& sums, bool pairs) {
-    if (pairs && recentCount_ >= 1) addPair(sums.pairs, recent_[static_cast<std::size_t>(recentCount_ - 1)], f, 1.0);
-    if (recentCount_ >= 3) {
-        const BlockForm* forms[4] = {&recent_[0], &recent_[1], &recent_[2], &f};
-        addQuad(sums.quads, forms, 1.0);
+void Estimator::addForm(const BlockForm& f, DirectionSums& sums, int minWidth) {
+    const BlockForm* forms[kWidestTriangle];
+    for (int k = 0; k < recentCount_; ++k) forms[k] = &recent_[static_cast<std::size_t>(k)];
+    forms[recentCount_] = &f;
+    for (std::size_t family = 0; family < kTriangleWidths.size(); ++family) {
+        const int width = kTriangleWidths[family];
+        if (width >= minWidth && recentCount_ >= width - 1)
+            addTriangle(sums.triangles[family], forms + recentCount_ + 1 - width, width, 1.0);
     }
-    if (recentCount_ == 3) {
-        recent_[0] = recent_[1];
-        recent_[1] = recent_[2];
-        recent_[2] = f;
+    if (recentCount_ == static_cast<int>(kRecent)) {
+        std::copy(recent_.begin() + 1, recent_.end(), recent_.begin());
+        recent_.back() = f;
     } else {
         recent_[static_cast<std::size_t>(recentCount_++)] = f;
     }
@@ -539,10 +620,10 @@ void Estimator::addBlock(BlockState& block, DirectionSums& sums) {
             firstBlock_ = block;
             firstBlockDirection_ = blockDirection_;
             haveFirstBlock_ = true;
-        } else if (headCount_ < 3) {
+        } else if (headCount_ < static_cast<int>(kRecent)) {
             head_[static_cast<std::size_t>(headCount_++)] = f;
         }
-        if (!usable || headCount_ == 3) headOpen_ = false;
+        if (!usable || headCount_ == static_cast<int>(kRecent)) headOpen_ = false;
     }
     const double end = block.end, length = block.length;
     block = BlockState{};
@@ -552,7 +633,7 @@ void Estimator::addBlock(BlockState& block, DirectionSums& sums) {
         recentCount_ = 0;
         return;
     }
-    addForm(f, sums, true);
+    addForm(f, sums, 2);
 }
 
 void Estimator::closeBlocks() {
@@ -945,11 +1026,11 @@ void Estimator::joinSeam(Estimator& later) {
     const BlockState& first = later.firstBlock_;
     if (first.n >= 2 && first.t > 0) {
         const BlockForm f0 = later.formOf(first);
-        if (later.headCount_ >= 1) addPair(theirs.pairs, f0, later.head_[0], -1.0);
-        if (later.headCount_ >= 3) {
-            const BlockForm* forms[4] = {&f0, &later.head_[0], &later.head_[1], &later.head_[2]};
-            addQuad(theirs.quads, forms, -1.0);
-        }
+        const BlockForm* forms[kWidestTriangle] = {&f0};
+        for (int k = 0; k < later.headCount_; ++k) forms[k + 1] = &later.head_[static_cast<std::size_t>(k)];
+        for (std::size_t family = 0; family < kTriangleWidths.size(); ++family)
+            if (later.headCount_ >= kTriangleWidths[family] - 1)
+                addTriangle(theirs.triangles[family], forms, kTriangleWidths[family], -1.0);
     }
     for (std::size_t i = 0; i < 4; ++i) {
         block_.h[i] += first.h[i];
@@ -963,9 +1044,10 @@ void Estimator::joinSeam(Estimator& later) {
     headOpen_ = false;  // the joined block is not this estimator's first
     addBlock(block_, mine);
     headOpen_ = headOpen;
-    // Windows ending on the later's next blocks that reach back across the seam.
+    // Windows ending on the later's next blocks that reach back across the seam: those ending
+    // on its j-th block after the joined one are at least j + 2 blocks wide.
     for (int j = 0; j < later.headCount_ && recentCount_ > 0; ++j)
-        addForm(later.head_[static_cast<std::size_t>(j)], mine, j == 0);
+        addForm(later.head_[static_cast<std::size_t>(j)], mine, j + 2);
 }
 
 void Estimator::mergeLater(const Estimator& later) {
@@ -1054,54 +1136,42 @@ DirectionFit Estimator::solve(const DirectionSums& d) const {
     const double weightedResidual = std::max(0.0, w.yy - dot(x, b));
     fit.residualRms_rad = std::sqrt(weightedResidual / w.count * (w.time / w.count));
 
-    // White-noise level from the two triangle widths (see the header comment): their mean
-    // squares are m = N^2*t + S*v, t = sum(g^2*dt), v = sum(dg^2), solved for N^2 and S.
-    const BlockMoments pairM = blockMoments(d.pairs, active, x);
-    const BlockMoments quadM = blockMoments(d.quads, active, x);
-    double n2 = -1.0;
-    bool fromResiduals = false;
-    if (pairM.blocks >= 8 && quadM.blocks >= 4) {
-        const double det = quadM.meanTime * pairM.meanWhite - pairM.meanTime * quadM.meanWhite;
-        if (det > 0) {
-            n2 = (quadM.meanSquare * pairM.meanWhite - pairM.meanSquare * quadM.meanWhite) / det;
-            // Standard errors of the mean squares: chi-square, inflated for the overlap of
-            // neighbouring windows (~1.1 for the pairs, ~2 for the fours).
-            const double sePair = pairM.meanSquare * std::sqrt(2.25 / pairM.blocks);
-            const double seQuad = quadM.meanSquare * std::sqrt(4.0 / quadM.blocks);
-            const double se = std::hypot(pairM.meanWhite * seQuad, quadM.meanWhite * sePair) / det;
-            fromResiduals = n2 > 2.0 * se;
-        }
-    }
-    if (fromResiduals) {
+    // Noise levels from the three triangle widths (see the header comment and noiseLevels()).
+    std::array<BlockMoments, kTriangleWidths.size()> moments;
+    for (std::size_t f = 0; f < moments.size(); ++f) moments[f] = blockMoments(d.triangles[f], active, x, aInv);
+    NoiseLevels levels = noiseLevels(moments);
+    if (levels.resolved) {
         fit.noiseSource = DirectionFit::NoiseSource::Residuals;
     } else if (options_.fallbackArw_rad_sqrt_s > 0) {
-        n2 = options_.fallbackArw_rad_sqrt_s * options_.fallbackArw_rad_sqrt_s;
+        levels = readingLevels(moments, options_.fallbackArw_rad_sqrt_s * options_.fallbackArw_rad_sqrt_s);
         fit.noiseSource = DirectionFit::NoiseSource::Instrument;
     } else {
         // Attribute all of the widest windows' variance to white rate noise: an upper bound.
-        const BlockMoments& m = quadM.blocks > 0 ? quadM : pairM;
-        n2 = m.blocks > 0 && m.meanTime > 0 ? m.meanSquare / m.meanTime : weightedResidual / w.count;
+        const BlockMoments* m = nullptr;
+        for (const BlockMoments& f : moments)
+            if (f.blocks > 0 && f.meanTime > 0) m = &f;
+        levels = readingLevels(moments, m ? m->meanSquare / m->meanTime : weightedResidual / w.count);
         fit.noiseSource = DirectionFit::NoiseSource::Bound;
     }
-    n2 = std::max(0.0, n2);
+    const double n2 = std::max(0.0, levels.rate);
     fit.noiseArw_rad_sqrt_s = std::sqrt(n2);
-    // The reading errors' level S: what of the pairs' mean square the rate noise leaves.
-    const double readLevel = pairM.blocks > 0 && pairM.meanWhite > 0
-                                 ? std::max(0.0, (pairM.meanSquare - n2 * pairM.meanTime) / pairM.meanWhite)
-                                 : 0.0;
-    // Their share of Cov(X): S*A^-1*B*A^-1 with B = sum of (w*u)_i - (w*u)_i+1 squared: at each
-    // end of a run (the two ends, both sides of each seam) u*u'/m (a ramp of m; 1 untapered),
-    // inside ~ d alpha^2/2 per increment on c and s.
+    // The reading errors' share of Cov(X): A^-1*B*A^-1 with B = sum of the squared steps of
+    // w*u (the weighted regressors) times the white level, plus the squared steps of their
+    // differences times the bounded one. At each end of a run (the two ends, both sides of
+    // each seam) u*u' times 1/m for a ramp of m (1 untapered) and 2/m^2 (2); inside
+    // ~ d alpha^2/2 per increment on c and s for the white level (the bounded one's share
+    // there is of order d alpha^4).
     ActiveMatrix ends = ActiveMatrix::Zero(active.k, active.k);
     const double inner = w.count > 0 ? 0.5 * w.angle * w.angle / w.count : 0.0;
-    ends(0, 0) += inner;
-    ends(1, 1) += inner;
+    ends(0, 0) += levels.white * inner;
+    ends(1, 1) += levels.white * inner;
     for (const TaperedEnd& e : runEnds) {
         const double u[kColumns] = {e.edge.c, e.edge.s, 1.0, e.edge.tau};
+        const double level = levels.white * e.weight + levels.bounded * 2.0 * e.weight * e.weight;
         for (int i = 0; i < active.k; ++i)
-            for (int j = 0; j < active.k; ++j) ends(i, j) += e.weight * u[active.cols[i]] * u[active.cols[j]];
+            for (int j = 0; j < active.k; ++j) ends(i, j) += level * u[active.cols[i]] * u[active.cols[j]];
     }
-    const ActiveMatrix readCov = readLevel * (aInv * ends * aInv);
+    const ActiveMatrix readCov = aInv * ends * aInv;
     const double c00 = n2 * aInv(0, 0) + readCov(0, 0), c01 = n2 * aInv(0, 1) + readCov(0, 1),
                  c11 = n2 * aInv(1, 1) + readCov(1, 1);
     fit.cov << c00, c01, c01, c11;

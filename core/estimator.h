@@ -18,11 +18,13 @@
 // angles (pulse quantisation, encoder noise and resolution): differenced noise whose sum over
 // any span telescopes to its two ends, so it barely affects phi, yet it inflates the raw
 // residual variance ~1000-fold. The white-noise level is therefore measured on triangular
-// (Bartlett) weightings of the residuals over two adjacent blocks of ~1 s, and over four:
-// of a reading error of level S only S*sum(dg^2) ~ S*2/n survives, against N^2*sum(g^2*dt)
-// of the white rate noise. The two widths give N^2 and S (see solve()); Cov(X) =
-// N^2*(H'WH)^-1 plus the reading errors' share S*(H'WH)^-1*B*(H'WH)^-1 (B: the tapered ends
-// and the regressors' change between samples), sigma_phi by linearising atan2.
+// (Bartlett) weightings of the residuals over two adjacent blocks of ~1 s, over four and over
+// eight: of a white reading error of level S only S*sum(dg^2) ~ S*2/n survives, of one whose
+// running sum is bounded (a coarse encoder's rounding) R*sum(d2g^2) ~ R*6/n^2, against
+// N^2*sum(g^2*dt) of the white rate noise. The three widths give N^2, S and R (see
+// noiseLevels()); Cov(X) = N^2*(H'WH)^-1 plus the reading errors' share
+// (H'WH)^-1*B*(H'WH)^-1 (B: the tapered ends and the regressors' change between samples),
+// sigma_phi by linearising atan2.
 #pragma once
 
 #include <array>
@@ -137,7 +139,8 @@ private:
     void accumulate(const IncrementBatch& inc);
     void addBlock(BlockState& block, DirectionSums& sums);
     BlockForm formOf(const BlockState& block) const;
-    void addForm(const BlockForm& f, DirectionSums& sums, bool pairs);
+    /// Block f closes the windows that end on it: those at least minWidth blocks wide.
+    void addForm(const BlockForm& f, DirectionSums& sums, int minWidth);
     void joinSeam(Estimator& later);
     void closeBlocks();
     double boundary(const BlockState& b, std::int64_t k) const;
@@ -151,14 +154,15 @@ private:
     double sinTheta_, verticalEarth_, horizontalScale_;
     DirectionSums pos_, neg_;
     BlockState block_;
-    std::array<BlockForm, 3> recent_{};  // the blocks just before, oldest first, unbroken
+    static constexpr std::size_t kRecent = detail::kWidestTriangle - 1;
+    std::array<BlockForm, kRecent> recent_{};  // the blocks just before, oldest first, unbroken
     int recentCount_ = 0;
     // The start of this estimator's data, for joining it to an earlier chunk: its first noise
-    // block (raw, as closed) and up to three complete blocks after it, while unbroken.
+    // block (raw, as closed) and up to kRecent complete blocks after it, while unbroken.
     bool headOpen_ = true, haveFirstBlock_ = false;
     BlockState firstBlock_;
     int firstBlockDirection_ = 0;
-    std::array<BlockForm, 3> head_{};
+    std::array<BlockForm, kRecent> head_{};
     int headCount_ = 0;
     int blockDirection_ = 0;
     int taper_ = 0;

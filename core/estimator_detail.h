@@ -44,9 +44,19 @@ struct NoiseSums {
     double yy = 0.0;                    ///< sum z^2
     double time = 0.0;                  ///< sum of sum(g^2*dt): what white rate noise N^2 contributes
     double white = 0.0;                 ///< sum of sum((g_i - g_i+1)^2): what a white reading error contributes
-    double blocks = 0.0;                ///< windows
+    /// sum of sum((g_i+1 - 2*g_i + g_i-1)^2): what a reading error contributes whose running sum
+    /// is bounded (the quasi-periodic rounding of a coarse encoder, the difference of a white
+    /// sequence): such an error reaches a window only through the kinks of its weights.
+    double kink = 0.0;
+    double blocks = 0.0;  ///< windows
     NoiseSums& operator+=(const NoiseSums& o);
 };
+
+/// The widths, in noise blocks, of the triangular windows whose mean squares give the noise
+/// levels: three widths for three levels (white rate noise, white reading error, bounded
+/// reading error).
+inline constexpr std::array<int, 3> kTriangleWidths = {2, 4, 8};
+inline constexpr int kWidestTriangle = kTriangleWidths.back();
 
 /// One increment's regressors, kept near the ends of the data for the boundary taper.
 struct RawIncrement {
@@ -132,7 +142,8 @@ struct DirectionSums {
     NormalSums atFirstCrossing;  ///< prefix sums when the reference angle was first crossed
     NormalSums atLastCrossing;
     bool crossed = false;
-    NoiseSums pairs, quads;  ///< triangles over two and over four adjacent blocks
+    /// Triangles over kTriangleWidths[f] adjacent blocks (two, four and eight).
+    std::array<NoiseSums, 3> triangles;
     /// Second differences of the measured angle (sum of squares, count): the reading noise of
     /// the encoder. The table moves smoothly, so its own second difference over one sample
     /// is far below an arcsecond; what is left is sigma_e^2*(1 + 4 + 1) of white readings.

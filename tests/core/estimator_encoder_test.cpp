@@ -51,6 +51,7 @@ double crlb(double arw, double duration) {
 
 struct Outcome {
     double rms = 0.0, sigmaRms = 0.0, encoderNoise = 0.0;
+    double rateLevel = 0.0;  // mean N^2 used for sigma over the true N^2
     int fromResiduals = 0;
     double excluded = 0.0;
 };
@@ -72,6 +73,8 @@ Outcome monteCarlo(const EncoderCase& k, const EstimatorOptions& options, std::u
         e2 += err * err;
         s2 += r.sigma_rad * r.sigma_rad;
         enc += r.encoderNoise_rad;
+        o.rateLevel +=
+            r.noiseArw_rad_sqrt_s * r.noiseArw_rad_sqrt_s / (c.gyro.arw_rad_sqrt_s * c.gyro.arw_rad_sqrt_s * seeds);
         if (r.positive.noiseSource == DirectionFit::NoiseSource::Residuals) ++o.fromResiduals;
         o.excluded += static_cast<double>(r.excludedIncrements) / seeds;
     }
@@ -101,18 +104,14 @@ TEST_P(EncoderMonteCarlo, RmsNearCramerRaoAndSigmaHonest) {
     const double bound = crlb(arw, k.duration_s);
     std::printf(
         "%s: rms %.1f\" (%.2f x CRLB %.1f\"), sigma rms %.1f\" (%.2f of rms), encoder noise %.2f\", "
-        "N from residuals %d/%d, excluded %.0f\n",
+        "N from residuals %d/%d (N^2 used / true %.2f), excluded %.0f\n",
         caseName(k).c_str(), arcsec(o.rms), o.rms / bound, arcsec(bound), arcsec(o.sigmaRms), o.sigmaRms / o.rms,
-        arcsec(o.encoderNoise), o.fromResiduals, seedsFor(k.duration_s), o.excluded);
+        arcsec(o.encoderNoise), o.fromResiduals, seedsFor(k.duration_s), o.rateLevel, o.excluded);
     EXPECT_LE(o.rms, k.rmsLimit * bound);
-    // Known open case (issue 13 stays open for it): a paper-grade gyro for 600 s on a 2^16
-    // encoder, whose rounding is quasi-periodic at a steady rate, not white: the windows see
-    // it through the kinks of their weights, which the white model takes for less rate noise,
-    // so N comes out ~9 % low and sigma/rms ~0.80, at the edge of the +/-20 % band
-    // (docs/algorithm.md section 8, with the remedy). Its rms is still asserted above; its
-    // sigma is reported, not passed off as holding.
-    if (quiet && k.bits == 16 && k.duration_s > 300 && std::abs(o.sigmaRms / o.rms - 1.0) > 0.20)
-        GTEST_SKIP() << "known open: sigma/rms = " << o.sigmaRms / o.rms << " (band 0.80..1.20)";
+    // The paper-grade gyro for 600 s on a 2^16 encoder is the case that tells the noise
+    // models apart: the encoder's rounding is quasi-periodic at a steady rate, not white, and
+    // a white-only model took it for less rate noise (sigma/rms 0.80; docs/algorithm.md,
+    // section 8).
     EXPECT_NEAR(o.sigmaRms / o.rms, 1.0, 0.20);
 }
 
