@@ -192,7 +192,7 @@ struct NoiseLevels {
 // Each family's mean square is m = N^2*t + S*v + R*k (t = sum(g^2*dt), v = sum(dg^2), k =
 // sum(d2g^2), exact per window): three widths give the three levels. A white-only model
 // (two widths) takes the bounded error, which the narrow windows see most (k falls as the
-// width squared, v as the width), for less rate noise: 18 % low for the paper-grade gyro on a
+// width squared, v as the width), for less rate noise: 16 % low for the paper-grade gyro on a
 // 2^16 encoder (docs/algorithm.md, section 8).
 NoiseLevels noiseLevels(const std::array<BlockMoments, kTriangleWidths.size()>& m) {
     NoiseLevels out;
