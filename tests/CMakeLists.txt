@@ -94,6 +94,10 @@ nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS
 nf_add_tests(gui_xcb LIBS ${NF_GUI_TEST_LIBS} TESTS gui_xcb_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS
   archive_bench_test archive_kill_test archive_refusal_test archive_test job_records_test)
+# The archive browser's server-side filters, sorts and pages, and schema step 3 (its indexes).
+nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS session_query_test)
+# The archive browser's list over 100 000 sessions, timed: run alone.
+nf_add_tests(presentation LIBS nf_presentation Qt6::Core TESTS session_table_speed_test PROPERTIES RUN_SERIAL TRUE)
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_tests(perf RUNS_CLI LIBS nf_core TESTS find_csv_process_test PROPERTIES RUN_SERIAL TRUE)
 

@@ -1,6 +1,7 @@
 #include "ui/archive_browser.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QEvent>
 #include <QGuiApplication>
 #include <QHBoxLayout>
@@ -12,7 +13,6 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
-#include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QTableView>
 #include <QTextBrowser>
@@ -50,14 +50,15 @@ ArchiveBrowser::ArchiveBrowser(archive::Archive* archive, QWidget* parent)
     : QWidget(parent),
       archive_(archive),
       model_(new SessionTableModel(archive, this)),
-      proxy_(new QSortFilterProxyModel(this)),
+      filterTimer_(new QTimer(this)),
       detailTimer_(new QTimer(this)),
       loader_(new op::SessionDetailLoader(this)) {
-    proxy_->setSourceModel(model_);
-    proxy_->setSortRole(SessionTableModel::SortRole);
-    proxy_->setFilterRole(SessionTableModel::FilterRole);
-    proxy_->setFilterKeyColumn(SessionTableModel::Date);
-    proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    // Each query reads the database: typing asks once the keys pause.
+    filterTimer_->setSingleShot(true);
+    filterTimer_->setInterval(kFilterDelayMs);
+    connect(filterTimer_, &QTimer::timeout, this, &ArchiveBrowser::applyFilter);
+    connect(model_, &SessionTableModel::queryFailed, this,
+            [this](const QString& e) { countLabel_->setText(tr("The session list cannot be read: %1").arg(e)); });
     confirm_ = [this](const QString& title, const QString& text) {
         return QMessageBox::question(this, title, text, QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel) ==
                QMessageBox::Yes;
@@ -120,8 +121,14 @@ void ArchiveBrowser::retranslate() {
         actions_[i]->setToolTip(texts[i].second);
         actions_[i]->setStatusTip(texts[i].second);
     }
-    filter_->setPlaceholderText(tr("Filter: station, site, notes, state"));
-    filter_->setToolTip(tr("Show only the sessions whose station, site, notes or state contain this text"));
+    filter_->setPlaceholderText(tr("Filter: station, site, notes, state, instrument"));
+    filter_->setToolTip(tr("Show only the sessions whose station, site, notes, state or instrument contain this text"));
+    fillFilterChoices();
+    readOnlyLabel_->setText(tr("Read only: sessions cannot be reprocessed or deleted here"));
+    readOnlyLabel_->setToolTip(
+        tr("This archive is opened read-only (an office archive, or a file you may not "
+           "write): browse, show and export only"));
+    updateCount();
     exportButton_->setText(tr("Export"));
     exportButton_->setToolTip(tr("Export the selected sessions: PDF report, CSV, JSON or raw data"));
     if (!convergencePlot_) return;  // not built yet
@@ -147,8 +154,27 @@ void ArchiveBrowser::buildLayout() {
     filter_ = new QLineEdit(this);
     filter_->setObjectName(QStringLiteral("archiveFilter"));
     filter_->setClearButtonEnabled(true);
-    connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
+    // A key typed waits for the next (textEdited comes before textChanged); a text set by the
+    // program, or Return, asks at once.
+    connect(filter_, &QLineEdit::textEdited, this, [this] {
+        typed_ = true;
+        filterTimer_->start();
+    });
+    connect(filter_, &QLineEdit::textChanged, this, [this] {
+        if (std::exchange(typed_, false)) return;
+        applyFilter();
+    });
+    connect(filter_, &QLineEdit::returnPressed, this, &ArchiveBrowser::applyFilter);
     top->addWidget(filter_, 1);
+    stateFilter_ = new QComboBox(this);
+    stateFilter_->setObjectName(QStringLiteral("archiveStateFilter"));
+    kindFilter_ = new QComboBox(this);
+    kindFilter_->setObjectName(QStringLiteral("archiveKindFilter"));
+    fillFilterChoices();
+    for (QComboBox* box : {stateFilter_, kindFilter_}) {
+        connect(box, &QComboBox::currentIndexChanged, this, &ArchiveBrowser::applyFilter);
+        top->addWidget(box);
+    }
     auto button = [this, top](Action a) {
         auto* b = new QToolButton(this);
         b->setDefaultAction(action(a));
@@ -174,7 +200,18 @@ void ArchiveBrowser::buildLayout() {
 
     table_ = new QTableView(this);
     table_->setObjectName(QStringLiteral("archiveTable"));
-    table_->setModel(proxy_);
+    table_->setModel(model_);
+    // A new filter, order or refresh resets the model, which drops the selection without a
+    // selectionChanged signal: the sessions still shown stay selected. Connected after
+    // setModel(), so that this runs after the view and its selection model have reset.
+    connect(model_, &QAbstractItemModel::modelAboutToBeReset, this, [this] { keptSelection_ = selectedSessionIds(); });
+    connect(model_, &QAbstractItemModel::modelReset, this, [this] {
+        if (!convergencePlot_) return;  // still being built
+        selectSessions(keptSelection_);
+        selectionChanged();
+        updateCount();
+    });
+    // Before the first refresh this only sets the order the model reads in.
     table_->setSortingEnabled(true);
     table_->sortByColumn(SessionTableModel::Date, Qt::DescendingOrder);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -185,6 +222,8 @@ void ArchiveBrowser::buildLayout() {
     table_->horizontalHeader()->setStretchLastSection(false);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(SessionTableModel::Site, QHeaderView::Stretch);
+    // Sizing the columns to their contents reads the rows it measures: a page, not 1000 rows.
+    table_->horizontalHeader()->setResizeContentsPrecision(SessionTableModel::kPageRows);
     connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this, &ArchiveBrowser::selectionChanged);
 
     details_ = new QTextBrowser(this);
@@ -224,8 +263,23 @@ void ArchiveBrowser::buildLayout() {
     rightLayout->addWidget(summary_);
     rightLayout->addWidget(right, 1);
 
+    countLabel_ = new QLabel(this);
+    countLabel_->setObjectName(QStringLiteral("archiveCount"));
+    countLabel_->setWordWrap(true);
+    readOnlyLabel_ = new QLabel(this);
+    readOnlyLabel_->setObjectName(QStringLiteral("archiveReadOnly"));
+    readOnlyLabel_->hide();
+    auto* leftBox = new QWidget(this);
+    auto* leftLayout = new QVBoxLayout(leftBox);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    leftLayout->addWidget(table_, 1);
+    auto* status = new QHBoxLayout;
+    status->addWidget(countLabel_, 1);
+    status->addWidget(readOnlyLabel_);
+    leftLayout->addLayout(status);
+
     auto* split = new QSplitter(Qt::Horizontal, this);
-    split->addWidget(table_);
+    split->addWidget(leftBox);
     split->addWidget(rightBox);
     split->setStretchFactor(0, 1);
     split->setStretchFactor(1, 1);
@@ -258,21 +312,67 @@ void ArchiveBrowser::setCalibration(const HarmonicSeries& series, const QString&
 
 void ArchiveBrowser::setConfirmation(Confirmation confirm) { confirm_ = std::move(confirm); }
 
+void ArchiveBrowser::setReadOnly(bool readOnly) {
+    readOnly_ = readOnly;
+    readOnlyLabel_->setVisible(readOnly);
+    updateActions();
+}
+
 void ArchiveBrowser::refresh() {
-    const QList<qint64> keep = selectedSessionIds();
     if (!archive_ || !archive_->isOpen()) {
         // Not an error to shout about: the station may open the archive later.
         details_->setHtml(tr("<p>No archive is open.</p>"));
         updateActions();
+        updateCount();
         return;
     }
-    if (QString e = model_->refresh(); !e.isEmpty()) {
+    // The model's reset keeps the selection and updates the count (see the constructor).
+    if (QString e = model_->refresh(); !e.isEmpty())
         showError(tr("Archive"), tr("The session list cannot be read: %1").arg(e));
+}
+
+void ArchiveBrowser::fillFilterChoices() {
+    // Texts only, again on a language change: the choice the user made stays.
+    const auto fill = [](QComboBox* box, const QList<std::pair<QString, QVariant>>& items) {
+        const QSignalBlocker block(box);
+        const int current = std::max(0, box->currentIndex());
+        box->clear();
+        for (const auto& [text, value] : items) box->addItem(text, value);
+        box->setCurrentIndex(current);
+    };
+    QList<std::pair<QString, QVariant>> states{{tr("All states"), QVariant()}};
+    for (archive::SessionState s :
+         {archive::SessionState::Done, archive::SessionState::Failed, archive::SessionState::Aborted,
+          archive::SessionState::Interrupted, archive::SessionState::Running})
+        states.push_back({SessionTableModel::stateText(s), static_cast<int>(s)});
+    fill(stateFilter_, states);
+    // The session's source column: what it was measured with.
+    fill(kindFilter_, {{tr("All kinds"), QString()},
+                       {tr("Instrument"), QStringLiteral("device")},
+                       {tr("Simulator"), QStringLiteral("simulator")}});
+    stateFilter_->setToolTip(tr("Show only the sessions in this state"));
+    kindFilter_->setToolTip(tr("Show only the sessions measured on an instrument, or only the simulated ones"));
+}
+
+void ArchiveBrowser::applyFilter() {
+    filterTimer_->stop();
+    typed_ = false;
+    if (!archive_ || !archive_->isOpen()) return;
+    archive::SessionFilter f;
+    f.text = filter_->text();
+    if (const QVariant state = stateFilter_->currentData(); state.isValid())
+        f.state = static_cast<archive::SessionState>(state.toInt());
+    f.source = kindFilter_->currentData().toString();
+    if (QString e = model_->setFilter(f); !e.isEmpty())
+        countLabel_->setText(tr("The session list cannot be read: %1").arg(e));
+}
+
+void ArchiveBrowser::updateCount() {
+    if (!archive_ || !archive_->isOpen()) {
+        countLabel_->clear();
         return;
     }
-    // A model reset drops the selection without a selectionChanged signal.
-    selectSessions(keep);
-    selectionChanged();
+    countLabel_->setText(tr("%n sessions", nullptr, model_->rowCount()));
 }
 
 QList<qint64> ArchiveBrowser::selectedSessionIds() const {
@@ -286,10 +386,10 @@ QList<qint64> ArchiveBrowser::selectedSessionIds() const {
 void ArchiveBrowser::selectSessions(const QList<qint64>& ids) {
     QItemSelection selection;
     for (qint64 id : ids) {
-        const int sourceRow = model_->rowOf(id);
-        if (sourceRow < 0) continue;
-        const QModelIndex i = proxy_->mapFromSource(model_->index(sourceRow, 0));
-        if (i.isValid()) selection.select(i, i);
+        const int row = model_->rowOf(id);
+        if (row < 0) continue;
+        const QModelIndex i = model_->index(row, 0);
+        selection.select(i, i);
     }
     table_->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     if (!selection.isEmpty())
@@ -325,8 +425,8 @@ void ArchiveBrowser::selectionChanged() {
 
 void ArchiveBrowser::updateActions() {
     const qsizetype n = table_->selectionModel()->selectedRows().size();
-    action(Action::Reprocess)->setEnabled(n == 1);
-    action(Action::Delete)->setEnabled(n >= 1);
+    action(Action::Reprocess)->setEnabled(n == 1 && !readOnly_);
+    action(Action::Delete)->setEnabled(n >= 1 && !readOnly_);
     action(Action::ExportPdf)->setEnabled(n >= 1);
     action(Action::ExportCsv)->setEnabled(n >= 1);
     action(Action::ExportJson)->setEnabled(n == 1);
@@ -527,22 +627,21 @@ void ArchiveBrowser::showRepeatability() {
 }
 
 QString ArchiveBrowser::sessionLabel(qint64 id) const {
-    const int r = model_->rowOf(id);
-    if (r < 0) return tr("session %1").arg(id);
-    const archive::SessionSummary& s = model_->summary(r);
-    const QString where = s.siteName.isEmpty() ? s.stationId : s.siteName;
+    const std::optional<archive::SessionSummary> s = model_->summary(model_->rowOf(id));
+    if (!s) return tr("session %1").arg(id);
+    const QString where = s->siteName.isEmpty() ? s->stationId : s->siteName;
     // Neither a site nor a station: no empty field before the date.
-    if (where.isEmpty()) return tr("session %1 (%2)").arg(id).arg(localTime(s.createdUtc));
-    return tr("session %1 (%2, %3)").arg(id).arg(where).arg(localTime(s.createdUtc));
+    if (where.isEmpty()) return tr("session %1 (%2)").arg(id).arg(localTime(s->createdUtc));
+    return tr("session %1 (%2, %3)").arg(id).arg(where).arg(localTime(s->createdUtc));
 }
 
 void ArchiveBrowser::askReprocess() {
     const QList<qint64> ids = selectedSessionIds();
-    if (ids.size() != 1 || !archive_) return;
+    if (ids.size() != 1 || !archive_ || readOnly_) return;
     // Preselect what the session was recorded with.
     op::ReprocessOptions initial;
     bool compensated = false;
-    if (const int r = model_->rowOf(ids.first()); r >= 0) compensated = model_->summary(r).compensated;
+    if (const auto s = model_->summary(model_->rowOf(ids.first()))) compensated = s->compensated;
     if (const auto s = archive_->session(ids.first())) initial.wholeTurns = s->plan.wholeTurns;
     ReprocessDialog dialog(sessionLabel(ids.first()), calibrationName_, initial, compensated, this);
     if (dialog.exec() != QDialog::Accepted) return;
@@ -551,7 +650,7 @@ void ArchiveBrowser::askReprocess() {
 
 bool ArchiveBrowser::reprocessSelected(const op::ReprocessOptions& options, bool compensate) {
     const QList<qint64> ids = selectedSessionIds();
-    if (ids.size() != 1 || !archive_) return false;
+    if (ids.size() != 1 || !archive_ || readOnly_) return false;
     op::ReprocessOptions o = options;
     if (!o.fallbackArw_rad_sqrt_s) o.fallbackArw_rad_sqrt_s = fallbackArw_;
     if (compensate) {
@@ -580,7 +679,7 @@ bool ArchiveBrowser::reprocessSelected(const op::ReprocessOptions& options, bool
 
 bool ArchiveBrowser::deleteSelected() {
     const QList<qint64> ids = selectedSessionIds();
-    if (ids.isEmpty() || !archive_) return false;
+    if (ids.isEmpty() || !archive_ || readOnly_) return false;
     const QString text =
         ids.size() == 1
             ? tr("Delete %1 with its results and raw samples? This cannot be undone.").arg(sessionLabel(ids.first()))

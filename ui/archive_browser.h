@@ -1,9 +1,12 @@
-// The archive browser: the stored sessions in a sortable, filterable table; the selected
+// The archive browser: the stored sessions in a sortable, filterable table (the database
+// filters, sorts and pages: op::SessionTableModel); the selected
 // session's fields, results and plots (recomputed from its raw samples); and what can be done
 // with a selection: reprocess with other options, delete (after a confirmation), export
 // (PDF, CSV, JSON, raw samples), and a repeatability summary of several sessions.
 //
-// The archive is not owned: the station opens it and keeps it for the program's life.
+// The archive is not owned: the station opens it and keeps it for the program's life. A
+// read-only archive (an office archive, a file the user may not write) is browsed with the
+// writing actions disabled: setReadOnly().
 #pragma once
 
 #include <QList>
@@ -21,9 +24,9 @@
 #include "ui/export_dialogs.h"
 
 class QAction;
+class QComboBox;
 class QLabel;
 class QLineEdit;
-class QSortFilterProxyModel;
 class QTableView;
 class QTextBrowser;
 class QTimer;
@@ -46,6 +49,11 @@ public:
     ~ArchiveBrowser() override;
 
     void setAngleUnit(units::AngleUnit unit);
+    /// Read only: reprocess and delete are disabled, and the browser says why.
+    void setReadOnly(bool readOnly);
+    bool isReadOnly() const { return readOnly_; }
+    /// How long the filter waits after the last key typed before it asks the database.
+    static constexpr int kFilterDelayMs = 250;
     /// The calibration offered for compensation when reprocessing (empty series: none).
     void setCalibration(const HarmonicSeries& series, const QString& name);
 
@@ -55,7 +63,7 @@ public:
 
     /// Ids of the selected sessions, in table order.
     QList<qint64> selectedSessionIds() const;
-    /// Select these sessions (those visible through the filter).
+    /// Select these sessions (those the filter shows).
     void selectSessions(const QList<qint64>& ids);
     /// The session whose details are shown (-1: none, or still loading).
     qint64 shownSessionId() const { return shownId_; }
@@ -98,7 +106,11 @@ public:
     QTableView* table() const { return table_; }
     QLineEdit* filterEdit() const { return filter_; }
     op::SessionTableModel* model() const { return model_; }
-    QSortFilterProxyModel* proxy() const { return proxy_; }
+    QComboBox* stateFilter() const { return stateFilter_; }
+    QComboBox* kindFilter() const { return kindFilter_; }
+    /// "12 sessions", or why the list cannot be read.
+    QLabel* countLabel() const { return countLabel_; }
+    QLabel* readOnlyLabel() const { return readOnlyLabel_; }
     QTextBrowser* details() const { return details_; }
     QLabel* summaryLabel() const { return summary_; }
     TimePlot* convergencePlot() const { return convergencePlot_; }
@@ -119,6 +131,9 @@ protected:
 
 private:
     void buildActions();
+    void applyFilter();
+    void updateCount();
+    void fillFilterChoices();
     void buildLayout();
     void retranslate();
     void selectionChanged();
@@ -134,9 +149,16 @@ private:
 
     archive::Archive* archive_;
     op::SessionTableModel* model_;
-    QSortFilterProxyModel* proxy_;
     QTableView* table_ = nullptr;
     QLineEdit* filter_ = nullptr;
+    QComboBox* stateFilter_ = nullptr;
+    QComboBox* kindFilter_ = nullptr;
+    QLabel* countLabel_ = nullptr;
+    QLabel* readOnlyLabel_ = nullptr;
+    QTimer* filterTimer_;
+    bool typed_ = false;  ///< the filter text just changed by a key (applied after kFilterDelayMs)
+    bool readOnly_ = false;
+    QList<qint64> keptSelection_;  ///< across a model reset (a new filter, order or refresh)
     QToolButton* exportButton_ = nullptr;
     QTextBrowser* details_ = nullptr;
     QLabel* summary_ = nullptr;

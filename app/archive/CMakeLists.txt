@@ -10,6 +10,7 @@ add_library(nf_archive STATIC
   records.cpp records.h
   result_from_find.cpp result_from_find.h
   schema.cpp schema.h
+  session_query.cpp session_query.h
   sql_helpers.cpp sql_helpers.h)
 target_include_directories(nf_archive PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_archive PUBLIC nf_survey nf_core Qt6::Core Qt6::Sql)

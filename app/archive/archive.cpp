@@ -19,12 +19,14 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "app/archive/column_values.h"
 #include "app/archive/file_inspection.h"
 #include "app/archive/logging.h"
 #include "app/archive/owner_liveness.h"
 #include "app/archive/schema.h"
+#include "app/archive/session_query.h"
 #include "app/archive/sql_helpers.h"
 #include "core/checksum.h"
 #include "core/recording/binary_recording.h"
@@ -379,48 +381,10 @@ std::optional<SessionRecord> Archive::session(qint64 id) {
 }
 
 QList<SessionSummary> Archive::listSessions() {
+    // One home for a session's line: the browser's query, unfiltered, newest first, in one page.
     QList<SessionSummary> list;
-    if (!open_) {
-        fail(QStringLiteral("no archive is open"));
-        return list;
-    }
-    QSqlDatabase db = QSqlDatabase::database(connection_, false);
-    QSqlQuery q(db);
-    q.setForwardOnly(true);
-    if (!q.exec(QStringLiteral(
-            "SELECT s.id, s.uuid, s.created_utc, s.site_name, s.station_id, s.state, "
-            "(SELECT COALESCE(SUM(sample_count), 0) FROM chunks WHERE session_id = s.id), "
-            "(SELECT COUNT(*) FROM results WHERE session_id = s.id), "
-            "r.azimuth_rad, r.sigma_rad, r.compensated, s.notes "
-            "FROM sessions s LEFT JOIN results r ON r.id = (SELECT MAX(id) FROM results WHERE session_id = s.id) "
-            "ORDER BY s.created_utc DESC, s.id DESC"))) {
-        fail(QStringLiteral("cannot list the sessions: %1").arg(sqlMessage(q.lastError())));
-        return list;
-    }
-    while (q.next()) {
-        SessionSummary s;
-        s.id = q.value(0).toLongLong();
-        s.uuid = q.value(1).toString();
-        s.createdUtc = fromDbTime(q.value(2));
-        s.siteName = q.value(3).toString();
-        s.stationId = q.value(4).toString();
-        s.state = stateFromName(q.value(5).toString()).value_or(SessionState::Interrupted);
-        s.sampleCount = q.value(6).toLongLong();
-        s.resultCount = q.value(7).toLongLong();
-        s.azimuth_rad = realOrNull(q.value(8));
-        s.sigma_rad = realOrNull(q.value(9));
-        s.compensated = q.value(10).toInt() != 0;
-        s.notes = q.value(11).toString();
-        if (auto it = recordings_.find(s.id); it != recordings_.end())
-            s.sampleCount += static_cast<qint64>(it->second.pending.size());
-        list.push_back(s);
-    }
-    if (q.lastError().isValid()) {
-        fail(QStringLiteral("cannot list the sessions: %1").arg(sqlMessage(q.lastError())));
-        return QList<SessionSummary>{};
-    }
-    succeed();
-    return list;
+    if (SessionQuery(*this).page({}, {}, 0, std::numeric_limits<int>::max(), list).isEmpty()) return list;
+    return {};
 }
 
 QString Archive::deleteSession(qint64 id) {

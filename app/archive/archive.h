@@ -135,6 +135,7 @@ signals:
 
 private:
     friend class JobRecords;  // the jobs table shares this object's connection
+    friend class SessionQuery;  // so do the browser's filtered, sorted pages
 
     struct Recording {
         qint64 nextChunk = 0;

@@ -101,6 +101,19 @@ const QStringList kSchemaV2 = {
     QStringLiteral("CREATE INDEX jobs_by_name ON jobs (name)"),
 };
 
+// The archive browser's filters and sorts run in the database (session_query.h): indexes on
+// what they select by, each with the creation time second so that a filtered list comes out
+// newest first without a sort (the date itself was indexed by step 1); and each session's
+// latest result with its figures, so that sorting by azimuth reads that index alone. Text
+// columns only where PostgreSQL's limit on an index row (about 2.7 kB) cannot be reached:
+// not the notes.
+const QStringList kSchemaV3 = {
+    QStringLiteral("CREATE INDEX sessions_by_instrument ON sessions (board_identity, created_utc)"),
+    QStringLiteral("CREATE INDEX sessions_by_station ON sessions (station_id, created_utc)"),
+    QStringLiteral("CREATE INDEX sessions_by_state ON sessions (state, created_utc)"),
+    QStringLiteral("CREATE INDEX results_latest ON results (session_id, id, azimuth_rad, sigma_rad, compensated)"),
+};
+
 }  // namespace
 
 const QStringList& bootstrapStatements() { return kBootstrap; }
@@ -134,8 +147,12 @@ const std::vector<Migration>& Archive::schemaMigrations() {
         std::vector<Migration> m = {
             sqlMigration(1, QStringLiteral("sessions, results and raw recording chunks"), kSchemaV1),
             sqlMigration(2, QStringLiteral("orientation jobs"), kSchemaV2),
+            sqlMigration(3, QStringLiteral("indexes for the archive browser's filters"), kSchemaV3),
         };
         m[1].onlyAddsTables = true;  // a version-1 archive's sessions read as they are
+        // Indexes change no table: every query gives the same rows without them, only slower,
+        // so a version-2 archive is read as it is.
+        m[2].onlyAddsTables = true;
         return m;
     }();
     return steps;

@@ -239,10 +239,13 @@ TEST_F(ArchiveRefusalTest, MigrationFromVersionOneKeepsTheData) {
                   "windy");
         EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT COUNT(*) FROM test_extra")).toInt(), 0);
     });
-    // This program knows only versions up to 2: the migrated archive is now too new for it.
-    ASSERT_EQ(Archive::schemaVersion(), 2);
-    expectRefused(path_, QStringLiteral("archive ") + path_ + QStringLiteral(" has schema version 3"),
-                  QStringLiteral("knows versions up to 2"));
+    // A program that knows only versions up to 2 finds the migrated archive too new.
+    const auto& real = Archive::schemaMigrations();
+    Archive older(std::vector<Migration>(real.begin(), real.begin() + 2));
+    const QString e = older.open(path_);
+    EXPECT_TRUE(e.startsWith(QStringLiteral("archive ") + path_ + QStringLiteral(" has schema version 3"))) << str(e);
+    EXPECT_TRUE(e.contains(QStringLiteral("knows versions up to 2"))) << str(e);
+    EXPECT_FALSE(older.isOpen());
 }
 
 TEST_F(ArchiveRefusalTest, AFailedMigrationStepIsRolledBack) {

@@ -175,10 +175,11 @@ TEST_F(JobRecordsTest, AVersionOneArchiveIsMigratedAndKeepsItsSessions) {
         expectFullSessionKept(reader, session, samples);
         // A later step that is not only new tables would refuse that.
         std::vector<Migration> history = Archive::schemaMigrations();
-        history.push_back(sqlMigration(3, QStringLiteral("changes sessions"), {QStringLiteral("SELECT 1")}));
+        const int next = Archive::schemaVersion() + 1;
+        history.push_back(sqlMigration(next, QStringLiteral("changes sessions"), {QStringLiteral("SELECT 1")}));
         Archive strict(history);
         EXPECT_TRUE(strict.open(path_, OpenOptions{.createIfMissing = false, .readOnly = true})
-                        .contains(QStringLiteral("older than this program's 3")));
+                        .contains(QStringLiteral("older than this program's %1").arg(next)));
     }
     withRawDb(path_,
               [](QSqlDatabase& db) { EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 1); });
@@ -190,7 +191,7 @@ TEST_F(JobRecordsTest, AVersionOneArchiveIsMigratedAndKeepsItsSessions) {
     ASSERT_EQ(jobs.save(jobWithRuns(), id), "");
     a.close();
     withRawDb(path_, [](QSqlDatabase& db) {
-        EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 2);
+        EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), Archive::schemaVersion());
         EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT COUNT(*) FROM jobs")).toInt(), 1);
     });
 }

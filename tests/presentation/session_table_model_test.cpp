@@ -1,12 +1,16 @@
-// The archive's session table: columns, numeric sorting through a proxy, unit formatting,
-// the filter text, refresh.
+// The archive's session table: columns, numeric sorting and filtering by the database, unit
+// formatting, refresh, and paging (the model holds pages, not every session).
 #include <gtest/gtest.h>
 
-#include <QSortFilterProxyModel>
+#include <QTemporaryDir>
+
+#include <algorithm>
+#include <tuple>
 
 #include "app/presentation/angle_text.h"
 #include "app/presentation/session_table_model.h"
 #include "archive_sessions.h"
+#include "bulk_sessions.h"
 #include "qt_wait.h"
 
 namespace nf::test {
@@ -123,56 +127,78 @@ TEST_F(SessionTable, TheAngleUnitReformatsAzimuthAndSigma) {
     m.setAngleUnit(AngleUnit::Gon);
     EXPECT_EQ(text(m, quarry, SessionTableModel::Azimuth), op::azimuthText(100.25 * kDegToRad, AngleUnit::Gon));
     EXPECT_TRUE(text(m, quarry, SessionTableModel::Azimuth).startsWith(QStringLiteral("111.38889")));
-    // The sort value does not depend on the unit.
-    EXPECT_DOUBLE_EQ(m.data(m.index(quarry, SessionTableModel::Azimuth), SessionTableModel::SortRole).toDouble(),
-                     100.25 * kDegToRad);
+    // The order does not depend on the unit: it is the database's, over radians.
+    m.sort(SessionTableModel::Azimuth, Qt::AscendingOrder);
+    EXPECT_EQ(idsInOrder(m), (QList<qint64>{failedId, ids[0], ids[2], ids[1], ids[3]}));
 }
 
 TEST_F(SessionTable, SortingIsNumericNotTextual) {
     SessionTableModel m(&t.archive);
     ASSERT_EQ(m.refresh(), QString());
-    QSortFilterProxyModel proxy;
-    proxy.setSourceModel(&m);
-
     // As display text the azimuths would sort 100.25, 359.75, 45, 9.5: the test can tell.
-    proxy.setSortRole(Qt::DisplayRole);
-    proxy.sort(SessionTableModel::Azimuth, Qt::AscendingOrder);
-    const QList<qint64> textual = idsInOrder(proxy);
-
-    proxy.setSortRole(SessionTableModel::SortRole);
-    proxy.sort(SessionTableModel::Azimuth, Qt::AscendingOrder);
-    const QList<qint64> numeric = idsInOrder(proxy);
+    m.sort(SessionTableModel::Azimuth, Qt::AscendingOrder);
+    QList<QString> shown;
+    for (int r = 0; r < m.rowCount(); ++r) shown << text(m, r, SessionTableModel::Azimuth);
+    QList<QString> textual = shown;
+    std::sort(textual.begin(), textual.end());
+    const QList<qint64> numeric = idsInOrder(m);
     EXPECT_EQ(numeric, (QList<qint64>{failedId, ids[0], ids[2], ids[1], ids[3]}));  // no result first
-    EXPECT_NE(numeric, textual);
+    EXPECT_NE(shown, textual);
 
-    proxy.sort(SessionTableModel::Sigma, Qt::DescendingOrder);
-    EXPECT_EQ(idsInOrder(proxy), (QList<qint64>{ids[2], ids[0], ids[3], ids[1], failedId}));
-    proxy.sort(SessionTableModel::Date, Qt::AscendingOrder);
-    EXPECT_EQ(idsInOrder(proxy), (QList<qint64>{ids[0], ids[1], ids[2], ids[3], failedId}));
-    proxy.sort(SessionTableModel::Id, Qt::DescendingOrder);
-    EXPECT_EQ(idsInOrder(proxy).first(), failedId);
+    m.sort(SessionTableModel::Sigma, Qt::DescendingOrder);
+    EXPECT_EQ(idsInOrder(m), (QList<qint64>{ids[2], ids[0], ids[3], ids[1], failedId}));
+    m.sort(SessionTableModel::Date, Qt::AscendingOrder);
+    EXPECT_EQ(idsInOrder(m), (QList<qint64>{ids[0], ids[1], ids[2], ids[3], failedId}));
+    m.sort(SessionTableModel::Id, Qt::DescendingOrder);
+    EXPECT_EQ(idsInOrder(m).first(), failedId);
+    // The site column as shown, in any case: "bm-1 / hill 7" < "bm-2 / hill 7" < "quarry" < ...
+    m.sort(SessionTableModel::Site, Qt::AscendingOrder);
+    EXPECT_EQ(idsInOrder(m), (QList<qint64>{ids[0], ids[2], ids[1], ids[3], failedId}));
+    EXPECT_EQ(m.rowOf(ids[1]), 2);  // the row of a session follows the order
 }
 
-TEST_F(SessionTable, FilterTextHasStationSiteNotesAndState) {
+TEST_F(SessionTable, TheFilterSearchesStationSiteNotesAndStateInTheDatabase) {
     SessionTableModel m(&t.archive);
     ASSERT_EQ(m.refresh(), QString());
-    QSortFilterProxyModel proxy;
-    proxy.setSourceModel(&m);
-    proxy.setFilterRole(SessionTableModel::FilterRole);
-    proxy.setFilterKeyColumn(0);
-    proxy.setFilterCaseSensitivity(Qt::CaseInsensitive);
-    proxy.setFilterFixedString(QStringLiteral("hill"));
-    EXPECT_EQ(proxy.rowCount(), 2);
-    proxy.setFilterFixedString(QStringLiteral("reference PILLAR"));  // notes
-    ASSERT_EQ(proxy.rowCount(), 1);
-    EXPECT_EQ(proxy.data(proxy.index(0, 0), SessionTableModel::SessionIdRole).toLongLong(), ids[1]);
-    proxy.setFilterFixedString(QStringLiteral("bm-2"));  // station
-    EXPECT_EQ(proxy.rowCount(), 1);
-    proxy.setFilterFixedString(QStringLiteral("failed"));  // state
-    ASSERT_EQ(proxy.rowCount(), 1);
-    EXPECT_EQ(proxy.data(proxy.index(0, 0), SessionTableModel::SessionIdRole).toLongLong(), failedId);
-    proxy.setFilterFixedString(QStringLiteral("nowhere"));
-    EXPECT_EQ(proxy.rowCount(), 0);
+    const auto filtered = [&](const QString& text) {
+        archive::SessionFilter f;
+        f.text = text;
+        EXPECT_EQ(m.setFilter(f), QString());
+        return idsInOrder(m);
+    };
+    EXPECT_EQ(filtered(QStringLiteral("hill")).size(), 2);
+    EXPECT_EQ(filtered(QStringLiteral("reference PILLAR")), QList<qint64>{ids[1]});  // notes
+    EXPECT_EQ(filtered(QStringLiteral("bm-2")), QList<qint64>{ids[2]});              // station
+    EXPECT_EQ(filtered(QStringLiteral("failed")), QList<qint64>{failedId});          // state
+    EXPECT_EQ(filtered(QStringLiteral("nowhere")), QList<qint64>{});
+    EXPECT_EQ(m.rowOf(ids[0]), -1);  // not in the filter
+    // The filter stays through a new order and a refresh.
+    EXPECT_EQ(filtered(QStringLiteral("hill")).size(), 2);
+    m.sort(SessionTableModel::Azimuth, Qt::DescendingOrder);
+    EXPECT_EQ(idsInOrder(m), (QList<qint64>{ids[2], ids[0]}));
+    ASSERT_EQ(m.refresh(), QString());
+    EXPECT_EQ(idsInOrder(m), (QList<qint64>{ids[2], ids[0]}));
+    // State alone, and the kind.
+    archive::SessionFilter done;
+    done.state = archive::SessionState::Done;
+    ASSERT_EQ(m.setFilter(done), QString());
+    EXPECT_EQ(m.rowCount(), 4);
+    archive::SessionFilter simulated;
+    simulated.source = QStringLiteral("simulator");
+    ASSERT_EQ(m.setFilter(simulated), QString());
+    EXPECT_EQ(m.rowCount(), 0);
+}
+
+// The states whose translated name holds the text go to the database with the filter (in
+// English they are the stored names, which it searches anyway).
+TEST_F(SessionTable, TheFilterFindsATranslatedStateName) {
+    SessionTableModel m(&t.archive);
+    ASSERT_EQ(m.refresh(), QString());
+    archive::SessionFilter f;
+    f.text = SessionTableModel::stateText(archive::SessionState::Failed).toUpper();
+    ASSERT_EQ(m.setFilter(f), QString());
+    EXPECT_EQ(m.filter().textStates, QList<archive::SessionState>{archive::SessionState::Failed});
+    EXPECT_EQ(idsInOrder(m), QList<qint64>{failedId});
 }
 
 TEST_F(SessionTable, RefreshSeesNewSessionsAndKeepsTheTableOnAnError) {
@@ -199,6 +225,48 @@ TEST_F(SessionTable, RefreshSeesNewSessionsAndKeepsTheTableOnAnError) {
     SessionTableModel none(nullptr);
     EXPECT_FALSE(none.refresh().isEmpty());
     EXPECT_EQ(none.rowCount(), 0);
+}
+
+// 5000 sessions: the model counts them all but holds only the pages the view asked for, and
+// each row is the one the order puts there.
+TEST(SessionTablePaging, HoldsPagesNotEverySession) {
+    qtApp();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("many.sqlite"));
+    {
+        archive::Archive create;
+        ASSERT_EQ(create.open(path), QString());
+    }
+    std::vector<BulkSession> sessions = makeBulkSessions(5000);
+    ASSERT_EQ(insertBulkSessions(path, sessions), QString());
+    // Newest first: the independent order of the list the sessions were made from.
+    std::sort(sessions.begin(), sessions.end(), [](const BulkSession& a, const BulkSession& b) {
+        return std::tie(b.createdUtc, b.id) < std::tie(a.createdUtc, a.id);
+    });
+    archive::Archive a;
+    ASSERT_EQ(a.open(path), QString());
+    SessionTableModel m(&a);
+    ASSERT_EQ(m.refresh(), QString());
+    ASSERT_EQ(m.rowCount(), 5000);
+    EXPECT_EQ(m.heldRows(), SessionTableModel::kPageRows);  // the first page only
+    const qsizetype bound = SessionTableModel::kPageRows * SessionTableModel::kCachedPages;
+    for (int r = 0; r < m.rowCount(); ++r) {
+        ASSERT_EQ(m.sessionId(r), sessions[static_cast<std::size_t>(r)].id) << "row " << r;
+        ASSERT_LE(m.heldRows(), bound);
+    }
+    EXPECT_EQ(m.heldRows(), bound);
+    // Back to the top: read again, still bounded.
+    EXPECT_EQ(m.sessionId(0), sessions[0].id);
+    EXPECT_LE(m.heldRows(), bound);
+    // A session far from the rows held is found by the database.
+    EXPECT_EQ(m.rowOf(sessions[2500].id), 2500);
+    // A new unit reformats every row without reading one.
+    int changed = 0;
+    QObject::connect(&m, &QAbstractItemModel::dataChanged, [&] { ++changed; });
+    const qsizetype before = m.heldRows();
+    m.setAngleUnit(AngleUnit::Gon);
+    EXPECT_EQ(changed, 1);
+    EXPECT_EQ(m.heldRows(), before);
 }
 
 }  // namespace

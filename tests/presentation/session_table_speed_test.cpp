@@ -1,0 +1,203 @@
+// The archive browser's list over 100 000 sessions (issue 17): opening the archive, the first
+// query and the first page in the model take under 0.3 s, and so does a filtered, re-sorted
+// page; the model holds pages, not 100 000 rows.
+//
+// What is asserted is the CPU time of the thread doing it (the best of three tries): the work
+// itself, which five builds sharing the two cores do not inflate the way they stretch the wall
+// time; both are printed. The archive is open elsewhere meanwhile, as the station keeps it
+// open while the GUI runs: an archive nobody has open gets SQLite's quick_check first, whose
+// cost (printed too) is the station's start, not the browser's. Run alone (RUN_SERIAL).
+// The figures go to docs/performance.md:
+//     ctest --test-dir build -R SessionTableSpeed -V | grep figure
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <functional>
+#include <memory>
+
+#include "app/archive/archive.h"
+#include "app/presentation/session_table_model.h"
+#include "bulk_sessions.h"
+#include "qt_wait.h"
+
+namespace nf::test {
+namespace {
+
+using op::SessionTableModel;
+
+constexpr int kSessions = 100'000;
+constexpr double kBudgetMs = 300.0;
+
+// What the view reads of its first screen: every column of the first 50 rows.
+void readScreen(const SessionTableModel& m) {
+    for (int r = 0; r < std::min(50, m.rowCount()); ++r)
+        for (int c = 0; c < SessionTableModel::ColumnCount; ++c) (void)m.data(m.index(r, c));
+}
+
+struct Cost {
+    double wallMs = 1e9;
+    double cpuMs = 1e9;
+};
+
+double threadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
+
+Cost bestOfThree(const std::function<void()>& body) {
+    Cost best;
+    for (int i = 0; i < 3; ++i) {
+        QElapsedTimer t;
+        t.start();
+        const double cpu0 = threadCpuMs();
+        body();
+        best.cpuMs = std::min(best.cpuMs, threadCpuMs() - cpu0);
+        best.wallMs = std::min(best.wallMs, static_cast<double>(t.nsecsElapsed()) / 1e6);
+    }
+    return best;
+}
+
+class SessionTableSpeed : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        qtApp();
+        dir_ = new QTemporaryDir;
+        path_ = dir_->filePath(QStringLiteral("office.sqlite"));
+        {
+            archive::Archive create;
+            ASSERT_EQ(create.open(path_), QString());
+        }
+        sessions_ = new std::vector<BulkSession>(makeBulkSessions(kSessions));
+        QElapsedTimer t;
+        t.start();
+        ASSERT_EQ(insertBulkSessions(path_, *sessions_), QString());
+        std::printf("figure: %d sessions inserted in one transaction in %.2f s\n", kSessions,
+                    static_cast<double>(t.elapsed()) / 1000.0);
+        // A copy to study the query plans with: NF_KEEP_SPEED_ARCHIVE=/tmp/office.sqlite.
+        if (const QString keep = qEnvironmentVariable("NF_KEEP_SPEED_ARCHIVE"); !keep.isEmpty())
+            QFile::copy(path_, keep);
+    }
+    static void TearDownTestSuite() {
+        delete sessions_;
+        delete dir_;
+    }
+
+    static QTemporaryDir* dir_;
+    static QString path_;
+    static std::vector<BulkSession>* sessions_;
+};
+
+QTemporaryDir* SessionTableSpeed::dir_ = nullptr;
+QString SessionTableSpeed::path_;
+std::vector<BulkSession>* SessionTableSpeed::sessions_ = nullptr;
+
+TEST_F(SessionTableSpeed, FirstPageOfAHundredThousandSessions) {
+    {
+        QElapsedTimer t;
+        t.start();
+        archive::Archive cold;
+        ASSERT_EQ(cold.open(path_), QString());
+        std::printf("figure: open of the 100000-session archive nobody has open (quick_check): %.0f ms wall\n",
+                    static_cast<double>(t.nsecsElapsed()) / 1e6);
+    }
+    archive::Archive station;  // the program's own connection, open while the browser is used
+    ASSERT_EQ(station.open(path_), QString());
+    for (bool readOnly : {false, true}) {
+        qint64 newest = -1;
+        int rows = 0;
+        const Cost cost = bestOfThree([&] {
+            archive::Archive a;
+            ASSERT_EQ(a.open(path_, archive::OpenOptions{.createIfMissing = false, .readOnly = readOnly}), QString());
+            SessionTableModel m(&a);
+            ASSERT_EQ(m.refresh(), QString());
+            readScreen(m);
+            newest = m.sessionId(0);
+            rows = m.rowCount();
+            EXPECT_LE(m.heldRows(), SessionTableModel::kPageRows);
+        });
+        std::printf("figure: open (%s) + first query + first page of %d sessions: %.1f ms CPU, %.1f ms wall\n",
+                    readOnly ? "read-only" : "read-write", kSessions, cost.cpuMs, cost.wallMs);
+        EXPECT_LT(cost.cpuMs, kBudgetMs);
+        EXPECT_EQ(rows, kSessions);
+        const auto latest = std::max_element(sessions_->begin(), sessions_->end(), [](const auto& x, const auto& y) {
+            return std::tie(x.createdUtc, x.id) < std::tie(y.createdUtc, y.id);
+        });
+        EXPECT_EQ(newest, latest->id);
+    }
+}
+
+TEST_F(SessionTableSpeed, AFilteredAndResortedPage) {
+    archive::Archive a;
+    ASSERT_EQ(a.open(path_), QString());
+    SessionTableModel m(&a);
+    ASSERT_EQ(m.refresh(), QString());
+    const qint64 hills = std::count_if(sessions_->begin(), sessions_->end(), [](const BulkSession& b) {
+        return b.siteName.startsWith(QLatin1String("Hill"));
+    });
+    int i = 0;
+    const Cost filter = bestOfThree([&] {
+        // Each try a different text, so that no try finds the previous one's pages.
+        archive::SessionFilter f;
+        f.text = (++i % 2) ? QStringLiteral("hill") : QStringLiteral("HILL ");
+        ASSERT_EQ(m.setFilter(f), QString());
+        readScreen(m);
+    });
+    EXPECT_EQ(m.rowCount(), hills);
+    bool descending = false;
+    const Cost sort = bestOfThree([&] {
+        descending = !descending;
+        m.sort(SessionTableModel::Azimuth, descending ? Qt::DescendingOrder : Qt::AscendingOrder);
+        ASSERT_EQ(m.lastError(), QString());
+        readScreen(m);
+    });
+    std::printf(
+        "figure: filter 'hill' (%lld of %d sessions) + first page: %.1f ms CPU, %.1f ms wall; re-sorted by "
+        "azimuth: %.1f ms CPU, %.1f ms wall\n",
+        static_cast<long long>(hills), kSessions, filter.cpuMs, filter.wallMs, sort.cpuMs, sort.wallMs);
+    EXPECT_LT(filter.cpuMs, kBudgetMs);
+    EXPECT_LT(sort.cpuMs, kBudgetMs);
+    // The largest azimuth of the filtered sessions comes first (descending after an odd count).
+    ASSERT_TRUE(descending);
+    double largest = -1.0;
+    for (const BulkSession& b : *sessions_)
+        if (b.siteName.startsWith(QLatin1String("Hill"))) largest = std::max(largest, b.azimuth_rad.value_or(-1.0));
+    const auto top = m.summary(0);
+    ASSERT_TRUE(top && top->azimuth_rad);
+    EXPECT_DOUBLE_EQ(*top->azimuth_rad, largest);
+
+    // Every session by azimuth, its first page and its far end (the scroll bar dragged down):
+    // the key of every session, so figures only; and the far end newest first (asserted).
+    ASSERT_EQ(m.setFilter({}), QString());
+    const Cost all = bestOfThree([&] {
+        descending = !descending;
+        m.sort(SessionTableModel::Azimuth, descending ? Qt::DescendingOrder : Qt::AscendingOrder);
+        readScreen(m);
+    });
+    const Cost azimuthEnd =
+        bestOfThree([&] { (void)m.sessionId(m.rowCount() - 1 - SessionTableModel::kPageRows * i++); });
+    const qint64 deep = sessions_->at(kSessions / 2).id;
+    int row = -1;
+    const Cost rowOf = bestOfThree([&] { row = m.rowOf(deep); });
+    EXPECT_GE(row, 0);
+    EXPECT_EQ(m.sessionId(row), deep);
+    m.sort(SessionTableModel::Date, Qt::DescendingOrder);
+    const Cost dateEnd = bestOfThree([&] { (void)m.sessionId(m.rowCount() - 1 - SessionTableModel::kPageRows * i++); });
+    std::printf(
+        "figure: all %d sessions by azimuth, first page: %.1f ms CPU, %.1f ms wall; a page at their end: %.1f ms "
+        "CPU, %.1f ms wall; the row of a session not held: %.1f ms CPU, %.1f ms wall; a page at the end by date: "
+        "%.1f ms CPU, %.1f ms wall\n",
+        kSessions, all.cpuMs, all.wallMs, azimuthEnd.cpuMs, azimuthEnd.wallMs, rowOf.cpuMs, rowOf.wallMs, dateEnd.cpuMs,
+        dateEnd.wallMs);
+    EXPECT_LT(dateEnd.cpuMs, kBudgetMs);
+    EXPECT_LE(m.heldRows(), SessionTableModel::kPageRows * SessionTableModel::kCachedPages);
+}
+
+}  // namespace
+}  // namespace nf::test
