@@ -11,6 +11,7 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSplitter>
@@ -372,7 +373,7 @@ void ArchiveBrowser::updateCount() {
         countLabel_->clear();
         return;
     }
-    countLabel_->setText(tr("%n sessions", nullptr, model_->rowCount()));
+    countLabel_->setText(tr("Sessions: %1").arg(QLocale().toString(model_->rowCount())));
 }
 
 QList<qint64> ArchiveBrowser::selectedSessionIds() const {

@@ -108,7 +108,7 @@ public:
     op::SessionTableModel* model() const { return model_; }
     QComboBox* stateFilter() const { return stateFilter_; }
     QComboBox* kindFilter() const { return kindFilter_; }
-    /// "12 sessions", or why the list cannot be read.
+    /// "Sessions: 12" (those the filter shows), or why the list cannot be read.
     QLabel* countLabel() const { return countLabel_; }
     QLabel* readOnlyLabel() const { return readOnlyLabel_; }
     QTextBrowser* details() const { return details_; }

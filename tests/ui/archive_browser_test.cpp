@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -394,6 +395,75 @@ TEST_F(Browser, WithoutAnOpenArchiveItIsEmptyAndQuiet) {
     EXPECT_TRUE(none.details()->toPlainText().contains(QStringLiteral("No archive")));
     EXPECT_FALSE(none.deleteSelected());
     EXPECT_EQ(none.selectionRepeatability().sessions, 0);
+}
+
+// Typing asks the database once the keys pause; the state and kind choices ask at once; the
+// count says how many sessions match.
+TEST_F(Browser, TypingWaitsForAPauseAndTheChoicesNarrowAtOnce) {
+    EXPECT_EQ(browser->countLabel()->text(), QStringLiteral("Sessions: 3"));
+    browser->filterEdit()->setFocus();
+    QElapsedTimer typed;
+    typed.start();
+    QTest::keyClicks(browser->filterEdit(), QStringLiteral("quarry"));
+    // Not yet filtered while the keys come (unless the machine took the whole delay to type).
+    if (typed.elapsed() < ArchiveBrowser::kFilterDelayMs) {
+        EXPECT_EQ(shownIds().size(), 3);
+    }
+    ASSERT_TRUE(waitUntil([&] { return shownIds() == QList<qint64>{ids[1]}; }, 5000));
+    EXPECT_EQ(browser->countLabel()->text(), QStringLiteral("Sessions: 1"));
+    browser->filterEdit()->clear();  // set by the program: at once
+    EXPECT_EQ(shownIds().size(), 3);
+
+    QComboBox* state = browser->stateFilter();
+    state->setCurrentIndex(state->findData(static_cast<int>(archive::SessionState::Failed)));
+    EXPECT_TRUE(shownIds().isEmpty());
+    state->setCurrentIndex(state->findData(static_cast<int>(archive::SessionState::Done)));
+    EXPECT_EQ(shownIds().size(), 3);
+    QComboBox* kind = browser->kindFilter();
+    kind->setCurrentIndex(kind->findData(QStringLiteral("device")));
+    EXPECT_TRUE(shownIds().isEmpty());  // these were simulated
+    kind->setCurrentIndex(kind->findData(QStringLiteral("simulator")));
+    EXPECT_EQ(shownIds().size(), 3);
+    // A selection stays through a new filter that still shows it, and a new order.
+    browser->selectSessions({ids[0]});
+    browser->filterEdit()->setText(QStringLiteral("hill"));
+    EXPECT_EQ(browser->selectedSessionIds(), QList<qint64>{ids[0]});
+    browser->table()->sortByColumn(SessionTableModel::Azimuth, Qt::DescendingOrder);
+    EXPECT_EQ(shownIds(), (QList<qint64>{ids[2], ids[0]}));
+    EXPECT_EQ(browser->selectedSessionIds(), QList<qint64>{ids[0]});
+}
+
+// An archive opened read-only: browse, show and export; reprocess and delete are disabled and
+// refused, and the browser says so.
+TEST_F(Browser, AReadOnlyArchiveDisablesTheWritingActions) {
+    t.archive.close();
+    ASSERT_EQ(t.archive.open(t.path(QStringLiteral("archive.sqlite")),
+                             archive::OpenOptions{.createIfMissing = false, .readOnly = true}),
+              QString());
+    ArchiveBrowser ro(&t.archive);
+    ro.setReadOnly(true);
+    ro.resize(1280, 720);
+    ro.show();
+    EXPECT_TRUE(ro.readOnlyLabel()->isVisible());
+    EXPECT_TRUE(ro.readOnlyLabel()->text().contains(QStringLiteral("Read only")));
+    ro.selectSessions({ids[1]});
+    EXPECT_FALSE(ro.action(ArchiveBrowser::Action::Delete)->isEnabled());
+    EXPECT_FALSE(ro.action(ArchiveBrowser::Action::Reprocess)->isEnabled());
+    EXPECT_TRUE(ro.action(ArchiveBrowser::Action::ExportJson)->isEnabled());
+    ro.setConfirmation([](const QString&, const QString&) { return true; });
+    EXPECT_FALSE(ro.deleteSelected());
+    EXPECT_FALSE(ro.reprocessSelected(op::ReprocessOptions{}, false));
+    EXPECT_EQ(t.archive.listSessions().size(), 3);
+    EXPECT_EQ(t.archive.results(ids[1]).size(), 1);
+    // Filtering and exporting work as on any archive.
+    ro.filterEdit()->setText(QStringLiteral("quarry"));
+    ASSERT_EQ(ro.table()->model()->rowCount(), 1);
+    QTemporaryDir out;
+    ro.selectSessions({ids[1]});
+    EXPECT_FALSE(ro.exportSelected(ExportKind::Json, out.filePath(QStringLiteral("s.json"))).isEmpty());
+    ASSERT_TRUE(waitUntil([&] { return ro.shownSessionId() == ids[1]; }));
+    for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
+    EXPECT_TRUE(ro.grab().toImage().save(QStringLiteral("/tmp/archive_browser_readonly.png")));
 }
 
 // A session without site and station is named without an empty field: "session 4 (date)",
