@@ -1206,14 +1206,6 @@
         <translation>所选测量方位角的均值、标准差和极差</translation>
     </message>
     <message>
-        <source>Filter: station, site, notes, state</source>
-        <translation>筛选：测站、站点、备注、状态</translation>
-    </message>
-    <message>
-        <source>Show only the sessions whose station, site, notes or state contain this text</source>
-        <translation>只显示测站、站点、备注或状态包含此文本的测量</translation>
-    </message>
-    <message>
         <source>Export</source>
         <translation>导出</translation>
     </message>
@@ -1490,6 +1482,50 @@
     <message>
         <source>Session %1 cannot be shown: %2</source>
         <translation>无法显示测量 %1：%2</translation>
+    </message>
+    <message>
+        <source>Filter: station, site, notes, state, instrument</source>
+        <translation>筛选：测站、站点、备注、状态、仪器</translation>
+    </message>
+    <message>
+        <source>Show only the sessions whose station, site, notes, state or instrument contain this text</source>
+        <translation>只显示测站、站点、备注、状态或仪器包含此文本的测量</translation>
+    </message>
+    <message>
+        <source>Read only: sessions cannot be reprocessed or deleted here</source>
+        <translation>只读：此处不能重新处理或删除测量</translation>
+    </message>
+    <message>
+        <source>This archive is opened read-only (an office archive, or a file you may not write): browse, show and export only</source>
+        <translation>此档案以只读方式打开（办公室档案，或您无权写入的文件）：只能浏览、查看和导出</translation>
+    </message>
+    <message>
+        <source>All states</source>
+        <translation>所有状态</translation>
+    </message>
+    <message>
+        <source>All kinds</source>
+        <translation>所有类型</translation>
+    </message>
+    <message>
+        <source>Instrument</source>
+        <translation>仪器</translation>
+    </message>
+    <message>
+        <source>Simulator</source>
+        <translation>模拟器</translation>
+    </message>
+    <message>
+        <source>Show only the sessions in this state</source>
+        <translation>只显示处于此状态的测量</translation>
+    </message>
+    <message>
+        <source>Show only the sessions measured on an instrument, or only the simulated ones</source>
+        <translation>只显示在仪器上测得的测量，或只显示模拟的测量</translation>
+    </message>
+    <message>
+        <source>Sessions: %1</source>
+        <translation>测量：%1</translation>
     </message>
 </context>
 <context>

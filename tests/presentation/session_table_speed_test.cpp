@@ -98,7 +98,8 @@ QTemporaryDir* SessionTableSpeed::dir_ = nullptr;
 QString SessionTableSpeed::path_;
 std::vector<BulkSession>* SessionTableSpeed::sessions_ = nullptr;
 
-TEST_F(SessionTableSpeed, FirstPageOfAHundredThousandSessions) {
+// One test, so that the 100 000 sessions are written once (ctest runs each test in a process).
+TEST_F(SessionTableSpeed, FirstPageThenAFilteredAndResortedPage) {
     {
         QElapsedTimer t;
         t.start();
@@ -131,9 +132,8 @@ TEST_F(SessionTableSpeed, FirstPageOfAHundredThousandSessions) {
         });
         EXPECT_EQ(newest, latest->id);
     }
-}
+    station.close();
 
-TEST_F(SessionTableSpeed, AFilteredAndResortedPage) {
     archive::Archive a;
     ASSERT_EQ(a.open(path_), QString());
     SessionTableModel m(&a);
