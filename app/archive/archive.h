@@ -135,7 +135,8 @@ signals:
 
 private:
     friend class JobRecords;  // the jobs table shares this object's connection
-    friend class SessionQuery;  // so do the browser's filtered, sorted pages
+    // So do the browser's filtered, sorted pages.
+    friend class SessionQuery;
 
     struct Recording {
         qint64 nextChunk = 0;
