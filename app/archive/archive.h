@@ -135,6 +135,8 @@ signals:
 
 private:
     friend class JobRecords;  // the jobs table shares this object's connection
+    // So do the browser's filtered, sorted pages.
+    friend class SessionQuery;
 
     struct Recording {
         qint64 nextChunk = 0;
