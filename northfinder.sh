@@ -14,7 +14,7 @@ cd "$(dirname "$0")"
 # dependency of one listed: qt6-charts-dev needs Qt6OpenGL, which qt6-base-dev only recommends,
 # hence libqt6opengl6-dev. The ctest "package_closure" proves the list complete.
 PACKAGES=(build-essential cmake ninja-build pkg-config
-          qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev qt6-serialbus-dev qt6-positioning-dev qt6-svg-dev qt6-tools-dev qt6-l10n-tools libqt6sql6-sqlite
+          qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev qt6-serialbus-dev qt6-positioning-dev qt6-svg-dev qt6-tools-dev qt6-l10n-tools libqt6sql6-sqlite libqt6sql6-psql postgresql
           qt6-translations-l10n desktop-file-utils
           libeigen3-dev nlohmann-json3-dev libproj-dev proj-data libgtest-dev libgmock-dev libbenchmark-dev
           socat xvfb poppler-utils python3-numpy time fonts-noto-cjk)
