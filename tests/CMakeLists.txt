@@ -94,6 +94,12 @@ nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS
 nf_add_tests(gui_xcb LIBS ${NF_GUI_TEST_LIBS} TESTS gui_xcb_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS
   archive_bench_test archive_kill_test archive_refusal_test archive_test job_records_test)
+# The office archive (PostgreSQL): against a throwaway server of the test binary's own
+# (tests/support/pg_server.h), which the tests skip, naming the package, when it is missing.
+nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS office_archive_test office_uri_test)
+nf_add_tests(archive RUNS_CLI LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS archive_push_pull_test)
+# Pushing a one-hour session (3.6 M samples) to the throwaway server: run alone (it measures).
+nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS office_push_bench_test PROPERTIES RUN_SERIAL TRUE)
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_tests(perf RUNS_CLI LIBS nf_core TESTS find_csv_process_test PROPERTIES RUN_SERIAL TRUE)
 

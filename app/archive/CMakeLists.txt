@@ -1,11 +1,16 @@
-# nf_archive: the session archive (SQLite through Qt SQL): sessions, results, raw recordings and
+# nf_archive: the session archive (SQLite through Qt SQL; the office archive on PostgreSQL): sessions, results, raw recordings and
 # orientation jobs.
 add_library(nf_archive STATIC
   archive.cpp archive.h
+  archive_sync.cpp archive_sync.h
   column_values.cpp column_values.h
+  dialect.cpp dialect.h
   file_inspection.cpp file_inspection.h
   job_records.cpp job_records.h
   logging.cpp logging.h
+  office_archive.cpp
+  office_sync_runner.cpp office_sync_runner.h
+  office_uri.cpp office_uri.h
   owner_liveness.cpp owner_liveness.h
   records.cpp records.h
   result_from_find.cpp result_from_find.h

@@ -21,8 +21,10 @@
 #include <cstddef>
 
 #include "app/archive/column_values.h"
+#include "app/archive/dialect.h"
 #include "app/archive/file_inspection.h"
 #include "app/archive/logging.h"
+#include "app/archive/office_uri.h"
 #include "app/archive/owner_liveness.h"
 #include "app/archive/schema.h"
 #include "app/archive/sql_helpers.h"
@@ -88,8 +90,18 @@ void Archive::setFlushInterval(std::chrono::milliseconds interval) {
 
 // ---- open / create / close ----------------------------------------------------------------------
 
+QString Archive::prepareChunkInsert(QSqlDatabase& db) {
+    insertChunk_ = std::make_unique<QSqlQuery>(db);
+    if (!insertChunk_->prepare(
+            QStringLiteral("INSERT INTO chunks (session_id, chunk_index, first_sample, sample_count, crc32, payload) "
+                           "VALUES (?, ?, ?, ?, ?, ?)")))
+        return sqlMessage(insertChunk_->lastError());
+    return {};
+}
+
 QString Archive::open(const QString& path, const OpenOptions& options) {
     close();
+    if (isOfficeUri(path)) return openOffice(path, options);
     qCDebug(lcArchive).noquote() << "opening" << path << (options.readOnly ? "read-only" : "read-write")
                                  << (options.check == OpenOptions::Check::Full ? "(full integrity check)"
                                                                                : "(quick check)");
@@ -115,23 +127,9 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
         db.setDatabaseName(readerName(path));
         db.setConnectOptions(connectOptions(true));
         if (!db.open()) error = QStringLiteral("cannot open %1: %2").arg(path, sqlMessage(db.lastError()));
-        QVariant version;
-        if (error.isEmpty()) error = scalar(db, QStringLiteral("PRAGMA user_version"), version);
-        // Steps that only add tables leave what an older archive holds readable as it is.
-        const auto readableAsIs = [&](int v) {
-            if (v < 1 || v > migrations_.back().version) return false;
-            for (std::size_t i = static_cast<std::size_t>(v); i < migrations_.size(); ++i)
-                if (!migrations_[i].onlyAddsTables) return false;
-            return true;
-        };
-        if (error.isEmpty() && !readableAsIs(version.toInt()))
-            error = QStringLiteral(
-                        "archive %1 has schema version %2, older than this program's %3: store a session in it "
-                        "once to upgrade it (reading does not change it)")
-                        .arg(path)
-                        .arg(version.toInt())
-                        .arg(migrations_.back().version);
-        if (!error.isEmpty()) db.close();
+        int version = 0;
+        if (error.isEmpty()) error = readSchemaVersion(db, version);
+        if (error.isEmpty()) error = readOnlyVersionProblem(path, version);
     } else {
         QSqlDatabase db = QSqlDatabase::addDatabase(kSqlDriver, connection_);
         db.setDatabaseName(path);
@@ -149,25 +147,24 @@ QString Archive::open(const QString& path, const OpenOptions& options) {
         if (error.isEmpty()) error = migrate(db, path);
         // After the migrations: a step may rebuild a table, which needs the checks off.
         if (error.isEmpty()) error = exec(db, QStringLiteral("PRAGMA foreign_keys = ON"));
-        if (error.isEmpty()) {
-            insertChunk_ = std::make_unique<QSqlQuery>(db);
-            if (!insertChunk_->prepare(QStringLiteral(
-                    "INSERT INTO chunks (session_id, chunk_index, first_sample, sample_count, crc32, payload) "
-                    "VALUES (?, ?, ?, ?, ?, ?)")))
-                error = sqlMessage(insertChunk_->lastError());
-        }
-        if (!error.isEmpty()) {
-            insertChunk_.reset();
+        if (error.isEmpty()) error = prepareChunkInsert(db);
+    }
+    return endOpen(error, path);
+}
+
+QString Archive::endOpen(const QString& error, const QString& where) {
+    if (!error.isEmpty()) {
+        insertChunk_.reset();
+        {
+            QSqlDatabase db = QSqlDatabase::database(connection_, false);
             db.close();
         }
-    }
-    if (!error.isEmpty()) {
         QSqlDatabase::removeDatabase(connection_);
         return fail(error);
     }
-    path_ = path;
+    path_ = where;
     open_ = true;
-    qCDebug(lcArchive).noquote() << "opened" << path << "as connection" << connection_;
+    qCDebug(lcArchive).noquote() << "opened" << where << "as connection" << connection_;
     return succeed();
 }
 
@@ -731,50 +728,71 @@ QString Archive::flush() {
     return succeed();
 }
 
-QString Archive::forEachChunk(qint64 id, const std::function<QString(std::span<const Sample>)>& sink) {
+QString Archive::forEachStoredChunk(qint64 id, const std::function<QString(const StoredChunk&)>& sink) {
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
+    // In pages: a server's driver holds a whole result set in memory (a one-hour session is 115 MB).
+    constexpr int kPageChunks = 64;
     QSqlQuery q(db);
     q.setForwardOnly(true);
-    q.prepare(QStringLiteral(
-        "SELECT chunk_index, first_sample, sample_count, crc32, payload FROM chunks WHERE session_id = ? "
-        "ORDER BY chunk_index"));
-    q.addBindValue(id);
-    if (!q.exec())
+    if (!q.prepare(
+            QStringLiteral(
+                "SELECT chunk_index, first_sample, sample_count, crc32, payload FROM chunks WHERE session_id = ? "
+                "AND chunk_index >= ? ORDER BY chunk_index LIMIT %1")
+                .arg(kPageChunks)))
         return QStringLiteral("session %1: cannot read the samples: %2").arg(id).arg(sqlMessage(q.lastError()));
-    std::vector<Sample> block;
     qint64 expectIndex = 0, expectFirst = 0;
-    while (q.next()) {
-        const qint64 index = q.value(0).toLongLong();
-        const qint64 first = q.value(1).toLongLong();
-        const qint64 count = q.value(2).toLongLong();
-        const auto stored = static_cast<std::uint32_t>(q.value(3).toLongLong());
-        const QByteArray payload = q.value(4).toByteArray();
-        const auto where = [&] {
-            return QStringLiteral("session %1: chunk %2 (samples %3..%4)")
-                .arg(id)
-                .arg(index)
-                .arg(first)
-                .arg(first + count - 1);
-        };
-        if (index != expectIndex) return QStringLiteral("session %1: chunk %2 is missing").arg(id).arg(expectIndex);
-        if (first != expectFirst)
-            return where() + QStringLiteral(": first sample index %1, expected %2").arg(first).arg(expectFirst);
-        if (count < 1 || count > kChunkSamples || payload.size() != count * static_cast<qint64>(kSampleBytes))
-            return where() + QStringLiteral(": %1 payload bytes for %2 samples").arg(payload.size()).arg(count);
-        const auto* raw = reinterpret_cast<const unsigned char*>(payload.constData());
-        const std::uint32_t computed = crc32(raw, static_cast<std::size_t>(payload.size()));
-        if (computed != stored)
-            return where() + QStringLiteral(": payload checksum mismatch (stored %1, computed %2)")
-                                 .arg(hex32(stored), hex32(computed));
-        block.resize(static_cast<std::size_t>(count));
-        decodeSampleRecords(raw, block);
-        if (QString e = sink(block); !e.isEmpty()) return e;
-        ++expectIndex;
-        expectFirst += count;
+    for (;;) {
+        q.bindValue(0, id);
+        q.bindValue(1, expectIndex);
+        if (!q.exec())
+            return QStringLiteral("session %1: cannot read the samples: %2").arg(id).arg(sqlMessage(q.lastError()));
+        int rows = 0;
+        while (q.next()) {
+            ++rows;
+            StoredChunk c;
+            c.index = q.value(0).toLongLong();
+            c.firstSample = q.value(1).toLongLong();
+            c.sampleCount = q.value(2).toLongLong();
+            c.crc = static_cast<std::uint32_t>(q.value(3).toLongLong());
+            c.payload = q.value(4).toByteArray();
+            const auto where = [&] {
+                return QStringLiteral("session %1: chunk %2 (samples %3..%4)")
+                    .arg(id)
+                    .arg(c.index)
+                    .arg(c.firstSample)
+                    .arg(c.firstSample + c.sampleCount - 1);
+            };
+            if (c.index != expectIndex)
+                return QStringLiteral("session %1: chunk %2 is missing").arg(id).arg(expectIndex);
+            if (c.firstSample != expectFirst)
+                return where() +
+                       QStringLiteral(": first sample index %1, expected %2").arg(c.firstSample).arg(expectFirst);
+            if (c.sampleCount < 1 || c.sampleCount > kChunkSamples ||
+                c.payload.size() != c.sampleCount * static_cast<qint64>(kSampleBytes))
+                return where() +
+                       QStringLiteral(": %1 payload bytes for %2 samples").arg(c.payload.size()).arg(c.sampleCount);
+            const auto* raw = reinterpret_cast<const unsigned char*>(c.payload.constData());
+            const std::uint32_t computed = crc32(raw, static_cast<std::size_t>(c.payload.size()));
+            if (computed != c.crc)
+                return where() + QStringLiteral(": payload checksum mismatch (stored %1, computed %2)")
+                                     .arg(hex32(c.crc), hex32(computed));
+            if (QString e = sink(c); !e.isEmpty()) return e;
+            ++expectIndex;
+            expectFirst += c.sampleCount;
+        }
+        if (q.lastError().isValid())
+            return QStringLiteral("session %1: cannot read the samples: %2").arg(id).arg(sqlMessage(q.lastError()));
+        if (rows < kPageChunks) return {};
     }
-    if (q.lastError().isValid())
-        return QStringLiteral("session %1: cannot read the samples: %2").arg(id).arg(sqlMessage(q.lastError()));
-    return {};
+}
+
+QString Archive::forEachChunk(qint64 id, const std::function<QString(std::span<const Sample>)>& sink) {
+    std::vector<Sample> block;
+    return forEachStoredChunk(id, [&](const StoredChunk& c) {
+        block.resize(static_cast<std::size_t>(c.sampleCount));
+        decodeSampleRecords(reinterpret_cast<const unsigned char*>(c.payload.constData()), block);
+        return sink(block);
+    });
 }
 
 QString Archive::readSamples(qint64 id, std::vector<Sample>& out) {

@@ -1,4 +1,5 @@
-// The session archive: one SQLite file (Qt SQL, QSQLITE) that keeps every measurement session
+// The session archive: one SQLite file (Qt SQL, QSQLITE), or the office archive on a PostgreSQL
+// server (QPSQL, the same schema and interface; docs/archive.md "The office archive"), that keeps every measurement session
 // with its plan, instrument, calibration identity, results and the whole raw recording.
 // Schema, versioning, durability and the refusal rules: docs/archive.md.
 //
@@ -12,6 +13,7 @@
 // process or several, may have the same file open at once (WAL).
 #pragma once
 
+#include <QByteArray>
 #include <QList>
 #include <QObject>
 #include <QString>
@@ -83,13 +85,15 @@ public:
     /// Samples per chunk at most (the .nfr block limit, so a chunk is a valid block payload).
     static constexpr int kChunkSamples = 4096;
 
-    /// Open (or create) the archive at `path`. Returns "" or the reason it was refused; a
-    /// refused file is never written to. Closes a previously open archive first.
+    /// Open (or create) the archive at `path`, or the office archive (PostgreSQL) that a
+    /// postgresql:// URI names (office_uri.h). Returns "" or the reason it was refused; a
+    /// refused archive is never written to. Closes a previously open archive first.
     [[nodiscard]] QString open(const QString& path, const OpenOptions& options = {});
     /// Flush buffered samples; sessions of this object still Running become Interrupted
     /// (nobody could finish them any more).
     void close();
     bool isOpen() const;
+    /// The file's path, or the office archive's URI.
     QString path() const { return path_; }
     /// The error of the last call ("" when it succeeded).
     const QString& lastError() const { return lastError_; }
@@ -134,7 +138,8 @@ signals:
     void writeFailed(const QString& message);
 
 private:
-    friend class JobRecords;  // the jobs table shares this object's connection
+    friend class JobRecords;   // the jobs table shares this object's connection
+    friend class ArchiveSync;  // push and pull copy rows between two archives' connections
 
     struct Recording {
         qint64 nextChunk = 0;
@@ -146,6 +151,14 @@ private:
     QString fail(const QString& message);
     QString succeed();
     [[nodiscard]] QString createNew(const QString& path);
+    [[nodiscard]] QString openOffice(const QString& uri, const OpenOptions& options);
+    [[nodiscard]] QString identifyOffice(QSqlDatabase& db, const QString& where, const OpenOptions& options);
+    [[nodiscard]] QString prepareChunkInsert(QSqlDatabase& db);
+    /// The end of every open(): on an error the connection is removed again, otherwise the
+    /// archive at `where` is open.
+    [[nodiscard]] QString endOpen(const QString& error, const QString& where);
+    /// "" when an archive of `version` can be read without migrating it.
+    [[nodiscard]] QString readOnlyVersionProblem(const QString& where, int version) const;
     [[nodiscard]] QString inspect(const QString& path, const OpenOptions& options);
     [[nodiscard]] QString inspectOnce(const QString& path, const OpenOptions& options);
     [[nodiscard]] QString inspectSnapshot(QSqlDatabase& db, const QString& path, const OpenOptions& options, int known);
@@ -154,6 +167,15 @@ private:
     [[nodiscard]] QString writeDue(qint64 sessionId, Recording& rec, bool force);
     [[nodiscard]] QString flushSession(qint64 sessionId);
     void scheduleFlush();
+    /// One chunk as stored: its payload is the CRC'd bytes, checked before the sink sees them.
+    struct StoredChunk {
+        qint64 index = 0, firstSample = 0, sampleCount = 0;
+        std::uint32_t crc = 0;
+        QByteArray payload;
+    };
+    /// Every chunk of the session in order, each checked (index sequence, first sample,
+    /// length, CRC); a bad one is an error that names it.
+    [[nodiscard]] QString forEachStoredChunk(qint64 sessionId, const std::function<QString(const StoredChunk&)>& sink);
     [[nodiscard]] QString forEachChunk(qint64 sessionId, const std::function<QString(std::span<const Sample>)>& sink);
     std::optional<qint64> storedSampleCount(qint64 sessionId);
     bool sessionExists(qint64 sessionId, QString& error);

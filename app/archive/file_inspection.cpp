@@ -151,13 +151,7 @@ QString Archive::inspectSnapshot(QSqlDatabase& db, const QString& path, const Op
         return foreign(path, QStringLiteral("its meta table names the application \"%1\"").arg(v.toString()));
     if (!scalar(db, QStringLiteral("PRAGMA user_version"), v, &err).isEmpty()) return readFailure(path, err);
     const int version = v.toInt();
-    if (version > known)
-        return QStringLiteral(
-                   "archive %1 has schema version %2, but this program knows versions up to %3: it "
-                   "was written by a newer northfinder and is not opened (nothing was changed)")
-            .arg(path)
-            .arg(version)
-            .arg(known);
+    if (version > known) return newerSchemaMessage(path, version, known);
     if (version < 1) return corrupt(path, QStringLiteral("no schema (version %1)").arg(version));
     // A writer's own SQLite keeps a live archive consistent; a structural check racing
     // it is what gave false "integrity check failed: invalid page number" refusals.

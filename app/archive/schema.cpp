@@ -8,23 +8,25 @@
 #include <QUuid>
 #include <QVariant>
 
+#include <algorithm>
+
 #include "app/archive/column_values.h"
+#include "app/archive/dialect.h"
 #include "app/archive/logging.h"
 #include "app/archive/sql_helpers.h"
 
 namespace nf::archive {
 namespace {
 
-// Written once when the file is created, before any migration: identifies the file as an
-// archive whatever its schema version.
+// Written once when the archive is created, before any migration: identifies it as an
+// archive whatever its schema version (a file also by its SQLite application id).
 const QStringList kBootstrap = {
-    QStringLiteral("PRAGMA application_id = %1").arg(Archive::kApplicationId),
     QStringLiteral("CREATE TABLE nf_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL)"),
 };
 
 const QStringList kSchemaV1 = {
     QStringLiteral(R"(CREATE TABLE sessions (
-        id INTEGER PRIMARY KEY,
+        id {id},
         uuid TEXT NOT NULL UNIQUE,
         created_utc TEXT NOT NULL,
         finished_utc TEXT,
@@ -32,7 +34,7 @@ const QStringList kSchemaV1 = {
         failure_reason TEXT NOT NULL DEFAULT '',
         source TEXT NOT NULL DEFAULT '',
         site_name TEXT NOT NULL,
-        latitude_rad REAL NOT NULL,
+        latitude_rad {real} NOT NULL,
         station_id TEXT NOT NULL DEFAULT '',
         operator TEXT NOT NULL DEFAULT '',
         notes TEXT NOT NULL DEFAULT '',
@@ -44,55 +46,53 @@ const QStringList kSchemaV1 = {
         turntable_identity TEXT NOT NULL DEFAULT '',
         board_identity TEXT NOT NULL DEFAULT '',
         owner_host TEXT,
-        owner_pid INTEGER,
+        owner_pid {int},
         owner_token TEXT))"),
     QStringLiteral("CREATE INDEX sessions_by_time ON sessions (created_utc)"),
     QStringLiteral(R"(CREATE TABLE results (
-        id INTEGER PRIMARY KEY,
-        session_id INTEGER NOT NULL REFERENCES sessions (id) ON DELETE CASCADE,
+        id {id},
+        session_id {int} NOT NULL REFERENCES sessions (id) ON DELETE CASCADE,
         created_utc TEXT NOT NULL,
         label TEXT NOT NULL,
         options_json TEXT NOT NULL,
-        compensated INTEGER NOT NULL CHECK (compensated IN (0, 1)),
-        azimuth_rad REAL NOT NULL,
-        sigma_rad REAL NOT NULL,
-        earth_rate_ratio REAL NOT NULL,
-        residual_rms_rad REAL NOT NULL,
-        samples INTEGER NOT NULL,
-        turns REAL NOT NULL,
-        dropped_samples INTEGER NOT NULL,
-        rate_stability REAL NOT NULL,
-        tilt_rad REAL NOT NULL,
-        uncompensated_azimuth_rad REAL,
-        uncompensated_sigma_rad REAL))"),
+        compensated {int} NOT NULL CHECK (compensated IN (0, 1)),
+        azimuth_rad {real} NOT NULL,
+        sigma_rad {real} NOT NULL,
+        earth_rate_ratio {real} NOT NULL,
+        residual_rms_rad {real} NOT NULL,
+        samples {int} NOT NULL,
+        turns {real} NOT NULL,
+        dropped_samples {int} NOT NULL,
+        rate_stability {real} NOT NULL,
+        tilt_rad {real} NOT NULL,
+        uncompensated_azimuth_rad {real},
+        uncompensated_sigma_rad {real}))"),
     QStringLiteral("CREATE INDEX results_by_session ON results (session_id, id)"),
     QStringLiteral(R"(CREATE TABLE chunks (
-        id INTEGER PRIMARY KEY,
-        session_id INTEGER NOT NULL REFERENCES sessions (id) ON DELETE CASCADE,
-        chunk_index INTEGER NOT NULL CHECK (chunk_index >= 0),
-        first_sample INTEGER NOT NULL CHECK (first_sample >= 0),
-        sample_count INTEGER NOT NULL CHECK (sample_count BETWEEN 1 AND 4096),
-        crc32 INTEGER NOT NULL CHECK (crc32 BETWEEN 0 AND 4294967295),
-        payload BLOB NOT NULL CHECK (typeof(payload) = 'blob' AND length(payload) = 32 * sample_count),
+        id {id},
+        session_id {int} NOT NULL REFERENCES sessions (id) ON DELETE CASCADE,
+        chunk_index {int} NOT NULL CHECK (chunk_index >= 0),
+        first_sample {int} NOT NULL CHECK (first_sample >= 0),
+        sample_count {int} NOT NULL CHECK (sample_count BETWEEN 1 AND 4096),
+        crc32 {int} NOT NULL CHECK (crc32 BETWEEN 0 AND 4294967295),
+        payload {blob} NOT NULL CHECK ({is-blob:payload} AND length(payload) = 32 * sample_count),
         UNIQUE (session_id, chunk_index)))"),
-    // The database itself keeps the promises, whoever writes to it.
-    QStringLiteral(R"(CREATE TRIGGER results_never_overwritten BEFORE UPDATE ON results
-        BEGIN SELECT RAISE(ABORT, 'results are never overwritten: add a new result'); END)"),
-    QStringLiteral(R"(CREATE TRIGGER chunks_never_modified BEFORE UPDATE ON chunks
-        BEGIN SELECT RAISE(ABORT, 'recorded samples are never modified'); END)"),
+    // The database itself keeps the promises, whoever writes to it (dialect.h writes the triggers).
+    QStringLiteral(
+        R"(CREATE TRIGGER results_never_overwritten BEFORE UPDATE ON results {raise:results are never overwritten: add a new result})"),
+    QStringLiteral(
+        R"(CREATE TRIGGER chunks_never_modified BEFORE UPDATE ON chunks {raise:recorded samples are never modified})"),
     QStringLiteral(R"(CREATE TRIGGER chunks_only_while_running BEFORE INSERT ON chunks
-        WHEN (SELECT state FROM sessions WHERE id = NEW.session_id) IS NOT 'Running'
-        BEGIN SELECT RAISE(ABORT, 'samples can only be added to a Running session'); END)"),
+        WHEN (SELECT state FROM sessions WHERE id = NEW.session_id) {is-not} 'Running' {raise:samples can only be added to a Running session})"),
     QStringLiteral(R"(CREATE TRIGGER sessions_final_state BEFORE UPDATE OF state ON sessions
-        WHEN OLD.state <> 'Running' AND NEW.state <> OLD.state
-        BEGIN SELECT RAISE(ABORT, 'a finished session keeps its state'); END)"),
+        WHEN OLD.state <> 'Running' AND NEW.state <> OLD.state {raise:a finished session keeps its state})"),
 };
 
 // Orientation jobs: the payload is the job file of survey/job_json, so a job has one
 // definition; the columns beside it are what the list shows without parsing it.
 const QStringList kSchemaV2 = {
     QStringLiteral(R"(CREATE TABLE jobs (
-        id INTEGER PRIMARY KEY,
+        id {id},
         uuid TEXT NOT NULL UNIQUE,
         name TEXT NOT NULL,
         created_utc TEXT NOT NULL,
@@ -103,7 +103,36 @@ const QStringList kSchemaV2 = {
 
 }  // namespace
 
-const QStringList& bootstrapStatements() { return kBootstrap; }
+QStringList bootstrapStatements(Dialect d) {
+    QStringList statements;
+    if (d == Dialect::Sqlite) statements << QStringLiteral("PRAGMA application_id = %1").arg(Archive::kApplicationId);
+    return statements + kBootstrap;
+}
+
+QString writeMetaRows(QSqlDatabase& db) {
+    QSqlQuery q(db);
+    q.prepare(QStringLiteral("INSERT INTO nf_meta (key, value) VALUES (?, ?)"));
+    const std::pair<QString, QString> rows[] = {
+        {QStringLiteral("application"), kArchiveApplicationName},
+        {QStringLiteral("created_utc"), toDbTime(nowUtc())},
+        {QStringLiteral("created_by"), QCoreApplication::applicationName()},
+    };
+    for (const auto& [key, value] : rows) {
+        q.addBindValue(key);
+        q.addBindValue(value);
+        if (!q.exec()) return sqlMessage(q.lastError());
+    }
+    return {};
+}
+
+QString newerSchemaMessage(const QString& where, int version, int known) {
+    return QStringLiteral(
+               "archive %1 has schema version %2, but this program knows versions up to %3: it "
+               "was written by a newer northfinder and is not opened (nothing was changed)")
+        .arg(where)
+        .arg(version)
+        .arg(known);
+}
 
 QString validateMigrations(const std::vector<Migration>& m) {
     if (m.empty()) return QStringLiteral("internal error: the archive has no schema");
@@ -121,9 +150,10 @@ Migration sqlMigration(int version, const QString& description, const QStringLis
     m.version = version;
     m.description = description;
     m.apply = [statements](QSqlDatabase& db) -> QString {
-        for (const QString& sql : statements)
-            if (QString e = exec(db, sql); !e.isEmpty())
-                return e + QStringLiteral(" (in: ") + sql.simplified().left(80) + QStringLiteral(")");
+        for (const QString& portable : statements)
+            for (const QString& sql : dialectStatements(portable, dialectOf(db)))
+                if (QString e = exec(db, sql); !e.isEmpty())
+                    return e + QStringLiteral(" (in: ") + sql.simplified().left(80) + QStringLiteral(")");
         return {};
     };
     return m;
@@ -139,6 +169,20 @@ const std::vector<Migration>& Archive::schemaMigrations() {
         return m;
     }();
     return steps;
+}
+
+QString Archive::readOnlyVersionProblem(const QString& where, int version) const {
+    // Steps that only add tables leave what an older archive holds readable as it is.
+    bool readable = version >= 1 && version <= migrations_.back().version;
+    for (std::size_t i = static_cast<std::size_t>(std::max(version, 0)); readable && i < migrations_.size(); ++i)
+        readable = migrations_[i].onlyAddsTables;
+    if (readable) return {};
+    return QStringLiteral(
+               "archive %1 has schema version %2, older than this program's %3: store a session in it "
+               "once to upgrade it (reading does not change it)")
+        .arg(where)
+        .arg(version)
+        .arg(migrations_.back().version);
 }
 
 int Archive::schemaVersion() { return schemaMigrations().back().version; }
@@ -161,21 +205,9 @@ QString Archive::createNew(const QString& path) {
             {
                 WriteTransaction tx(db);
                 if (!tx.ok()) return tx.error();
-                for (const QString& sql : bootstrapStatements())
+                for (const QString& sql : bootstrapStatements(Dialect::Sqlite))
                     if (QString e = exec(db, sql); !e.isEmpty()) return e;
-                QSqlQuery q(db);
-                q.prepare(QStringLiteral("INSERT INTO nf_meta (key, value) VALUES (?, ?)"));
-                const std::pair<QString, QString> rows[] = {
-                    {QStringLiteral("application"), kArchiveApplicationName},
-                    {QStringLiteral("created_utc"), toDbTime(nowUtc())},
-                    {QStringLiteral("created_by"), QCoreApplication::applicationName()},
-                };
-                for (const auto& [key, value] : rows) {
-                    q.addBindValue(key);
-                    q.addBindValue(value);
-                    if (!q.exec()) return sqlMessage(q.lastError());
-                }
-                q.finish();
+                if (QString e = writeMetaRows(db); !e.isEmpty()) return e;
                 if (QString e = tx.commit(); !e.isEmpty()) return e;
             }
             return migrate(db, path);
@@ -195,15 +227,16 @@ QString Archive::createNew(const QString& path) {
 
 QString Archive::migrate(QSqlDatabase& db, const QString& path) {
     const int known = migrations_.back().version;
+    const Dialect dialect = dialectOf(db);
     for (;;) {
-        QVariant v;
-        if (QString e = scalar(db, QStringLiteral("PRAGMA user_version"), v); !e.isEmpty()) return e;
-        if (v.toInt() == known) return {};
+        int version = 0;
+        if (QString e = readSchemaVersion(db, version); !e.isEmpty()) return e;
+        if (version == known) return {};
         WriteTransaction tx(db);
         if (!tx.ok()) return QStringLiteral("cannot migrate %1: %2").arg(path, tx.error());
+        if (QString e = lockForMigration(db); !e.isEmpty()) return QStringLiteral("cannot migrate %1: %2").arg(path, e);
         // Read again under the write lock: another process may have migrated meanwhile.
-        if (QString e = scalar(db, QStringLiteral("PRAGMA user_version"), v); !e.isEmpty()) return e;
-        const int version = v.toInt();
+        if (QString e = readSchemaVersion(db, version); !e.isEmpty()) return e;
         if (version == known) return tx.commit();
         if (version > known || version < 0)
             return QStringLiteral("archive %1 has schema version %2, but this program knows versions up to %3")
@@ -214,13 +247,14 @@ QString Archive::migrate(QSqlDatabase& db, const QString& path) {
         qCDebug(lcArchive).noquote() << "migrating" << path << "from schema version" << version << "to" << step.version
                                      << "(" + step.description + ")";
         QString e = step.apply(db);
-        if (e.isEmpty()) {
+        // PostgreSQL checks every foreign key as the rows are written; SQLite is asked after the step.
+        if (e.isEmpty() && dialect == Dialect::Sqlite) {
             QSqlQuery fk(db);
             if (!fk.exec(QStringLiteral("PRAGMA foreign_key_check"))) e = sqlMessage(fk.lastError());
             else if (fk.next())
                 e = QStringLiteral("the step leaves rows of table %1 without their parent").arg(fk.value(0).toString());
         }
-        if (e.isEmpty()) e = exec(db, QStringLiteral("PRAGMA user_version = %1").arg(step.version));
+        if (e.isEmpty()) e = writeSchemaVersion(db, step.version);
         if (e.isEmpty()) e = tx.commit();
         if (!e.isEmpty())
             return QStringLiteral(

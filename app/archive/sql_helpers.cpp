@@ -2,6 +2,8 @@
 
 #include <QSqlQuery>
 
+#include "app/archive/dialect.h"
+
 namespace nf::archive {
 namespace {
 
@@ -45,7 +47,7 @@ QString hex32(std::uint32_t v) {
 
 WriteTransaction::WriteTransaction(QSqlDatabase& db) : db_(db) {
     QSqlQuery q(db_);
-    active_ = q.exec(QStringLiteral("BEGIN IMMEDIATE"));
+    active_ = q.exec(beginWriteStatement(dialectOf(db_)));
     if (!active_) error_ = sqlMessage(q.lastError());
 }
 

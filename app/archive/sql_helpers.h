@@ -27,6 +27,7 @@ constexpr int kSqliteBusy = 5, kSqliteLocked = 6, kSqliteCorrupt = 11, kSqliteNo
 /// How the archive's messages show a 32-bit value (application id, CRC): 0x4E464152.
 QString hex32(std::uint32_t v);
 
+/// A write transaction (dialect.h: PostgreSQL's plain BEGIN; SQLite's BEGIN IMMEDIATE).
 /// BEGIN IMMEDIATE takes the write lock up front: a deferred transaction that reads first and
 /// then writes can fail with SQLITE_BUSY at once, without waiting, when another connection
 /// committed in between (its snapshot is stale), which the busy timeout cannot cure.

@@ -5,6 +5,7 @@ add_library(nf_cli STATIC
   cli_common.cpp cli_common.h
   cmd_analyze.cpp
   cmd_archive.cpp
+  cmd_archive_sync.cpp
   cmd_calibrate.cpp
   cmd_characterize.cpp
   cmd_convergence.cpp

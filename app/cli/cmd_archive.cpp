@@ -1,4 +1,5 @@
 // northfinder-cli archive list | show ID | reprocess ID [options] | export ID --pdf|--csv|--json FILE
+// (push and pull: cmd_archive_sync.cpp)
 #include <QCommandLineParser>
 
 #include <cmath>
@@ -117,12 +118,14 @@ int exportSession(archive::Archive& a, const QList<qint64>& ids, const QCommandL
 int runArchive(const QStringList& args) {
     if (args.isEmpty() || args[0] == "--help" || args[0] == "-h") {
         std::fputs(
-            "Usage: northfinder-cli archive list|show ID|reprocess ID|export ID... [options]  (--help of each)\n",
+            "Usage: northfinder-cli archive list|show ID|reprocess ID|export ID...|push --to URI|pull --from URI "
+            "--instrument ID [options]  (--help of each)\n",
             args.isEmpty() ? stderr : stdout);
         return args.isEmpty() ? 2 : 0;
     }
     QStringList rest = args;
     const QString verb = rest.takeFirst();
+    if (verb == "push" || verb == "pull") return runArchiveSync(verb, rest);
     QCommandLineParser p;
     p.addOption(QCommandLineOption("archive", "The archive file (default: the platform's data location).", "db"));
     if (verb == "reprocess") {
@@ -139,7 +142,7 @@ int runArchive(const QStringList& args) {
         p.addOption(QCommandLineOption("samples-csv", "CSV of the raw samples of one session.", "file"));
         p.addOption(QCommandLineOption("nfr", "The raw recording of one session (.nfr).", "file"));
     } else if (verb != "list" && verb != "show") {
-        throw UsageError{QStringLiteral("unknown verb '%1' (list, show, reprocess, export)").arg(verb)};
+        throw UsageError{QStringLiteral("unknown verb '%1' (list, show, reprocess, export, push, pull)").arg(verb)};
     }
     if (!parseOrHelp(p, "archive " + verb, rest, "The session archive.")) return 0;
     // The ids first: a usage error must not depend on the archive.

@@ -16,6 +16,8 @@ int runAnalyze(const QStringList& args);
 int runEmulate(const QStringList& args);
 int runMonitor(const QStringList& args);
 int runArchive(const QStringList& args);
+/// archive push / pull: the office archive (cmd_archive_sync.cpp).
+int runArchiveSync(const QString& verb, const QStringList& args);
 int runCalibrate(const QStringList& args);     ///< the in-situ turntable calibration (cmd_calibrate.cpp)
 int runCharacterize(const QStringList& args);  ///< gyro Allan deviation and noise figures (cmd_characterize.cpp)
 int runConvergence(const QStringList& args);   ///< meridian convergence and grid coordinates (cmd_convergence.cpp)

@@ -22,7 +22,7 @@ const char* kUsage =
     "  analyze    predicted azimuth bias of an encoder error (bias), Cramer-Rao sigma (crlb)\n"
     "  emulate    serve a simulated turntable, acquisition board and GNSS receiver on pseudo-terminals\n"
     "  monitor    print decoded frames and link statistics of an acquisition board\n"
-    "  archive    list, show, reprocess and export archived sessions\n"
+    "  archive    list, show, reprocess and export archived sessions; push to and pull from the office archive\n"
     "  calibrate  calibrate the turntable's periodic angle error with the gyro (CW and CCW turns)\n"
     "  characterize  Allan deviation of the gyro and its ARW, bias instability, rate random walk\n"
     "  convergence  meridian convergence, scale factor and grid coordinates of a point (PROJ)\n"
