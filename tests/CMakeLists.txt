@@ -84,6 +84,8 @@ nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} nf_translations Qt6::Test TESTS
   main_window_test main_window_translation_test plot_test result_panel_test settings_dialog_test
   connection_dialog_test)
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} Qt6::Test TESTS gnss_position_dialog_test)
+# File > Office archive and the office fields of the settings dialog, against the throwaway server.
+nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} Qt6::Sql Qt6::Test TESTS office_menu_test)
 # The orientation job in the GUI: its view model, dock, dialogs and a simulated 3-2-3 job.
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} Qt6::Test TESTS job_dialogs_test job_dock_test job_gui_test job_view_test)
 # What the GUI costs in CPU and memory during a live session (real time): run alone.

@@ -3570,6 +3570,108 @@ Its data are kept in the archive.</source>
     </message>
 </context>
 <context>
+    <name>nf::ui::OfficeFields</name>
+    <message>
+        <source>Office archive (PostgreSQL)</source>
+        <translation>办公室存档（PostgreSQL）</translation>
+    </message>
+    <message>
+        <source>&amp;Host:</source>
+        <translation>主机(&amp;H)：</translation>
+    </message>
+    <message>
+        <source>server name, address or socket directory</source>
+        <translation>服务器名称、地址或套接字目录</translation>
+    </message>
+    <message>
+        <source>P&amp;ort:</source>
+        <translation>端口(&amp;O)：</translation>
+    </message>
+    <message>
+        <source>&amp;Database:</source>
+        <translation>数据库(&amp;D)：</translation>
+    </message>
+    <message>
+        <source>&amp;User:</source>
+        <translation>用户(&amp;U)：</translation>
+    </message>
+    <message>
+        <source>your login name</source>
+        <translation>您的登录名</translation>
+    </message>
+    <message>
+        <source>The password is not stored here: put it in ~/.pgpass (one line host:port:database:user:password, readable by you only).</source>
+        <translation>密码不保存在此处：请写入 ~/.pgpass（一行 host:port:database:user:password，仅您本人可读）。</translation>
+    </message>
+    <message>
+        <source>Office archive: enter the server&apos;s host.</source>
+        <translation>办公室存档：请输入服务器主机。</translation>
+    </message>
+    <message>
+        <source>Office archive: enter the database.</source>
+        <translation>办公室存档：请输入数据库。</translation>
+    </message>
+    <message>
+        <source>Office archive: a database name has no &apos;/&apos;.</source>
+        <translation>办公室存档：数据库名称不能包含 &apos;/&apos;。</translation>
+    </message>
+</context>
+<context>
+    <name>nf::ui::OfficeMenu</name>
+    <message>
+        <source>Push to office archive</source>
+        <translation>推送到办公室存档</translation>
+    </message>
+    <message>
+        <source>The push stopped: %1
+
+Sent before that: %2</source>
+        <translation>推送已停止：%1
+
+此前已发送：%2</translation>
+    </message>
+    <message>
+        <source>&amp;Office archive</source>
+        <translation>办公室存档(&amp;O)</translation>
+    </message>
+    <message>
+        <source>&amp;Push to office archive…</source>
+        <translation>推送到办公室存档(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Send the sessions, results and jobs the office archive lacks (the server of Settings &gt; Archive; the password from ~/.pgpass)</source>
+        <translation>发送办公室存档尚缺的测量、结果和作业（服务器见 设置 &gt; 存档；密码取自 ~/.pgpass）</translation>
+    </message>
+    <message>
+        <source>&amp;Open office archive…</source>
+        <translation>打开办公室存档(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Browse the office archive, read-only</source>
+        <translation>只读浏览办公室存档</translation>
+    </message>
+    <message>
+        <source>Office archive</source>
+        <translation>办公室存档</translation>
+    </message>
+    <message>
+        <source>No office archive is set up (%1). Enter its server in Settings &gt; Archive.</source>
+        <translation>尚未设置办公室存档（%1）。请在 设置 &gt; 存档 中填写其服务器。</translation>
+    </message>
+    <message>
+        <source>%1 sessions (%2 samples), %3 results and %4 jobs sent; %5 sessions were there already; %6 still running, not sent.</source>
+        <translation>已发送 %1 个测量（%2 个采样）、%3 个结果和 %4 个作业；%5 个测量已在服务器上；%6 个仍在记录中，未发送。</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>正在连接 %1…</translation>
+    </message>
+    <message>
+        <source>Office archive — %1 (read-only)</source>
+        <translation>办公室存档 — %1（只读）</translation>
+    </message>
+</context>
+<context>
     <name>nf::ui::ReprocessDialog</name>
     <message>
         <source>Reprocess session</source>

@@ -21,6 +21,8 @@ add_library(nf_ui STATIC
   job_station_fields.cpp job_station_fields.h
   live_plots_panel.cpp live_plots_panel.h
   main_window.cpp main_window.h
+  office_fields.cpp office_fields.h
+  office_menu.cpp office_menu.h
   qa_light.cpp qa_light.h
   reprocess_dialog.cpp reprocess_dialog.h
   result_panel.cpp result_panel.h

@@ -41,6 +41,7 @@
 #include "ui/session_panel.h"
 #include "ui/help_actions.h"
 #include "ui/job_menu.h"
+#include "ui/office_menu.h"
 #include "ui/settings_dialog.h"
 #include "ui/unit_labels.h"
 
@@ -183,6 +184,8 @@ void MainWindow::buildActions() {
         exportActions_ << a;
     }
     exportActions_[0]->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    officeMenu_ = new OfficeMenu(*settings_, this);
+    fileMenu_->addMenu(officeMenu_->menu());
     fileMenu_->addSeparator();
     settingsAction_ = fileMenu_->addAction(QString(), this, &MainWindow::openSettingsDialog);
     settingsAction_->setShortcut(QKeySequence::Preferences);
@@ -297,6 +300,7 @@ void MainWindow::retranslate() {
     shortcutsAction_->setText(tr("Keyboard &shortcuts"));
     aboutAction_->setText(tr("&About"));
     jobMenu_->retranslate();
+    officeMenu_->retranslate();
     updateButtons();
     onLinkState(linkState_, {});
     if (linkState_ == op::LinkState::Connected) onStatistics(station_->statistics());

@@ -33,6 +33,7 @@ namespace nf::ui {
 
 class ArchiveBrowser;
 class JobMenu;
+class OfficeMenu;
 class LivePlotsPanel;
 class ResultPanel;
 class SessionPanel;
@@ -61,6 +62,7 @@ public:
     ResultPanel* resultPanel() const { return resultPanel_; }
     LivePlotsPanel* plots() const { return plots_; }
     ArchiveBrowser* archiveBrowser() const { return browser_; }
+    OfficeMenu* officeMenu() const { return officeMenu_; }
     /// The Job menu, its dock and dialogs (orientation surveys).
     JobMenu* jobMenu() const { return jobMenu_; }
     QPushButton* findButton() const { return findButton_; }
@@ -138,6 +140,7 @@ private:
     LivePlotsPanel* plots_ = nullptr;
     ArchiveBrowser* browser_ = nullptr;
     JobMenu* jobMenu_ = nullptr;
+    OfficeMenu* officeMenu_ = nullptr;  ///< File > Office archive
     QDockWidget* archiveDock_ = nullptr;
     QPushButton* findButton_ = nullptr;
     QProgressBar* progress_ = nullptr;

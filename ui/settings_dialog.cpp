@@ -21,6 +21,7 @@
 #include "ui/characterise_dialog.h"
 #include "ui/entry_text.h"
 #include "ui/gnss_position_dialog.h"
+#include "ui/office_fields.h"
 #include "ui/unit_labels.h"
 
 namespace nf::ui {
@@ -137,6 +138,9 @@ SettingsDialog::SettingsDialog(nf::op::AppSettings& settings, QWidget* parent) :
     archiveNote_ = new QLabel(archive);
     archiveNote_->setWordWrap(true);
     archiveForm->addRow(archiveNote_);
+    office_ = new OfficeFields(archive);
+    archiveForm->addRow(office_);
+    connect(office_, &OfficeFields::edited, this, &SettingsDialog::revalidate);
     connect(archive_, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
     connect(archiveBrowse_, &QPushButton::clicked, this, &SettingsDialog::browseArchive);
     connect(archiveDefault_, &QPushButton::clicked, this,
@@ -194,6 +198,7 @@ void SettingsDialog::load() {
     sampleRate_->setText(numberText(in.sample_rate_hz));
     tableRate_->setText(numberText(radToDeg(in.table_rate_rad_s)));
     archive_->setText(settings_.archivePath());
+    office_->setConnection(settings_.officeConnection());
     revalidate();
 }
 
@@ -318,7 +323,7 @@ void SettingsDialog::revalidate() {
     setError(Field::Instrument, fieldsOk ? fromStd(nf::validate(in)) : QString());
 
     setError(Field::Archive, nf::op::validateArchivePath(archive_->text()));
-    okButton()->setEnabled(firstError().isEmpty());
+    okButton()->setEnabled(firstError().isEmpty() && (!office_ || office_->problem().isEmpty()));
 }
 
 QString SettingsDialog::firstError() const {
@@ -359,6 +364,12 @@ void SettingsDialog::accept() {
             return;
         }
     }
+    if (office_->problem().isEmpty()) {
+        if (office_->isEmpty()) settings_.clearOfficeConnection();
+        else if (QString e = settings_.setOfficeConnection(office_->connection()); !e.isEmpty()) return;
+    } else {
+        return;
+    }
     const bool oldOpenGl = settings_.openGlPlots();
     settings_.setOpenGlPlots(openGl_->isChecked());
     settings_.sync();
@@ -388,6 +399,7 @@ void SettingsDialog::retranslate() {
     tabs_->setTabText(1, tr("Site"));
     tabs_->setTabText(2, tr("Instrument"));
     tabs_->setTabText(3, tr("Archive"));
+    office_->retranslate();
     unitLabel_->setText(tr("Angle &unit:"));
     for (int i = 0; i < unit_->count(); ++i)
         unit_->setItemText(i, angleUnitLabel(static_cast<AngleUnit>(unit_->itemData(i).toInt())));

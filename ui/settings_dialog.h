@@ -23,6 +23,8 @@ class QTabWidget;
 
 namespace nf::ui {
 
+class OfficeFields;
+
 class SettingsDialog : public QDialog {
     Q_OBJECT
 public:
@@ -114,6 +116,7 @@ private:
     QPushButton* archiveBrowse_ = nullptr;
     QPushButton* archiveDefault_ = nullptr;
     QLabel* archiveNote_ = nullptr;
+    OfficeFields* office_ = nullptr;  // the office archive's server
     QMap<Field, QLabel*> errors_;
     QDialogButtonBox* buttons_ = nullptr;
 };

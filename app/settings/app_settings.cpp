@@ -52,6 +52,10 @@ constexpr const char* kCounts = "instrument/counts_per_turn";
 constexpr const char* kSampleRate = "instrument/sample_rate_hz";
 constexpr const char* kTableRate = "instrument/table_rate_deg_s";
 constexpr const char* kArchivePath = "archive/path";
+constexpr const char* kOfficeHost = "office/host";
+constexpr const char* kOfficePort = "office/port";
+constexpr const char* kOfficeDatabase = "office/database";
+constexpr const char* kOfficeUser = "office/user";
 constexpr const char* kLastCalibration = "paths/last_calibration";
 // The same key as ui/export_dialogs.h kLastExportFolderKey (the save dialogs write it).
 constexpr const char* kLastExport = "export/lastFolder";
@@ -303,6 +307,32 @@ QString AppSettings::setArchivePath(const QString& path) {
     if (QString e = validateArchivePath(path); !e.isEmpty()) return e;
     settings_->setValue(QLatin1String(kArchivePath), QDir::cleanPath(path));
     return {};
+}
+
+nf::archive::OfficeConnection AppSettings::officeConnection() const {
+    nf::archive::OfficeConnection c;
+    c.host = settings_->value(QLatin1String(kOfficeHost)).toString();
+    bool ok = false;
+    const int port = settings_->value(QLatin1String(kOfficePort)).toInt(&ok);
+    if (ok && port >= 1 && port <= 65535) c.port = port;
+    c.database = settings_->value(QLatin1String(kOfficeDatabase)).toString();
+    c.user = settings_->value(QLatin1String(kOfficeUser)).toString();
+    return c;
+}
+
+QString AppSettings::setOfficeConnection(const nf::archive::OfficeConnection& office) {
+    if (QString e = nf::archive::validateOfficeConnection(office); !e.isEmpty())
+        return QStringLiteral("office archive: %1").arg(e);
+    settings_->setValue(QLatin1String(kOfficeHost), office.host);
+    settings_->setValue(QLatin1String(kOfficePort), office.port);
+    settings_->setValue(QLatin1String(kOfficeDatabase), office.database);
+    settings_->setValue(QLatin1String(kOfficeUser), office.user);
+    return {};
+}
+
+void AppSettings::clearOfficeConnection() {
+    for (const char* key : {kOfficeHost, kOfficePort, kOfficeDatabase, kOfficeUser})
+        settings_->remove(QLatin1String(key));
 }
 
 QString AppSettings::lastCalibrationPath() const {

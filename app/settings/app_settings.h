@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/archive/office_uri.h"
 #include "app/settings/stored_characterisation.h"
 #include "core/params.h"
 #include "core/units.h"
@@ -122,6 +123,14 @@ public:
     /// Archive::defaultPath(): QStandardPaths::AppDataLocation + "/archive.sqlite".
     static QString defaultArchivePath();
     [[nodiscard]] QString setArchivePath(const QString& path);
+
+    /// The office archive's server (host, port, database, user); never a password, which libpq
+    /// reads from ~/.pgpass. Empty fields when none was set.
+    nf::archive::OfficeConnection officeConnection() const;
+    /// "" or what is wrong with the fields (nothing is stored then).
+    [[nodiscard]] QString setOfficeConnection(const nf::archive::OfficeConnection& office);
+    /// No office archive any more.
+    void clearOfficeConnection();
 
     QString lastCalibrationPath() const;
     void setLastCalibrationPath(const QString& path);
