@@ -3,8 +3,10 @@
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QTabWidget>
 #include <QTemporaryDir>
 
 #include <cstdio>
@@ -153,6 +155,19 @@ int renderScreenshots(const QString& directory, const QString& calibrationFile) 
         ui::SettingsDialog dialog(windowSettings, &window);
         dialog.show();
         ok &= save(&dialog, directory, QStringLiteral("settings-dialog.png"));
+    }
+    {
+        // Settings > Archive with the office archive's server filled in (no password field).
+        ui::SettingsDialog dialog(windowSettings, &window);
+        if (auto* tabs = dialog.findChild<QTabWidget*>()) tabs->setCurrentIndex(tabs->count() - 1);
+        const std::pair<const char*, const char*> fields[] = {
+            {"officeHost", "office.example.com"}, {"officeDatabase", "northfinder"}, {"officeUser", "field"}};
+        for (const auto& [name, text] : fields)
+            if (auto* edit = dialog.findChild<QLineEdit*>(QString::fromLatin1(name)))
+                edit->setText(QString::fromLatin1(text));
+        dialog.resize(640, 600);
+        dialog.show();
+        ok &= save(&dialog, directory, QStringLiteral("settings-office.png"));
     }
     {
         // Position from GNSS: the real NMEA receiver on the emulator's GNSS pty, with an RTK fix.
