@@ -84,6 +84,8 @@ nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} nf_translations Qt6::Test TESTS
   main_window_test main_window_translation_test plot_test result_panel_test settings_dialog_test
   connection_dialog_test)
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} Qt6::Test TESTS gnss_position_dialog_test)
+# File > Office archive and the office fields of the settings dialog, against the throwaway server.
+nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} Qt6::Sql Qt6::Test TESTS office_menu_test)
 # The orientation job in the GUI: its view model, dock, dialogs and a simulated 3-2-3 job.
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} Qt6::Test TESTS job_dialogs_test job_dock_test job_gui_test job_view_test)
 # What the GUI costs in CPU and memory during a live session (real time): run alone.
@@ -98,6 +100,12 @@ nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS
 nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS session_query_test)
 # The archive browser's list over 100 000 sessions, timed: run alone.
 nf_add_tests(presentation LIBS nf_presentation Qt6::Core TESTS session_table_speed_test PROPERTIES RUN_SERIAL TRUE)
+# The office archive (PostgreSQL): against a throwaway server of the test binary's own
+# (tests/support/pg_server.h), which the tests skip, naming the package, when it is missing.
+nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS office_archive_test office_uri_test)
+nf_add_tests(archive RUNS_CLI LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS archive_push_pull_test)
+# Pushing a one-hour session (3.6 M samples) to the throwaway server: run alone (it measures).
+nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS office_push_bench_test PROPERTIES RUN_SERIAL TRUE)
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_tests(perf RUNS_CLI LIBS nf_core TESTS find_csv_process_test PROPERTIES RUN_SERIAL TRUE)
 
