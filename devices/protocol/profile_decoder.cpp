@@ -35,6 +35,24 @@ constexpr std::uint64_t loadBe(const std::uint8_t* p, std::size_t bytes) {
     }
 }
 
+}  // namespace
+
+// In a little-endian window the field's last byte is the most significant: shifting up drops
+// the bytes after the field, shifting down those before it. A byte-swapped window holds the
+// frame's bytes in reading order, so the same two shifts leave a big-endian field.
+void ProfileFrameDecoder::loadFields(const std::uint8_t* frame, Raw& raw) const {
+    for (std::size_t i = 0; i < littleSteps_; ++i) {
+        const PlanStep& s = littlePlan_[i];
+        raw[s.quantity] = loadLe64(frame + s.window) << s.up >> s.down;
+    }
+    for (std::size_t i = 0; i < bigSteps_; ++i) {
+        const PlanStep& s = bigPlan_[i];
+        raw[s.quantity] = __builtin_bswap64(loadLe64(frame + s.window)) << s.up >> s.down;
+    }
+}
+
+namespace {
+
 std::int64_t signExtend(std::uint64_t v, unsigned bits) {
     if (bits >= 64) return static_cast<std::int64_t>(v);
     const std::uint64_t sign = std::uint64_t{1} << (bits - 1);
@@ -50,14 +68,22 @@ std::uint64_t integerFactor(double f) {
 
 }  // namespace
 
-std::uint64_t ProfileFrameDecoder::Counter::step(std::uint64_t raw, unsigned bits) {
-    if (!have || bits >= 64) {
+void ProfileFrameDecoder::Counter::setWidth(unsigned bits) {
+    mask = bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
+    sign = std::uint64_t{1} << (std::min(bits, 64u) - 1);
+}
+
+// The step since the last frame, sign-extended from the board's width: a full-width counter
+// (sign at bit 63) simply follows its raw value.
+std::uint64_t ProfileFrameDecoder::Counter::step(std::uint64_t raw) {
+    if (!have) {
         value = raw;
+        have = true;
     } else {
-        value += static_cast<std::uint64_t>(signExtend(raw - lastRaw, bits));
+        const std::uint64_t d = (raw - lastRaw) & mask;
+        value += (d ^ sign) - sign;
     }
     lastRaw = raw;
-    have = true;
     return value;
 }
 
@@ -68,7 +94,18 @@ ProfileFrameDecoder::ProfileFrameDecoder(FrameProfile profile) : profile_(std::m
         c.present = true;
         c.offset = static_cast<std::uint16_t>(f.offset);
         c.bytes = static_cast<std::uint8_t>(line ? 8 : fieldTypeBytes(f.type));
-        c.big = f.order == ByteOrder::Big;
+        if (!line) {
+            // Frames shorter than 8 bytes are read from an 8-byte copy (acceptFrame).
+            const std::size_t readable = std::max<std::size_t>(profile_.minLength, 8);
+            const std::size_t window = std::min<std::size_t>(f.offset, readable - 8);
+            const std::size_t before = f.offset - window, after = 8 - before - c.bytes;
+            const bool big = f.order == ByteOrder::Big;
+            PlanStep& step = big ? bigPlan_[bigSteps_++] : littlePlan_[littleSteps_++];
+            step.quantity = static_cast<std::uint8_t>(f.quantity);
+            step.up = static_cast<std::uint8_t>(8 * (big ? before : after));
+            step.down = static_cast<std::uint8_t>(64 - 8 * c.bytes);
+            step.window = static_cast<std::uint16_t>(window);
+        }
         c.kind = isFloatType(f.type)    ? (line || f.type == FieldType::F64 ? Kind::Float64 : Kind::Float32)
                  : isSignedType(f.type) ? Kind::Signed
                                         : Kind::Unsigned;
@@ -85,6 +122,14 @@ ProfileFrameDecoder::ProfileFrameDecoder(FrameProfile profile) : profile_(std::m
     } else {
         minFrameBytes_ = profile_.prefix.size() + profile_.columns;  // separators and the newline
     }
+    sequence_.setWidth(fields_[index(FieldQuantity::Sequence)].bits);
+    time_.setWidth(fields_[index(FieldQuantity::Time)].bits);
+    gyro_.setWidth(fields_[index(FieldQuantity::GyroCount)].bits);
+    encoder_.setWidth(fields_[index(FieldQuantity::EncoderCount)].bits);
+    for (std::size_t k = 0; k < std::min<std::size_t>(profile_.sync.size(), 8); ++k) {
+        syncWord_ |= std::uint64_t{profile_.sync[k]} << (8 * k);
+        syncMask_ |= std::uint64_t{0xFF} << (8 * k);
+    }
     mapFlags_ = profile_.flagBits != std::array<int, 4>{0, 1, 2, 3};
     const Compiled& time = fields_[index(FieldQuantity::Time)];
     timeToMicroseconds_ = time.present ? time.scale * 1e6 : 1e6 / profile_.sampleRateHz;
@@ -97,7 +142,7 @@ void ProfileFrameDecoder::reset() {
     buffered_ = 0;
     overlong_ = false;
     stats_ = {};
-    sequence_ = time_ = gyro_ = encoder_ = Counter{};
+    for (Counter* c : {&sequence_, &time_, &gyro_, &encoder_}) c->restart();
     track_ = {};
     hunt_.locked = true;
     lastAt_ = nullptr;
@@ -125,6 +170,21 @@ void ProfileFrameDecoder::feed(const std::uint8_t* data, std::size_t n, std::vec
 std::size_t ProfileFrameDecoder::bytesToDecideFront() const {
     if (buffered_ < headerBytes_) return headerBytes_ - buffered_;
     return frameLength(buffer_.data()) - buffered_;
+}
+
+// Whether f starts with the sync, or with as much of it as `avail` holds: one masked 8-byte
+// compare where the bytes are there (no call to memcmp per frame).
+bool ProfileFrameDecoder::syncAt(const std::uint8_t* f, std::size_t avail) const {
+    const std::vector<std::uint8_t>& sync = profile_.sync;
+    if (avail >= 8) {
+        if ((loadLe64(f) & syncMask_) != syncWord_) return false;
+        for (std::size_t k = 8; k < std::min(avail, sync.size()); ++k)
+            if (f[k] != sync[k]) return false;
+        return true;
+    }
+    for (std::size_t k = 0; k < std::min(avail, sync.size()); ++k)
+        if (f[k] != sync[k]) return false;
+    return true;
 }
 
 std::size_t ProfileFrameDecoder::frameLength(const std::uint8_t* f) const {
@@ -158,14 +218,13 @@ bool ProfileFrameDecoder::checksumMatches(const std::uint8_t* f, std::size_t len
 }
 
 std::size_t ProfileFrameDecoder::decodeBinary(const std::uint8_t* p, std::size_t n, std::vector<Sample>& out) {
-    const std::uint8_t* sync = profile_.sync.data();
-    const std::size_t syncBytes = profile_.sync.size();
+    const std::uint8_t sync0 = profile_.sync[0];
     std::size_t i = 0;
     while (i < n) {
         const std::uint8_t* f = p + i;
         const std::size_t avail = n - i;
-        if (f[0] != sync[0] || std::memcmp(f, sync, std::min(avail, syncBytes)) != 0) {
-            i += hunt_.skipGarbage(stats_, f, avail, sync[0]);
+        if (!syncAt(f, avail)) {
+            i += hunt_.skipGarbage(stats_, f, avail, sync0);
             continue;
         }
         if (avail < headerBytes_) break;
@@ -274,17 +333,6 @@ bool ProfileFrameDecoder::parseLine(const char* line, std::size_t n, Raw& raw) c
     return true;
 }
 
-std::uint64_t ProfileFrameDecoder::load(const std::uint8_t* f, const Compiled& c) const {
-    const std::uint8_t* p = f + c.offset;
-    if (c.big) return loadBe(p, c.bytes);
-    switch (c.bytes) {
-    case 1: return p[0];
-    case 2: return loadLe16(p);
-    case 4: return loadLe32(p);
-    default: return loadLe64(p);
-    }
-}
-
 double ProfileFrameDecoder::valueOf(std::uint64_t raw, const Compiled& c) const {
     double v = 0;
     switch (c.kind) {
@@ -303,8 +351,14 @@ std::int64_t ProfileFrameDecoder::integerOf(std::uint64_t raw, const Compiled& c
 }
 
 void ProfileFrameDecoder::acceptFrame(const std::uint8_t* f, std::size_t length, std::vector<Sample>& out) {
-    Raw raw;
-    for (std::size_t q = 0; q < kFieldQuantities; ++q) raw[q] = fields_[q].present ? load(f, fields_[q]) : 0;
+    std::array<std::uint8_t, 8> shortFrame{};
+    const std::uint8_t* readable = f;
+    if (length < shortFrame.size()) {
+        std::memcpy(shortFrame.data(), f, length);
+        readable = shortFrame.data();
+    }
+    Raw raw{};
+    loadFields(readable, raw);
     lastAt_ = f;
     lastLength_ = length;
     accept(raw, length, out);
@@ -312,19 +366,20 @@ void ProfileFrameDecoder::acceptFrame(const std::uint8_t* f, std::size_t length,
 
 void ProfileFrameDecoder::accept(const Raw& raw, std::size_t bytes, std::vector<Sample>& out) {
     const auto& F = fields_;
-    Sample s;
-    const std::uint64_t sequence =
-        sequence_.step(raw[index(FieldQuantity::Sequence)], F[index(FieldQuantity::Sequence)].bits);
+    // Built in place: a Sample assembled on the stack and copied was stored field by field and
+    // reloaded 16 bytes at a time, a store-forwarding stall that cost a quarter of the decode.
+    Sample& s = out.emplace_back();
+    const std::uint64_t sequence = sequence_.step(raw[index(FieldQuantity::Sequence)]);
     s.sequence = static_cast<std::uint32_t>(sequence);
 
     const Compiled& time = F[index(FieldQuantity::Time)];
-    const std::uint64_t ticks = time.present ? time_.step(raw[index(FieldQuantity::Time)], time.bits) : sequence;
+    const std::uint64_t ticks = time.present ? time_.step(raw[index(FieldQuantity::Time)]) : sequence;
     s.time_us = timeIntegerFactor_ ? static_cast<std::uint32_t>(ticks * timeIntegerFactor_)
                                    : static_cast<std::uint32_t>(static_cast<std::int64_t>(std::llround(
                                          static_cast<double>(static_cast<std::int64_t>(ticks)) * timeToMicroseconds_)));
 
     if (const Compiled& g = F[index(FieldQuantity::GyroCount)]; g.present) {
-        s.gyro_count = static_cast<std::uint32_t>(gyro_.step(raw[index(FieldQuantity::GyroCount)], g.bits));
+        s.gyro_count = static_cast<std::uint32_t>(gyro_.step(raw[index(FieldQuantity::GyroCount)]));
     } else {
         const Compiled& inc = F[index(FieldQuantity::GyroIncrement)];
         gyro_.value += static_cast<std::uint64_t>(integerOf(raw[index(FieldQuantity::GyroIncrement)], inc));
@@ -332,7 +387,7 @@ void ProfileFrameDecoder::accept(const Raw& raw, std::size_t bytes, std::vector<
     }
 
     if (const Compiled& e = F[index(FieldQuantity::EncoderCount)]; e.present) {
-        s.encoder_count = static_cast<std::uint32_t>(encoder_.step(raw[index(FieldQuantity::EncoderCount)], e.bits));
+        s.encoder_count = static_cast<std::uint32_t>(encoder_.step(raw[index(FieldQuantity::EncoderCount)]));
     } else {
         const double angle = valueOf(raw[index(FieldQuantity::EncoderAngle)], F[index(FieldQuantity::EncoderAngle)]);
         const double counts = angle / (2 * std::numbers::pi) * profile_.countsPerTurn;
@@ -359,7 +414,6 @@ void ProfileFrameDecoder::accept(const Raw& raw, std::size_t bytes, std::vector<
         s.tilt_y_rad = static_cast<float>(valueOf(raw[index(FieldQuantity::TiltY)], c));
 
     track_.accept(stats_, hunt_, s.sequence, bytes);
-    out.push_back(s);
 }
 
 void ProfileFrameDecoder::keepLastFrame() {
@@ -376,8 +430,7 @@ std::vector<DecodedField> ProfileFrameDecoder::lastFrameFields() const {
     if (profile_.form == FrameForm::Line) {
         if (!parseLine(reinterpret_cast<const char*>(lastFrame_.data()), lastFrameBytes_, raw)) return fields;
     } else {
-        for (std::size_t q = 0; q < kFieldQuantities; ++q)
-            if (fields_[q].present) raw[q] = load(lastFrame_.data(), fields_[q]);
+        loadFields(lastFrame_.data(), raw);
     }
     for (const FrameField& f : profile_.fields) {
         const Compiled& c = fields_[index(f.quantity)];

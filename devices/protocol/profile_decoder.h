@@ -58,36 +58,52 @@ private:
         bool present = false;
         std::uint16_t offset = 0;  ///< byte offset, or column in the line form
         std::uint8_t bytes = 0;
-        bool big = false;
         Kind kind = Kind::Unsigned;
         unsigned bits = 32;
         double scale = 1.0, add = 0.0;
+    };
+    /// The field plan, made when the profile is loaded: the present fields only, each read
+    /// as one 8-byte little-endian window of the frame that holds it and shifted out of it
+    /// (a big-endian one byte-swapped first), so the per-frame loops have no branch on a
+    /// field's type or byte order: one loop for the little-endian fields, one for the others.
+    struct PlanStep {
+        std::uint8_t quantity = 0;
+        std::uint8_t up = 0;       ///< left shift that drops the window's bytes above the field
+        std::uint8_t down = 0;     ///< then the right shift that leaves the field alone
+        std::uint16_t window = 0;  ///< the window's byte offset
     };
     /// A board counter extended by differencing to 64 bits (the Sample keeps the low 32).
     struct Counter {
         std::uint64_t value = 0, lastRaw = 0;
         bool have = false;
-        std::uint64_t step(std::uint64_t raw, unsigned bits);
+        std::uint64_t mask = ~std::uint64_t{0}, sign = std::uint64_t{1} << 63;  ///< of the board's width
+        void setWidth(unsigned bits);
+        std::uint64_t step(std::uint64_t raw);
+        void restart() { value = lastRaw = 0, have = false; }
     };
     using Raw = std::array<std::uint64_t, kFieldQuantities>;
 
     std::size_t decodeBinary(const std::uint8_t* p, std::size_t n, std::vector<Sample>& out);
     void decodeLines(const std::uint8_t* p, std::size_t n, std::vector<Sample>& out);
     bool parseLine(const char* line, std::size_t n, Raw& raw) const;
+    void loadFields(const std::uint8_t* frame, Raw& raw) const;
+    bool syncAt(const std::uint8_t* f, std::size_t avail) const;
     std::size_t bytesToDecideFront() const;
     std::size_t frameLength(const std::uint8_t* f) const;
     bool checksumMatches(const std::uint8_t* f, std::size_t length) const;
     void acceptFrame(const std::uint8_t* f, std::size_t length, std::vector<Sample>& out);
     void accept(const Raw& raw, std::size_t bytes, std::vector<Sample>& out);
     void keepLastFrame();
-    std::uint64_t load(const std::uint8_t* f, const Compiled& c) const;
     double valueOf(std::uint64_t raw, const Compiled& c) const;
     std::int64_t integerOf(std::uint64_t raw, const Compiled& c) const;
 
     FrameProfile profile_;
     std::array<Compiled, kFieldQuantities> fields_{};
-    std::size_t headerBytes_ = 0;    ///< bytes that decide a candidate's length
-    std::size_t minFrameBytes_ = 1;  ///< the shortest possible frame or line
+    std::array<PlanStep, kFieldQuantities> littlePlan_{}, bigPlan_{};
+    std::size_t littleSteps_ = 0, bigSteps_ = 0;
+    std::uint64_t syncWord_ = 0, syncMask_ = 0;  ///< the sync's first 8 bytes, little-endian
+    std::size_t headerBytes_ = 0;                ///< bytes that decide a candidate's length
+    std::size_t minFrameBytes_ = 1;              ///< the shortest possible frame or line
     bool mapFlags_ = false;
     double timeToMicroseconds_ = 1e6;
     std::uint64_t timeIntegerFactor_ = 0;  ///< the factor when it is a whole number, else 0
