@@ -70,6 +70,8 @@ TEST_F(AppSettingsTest, EverythingRoundTripsThroughTheFile) {
     dev.turntableBaud = 57600;
     dev.gyroPort = QStringLiteral("/dev/pts/7");
     dev.gyroBaud = 460800;
+    dev.gyroProfile = QStringLiteral("/data/profiles/board \u677f.json");  // a path with a space and CJK
+    dev.turntableProfile = QStringLiteral("/data/profiles/drive.json");
     dev.simAzimuth_rad = degToRad(12.5);
     dev.simArw_rad_sqrt_s = nf::units::degPerSqrtHourToRadPerSqrtSec(0.0005);
     dev.simEncoderError = true;  // not the default
@@ -112,6 +114,8 @@ TEST_F(AppSettingsTest, EverythingRoundTripsThroughTheFile) {
     EXPECT_EQ(db.turntableBaud, 57600);
     EXPECT_EQ(db.gyroPort, dev.gyroPort);
     EXPECT_EQ(db.gyroBaud, 460800);
+    EXPECT_EQ(db.gyroProfile, dev.gyroProfile);
+    EXPECT_EQ(db.turntableProfile, dev.turntableProfile);
     EXPECT_NEAR(db.simAzimuth_rad, dev.simAzimuth_rad, 1e-15);
     EXPECT_NEAR(db.simArw_rad_sqrt_s / dev.simArw_rad_sqrt_s, 1.0, 1e-14);
     EXPECT_TRUE(db.simEncoderError);
@@ -123,6 +127,30 @@ TEST_F(AppSettingsTest, EverythingRoundTripsThroughTheFile) {
     const QByteArray text = f.readAll();
     EXPECT_TRUE(text.contains("latitude_deg=-33.25")) << text.toStdString();
     EXPECT_TRUE(text.contains("angle_unit=gon")) << text.toStdString();
+}
+
+// Choosing the built-in protocols again ("") replaces remembered profile files: a stale path
+// must not come back at the next start.
+TEST_F(AppSettingsTest, BuiltInProfilesReplaceRememberedFiles) {
+    nf::op::DeviceChoice dev;
+    dev.gyroProfile = QStringLiteral("/data/board.json");
+    dev.turntableProfile = QStringLiteral("/data/drive.json");
+    {
+        AppSettings s(ini_);
+        ASSERT_EQ(s.setDevices(dev), QString());
+        s.sync();
+    }
+    EXPECT_EQ(AppSettings(ini_).devices().gyroProfile, dev.gyroProfile);
+    EXPECT_EQ(AppSettings(ini_).devices().turntableProfile, dev.turntableProfile);
+    dev.gyroProfile.clear();
+    dev.turntableProfile.clear();
+    {
+        AppSettings s(ini_);
+        ASSERT_EQ(s.setDevices(dev), QString());
+        s.sync();
+    }
+    EXPECT_TRUE(AppSettings(ini_).devices().gyroProfile.isEmpty());
+    EXPECT_TRUE(AppSettings(ini_).devices().turntableProfile.isEmpty());
 }
 
 TEST_F(AppSettingsTest, BadStoredValuesFallBackToDefaults) {
