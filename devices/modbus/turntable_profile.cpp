@@ -286,7 +286,12 @@ QString loadTurntableProfile(const QString& path, TurntableProfile& out) {
     // A profile is a page of JSON: anything much larger is not one.
     constexpr qint64 kMaxBytes = 1 << 20;
     if (f.size() > kMaxBytes) return QStringLiteral("%1: larger than 1 MiB, not a turntable profile").arg(path);
-    if (QString e = parseTurntableProfile(f.readAll(), out); !e.isEmpty()) return QStringLiteral("%1: %2").arg(path, e);
+    const QByteArray bytes = f.readAll();
+    TurntableProfile p;
+    if (QString e = parseTurntableProfile(bytes, p); !e.isEmpty()) return QStringLiteral("%1: %2").arg(path, e);
+    // The hash of the very bytes parsed: the file may change between two reads.
+    p.sha256 = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+    out = std::move(p);
     return {};
 }
 

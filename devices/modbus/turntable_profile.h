@@ -44,7 +44,8 @@ struct SwitchRegister {
 };
 
 struct TurntableProfile {
-    QString name;  ///< shown to the operator and stored with each session
+    QString name;    ///< shown to the operator and stored with each session
+    QString sha256;  ///< of the file's bytes (loadTurntableProfile); "" for a profile parsed from text
     int slaveId = 1;
     qint32 baud = 19200;
     enum class Parity { None, Even, Odd } parity = Parity::Even;

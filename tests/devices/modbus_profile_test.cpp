@@ -108,6 +108,22 @@ TEST(TurntableProfile, Sha256IsTheStandardDigestOfTheFile) {
     EXPECT_EQ(turntableProfileSha256(dir.filePath("missing.json")), "");
 }
 
+// The identity stored with each session is the digest of the very bytes the profile was read
+// from (the FIPS digest of the file above); a profile parsed from text has no file and none.
+TEST(TurntableProfile, ALoadedProfileCarriesTheDigestOfItsFile) {
+    const QString path = kProfiles + "/turntable-nf-servo.json";
+    TurntableProfile p;
+    ASSERT_EQ(loadTurntableProfile(path, p), "");
+    EXPECT_EQ(p.sha256, turntableProfileSha256(path));
+    EXPECT_EQ(p.sha256.size(), 64);
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    TurntableProfile parsed;
+    ASSERT_EQ(parseTurntableProfile(f.readAll(), parsed), "");
+    EXPECT_EQ(parsed.name, p.name);
+    EXPECT_TRUE(parsed.sha256.isEmpty());
+}
+
 TEST(TurntableProfile, UnreadableFileIsNamed) {
     TurntableProfile p;
     const QString e = loadTurntableProfile("/nonexistent/turntable.json", p);
