@@ -13,7 +13,11 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
+#include "app/settings/app_settings.h"
 #include "gui_app.h"
+#include "owning_main_window.h"
+#include "qt_wait.h"
+#include "ui/main_window.h"
 
 namespace nf::ui {
 namespace {
@@ -148,6 +152,45 @@ TEST(ConnectionDialog, TestConnectionReadsABoardOfTheChosenProfile) {
         test::waitFor([] { return false; }, 200);
         EXPECT_TRUE(d.grab().save(shot));
     }
+}
+
+// The profiles chosen in the dialog are remembered: accepting it stores both paths in the
+// settings, and the next start shows them in the dialog again.
+TEST(ConnectionDialog, ChosenProfilesAreRememberedInTheSettingsAcrossARestart) {
+    test::guiApp();
+    QTemporaryDir dir;
+    const QString ini = dir.filePath("settings.ini");
+    MainWindowOptions o;
+    o.archivePath = dir.filePath("archive.sqlite");
+    o.simulatorTimeScale = 300.0;
+    {
+        test::OwningMainWindow w(ini, o);
+        w.openConnectionDialog();
+        auto* d = w.findChild<ConnectionDialog*>();
+        ASSERT_NE(d, nullptr);
+        ConnectionChoice c = d->choice();
+        EXPECT_TRUE(c.gyroProfile.isEmpty() && c.turntableProfile.isEmpty());
+        c.gyroProfile = kExample;
+        c.turntableProfile = kServo;
+        d->setChoice(c);
+        d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        const op::DeviceChoice stored = op::AppSettings(ini).devices();
+        EXPECT_EQ(stored.gyroProfile, kExample);
+        EXPECT_EQ(stored.turntableProfile, kServo);
+        // The simulated board became a board of the chosen profile.
+        EXPECT_TRUE(test::waitFor([&] { return w.station().linkState() == op::LinkState::Connected; }, 5000));
+        EXPECT_EQ(w.station().gyroProfile().name, QStringLiteral("example big-endian board"));
+        w.close();
+    }
+    o.autoConnectSimulator = false;
+    test::OwningMainWindow w(ini, o);
+    w.openConnectionDialog();
+    auto* d = w.findChild<ConnectionDialog*>();
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->choice().gyroProfile, kExample);
+    EXPECT_EQ(d->choice().turntableProfile, kServo);
+    EXPECT_TRUE(label(*d, "gyroProfileLabel").contains(QStringLiteral("example big-endian board")));
+    EXPECT_TRUE(label(*d, "turntableProfileLabel").startsWith(QStringLiteral("NF servo drive (Modbus RTU")));
 }
 
 }  // namespace
