@@ -42,6 +42,10 @@ public:
     /// Arm the controller's watchdog (it stops the table when it hears no command for this
     /// long) and keep it fed while connected; 0 disarms it. SI: s.
     virtual void setWatchdog(double seconds) = 0;
+    /// The device profile the driver reads the controller with (docs/devices.md), as stored
+    /// with each session: its name and the SHA-256 of its file. Empty: the built-in protocol.
+    virtual QString profileName() const { return {}; }
+    virtual QString profileSha256() const { return {}; }
 
 signals:
     void connected(const QString& identity);

@@ -76,6 +76,9 @@ nf_add_tests(station LIBS nf_station nf_settings nf_devicesim nf_protocol Qt6::T
   archived_characterisation_test calibration_loader_test gyro_characterisation_test reprocess_fallback_test
   reprocess_test session_detail_loader_test session_recorder_test station_test orientation_job_test
   orientation_job_kill_test)
+# The device profiles archived with a session, over the emulator's ptys: run alone.
+nf_add_tests(station RUNS_CLI LIBS nf_station nf_devicesim nf_protocol Qt6::Gui Qt6::Core TESTS station_profiles_test
+  PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(settings LIBS nf_settings Qt6::Core TESTS app_settings_test stored_characterisation_test)
 set(NF_GUI_TEST_LIBS nf_ui nf_station nf_settings nf_devicesim nf_protocol Qt6::Widgets Qt6::Charts)
 nf_add_tests(ui LIBS ${NF_GUI_TEST_LIBS} nf_translations Qt6::Test TESTS

@@ -1042,12 +1042,20 @@
         <translation>采集板帧配置</translation>
     </message>
     <message>
-        <source>built-in</source>
-        <translation>内置</translation>
-    </message>
-    <message>
         <source>%1 (SHA-256 %2)</source>
         <translation>%1（SHA-256 %2）</translation>
+    </message>
+    <message>
+        <source>built-in frame</source>
+        <translation>内置帧格式</translation>
+    </message>
+    <message>
+        <source>Turntable profile</source>
+        <translation>转台配置</translation>
+    </message>
+    <message>
+        <source>built-in line protocol</source>
+        <translation>内置文本行协议</translation>
     </message>
 </context>
 <context>

@@ -249,7 +249,7 @@ qint64 Archive::createSession(const SessionRecord& s) {
     q.addBindValue(text(s.operatorName));
     q.addBindValue(text(s.notes));
     q.addBindValue(planToJson(s.plan));
-    q.addBindValue(instrumentColumn(s.instrument, s.gyroProfile));
+    q.addBindValue(instrumentColumn(s.instrument, s.gyroProfile, s.turntableProfile));
     q.addBindValue(text(s.calibration.name));
     q.addBindValue(text(sha));
     q.addBindValue(text(s.calibration.json));
@@ -366,6 +366,7 @@ std::optional<SessionRecord> Archive::session(qint64 id) {
     const QString instrument = q.value(c++).toString();
     s.instrument = instrumentFromColumn(instrument);
     s.gyroProfile = gyroProfileFromColumn(instrument);
+    s.turntableProfile = turntableProfileFromColumn(instrument);
     s.calibration.name = q.value(c++).toString();
     s.calibration.sha256 = q.value(c++).toString();
     s.calibration.json = q.value(c++).toString();

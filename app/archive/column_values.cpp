@@ -61,18 +61,34 @@ Instrument instrumentFromColumn(const QString& text) {
     return in;
 }
 
-QString instrumentColumn(const Instrument& instrument, const ProfileIdentity& gyroProfile) {
+namespace {
+
+constexpr QLatin1String kGyroProfileKey("gyro_profile");
+constexpr QLatin1String kTurntableProfileKey("turntable_profile");
+
+ProfileIdentity profileFromColumn(const QString& text, QLatin1String key) {
+    const QJsonObject p = parseObject(text).value(key).toObject();
+    return {p.value(QLatin1String("name")).toString(), p.value(QLatin1String("sha256")).toString()};
+}
+
+}  // namespace
+
+QString instrumentColumn(const Instrument& instrument, const ProfileIdentity& gyroProfile,
+                         const ProfileIdentity& turntableProfile) {
     const QString core = QString::fromStdString(instrumentToJson(instrument));
-    if (gyroProfile.isEmpty()) return core;
+    if (gyroProfile.isEmpty() && turntableProfile.isEmpty()) return core;
     QJsonObject o = parseObject(core);
-    o.insert(QStringLiteral("gyro_profile"),
-             QJsonObject{{QStringLiteral("name"), gyroProfile.name}, {QStringLiteral("sha256"), gyroProfile.sha256}});
+    for (const auto& [key, p] :
+         {std::pair{kGyroProfileKey, gyroProfile}, std::pair{kTurntableProfileKey, turntableProfile}})
+        if (!p.isEmpty())
+            o.insert(key, QJsonObject{{QStringLiteral("name"), p.name}, {QStringLiteral("sha256"), p.sha256}});
     return jsonText(o);
 }
 
-ProfileIdentity gyroProfileFromColumn(const QString& text) {
-    const QJsonObject p = parseObject(text).value(QLatin1String("gyro_profile")).toObject();
-    return {p.value(QLatin1String("name")).toString(), p.value(QLatin1String("sha256")).toString()};
+ProfileIdentity gyroProfileFromColumn(const QString& text) { return profileFromColumn(text, kGyroProfileKey); }
+
+ProfileIdentity turntableProfileFromColumn(const QString& text) {
+    return profileFromColumn(text, kTurntableProfileKey);
 }
 
 QVariant optionalReal(const std::optional<double>& v) {

@@ -35,10 +35,14 @@ AcquisitionPlan planFromJson(const QString& text);
 /// The instrument_json column (core's instrument JSON); a damaged column reads as the default.
 Instrument instrumentFromColumn(const QString& text);
 /// The instrument_json column: core's instrument JSON, with the board's frame profile as
-/// "gyro_profile": {"name", "sha256"} when there is one (core ignores the key).
-QString instrumentColumn(const Instrument& instrument, const ProfileIdentity& gyroProfile);
+/// "gyro_profile": {"name", "sha256"} and the turntable's as "turntable_profile" when there
+/// is one (core ignores the keys).
+QString instrumentColumn(const Instrument& instrument, const ProfileIdentity& gyroProfile,
+                         const ProfileIdentity& turntableProfile = {});
 /// The frame profile kept in an instrument_json column (empty when there is none).
 ProfileIdentity gyroProfileFromColumn(const QString& text);
+/// The turntable profile kept in an instrument_json column (empty when there is none).
+ProfileIdentity turntableProfileFromColumn(const QString& text);
 
 /// A real or SQL NULL.
 QVariant optionalReal(const std::optional<double>& v);

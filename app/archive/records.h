@@ -28,9 +28,9 @@ struct CalibrationIdentity {
     bool operator==(const CalibrationIdentity&) const = default;
 };
 
-/// A device profile a session ran with (the board's frame profile): its name and the SHA-256
-/// of its file. Kept in the instrument_json column, so it has no column of its own; empty:
-/// the built-in protocol.
+/// A device profile a session ran with (the board's frame profile, the turntable's register
+/// map): its name and the SHA-256 of its file. Kept in the instrument_json column, so it has
+/// no column of its own; empty: the built-in protocol.
 struct ProfileIdentity {
     QString name;
     QString sha256;
@@ -62,6 +62,7 @@ struct SessionRecord {
     QString turntableIdentity;
     QString boardIdentity;
     ProfileIdentity gyroProfile;                ///< the board's frame profile (empty: the built-in frame)
+    ProfileIdentity turntableProfile;           ///< the turntable's profile (empty: the built-in line protocol)
     QString source = QStringLiteral("device");  ///< "device", "simulator", ...
 };
 

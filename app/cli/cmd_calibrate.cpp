@@ -434,7 +434,8 @@ int runLive(const QCommandLineParser& p) {
                                QStringLiteral("device"));
         rec.turntableIdentity = d.turntable->identity();
         rec.boardIdentity = d.acquisition->info().identity;
-        rec.gyroProfile = {d.acquisition->info().profileName, d.acquisition->info().profileSha256};
+        rec.gyroProfile = runs::gyroProfileOf(d.acquisition.get());
+        rec.turntableProfile = runs::turntableProfileOf(d.turntable.get());
         archiveProblems.report(recorders[run == 0 ? 0 : 1].begin(rec));
     });
     QObject::connect(&controller, &session::CalibrationController::samplesRecorded,

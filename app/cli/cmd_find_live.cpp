@@ -99,7 +99,8 @@ int runLiveFind(const QCommandLineParser& p, const FindRequest& request, FindOut
         labels.notes = plan.notes;
         labels.turntableIdentity = d.turntable->identity();
         labels.boardIdentity = d.acquisition->info().identity;
-        labels.gyroProfile = {d.acquisition->info().profileName, d.acquisition->info().profileSha256};
+        labels.gyroProfile = runs::gyroProfileOf(d.acquisition.get());
+        labels.turntableProfile = runs::turntableProfileOf(d.turntable.get());
         archiveProblems.report(
             recorder.begin(runs::sessionRecordOf(plan.site, plan, controller.outcome().instrument, labels)));
     };

@@ -162,6 +162,11 @@ QString qualityRows(const QList<QaMark>& marks) {
 
 // The calibration a result was computed with: a reprocess names its own in its options
 // ("calibration", "calibration_file"); a live result used the session's.
+// A device profile by name and hash, so that the exact file can be told again later.
+QString profileText(const archive::ProfileIdentity& p, const QString& builtin) {
+    return p.isEmpty() ? builtin : Pdf::tr("%1 (SHA-256 %2)").arg(esc(p.name), esc(p.sha256));
+}
+
 QString calibrationText(const archive::SessionRecord& s, const QList<archive::ResultRecord>& results) {
     const auto fromSession = [&s] {
         return esc(s.calibration.name) + QStringLiteral(" (SHA-256 ") + s.calibration.sha256.left(12) +
@@ -199,10 +204,8 @@ QString sessionSection(QTextDocument& doc, const ReportSession& rs, int index) {
                                         .arg(s.instrument.sample_rate_hz, 0, 'f', 0)
                                         .arg(s.instrument.counts_per_turn));
     h += row(Pdf::tr("Devices"), esc(s.turntableIdentity) + " / " + esc(s.boardIdentity));
-    h += row(Pdf::tr("Board frame profile"),
-             s.gyroProfile.isEmpty()
-                 ? Pdf::tr("built-in")
-                 : Pdf::tr("%1 (SHA-256 %2)").arg(esc(s.gyroProfile.name), esc(s.gyroProfile.sha256)));
+    h += row(Pdf::tr("Board frame profile"), profileText(s.gyroProfile, Pdf::tr("built-in frame")));
+    h += row(Pdf::tr("Turntable profile"), profileText(s.turntableProfile, Pdf::tr("built-in line protocol")));
     h += row(Pdf::tr("Calibration"), calibrationText(s, rs.results));
     h += row(Pdf::tr("Plan"), Pdf::tr("%1 s at %2 °/s%3%4%5")
                                   .arg(s.plan.duration_s, 0, 'f', 0)

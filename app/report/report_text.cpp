@@ -39,6 +39,12 @@ QByteArray csvField(const QString& text) {
     return f;
 }
 
+// A device profile by name and hash; the built-in protocol says so rather than leaving the key out.
+QJsonObject profileObject(const archive::ProfileIdentity& p) {
+    if (p.isEmpty()) return QJsonObject{{"builtin", true}};
+    return QJsonObject{{"name", p.name}, {"sha256", p.sha256}};
+}
+
 QJsonObject resultObject(const archive::ResultRecord& r) {
     QJsonObject o;
     o["id"] = r.id;
@@ -134,8 +140,8 @@ QByteArray sessionJson(const ReportSession& rs) {
     inst["counts_per_turn"] = static_cast<double>(s.instrument.counts_per_turn);
     inst["turntable"] = s.turntableIdentity;
     inst["board"] = s.boardIdentity;
-    if (!s.gyroProfile.isEmpty())
-        inst["gyro_profile"] = QJsonObject{{"name", s.gyroProfile.name}, {"sha256", s.gyroProfile.sha256}};
+    inst["gyro_profile"] = profileObject(s.gyroProfile);
+    inst["turntable_profile"] = profileObject(s.turntableProfile);
     o["instrument"] = inst;
     QJsonObject cal;
     cal["name"] = s.calibration.name;

@@ -87,6 +87,7 @@ void CalibrationRun::onRunStarted(int run, int direction) {
     labels.turntableIdentity = station_.turntableIdentity();
     labels.boardIdentity = station_.boardIdentity();
     labels.gyroProfile = station_.gyroProfile();
+    labels.turntableProfile = station_.turntableProfile();
     labels.source = station_.simulated() ? QStringLiteral("simulator") : QStringLiteral("device");
     const int i = run == 0 ? 0 : 1;
     const archive::SessionRecord rec =

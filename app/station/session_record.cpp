@@ -11,6 +11,17 @@ QString field(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
 
 }  // namespace
 
+archive::ProfileIdentity gyroProfileOf(const devices::Acquisition* board) {
+    if (!board) return {};
+    const devices::BoardInfo info = board->info();
+    return {info.profileName, info.profileSha256};
+}
+
+archive::ProfileIdentity turntableProfileOf(const devices::Turntable* turntable) {
+    if (!turntable) return {};
+    return {turntable->profileName(), turntable->profileSha256()};
+}
+
 archive::SessionRecord sessionRecordOf(const Site& site, const session::AcquisitionPlan& plan,
                                        const Instrument& instrument, const RecordLabels& labels) {
     archive::SessionRecord rec;
@@ -27,6 +38,7 @@ archive::SessionRecord sessionRecordOf(const Site& site, const session::Acquisit
     rec.turntableIdentity = field(labels.turntableIdentity);
     rec.boardIdentity = field(labels.boardIdentity);
     rec.gyroProfile = labels.gyroProfile;
+    rec.turntableProfile = labels.turntableProfile;
     rec.source = labels.source;
     return rec;
 }

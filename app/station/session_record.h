@@ -9,6 +9,8 @@
 #include "app/session/session_controller.h"
 #include "app/session/session_plan.h"
 #include "core/params.h"
+#include "devices/acquisition.h"
+#include "devices/turntable.h"
 
 namespace nf::runs {
 
@@ -18,8 +20,14 @@ struct RecordLabels {
     archive::CalibrationIdentity calibration;  ///< of the loaded calibration file (empty: none)
     QString turntableIdentity, boardIdentity;
     archive::ProfileIdentity gyroProfile;       ///< the board's frame profile (empty: built-in)
+    archive::ProfileIdentity turntableProfile;  ///< the turntable's profile (empty: built-in)
     QString source = QStringLiteral("device");  ///< "device", "simulator"
 };
+
+/// The device profiles the devices are read with, as the archive keeps them (empty: the
+/// built-in protocols; a null device has none).
+archive::ProfileIdentity gyroProfileOf(const devices::Acquisition* board);
+archive::ProfileIdentity turntableProfileOf(const devices::Turntable* turntable);
 
 /// The session record of a run: site, plan, instrument (as used) and labels. Empty fields
 /// are stored as "", never SQL NULL.

@@ -194,10 +194,10 @@ QString Station::boardIdentity() const {
     return devices_.acquisition ? devices_.acquisition->info().identity : QString();
 }
 
-archive::ProfileIdentity Station::gyroProfile() const {
-    if (!devices_.acquisition) return {};
-    const devices::BoardInfo info = devices_.acquisition->info();
-    return {info.profileName, info.profileSha256};
+archive::ProfileIdentity Station::gyroProfile() const { return runs::gyroProfileOf(devices_.acquisition.get()); }
+
+archive::ProfileIdentity Station::turntableProfile() const {
+    return runs::turntableProfileOf(devices_.turntable.get());
 }
 
 bool Station::isRunning() const { return busy_ || sessionRunning(); }
@@ -263,6 +263,7 @@ QString Station::startSession(const session::SessionPlan& plan, const SessionLab
         rl.turntableIdentity = turntableIdentity();
         rl.boardIdentity = boardIdentity();
         rl.gyroProfile = gyroProfile();
+        rl.turntableProfile = turntableProfile();
         rl.source = devices_.simulated ? QStringLiteral("simulator") : QStringLiteral("device");
         if (QString e = recorder_.begin(runs::sessionRecordOf(plan.site, plan, c->outcome().instrument, rl));
             !e.isEmpty())

@@ -75,6 +75,8 @@ public:
     QString boardIdentity() const;
     /// The frame profile the board is read with (empty: the built-in frame).
     archive::ProfileIdentity gyroProfile() const;
+    /// The turntable profile the drive is commanded with (empty: the built-in line protocol).
+    archive::ProfileIdentity turntableProfile() const;
 
     // ---- sessions -----------------------------------------------------------------------
     /// "" or why the session cannot start (not connected, a bad plan, one already running).

@@ -41,6 +41,8 @@ public:
     void queryStatus() override;
     TurntableStatus status() const override { return status_; }
     void setWatchdog(double seconds) override;
+    QString profileName() const override { return profile_.name; }
+    QString profileSha256() const override { return profile_.sha256; }
 
     const TurntableProfile& profile() const { return profile_; }
 

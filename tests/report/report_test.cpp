@@ -177,6 +177,42 @@ TEST(Report, PdfNamesTheCalibrationOfAReprocessAndLeavesNoDashForAnEmptySite) {
     EXPECT_FALSE(body.contains(QRegularExpression(QStringLiteral("Calibration\\s+none")))) << body.toStdString();
 }
 
+// The device profiles a session ran with are named with their SHA-256 in the PDF and the
+// JSON; the built-in protocols are named as such, not left out.
+TEST(Report, PdfAndJsonNameTheDeviceProfilesWithTheirHashes) {
+    guiApp();
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath("report.pdf");
+    ReportSession profiled = sample(1, 226.537);
+    profiled.session.gyroProfile = {QStringLiteral("lab board v2"), QString(64, QLatin1Char('b'))};
+    profiled.session.turntableProfile = {QStringLiteral("servo drive X"), QString(64, QLatin1Char('c'))};
+    ReportSession builtin = sample(2, 226.537);
+    ASSERT_EQ(writePdf(pdf, {profiled, builtin}), QString());
+    // pdftotext prints the table's keys, then its values, may break a long line and sets "fi"
+    // as a ligature: compare without white space, ligature undone.
+    const QString body =
+        pdfText(pdf).remove(QRegularExpression(QStringLiteral("\\s"))).replace(QStringLiteral("\uFB01"), "fi");
+    EXPECT_EQ(body.count("Boardframeprofile"), 2) << body.toStdString();
+    EXPECT_EQ(body.count("Turntableprofile"), 2) << body.toStdString();
+    const qsizetype board = body.indexOf("labboardv2(SHA-256" + QString(64, 'b') + ")");
+    const qsizetype table = body.indexOf("servodriveX(SHA-256" + QString(64, 'c') + ")");
+    EXPECT_GT(board, 0) << body.toStdString();
+    EXPECT_GT(table, board) << body.toStdString();
+    // The second session's lines, in the same order.
+    const qsizetype builtinBoard = body.indexOf("built-inframe", table);
+    EXPECT_GT(builtinBoard, table) << body.toStdString();
+    EXPECT_GT(body.indexOf("built-inlineprotocol", builtinBoard), builtinBoard) << body.toStdString();
+
+    const QJsonObject inst = QJsonDocument::fromJson(sessionJson(profiled)).object()["instrument"].toObject();
+    EXPECT_EQ(inst["gyro_profile"].toObject(),
+              (QJsonObject{{"name", "lab board v2"}, {"sha256", QString(64, QLatin1Char('b'))}}));
+    EXPECT_EQ(inst["turntable_profile"].toObject(),
+              (QJsonObject{{"name", "servo drive X"}, {"sha256", QString(64, QLatin1Char('c'))}}));
+    const QJsonObject plain = QJsonDocument::fromJson(sessionJson(builtin)).object()["instrument"].toObject();
+    EXPECT_EQ(plain["gyro_profile"].toObject(), (QJsonObject{{"builtin", true}}));
+    EXPECT_EQ(plain["turntable_profile"].toObject(), (QJsonObject{{"builtin", true}}));
+}
+
 // The quality figures carry their pass / fail mark in the PDF (a red Earth-rate ratio was
 // printed plainly).
 TEST(Report, PdfMarksTheQualityChecks) {
