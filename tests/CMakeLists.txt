@@ -52,6 +52,8 @@ nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core 
 nf_add_tests(devices LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS modbus_profile_test)
 nf_add_tests(devices RUNS_CLI LIBS nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   modbus_pty_test PROPERTIES RUN_SERIAL TRUE)
+# find, calibrate and monitor with a frame profile and a turntable profile over the emulator's ptys.
+nf_add_tests(devices RUNS_CLI LIBS Qt6::Core TESTS profile_cli_pty_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(devices LIBS nf_devices nf_protocol nf_core Qt6::Core TESTS nmea_test nmea_gnss_receiver_test)
 # Acquisition-board frame profiles: checksums, validation, the profile-driven decoder, fuzzing.
 nf_add_tests(devices LIBS nf_devicesim nf_protocol nf_core nlohmann_json::nlohmann_json TESTS
