@@ -112,6 +112,7 @@ void OfficeMenu::openOffice() {
     window->setWindowTitle(tr("Office archive — %1 (read-only)").arg(uri));
     auto* layout = new QVBoxLayout(window);
     officeBrowser_ = new ArchiveBrowser(officeArchive_.get(), window);
+    officeBrowser_->setReadOnly(true);  // no reprocess, no delete on the office's records
     layout->addWidget(officeBrowser_);
     window->resize(1100, 650);
     window->show();

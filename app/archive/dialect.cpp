@@ -44,6 +44,10 @@ Dialect dialectOf(const QSqlDatabase& db) {
     return db.driverName() == kPostgresDriver ? Dialect::Postgres : Dialect::Sqlite;
 }
 
+QString caseInsensitiveLike(Dialect d) {
+    return d == Dialect::Postgres ? QStringLiteral("ILIKE") : QStringLiteral("LIKE");
+}
+
 QStringList dialectStatements(const QString& portable, Dialect d) {
     static const QRegularExpression kTrigger(
         QStringLiteral(

@@ -39,6 +39,11 @@ QString beginWriteStatement(Dialect d);
 /// Whether the database has table `name` (a version-1 file read as it is has no jobs table).
 [[nodiscard]] QString tableExists(QSqlDatabase& db, const QString& name, bool& exists);
 
+/// The operator of a case-insensitive LIKE: SQLite's LIKE ignores the case of ASCII letters
+/// already (and lower() would add a third of a filter's time); PostgreSQL's LIKE does not, its
+/// ILIKE ignores the case of every letter of its locale.
+QString caseInsensitiveLike(Dialect d);
+
 /// " FOR UPDATE" where the dialect locks rows read in a transaction (PostgreSQL), "" in SQLite
 /// (whose write transaction holds the whole file).
 QString forUpdate(Dialect d);

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "app/archive/column_values.h"
+#include "app/archive/dialect.h"
 #include "app/archive/sql_helpers.h"
 
 namespace nf::archive {
@@ -35,12 +36,9 @@ QString containsPattern(const QString& text) {
     return p;
 }
 
-// Case-insensitive matching has one home. SQLite's LIKE ignores the case of ASCII letters
-// already (and lower() would add a third of a filter's time); PostgreSQL's LIKE does not, its
-// ILIKE ignores the case of every letter of its locale.
+// Case-insensitive matching: the dialect says how (app/archive/dialect.h).
 QString containsCondition(const QString& column, const QSqlDatabase& db) {
-    const QString like = db.driverName() == kSqlDriver ? QStringLiteral("LIKE") : QStringLiteral("ILIKE");
-    return QStringLiteral("%1 %2 ? ESCAPE '%3'").arg(column, like).arg(kEscape);
+    return QStringLiteral("%1 %2 ? ESCAPE '%3'").arg(column, caseInsensitiveLike(dialectOf(db))).arg(kEscape);
 }
 
 // The columns the text filter searches: what the browser shows of a session, and the

@@ -130,6 +130,16 @@ TEST_F(OfficeMenuTest, PushRunsOnAWorkerAndOpenShowsTheOfficeArchiveReadOnly) {
     auto* table = menu.officeBrowser()->findChild<QTableView*>();
     ASSERT_NE(table, nullptr);
     ASSERT_TRUE(nf::test::waitFor([&] { return table->model()->rowCount() == 1; }, 10000));
+    EXPECT_TRUE(menu.officeBrowser()->isReadOnly());
+    // The filter runs on the server (ILIKE there): letter case ignored, a miss lists nothing.
+    auto* filter = menu.officeBrowser()->findChild<QLineEdit*>(QStringLiteral("archiveFilter"));
+    ASSERT_NE(filter, nullptr);
+    filter->setText(QStringLiteral("bm-0042"));
+    ASSERT_TRUE(nf::test::waitFor([&] { return table->model()->rowCount() == 1; }, 10000));
+    filter->setText(QStringLiteral("no such station"));
+    ASSERT_TRUE(nf::test::waitFor([&] { return table->model()->rowCount() == 0; }, 10000));
+    filter->setText(QStringLiteral("北京"));
+    ASSERT_TRUE(nf::test::waitFor([&] { return table->model()->rowCount() == 1; }, 10000));
 
     // Pushed again: nothing twice.
     told.clear();
