@@ -111,6 +111,9 @@ nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS office_arc
 nf_add_tests(archive RUNS_CLI LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS archive_push_pull_test)
 # Pushing a one-hour session (3.6 M samples) to the throwaway server: run alone (it measures).
 nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS office_push_bench_test PROPERTIES RUN_SERIAL TRUE)
+# The archive browser's list over 100 000 sessions on the throwaway server, timed: run alone.
+nf_add_tests(archive LIBS nf_presentation nf_archive nf_core Qt6::Core Qt6::Sql TESTS office_browser_speed_test
+  PROPERTIES RUN_SERIAL TRUE)
 # Timing-sensitive: run alone, after the CLI exists.
 nf_add_tests(perf RUNS_CLI LIBS nf_core TESTS find_csv_process_test PROPERTIES RUN_SERIAL TRUE)
 

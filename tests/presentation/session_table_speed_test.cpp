@@ -24,6 +24,7 @@
 #include "app/archive/archive.h"
 #include "app/presentation/session_table_model.h"
 #include "bulk_sessions.h"
+#include "session_table_timing.h"
 #include "qt_wait.h"
 
 namespace nf::test {
@@ -33,36 +34,6 @@ using op::SessionTableModel;
 
 constexpr int kSessions = 100'000;
 constexpr double kBudgetMs = 300.0;
-
-// What the view reads of its first screen: every column of the first 50 rows.
-void readScreen(const SessionTableModel& m) {
-    for (int r = 0; r < std::min(50, m.rowCount()); ++r)
-        for (int c = 0; c < SessionTableModel::ColumnCount; ++c) (void)m.data(m.index(r, c));
-}
-
-struct Cost {
-    double wallMs = 1e9;
-    double cpuMs = 1e9;
-};
-
-double threadCpuMs() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
-}
-
-Cost bestOfThree(const std::function<void()>& body) {
-    Cost best;
-    for (int i = 0; i < 3; ++i) {
-        QElapsedTimer t;
-        t.start();
-        const double cpu0 = threadCpuMs();
-        body();
-        best.cpuMs = std::min(best.cpuMs, threadCpuMs() - cpu0);
-        best.wallMs = std::min(best.wallMs, static_cast<double>(t.nsecsElapsed()) / 1e6);
-    }
-    return best;
-}
 
 class SessionTableSpeed : public ::testing::Test {
 protected:

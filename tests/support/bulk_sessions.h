@@ -66,17 +66,12 @@ inline std::vector<BulkSession> makeBulkSessions(int n, unsigned seed = 17) {
     return out;
 }
 
-/// Writes `sessions` (their ids must be new to the archive) into the archive file at `path`,
-/// which must exist at this program's schema. "" or the error.
-inline QString insertBulkSessions(const QString& path, const std::vector<BulkSession>& sessions) {
-    const QString name = QStringLiteral("bulk-sessions");
+/// Writes `sessions` (their ids must be new to the archive) through `db`, an open connection to
+/// an archive at this program's schema (a file, or an office archive's server), in one
+/// transaction. "" or the error.
+inline QString insertBulkSessions(QSqlDatabase& db, const std::vector<BulkSession>& sessions) {
     QString error;
     {
-        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        db.setDatabaseName(path);
-        if (!db.open()) return db.lastError().text();
-        // A cache that holds the whole transaction: spilling it would cost most of the time.
-        QSqlQuery(db).exec(QStringLiteral("PRAGMA cache_size = -262144"));
         const QString plan = archive::planToJson(AcquisitionPlan{});
         const QString instrument = archive::instrumentColumn(Instrument{}, {});
         db.transaction();
@@ -124,6 +119,21 @@ inline QString insertBulkSessions(const QString& path, const std::vector<BulkSes
         r.finish();
         if (error.isEmpty() && !db.commit()) error = db.lastError().text();
         if (!error.isEmpty()) db.rollback();
+    }
+    return error;
+}
+
+/// The same into the archive file at `path`.
+inline QString insertBulkSessions(const QString& path, const std::vector<BulkSession>& sessions) {
+    const QString name = QStringLiteral("bulk-sessions");
+    QString error;
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        db.setDatabaseName(path);
+        if (!db.open()) return db.lastError().text();
+        // A cache that holds the whole transaction: spilling it would cost most of the time.
+        QSqlQuery(db).exec(QStringLiteral("PRAGMA cache_size = -262144"));
+        error = insertBulkSessions(db, sessions);
         db.close();
     }
     QSqlDatabase::removeDatabase(name);
