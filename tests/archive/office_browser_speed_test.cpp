@@ -70,67 +70,27 @@ TEST(OfficeBrowserSpeed, FirstPageAndAFilteredResortedPageOfAHundredThousandSess
     });
     std::printf("figure: office archive (PostgreSQL): the open alone (connect, schema checks): %.1f ms wall\n",
                 open.wallMs);
-    qint64 newest = -1;
-    int rows = 0;
-    const Cost first = bestOfThree([&] {
-        archive::Archive a;
-        ASSERT_EQ(a.open(uri, archive::OpenOptions{.createIfMissing = false, .readOnly = true}), QString());
-        SessionTableModel m(&a);
-        ASSERT_EQ(m.refresh(), QString());
-        readScreen(m);
-        newest = m.sessionId(0);
-        rows = m.rowCount();
-        EXPECT_LE(m.heldRows(), SessionTableModel::kPageRows);
-    });
+    const Cost first = timeFirstPage(uri, /*readOnly=*/true, sessions);
     std::printf(
         "figure: office archive (PostgreSQL): open + first query + first page of %d sessions: %.1f ms wall "
         "(%.1f ms CPU here)\n",
         kSessions, first.wallMs, first.cpuMs);
     EXPECT_LT(first.wallMs, kBudgetMs);
-    EXPECT_EQ(rows, kSessions);
-    const auto latest = std::max_element(sessions.begin(), sessions.end(), [](const auto& x, const auto& y) {
-        return std::tie(x.createdUtc, x.id) < std::tie(y.createdUtc, y.id);
-    });
-    EXPECT_EQ(newest, latest->id);
 
     archive::Archive a;
     ASSERT_EQ(a.open(uri, archive::OpenOptions{.createIfMissing = false, .readOnly = true}), QString());
     SessionTableModel m(&a);
     ASSERT_EQ(m.refresh(), QString());
-    const qint64 hills = std::count_if(sessions.begin(), sessions.end(), [](const BulkSession& b) {
-        return b.siteName.startsWith(QLatin1String("Hill"));
-    });
-    int i = 0;
-    const Cost filter = bestOfThree([&] {
-        archive::SessionFilter f;
-        f.text = (++i % 2) ? QStringLiteral("hill") : QStringLiteral("HILL ");  // ILIKE on the server
-        ASSERT_EQ(m.setFilter(f), QString());
-        readScreen(m);
-    });
-    EXPECT_EQ(m.rowCount(), hills);
-    bool descending = false;
-    const Cost sort = bestOfThree([&] {
-        descending = !descending;
-        m.sort(SessionTableModel::Azimuth, descending ? Qt::DescendingOrder : Qt::AscendingOrder);
-        ASSERT_EQ(m.lastError(), QString());
-        readScreen(m);
-    });
+    const FilterThenSortCost fs = timeFilterThenSort(m, sessions);  // ILIKE on the server
     std::printf(
         "figure: office archive (PostgreSQL): filter 'hill' (%lld sessions) + first page: %.1f ms wall; "
         "re-sorted by azimuth: %.1f ms wall\n",
-        static_cast<long long>(hills), filter.wallMs, sort.wallMs);
+        static_cast<long long>(fs.matching), fs.filter.wallMs, fs.sort.wallMs);
     // A substring filter reads every session (no index holds a substring) with ILIKE on six
     // columns: 150-260 ms with a build running beside it, so its bound is looser than the first
     // page's (the SQLite test bounds both by 0.3 s of CPU).
-    EXPECT_LT(filter.wallMs, kFilteredBudgetMs);
-    EXPECT_LT(sort.wallMs, kFilteredBudgetMs);
-    ASSERT_TRUE(descending);
-    double largest = -1.0;
-    for (const BulkSession& b : sessions)
-        if (b.siteName.startsWith(QLatin1String("Hill"))) largest = std::max(largest, b.azimuth_rad.value_or(-1.0));
-    const auto top = m.summary(0);
-    ASSERT_TRUE(top && top->azimuth_rad);
-    EXPECT_DOUBLE_EQ(*top->azimuth_rad, largest);
+    EXPECT_LT(fs.filter.wallMs, kFilteredBudgetMs);
+    EXPECT_LT(fs.sort.wallMs, kFilteredBudgetMs);
 }
 
 }  // namespace

@@ -82,26 +82,10 @@ TEST_F(SessionTableSpeed, FirstPageThenAFilteredAndResortedPage) {
     archive::Archive station;  // the program's own connection, open while the browser is used
     ASSERT_EQ(station.open(path_), QString());
     for (bool readOnly : {false, true}) {
-        qint64 newest = -1;
-        int rows = 0;
-        const Cost cost = bestOfThree([&] {
-            archive::Archive a;
-            ASSERT_EQ(a.open(path_, archive::OpenOptions{.createIfMissing = false, .readOnly = readOnly}), QString());
-            SessionTableModel m(&a);
-            ASSERT_EQ(m.refresh(), QString());
-            readScreen(m);
-            newest = m.sessionId(0);
-            rows = m.rowCount();
-            EXPECT_LE(m.heldRows(), SessionTableModel::kPageRows);
-        });
+        const Cost cost = timeFirstPage(path_, readOnly, *sessions_);
         std::printf("figure: open (%s) + first query + first page of %d sessions: %.1f ms CPU, %.1f ms wall\n",
                     readOnly ? "read-only" : "read-write", kSessions, cost.cpuMs, cost.wallMs);
         EXPECT_LT(cost.cpuMs, kBudgetMs);
-        EXPECT_EQ(rows, kSessions);
-        const auto latest = std::max_element(sessions_->begin(), sessions_->end(), [](const auto& x, const auto& y) {
-            return std::tie(x.createdUtc, x.id) < std::tie(y.createdUtc, y.id);
-        });
-        EXPECT_EQ(newest, latest->id);
     }
     station.close();
 
@@ -109,39 +93,16 @@ TEST_F(SessionTableSpeed, FirstPageThenAFilteredAndResortedPage) {
     ASSERT_EQ(a.open(path_), QString());
     SessionTableModel m(&a);
     ASSERT_EQ(m.refresh(), QString());
-    const qint64 hills = std::count_if(sessions_->begin(), sessions_->end(), [](const BulkSession& b) {
-        return b.siteName.startsWith(QLatin1String("Hill"));
-    });
-    int i = 0;
-    const Cost filter = bestOfThree([&] {
-        // Each try a different text, so that no try finds the previous one's pages.
-        archive::SessionFilter f;
-        f.text = (++i % 2) ? QStringLiteral("hill") : QStringLiteral("HILL ");
-        ASSERT_EQ(m.setFilter(f), QString());
-        readScreen(m);
-    });
-    EXPECT_EQ(m.rowCount(), hills);
-    bool descending = false;
-    const Cost sort = bestOfThree([&] {
-        descending = !descending;
-        m.sort(SessionTableModel::Azimuth, descending ? Qt::DescendingOrder : Qt::AscendingOrder);
-        ASSERT_EQ(m.lastError(), QString());
-        readScreen(m);
-    });
+    const FilterThenSortCost fs = timeFilterThenSort(m, *sessions_);
     std::printf(
         "figure: filter 'hill' (%lld of %d sessions) + first page: %.1f ms CPU, %.1f ms wall; re-sorted by "
         "azimuth: %.1f ms CPU, %.1f ms wall\n",
-        static_cast<long long>(hills), kSessions, filter.cpuMs, filter.wallMs, sort.cpuMs, sort.wallMs);
-    EXPECT_LT(filter.cpuMs, kBudgetMs);
-    EXPECT_LT(sort.cpuMs, kBudgetMs);
-    // The largest azimuth of the filtered sessions comes first (descending after an odd count).
-    ASSERT_TRUE(descending);
-    double largest = -1.0;
-    for (const BulkSession& b : *sessions_)
-        if (b.siteName.startsWith(QLatin1String("Hill"))) largest = std::max(largest, b.azimuth_rad.value_or(-1.0));
-    const auto top = m.summary(0);
-    ASSERT_TRUE(top && top->azimuth_rad);
-    EXPECT_DOUBLE_EQ(*top->azimuth_rad, largest);
+        static_cast<long long>(fs.matching), kSessions, fs.filter.cpuMs, fs.filter.wallMs, fs.sort.cpuMs,
+        fs.sort.wallMs);
+    EXPECT_LT(fs.filter.cpuMs, kBudgetMs);
+    EXPECT_LT(fs.sort.cpuMs, kBudgetMs);
+    bool descending = true;  // as the filter's last sort left it
+    int i = 3;               // each far-end try a page its own (three tries so far)
 
     // Every session by azimuth, its first page and its far end (the scroll bar dragged down):
     // the key of every session, so figures only; and the far end newest first (asserted).
