@@ -533,7 +533,15 @@ TEST_F(Cli, EncoderHarmonicsInTheResidualsAreFlagged) {
         "--encoder-harmonic 1:-2.2607:-0.8042 --encoder-harmonic 2:0.0953:-1.6863 "
         "--encoder-harmonic 3:-0.2602:0.9975 --encoder-harmonic 4:0.0083:0.0769 "
         "--encoder-harmonic 5:0.0693:-0.0006";
-    const json raw = runJson("find --simulate --duration 300 --arw 0.003 " + eq12);
+    // Uncompensated, the periodic error is in sigma (the estimator's bounded reading-error term
+    // sees it), which the quality gate then refuses as too large for the plan: no azimuth, and
+    // the harmonics check names the cause.
+    const Result refused = run("find --simulate --duration 300 --arw 0.003 " + eq12 + " --json");
+    EXPECT_EQ(refused.code, 1) << refused.err;
+    EXPECT_NE(refused.err.find("times the planned sigma"), std::string::npos) << refused.err;
+    const json raw = json::parse(refused.out, nullptr, false);
+    ASSERT_FALSE(raw.is_discarded()) << refused.out;
+    EXPECT_FALSE(raw.contains("azimuth_deg"));
     EXPECT_TRUE(raw["turntable_harmonics"].value("significant", false)) << raw["turntable_harmonics"].dump();
     EXPECT_EQ(raw["turntable_harmonics"].value("strongest_order", 0), 2);
     const json ideal = runJson("find --simulate --duration 300 --arw 0.003");
