@@ -82,11 +82,15 @@ TEST(JobPty, AThreeTwoThreeJobOverTheEmulatorRecoversTheConstantAndTheAzimuth) {
     const QJsonObject applied = j["instrument_constant"].toObject()["applied"].toObject();
     const double delta = applied["value_arcsec"].toDouble(), sigma = applied["sigma_arcsec"].toDouble();
     std::printf("constant %.2f\" ± %.2f\" (truth %.1f\")\n", delta, sigma, kConstant_arcsec);
-    EXPECT_LT(std::abs(delta - kConstant_arcsec), sigma);
+    // Runs over the emulator's ptys are not repeatable (the board's noise follows the timing),
+    // so one draw is held to 3 sigma, as in JobGui; a 1 sigma bound fails one run in three by
+    // construction (a clean-clone CI run: 1.36" off against 1.33"). The repeatable 1 and 2 sigma
+    // checks of the same reduction are tests/survey's SimulatedJob.
+    EXPECT_LT(std::abs(delta - kConstant_arcsec), 3.0 * sigma);
     const QJsonObject edge = j["oriented_edges"].toArray()[0].toObject();
     const double error = (edge["grid_azimuth_deg"].toDouble() - kOrientTruth_deg) * 3600.0;
     std::printf("grid azimuth off by %.2f\" ± %.2f\"\n", error, edge["sigma_arcsec"].toDouble());
-    EXPECT_LT(std::abs(error), 2.0 * edge["sigma_arcsec"].toDouble());
+    EXPECT_LT(std::abs(error), 3.0 * edge["sigma_arcsec"].toDouble());
 }
 
 TEST(JobPty, AReceiverWithoutAFixGivesNoPosition) {
