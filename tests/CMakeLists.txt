@@ -73,7 +73,7 @@ nf_add_tests(report LIBS nf_report nf_settings nf_translations nf_survey Qt6::Gu
 nf_add_tests(session LIBS nf_session nf_devices nf_devicesim nf_protocol nf_core Qt6::Core TESTS
   calibration_controller_test session_controller_test table_safety_test)
 nf_add_tests(presentation LIBS nf_presentation nf_devicesim nf_protocol Qt6::Gui Qt6::Core TESTS
-  characterised_budget_test live_signals_test quality_of_record_test quality_test session_table_model_test)
+  characterised_budget_test date_range_test live_signals_test quality_of_record_test quality_test session_table_model_test)
 nf_add_tests(station LIBS nf_station nf_settings nf_devicesim nf_protocol Qt6::Test Qt6::Gui Qt6::Core TESTS
   archived_characterisation_test calibration_loader_test gyro_characterisation_test reprocess_fallback_test
   reprocess_test session_detail_loader_test session_recorder_test station_test orientation_job_test

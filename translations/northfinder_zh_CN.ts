@@ -94,6 +94,13 @@
     </message>
 </context>
 <context>
+    <name>nf::op::DateRange</name>
+    <message>
+        <source>the first day (%1) is after the last day (%2)</source>
+        <translation>起始日（%1）晚于结束日（%2）</translation>
+    </message>
+</context>
+<context>
     <name>nf::op::JobView</name>
     <message>
         <source>%1 ± %2</source>
@@ -1534,6 +1541,26 @@
     <message>
         <source>Sessions: %1</source>
         <translation>测量：%1</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>从</translation>
+    </message>
+    <message>
+        <source>Show only the sessions started on this day or later (local time)</source>
+        <translation>只显示在此日或之后开始的测量（本地时间）</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <source>Show only the sessions started on this day or earlier (local time)</source>
+        <translation>只显示在此日或之前开始的测量（本地时间）</translation>
+    </message>
+    <message>
+        <source>The date range cannot be used: %1</source>
+        <translation>日期范围无法使用：%1</translation>
     </message>
 </context>
 <context>

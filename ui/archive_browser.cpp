@@ -1,7 +1,9 @@
 #include "ui/archive_browser.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDateEdit>
 #include <QEvent>
 #include <QGuiApplication>
 #include <QHBoxLayout>
@@ -26,6 +28,7 @@
 #include <cmath>
 
 #include "app/presentation/angle_text.h"
+#include "app/presentation/date_range.h"
 #include "app/station/session_detail_loader.h"
 #include "app/presentation/session_table_model.h"
 #include "ui/plot/time_plot.h"
@@ -125,6 +128,11 @@ void ArchiveBrowser::retranslate() {
     filter_->setPlaceholderText(tr("Filter: station, site, notes, state, instrument"));
     filter_->setToolTip(tr("Show only the sessions whose station, site, notes, state or instrument contain this text"));
     fillFilterChoices();
+    fromCheck_->setText(tr("From"));
+    fromCheck_->setToolTip(tr("Show only the sessions started on this day or later (local time)"));
+    toCheck_->setText(tr("to"));
+    toCheck_->setToolTip(tr("Show only the sessions started on this day or earlier (local time)"));
+    for (QDateEdit* edit : {fromDay_, toDay_}) edit->setDisplayFormat(QLocale().dateFormat(QLocale::ShortFormat));
     readOnlyLabel_->setText(tr("Read only: sessions cannot be reprocessed or deleted here"));
     readOnlyLabel_->setToolTip(
         tr("This archive is opened read-only (an office archive, or a file you may not "
@@ -176,6 +184,7 @@ void ArchiveBrowser::buildLayout() {
         connect(box, &QComboBox::currentIndexChanged, this, &ArchiveBrowser::applyFilter);
         top->addWidget(box);
     }
+    buildDayRange(top);
     auto button = [this, top](Action a) {
         auto* b = new QToolButton(this);
         b->setDefaultAction(action(a));
@@ -332,6 +341,29 @@ void ArchiveBrowser::refresh() {
         showError(tr("Archive"), tr("The session list cannot be read: %1").arg(e));
 }
 
+// Two days, each end on only while ticked: a session list over years is narrowed to a month
+// without typing. The dates start at the last 30 days, the most asked-for range.
+void ArchiveBrowser::buildDayRange(QHBoxLayout* row) {
+    const QDate today = QDate::currentDate();
+    const auto day = [this, row](QCheckBox*& check, QDateEdit*& edit, const char* name, QDate initial) {
+        check = new QCheckBox(this);
+        check->setObjectName(QStringLiteral("archive%1DayCheck").arg(QLatin1String(name)));
+        edit = new QDateEdit(initial, this);
+        edit->setObjectName(QStringLiteral("archive%1Day").arg(QLatin1String(name)));
+        edit->setCalendarPopup(true);
+        edit->setEnabled(false);
+        connect(check, &QCheckBox::toggled, edit, &QWidget::setEnabled);
+        connect(check, &QCheckBox::toggled, this, &ArchiveBrowser::applyFilter);
+        connect(edit, &QDateEdit::dateChanged, this, [this, check] {
+            if (check->isChecked()) applyFilter();
+        });
+        row->addWidget(check);
+        row->addWidget(edit);
+    };
+    day(fromCheck_, fromDay_, "From", today.addDays(-30));
+    day(toCheck_, toDay_, "To", today);
+}
+
 void ArchiveBrowser::fillFilterChoices() {
     // Texts only, again on a language change: the choice the user made stays.
     const auto fill = [](QComboBox* box, const QList<std::pair<QString, QVariant>>& items) {
@@ -364,6 +396,13 @@ void ArchiveBrowser::applyFilter() {
     if (const QVariant state = stateFilter_->currentData(); state.isValid())
         f.state = static_cast<archive::SessionState>(state.toInt());
     f.source = kindFilter_->currentData().toString();
+    const op::DayRange days{fromCheck_->isChecked() ? fromDay_->date() : QDate(),
+                            toCheck_->isChecked() ? toDay_->date() : QDate()};
+    // A reversed range is named and the list stays as it was.
+    if (QString e = op::setCreatedDays(days, QTimeZone::systemTimeZone(), f); !e.isEmpty()) {
+        countLabel_->setText(tr("The date range cannot be used: %1").arg(e));
+        return;
+    }
     if (QString e = model_->setFilter(f); !e.isEmpty())
         countLabel_->setText(tr("The session list cannot be read: %1").arg(e));
 }

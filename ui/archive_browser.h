@@ -24,7 +24,10 @@
 #include "ui/export_dialogs.h"
 
 class QAction;
+class QCheckBox;
 class QComboBox;
+class QDateEdit;
+class QHBoxLayout;
 class QLabel;
 class QLineEdit;
 class QTableView;
@@ -108,6 +111,11 @@ public:
     op::SessionTableModel* model() const { return model_; }
     QComboBox* stateFilter() const { return stateFilter_; }
     QComboBox* kindFilter() const { return kindFilter_; }
+    /// The day range: each end applies while its box is ticked (local calendar days).
+    QCheckBox* fromDayCheck() const { return fromCheck_; }
+    QDateEdit* fromDayEdit() const { return fromDay_; }
+    QCheckBox* toDayCheck() const { return toCheck_; }
+    QDateEdit* toDayEdit() const { return toDay_; }
     /// "Sessions: 12" (those the filter shows), or why the list cannot be read.
     QLabel* countLabel() const { return countLabel_; }
     QLabel* readOnlyLabel() const { return readOnlyLabel_; }
@@ -135,6 +143,7 @@ private:
     void updateCount();
     void fillFilterChoices();
     void buildLayout();
+    void buildDayRange(QHBoxLayout* row);
     void retranslate();
     void selectionChanged();
     void updateActions();
@@ -153,6 +162,10 @@ private:
     QLineEdit* filter_ = nullptr;
     QComboBox* stateFilter_ = nullptr;
     QComboBox* kindFilter_ = nullptr;
+    QCheckBox* fromCheck_ = nullptr;
+    QCheckBox* toCheck_ = nullptr;
+    QDateEdit* fromDay_ = nullptr;
+    QDateEdit* toDay_ = nullptr;
     QLabel* countLabel_ = nullptr;
     QLabel* readOnlyLabel_ = nullptr;
     QTimer* filterTimer_;

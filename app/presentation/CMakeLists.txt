@@ -4,6 +4,7 @@
 add_library(nf_presentation STATIC
   angle_text.cpp angle_text.h
   budget_inputs.cpp budget_inputs.h
+  date_range.cpp date_range.h
   job_view.cpp job_view.h
   live_signals.cpp live_signals.h
   planning.cpp planning.h

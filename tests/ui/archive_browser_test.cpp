@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateEdit>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -28,6 +29,7 @@
 #include <QTextBrowser>
 #include <QTimer>
 
+#include <algorithm>
 #include <memory>
 
 #include "app/presentation/angle_text.h"
@@ -431,6 +433,76 @@ TEST_F(Browser, TypingWaitsForAPauseAndTheChoicesNarrowAtOnce) {
     browser->table()->sortByColumn(SessionTableModel::Azimuth, Qt::DescendingOrder);
     EXPECT_EQ(shownIds(), (QList<qint64>{ids[2], ids[0]}));
     EXPECT_EQ(browser->selectedSessionIds(), QList<qint64>{ids[0]});
+}
+
+// The day range: each ticked end narrows the list to the sessions started on those local
+// days (the expectation is worked out from each session's local date); a first day after the
+// last is named in the count and leaves the list as it was.
+TEST_F(Browser, TheDayRangeNarrowsToTheLocalDaysTickedAndAReversedRangeChangesNothing) {
+    SimulatedSession early{QStringLiteral("Early"),
+                           QString(),
+                           QString(),
+                           10.0,
+                           20.0,
+                           4,
+                           false,
+                           false,
+                           QDateTime(QDate(2026, 2, 20), QTime(12, 0), Qt::UTC)};
+    SimulatedSession late{QStringLiteral("Late"),
+                          QString(),
+                          QString(),
+                          20.0,
+                          20.0,
+                          5,
+                          false,
+                          false,
+                          QDateTime(QDate(2026, 3, 10), QTime(12, 0), Qt::UTC)};
+    QList<std::pair<qint64, QDate>> all;  // every session with its local day
+    for (const SimulatedSession* s : {&early, &late}) {
+        const qint64 id = storeSimulated(t.archive, *s);
+        ASSERT_GT(id, 0);
+        all.push_back({id, s->createdUtc.toLocalTime().date()});
+    }
+    for (qint64 id : ids) all.push_back({id, t.archive.session(id)->createdUtc.toLocalTime().date()});
+    browser->refresh();
+    const auto expected = [&](QDate first, QDate last) {
+        QList<qint64> out;
+        for (const auto& [id, day] : all)
+            if ((!first.isValid() || day >= first) && (!last.isValid() || day <= last)) out << id;
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    const auto shownSorted = [&] {
+        QList<qint64> s = shownIds();
+        std::sort(s.begin(), s.end());
+        return s;
+    };
+    ASSERT_EQ(shownIds().size(), 5);
+    EXPECT_FALSE(browser->fromDayEdit()->isEnabled());  // an end applies only while ticked
+
+    const QDate middle = t.archive.session(ids[0])->createdUtc.toLocalTime().date();
+    browser->fromDayEdit()->setDate(middle);  // not ticked yet: nothing changes
+    EXPECT_EQ(shownIds().size(), 5);
+    browser->fromDayCheck()->setChecked(true);
+    EXPECT_TRUE(browser->fromDayEdit()->isEnabled());
+    EXPECT_EQ(shownSorted(), expected(middle, QDate()));
+    EXPECT_FALSE(shownSorted().contains(all[0].first));  // the early one
+    browser->toDayEdit()->setDate(middle);
+    browser->toDayCheck()->setChecked(true);
+    EXPECT_EQ(shownSorted(), expected(middle, middle));
+    EXPECT_EQ(browser->countLabel()->text(), QStringLiteral("Sessions: %1").arg(expected(middle, middle).size()));
+
+    // Reversed: named, and the list and count stay.
+    const QList<qint64> before = shownIds();
+    browser->toDayEdit()->setDate(middle.addDays(-1));
+    EXPECT_NE(browser->countLabel()->text().indexOf(QStringLiteral("after the last day")), -1)
+        << browser->countLabel()->text().toStdString();
+    EXPECT_EQ(shownIds(), before);
+
+    browser->fromDayCheck()->setChecked(false);
+    EXPECT_EQ(shownSorted(), expected(QDate(), middle.addDays(-1)));
+    browser->toDayCheck()->setChecked(false);
+    EXPECT_EQ(shownIds().size(), 5);
 }
 
 // An archive opened read-only: browse, show and export; reprocess and delete are disabled and
