@@ -44,9 +44,10 @@ struct Migration {
     QString description;
     /// Runs inside the step's transaction; returns "" or an error (the step is rolled back).
     std::function<QString(QSqlDatabase&)> apply;
-    /// The step only adds tables: an archive of the version before it is still read as it is
-    /// (a read-only open needs no migration for the tables it had).
-    bool onlyAddsTables = false;
+    /// The step adds only what a reader can do without (tables, indexes, a copy of figures
+    /// the queries can also compute): an archive of the version before it is still read as it
+    /// is (a read-only open needs no migration).
+    bool olderReadableAsIs = false;
 };
 
 /// A step made of SQL statements run in order.

@@ -4,6 +4,8 @@
 #include <QSqlQuery>
 #include <QVariant>
 
+#include <optional>
+
 #include "app/archive/archive.h"
 #include "app/archive/sql_helpers.h"
 
@@ -38,6 +40,26 @@ QString quoted(QString s) {
     return QLatin1Char('\'') + s.replace(QLatin1Char('\''), QLatin1String("''")) + QLatin1Char('\'');
 }
 
+// An AFTER trigger that runs one statement per row: "CREATE TRIGGER name AFTER INSERT ON
+// table {do:statement}".
+std::optional<QStringList> actionTrigger(const QString& portable, Dialect d) {
+    static const QRegularExpression kAction(
+        QStringLiteral(R"(^\s*CREATE TRIGGER (\w+) (AFTER \w+) ON (\w+)\s*\{do:(.*)\}\s*$)"),
+        QRegularExpression::DotMatchesEverythingOption);
+    const QRegularExpressionMatch m = kAction.match(portable);
+    if (!m.hasMatch()) return std::nullopt;
+    const QString name = m.captured(1), event = m.captured(2), table = m.captured(3);
+    const QString statement = replaceTokens(m.captured(4), d);
+    if (d == Dialect::Sqlite)
+        return QStringList{
+            QStringLiteral("CREATE TRIGGER %1 %2 ON %3\n        BEGIN %4; END").arg(name, event, table, statement)};
+    return QStringList{
+        QStringLiteral("CREATE FUNCTION %1() RETURNS trigger LANGUAGE plpgsql AS $$ BEGIN %2; RETURN "
+                       "NULL; END $$")
+            .arg(name, statement),
+        QStringLiteral("CREATE TRIGGER %1 %2 ON %3 FOR EACH ROW EXECUTE FUNCTION %1()").arg(name, event, table)};
+}
+
 }  // namespace
 
 Dialect dialectOf(const QSqlDatabase& db) {
@@ -49,6 +71,7 @@ QString caseInsensitiveLike(Dialect d) {
 }
 
 QStringList dialectStatements(const QString& portable, Dialect d) {
+    if (std::optional<QStringList> action = actionTrigger(portable, d)) return *action;
     static const QRegularExpression kTrigger(
         QStringLiteral(
             R"(^\s*CREATE TRIGGER (\w+) (BEFORE \w+(?: OF \w+)?) ON (\w+)(?:\s+WHEN\s+(.*?))?\s*\{raise:(.*)\}\s*$)"),
@@ -108,6 +131,20 @@ QString tableExists(QSqlDatabase& db, const QString& name, bool& exists) {
                   : QStringLiteral("SELECT count(*) FROM information_schema.tables WHERE table_schema = "
                                    "current_schema() AND table_name = ?"));
     q.addBindValue(name);
+    if (!q.exec() || !q.next()) return sqlMessage(q.lastError());
+    exists = q.value(0).toLongLong() > 0;
+    return {};
+}
+
+QString columnExists(QSqlDatabase& db, const QString& table, const QString& column, bool& exists) {
+    QSqlQuery q(db);
+    q.setForwardOnly(true);
+    q.prepare(dialectOf(db) == Dialect::Sqlite
+                  ? QStringLiteral("SELECT count(*) FROM pragma_table_info(?) WHERE name = ?")
+                  : QStringLiteral("SELECT count(*) FROM information_schema.columns WHERE table_schema = "
+                                   "current_schema() AND table_name = ? AND column_name = ?"));
+    q.addBindValue(table);
+    q.addBindValue(column);
     if (!q.exec() || !q.next()) return sqlMessage(q.lastError());
     exists = q.value(0).toLongLong() > 0;
     return {};

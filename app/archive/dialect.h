@@ -21,6 +21,7 @@ Dialect dialectOf(const QSqlDatabase& db);
 /// {blob}, {is-blob:COLUMN} (SQLite's storage-class check), {is-not} (NULL-safe "<>"), and
 /// triggers written as
 ///   CREATE TRIGGER name BEFORE UPDATE [OF column] ON table [WHEN condition] {raise:message}
+///   CREATE TRIGGER name AFTER INSERT ON table {do:statement}   (NEW is the row)
 /// which become SQLite's trigger or PostgreSQL's function and trigger.
 QStringList dialectStatements(const QString& portable, Dialect d);
 
@@ -38,6 +39,8 @@ QString beginWriteStatement(Dialect d);
 
 /// Whether the database has table `name` (a version-1 file read as it is has no jobs table).
 [[nodiscard]] QString tableExists(QSqlDatabase& db, const QString& name, bool& exists);
+/// Whether `table` has `column` (an older archive read as it is may lack a later step's).
+[[nodiscard]] QString columnExists(QSqlDatabase& db, const QString& table, const QString& column, bool& exists);
 
 /// The operator of a case-insensitive LIKE: SQLite's LIKE ignores the case of ASCII letters
 /// already (and lower() would add a third of a filter's time); PostgreSQL's LIKE does not, its

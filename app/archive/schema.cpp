@@ -114,6 +114,34 @@ const QStringList kSchemaV3 = {
     QStringLiteral("CREATE INDEX results_latest ON results (session_id, id, azimuth_rad, sigma_rad, compensated)"),
 };
 
+// Each session's latest result's figures on its own row, kept by the database at every new
+// result, so that sorting by one reads an index in order: the first page of 100 000 sessions
+// by azimuth is a page of that index, not a lookup per session and a sort. -1 where a session
+// has no result (before every azimuth and sigma, which are >= 0; the browser's order).
+// The figures are a copy of what the results hold: an archive without them is still read
+// (session_query.cpp computes them then).
+QString latestFigure(const char* column, const char* none) {
+    return QStringLiteral(
+               "COALESCE((SELECT r.%1 FROM results r WHERE r.session_id = sessions.id ORDER BY r.id DESC "
+               "LIMIT 1), %2)")
+        .arg(QLatin1String(column), QLatin1String(none));
+}
+
+const QStringList kSchemaLatestFigures = {
+    QStringLiteral("ALTER TABLE sessions ADD COLUMN latest_azimuth_rad {real} NOT NULL DEFAULT -1.0"),
+    QStringLiteral("ALTER TABLE sessions ADD COLUMN latest_sigma_rad {real} NOT NULL DEFAULT -1.0"),
+    QStringLiteral("ALTER TABLE sessions ADD COLUMN latest_compensated {int} NOT NULL DEFAULT -1"),
+    QStringLiteral("UPDATE sessions SET latest_azimuth_rad = %1, latest_sigma_rad = %2, latest_compensated = %3")
+        .arg(latestFigure("azimuth_rad", "-1.0"), latestFigure("sigma_rad", "-1.0"), latestFigure("compensated", "-1")),
+    QStringLiteral("CREATE INDEX sessions_by_latest_azimuth ON sessions (latest_azimuth_rad, id)"),
+    QStringLiteral("CREATE INDEX sessions_by_latest_sigma ON sessions (latest_sigma_rad, id)"),
+    QStringLiteral("CREATE INDEX sessions_by_latest_compensated ON sessions (latest_compensated, id)"),
+    // A result is the latest when no result of its session has a larger id (ids only grow).
+    QStringLiteral(R"(CREATE TRIGGER results_latest_on_session AFTER INSERT ON results {do:UPDATE sessions
+        SET latest_azimuth_rad = NEW.azimuth_rad, latest_sigma_rad = NEW.sigma_rad, latest_compensated = NEW.compensated
+        WHERE id = NEW.session_id AND NOT EXISTS (SELECT 1 FROM results WHERE session_id = NEW.session_id AND id > NEW.id)})"),
+};
+
 }  // namespace
 
 QStringList bootstrapStatements(Dialect d) {
@@ -178,11 +206,15 @@ const std::vector<Migration>& Archive::schemaMigrations() {
             sqlMigration(1, QStringLiteral("sessions, results and raw recording chunks"), kSchemaV1),
             sqlMigration(2, QStringLiteral("orientation jobs"), kSchemaV2),
             sqlMigration(3, QStringLiteral("indexes for the archive browser's filters"), kSchemaV3),
+            sqlMigration(4, QStringLiteral("each session's latest result's figures, for the browser's sorts"),
+                         kSchemaLatestFigures),
         };
-        m[1].onlyAddsTables = true;  // a version-1 archive's sessions read as they are
+        m[1].olderReadableAsIs = true;  // a version-1 archive's sessions read as they are
         // Indexes change no table: every query gives the same rows without them, only slower,
         // so a version-2 archive is read as it is.
-        m[2].onlyAddsTables = true;
+        m[2].olderReadableAsIs = true;
+        // The latest figures are a copy the queries can do without (session_query.cpp).
+        m[3].olderReadableAsIs = true;
         return m;
     }();
     return steps;
@@ -192,7 +224,7 @@ QString Archive::readOnlyVersionProblem(const QString& where, int version) const
     // Steps that only add tables leave what an older archive holds readable as it is.
     bool readable = version >= 1 && version <= migrations_.back().version;
     for (std::size_t i = static_cast<std::size_t>(std::max(version, 0)); readable && i < migrations_.size(); ++i)
-        readable = migrations_[i].onlyAddsTables;
+        readable = migrations_[i].olderReadableAsIs;
     if (readable) return {};
     return QStringLiteral(
                "archive %1 has schema version %2, older than this program's %3: store a session in it "

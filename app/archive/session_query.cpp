@@ -98,10 +98,29 @@ QString latestResultValue(const QString& column) {
         .arg(column);
 }
 
+// Whether a sort by `key` reads the latest result's figures, and how: from the session row's
+// copy (schema step 4, read in index order) or, on an older archive read as it is, one lookup
+// per session.
+bool sortsByLatestResult(SessionSort key) {
+    return key == SessionSort::Azimuth || key == SessionSort::Sigma || key == SessionSort::Compensated;
+}
+
+[[nodiscard]] QString hasLatestFigures(QSqlDatabase& db, bool& has) {
+    return columnExists(db, QStringLiteral("sessions"), QStringLiteral("latest_azimuth_rad"), has);
+}
+
 // The value a column sorts by, never NULL (so that comparisons in position() hold): sessions
 // without a result sort before every azimuth and sigma (which are >= 0); the site column as
 // the browser shows it ("station / site"), in lower case; states in their enum order.
-QString keyExpression(SessionSort key) {
+QString keyExpression(SessionSort key, bool latestOnRow) {
+    if (latestOnRow) {
+        switch (key) {
+        case SessionSort::Azimuth: return QStringLiteral("s.latest_azimuth_rad");
+        case SessionSort::Sigma: return QStringLiteral("s.latest_sigma_rad");
+        case SessionSort::Compensated: return QStringLiteral("s.latest_compensated");
+        default: break;
+        }
+    }
     switch (key) {
     case SessionSort::Date: return QStringLiteral("s.created_utc");
     case SessionSort::Site:
@@ -161,10 +180,15 @@ QString SessionQuery::page(const SessionFilter& filter, const SessionOrder& orde
             QStringLiteral("a page of sessions needs an offset and a size >= 0, not %1 and %2").arg(offset).arg(limit));
     QSqlDatabase db = QSqlDatabase::database(archive_.connection_, false);
     const Where w = whereOf(filter, db);
+    bool latestOnRow = false;
+    if (sortsByLatestResult(order.key))
+        if (QString e = hasLatestFigures(db, latestOnRow); !e.isEmpty())
+            return archive_.fail(QStringLiteral("cannot list the sessions: %1").arg(e));
+    const QString key = keyExpression(order.key, latestOnRow);
     // The inner query picks the page's ids in order (the only part that sees every matching
     // row, so it carries nothing else); the outer one adds what a row shows for those alone.
-    const QString inner = QStringLiteral("SELECT s.id AS id, %1 AS sort_key").arg(keyExpression(order.key)) + kFrom +
-                          w.sql + orderClause(keyExpression(order.key), QStringLiteral("s.id"), order.descending) +
+    const QString inner = QStringLiteral("SELECT s.id AS id, %1 AS sort_key").arg(key) + kFrom + w.sql +
+                          orderClause(key, QStringLiteral("s.id"), order.descending) +
                           QStringLiteral(" LIMIT ? OFFSET ?");
     const QString sql = QStringLiteral(
                             "SELECT s.id, s.uuid, s.created_utc, s.site_name, s.station_id, s.state, "
@@ -210,7 +234,11 @@ QString SessionQuery::position(const SessionFilter& filter, const SessionOrder& 
     if (!archive_.open_) return archive_.fail(QStringLiteral("no archive is open"));
     QSqlDatabase db = QSqlDatabase::database(archive_.connection_, false);
     const Where w = whereOf(filter, db);
-    const QString key = keyExpression(order.key);
+    bool latestOnRow = false;
+    if (sortsByLatestResult(order.key))
+        if (QString e = hasLatestFigures(db, latestOnRow); !e.isEmpty())
+            return archive_.fail(QStringLiteral("cannot find session %1: %2").arg(sessionId).arg(e));
+    const QString key = keyExpression(order.key, latestOnRow);
     const QString& from = kFrom;
     QVariant sessionKey;
     {

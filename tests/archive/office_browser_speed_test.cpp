@@ -1,6 +1,7 @@
 // The archive browser over an office archive of 100 000 sessions on a PostgreSQL server (issue
 // 17): the count, the filter, the order and the page are the server's work; the first page
-// comes in under 0.3 s, a filtered and re-sorted page under 0.5 s. Here the time that counts is the
+// comes in under 0.3 s, and so does the first page of every session by azimuth; a filtered and
+// re-sorted page under 0.5 s. Here the time that counts is the
 // wall time: the server's work is another process, not in this thread's CPU. Run alone
 // (RUN_SERIAL); the figures go to docs/performance.md:
 //     ctest --test-dir build -R OfficeBrowserSpeed -V | grep figure
@@ -91,6 +92,25 @@ TEST(OfficeBrowserSpeed, FirstPageAndAFilteredResortedPageOfAHundredThousandSess
     // page's (the SQLite test bounds both by 0.3 s of CPU).
     EXPECT_LT(fs.filter.wallMs, kFilteredBudgetMs);
     EXPECT_LT(fs.sort.wallMs, kFilteredBudgetMs);
+
+    // Every session by azimuth: the session rows' copy of the latest figures (schema step 4)
+    // read backwards along its index, a page's work on the server.
+    ASSERT_EQ(m.setFilter({}), QString());
+    bool descending = false;  // descending after the three tries
+    const Cost all = bestOfThree([&] {
+        descending = !descending;
+        m.sort(SessionTableModel::Azimuth, descending ? Qt::DescendingOrder : Qt::AscendingOrder);
+        readScreen(m);
+    });
+    std::printf("figure: office archive (PostgreSQL): all %d sessions by azimuth, first page: %.1f ms wall\n",
+                kSessions, all.wallMs);
+    EXPECT_LT(all.wallMs, kBudgetMs);
+    // The server's trigger kept each session's latest figures: the largest latest azimuth first.
+    double largest = -1.0;
+    for (const BulkSession& b : sessions) largest = std::max(largest, b.azimuth_rad.value_or(-1.0));
+    const auto top = m.summary(0);
+    ASSERT_TRUE(top && top->azimuth_rad);
+    EXPECT_DOUBLE_EQ(*top->azimuth_rad, largest);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // The archive browser's server-side queries (app/archive/session_query.h): every sort key in
 // both directions, with filters, paged, against the same filter and order computed here in C++
 // over the list the sessions were made from; the text filter's wildcards taken literally; and
-// schema step 3 (its indexes): an old archive migrates, a read-only open of a version-2 archive
-// still works.
+// schema steps 3 (its indexes) and 4 (the latest result's figures on the session row): an old
+// archive migrates, a read-only open of an older archive still works.
 #include <gtest/gtest.h>
 
 #include <QTemporaryDir>
@@ -220,10 +220,10 @@ int indexCount(QSqlDatabase& db) {
 
 TEST(SchemaStepThree, AVersionTwoArchiveIsReadAsItIsAndMigratesOnAWritingOpen) {
     ::nf::test::qtApp();
-    ASSERT_EQ(Archive::schemaVersion(), 3);
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("v2.sqlite"));
     const auto& real = Archive::schemaMigrations();
+    ASSERT_GE(real.size(), 3u);
     {
         Archive v2(std::vector<Migration>(real.begin(), real.begin() + 2));
         ASSERT_EQ(v2.open(path), "");
@@ -251,7 +251,7 @@ TEST(SchemaStepThree, AVersionTwoArchiveIsReadAsItIsAndMigratesOnAWritingOpen) {
         EXPECT_EQ(indexCount(db), 0);
     });
     {
-        Archive writer;
+        Archive writer(std::vector<Migration>(real.begin(), real.begin() + 3));  // up to step 3
         ASSERT_EQ(writer.open(path), "");
         SessionFilter f;
         f.text = QStringLiteral("bm-");
@@ -286,6 +286,107 @@ TEST(SchemaStepThree, AVersionTwoArchiveIsReadAsItIsAndMigratesOnAWritingOpen) {
         while (plan.next()) steps += plan.value(3).toString() + QLatin1Char('\n');
         EXPECT_TRUE(steps.contains(QStringLiteral("COVERING INDEX results_latest"))) << steps.toStdString();
     });
+}
+
+}  // namespace
+}  // namespace nf::archive
+
+// ---- schema step 4 ----------------------------------------------------------------------------
+
+namespace nf::archive {
+namespace {
+
+QString planOf(QSqlDatabase& db, const QString& sql) {
+    QSqlQuery plan(db);
+    EXPECT_TRUE(plan.exec(QStringLiteral("EXPLAIN QUERY PLAN ") + sql)) << plan.lastError().text().toStdString();
+    QString steps;
+    while (plan.next()) steps += plan.value(3).toString() + QLatin1Char('\n');
+    return steps;
+}
+
+// A version-3 archive is sorted by its latest results as it is (read only) and after the
+// migration, in the order computed here; the migration copies each session's latest figures
+// (checked against the list the sessions were made from), a new result moves its session, and
+// the sort reads the new index in order instead of sorting.
+TEST(SchemaStepFour, TheLatestFiguresAreCopiedKeptAndSortedByIndex) {
+    ::nf::test::qtApp();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("v3.sqlite"));
+    const auto& real = Archive::schemaMigrations();
+    ASSERT_GE(real.size(), 4u);
+    {
+        Archive v3(std::vector<Migration>(real.begin(), real.begin() + 3));
+        ASSERT_EQ(v3.open(path), "");
+    }
+    std::vector<::nf::test::BulkSession> sessions = ::nf::test::makeBulkSessions(200);
+    ASSERT_EQ(::nf::test::insertBulkSessions(path, sessions), "");
+    const auto allPages = [](Archive& a, const SessionOrder& o) {
+        QList<qint64> ids;
+        for (qint64 offset = 0;; offset += 64) {
+            QList<SessionSummary> page;
+            EXPECT_EQ(SessionQuery(a).page({}, o, offset, 64, page), "");
+            for (const SessionSummary& s : page) ids << s.id;
+            if (page.size() < 64) break;
+        }
+        return ids;
+    };
+    const SessionOrder byAzimuth{SessionSort::Azimuth, true};
+    {
+        Archive reader;
+        ASSERT_EQ(reader.open(path, OpenOptions{.createIfMissing = false, .readOnly = true}), "");
+        EXPECT_EQ(allPages(reader, byAzimuth), expectedIds(sessions, {}, byAzimuth));
+        EXPECT_EQ(allPages(reader, {SessionSort::Sigma, false}),
+                  expectedIds(sessions, {}, {SessionSort::Sigma, false}));
+    }
+    withRawDb(path,
+              [](QSqlDatabase& db) { EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 3); });
+
+    Archive writer(std::vector<Migration>(real.begin(), real.begin() + 4));
+    ASSERT_EQ(writer.open(path), "");
+    withRawDb(path, [&](QSqlDatabase& db) {
+        EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 4);
+        for (const ::nf::test::BulkSession& b : sessions) {
+            const QString where = QStringLiteral(" FROM sessions WHERE id = %1").arg(b.id);
+            EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT latest_azimuth_rad") + where).toDouble(),
+                      b.azimuth_rad.value_or(-1.0));
+            EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT latest_sigma_rad") + where).toDouble(),
+                      b.sigma_rad.value_or(-1.0));
+            EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT latest_compensated") + where).toInt(),
+                      b.results == 0 ? -1 : (b.compensated ? 1 : 0));
+        }
+        const QString steps = planOf(db, QStringLiteral("SELECT s.id FROM sessions s ORDER BY s.latest_azimuth_rad "
+                                                        "DESC, s.id DESC LIMIT 200"));
+        EXPECT_TRUE(steps.contains(QStringLiteral("sessions_by_latest_azimuth"))) << steps.toStdString();
+        EXPECT_FALSE(steps.contains(QStringLiteral("TEMP B-TREE"))) << steps.toStdString();
+    });
+    for (SessionSort key : {SessionSort::Azimuth, SessionSort::Sigma, SessionSort::Compensated})
+        for (bool descending : {true, false})
+            EXPECT_EQ(allPages(writer, {key, descending}), expectedIds(sessions, {}, {key, descending}));
+
+    // A reprocess of a session without a result, and a later result of one with results: each
+    // session now sorts by its new latest figures.
+    const auto noResult = std::find_if(sessions.begin(), sessions.end(), [](const auto& b) { return b.results == 0; });
+    const auto withResult = std::find_if(sessions.begin(), sessions.end(), [](const auto& b) { return b.results > 0; });
+    ASSERT_NE(noResult, sessions.end());
+    ASSERT_NE(withResult, sessions.end());
+    for (auto it : {noResult, withResult}) {
+        ResultRecord r;
+        r.label = QStringLiteral("reprocess");
+        r.azimuth_rad = it == noResult ? 6.5 : 0.001;  // past every azimuth of the list, then before all
+        r.sigma_rad = 1e-6;
+        r.compensated = true;
+        ASSERT_GT(writer.addResult(it->id, r), 0) << writer.lastError().toStdString();
+        it->azimuth_rad = r.azimuth_rad;
+        it->sigma_rad = r.sigma_rad;
+        it->compensated = true;
+        it->results += 1;
+    }
+    EXPECT_EQ(allPages(writer, byAzimuth).first(), noResult->id);
+    for (SessionSort key : {SessionSort::Azimuth, SessionSort::Sigma, SessionSort::Compensated})
+        EXPECT_EQ(allPages(writer, {key, true}), expectedIds(sessions, {}, {key, true}));
+    qint64 pos = -1;
+    ASSERT_EQ(SessionQuery(writer).position({}, byAzimuth, withResult->id, pos), "");
+    EXPECT_EQ(pos, expectedIds(sessions, {}, byAzimuth).indexOf(withResult->id));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The archive browser's list over 100 000 sessions (issue 17): opening the archive, the first
-// query and the first page in the model take under 0.3 s, and so does a filtered, re-sorted
-// page; the model holds pages, not 100 000 rows.
+// query and the first page in the model take under 0.3 s, and so do a filtered, re-sorted
+// page, every session sorted by azimuth (its first page, its far end, the row of one session)
+// and the far end by date; the model holds pages, not 100 000 rows.
 //
 // What is asserted is the CPU time of the thread doing it (the best of three tries): the work
 // itself, which five builds sharing the two cores do not inflate the way they stretch the wall
@@ -104,8 +105,10 @@ TEST_F(SessionTableSpeed, FirstPageThenAFilteredAndResortedPage) {
     bool descending = true;  // as the filter's last sort left it
     int i = 3;               // each far-end try a page its own (three tries so far)
 
-    // Every session by azimuth, its first page and its far end (the scroll bar dragged down):
-    // the key of every session, so figures only; and the far end newest first (asserted).
+    // Every session by azimuth, its first page and its far end (the scroll bar dragged down),
+    // and the row of a session the model does not hold: the session rows' copy of the latest
+    // figures (schema step 4) is read in index order, so each is a page's work, not a sort of
+    // every session (that took 0.3-0.8 s before).
     ASSERT_EQ(m.setFilter({}), QString());
     const Cost all = bestOfThree([&] {
         descending = !descending;
@@ -127,6 +130,9 @@ TEST_F(SessionTableSpeed, FirstPageThenAFilteredAndResortedPage) {
         "%.1f ms CPU, %.1f ms wall\n",
         kSessions, all.cpuMs, all.wallMs, azimuthEnd.cpuMs, azimuthEnd.wallMs, rowOf.cpuMs, rowOf.wallMs, dateEnd.cpuMs,
         dateEnd.wallMs);
+    EXPECT_LT(all.cpuMs, kBudgetMs);
+    EXPECT_LT(azimuthEnd.cpuMs, kBudgetMs);
+    EXPECT_LT(rowOf.cpuMs, kBudgetMs);
     EXPECT_LT(dateEnd.cpuMs, kBudgetMs);
     EXPECT_LE(m.heldRows(), SessionTableModel::kPageRows * SessionTableModel::kCachedPages);
 }

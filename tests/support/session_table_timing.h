@@ -67,7 +67,9 @@ inline Cost timeFirstPage(const QString& pathOrUri, bool readOnly, const std::ve
     const auto latest = std::max_element(sessions.begin(), sessions.end(), [](const auto& x, const auto& y) {
         return std::tie(x.createdUtc, x.id) < std::tie(y.createdUtc, y.id);
     });
-    if (latest != sessions.end()) EXPECT_EQ(newest, latest->id);
+    if (latest != sessions.end()) {
+        EXPECT_EQ(newest, latest->id);
+    }
     return cost;
 }
 
@@ -105,7 +107,9 @@ inline FilterThenSortCost timeFilterThenSort(op::SessionTableModel& m, const std
         if (b.siteName.startsWith(QLatin1String("Hill"))) largest = std::max(largest, b.azimuth_rad.value_or(-1.0));
     const auto top = m.summary(0);
     EXPECT_TRUE(top && top->azimuth_rad);
-    if (top && top->azimuth_rad) EXPECT_DOUBLE_EQ(*top->azimuth_rad, largest);
+    if (top && top->azimuth_rad) {
+        EXPECT_DOUBLE_EQ(*top->azimuth_rad, largest);
+    }
     return out;
 }
 
