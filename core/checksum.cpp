@@ -27,22 +27,30 @@ constexpr Crc32Tables makeCrc32Tables() {
     return t;
 }
 
-constexpr std::array<std::uint16_t, 256> makeCrc16Table() {
-    std::array<std::uint16_t, 256> t{};
+// The same for the MSB-first CRC-16: table[j][b] is the register after byte b followed by j
+// zero bytes. The gyro decoder checks one CRC per 36-byte frame at tens of millions of frames
+// a second, so its 8 independent lookups per step matter there.
+using Crc16Tables = std::array<std::array<std::uint16_t, 256>, 8>;
+
+constexpr Crc16Tables makeCrc16Tables() {
+    Crc16Tables t{};
     for (std::uint32_t b = 0; b < 256; ++b) {
         auto c = static_cast<std::uint16_t>(b << 8);
         for (int bit = 0; bit < 8; ++bit)
             c = static_cast<std::uint16_t>((c & 0x8000u) ? (c << 1) ^ kCrc16Poly : c << 1);
-        t[b] = c;
+        t[0][b] = c;
     }
+    for (std::size_t j = 1; j < t.size(); ++j)
+        for (std::size_t b = 0; b < 256; ++b)
+            t[j][b] = static_cast<std::uint16_t>((t[j - 1][b] << 8) ^ t[0][t[j - 1][b] >> 8]);
     return t;
 }
 
 constexpr Crc32Tables kCrc32 = makeCrc32Tables();
-constexpr std::array<std::uint16_t, 256> kCrc16 = makeCrc16Table();
+constexpr Crc16Tables kCrc16 = makeCrc16Tables();
 
 static_assert(kCrc32[0][1] == 0x77073096u, "CRC-32 table");
-static_assert(kCrc16[1] == 0x1021u, "CRC-16 table");
+static_assert(kCrc16[0][1] == 0x1021u, "CRC-16 table");
 
 std::uint32_t crc32Register(std::uint32_t c, const unsigned char* p, std::size_t n) {
     while (n >= 8) {
@@ -70,8 +78,14 @@ std::uint32_t crc32(std::span<const std::byte> data) { return crc32(data.data(),
 
 std::uint16_t crc16CcittUpdate(std::uint16_t crc, const void* data, std::size_t size) {
     const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i)
-        crc = static_cast<std::uint16_t>((crc << 8) ^ kCrc16[((crc >> 8) ^ p[i]) & 0xFFu]);
+    while (size >= 8) {
+        crc = static_cast<std::uint16_t>(kCrc16[7][(crc >> 8) ^ p[0]] ^ kCrc16[6][(crc & 0xFFu) ^ p[1]] ^
+                                         kCrc16[5][p[2]] ^ kCrc16[4][p[3]] ^ kCrc16[3][p[4]] ^ kCrc16[2][p[5]] ^
+                                         kCrc16[1][p[6]] ^ kCrc16[0][p[7]]);
+        p += 8;
+        size -= 8;
+    }
+    while (size-- > 0) crc = static_cast<std::uint16_t>((crc << 8) ^ kCrc16[0][(crc >> 8) ^ *p++]);
     return crc;
 }
 

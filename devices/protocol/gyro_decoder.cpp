@@ -12,16 +12,9 @@ constexpr std::uint8_t kSampleHeader[4] = {kProtocolVersion, static_cast<std::ui
                                            static_cast<std::uint8_t>(kSamplePayloadBytes), 0};
 constexpr std::uint32_t kSampleHeaderWord = loadLe32(kSampleHeader);
 
-constexpr std::uint16_t crcBitwise(std::uint16_t crc, const std::uint8_t* p, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) {
-        crc = static_cast<std::uint16_t>(crc ^ (p[i] << 8));
-        for (int bit = 0; bit < 8; ++bit)
-            crc = static_cast<std::uint16_t>((crc & 0x8000u) ? (crc << 1) ^ 0x1021u : crc << 1);
-    }
-    return crc;
-}
-
-constexpr std::uint16_t kSampleHeaderCrc = crcBitwise(0xFFFFu, kSampleHeader, sizeof kSampleHeader);
+// The CRC register after the sample header, so that a sample frame's check covers only its
+// payload (constant-initialised tables: safe at static initialisation).
+const std::uint16_t kSampleHeaderCrc = crc16CcittUpdate(kCrc16CcittInit, kSampleHeader, sizeof kSampleHeader);
 
 }  // namespace
 
@@ -60,7 +53,7 @@ std::size_t GyroFrameDecoder::decode(const std::uint8_t* p, std::size_t n, std::
         if (avail < kHeaderBytes) break;
         if (loadLe32(f + 2) == kSampleHeaderWord) {
             if (avail < kSampleFrameBytes) break;
-            if (frameCrcUpdate(kSampleHeaderCrc, f + kHeaderBytes, kSamplePayloadBytes) ==
+            if (crc16CcittUpdate(kSampleHeaderCrc, f + kHeaderBytes, kSamplePayloadBytes) ==
                 loadLe16(f + kHeaderBytes + kSamplePayloadBytes)) {
                 acceptSample(f + kHeaderBytes, out);
                 i += kSampleFrameBytes;

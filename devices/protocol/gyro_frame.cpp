@@ -15,26 +15,6 @@ static_assert(nf::protocol::kMaxCommandLineBytes == nf::protocol::kMaxLineBytes)
 namespace nf::protocol {
 namespace {
 
-// Slicing-by-8 for the MSB-first CRC-16: table[j][b] is the register after byte b followed by
-// j zero bytes, so 8 input bytes fold in with independent lookups instead of a chain of 8.
-using Crc16Tables = std::array<std::array<std::uint16_t, 256>, 8>;
-
-constexpr Crc16Tables makeCrc16Tables() {
-    Crc16Tables t{};
-    for (std::uint32_t b = 0; b < 256; ++b) {
-        auto c = static_cast<std::uint16_t>(b << 8);
-        for (int bit = 0; bit < 8; ++bit) c = static_cast<std::uint16_t>((c & 0x8000u) ? (c << 1) ^ 0x1021u : c << 1);
-        t[0][b] = c;
-    }
-    for (std::size_t j = 1; j < t.size(); ++j)
-        for (std::size_t b = 0; b < 256; ++b)
-            t[j][b] = static_cast<std::uint16_t>((t[j - 1][b] << 8) ^ t[0][t[j - 1][b] >> 8]);
-    return t;
-}
-
-constexpr Crc16Tables kCrc16 = makeCrc16Tables();
-static_assert(kCrc16[0][1] == 0x1021u, "CRC-16/CCITT table");
-
 // Round half away from zero and clamp into [lo, hi]; NaN has no wire value, so it becomes 0.
 template <class Int>
 Int roundClamped(double x) {
@@ -95,20 +75,8 @@ BoardCommandParse parseRateArgument(std::string_view argument) {
 
 }  // namespace
 
-std::uint16_t frameCrcUpdate(std::uint16_t crc, const std::uint8_t* p, std::size_t n) {
-    while (n >= 8) {
-        crc = static_cast<std::uint16_t>(kCrc16[7][(crc >> 8) ^ p[0]] ^ kCrc16[6][(crc & 0xFFu) ^ p[1]] ^
-                                         kCrc16[5][p[2]] ^ kCrc16[4][p[3]] ^ kCrc16[3][p[4]] ^ kCrc16[2][p[5]] ^
-                                         kCrc16[1][p[6]] ^ kCrc16[0][p[7]]);
-        p += 8;
-        n -= 8;
-    }
-    while (n-- > 0) crc = static_cast<std::uint16_t>((crc << 8) ^ kCrc16[0][(crc >> 8) ^ *p++]);
-    return crc;
-}
-
 std::uint16_t frameCrc(const std::uint8_t* frame, std::size_t payloadLength) {
-    return frameCrcUpdate(0xFFFFu, frame + 2, kHeaderBytes - 2 + payloadLength);
+    return crc16CcittUpdate(kCrc16CcittInit, frame + 2, kHeaderBytes - 2 + payloadLength);
 }
 
 std::int16_t temperatureToWire(float celsius) { return roundClamped<std::int16_t>(double{celsius} * 100.0); }

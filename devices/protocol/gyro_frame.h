@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/checksum.h"
 #include "core/little_endian.h"
 #include "core/sample.h"
 
@@ -68,11 +69,7 @@ enum class BoardError : std::uint16_t {
 using nf::loadLe16;
 using nf::loadLe32;
 
-/// CRC-16/CCITT-FALSE continued over `n` bytes: the same function as nf::crc16CcittUpdate,
-/// computed 8 bytes per step because the decoder checks one CRC per 36 bytes received.
-std::uint16_t frameCrcUpdate(std::uint16_t crc, const std::uint8_t* data, std::size_t n);
-
-/// The CRC stored in a frame: over version .. end of payload, i.e. `frame + 2`,
+/// The CRC stored in a frame (CRC-16/CCITT-FALSE, core/checksum.h): over version .. end of payload, i.e. `frame + 2`,
 /// `kHeaderBytes - 2 + payloadLength` bytes.
 std::uint16_t frameCrc(const std::uint8_t* frame, std::size_t payloadLength);
 

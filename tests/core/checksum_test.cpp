@@ -120,6 +120,24 @@ TEST(Crc16Ccitt, MatchesBitwiseReference) {
     }
 }
 
+// The 8-bytes-per-step path against the bit-by-bit definition, from any register and start.
+TEST(Crc16Ccitt, ContinuedFromAnyRegisterAndStartMatchesTheBitwiseDefinition) {
+    std::mt19937 rng(11);
+    const auto data = randomBytes(rng, 2100);
+    std::uniform_int_distribution<int> start(0, 999), reg(0, 0xFFFF);
+    for (std::size_t n = 0; n <= 1100; ++n) {
+        const std::size_t offset = static_cast<std::size_t>(start(rng));  // unaligned starts too
+        const auto init = static_cast<std::uint16_t>(reg(rng));
+        std::uint16_t expected = init;
+        for (std::size_t i = 0; i < n; ++i) {
+            expected = static_cast<std::uint16_t>(expected ^ (data[offset + i] << 8));
+            for (int bit = 0; bit < 8; ++bit)
+                expected = static_cast<std::uint16_t>((expected & 0x8000u) ? (expected << 1) ^ 0x1021u : expected << 1);
+        }
+        ASSERT_EQ(nf::crc16CcittUpdate(init, data.data() + offset, n), expected) << "n=" << n;
+    }
+}
+
 TEST(Crc16Ccitt, IncrementalEqualsOneShotForEverySplit) {
     std::mt19937 rng(13);
     const auto data = randomBytes(rng, 50);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <array>
 #include <bit>
 #include <cmath>
@@ -55,21 +57,12 @@ Sample randomSample(nf::Random& rng) {
 
 // ---- CRC ---------------------------------------------------------------------------------
 
-TEST(FrameCrc, CheckValue) {
+TEST(FrameCrc, CoversVersionToTheEndOfThePayload) {
+    // The check value of CRC-16/CCITT-FALSE, placed where a frame's CRC starts (after the sync).
     const std::string check = "123456789";
-    EXPECT_EQ(frameCrcUpdate(0xFFFFu, reinterpret_cast<const std::uint8_t*>(check.data()), check.size()), 0x29B1u);
-}
-
-TEST(FrameCrc, SlicedEqualsCoreCrcForEveryLengthAndStart) {
-    nf::Random rng(11);
-    Bytes data(2100);
-    for (auto& b : data) b = static_cast<std::uint8_t>(rng.next());
-    for (std::size_t n = 0; n <= 1100; ++n) {
-        const std::size_t offset = rng.next() % 1000;  // unaligned starts too
-        const auto init = static_cast<std::uint16_t>(rng.next());
-        ASSERT_EQ(frameCrcUpdate(init, data.data() + offset, n), nf::crc16CcittUpdate(init, data.data() + offset, n))
-            << "n=" << n;
-    }
+    Bytes frame(2 + check.size() + 2);
+    std::memcpy(frame.data() + 2, check.data(), check.size());
+    EXPECT_EQ(frameCrc(frame.data(), check.size() - (kHeaderBytes - 2)), 0x29B1u);
 }
 
 // ---- sample frames -----------------------------------------------------------------------
