@@ -1,6 +1,5 @@
 #include "cli_common.h"
 
-#include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -9,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/archive/archive.h"
 #include "core/calibration_file.h"
 #include "core/constants.h"
 #include "core/strict_number.h"
@@ -72,7 +72,7 @@ CalibrationFileIdentity calibrationIdentity(const QCommandLineParser& p) {
     if (!f.open(QIODevice::ReadOnly)) return id;
     const QByteArray bytes = f.readAll();
     id.name = QFileInfo(f.fileName()).fileName();
-    id.sha256 = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+    id.sha256 = archive::Archive::sha256Hex(bytes);
     id.json = QString::fromUtf8(bytes);
     return id;
 }

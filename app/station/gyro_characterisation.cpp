@@ -165,7 +165,7 @@ QString characteriseArchivedSession(const QString& archivePath, qint64 sessionId
     if (!rec.problem.empty()) return QStringLiteral("%1: %2").arg(name, QString::fromStdString(rec.problem));
     QByteArray bytes(static_cast<qsizetype>(samples.size() * kSampleRecordBytes), Qt::Uninitialized);
     encodeSampleRecords(samples, reinterpret_cast<unsigned char*>(bytes.data()));
-    const QString sha256 = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+    const QString sha256 = archive::Archive::sha256Hex(bytes);
     if (!report(kReadShare)) return characterisationCancelled();
     return finishCharacterisation(rec.angle, rec.tau0, sha256, {name}, out, report);
 }

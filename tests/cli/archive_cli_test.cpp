@@ -9,23 +9,13 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "cli_process.h"
+
 namespace {
 
-struct CliRun {
-    int code = -1;
-    QByteArray out, err;
-};
+using nf::test::CliRun;
 
-CliRun cli(const QStringList& args) {
-    QProcess p;
-    p.start(QString(NF_BIN_DIR) + "/northfinder-cli", args);
-    CliRun r;
-    if (!p.waitForFinished(60000)) return r;
-    r.code = p.exitCode();
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+CliRun cli(const QStringList& args) { return nf::test::runCli(args); }
 
 TEST(ArchiveCli, StoreListShowReprocessExport) {
     QTemporaryDir dir;

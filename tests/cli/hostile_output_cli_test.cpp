@@ -13,28 +13,19 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "cli_process.h"
+
 namespace {
 
-struct CliRun {
-    int code = -1;
-    QByteArray out, err;
-};
+using nf::test::CliRun;
 
 // fileSizeLimit > 0: the child may not write beyond it (as on a full disk, without root).
 CliRun cli(const QStringList& args, rlim_t fileSizeLimit = 0) {
-    QProcess p;
-    if (fileSizeLimit > 0)
-        p.setChildProcessModifier([fileSizeLimit] {
-            const rlimit r{fileSizeLimit, fileSizeLimit};
-            setrlimit(RLIMIT_FSIZE, &r);
-        });
-    p.start(QString(NF_BIN_DIR) + "/northfinder-cli", args);
-    CliRun r;
-    if (!p.waitForFinished(60000)) return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    if (fileSizeLimit == 0) return nf::test::runCli(args);
+    return nf::test::runCli(args, 60000, [fileSizeLimit] {
+        const rlimit r{fileSizeLimit, fileSizeLimit};
+        setrlimit(RLIMIT_FSIZE, &r);
+    });
 }
 
 // The directory's files, without SQLite's own -wal/-shm beside an archive that was read.

@@ -10,6 +10,8 @@
 #include <QProcess>
 #include <QStringList>
 
+#include <functional>
+
 namespace nf::test {
 
 struct CliRun {
@@ -18,8 +20,10 @@ struct CliRun {
     std::string errText() const { return err.toStdString(); }
 };
 
-inline CliRun runCli(const QStringList& args, int timeoutMs = 60000) {
+/// `childSetup` runs in the child before the program starts (e.g. a resource limit).
+inline CliRun runCli(const QStringList& args, int timeoutMs = 60000, const std::function<void()>& childSetup = {}) {
     QProcess p;
+    if (childSetup) p.setChildProcessModifier(childSetup);
     p.start(QString(NF_BIN_DIR) + "/northfinder-cli", args);
     CliRun r;
     if (!p.waitForFinished(timeoutMs)) {
