@@ -100,7 +100,7 @@ nf_add_tests(gui_perf LIBS ${NF_GUI_TEST_LIBS} TESTS
 # the screen shows (real time, CPU measured): run alone.
 nf_add_tests(gui_xcb LIBS ${NF_GUI_TEST_LIBS} TESTS gui_xcb_test PROPERTIES RUN_SERIAL TRUE)
 nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS
-  archive_bench_test archive_kill_test archive_refusal_test archive_test job_records_test)
+  archive_bench_test archive_kill_test archive_refusal_test archive_test job_records_test result_uuid_test)
 # The archive browser's server-side filters, sorts and pages, and schema step 3 (its indexes).
 nf_add_tests(archive LIBS nf_archive nf_core Qt6::Core Qt6::Sql TESTS session_query_test)
 # The archive browser's list over 100 000 sessions, timed: run alone.

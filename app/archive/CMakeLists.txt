@@ -14,6 +14,7 @@ add_library(nf_archive STATIC
   owner_liveness.cpp owner_liveness.h
   records.cpp records.h
   result_from_find.cpp result_from_find.h
+  result_uuid.cpp result_uuid.h
   schema.cpp schema.h
   session_query.cpp session_query.h
   sql_helpers.cpp sql_helpers.h)

@@ -27,6 +27,7 @@
 #include "app/archive/logging.h"
 #include "app/archive/office_uri.h"
 #include "app/archive/owner_liveness.h"
+#include "app/archive/result_uuid.h"
 #include "app/archive/schema.h"
 #include "app/archive/session_query.h"
 #include "app/archive/sql_helpers.h"
@@ -163,6 +164,11 @@ QString Archive::endOpen(const QString& error, const QString& where) {
         }
         QSqlDatabase::removeDatabase(connection_);
         return fail(error);
+    }
+    {
+        QSqlDatabase db = QSqlDatabase::database(connection_, false);
+        if (QString e = columnExists(db, QStringLiteral("results"), QStringLiteral("uuid"), resultUuids_); !e.isEmpty())
+            return endOpen(e, where);
     }
     path_ = where;
     open_ = true;
@@ -510,6 +516,10 @@ qint64 Archive::addResult(qint64 id, const ResultRecord& r) {
         fail(QStringLiteral("result: the label is empty"));
         return -1;
     }
+    if (!r.uuid.isEmpty() && QUuid::fromString(r.uuid).isNull()) {
+        fail(QStringLiteral("result: the uuid \"%1\" is not a UUID").arg(r.uuid));
+        return -1;
+    }
     const QString options = r.optionsJson.trimmed().isEmpty() ? QStringLiteral("{}") : r.optionsJson;
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(options.toUtf8(), &pe);
@@ -525,10 +535,14 @@ qint64 Archive::addResult(qint64 id, const ResultRecord& r) {
 
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
     QSqlQuery q(db);
+    // Only an Archive with a test-only schema history writes to a results table without uuids.
     q.prepare(QStringLiteral(
-        "INSERT INTO results (session_id, created_utc, label, options_json, compensated, azimuth_rad, sigma_rad, "
-        "earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, rate_stability, tilt_rad, "
-        "uncompensated_azimuth_rad, uncompensated_sigma_rad) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+                  "INSERT INTO results (session_id, created_utc, label, options_json, compensated, azimuth_rad, "
+                  "sigma_rad, earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, rate_stability, "
+                  "tilt_rad, uncompensated_azimuth_rad, uncompensated_sigma_rad%1) VALUES (?, ?, ?, ?, ?, ?, ?, ?, "
+                  "?, ?, ?, ?, ?, ?, ?, ?%2)")
+                  .arg(resultUuids_ ? QStringLiteral(", uuid") : QString(),
+                       resultUuids_ ? QStringLiteral(", ?") : QString()));
     q.addBindValue(id);
     q.addBindValue(toDbTime(r.createdUtc.isValid() ? r.createdUtc : nowUtc()));
     q.addBindValue(r.label);
@@ -545,6 +559,8 @@ qint64 Archive::addResult(qint64 id, const ResultRecord& r) {
     q.addBindValue(r.tilt_rad);
     q.addBindValue(optionalReal(r.uncompensatedAzimuth_rad));
     q.addBindValue(optionalReal(r.uncompensatedSigma_rad));
+    if (resultUuids_)
+        q.addBindValue(r.uuid.isEmpty() ? newResultUuid() : QUuid::fromString(r.uuid).toString(QUuid::WithoutBraces));
     if (!q.exec()) {
         fail(QStringLiteral("session %1: cannot store the result: %2").arg(id).arg(sqlMessage(q.lastError())));
         return -1;
@@ -567,15 +583,19 @@ QList<ResultRecord> Archive::results(qint64 id) {
     QSqlDatabase db = QSqlDatabase::database(connection_, false);
     QSqlQuery q(db);
     q.setForwardOnly(true);
-    q.prepare(QStringLiteral(
-        "SELECT id, session_id, created_utc, label, options_json, compensated, azimuth_rad, sigma_rad, "
-        "earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, rate_stability, tilt_rad, "
-        "uncompensated_azimuth_rad, uncompensated_sigma_rad FROM results WHERE session_id = ? ORDER BY id"));
+    q.prepare(
+        QStringLiteral("SELECT id, session_id, created_utc, label, options_json, compensated, azimuth_rad, sigma_rad, "
+                       "earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, rate_stability, tilt_rad, "
+                       "uncompensated_azimuth_rad, uncompensated_sigma_rad, %1 FROM results WHERE session_id = ? "
+                       "ORDER BY id")
+            .arg(resultUuids_ ? QStringLiteral("uuid")
+                              : QStringLiteral("(SELECT uuid FROM sessions WHERE id = results.session_id)")));
     q.addBindValue(id);
     if (!q.exec()) {
         fail(QStringLiteral("session %1: %2").arg(id).arg(sqlMessage(q.lastError())));
         return list;
     }
+    std::optional<DerivedResultUuids> derived;
     while (q.next()) {
         ResultRecord r;
         int c = 0;
@@ -596,6 +616,12 @@ QList<ResultRecord> Archive::results(qint64 id) {
         r.tilt_rad = q.value(c++).toDouble();
         r.uncompensatedAzimuth_rad = realOrNull(q.value(c++));
         r.uncompensatedSigma_rad = realOrNull(q.value(c++));
+        if (resultUuids_) r.uuid = q.value(c++).toString();
+        else {
+            // An archive from before schema step 4, read as it is: the UUIDs its migration will give.
+            if (!derived) derived.emplace(q.value(c).toString());
+            r.uuid = derived->next(q.value(2).toString(), r.label, r.optionsJson, r.azimuth_rad, r.sigma_rad);
+        }
         list.push_back(r);
     }
     succeed();

@@ -44,9 +44,9 @@ struct Migration {
     QString description;
     /// Runs inside the step's transaction; returns "" or an error (the step is rolled back).
     std::function<QString(QSqlDatabase&)> apply;
-    /// The step only adds tables: an archive of the version before it is still read as it is
-    /// (a read-only open needs no migration for the tables it had).
-    bool onlyAddsTables = false;
+    /// An archive of the version before it is still read as it is (a read-only open cannot
+    /// migrate): the step only adds tables or indexes, or a column the readers do without.
+    bool keepsOlderReadable = false;
 };
 
 /// A step made of SQL statements run in order.
@@ -113,7 +113,8 @@ public:
     [[nodiscard]] QString flush();
     /// End a Running session: Done, Failed, Aborted (or Interrupted), with the reason.
     [[nodiscard]] QString finishSession(qint64 sessionId, SessionState state, const QString& reason = {});
-    /// Store a result of a session (any state). Returns its id (> 0) or -1 (lastError()).
+    /// Store a result of a session (any state), with a new random uuid unless it has one.
+    /// Returns its id (> 0) or -1 (lastError()).
     qint64 addResult(qint64 sessionId, const ResultRecord& result);
 
     /// Every session, newest first, with its latest result.
@@ -183,6 +184,9 @@ private:
     bool sessionExists(qint64 sessionId, QString& error);
 
     std::vector<Migration> migrations_;
+    /// The results table has its uuid column (schema step 4); an older archive read as it is
+    /// has not, and its results get the derived UUIDs (result_uuid.h).
+    bool resultUuids_ = false;
     QString connection_;
     QString path_;
     QString lastError_;

@@ -13,6 +13,7 @@
 
 #include "app/archive/dialect.h"
 #include "app/archive/logging.h"
+#include "app/archive/result_uuid.h"
 #include "app/archive/sql_helpers.h"
 
 namespace nf::archive {
@@ -75,13 +76,6 @@ QString multiRowChunkInsert(int rows) {
                "INSERT INTO chunks (session_id, chunk_index, first_sample, sample_count, crc32, payload) "
                "VALUES ") +
            values.join(QLatin1String(", "));
-}
-
-// A result never changes, so what it is identifies it (doubles by their exact digits).
-QString resultKey(const QSqlQuery& q) {
-    return q.value(0).toString() + QChar(0x1f) + q.value(1).toString() + QChar(0x1f) + q.value(2).toString() +
-           QChar(0x1f) + QString::number(q.value(4).toDouble(), 'g', 17) + QChar(0x1f) +
-           QString::number(q.value(5).toDouble(), 'g', 17);
 }
 
 struct SourceSession {
@@ -160,7 +154,7 @@ QString ArchiveSync::run(const SyncFilter& filter, SyncCounts& counts, const Syn
             toId = q.value(0).toLongLong();
         }
         int added = 0;
-        if (QString e = addNewResults(s.id, toId, added); !e.isEmpty()) return which + QStringLiteral(": ") + e;
+        if (QString e = addNewResults(s.id, s.uuid, toId, added); !e.isEmpty()) return which + QStringLiteral(": ") + e;
         counts.results += added;
         if (added > 0) say(which + QStringLiteral(": there already, %1 new results sent").arg(added));
     }
@@ -228,7 +222,7 @@ QString ArchiveSync::copySession(qint64 fromId, bool& alreadyThere, SyncCounts& 
     if (!e.isEmpty()) return e;
 
     int results = 0;
-    if (QString re = copyNewResults(fromId, toId, results); !re.isEmpty()) return re;
+    if (QString re = copyNewResults(fromId, row.value(0).toString(), toId, results); !re.isEmpty()) return re;
 
     QSqlQuery fin(dst);
     fin.prepare(QStringLiteral("UPDATE sessions SET state = ?, failure_reason = ?, finished_utc = ? WHERE id = ?"));
@@ -245,7 +239,7 @@ QString ArchiveSync::copySession(qint64 fromId, bool& alreadyThere, SyncCounts& 
     return {};
 }
 
-QString ArchiveSync::addNewResults(qint64 fromId, qint64 toId, int& added) {
+QString ArchiveSync::addNewResults(qint64 fromId, const QString& sessionUuid, qint64 toId, int& added) {
     QSqlDatabase dst = QSqlDatabase::database(to_.connection_, false);
     WriteTransaction tx(dst);
     if (!tx.ok()) return tx.error();
@@ -255,39 +249,50 @@ QString ArchiveSync::addNewResults(qint64 fromId, qint64 toId, int& added) {
     lock.addBindValue(toId);
     if (!lock.exec()) return QStringLiteral("cannot read its results: %1").arg(sqlMessage(lock.lastError()));
     lock.finish();
-    if (QString e = copyNewResults(fromId, toId, added); !e.isEmpty()) return e;
+    if (QString e = copyNewResults(fromId, sessionUuid, toId, added); !e.isEmpty()) return e;
     return tx.commit();
 }
 
-QString ArchiveSync::copyNewResults(qint64 fromId, qint64 toId, int& added) {
+QString ArchiveSync::copyNewResults(qint64 fromId, const QString& sessionUuid, qint64 toId, int& added) {
     added = 0;
     QSqlDatabase src = QSqlDatabase::database(from_.connection_, false);
     QSqlDatabase dst = QSqlDatabase::database(to_.connection_, false);
     const QString columns = kResultColumns.join(QLatin1String(", "));
     const int n = static_cast<int>(kResultColumns.size());
+    // Matched by uuid alone: a result is never changed, and one stored before schema step 4 has
+    // the uuid derived from what it is on both sides (result_uuid.h).
     QSet<QString> have;
     {
         QSqlQuery q(dst);
         q.setForwardOnly(true);
-        q.prepare(QStringLiteral("SELECT %1 FROM results WHERE session_id = ?").arg(columns));
+        q.prepare(QStringLiteral("SELECT uuid FROM results WHERE session_id = ?"));
         q.addBindValue(toId);
         if (!q.exec()) return QStringLiteral("cannot read its results: %1").arg(sqlMessage(q.lastError()));
-        while (q.next()) have.insert(resultKey(q));
+        while (q.next()) have.insert(q.value(0).toString());
     }
     QSqlQuery q(src);
     q.setForwardOnly(true);
-    q.prepare(QStringLiteral("SELECT %1 FROM results WHERE session_id = ? ORDER BY id").arg(columns));
+    q.prepare(QStringLiteral("SELECT %1%2 FROM results WHERE session_id = ? ORDER BY id")
+                  .arg(columns, from_.resultUuids_ ? QStringLiteral(", uuid") : QString()));
     q.addBindValue(fromId);
     if (!q.exec()) return QStringLiteral("cannot read its results: %1").arg(sqlMessage(q.lastError()));
+    DerivedResultUuids derived(sessionUuid);  // a source read as it is from before step 4
     QSqlQuery ins(dst);
-    ins.prepare(QStringLiteral("INSERT INTO results (session_id, %1) VALUES (?, %2)")
+    // Another program adding the same result meanwhile is not a duplicate (the unique uuid).
+    ins.prepare(QStringLiteral("INSERT INTO results (session_id, %1, uuid) VALUES (?, %2, ?) ON CONFLICT (uuid) DO "
+                               "NOTHING")
                     .arg(columns, rowOfPlaceholders(n).mid(1).chopped(1)));
     while (q.next()) {
-        if (have.contains(resultKey(q))) continue;
+        const QString uuid = from_.resultUuids_
+                                 ? q.value(n).toString()
+                                 : derived.next(q.value(0).toString(), q.value(1).toString(), q.value(2).toString(),
+                                                q.value(4).toDouble(), q.value(5).toDouble());
+        if (have.contains(uuid)) continue;
         ins.addBindValue(toId);
         for (int c = 0; c < n; ++c) ins.addBindValue(q.value(c));
+        ins.addBindValue(uuid);
         if (!ins.exec()) return QStringLiteral("cannot store a result: %1").arg(sqlMessage(ins.lastError()));
-        ++added;
+        added += ins.numRowsAffected() > 0 ? 1 : 0;
     }
     return {};
 }

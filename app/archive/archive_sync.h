@@ -1,11 +1,11 @@
 // Push and pull: copying what one archive lacks from another (a laptop's file and the office
-// archive, either way). Records are matched by their stable UUIDs (sessions, jobs); a result
-// belongs to its session and is matched there by what it is (created time, label, options,
-// azimuth and σ), since results are never changed. Rules (docs/archive.md "The office archive"):
+// archive, either way). Records are matched by their stable UUIDs (sessions, results, jobs); a
+// result stored before schema step 4 has the UUID derived from what it is, on both sides
+// (result_uuid.h). Rules (docs/archive.md "The office archive"):
 //   * a session is copied in one transaction with its chunks and results, so a copy cut off
 //     mid-way leaves nothing of that session, and the next run copies it whole;
 //   * a session still Running is not copied (its recording is not finished);
-//   * a session or job already there is never copied twice, also when several programs copy at
+//   * a session, result or job already there is never copied twice, also when several programs copy at
 //     once: the unique uuid with ON CONFLICT DO NOTHING decides, and each transaction waits for
 //     at most one other (no deadlock);
 //   * the raw chunks travel as stored (their bytes and CRCs), checked on the way.
@@ -55,9 +55,9 @@ public:
 private:
     [[nodiscard]] QString copySession(qint64 fromId, bool& alreadyThere, SyncCounts& counts);
     /// The source's results of the session that `to` lacks, in `to`'s open transaction.
-    [[nodiscard]] QString copyNewResults(qint64 fromId, qint64 toId, int& added);
+    [[nodiscard]] QString copyNewResults(qint64 fromId, const QString& sessionUuid, qint64 toId, int& added);
     /// The same in a transaction of its own, the session's row locked.
-    [[nodiscard]] QString addNewResults(qint64 fromId, qint64 toId, int& added);
+    [[nodiscard]] QString addNewResults(qint64 fromId, const QString& sessionUuid, qint64 toId, int& added);
     [[nodiscard]] QString copyJobs(const QStringList& sessionUuids, bool all, SyncCounts& counts);
 
     Archive& from_;

@@ -53,6 +53,12 @@ QStringList dialectStatements(const QString& portable, Dialect d) {
         QStringLiteral(
             R"(^\s*CREATE TRIGGER (\w+) (BEFORE \w+(?: OF \w+)?) ON (\w+)(?:\s+WHEN\s+(.*?))?\s*\{raise:(.*)\}\s*$)"),
         QRegularExpression::DotMatchesEverythingOption);
+    static const QRegularExpression kDropTrigger(QStringLiteral(R"(^\s*DROP TRIGGER (\w+) ON (\w+)\s*$)"));
+    if (const QRegularExpressionMatch drop = kDropTrigger.match(portable); drop.hasMatch()) {
+        if (d == Dialect::Sqlite) return {QStringLiteral("DROP TRIGGER %1").arg(drop.captured(1))};
+        return {QStringLiteral("DROP TRIGGER %1 ON %2").arg(drop.captured(1), drop.captured(2)),
+                QStringLiteral("DROP FUNCTION %1()").arg(drop.captured(1))};
+    }
     const QRegularExpressionMatch m = kTrigger.match(portable);
     if (!m.hasMatch()) return {replaceTokens(portable, d)};
     const QString name = m.captured(1), event = m.captured(2), table = m.captured(3);
@@ -108,6 +114,20 @@ QString tableExists(QSqlDatabase& db, const QString& name, bool& exists) {
                   : QStringLiteral("SELECT count(*) FROM information_schema.tables WHERE table_schema = "
                                    "current_schema() AND table_name = ?"));
     q.addBindValue(name);
+    if (!q.exec() || !q.next()) return sqlMessage(q.lastError());
+    exists = q.value(0).toLongLong() > 0;
+    return {};
+}
+
+QString columnExists(QSqlDatabase& db, const QString& table, const QString& column, bool& exists) {
+    QSqlQuery q(db);
+    q.setForwardOnly(true);
+    q.prepare(dialectOf(db) == Dialect::Sqlite
+                  ? QStringLiteral("SELECT count(*) FROM pragma_table_info(?) WHERE name = ?")
+                  : QStringLiteral("SELECT count(*) FROM information_schema.columns WHERE table_schema = "
+                                   "current_schema() AND table_name = ? AND column_name = ?"));
+    q.addBindValue(table);
+    q.addBindValue(column);
     if (!q.exec() || !q.next()) return sqlMessage(q.lastError());
     exists = q.value(0).toLongLong() > 0;
     return {};

@@ -21,7 +21,9 @@ Dialect dialectOf(const QSqlDatabase& db);
 /// {blob}, {is-blob:COLUMN} (SQLite's storage-class check), {is-not} (NULL-safe "<>"), and
 /// triggers written as
 ///   CREATE TRIGGER name BEFORE UPDATE [OF column] ON table [WHEN condition] {raise:message}
-/// which become SQLite's trigger or PostgreSQL's function and trigger.
+/// which become SQLite's trigger or PostgreSQL's function and trigger, and
+///   DROP TRIGGER name ON table
+/// which drops either (PostgreSQL's function with its trigger, so that it can be made again).
 QStringList dialectStatements(const QString& portable, Dialect d);
 
 /// The statement that begins a write transaction (SQLite takes its write lock up front).
@@ -38,6 +40,9 @@ QString beginWriteStatement(Dialect d);
 
 /// Whether the database has table `name` (a version-1 file read as it is has no jobs table).
 [[nodiscard]] QString tableExists(QSqlDatabase& db, const QString& name, bool& exists);
+
+/// Whether table `table` has column `column` (an older archive read as it is may lack one).
+[[nodiscard]] QString columnExists(QSqlDatabase& db, const QString& table, const QString& column, bool& exists);
 
 /// The operator of a case-insensitive LIKE: SQLite's LIKE ignores the case of ASCII letters
 /// already (and lower() would add a third of a filter's time); PostgreSQL's LIKE does not, its

@@ -70,6 +70,7 @@ struct SessionRecord {
 struct ResultRecord {
     qint64 id = 0;                               ///< assigned by addResult()
     qint64 sessionId = 0;                        ///< assigned by addResult()
+    QString uuid;                                ///< stable across archives; assigned by addResult() unless given
     QDateTime createdUtc;                        ///< assigned by addResult() unless given
     QString label = QStringLiteral("live");      ///< "live", "reprocess", ...
     QString optionsJson = QStringLiteral("{}");  ///< the options that produced it (a JSON object)

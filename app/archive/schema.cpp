@@ -9,10 +9,14 @@
 #include <QVariant>
 
 #include <algorithm>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "app/archive/column_values.h"
 #include "app/archive/dialect.h"
 #include "app/archive/logging.h"
+#include "app/archive/result_uuid.h"
 #include "app/archive/sql_helpers.h"
 
 namespace nf::archive {
@@ -114,6 +118,81 @@ const QStringList kSchemaV3 = {
     QStringLiteral("CREATE INDEX results_latest ON results (session_id, id, azimuth_rad, sigma_rad, compensated)"),
 };
 
+// A stable UUID on every result (result_uuid.h), so that push and pull match results by it.
+// A filled table cannot take a NOT NULL column without a default in SQLite (and a default would
+// have to be a constant), nor can a rebuilt table keep PostgreSQL's identity sequence simply: the
+// column is added nullable, filled, and then the database keeps it NOT NULL and UNIQUE itself,
+// by a unique index and a trigger refusing a result without one (in both dialects alike). The
+// fill is an UPDATE, which the "never overwritten" trigger refuses: it is dropped for the step
+// and made again, in the step's transaction, so no other program ever sees the table without it.
+const QStringList kSchemaV4Before = {
+    QStringLiteral("DROP TRIGGER results_never_overwritten ON results"),
+    QStringLiteral("ALTER TABLE results ADD COLUMN uuid TEXT"),
+};
+const QStringList kSchemaV4After = {
+    QStringLiteral("CREATE UNIQUE INDEX results_by_uuid ON results (uuid)"),
+    QStringLiteral(
+        R"(CREATE TRIGGER results_have_a_uuid BEFORE INSERT ON results WHEN NEW.uuid IS NULL {raise:a result needs its uuid})"),
+    QStringLiteral(
+        R"(CREATE TRIGGER results_never_overwritten BEFORE UPDATE ON results {raise:results are never overwritten: add a new result})"),
+};
+
+[[nodiscard]] QString runPortable(QSqlDatabase& db, const QStringList& statements) {
+    for (const QString& portable : statements)
+        for (const QString& sql : dialectStatements(portable, dialectOf(db)))
+            if (QString e = exec(db, sql); !e.isEmpty())
+                return e + QStringLiteral(" (in: ") + sql.simplified().left(80) + QStringLiteral(")");
+    return {};
+}
+
+// The results stored before the step get the UUIDs derived from what they are: the same on a
+// laptop and on the server it pushed them to, each migrated on its own.
+[[nodiscard]] QString fillResultUuids(QSqlDatabase& db) {
+    // Read whole before the first UPDATE: a server's driver cannot run a statement while the
+    // rows of another are still coming.
+    std::vector<std::pair<QVariant, QString>> uuids;
+    {
+        QSqlQuery rows(db);
+        rows.setForwardOnly(true);
+        if (!rows.exec(QStringLiteral("SELECT r.id, s.uuid, r.created_utc, r.label, r.options_json, r.azimuth_rad, "
+                                      "r.sigma_rad FROM results r JOIN sessions s ON s.id = r.session_id "
+                                      "ORDER BY r.session_id, r.id")))
+            return sqlMessage(rows.lastError());
+        std::optional<DerivedResultUuids> derived;
+        QString session;
+        while (rows.next()) {
+            if (!derived || rows.value(1).toString() != session) {
+                session = rows.value(1).toString();
+                derived.emplace(session);
+            }
+            uuids.emplace_back(rows.value(0), derived->next(rows.value(2).toString(), rows.value(3).toString(),
+                                                            rows.value(4).toString(), rows.value(5).toDouble(),
+                                                            rows.value(6).toDouble()));
+        }
+        if (rows.lastError().isValid()) return sqlMessage(rows.lastError());
+    }
+    QSqlQuery set(db);
+    if (!set.prepare(QStringLiteral("UPDATE results SET uuid = ? WHERE id = ?"))) return sqlMessage(set.lastError());
+    for (const auto& [id, uuid] : uuids) {
+        set.bindValue(0, uuid);
+        set.bindValue(1, id);
+        if (!set.exec()) return sqlMessage(set.lastError());
+    }
+    return {};
+}
+
+Migration resultUuidStep() {
+    Migration m;
+    m.version = 4;
+    m.description = QStringLiteral("a uuid on every result");
+    m.apply = [](QSqlDatabase& db) -> QString {
+        if (QString e = runPortable(db, kSchemaV4Before); !e.isEmpty()) return e;
+        if (QString e = fillResultUuids(db); !e.isEmpty()) return e;
+        return runPortable(db, kSchemaV4After);
+    };
+    return m;
+}
+
 }  // namespace
 
 QStringList bootstrapStatements(Dialect d) {
@@ -162,13 +241,7 @@ Migration sqlMigration(int version, const QString& description, const QStringLis
     Migration m;
     m.version = version;
     m.description = description;
-    m.apply = [statements](QSqlDatabase& db) -> QString {
-        for (const QString& portable : statements)
-            for (const QString& sql : dialectStatements(portable, dialectOf(db)))
-                if (QString e = exec(db, sql); !e.isEmpty())
-                    return e + QStringLiteral(" (in: ") + sql.simplified().left(80) + QStringLiteral(")");
-        return {};
-    };
+    m.apply = [statements](QSqlDatabase& db) -> QString { return runPortable(db, statements); };
     return m;
 }
 
@@ -178,21 +251,25 @@ const std::vector<Migration>& Archive::schemaMigrations() {
             sqlMigration(1, QStringLiteral("sessions, results and raw recording chunks"), kSchemaV1),
             sqlMigration(2, QStringLiteral("orientation jobs"), kSchemaV2),
             sqlMigration(3, QStringLiteral("indexes for the archive browser's filters"), kSchemaV3),
+            resultUuidStep(),
         };
-        m[1].onlyAddsTables = true;  // a version-1 archive's sessions read as they are
+        m[1].keepsOlderReadable = true;  // a version-1 archive's sessions read as they are
         // Indexes change no table: every query gives the same rows without them, only slower,
         // so a version-2 archive is read as it is.
-        m[2].onlyAddsTables = true;
+        m[2].keepsOlderReadable = true;
+        // A reader derives a missing result uuid exactly as the step would (result_uuid.h).
+        m[3].keepsOlderReadable = true;
         return m;
     }();
     return steps;
 }
 
 QString Archive::readOnlyVersionProblem(const QString& where, int version) const {
-    // Steps that only add tables leave what an older archive holds readable as it is.
+    // Steps that only add tables or indexes, or a column the readers can do without, leave what
+    // an older archive holds readable as it is.
     bool readable = version >= 1 && version <= migrations_.back().version;
     for (std::size_t i = static_cast<std::size_t>(std::max(version, 0)); readable && i < migrations_.size(); ++i)
-        readable = migrations_[i].onlyAddsTables;
+        readable = migrations_[i].keepsOlderReadable;
     if (readable) return {};
     return QStringLiteral(
                "archive %1 has schema version %2, older than this program's %3: store a session in it "

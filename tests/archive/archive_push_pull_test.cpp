@@ -3,12 +3,15 @@
 // refused (wrong password, no server) that leave the local archive as it was.
 #include <gtest/gtest.h>
 
+#include <QFile>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QRegularExpression>
+#include <QSet>
 #include <QThread>
 
 #include "app/archive/archive.h"
+#include "app/archive/archive_sync.h"
 #include "archive_fixtures.h"
 #include "office_fixture.h"
 
@@ -94,6 +97,15 @@ protected:
                   "0");
         EXPECT_EQ(sql("SELECT count(*) FROM results").toInt(), expected);
         EXPECT_EQ(sql("SELECT count(DISTINCT uuid) FROM sessions").toInt(), expected);
+        // Each result once, under the laptop's uuid.
+        EXPECT_EQ(sql("SELECT count(DISTINCT uuid) FROM results").toInt(), expected);
+        Archive laptop;
+        ASSERT_EQ(laptop.open(path_, OpenOptions{.createIfMissing = false, .readOnly = true}), "");
+        QSet<QString> laptopUuids;
+        for (const SessionSummary& s : laptop.listSessions())
+            for (const ResultRecord& r : laptop.results(s.id)) laptopUuids.insert(r.uuid);
+        const QStringList serverUuids = sql("SELECT string_agg(uuid, ',') FROM results").split(',');
+        for (const QString& u : serverUuids) EXPECT_TRUE(laptopUuids.contains(u)) << str(u);
     }
 };
 
@@ -223,6 +235,76 @@ TEST_F(ArchivePushPullTest, AWrongPasswordOrNoServerChangesNothingLocally) {
         EXPECT_FALSE(QFile::exists(missing)) << str(args.join(' '));
     }
     EXPECT_EQ(sql("SELECT count(*) FROM information_schema.tables WHERE table_schema = 'public'"), "0");
+}
+
+// A laptop keeps a calibration in the session measured with it (name, SHA-256, the file's
+// text) and in a compensated reprocess's options (the file's JSON object); a calibration run of
+// `calibrate` is a session like any other. All of it travels with the sessions, to the byte.
+TEST_F(ArchivePushPullTest, CalibrationsTravelWithTheirSessionsBitIdentical) {
+    const QString cal = dir_.filePath(QStringLiteral("cal.json"));
+    const QString truth = QStringLiteral(NF_TEST_DATA_DIR "/paper_eq12.json");
+    const QStringList sim = {"--simulate", "--calibration", truth, "--arw", "0.00003", "--sample-rate", "200"};
+    const CliResult calibrate =
+        cli(QStringList{"calibrate"} + sim + QStringList{"--turns", "3", "--archive", path_, "--out", cal});
+    ASSERT_EQ(calibrate.code, 0) << str(calibrate.err);
+    // Measured on the table whose error the calibration file describes (the simulation's truth).
+    const CliResult find =
+        cli({"find", "--simulate", "--calibration", truth, "--arw", "0.003", "--duration", "60", "--archive", path_});
+    ASSERT_EQ(find.code, 0) << str(find.err);
+    qint64 found = 0;
+    {
+        Archive laptop;
+        ASSERT_EQ(laptop.open(path_), "");
+        ASSERT_EQ(laptop.listSessions().size(), 3);  // the two calibration runs, the find
+        found = laptop.listSessions().front().id;
+    }
+    const CliResult reprocess =
+        cli({"archive", "reprocess", QString::number(found), "--calibration", cal, "--archive", path_});
+    ASSERT_EQ(reprocess.code, 0) << str(reprocess.err);
+    const CliResult push = cli({"archive", "push", "--to", uri_, "--archive", path_});
+    ASSERT_EQ(push.code, 0) << str(push.err);
+    EXPECT_EQ(sessionsSent(push), 3);
+    // The simulator's sessions name no board, so `pull --instrument` cannot select them: the pull's
+    // own code, unfiltered.
+    Archive laptop, office, other;
+    ASSERT_EQ(laptop.open(path_), "");
+    ASSERT_EQ(office.open(uri_, OpenOptions{.readOnly = true}), "");
+    ASSERT_EQ(other.open(dir_.filePath(QStringLiteral("pulled.sqlite"))), "");
+    SyncCounts pulled;
+    ASSERT_EQ(ArchiveSync(office, other).run({}, pulled), "");
+    EXPECT_EQ(pulled.sessions, 3);
+    QFile file(truth);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QByteArray calBytes = file.readAll();
+    int calibrated = 0, compensatedReprocesses = 0;
+    for (const SessionSummary& mine : laptop.listSessions()) {
+        const SessionRecord s = *laptop.session(mine.id);
+        if (!s.calibration.json.isEmpty()) {
+            ++calibrated;
+            EXPECT_EQ(s.calibration.json.toUtf8(), calBytes);  // the file's text itself
+            EXPECT_EQ(s.calibration.sha256, Archive::sha256Hex(calBytes));
+        }
+        for (Archive* there : {&office, &other}) {
+            std::optional<SessionRecord> copy;
+            for (const SessionSummary& t : there->listSessions())
+                if (t.uuid == s.uuid) copy = there->session(t.id);
+            ASSERT_TRUE(copy) << str(s.uuid);
+            EXPECT_EQ(copy->calibration.name, s.calibration.name);
+            EXPECT_EQ(copy->calibration.sha256, s.calibration.sha256);
+            EXPECT_EQ(copy->calibration.json.toUtf8(), s.calibration.json.toUtf8());
+            EXPECT_EQ(copy->notes, s.notes);
+            const QList<ResultRecord> mineResults = laptop.results(s.id), theirs = there->results(copy->id);
+            ASSERT_EQ(theirs.size(), mineResults.size());
+            for (qsizetype i = 0; i < theirs.size(); ++i) {
+                EXPECT_EQ(theirs[i].uuid, mineResults[i].uuid);
+                EXPECT_EQ(theirs[i].optionsJson.toUtf8(), mineResults[i].optionsJson.toUtf8());
+                if (there == &office && mineResults[i].optionsJson.contains(QStringLiteral("\"calibration_file\"")))
+                    ++compensatedReprocesses;
+            }
+        }
+    }
+    EXPECT_EQ(calibrated, 1);
+    EXPECT_EQ(compensatedReprocesses, 1);
 }
 
 TEST_F(ArchivePushPullTest, BadOptionsAreNamed) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
+#include <QUuid>
 #include <QTemporaryDir>
 
 #include "app/archive/archive.h"
@@ -44,6 +45,15 @@ qint64 storeFinished(Archive& a, const std::vector<Sample>& samples, const QStri
     return id;
 }
 
+/// Every result uuid of the archive, sorted, joined by commas (as the server's string_agg gives them).
+QString resultUuidsOf(Archive& a) {
+    QStringList uuids;
+    for (const SessionSummary& s : a.listSessions())
+        for (const ResultRecord& r : a.results(s.id)) uuids << r.uuid;
+    uuids.sort();
+    return uuids.join(QLatin1Char(','));
+}
+
 void expectSameSession(Archive& a, qint64 ida, Archive& b, qint64 idb) {
     const auto sa = a.session(ida), sb = b.session(idb);
     ASSERT_TRUE(sa && sb);
@@ -61,6 +71,7 @@ void expectSameSession(Archive& a, qint64 ida, Archive& b, qint64 idb) {
     const auto ra = a.results(ida), rb = b.results(idb);
     ASSERT_EQ(ra.size(), rb.size());
     for (qsizetype i = 0; i < ra.size(); ++i) {
+        EXPECT_EQ(ra[i].uuid, rb[i].uuid);
         EXPECT_EQ(ra[i].label, rb[i].label);
         EXPECT_EQ(ra[i].createdUtc, rb[i].createdUtc);
         EXPECT_EQ(std::bit_cast<std::uint64_t>(ra[i].azimuth_rad), std::bit_cast<std::uint64_t>(rb[i].azimuth_rad));
@@ -175,6 +186,9 @@ TEST_F(OfficeArchiveTest, PushThenPullGivesTheSameSessionsAndSamplesAndSendsNoth
     ASSERT_EQ(ArchiveSync(laptop, office).run({}, c), "");
     EXPECT_EQ(c.results, 1);
     EXPECT_EQ(sql("SELECT count(*) FROM results"), "5");
+    ASSERT_EQ(ArchiveSync(laptop, office).run({}, c), "");  // and never twice
+    EXPECT_EQ(c.results, 0);
+    EXPECT_EQ(sql("SELECT string_agg(uuid, ',' ORDER BY uuid) FROM results"), resultUuidsOf(laptop));
 
     // Pull one instrument's sessions into a new laptop archive.
     Archive other;
@@ -193,6 +207,122 @@ TEST_F(OfficeArchiveTest, PushThenPullGivesTheSameSessionsAndSamplesAndSendsNoth
     for (const SessionSummary& s : other.listSessions())
         if (s.uuid == laptop.session(a)->uuid) pulledA = s.id;
     expectSameSession(laptop, a, other, pulledA);
+}
+
+/// One finished session with two results, written alike into an archive of any schema history.
+void storeAlike(Archive& a, const SessionRecord& s, const std::vector<Sample>& samples) {
+    const qint64 id = a.createSession(s);
+    ASSERT_GT(id, 0) << str(a.lastError());
+    ASSERT_EQ(a.appendSamples(id, samples), "");
+    ASSERT_EQ(a.finishSession(id, SessionState::Done), "");
+    ResultRecord r;
+    r.createdUtc = s.createdUtc.addSecs(600);
+    r.azimuth_rad = 1.0 / 7.0;
+    r.sigma_rad = 3e-6;
+    ASSERT_GT(a.addResult(id, r), 0) << str(a.lastError());
+    r.label = QStringLiteral("reprocess");
+    r.optionsJson = QStringLiteral(R"({"whole_turns": true})");
+    ASSERT_GT(a.addResult(id, r), 0) << str(a.lastError());
+}
+
+// The office was filled by version 3 of the program (results without uuids): the laptop and the
+// server hold the same sessions and results, as that program's push left them.
+TEST_F(OfficeArchiveTest, AServerOfSchemaThreeIsMigratedByAPushAndWhatWasPushedBeforeIsNotSentAgain) {
+    const auto& real = Archive::schemaMigrations();
+    const std::vector<Migration> three(real.begin(), real.begin() + 3);
+    SessionRecord s = fullSession();
+    s.uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
+    s.createdUtc = QDateTime::fromString(QStringLiteral("2026-11-02T09:30:00.250Z"), Qt::ISODateWithMs);
+    const std::vector<Sample> samples = randomSamples(3000, 21);
+    {
+        Archive laptop3(three), office3(three);
+        ASSERT_EQ(laptop3.open(path_), "");
+        ASSERT_EQ(office3.open(uri_), "");
+        storeAlike(laptop3, s, samples);
+        storeAlike(office3, s, samples);
+    }
+    ASSERT_EQ(sql("SELECT value FROM nf_meta WHERE key = 'schema_version'"), "3");
+
+    // A reader (the browser, a pull) reads a schema-3 server as it is, without migrating it.
+    const QString pulled = dir_.filePath(QStringLiteral("pulled.sqlite"));
+    {
+        Archive reader, other;
+        OpenOptions ro;
+        ro.readOnly = true;
+        ASSERT_EQ(reader.open(uri_, ro), "");
+        ASSERT_EQ(other.open(pulled), "");
+        SyncCounts c;
+        ASSERT_EQ(ArchiveSync(reader, other).run({QStringLiteral("sn 0042")}, c), "");
+        EXPECT_EQ(c.sessions, 1);
+        EXPECT_EQ(c.results, 2);
+    }
+    ASSERT_EQ(sql("SELECT value FROM nf_meta WHERE key = 'schema_version'"), "3");
+
+    // A push opens the server for writing: it is migrated there and then, as a file would be.
+    // The laptop's file is only read, as it is (version 3).
+    Archive office, laptop;
+    ASSERT_EQ(office.open(uri_), "");
+    EXPECT_EQ(sql("SELECT value FROM nf_meta WHERE key = 'schema_version'").toInt(), Archive::schemaVersion());
+    EXPECT_EQ(sql("SELECT count(*) FROM results WHERE uuid IS NOT NULL"), "2");
+    ASSERT_EQ(laptop.open(path_, OpenOptions{.createIfMissing = false, .readOnly = true}), "");
+    SyncCounts c;
+    ASSERT_EQ(ArchiveSync(laptop, office).run({}, c), "");
+    EXPECT_EQ(c.sessions, 0);
+    EXPECT_EQ(c.results, 0) << "results pushed by the older program were sent again";
+    EXPECT_EQ(c.alreadyThere, 1);
+    EXPECT_EQ(sql("SELECT count(*) FROM results"), "2");
+    // Both sides, each migrated (or read) on its own, name each result by the same uuid.
+    const QString laptopUuids = resultUuidsOf(laptop);
+    EXPECT_EQ(sql("SELECT string_agg(uuid, ',' ORDER BY uuid) FROM results"), laptopUuids);
+    {
+        Archive other;
+        ASSERT_EQ(other.open(pulled), "");
+        EXPECT_EQ(resultUuidsOf(other), laptopUuids);
+    }
+
+    // Once the laptop writes, its file is migrated too: the same uuids, and a reprocess made now
+    // is sent by the next push, once.
+    laptop.close();
+    ASSERT_EQ(laptop.open(path_), "");
+    EXPECT_EQ(resultUuidsOf(laptop), laptopUuids);
+    ResultRecord reprocess;
+    reprocess.label = QStringLiteral("reprocess");
+    reprocess.azimuth_rad = 1.0 / 7.0;
+    reprocess.sigma_rad = 3e-6;
+    ASSERT_GT(laptop.addResult(laptop.listSessions().front().id, reprocess), 0);
+    ASSERT_EQ(ArchiveSync(laptop, office).run({}, c), "");
+    EXPECT_EQ(c.results, 1);
+    ASSERT_EQ(ArchiveSync(laptop, office).run({}, c), "");
+    EXPECT_EQ(c.results, 0);
+    EXPECT_EQ(sql("SELECT string_agg(uuid, ',' ORDER BY uuid) FROM results"), resultUuidsOf(laptop));
+    EXPECT_EQ(sql("SELECT count(DISTINCT uuid) FROM results"), "3");
+}
+
+TEST_F(OfficeArchiveTest, TheServerKeepsResultUuidsUniqueAndResultsUnchanged) {
+    Archive office;
+    ASSERT_EQ(office.open(uri_), "");
+    storeFinished(office, randomSamples(10, 2));
+    EXPECT_NE(server().psql(db_, "UPDATE results SET uuid = 'x'").toStdString().find("results are never overwritten"),
+              std::string::npos);
+    EXPECT_NE(server()
+                  .psql(db_,
+                        "INSERT INTO results (session_id, created_utc, label, options_json, compensated, azimuth_rad, "
+                        "sigma_rad, earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, "
+                        "rate_stability, tilt_rad) SELECT id, 'now', 'raw', '{}', 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 FROM "
+                        "sessions")
+                  .toStdString()
+                  .find("a result needs its uuid"),
+              std::string::npos);
+    EXPECT_NE(server()
+                  .psql(db_,
+                        "INSERT INTO results (session_id, uuid, created_utc, label, options_json, compensated, "
+                        "azimuth_rad, sigma_rad, earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, "
+                        "rate_stability, tilt_rad) SELECT session_id, uuid, created_utc, 'copy', options_json, 0, 0, "
+                        "0, 0, 0, 0, 0, 0, 0, 0 FROM results LIMIT 1")
+                  .toStdString()
+                  .find("results_by_uuid"),
+              std::string::npos);
+    EXPECT_EQ(sql("SELECT count(*) FROM results"), "2");
 }
 
 TEST_F(OfficeArchiveTest, AReaderNeverWrites) {

@@ -220,7 +220,7 @@ int indexCount(QSqlDatabase& db) {
 
 TEST(SchemaStepThree, AVersionTwoArchiveIsReadAsItIsAndMigratesOnAWritingOpen) {
     ::nf::test::qtApp();
-    ASSERT_EQ(Archive::schemaVersion(), 3);
+    ASSERT_GE(Archive::schemaVersion(), 3);
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("v2.sqlite"));
     const auto& real = Archive::schemaMigrations();
@@ -264,7 +264,7 @@ TEST(SchemaStepThree, AVersionTwoArchiveIsReadAsItIsAndMigratesOnAWritingOpen) {
         for (qsizetype i = 0; i < page.size(); ++i) EXPECT_EQ(page[i].id, readOnlyPage[i].id);
     }
     withRawDb(path, [](QSqlDatabase& db) {
-        EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 3);
+        EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), Archive::schemaVersion());
         EXPECT_EQ(indexCount(db), kStepThreeIndexes.size());
         // The instrument filter of a pull and the state filter of the browser use their index.
         QSqlQuery plan(db);

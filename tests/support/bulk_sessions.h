@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/archive/column_values.h"
+#include "app/archive/dialect.h"
 #include "app/archive/records.h"
 
 namespace nf::test {
@@ -74,6 +75,11 @@ inline QString insertBulkSessions(QSqlDatabase& db, const std::vector<BulkSessio
     {
         const QString plan = archive::planToJson(AcquisitionPlan{});
         const QString instrument = archive::instrumentColumn(Instrument{}, {});
+        // An archive from before schema step 4 (the step-3 test's) has no result uuids.
+        bool uuids = false;
+        if (QString e = archive::columnExists(db, QStringLiteral("results"), QStringLiteral("uuid"), uuids);
+            !e.isEmpty())
+            return e;
         db.transaction();
         QSqlQuery s(db), r(db);
         s.prepare(QStringLiteral(
@@ -81,9 +87,10 @@ inline QString insertBulkSessions(QSqlDatabase& db, const std::vector<BulkSessio
             "station_id, notes, plan_json, instrument_json, board_identity) "
             "VALUES (?, ?, ?, ?, ?, ?, ?, 0.8, ?, ?, ?, ?, ?)"));
         r.prepare(QStringLiteral(
-            "INSERT INTO results (session_id, created_utc, label, options_json, compensated, azimuth_rad, sigma_rad, "
-            "earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, rate_stability, tilt_rad) "
-            "VALUES (?, ?, 'live', '{}', ?, ?, ?, 1.0, 0.0, 1000, 1.0, 0, 0.0, 0.0)"));
+                      "INSERT INTO results (session_id, created_utc, label, options_json, compensated, azimuth_rad, "
+                      "sigma_rad, earth_rate_ratio, residual_rms_rad, samples, turns, dropped_samples, rate_stability, "
+                      "tilt_rad%1) VALUES (?, ?, 'live', '{}', ?, ?, ?, 1.0, 0.0, 1000, 1.0, 0, 0.0, 0.0%2)")
+                      .arg(uuids ? QStringLiteral(", uuid") : QString(), uuids ? QStringLiteral(", ?") : QString()));
         for (const BulkSession& b : sessions) {
             s.addBindValue(b.id);
             s.addBindValue(QStringLiteral("00000000-0000-4000-8000-%1").arg(b.id, 12, 10, QLatin1Char('0')));
@@ -108,6 +115,10 @@ inline QString insertBulkSessions(QSqlDatabase& db, const std::vector<BulkSessio
                 r.addBindValue(k == 1 ? (b.compensated ? 1 : 0) : 0);
                 r.addBindValue(k == 1 ? *b.azimuth_rad : 0.5);
                 r.addBindValue(k == 1 ? *b.sigma_rad : 1.0);
+                if (uuids)
+                    r.addBindValue(QStringLiteral("00000000-0000-4000-9%1-%2")
+                                       .arg(k, 3, 10, QLatin1Char('0'))
+                                       .arg(b.id, 12, 10, QLatin1Char('0')));
                 if (!r.exec()) {
                     error = r.lastError().text();
                     break;
