@@ -298,6 +298,41 @@ TEST_F(OfficeArchiveTest, AServerOfSchemaThreeIsMigratedByAPushAndWhatWasPushedB
     EXPECT_EQ(sql("SELECT count(DISTINCT uuid) FROM results"), "3");
 }
 
+// The laptops' role may write rows but not change tables: the upgrade is refused with the
+// server's reason, the archive stays at schema 3 and is still read as it is.
+TEST_F(OfficeArchiveTest, AnUpgradeTheRoleMayNotMakeIsRefusedAndLeavesTheServerAsItWas) {
+    const auto& real = Archive::schemaMigrations();
+    {
+        Archive v3(std::vector<Migration>(real.begin(), real.begin() + 3));
+        ASSERT_EQ(v3.open(uri_), "");
+        storeAlike(v3, fullSession(), randomSamples(100, 4));
+    }
+    ASSERT_EQ(server().psql(db_, "CREATE ROLE field LOGIN"), "");
+    ASSERT_EQ(server().psql(db_,
+                            "GRANT USAGE ON SCHEMA public TO field; GRANT ALL ON ALL TABLES IN SCHEMA public TO "
+                            "field; GRANT ALL ON ALL SEQUENCES IN SCHEMA public TO field"),
+              "");
+    const QString fieldUri = server().socketUri(db_, QStringLiteral("field"));
+    Archive a;
+    const QString e = a.open(fieldUri);
+    EXPECT_TRUE(e.startsWith(QStringLiteral("archive %1: the migration from schema version 3 to 4 (a uuid on every "
+                                            "result) failed, the archive stays at version 3: ")
+                                 .arg(fieldUri)))
+        << str(e);
+    EXPECT_TRUE(e.contains(QStringLiteral("must be owner of relation results"))) << str(e);
+    EXPECT_FALSE(a.isOpen());
+    EXPECT_EQ(sql("SELECT value FROM nf_meta WHERE key = 'schema_version'"), "3");
+    EXPECT_EQ(sql("SELECT count(*) FROM information_schema.columns WHERE table_name = 'results' AND column_name = "
+                  "'uuid'"),
+              "0");
+    EXPECT_NE(server().psql(db_, "UPDATE results SET label = 'x'").toStdString().find("results are never overwritten"),
+              std::string::npos);
+    Archive reader;
+    ASSERT_EQ(reader.open(fieldUri, OpenOptions{.readOnly = true}), "");
+    ASSERT_EQ(reader.listSessions().size(), 1);
+    EXPECT_EQ(reader.results(reader.listSessions().front().id).size(), 2);
+}
+
 TEST_F(OfficeArchiveTest, TheServerKeepsResultUuidsUniqueAndResultsUnchanged) {
     Archive office;
     ASSERT_EQ(office.open(uri_), "");
