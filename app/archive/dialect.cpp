@@ -76,6 +76,12 @@ QStringList dialectStatements(const QString& portable, Dialect d) {
         QStringLiteral(
             R"(^\s*CREATE TRIGGER (\w+) (BEFORE \w+(?: OF \w+)?) ON (\w+)(?:\s+WHEN\s+(.*?))?\s*\{raise:(.*)\}\s*$)"),
         QRegularExpression::DotMatchesEverythingOption);
+    static const QRegularExpression kDropTrigger(QStringLiteral(R"(^\s*DROP TRIGGER (\w+) ON (\w+)\s*$)"));
+    if (const QRegularExpressionMatch drop = kDropTrigger.match(portable); drop.hasMatch()) {
+        if (d == Dialect::Sqlite) return {QStringLiteral("DROP TRIGGER %1").arg(drop.captured(1))};
+        return {QStringLiteral("DROP TRIGGER %1 ON %2").arg(drop.captured(1), drop.captured(2)),
+                QStringLiteral("DROP FUNCTION %1()").arg(drop.captured(1))};
+    }
     const QRegularExpressionMatch m = kTrigger.match(portable);
     if (!m.hasMatch()) return {replaceTokens(portable, d)};
     const QString name = m.captured(1), event = m.captured(2), table = m.captured(3);

@@ -99,7 +99,7 @@ QString latestResultValue(const QString& column) {
 }
 
 // Whether a sort by `key` reads the latest result's figures, and how: from the session row's
-// copy (schema step 4, read in index order) or, on an older archive read as it is, one lookup
+// copy (schema step 5, read in index order) or, on an older archive read as it is, one lookup
 // per session.
 bool sortsByLatestResult(SessionSort key) {
     return key == SessionSort::Azimuth || key == SessionSort::Sigma || key == SessionSort::Compensated;

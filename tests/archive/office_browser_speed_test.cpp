@@ -93,7 +93,7 @@ TEST(OfficeBrowserSpeed, FirstPageAndAFilteredResortedPageOfAHundredThousandSess
     EXPECT_LT(fs.filter.wallMs, kFilteredBudgetMs);
     EXPECT_LT(fs.sort.wallMs, kFilteredBudgetMs);
 
-    // Every session by azimuth: the session rows' copy of the latest figures (schema step 4)
+    // Every session by azimuth: the session rows' copy of the latest figures (schema step 5)
     // read backwards along its index, a page's work on the server.
     ASSERT_EQ(m.setFilter({}), QString());
     bool descending = false;  // descending after the three tries

@@ -1,7 +1,7 @@
 // The archive browser's server-side queries (app/archive/session_query.h): every sort key in
 // both directions, with filters, paged, against the same filter and order computed here in C++
 // over the list the sessions were made from; the text filter's wildcards taken literally; and
-// schema steps 3 (its indexes) and 4 (the latest result's figures on the session row): an old
+// schema steps 3 (its indexes) and 5 (the latest result's figures on the session row): an old
 // archive migrates, a read-only open of an older archive still works.
 #include <gtest/gtest.h>
 
@@ -291,7 +291,7 @@ TEST(SchemaStepThree, AVersionTwoArchiveIsReadAsItIsAndMigratesOnAWritingOpen) {
 }  // namespace
 }  // namespace nf::archive
 
-// ---- schema step 4 ----------------------------------------------------------------------------
+// ---- schema step 5 ----------------------------------------------------------------------------
 
 namespace nf::archive {
 namespace {
@@ -304,19 +304,19 @@ QString planOf(QSqlDatabase& db, const QString& sql) {
     return steps;
 }
 
-// A version-3 archive is sorted by its latest results as it is (read only) and after the
+// A version-4 archive is sorted by its latest results as it is (read only) and after the
 // migration, in the order computed here; the migration copies each session's latest figures
 // (checked against the list the sessions were made from), a new result moves its session, and
 // the sort reads the new index in order instead of sorting.
-TEST(SchemaStepFour, TheLatestFiguresAreCopiedKeptAndSortedByIndex) {
+TEST(SchemaStepFive, TheLatestFiguresAreCopiedKeptAndSortedByIndex) {
     ::nf::test::qtApp();
     QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("v3.sqlite"));
+    const QString path = dir.filePath(QStringLiteral("v4.sqlite"));
     const auto& real = Archive::schemaMigrations();
-    ASSERT_GE(real.size(), 4u);
+    ASSERT_GE(real.size(), 5u);
     {
-        Archive v3(std::vector<Migration>(real.begin(), real.begin() + 3));
-        ASSERT_EQ(v3.open(path), "");
+        Archive v4(std::vector<Migration>(real.begin(), real.begin() + 4));
+        ASSERT_EQ(v4.open(path), "");
     }
     std::vector<::nf::test::BulkSession> sessions = ::nf::test::makeBulkSessions(200);
     ASSERT_EQ(::nf::test::insertBulkSessions(path, sessions), "");
@@ -339,12 +339,12 @@ TEST(SchemaStepFour, TheLatestFiguresAreCopiedKeptAndSortedByIndex) {
                   expectedIds(sessions, {}, {SessionSort::Sigma, false}));
     }
     withRawDb(path,
-              [](QSqlDatabase& db) { EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 3); });
+              [](QSqlDatabase& db) { EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 4); });
 
-    Archive writer(std::vector<Migration>(real.begin(), real.begin() + 4));
+    Archive writer(std::vector<Migration>(real.begin(), real.begin() + 5));
     ASSERT_EQ(writer.open(path), "");
     withRawDb(path, [&](QSqlDatabase& db) {
-        EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 4);
+        EXPECT_EQ(rawScalar(db, QStringLiteral("PRAGMA user_version")).toInt(), 5);
         for (const ::nf::test::BulkSession& b : sessions) {
             const QString where = QStringLiteral(" FROM sessions WHERE id = %1").arg(b.id);
             EXPECT_EQ(rawScalar(db, QStringLiteral("SELECT latest_azimuth_rad") + where).toDouble(),

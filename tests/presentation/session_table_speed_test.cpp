@@ -107,7 +107,7 @@ TEST_F(SessionTableSpeed, FirstPageThenAFilteredAndResortedPage) {
 
     // Every session by azimuth, its first page and its far end (the scroll bar dragged down),
     // and the row of a session the model does not hold: the session rows' copy of the latest
-    // figures (schema step 4) is read in index order, so each is a page's work, not a sort of
+    // figures (schema step 5) is read in index order, so each is a page's work, not a sort of
     // every session (that took 0.3-0.8 s before).
     ASSERT_EQ(m.setFilter({}), QString());
     const Cost all = bestOfThree([&] {
