@@ -797,11 +797,16 @@ struct Smoothing {
     double fastKeep[kBatch], fastAdd[kBatch], slowKeep[kBatch], slowAdd[kBatch];
 };
 
-inline double fastWeight(double dt) { return std::min(1.0, dt * 20.0); }
-inline double slowWeight(double dt) { return std::min(1.0, dt * 2.0); }
+// min(1, w) written out (std::min is not inlined into smoothingInputs(), which has its own
+// optimisation options); a NaN gives 1, as std::min(1.0, w) does.
+__attribute__((always_inline)) inline double atMostOne(double w) { return w < 1.0 ? w : 1.0; }
+__attribute__((always_inline)) inline double fastWeight(double dt) { return atMostOne(dt * 20.0); }
+__attribute__((always_inline)) inline double slowWeight(double dt) { return atMostOne(dt * 2.0); }
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void smoothingInputs(const IncrementBatch& inc,
-                                                                                 Smoothing& out) {
+// no-trapping-math lets GCC turn the std::min into a blend and vectorise the loop, as in
+// cleanRunIncrements(); the values are the same.
+__attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math"))) void smoothingInputs(
+    const IncrementBatch& inc, Smoothing& out) {
     for (std::size_t i = 0; i < inc.n; ++i) {
         const double rate = inc.measured[i] / inc.dt[i];
         const double fast = fastWeight(inc.dt[i]), slow = slowWeight(inc.dt[i]);

@@ -41,37 +41,57 @@ double HarmonicSeries::evaluate(double c1, double s1) const {
     return f;
 }
 
+namespace {
+
+constexpr std::size_t kLanes = 8;
+
+// f at kLanes angles, all orders in turn: the recurrence's state stays in (vector)
+// registers instead of going through memory once per order. The lanes do what the
+// k-outer loop over arrays did, expression for expression, so the values are the same
+// (including where the AVX2 clone fuses a multiply-add).
+__attribute__((always_inline)) inline void evaluateLanes(double a0, const std::vector<double>& sinByK,
+                                                         const std::vector<double>& cosByK, int maxOrder,
+                                                         const double* c1, const double* s1, double* f) {
+    double sum[kLanes], cPrev[kLanes], sPrev[kLanes], c[kLanes], s[kLanes], twoC[kLanes];
+    for (std::size_t i = 0; i < kLanes; ++i) {
+        sum[i] = a0;
+        cPrev[i] = 1.0;
+        sPrev[i] = 0.0;
+        c[i] = c1[i];
+        s[i] = s1[i];
+        twoC[i] = 2.0 * c1[i];
+    }
+    for (int k = 1; k <= maxOrder; ++k) {
+        const double sk = sinByK[static_cast<std::size_t>(k)], ck = cosByK[static_cast<std::size_t>(k)];
+        for (std::size_t i = 0; i < kLanes; ++i) {
+            sum[i] += sk * s[i] + ck * c[i];
+            const double cNext = twoC[i] * c[i] - cPrev[i];
+            const double sNext = twoC[i] * s[i] - sPrev[i];
+            cPrev[i] = c[i];
+            sPrev[i] = s[i];
+            c[i] = cNext;
+            s[i] = sNext;
+        }
+    }
+    for (std::size_t i = 0; i < kLanes; ++i) f[i] = sum[i];
+}
+
+}  // namespace
+
 __attribute__((target_clones("arch=x86-64-v3", "default"))) void HarmonicSeries::evaluate(const double* c1,
                                                                                           const double* s1, double* f,
                                                                                           std::size_t n) const {
-    constexpr std::size_t kChunk = 256;
-    double cPrev[kChunk], sPrev[kChunk], c[kChunk], s[kChunk];
-    for (std::size_t start = 0; start < n; start += kChunk) {
-        const std::size_t m = std::min(kChunk, n - start);
-        const double* cc = c1 + start;
-        const double* ss = s1 + start;
-        double* ff = f + start;
-        for (std::size_t i = 0; i < m; ++i) {
-            ff[i] = a0_;
-            cPrev[i] = 1.0;
-            sPrev[i] = 0.0;
-            c[i] = cc[i];
-            s[i] = ss[i];
-        }
-        for (int k = 1; k <= maxOrder_; ++k) {
-            const double sk = sinByK_[static_cast<std::size_t>(k)], ck = cosByK_[static_cast<std::size_t>(k)];
-            for (std::size_t i = 0; i < m; ++i) {
-                ff[i] += sk * s[i] + ck * c[i];
-                const double twoC = 2.0 * cc[i];
-                const double cNext = twoC * c[i] - cPrev[i];
-                const double sNext = twoC * s[i] - sPrev[i];
-                cPrev[i] = c[i];
-                sPrev[i] = s[i];
-                c[i] = cNext;
-                s[i] = sNext;
-            }
-        }
-    }
+    const std::size_t whole = n - n % kLanes;
+    for (std::size_t i = 0; i < whole; i += kLanes)
+        evaluateLanes(a0_, sinByK_, cosByK_, maxOrder_, c1 + i, s1 + i, f + i);
+    if (whole == n) return;
+    // The last few through the same lanes (padded), so that they round as the others do.
+    double c[kLanes], s[kLanes] = {}, out[kLanes];
+    std::fill(c, c + kLanes, 1.0);
+    std::copy(c1 + whole, c1 + n, c);
+    std::copy(s1 + whole, s1 + n, s);
+    evaluateLanes(a0_, sinByK_, cosByK_, maxOrder_, c, s, out);
+    std::copy(out, out + (n - whole), f + whole);
 }
 
 void HarmonicSeries::amplitudePhase(int k, double& amplitude, double& psi) const {

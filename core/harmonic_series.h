@@ -31,9 +31,10 @@ public:
     /// the form used in the hot loops.
     double evaluate(double cosAlpha, double sinAlpha) const;
 
-    /// f at n angles given their cosines and sines; k-outer loops over the arrays so that
-    /// the recurrence vectorises across samples. Equal to evaluate() element by element to
-    /// rounding (the vector clone may fuse multiply-adds).
+    /// f at n angles given their cosines and sines; four samples at a time through all
+    /// orders, so that the recurrence vectorises across samples and stays in registers.
+    /// Equal to evaluate() element by element to rounding (the vector clone may fuse
+    /// multiply-adds).
     void evaluate(const double* cosAlpha, const double* sinAlpha, double* f, std::size_t n) const;
 
     /// Amplitude and phase of harmonic k written as A*sin(k*alpha + psi); (0, 0) if absent.
