@@ -33,6 +33,12 @@ inline void addOuter(PackedMatrix& m, const double* u, double w) {
         for (std::size_t j = i; j < kColumns; ++j) m[packedIndex(i, j)] += w * u[i] * u[j];
 }
 
+// Increments from..from+n of a batch as RawIncrements (the arrays and the output do not overlap).
+void copyIncrements(const IncrementBatch& inc, std::size_t from, std::size_t n, RawIncrement* __restrict out) {
+    const double* __restrict c = inc.c + from, * __restrict s = inc.s + from, * __restrict tau = inc.tau + from, * __restrict y = inc.y + from, * __restrict dt = inc.dt + from;
+    for (std::size_t k = 0; k < n; ++k) out[k] = {c[k], s[k], tau[k], y[k], dt[k]};
+}
+
 // Append up to `cap` entries of `from` to `to`.
 void fillUpTo(std::vector<RawIncrement>& to, const std::vector<RawIncrement>& from, std::size_t cap) {
     for (std::size_t i = 0; i < from.size() && to.size() < cap; ++i) to.push_back(from[i]);
@@ -434,9 +440,13 @@ void DirectionSums::pushIncrements(const IncrementBatch& inc, std::size_t from, 
     for (; k < to && ring.size() < ringCap; ++k) ring.push_back(raw(k));
     if (ring.size() < ringCap) return;  // trail() reads a ring that is not yet full in order
     if (filling) ringNext = 0;          // just filled: the oldest entry is the first
-    for (; k < to; ++k) {
-        ring[ringNext] = raw(k);
-        if (++ringNext == ringCap) ringNext = 0;  // no modulo: a division per sample is costly
+    // Up to the ring's end in one stretch, then on from its start: no wrap test per increment.
+    while (k < to) {
+        const std::size_t stretch = std::min(to - k, ringCap - ringNext);
+        copyIncrements(inc, k, stretch, ring.data() + ringNext);
+        k += stretch;
+        ringNext += stretch;
+        if (ringNext == ringCap) ringNext = 0;
     }
 }
 
@@ -720,14 +730,14 @@ bool Estimator::cleanIncrements(const EpochArrays& e, IncrementBatch& inc) {
 
 // Stage 1 of add(): increments (regressors, pre-processed Y) of a batch of epochs whose
 // cos/sin (compensated) and f are known.
-void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s, const double* f, std::size_t n,
-                                IncrementBatch& inc) {
+void Estimator::buildIncrements(const EpochArrays& e, const bool* restart, IncrementBatch& inc) {
     inc.n = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 1; i <= e.n; ++i) {
         ++epochs_;
-        if (!havePrev_ || e[i].restart) {
-            if (!referenceSet_) setReferenceAngle(e[i].angle_rad);
-            if (!originSet_) setTimeOrigin(e[i].time_s);
+        const double angle = e.angle[i], time = e.time[i];
+        if (!havePrev_ || restart[i]) {
+            if (!referenceSet_) setReferenceAngle(angle);
+            if (!originSet_) setTimeOrigin(time);
             if (havePrev_) {
                 // After a restart only the absolute encoder angle carries over; the pending
                 // increments are accumulated first so that no block spans the outage, and the
@@ -744,24 +754,23 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                 classifier_.accelerating = false;
                 classifier_.lastDirection = 0;
             }
-            double rel = std::fmod(e[i].angle_rad - reference_, kTwoPi);
+            double rel = std::fmod(angle - reference_, kTwoPi);
             if (rel < 0) rel += kTwoPi;
             classifier_.turnAngle = rel;
             classifier_.turnBelow = 0.0;                        // largest multiple of 2pi <= rel
             classifier_.turnAbove = rel == 0.0 ? 0.0 : kTwoPi;  // smallest multiple of 2pi >= rel
             havePrev_ = true;
         } else {
-            const double dt = e[i].time_s - prevTime_;
-            double dMeasured = e[i].angle_rad - prevAngle_;
+            const double dt = time - prevTime_;
+            double dMeasured = angle - prevAngle_;
             // Wrapped angles (a CSV in [0, 360)) jump by a turn; unwrapped ones never do.
             // Branch rather than round every sample: rounding is a library call on
             // baseline x86-64.
             if (std::abs(dMeasured) > kPi) dMeasured = std::remainder(dMeasured, kTwoPi);
             if (dt > 0.0) {
-                const double dAlpha = dMeasured - (f[i] - prevF_);
+                const double dAlpha = dMeasured - (e.f[i] - prevF_);
                 setIncrement(inc, inc.n++, {sinTheta_, verticalEarth_, origin_}, {prevTime_, prevCos_, prevSin_},
-                             {e[i].time_s, c[i], s[i]}, dMeasured, dAlpha,
-                             static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad);
+                             {time, e.c[i], e.s[i]}, dMeasured, dAlpha, e.pulseAngle[i]);
             } else {
                 ++excluded_;  // time must advance; the readers already refuse such files
                 // The increment is lost, so the reading errors no longer telescope across it.
@@ -771,11 +780,11 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                 neg_.breakRun();
             }
         }
-        prevAngle_ = e[i].angle_rad;
-        prevTime_ = e[i].time_s;
-        prevCos_ = c[i];
-        prevSin_ = s[i];
-        prevF_ = f[i];
+        prevAngle_ = angle;
+        prevTime_ = time;
+        prevCos_ = e.c[i];
+        prevSin_ = e.s[i];
+        prevF_ = e.f[i];
     }
 }
 
@@ -931,9 +940,13 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::accu
             moveBlockTo(block_, inc.time[i]);
             block_.start = inc.time[i] - inc.dt[i];
         }
-        const double blockEnd = block_.end;
+        // The run ends at the block's end, a change of direction or just after a crossing.
+        // Times rise through a batch (an increment is made only when time advances), so the
+        // block's end is found by bisection rather than tested at every increment.
+        const std::size_t blockLimit =
+            static_cast<std::size_t>(std::lower_bound(inc.time + i, inc.time + inc.n, block_.end) - inc.time);
         std::size_t j = i;
-        while (j < inc.n && direction[j] == dir && inc.time[j] < blockEnd) {
+        while (j < blockLimit && direction[j] == dir) {
             if (crossing[j++]) break;
         }
         SegmentSums seg;
@@ -980,42 +993,54 @@ void Estimator::flush() {
     if (pendingCount_ == 0) return;
     const std::size_t n = pendingCount_;
     pendingCount_ = 0;
-    process(std::span<const Epoch>(pending_.data(), n));
+    // Batch b's entry 0 is the last epoch of batch b - 1, already processed.
+    for (std::size_t start = 0; start < n; start += kBatch)
+        processBatch(pending_.time + start, pending_.angle + start, pending_.pulseAngle + start,
+                     pending_.restart + start, std::min(kBatch, n - start));
 }
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::process(std::span<const Epoch> epochs) {
-    // Entry 0 of each array is the epoch before the batch (for cleanIncrements()); the
-    // batch's epochs start at entry 1.
-    double angle[kBatch + 1], time[kBatch + 1], pulseAngle[kBatch + 1], s[kBatch + 1], c[kBatch + 1], f[kBatch + 1];
-    IncrementBatch inc;
+void Estimator::process(std::span<const Epoch> epochs) {
+    double angle[kBatch + 1], time[kBatch + 1], pulseAngle[kBatch + 1];
+    bool restart[kBatch + 1];
     for (std::size_t start = 0; start < epochs.size(); start += kBatch) {
         const std::size_t n = std::min(kBatch, epochs.size() - start);
         const Epoch* e = epochs.data() + start;
-        bool restart = false;
         for (std::size_t i = 0; i < n; ++i) {
             // The epochs are read once, in order, from memory: ask for them ahead of time.
             __builtin_prefetch(e + i + kPrefetchAhead);
             angle[i + 1] = e[i].angle_rad;
             time[i + 1] = e[i].time_s;
             pulseAngle[i + 1] = static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad;
-            restart |= e[i].restart;
+            restart[i + 1] = e[i].restart;
         }
-        sinCosBatch(angle + 1, s + 1, c + 1, n);
-        if (compensating_) {
-            options_.compensation.evaluate(c + 1, s + 1, f + 1, n);
-            correctForError(c + 1, s + 1, f + 1, n);
-        } else {
-            std::fill(f + 1, f + 1 + n, 0.0);
-        }
-        angle[0] = prevAngle_;
-        time[0] = prevTime_;
-        c[0] = prevCos_;
-        s[0] = prevSin_;
-        f[0] = prevF_;
-        const EpochArrays arrays{time, angle, pulseAngle, c, s, f, n};
-        if (!havePrev_ || restart || !cleanIncrements(arrays, inc)) buildIncrements(e, c + 1, s + 1, f + 1, n, inc);
-        accumulate(inc);
+        processBatch(time, angle, pulseAngle, restart, n);
     }
+}
+
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::processBatch(double* time, double* angle,
+                                                                                         const double* pulseAngle,
+                                                                                         const bool* restartFlags,
+                                                                                         std::size_t n) {
+    double s[kBatch + 1], c[kBatch + 1], f[kBatch + 1];
+    // Whether any epoch restarts: an OR over bytes, which vectorises (a search would not).
+    unsigned char anyRestart = 0;
+    for (std::size_t i = 1; i <= n; ++i) anyRestart |= static_cast<unsigned char>(restartFlags[i]);
+    sinCosBatch(angle + 1, s + 1, c + 1, n);
+    if (compensating_) {
+        options_.compensation.evaluate(c + 1, s + 1, f + 1, n);
+        correctForError(c + 1, s + 1, f + 1, n);
+    } else {
+        std::fill(f + 1, f + 1 + n, 0.0);
+    }
+    angle[0] = prevAngle_;
+    time[0] = prevTime_;
+    c[0] = prevCos_;
+    s[0] = prevSin_;
+    f[0] = prevF_;
+    const EpochArrays arrays{time, angle, pulseAngle, c, s, f, n};
+    IncrementBatch inc;
+    if (!havePrev_ || anyRestart || !cleanIncrements(arrays, inc)) buildIncrements(arrays, restartFlags, inc);
+    accumulate(inc);
 }
 
 void Estimator::joinSeam(Estimator& later) {

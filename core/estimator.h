@@ -108,11 +108,16 @@ public:
 
     /// O(1) per epoch. Single epochs are buffered (up to kPending) and processed as a batch,
     /// since setting up the vectorised stages costs more than the work for one sample;
-    /// result(), mergeLater() and flush() take the buffered ones into account.
+    /// result(), mergeLater() and flush() take the buffered ones into account. They are
+    /// buffered as the columns the batch stages read, so that flush() need not copy them again.
     static constexpr std::size_t kPending = 1024;
     void add(const Epoch& epoch) {
-        pending_[pendingCount_++] = epoch;
-        if (pendingCount_ == kPending) flush();
+        const std::size_t k = ++pendingCount_;  // entry 0 is left for the epoch before
+        pending_.time[k] = epoch.time_s;
+        pending_.angle[k] = epoch.angle_rad;
+        pending_.pulseAngle[k] = static_cast<double>(epoch.pulses) * instrument_.scale_factor_rad;
+        pending_.restart[k] = epoch.restart;
+        if (k == kPending) flush();
     }
     void add(std::span<const Epoch> epochs);  ///< same result as one add() per epoch
     void flush();                             ///< process buffered epochs now
@@ -131,8 +136,12 @@ private:
     using DirectionSums = detail::DirectionSums;
     using IncrementBatch = detail::IncrementBatch;
     void process(std::span<const Epoch> epochs);
-    void buildIncrements(const Epoch* e, const double* c, const double* s, const double* f, std::size_t n,
-                         IncrementBatch& inc);
+    /// One batch of n epochs as columns of n + 1 entries, the epochs at 1..n: entry 0 of time
+    /// and angle is overwritten with the epoch before the batch.
+    void processBatch(double* time, double* angle, const double* pulseAngle, const bool* restart, std::size_t n);
+    /// The increments of a batch epoch by epoch (restarts, stalled time, wrapped angles);
+    /// `restart` holds the epochs' flags at 1..n like the columns of `e`.
+    void buildIncrements(const detail::EpochArrays& e, const bool* restart, IncrementBatch& inc);
     /// The increments of a batch without a restart (the vectorised common case); false, and
     /// nothing changed, when one of them is not clean (buildIncrements() handles those).
     bool cleanIncrements(const detail::EpochArrays& e, IncrementBatch& inc);
@@ -176,7 +185,11 @@ private:
     bool referenceSet_ = false, originSet_ = false;
     double reference_ = 0.0, origin_ = 0.0;
     std::uint64_t epochs_ = 0, excluded_ = 0;
-    std::array<Epoch, kPending> pending_{};
+    struct PendingEpochs {
+        double time[kPending + 1], angle[kPending + 1], pulseAngle[kPending + 1];
+        bool restart[kPending + 1];
+    };
+    PendingEpochs pending_{};
     std::size_t pendingCount_ = 0;
 };
 
