@@ -33,12 +33,6 @@ inline void addOuter(PackedMatrix& m, const double* u, double w) {
         for (std::size_t j = i; j < kColumns; ++j) m[packedIndex(i, j)] += w * u[i] * u[j];
 }
 
-// Increments from..from+n of a batch as RawIncrements (the arrays and the output do not overlap).
-void copyIncrements(const IncrementBatch& inc, std::size_t from, std::size_t n, RawIncrement* __restrict out) {
-    const double* __restrict c = inc.c + from, * __restrict s = inc.s + from, * __restrict tau = inc.tau + from, * __restrict y = inc.y + from, * __restrict dt = inc.dt + from;
-    for (std::size_t k = 0; k < n; ++k) out[k] = {c[k], s[k], tau[k], y[k], dt[k]};
-}
-
 // Append up to `cap` entries of `from` to `to`.
 void fillUpTo(std::vector<RawIncrement>& to, const std::vector<RawIncrement>& from, std::size_t cap) {
     for (std::size_t i = 0; i < from.size() && to.size() < cap; ++i) to.push_back(from[i]);
@@ -330,9 +324,7 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
             trailCross = later.trailCross.size() < static_cast<std::size_t>(ringCapacity)
                              ? lastOf(myTrail, later.trailCross, static_cast<std::size_t>(ringCapacity))
                              : later.trailCross;
-        const std::size_t ringCap = static_cast<std::size_t>(ringCapacity);
-        ring = lastOf(myTrail, later.trail(), ringCap);
-        ringNext = ring.size() % ringCap;
+        ring.assign(lastOf(myTrail, later.trail(), static_cast<std::size_t>(ringCapacity)));
     }
     if (later.crossed) {
         if (!crossed) {
@@ -385,18 +377,60 @@ std::size_t DirectionSums::retract(std::size_t n) {
         if (crossed && !leadCross.empty() && leadCross.size() < cap) leadCross.pop_back();
         ++done;
     }
-    ring = std::move(kept);
-    ringNext = ring.size() % std::max<std::size_t>(static_cast<std::size_t>(ringCapacity), 1);
+    ring.assign(kept);
     return done;
 }
 
-std::vector<RawIncrement> DirectionSums::trail() const {
-    std::vector<RawIncrement> out;
-    out.reserve(ring.size());
-    const std::size_t cap = static_cast<std::size_t>(ringCapacity);
-    if (ring.size() < cap) return ring;  // not wrapped yet: already oldest first
-    for (std::size_t i = 0; i < ring.size(); ++i) out.push_back(ring[(ringNext + i) % ring.size()]);
+std::vector<RawIncrement> DirectionSums::trail() const { return ring.inOrder(); }
+
+void IncrementRing::push(const IncrementBatch& inc, std::size_t from, std::size_t to) {
+    if (capacity_ == 0) return;
+    if (columns_[kC].empty())
+        for (std::vector<double>& column : columns_) column.resize(capacity_);
+    // Only the last `capacity_` increments can stay.
+    std::size_t k = to - std::min(to - from, capacity_);
+    size_ = std::min(capacity_, size_ + (to - k));
+    const double* sources[kFields] = {inc.c, inc.s, inc.tau, inc.y, inc.dt};
+    // Up to the ring's end in one stretch, then on from its start.
+    while (k < to) {
+        const std::size_t stretch = std::min(to - k, capacity_ - next_);
+        for (std::size_t f = 0; f < kFields; ++f)
+            std::copy(sources[f] + k, sources[f] + k + stretch, columns_[f].data() + next_);
+        k += stretch;
+        next_ += stretch;
+        if (next_ == capacity_) next_ = 0;
+    }
+}
+
+std::vector<RawIncrement> IncrementRing::inOrder() const {
+    std::vector<RawIncrement> out(size_);
+    std::size_t i = 0;
+    auto append = [&](std::size_t from, std::size_t to) {
+        for (std::size_t j = from; j < to; ++j)
+            out[i++] = {columns_[kC][j], columns_[kS][j], columns_[kTau][j], columns_[kY][j], columns_[kDt][j]};
+    };
+    // Not yet full: the entries from 0 are already oldest first (next_ == size_).
+    if (size_ < capacity_) {
+        append(0, size_);
+    } else {
+        append(next_, capacity_);
+        append(0, next_);
+    }
     return out;
+}
+
+void IncrementRing::assign(const std::vector<RawIncrement>& increments) {
+    for (std::vector<double>& column : columns_) column.resize(capacity_);
+    size_ = std::min(increments.size(), capacity_);
+    for (std::size_t j = 0; j < size_; ++j) {
+        const RawIncrement& r = increments[j];
+        columns_[kC][j] = r.c;
+        columns_[kS][j] = r.s;
+        columns_[kTau][j] = r.tau;
+        columns_[kY][j] = r.y;
+        columns_[kDt][j] = r.dt;
+    }
+    next_ = capacity_ > 0 ? size_ % capacity_ : 0;
 }
 
 void DirectionSums::startRun() {
@@ -433,21 +467,7 @@ void DirectionSums::pushIncrements(const IncrementBatch& inc, std::size_t from, 
         for (std::size_t k = from; k < to && first.size() < cap; ++k) first.push_back(raw(k));
     if (crossed)
         for (std::size_t k = from; k < to && leadCross.size() < cap; ++k) leadCross.push_back(raw(k));
-    // Only the last `ringCap` increments can stay in the ring.
-    const std::size_t ringCap = static_cast<std::size_t>(ringCapacity);
-    std::size_t k = to - std::min(to - from, ringCap);
-    const bool filling = ring.size() < ringCap;
-    for (; k < to && ring.size() < ringCap; ++k) ring.push_back(raw(k));
-    if (ring.size() < ringCap) return;  // trail() reads a ring that is not yet full in order
-    if (filling) ringNext = 0;          // just filled: the oldest entry is the first
-    // Up to the ring's end in one stretch, then on from its start: no wrap test per increment.
-    while (k < to) {
-        const std::size_t stretch = std::min(to - k, ringCap - ringNext);
-        copyIncrements(inc, k, stretch, ring.data() + ringNext);
-        k += stretch;
-        ringNext += stretch;
-        if (ringNext == ringCap) ringNext = 0;
-    }
+    ring.push(inc, from, to);
 }
 
 NormalSums DirectionSums::taperedWindow(bool wholeTurns, std::size_t taper, std::vector<TaperedEnd>* ends) const {
@@ -507,6 +527,7 @@ Estimator::Estimator(const Site& site, const Instrument& instrument, const Estim
     // worth remains after a retraction.
     pos_.ringCapacity = neg_.ringCapacity =
         pos_.taperLength + static_cast<int>(std::ceil(kAccelerationGuard_s * instrument.sample_rate_hz)) + 1;
+    pos_.ring = neg_.ring = IncrementRing(static_cast<std::size_t>(pos_.ringCapacity));
 }
 
 void Estimator::setReferenceAngle(double rad) {

@@ -90,6 +90,24 @@ struct IncrementBatch {
     std::size_t n = 0;
 };
 
+/// The last `capacity` increments of one direction, circular. Every increment passes through
+/// it, so it is kept as columns like the batch: a run is copied in as five contiguous
+/// stretches rather than gathered into RawIncrements one by one.
+class IncrementRing {
+public:
+    explicit IncrementRing(std::size_t capacity = 0) : capacity_(capacity) {}
+    void push(const IncrementBatch& inc, std::size_t from, std::size_t to);
+    std::vector<RawIncrement> inOrder() const;  ///< oldest first
+    /// Hold these (oldest first, at most the capacity), laid out as while the ring first fills.
+    void assign(const std::vector<RawIncrement>& increments);
+
+private:
+    enum Field : std::size_t { kC, kS, kTau, kY, kDt, kFields };
+    std::size_t capacity_ = 0, size_ = 0;
+    std::size_t next_ = 0;                  ///< where the next increment goes (the oldest, once full)
+    std::vector<double> columns_[kFields];  ///< allocated on first use
+};
+
 /// One batch of n epochs as arrays of n + 1, entry 0 the epoch before the batch: time,
 /// measured angle, pulses times the scale factor, and cos, sin of the angle with the encoder
 /// error f removed.
@@ -114,8 +132,7 @@ struct DirectionSums {
     std::vector<RawIncrement> lead;        ///< first taperLength increments
     std::vector<RawIncrement> leadCross;   ///< taperLength increments after the first crossing
     std::vector<RawIncrement> trailCross;  ///< taperLength increments up to the last crossing
-    std::vector<RawIncrement> ring;        ///< the last ringCapacity increments (circular)
-    std::size_t ringNext = 0;
+    IncrementRing ring;                    ///< the last ringCapacity increments
     /// Internal boundaries, oldest first. Past kMostSeams they are left untapered (each holds
     /// up to two edge buffers).
     std::vector<Seam> seams;
