@@ -436,5 +436,56 @@ TEST(Estimator, TooLittleRotationIsRefusedWithAReason) {
     EXPECT_FALSE(empty.valid);
 }
 
+// The ring of recent increments (kept as columns) against a plain list of everything pushed:
+// runs that wrap it, runs longer than it, and a re-layout by assign() as after a retraction.
+TEST(IncrementRing, HoldsTheLastIncrementsOldestFirst) {
+    constexpr std::size_t kCapacity = 7;
+    detail::IncrementRing ring(kCapacity);
+    std::vector<detail::RawIncrement> pushed;
+    auto expectLast = [&](const char* when) {
+        const std::vector<detail::RawIncrement> held = ring.inOrder();
+        const std::size_t n = std::min(kCapacity, pushed.size());
+        ASSERT_EQ(held.size(), n) << when;
+        for (std::size_t i = 0; i < n; ++i) {
+            const detail::RawIncrement& want = pushed[pushed.size() - n + i];
+            EXPECT_EQ(held[i].c, want.c) << when << ", entry " << i;
+            EXPECT_EQ(held[i].s, want.s) << when;
+            EXPECT_EQ(held[i].tau, want.tau) << when;
+            EXPECT_EQ(held[i].y, want.y) << when;
+            EXPECT_EQ(held[i].dt, want.dt) << when;
+        }
+    };
+    detail::IncrementBatch batch;
+    double value = 0.0;
+    auto pushRun = [&](std::size_t from, std::size_t to) {
+        for (std::size_t k = from; k < to; ++k) {
+            value += 1.0;
+            batch.c[k] = value;
+            batch.s[k] = -value;
+            batch.tau[k] = 2.0 * value;
+            batch.y[k] = 3.0 * value;
+            batch.dt[k] = 0.5 * value;
+            pushed.push_back({batch.c[k], batch.s[k], batch.tau[k], batch.y[k], batch.dt[k]});
+        }
+        ring.push(batch, from, to);
+    };
+    expectLast("empty");
+    pushRun(0, 3);
+    expectLast("filling");
+    pushRun(3, 8);
+    expectLast("just wrapped");
+    pushRun(10, 13);
+    expectLast("wrapped again");
+    pushRun(20, 40);
+    expectLast("a run longer than the ring");
+    // Laid out again with fewer, as a retraction leaves it: it then holds just those.
+    pushed.resize(pushed.size() - 4);
+    pushed.erase(pushed.begin(), pushed.end() - 3);
+    ring.assign(pushed);
+    expectLast("after assign");
+    pushRun(0, 9);
+    expectLast("filling after assign, then wrapping");
+}
+
 }  // namespace
 }  // namespace nf
