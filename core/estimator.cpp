@@ -967,9 +967,8 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::accu
         const std::size_t blockLimit =
             static_cast<std::size_t>(std::lower_bound(inc.time + i, inc.time + inc.n, block_.end) - inc.time);
         std::size_t j = i;
-        while (j < blockLimit && direction[j] == dir) {
-            if (crossing[j++]) break;
-        }
+        while (j < blockLimit && direction[j] == dir && !crossing[j]) ++j;
+        if (j < blockLimit && direction[j] == dir) ++j;  // a crossing: it ends the run
         SegmentSums seg;
         accumulateSegment(inc, i, j, seg);
         NormalSums& t = d.total;
