@@ -833,8 +833,8 @@ __attribute__((always_inline)) inline double atMostOne(double w) { return w < 1.
 __attribute__((always_inline)) inline double fastWeight(double dt) { return atMostOne(dt * 20.0); }
 __attribute__((always_inline)) inline double slowWeight(double dt) { return atMostOne(dt * 2.0); }
 
-// no-trapping-math lets GCC turn the std::min into a blend and vectorise the loop, as in
-// cleanRunIncrements(); the values are the same.
+// no-trapping-math lets GCC turn the minimum (atMostOne) into a blend and vectorise the loop,
+// as in cleanRunIncrements(); the values are the same.
 __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math"))) void smoothingInputs(
     const IncrementBatch& inc, Smoothing& out) {
     for (std::size_t i = 0; i < inc.n; ++i) {
