@@ -324,9 +324,7 @@ void DirectionSums::mergeLater(const DirectionSums& later) {
             trailCross = later.trailCross.size() < static_cast<std::size_t>(ringCapacity)
                              ? lastOf(myTrail, later.trailCross, static_cast<std::size_t>(ringCapacity))
                              : later.trailCross;
-        const std::size_t ringCap = static_cast<std::size_t>(ringCapacity);
-        ring = lastOf(myTrail, later.trail(), ringCap);
-        ringNext = ring.size() % ringCap;
+        ring.assign(lastOf(myTrail, later.trail(), static_cast<std::size_t>(ringCapacity)));
     }
     if (later.crossed) {
         if (!crossed) {
@@ -379,18 +377,60 @@ std::size_t DirectionSums::retract(std::size_t n) {
         if (crossed && !leadCross.empty() && leadCross.size() < cap) leadCross.pop_back();
         ++done;
     }
-    ring = std::move(kept);
-    ringNext = ring.size() % std::max<std::size_t>(static_cast<std::size_t>(ringCapacity), 1);
+    ring.assign(kept);
     return done;
 }
 
-std::vector<RawIncrement> DirectionSums::trail() const {
-    std::vector<RawIncrement> out;
-    out.reserve(ring.size());
-    const std::size_t cap = static_cast<std::size_t>(ringCapacity);
-    if (ring.size() < cap) return ring;  // not wrapped yet: already oldest first
-    for (std::size_t i = 0; i < ring.size(); ++i) out.push_back(ring[(ringNext + i) % ring.size()]);
+std::vector<RawIncrement> DirectionSums::trail() const { return ring.inOrder(); }
+
+void IncrementRing::push(const IncrementBatch& inc, std::size_t from, std::size_t to) {
+    if (capacity_ == 0) return;
+    if (columns_[kC].empty())
+        for (std::vector<double>& column : columns_) column.resize(capacity_);
+    // Only the last `capacity_` increments can stay.
+    std::size_t k = to - std::min(to - from, capacity_);
+    size_ = std::min(capacity_, size_ + (to - k));
+    const double* sources[kFields] = {inc.c, inc.s, inc.tau, inc.y, inc.dt};
+    // Up to the ring's end in one stretch, then on from its start.
+    while (k < to) {
+        const std::size_t stretch = std::min(to - k, capacity_ - next_);
+        for (std::size_t f = 0; f < kFields; ++f)
+            std::copy(sources[f] + k, sources[f] + k + stretch, columns_[f].data() + next_);
+        k += stretch;
+        next_ += stretch;
+        if (next_ == capacity_) next_ = 0;
+    }
+}
+
+std::vector<RawIncrement> IncrementRing::inOrder() const {
+    std::vector<RawIncrement> out(size_);
+    std::size_t i = 0;
+    auto append = [&](std::size_t from, std::size_t to) {
+        for (std::size_t j = from; j < to; ++j)
+            out[i++] = {columns_[kC][j], columns_[kS][j], columns_[kTau][j], columns_[kY][j], columns_[kDt][j]};
+    };
+    // Not yet full: the entries from 0 are already oldest first (next_ == size_).
+    if (size_ < capacity_) {
+        append(0, size_);
+    } else {
+        append(next_, capacity_);
+        append(0, next_);
+    }
     return out;
+}
+
+void IncrementRing::assign(const std::vector<RawIncrement>& increments) {
+    for (std::vector<double>& column : columns_) column.resize(capacity_);
+    size_ = std::min(increments.size(), capacity_);
+    for (std::size_t j = 0; j < size_; ++j) {
+        const RawIncrement& r = increments[j];
+        columns_[kC][j] = r.c;
+        columns_[kS][j] = r.s;
+        columns_[kTau][j] = r.tau;
+        columns_[kY][j] = r.y;
+        columns_[kDt][j] = r.dt;
+    }
+    next_ = capacity_ > 0 ? size_ % capacity_ : 0;
 }
 
 void DirectionSums::startRun() {
@@ -427,17 +467,7 @@ void DirectionSums::pushIncrements(const IncrementBatch& inc, std::size_t from, 
         for (std::size_t k = from; k < to && first.size() < cap; ++k) first.push_back(raw(k));
     if (crossed)
         for (std::size_t k = from; k < to && leadCross.size() < cap; ++k) leadCross.push_back(raw(k));
-    // Only the last `ringCap` increments can stay in the ring.
-    const std::size_t ringCap = static_cast<std::size_t>(ringCapacity);
-    std::size_t k = to - std::min(to - from, ringCap);
-    const bool filling = ring.size() < ringCap;
-    for (; k < to && ring.size() < ringCap; ++k) ring.push_back(raw(k));
-    if (ring.size() < ringCap) return;  // trail() reads a ring that is not yet full in order
-    if (filling) ringNext = 0;          // just filled: the oldest entry is the first
-    for (; k < to; ++k) {
-        ring[ringNext] = raw(k);
-        if (++ringNext == ringCap) ringNext = 0;  // no modulo: a division per sample is costly
-    }
+    ring.push(inc, from, to);
 }
 
 NormalSums DirectionSums::taperedWindow(bool wholeTurns, std::size_t taper, std::vector<TaperedEnd>* ends) const {
@@ -497,6 +527,7 @@ Estimator::Estimator(const Site& site, const Instrument& instrument, const Estim
     // worth remains after a retraction.
     pos_.ringCapacity = neg_.ringCapacity =
         pos_.taperLength + static_cast<int>(std::ceil(kAccelerationGuard_s * instrument.sample_rate_hz)) + 1;
+    pos_.ring = neg_.ring = IncrementRing(static_cast<std::size_t>(pos_.ringCapacity));
 }
 
 void Estimator::setReferenceAngle(double rad) {
@@ -720,14 +751,14 @@ bool Estimator::cleanIncrements(const EpochArrays& e, IncrementBatch& inc) {
 
 // Stage 1 of add(): increments (regressors, pre-processed Y) of a batch of epochs whose
 // cos/sin (compensated) and f are known.
-void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s, const double* f, std::size_t n,
-                                IncrementBatch& inc) {
+void Estimator::buildIncrements(const EpochArrays& e, const bool* restart, IncrementBatch& inc) {
     inc.n = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 1; i <= e.n; ++i) {
         ++epochs_;
-        if (!havePrev_ || e[i].restart) {
-            if (!referenceSet_) setReferenceAngle(e[i].angle_rad);
-            if (!originSet_) setTimeOrigin(e[i].time_s);
+        const double angle = e.angle[i], time = e.time[i];
+        if (!havePrev_ || restart[i]) {
+            if (!referenceSet_) setReferenceAngle(angle);
+            if (!originSet_) setTimeOrigin(time);
             if (havePrev_) {
                 // After a restart only the absolute encoder angle carries over; the pending
                 // increments are accumulated first so that no block spans the outage, and the
@@ -744,24 +775,23 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                 classifier_.accelerating = false;
                 classifier_.lastDirection = 0;
             }
-            double rel = std::fmod(e[i].angle_rad - reference_, kTwoPi);
+            double rel = std::fmod(angle - reference_, kTwoPi);
             if (rel < 0) rel += kTwoPi;
             classifier_.turnAngle = rel;
             classifier_.turnBelow = 0.0;                        // largest multiple of 2pi <= rel
             classifier_.turnAbove = rel == 0.0 ? 0.0 : kTwoPi;  // smallest multiple of 2pi >= rel
             havePrev_ = true;
         } else {
-            const double dt = e[i].time_s - prevTime_;
-            double dMeasured = e[i].angle_rad - prevAngle_;
+            const double dt = time - prevTime_;
+            double dMeasured = angle - prevAngle_;
             // Wrapped angles (a CSV in [0, 360)) jump by a turn; unwrapped ones never do.
             // Branch rather than round every sample: rounding is a library call on
             // baseline x86-64.
             if (std::abs(dMeasured) > kPi) dMeasured = std::remainder(dMeasured, kTwoPi);
             if (dt > 0.0) {
-                const double dAlpha = dMeasured - (f[i] - prevF_);
+                const double dAlpha = dMeasured - (e.f[i] - prevF_);
                 setIncrement(inc, inc.n++, {sinTheta_, verticalEarth_, origin_}, {prevTime_, prevCos_, prevSin_},
-                             {e[i].time_s, c[i], s[i]}, dMeasured, dAlpha,
-                             static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad);
+                             {time, e.c[i], e.s[i]}, dMeasured, dAlpha, e.pulseAngle[i]);
             } else {
                 ++excluded_;  // time must advance; the readers already refuse such files
                 // The increment is lost, so the reading errors no longer telescope across it.
@@ -771,11 +801,11 @@ void Estimator::buildIncrements(const Epoch* e, const double* c, const double* s
                 neg_.breakRun();
             }
         }
-        prevAngle_ = e[i].angle_rad;
-        prevTime_ = e[i].time_s;
-        prevCos_ = c[i];
-        prevSin_ = s[i];
-        prevF_ = f[i];
+        prevAngle_ = angle;
+        prevTime_ = time;
+        prevCos_ = e.c[i];
+        prevSin_ = e.s[i];
+        prevF_ = e.f[i];
     }
 }
 
@@ -797,11 +827,16 @@ struct Smoothing {
     double fastKeep[kBatch], fastAdd[kBatch], slowKeep[kBatch], slowAdd[kBatch];
 };
 
-inline double fastWeight(double dt) { return std::min(1.0, dt * 20.0); }
-inline double slowWeight(double dt) { return std::min(1.0, dt * 2.0); }
+// min(1, w) written out (std::min is not inlined into smoothingInputs(), which has its own
+// optimisation options); a NaN gives 1, as std::min(1.0, w) does.
+__attribute__((always_inline)) inline double atMostOne(double w) { return w < 1.0 ? w : 1.0; }
+__attribute__((always_inline)) inline double fastWeight(double dt) { return atMostOne(dt * 20.0); }
+__attribute__((always_inline)) inline double slowWeight(double dt) { return atMostOne(dt * 2.0); }
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void smoothingInputs(const IncrementBatch& inc,
-                                                                                 Smoothing& out) {
+// no-trapping-math lets GCC turn the minimum (atMostOne) into a blend and vectorise the loop,
+// as in cleanRunIncrements(); the values are the same.
+__attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-trapping-math"))) void smoothingInputs(
+    const IncrementBatch& inc, Smoothing& out) {
     for (std::size_t i = 0; i < inc.n; ++i) {
         const double rate = inc.measured[i] / inc.dt[i];
         const double fast = fastWeight(inc.dt[i]), slow = slowWeight(inc.dt[i]);
@@ -926,11 +961,14 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::accu
             moveBlockTo(block_, inc.time[i]);
             block_.start = inc.time[i] - inc.dt[i];
         }
-        const double blockEnd = block_.end;
+        // The run ends at the block's end, a change of direction or just after a crossing.
+        // Times rise through a batch (an increment is made only when time advances), so the
+        // block's end is found by bisection rather than tested at every increment.
+        const std::size_t blockLimit =
+            static_cast<std::size_t>(std::lower_bound(inc.time + i, inc.time + inc.n, block_.end) - inc.time);
         std::size_t j = i;
-        while (j < inc.n && direction[j] == dir && inc.time[j] < blockEnd) {
-            if (crossing[j++]) break;
-        }
+        while (j < blockLimit && direction[j] == dir && !crossing[j]) ++j;
+        if (j < blockLimit && direction[j] == dir) ++j;  // a crossing: it ends the run
         SegmentSums seg;
         accumulateSegment(inc, i, j, seg);
         NormalSums& t = d.total;
@@ -975,42 +1013,54 @@ void Estimator::flush() {
     if (pendingCount_ == 0) return;
     const std::size_t n = pendingCount_;
     pendingCount_ = 0;
-    process(std::span<const Epoch>(pending_.data(), n));
+    // Batch b's entry 0 is the last epoch of batch b - 1, already processed.
+    for (std::size_t start = 0; start < n; start += kBatch)
+        processBatch(pending_.time + start, pending_.angle + start, pending_.pulseAngle + start,
+                     pending_.restart + start, std::min(kBatch, n - start));
 }
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::process(std::span<const Epoch> epochs) {
-    // Entry 0 of each array is the epoch before the batch (for cleanIncrements()); the
-    // batch's epochs start at entry 1.
-    double angle[kBatch + 1], time[kBatch + 1], pulseAngle[kBatch + 1], s[kBatch + 1], c[kBatch + 1], f[kBatch + 1];
-    IncrementBatch inc;
+void Estimator::process(std::span<const Epoch> epochs) {
+    double angle[kBatch + 1], time[kBatch + 1], pulseAngle[kBatch + 1];
+    bool restart[kBatch + 1];
     for (std::size_t start = 0; start < epochs.size(); start += kBatch) {
         const std::size_t n = std::min(kBatch, epochs.size() - start);
         const Epoch* e = epochs.data() + start;
-        bool restart = false;
         for (std::size_t i = 0; i < n; ++i) {
             // The epochs are read once, in order, from memory: ask for them ahead of time.
             __builtin_prefetch(e + i + kPrefetchAhead);
             angle[i + 1] = e[i].angle_rad;
             time[i + 1] = e[i].time_s;
             pulseAngle[i + 1] = static_cast<double>(e[i].pulses) * instrument_.scale_factor_rad;
-            restart |= e[i].restart;
+            restart[i + 1] = e[i].restart;
         }
-        sinCosBatch(angle + 1, s + 1, c + 1, n);
-        if (compensating_) {
-            options_.compensation.evaluate(c + 1, s + 1, f + 1, n);
-            correctForError(c + 1, s + 1, f + 1, n);
-        } else {
-            std::fill(f + 1, f + 1 + n, 0.0);
-        }
-        angle[0] = prevAngle_;
-        time[0] = prevTime_;
-        c[0] = prevCos_;
-        s[0] = prevSin_;
-        f[0] = prevF_;
-        const EpochArrays arrays{time, angle, pulseAngle, c, s, f, n};
-        if (!havePrev_ || restart || !cleanIncrements(arrays, inc)) buildIncrements(e, c + 1, s + 1, f + 1, n, inc);
-        accumulate(inc);
+        processBatch(time, angle, pulseAngle, restart, n);
     }
+}
+
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void Estimator::processBatch(double* time, double* angle,
+                                                                                         const double* pulseAngle,
+                                                                                         const bool* restartFlags,
+                                                                                         std::size_t n) {
+    double s[kBatch + 1], c[kBatch + 1], f[kBatch + 1];
+    // Whether any epoch restarts: an OR over bytes, which vectorises (a search would not).
+    unsigned char anyRestart = 0;
+    for (std::size_t i = 1; i <= n; ++i) anyRestart |= static_cast<unsigned char>(restartFlags[i]);
+    sinCosBatch(angle + 1, s + 1, c + 1, n);
+    if (compensating_) {
+        options_.compensation.evaluate(c + 1, s + 1, f + 1, n);
+        correctForError(c + 1, s + 1, f + 1, n);
+    } else {
+        std::fill(f + 1, f + 1 + n, 0.0);
+    }
+    angle[0] = prevAngle_;
+    time[0] = prevTime_;
+    c[0] = prevCos_;
+    s[0] = prevSin_;
+    f[0] = prevF_;
+    const EpochArrays arrays{time, angle, pulseAngle, c, s, f, n};
+    IncrementBatch inc;
+    if (!havePrev_ || anyRestart || !cleanIncrements(arrays, inc)) buildIncrements(arrays, restartFlags, inc);
+    accumulate(inc);
 }
 
 void Estimator::joinSeam(Estimator& later) {
