@@ -11,9 +11,8 @@
 namespace nf::ui {
 namespace {
 
-constexpr int kChecks = 10;
 // Two columns of lights, so that ten checks take no more height than five did.
-constexpr int kCheckRows = 5;
+constexpr int kCheckColumns = 2;
 
 }  // namespace
 
@@ -46,13 +45,16 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
     qaTitle_ = new QLabel(this);
     box->addWidget(qaTitle_);
     qaGrid_ = new QGridLayout;
-    for (int i = 0; i < kChecks; ++i) {
+    // One light per check of the list every result fills (app/presentation/quality).
+    const int checks = static_cast<int>(op::blankQualityChecks().size());
+    const int checkRows = (checks + kCheckColumns - 1) / kCheckColumns;
+    for (int i = 0; i < checks; ++i) {
         auto* light = new QLabel(this);
         light->setObjectName(QStringLiteral("qaLight%1").arg(i));
         auto* name = new QLabel(this);
         name->setObjectName(QStringLiteral("qaName%1").arg(i));
         auto* value = new QLabel(this);
-        const int row = i % kCheckRows, column = 3 * (i / kCheckRows);
+        const int row = i % checkRows, column = 3 * (i / checkRows);
         qaGrid_->addWidget(light, row, column);
         qaGrid_->addWidget(name, row, column + 1);
         qaGrid_->addWidget(value, row, column + 2);
@@ -155,7 +157,7 @@ void ResultPanel::render() {
                                     : tr("No result yet: connect the instrument and press Find North."));
     }
     const QList<op::QaCheck> blank = op::blankQualityChecks();  // not static: the language may change
-    for (int i = 0; i < kChecks; ++i) {
+    for (int i = 0; i < lights_.size(); ++i) {
         const bool have = i < checks_.size();
         const op::QaCheck c = have ? checks_[i] : i < blank.size() ? blank[i] : op::QaCheck{};
         lights_[i]->setStyleSheet(lightStyle(have ? c.level : op::QaLevel::Unknown));
