@@ -351,6 +351,9 @@ void ArchiveBrowser::buildDayRange(QHBoxLayout* row) {
         edit = new QDateEdit(initial, this);
         edit->setObjectName(QStringLiteral("archive%1Day").arg(QLatin1String(name)));
         edit->setCalendarPopup(true);
+        // No taller than the choices beside it: the row's height is the docked archive's
+        // minimum, which must still fit a 1280x720 screen.
+        edit->setMaximumHeight(stateFilter_->sizeHint().height());
         edit->setEnabled(false);
         connect(check, &QCheckBox::toggled, edit, &QWidget::setEnabled);
         connect(check, &QCheckBox::toggled, this, &ArchiveBrowser::applyFilter);
