@@ -166,9 +166,13 @@ QString Archive::endOpen(const QString& error, const QString& where) {
         return fail(error);
     }
     {
+        // What a later schema step added, asked once here: an older archive read as it is
+        // lacks it, and its readers take the way round (result_uuid.h, session_query.cpp).
         QSqlDatabase db = QSqlDatabase::database(connection_, false);
-        if (QString e = columnExists(db, QStringLiteral("results"), QStringLiteral("uuid"), resultUuids_); !e.isEmpty())
-            return endOpen(e, where);
+        QString e = columnExists(db, QStringLiteral("results"), QStringLiteral("uuid"), resultUuids_);
+        if (e.isEmpty())
+            e = columnExists(db, QStringLiteral("sessions"), QStringLiteral("latest_azimuth_rad"), latestFigures_);
+        if (!e.isEmpty()) return endOpen(e, where);
     }
     path_ = where;
     open_ = true;

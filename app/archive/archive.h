@@ -187,6 +187,9 @@ private:
     /// The results table has its uuid column (schema step 4); an older archive read as it is
     /// has not, and its results get the derived UUIDs (result_uuid.h).
     bool resultUuids_ = false;
+    /// The sessions table has its copy of the latest result's figures (schema step 5); an older
+    /// archive read as it is has not, and its sorts look them up per session (session_query.cpp).
+    bool latestFigures_ = false;
     QString connection_;
     QString path_;
     QString lastError_;

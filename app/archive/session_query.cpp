@@ -98,20 +98,11 @@ QString latestResultValue(const QString& column) {
         .arg(column);
 }
 
-// Whether a sort by `key` reads the latest result's figures, and how: from the session row's
-// copy (schema step 5, read in index order) or, on an older archive read as it is, one lookup
-// per session.
-bool sortsByLatestResult(SessionSort key) {
-    return key == SessionSort::Azimuth || key == SessionSort::Sigma || key == SessionSort::Compensated;
-}
-
-[[nodiscard]] QString hasLatestFigures(QSqlDatabase& db, bool& has) {
-    return columnExists(db, QStringLiteral("sessions"), QStringLiteral("latest_azimuth_rad"), has);
-}
-
 // The value a column sorts by, never NULL (so that comparisons in position() hold): sessions
 // without a result sort before every azimuth and sigma (which are >= 0); the site column as
-// the browser shows it ("station / site"), in lower case; states in their enum order.
+// the browser shows it ("station / site"), in lower case; states in their enum order. The
+// latest result's figures come from the session row's copy (schema step 5, read in index
+// order) or, on an older archive read as it is, from one lookup per session.
 QString keyExpression(SessionSort key, bool latestOnRow) {
     if (latestOnRow) {
         switch (key) {
@@ -180,11 +171,7 @@ QString SessionQuery::page(const SessionFilter& filter, const SessionOrder& orde
             QStringLiteral("a page of sessions needs an offset and a size >= 0, not %1 and %2").arg(offset).arg(limit));
     QSqlDatabase db = QSqlDatabase::database(archive_.connection_, false);
     const Where w = whereOf(filter, db);
-    bool latestOnRow = false;
-    if (sortsByLatestResult(order.key))
-        if (QString e = hasLatestFigures(db, latestOnRow); !e.isEmpty())
-            return archive_.fail(QStringLiteral("cannot list the sessions: %1").arg(e));
-    const QString key = keyExpression(order.key, latestOnRow);
+    const QString key = keyExpression(order.key, archive_.latestFigures_);
     // The inner query picks the page's ids in order (the only part that sees every matching
     // row, so it carries nothing else); the outer one adds what a row shows for those alone.
     const QString inner = QStringLiteral("SELECT s.id AS id, %1 AS sort_key").arg(key) + kFrom + w.sql +
@@ -234,11 +221,7 @@ QString SessionQuery::position(const SessionFilter& filter, const SessionOrder& 
     if (!archive_.open_) return archive_.fail(QStringLiteral("no archive is open"));
     QSqlDatabase db = QSqlDatabase::database(archive_.connection_, false);
     const Where w = whereOf(filter, db);
-    bool latestOnRow = false;
-    if (sortsByLatestResult(order.key))
-        if (QString e = hasLatestFigures(db, latestOnRow); !e.isEmpty())
-            return archive_.fail(QStringLiteral("cannot find session %1: %2").arg(sessionId).arg(e));
-    const QString key = keyExpression(order.key, latestOnRow);
+    const QString key = keyExpression(order.key, archive_.latestFigures_);
     const QString& from = kFrom;
     QVariant sessionKey;
     {

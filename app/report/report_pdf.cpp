@@ -160,13 +160,13 @@ QString qualityRows(const QList<QaMark>& marks) {
     return h;
 }
 
-// The calibration a result was computed with: a reprocess names its own in its options
-// ("calibration", "calibration_file"); a live result used the session's.
 // A device profile by name and hash, so that the exact file can be told again later.
 QString profileText(const archive::ProfileIdentity& p, const QString& builtin) {
     return p.isEmpty() ? builtin : Pdf::tr("%1 (SHA-256 %2)").arg(esc(p.name), esc(p.sha256));
 }
 
+// The calibration a result was computed with: a reprocess names its own in its options
+// ("calibration", "calibration_file"); a live result used the session's.
 QString calibrationText(const archive::SessionRecord& s, const QList<archive::ResultRecord>& results) {
     const auto fromSession = [&s] {
         return esc(s.calibration.name) + QStringLiteral(" (SHA-256 ") + s.calibration.sha256.left(12) +
